@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# The whole test suite: lint, types, unit and integration tests. Quick start command #2.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+. .venv/bin/activate
+echo "== ruff"; ruff check service tests bench scripts
+echo "== mypy"; mypy
+echo "== pytest"; pytest "$@"

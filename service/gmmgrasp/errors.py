@@ -1,0 +1,128 @@
+"""The exception hierarchy: one root, narrow subclasses that carry their diagnostics.
+
+The HTTP and Zenoh adapters map each class to exactly one RFC 9457 problem type, so a new error
+kind means a new class here, never a string to parse.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from pathlib import Path
+
+
+class GmmGraspError(Exception):
+    """Root of every error this package raises on purpose."""
+
+    #: Short machine-readable slug; the adapters build the problem type URI from it.
+    code: str = "gmmgrasp-error"
+
+
+class InvalidInputError(GmmGraspError, ValueError):
+    """Input that is malformed: wrong shape, non-finite numbers, lower > upper, zero quaternion."""
+
+    code = "invalid-input"
+
+    def __init__(self, message: str, *, field: str | None = None) -> None:
+        super().__init__(message)
+        self.field = field
+
+
+class LimitExceededError(InvalidInputError):
+    """A request exceeds a configured bound (poses per call, grasps, obstacles, triangles, ...)."""
+
+    code = "limit-exceeded"
+
+    def __init__(self, bound: str, limit: float, got: float) -> None:
+        super().__init__(f"{bound} is limited to {limit:g}, got {got:g}", field=bound)
+        self.bound = bound
+        self.limit = limit
+        self.got = got
+
+
+class _UnknownNameError(GmmGraspError, KeyError):
+    kind = "name"
+
+    def __init__(self, name: str, valid: Iterable[str]) -> None:
+        self.name = name
+        self.valid = sorted(valid)
+        super().__init__(f"unknown {self.kind} {name!r}; valid {self.kind}s: {', '.join(self.valid)}")
+
+    def __str__(self) -> str:  # KeyError would quote the message otherwise
+        return str(self.args[0])
+
+
+class UnknownRobotError(_UnknownNameError):
+    """No robot spec (or no loaded table) with that name."""
+
+    code = "unknown-robot"
+    kind = "robot"
+
+
+class UnknownFrameError(_UnknownNameError):
+    """A frame name that the robot model does not have."""
+
+    code = "unknown-frame"
+    kind = "frame"
+
+
+class UnknownJointError(_UnknownNameError):
+    """A joint name that the robot model does not have."""
+
+    code = "unknown-joint"
+    kind = "joint"
+
+
+class RobotSpecError(GmmGraspError):
+    """A robot spec file that cannot be read or does not describe a usable arm."""
+
+    code = "robot-spec-error"
+
+    def __init__(self, path: Path | str, message: str) -> None:
+        super().__init__(f"{path}: {message}")
+        self.path = str(path)
+
+
+class IKFailedError(GmmGraspError):
+    """IK did not converge within tolerance; keeps the best residual found."""
+
+    code = "ik-failed"
+
+    def __init__(self, position_error: float, orientation_error: float, iterations: int) -> None:
+        super().__init__(
+            f"IK did not converge: best residual {position_error * 1e3:.3f} mm, "
+            f"{orientation_error:.4f} rad after {iterations} iterations"
+        )
+        self.position_error = position_error
+        self.orientation_error = orientation_error
+        self.iterations = iterations
+
+
+class TableError(GmmGraspError):
+    """A table file that fails a check: missing, truncated, checksum, model hash, format version."""
+
+    code = "table-error"
+
+    def __init__(self, path: Path | str, check: str, message: str) -> None:
+        super().__init__(f"{path}: check {check!r} failed: {message}")
+        self.path = str(path)
+        self.check = check
+
+
+class NoTableError(GmmGraspError):
+    """The robot exists but the service has no table loaded for it."""
+
+    code = "no-table"
+
+    def __init__(self, robot: str) -> None:
+        super().__init__(f"no reachability table is loaded for robot {robot!r}")
+        self.robot = robot
+
+
+class ServiceBusyError(GmmGraspError):
+    """A bounded worker pool is full; the caller should retry after ``retry_after`` seconds."""
+
+    code = "service-busy"
+
+    def __init__(self, message: str, retry_after: float = 1.0) -> None:
+        super().__init__(message)
+        self.retry_after = retry_after

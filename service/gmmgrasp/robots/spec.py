@@ -1,0 +1,98 @@
+"""Robot spec files (TOML): what a user writes to add an arm. Parsed into a validated pydantic model."""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from pathlib import Path
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from gmmgrasp.errors import RobotSpecError
+
+#: Specs shipped with the package; a user adds more with ``GMMGRASP_ROBOT_SPECS_DIR`` or a path.
+BUILTIN_SPECS_DIR = Path(__file__).resolve().parent / "specs"
+
+
+class TcpOffset(BaseModel):
+    """Pose of the tool centre point in the tip frame."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    position: list[float] = Field(default=[0.0, 0.0, 0.0], description="in the tip frame, [m]")
+    orientation: list[float] = Field(
+        default=[0.0, 0.0, 0.0, 1.0], description="quaternion (x, y, z, w), normalised on load"
+    )
+
+    @field_validator("position")
+    @classmethod
+    def _three(cls, v: list[float]) -> list[float]:
+        if len(v) != 3 or not all(math.isfinite(x) for x in v):
+            raise ValueError("position must be 3 finite numbers [m]")
+        return v
+
+    @field_validator("orientation")
+    @classmethod
+    def _quat(cls, v: list[float]) -> list[float]:
+        if len(v) != 4 or not all(math.isfinite(x) for x in v) or math.hypot(*v) < 1e-9:
+            raise ValueError("orientation must be a non-zero quaternion (x, y, z, w)")
+        n = math.hypot(*v)
+        return [x / n for x in v]
+
+
+class GripperSpec(BaseModel):
+    """Parallel-jaw gripper parameters used by the object templates."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    max_opening: float = Field(default=0.08, gt=0.0, description="largest jaw opening, [m]")
+    finger_depth: float = Field(default=0.04, gt=0.0, description="finger length usable for a grasp, [m]")
+
+
+class RobotSpec(BaseModel):
+    """One arm: URDF, chain frames, actuated joints, TCP. Paths may be ``example-robot-data:<rel>``."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    name: str = Field(pattern=r"^[a-z][a-z0-9_]{0,63}$")
+    description: str = ""
+    urdf: str
+    srdf: str | None = None
+    base_frame: str
+    tip_frame: str
+    joints: list[str] = Field(min_length=1, description="actuated arm joints, in order")
+    locked_joints: dict[str, float] = Field(
+        default_factory=dict, description="other joints and the value they are locked at; unlisted: 0"
+    )
+    home: list[float] | None = Field(default=None, description="home configuration, [rad] or [m]")
+    tcp: TcpOffset = TcpOffset()
+    gripper: GripperSpec = GripperSpec()
+
+
+def load_spec_file(path: Path) -> RobotSpec:
+    """Parse and validate one spec file; errors name the file."""
+    try:
+        data = tomllib.loads(path.read_text())
+    except OSError as exc:
+        raise RobotSpecError(path, f"cannot read: {exc}") from exc
+    except tomllib.TOMLDecodeError as exc:
+        raise RobotSpecError(path, f"not valid TOML: {exc}") from exc
+    try:
+        return RobotSpec.model_validate(data)
+    except ValidationError as exc:
+        raise RobotSpecError(path, str(exc)) from exc
+
+
+def spec_dirs(extra: Path | None = None) -> list[Path]:
+    """Directories searched for ``<name>.toml``: the user's first, then the shipped ones."""
+    return ([extra] if extra is not None else []) + [BUILTIN_SPECS_DIR]
+
+
+def available_robots(extra: Path | None = None) -> dict[str, Path]:
+    """Map robot name -> spec path over all spec directories (a user spec shadows a shipped one)."""
+    found: dict[str, Path] = {}
+    for d in reversed(spec_dirs(extra)):
+        if d.is_dir():
+            for p in sorted(d.glob("*.toml")):
+                found[p.stem] = p
+    return found

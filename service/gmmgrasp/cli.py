@@ -6,6 +6,8 @@ Each subcommand lives next to the code it drives and is registered here, so this
 from __future__ import annotations
 
 import json
+from pathlib import Path
+from typing import Annotated
 
 import typer
 
@@ -41,6 +43,49 @@ def robots_command(as_json: bool = typer.Option(False, "--json", help="print JSO
         typer.echo(
             f"{row['name']:<14} {row['dof']} DOF  base={row['base_frame']:<12} hash={row['model_hash'][:12]}"
         )
+
+
+@app.command("build-table")
+def build_table_command(
+    robot: Annotated[str, typer.Option("--robot", help="robot spec name or spec file")],
+    out: Annotated[Path, typer.Option("--out", help="table file to write (.npz)")],
+    resolution: Annotated[float, typer.Option(help="voxel edge [m]")] = 0.05,
+    samples: Annotated[int, typer.Option(help="target reachable orientations per voxel")] = 1000,
+    representation: Annotated[str, typer.Option(help="euler | quaternion | rotvec | tangent")] = "tangent",
+    workers: Annotated[int, typer.Option(help="local worker processes (Ray CPUs with 'local')")] = 2,
+    ray_address: Annotated[str | None, typer.Option(help="Ray cluster address, or 'local'")] = None,
+    region: Annotated[str | None, typer.Option(help="xmin,xmax,ymin,ymax,zmin,zmax [m], base frame")] = None,
+    seed: Annotated[int, typer.Option(help="root seed")] = 0,
+    max_attempts: Annotated[int, typer.Option(help="IK attempts cap per voxel")] = 20000,
+    chunk_size: Annotated[int, typer.Option(help="voxels per chunk / checkpoint")] = 16,
+    selection: Annotated[str, typer.Option(help="component count by 'cv' or 'bic'")] = "cv",
+    max_components: Annotated[int, typer.Option(help="largest m tried")] = 6,
+    accuracy_poses: Annotated[int, typer.Option(help="fresh poses of the accuracy report")] = 5000,
+    checkpoint_dir: Annotated[Path | None, typer.Option(help="default: <out>.chunks/")] = None,
+    fresh: Annotated[bool, typer.Option("--fresh", help="discard checkpoints instead of resuming")] = False,
+    progress: Annotated[bool, typer.Option("--progress/--no-progress", help="progress bar")] = True,
+) -> None:
+    """Build a reachability table (chunked, checkpointed, resumable; local pool or Ray)."""
+    from gmmgrasp.jobs.command import build_command
+
+    code = build_command(
+        robot=robot, resolution=resolution, samples=samples, representation=representation, out=out,
+        workers=workers, ray_address=ray_address, region=region, seed=seed, max_attempts=max_attempts,
+        chunk_size=chunk_size, selection=selection, max_components=max_components,
+        accuracy_poses=accuracy_poses, checkpoint_dir=checkpoint_dir, fresh=fresh, progress=progress,
+    )  # fmt: skip
+    raise typer.Exit(code=code)
+
+
+@app.command("verify-table")
+def verify_table_command(
+    path: Annotated[Path, typer.Argument(help="table file (.npz)")],
+    as_json: Annotated[bool, typer.Option("--json", help="print the metadata as JSON")] = False,
+) -> None:
+    """Check a table file (checksums, model hash, format version, consistency); print its accuracy."""
+    from gmmgrasp.tables.verify import verify_command
+
+    raise typer.Exit(code=verify_command(path, as_json))
 
 
 def main() -> None:

@@ -1,0 +1,564 @@
+"""The table-build job: plan voxels, run chunks on a backend with checkpoints, assemble, report, save.
+
+Flow: grid over the arm's reach ball (∩ region) -> FK pre-pass drops voxels no random configuration
+comes near -> chunks of ``chunk_size`` voxels -> each finished chunk is checkpointed atomically
+under ``checkpoint_dir`` -> assembly in voxel order -> accuracy report on fresh poses against the
+IK oracle -> atomic write -> reload with every check. A rerun with the same options skips every
+checkpointed chunk, so a build killed at any point resumes and yields the same arrays.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import json
+import os
+import platform
+import shlex
+import subprocess
+import sys
+import time
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+import pinocchio as pin
+
+import gmmgrasp
+from gmmgrasp.errors import GmmGraspError, InvalidInputError
+from gmmgrasp.jobs.chunk import ACCURACY_STREAM, PREPASS_STREAM, ChunkTask, run_chunk
+from gmmgrasp.jobs.options import BuildOptions, RunOptions
+from gmmgrasp.kinematics import ArmKinematics, kinematics_for
+from gmmgrasp.reachability.sampling import random_poses_in_boxes
+from gmmgrasp.robots import Robot, load_robot
+from gmmgrasp.tables.accuracy import accuracy_report
+from gmmgrasp.tables.format import FORMAT_VERSION, SLOT_EMPTY, SLOT_NOT_SAMPLED, write_table_file
+from gmmgrasp.tables.grid import VoxelGrid
+from gmmgrasp.tables.table import ReachabilityTable, load_table
+
+FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int64]
+BoolArray = npt.NDArray[np.bool_]
+
+CHUNK_KEYS = (
+    "voxels",
+    "attempts",
+    "reachable",
+    "n_components",
+    "weights",
+    "means",
+    "chol",
+    "log_z",
+    "ref_quat",
+)
+
+
+class BuildError(GmmGraspError):
+    """A table build that cannot proceed (bad checkpoints, a failed backend)."""
+
+    code = "build-error"
+
+
+def reach_center(robot: Robot) -> FloatArray:
+    """Origin of the first arm joint in the base frame, [m]: the centre of ``robot.reach_radius()``."""
+    data = robot.model.createData()
+    pin.framesForwardKinematics(robot.model, data, pin.neutral(robot.model))
+    T_base_joint1 = np.linalg.inv(robot.T_world_base) @ np.array(data.oMi[1].homogeneous)
+    return np.asarray(T_base_joint1[:3, 3], dtype=np.float64)
+
+
+@dataclass(frozen=True)
+class BuildPlan:
+    """Which voxels a build samples and how they are chunked."""
+
+    grid: VoxelGrid
+    center: FloatArray
+    radius: float
+    sampled: BoolArray  # (V,) voxels meeting the reach ball ∩ region
+    candidate: BoolArray  # (V,) sampled voxels that survive the FK pre-pass (these get IK)
+    chunks: list[IntArray]
+
+
+def plan_build(robot: Robot, kin: ArmKinematics, options: BuildOptions) -> BuildPlan:
+    """The grid, the voxels to sample and the chunks (deterministic for the options)."""
+    center = reach_center(robot)
+    radius = float(robot.reach_radius())
+    grid = VoxelGrid.around_ball(center, radius, options.resolution, options.region)
+    sampled = grid.voxels_meeting_ball(center, radius, options.region)
+    candidate = sampled.copy()
+    if options.fk_prepass_samples > 0:
+        # Voxels no random configuration's TCP comes near (after dilation) are recorded as empty
+        # without IK: they lie beyond the arm's real reach, well inside the conservative ball.
+        rng = np.random.default_rng(np.random.SeedSequence(options.seed, spawn_key=(PREPASS_STREAM,)))
+        hit = np.zeros(grid.shape, dtype=bool)
+        left = options.fk_prepass_samples
+        while left > 0:
+            n = min(left, 100_000)
+            left -= n
+            p = kin.fk_batch(robot.random_configurations(n, rng))[:, :3, 3]
+            v = grid.index_of(p)
+            hit.reshape(-1)[v[v >= 0]] = True
+        if options.fk_prepass_dilation > 0:
+            from scipy.ndimage import binary_dilation
+
+            size = 2 * options.fk_prepass_dilation + 1
+            hit = binary_dilation(hit, structure=np.ones((size, size, size), dtype=bool))
+        candidate &= hit.reshape(-1)
+    voxels = np.flatnonzero(candidate).astype(np.int64)
+    chunks = [voxels[i : i + options.chunk_size] for i in range(0, voxels.size, options.chunk_size)]
+    return BuildPlan(grid, center, radius, sampled, candidate, chunks)
+
+
+class CheckpointStore:
+    """Finished chunks as ``chunk_<index>.npz`` next to a ``build.json`` naming the options hash."""
+
+    def __init__(self, directory: Path, content_hash: str, n_chunks: int, fresh: bool = False) -> None:
+        self.directory = directory
+        self.content_hash = content_hash
+        directory.mkdir(parents=True, exist_ok=True)
+        info_path = directory / "build.json"
+        if info_path.exists() and not fresh:
+            try:
+                info = json.loads(info_path.read_text())
+            except json.JSONDecodeError:
+                info = {}
+            if info.get("content_hash") != content_hash:
+                raise BuildError(
+                    f"{directory}: checkpoints belong to another build (options or robot model differ); "
+                    "pass --fresh to discard them or choose another --checkpoint-dir"
+                )
+        else:
+            for old in directory.glob("chunk_*.npz"):
+                old.unlink()
+        _atomic_write_text(info_path, json.dumps({"content_hash": content_hash, "n_chunks": n_chunks}))
+
+    def path(self, index: int) -> Path:
+        return self.directory / f"chunk_{index:06d}.npz"
+
+    def load(self, index: int, voxels: IntArray) -> dict[str, Any] | None:
+        """The checkpoint of chunk ``index`` if present and valid for ``voxels``, else None."""
+        p = self.path(index)
+        if not p.exists():
+            return None
+        try:
+            with np.load(p, allow_pickle=False) as npz:
+                data = {k: npz[k] for k in npz.files}
+        except Exception:  # a damaged checkpoint is recomputed, never trusted
+            return None
+        if str(data.get("content_hash")) != self.content_hash or any(k not in data for k in CHUNK_KEYS):
+            return None
+        if not np.array_equal(data["voxels"], voxels):
+            return None
+        return data
+
+    def save(self, index: int, result: dict[str, Any]) -> None:
+        p = self.path(index)
+        tmp = p.with_name(f".{p.name}.{os.getpid()}.tmp")
+        with open(tmp, "wb") as f:
+            payload = {k: np.asarray(v) for k, v in result.items()}
+            payload["content_hash"] = np.array(self.content_hash)
+            np.savez(f, **payload)  # type: ignore[arg-type]  # numpy's stub types **kwds as allow_pickle
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, p)
+
+
+def _atomic_write_text(path: Path, text: str) -> None:
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+# ---------------------------------------------------------------------------------- backends
+ResultHandler = Callable[[ChunkTask, dict[str, Any]], None]
+
+
+def _pool_init() -> None:
+    from gmmgrasp.jobs.chunk import limit_threads
+
+    limit_threads()
+
+
+def run_local(tasks: list[ChunkTask], workers: int, on_result: ResultHandler) -> None:
+    """Run chunks in-process (``workers == 1``) or on a local process pool."""
+    if workers <= 1 or len(tasks) <= 1:
+        for task in tasks:
+            on_result(task, run_chunk(task))
+        return
+    import multiprocessing as mp
+    from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+
+    # spawn: no inherited threads or numba state; each worker imports and caches the robot once
+    ctx = mp.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_pool_init) as pool:
+        pending: dict[Future[dict[str, Any]], ChunkTask] = {}
+        queue = iter(tasks)
+        # bounded in-flight work: results are checkpointed as they arrive, memory stays flat
+        for task in _take(queue, 4 * workers):
+            pending[pool.submit(run_chunk, task)] = task
+        while pending:
+            done, _ = wait(pending, return_when=FIRST_COMPLETED)
+            for fut in done:
+                task = pending.pop(fut)
+                on_result(task, fut.result())
+                for nxt in _take(queue, 1):
+                    pending[pool.submit(run_chunk, nxt)] = nxt
+
+
+def _take(it: Iterable[ChunkTask], n: int) -> list[ChunkTask]:
+    out = []
+    for x in it:
+        out.append(x)
+        if len(out) >= n:
+            break
+    return out
+
+
+def run_ray(tasks: list[ChunkTask], address: str, workers: int, on_result: ResultHandler) -> None:
+    """Run chunks as Ray tasks (one CPU each) on the cluster at ``address`` ('local' starts one)."""
+    try:
+        import ray
+    except ImportError as exc:
+        raise BuildError("the Ray backend needs the 'ray' extra: pip install 'gmmgrasp[ray]'") from exc
+    if address == "local":
+        ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False)
+    else:
+        ray.init(address=address, log_to_driver=False)
+    try:
+        remote_chunk = ray.remote(num_cpus=1, max_retries=3)(run_chunk)
+        by_ref = {remote_chunk.remote(task): task for task in tasks}
+        while by_ref:
+            ready, _ = ray.wait(list(by_ref), num_returns=1)
+            for ref in ready:
+                task = by_ref.pop(ref)
+                on_result(task, ray.get(ref))
+    finally:
+        ray.shutdown()
+
+
+# ---------------------------------------------------------------------------------- the job
+@dataclass
+class BuildSummary:
+    """What a build did (also written to the manifest)."""
+
+    out: Path
+    chunks_total: int = 0
+    chunks_resumed: int = 0
+    chunks_computed: int = 0
+    wall_seconds: float = 0.0
+    metadata: dict[str, Any] = field(default_factory=dict)
+
+
+def code_version() -> str:
+    """Package version plus the git commit of the source tree, when there is one."""
+    here = Path(__file__).resolve().parent
+    try:
+        commit = subprocess.run(
+            ["git", "-C", str(here), "rev-parse", "--short", "HEAD"],
+            capture_output=True,
+            text=True,
+            timeout=5,
+        ).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        commit = ""
+    return f"{gmmgrasp.__version__}+{commit}" if commit else gmmgrasp.__version__
+
+
+def machine_info() -> dict[str, Any]:
+    """Where the build ran (for the manifest)."""
+    cpu = platform.processor()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return {
+        "hostname": platform.node(),
+        "platform": platform.platform(),
+        "python": platform.python_version(),
+        "cpu": cpu,
+        "cpu_count": os.cpu_count(),
+        "load_average_at_end": list(os.getloadavg()),
+    }
+
+
+def build_table(
+    options: BuildOptions,
+    out: Path,
+    run: RunOptions | None = None,
+    checkpoint_dir: Path | None = None,
+    command: str | None = None,
+) -> BuildSummary:
+    """Build (or resume) the table ``out`` for ``options``; returns the summary.
+
+    Checkpoints default to ``<out>.chunks/``; a manifest ``<out stem>.manifest.json`` is written next
+    to ``out``.
+    """
+    run = run or RunOptions()
+    started = time.perf_counter()
+    started_utc = dt.datetime.now(dt.UTC)
+    robot = load_robot(options.robot)
+    kin = kinematics_for(robot)
+    plan = plan_build(robot, kin, options)
+    content_hash = options.content_hash(robot.model_hash)
+    ckpt_dir = checkpoint_dir or out.with_name(out.name + ".chunks")
+    store = CheckpointStore(ckpt_dir, content_hash, len(plan.chunks), fresh=run.fresh)
+    options_json = options.model_dump_json()
+
+    results: dict[int, dict[str, Any]] = {}
+    tasks: list[ChunkTask] = []
+    for i, voxels in enumerate(plan.chunks):
+        done = store.load(i, voxels)
+        if done is not None:
+            results[i] = done
+        else:
+            tasks.append(
+                ChunkTask(
+                    i,
+                    voxels,
+                    plan.grid.lower_corner(voxels),
+                    plan.grid.resolution,
+                    options_json,
+                    robot.model_hash,
+                )
+            )
+    summary = BuildSummary(out=out, chunks_total=len(plan.chunks), chunks_resumed=len(results))
+    pending_voxels = int(sum(t.voxels.size for t in tasks))
+    print(
+        f"build-table {robot.name}: {plan.grid.size} grid voxels, {int(plan.sampled.sum())} in reach, "
+        f"{int(plan.candidate.sum())} after the FK pre-pass, {len(plan.chunks)} chunks "
+        f"({summary.chunks_resumed} already checkpointed in {ckpt_dir})",
+        file=sys.stderr,
+        flush=True,
+    )
+
+    bar = None
+    if run.progress and tasks:
+        from tqdm import tqdm  # type: ignore[import-untyped]  # tqdm ships no stubs
+
+        bar = tqdm(total=pending_voxels, unit="voxel", smoothing=0.05, dynamic_ncols=True, file=sys.stderr)
+    attempts_done = 0
+    t_run = time.perf_counter()
+
+    def on_result(task: ChunkTask, result: dict[str, Any]) -> None:
+        nonlocal attempts_done
+        store.save(task.index, result)
+        results[task.index] = result
+        summary.chunks_computed += 1
+        attempts_done += int(np.sum(result["attempts"]))
+        if bar is not None:
+            rate = attempts_done / max(time.perf_counter() - t_run, 1e-9)
+            bar.set_postfix_str(f"{rate:,.0f} IK/s", refresh=False)
+            bar.update(int(task.voxels.size))
+
+    try:
+        if tasks:
+            if run.ray_address:
+                run_ray(tasks, run.ray_address, run.workers, on_result)
+            else:
+                run_local(tasks, run.workers, on_result)
+    finally:
+        if bar is not None:
+            bar.close()
+
+    arrays, stats = assemble(plan, [results[i] for i in range(len(plan.chunks))], options)
+    metadata: dict[str, Any] = {
+        "format_version": FORMAT_VERSION,
+        "robot_name": robot.name,
+        "model_hash": robot.model_hash,
+        "representation": options.representation,
+        "resolution": plan.grid.resolution,
+        "grid": {
+            "origin": plan.grid.origin.tolist(),
+            "shape": list(plan.grid.shape),
+            "reach_center": plan.center.tolist(),
+            "reach_radius": plan.radius,
+        },
+        "build": {**options.model_dump(mode="json"), "content_hash": content_hash},
+        "code_version": code_version(),
+        "created_utc": started_utc.isoformat(timespec="seconds"),
+        "stats": stats,
+    }
+    table = ReachabilityTable(arrays, metadata, None)
+    if options.accuracy_poses > 0:
+        metadata["accuracy"] = measure_accuracy(table, plan, kin, options)
+    summary.wall_seconds = time.perf_counter() - started
+    stats["wall_seconds"] = summary.wall_seconds
+    write_table_file(out, arrays, metadata)
+    loaded = load_table(out, robot)  # the written file must pass every check
+    summary.metadata = loaded.metadata
+    _write_manifest(out, summary, command, started_utc, run)
+    return summary
+
+
+def assemble(
+    plan: BuildPlan, chunks: list[dict[str, Any]], options: BuildOptions
+) -> tuple[dict[str, Any], dict[str, Any]]:
+    """Table arrays (``format.ARRAY_SPEC``) and build statistics from the chunk results, in voxel order."""
+    D = 4 if options.representation == "quaternion" else 3
+    M_opt = options.gmm.max_components
+    empty: dict[str, Any] = {
+        "voxels": np.zeros(0, np.int64),
+        "attempts": np.zeros(0, np.int64),
+        "reachable": np.zeros(0, np.int64),
+        "n_components": np.zeros(0, np.int8),
+        "weights": np.zeros((0, M_opt), np.float32),
+        "means": np.zeros((0, M_opt, D), np.float32),
+        "chol": np.zeros((0, M_opt, D, D), np.float32),
+        "log_z": np.zeros(0, np.float32),
+        "ref_quat": np.zeros((0, 4), np.float32),
+    }
+    cat: dict[str, Any] = {
+        k: np.concatenate([empty[k]] + [np.asarray(c[k]) for c in chunks]) for k in CHUNK_KEYS
+    }
+    V = plan.grid.size
+    voxel_slot = np.full(V, SLOT_NOT_SAMPLED, dtype=np.int32)
+    voxel_slot[plan.sampled] = SLOT_EMPTY
+    voxel_attempts = np.zeros(V, dtype=np.int64)
+    voxel_reachable = np.zeros(V, dtype=np.int64)
+    vox = cat["voxels"].astype(np.int64)
+    voxel_attempts[vox] = cat["attempts"]
+    voxel_reachable[vox] = cat["reachable"]
+    keep = cat["reachable"] > 0
+    order = np.argsort(vox[keep], kind="stable")
+    idx = np.flatnonzero(keep)[order]
+    slot_voxel = vox[idx]
+    voxel_slot[slot_voxel] = np.arange(slot_voxel.size, dtype=np.int32)
+    n_comp = cat["n_components"][idx].astype(np.int8)
+    M = max(1, int(n_comp.max()) if n_comp.size else 1)
+    arrays: dict[str, Any] = {
+        "grid_origin": plan.grid.origin.astype(np.float32),
+        "grid_resolution": np.float32(plan.grid.resolution),
+        "grid_shape": np.asarray(plan.grid.shape, dtype=np.int32),
+        "voxel_slot": voxel_slot,
+        "voxel_attempts": voxel_attempts.astype(np.int32),
+        "voxel_reachable": voxel_reachable.astype(np.int32),
+        "slot_voxel": slot_voxel.astype(np.int32),
+        "slot_r": (voxel_reachable[slot_voxel] / np.maximum(voxel_attempts[slot_voxel], 1)).astype(
+            np.float32
+        ),
+        "slot_log_z": cat["log_z"][idx],
+        "slot_ref_quat": cat["ref_quat"][idx],
+        "slot_n_components": n_comp,
+        "weights": cat["weights"][idx, :M],
+        "means": cat["means"][idx, :M],
+        "chol": cat["chol"][idx, :M],
+    }
+    reach_kept = voxel_reachable[slot_voxel]
+    attempts_total = int(voxel_attempts.sum())
+    ik_s = float(sum(float(c.get("ik_seconds", 0.0)) for c in chunks))
+    fit_s = float(sum(float(c.get("fit_seconds", 0.0)) for c in chunks))
+    stats: dict[str, Any] = {
+        "voxels_in_grid": int(V),
+        "voxels_in_reach": int(plan.sampled.sum()),
+        "voxels_skipped_by_fk_prepass": int((plan.sampled & ~plan.candidate).sum()),
+        "voxels_ik_sampled": int(plan.candidate.sum()),
+        "voxels_nonempty": int(slot_voxel.size),
+        "voxels_empty": int(plan.sampled.sum() - slot_voxel.size),
+        "voxels_at_target": int(np.count_nonzero(reach_kept >= options.samples)),
+        "voxels_uniform_model": int(np.count_nonzero(n_comp == 0)),
+        "reachable_per_nonempty_voxel_min": int(reach_kept.min()) if reach_kept.size else 0,
+        "reachable_per_nonempty_voxel_median": float(np.median(np.minimum(reach_kept, options.samples)))
+        if reach_kept.size
+        else 0.0,
+        "ik_attempts": attempts_total,
+        "ik_reachable": int(voxel_reachable.sum()),
+        "ik_cpu_seconds": ik_s,
+        "fit_cpu_seconds": fit_s,
+        "ik_attempts_per_s_per_core": attempts_total / ik_s if ik_s > 0 else None,
+        "fit_seconds_per_voxel": fit_s / slot_voxel.size if slot_voxel.size else None,
+        "components_histogram": {str(m): int(np.count_nonzero(n_comp == m)) for m in range(M + 1)},
+    }
+    return arrays, stats
+
+
+def accuracy_poses(plan: BuildPlan, n: int, rng: np.random.Generator) -> FloatArray:
+    """``n`` fresh poses: a voxel uniform among the sampled ones, a position uniform in it, Haar rotation."""
+    sampled = np.flatnonzero(plan.sampled)
+    if sampled.size == 0:
+        raise InvalidInputError("no voxel to sample accuracy poses from")
+    v = rng.choice(sampled, size=n)
+    return random_poses_in_boxes(plan.grid.lower_corner(v), plan.grid.resolution, rng)
+
+
+def measure_accuracy(
+    table: ReachabilityTable, plan: BuildPlan, kin: ArmKinematics, options: BuildOptions
+) -> dict[str, Any]:
+    """The accuracy report on ``options.accuracy_poses`` fresh poses against the IK oracle."""
+    rng = np.random.default_rng(np.random.SeedSequence(options.seed, spawn_key=(ACCURACY_STREAM,)))
+    T = accuracy_poses(plan, options.accuracy_poses, rng)
+    t0 = time.perf_counter()
+    oracle = kin.ik_batch(T, options=options.oracle_ik, rng=int(rng.integers(0, 2**62)))
+    oracle_s = time.perf_counter() - t0
+    build_ik = kin.ik_batch(T, options=options.ik, rng=int(rng.integers(0, 2**62)))
+    q = table.query(T)
+    y = oracle.success
+    report = accuracy_report(q.probability, q.density, y)
+    n_pos = max(int(y.sum()), 1)
+    report["oracle"] = {
+        "ik": options.oracle_ik.model_dump(mode="json"),
+        "seconds": oracle_s,
+        "pose_sampling": "voxel uniform among the sampled voxels (reach ball ∩ region), position uniform "
+        "in it, Haar-uniform orientation; seeded apart from the training poses",
+    }
+    report["ik_bias"] = {
+        "oracle_success_rate": float(y.mean()),
+        "build_ik_success_rate": float(build_ik.success.mean()),
+        "build_ik_misses_of_oracle_reachable": float(np.count_nonzero(y & ~build_ik.success) / n_pos),
+        "build_ik_false_successes": int(np.count_nonzero(build_ik.success & ~y)),
+    }
+    report["reachable_outside_model"] = {
+        "count": int(np.count_nonzero(y & ~q.in_workspace)),
+        "fraction_of_reachable": float(np.count_nonzero(y & ~q.in_workspace) / n_pos),
+        "in_fk_skipped_voxels": int(
+            np.count_nonzero(y & ~plan.candidate[np.maximum(q.voxel, 0)] & (q.voxel >= 0))
+        ),
+    }
+    return report
+
+
+def _write_manifest(
+    out: Path, summary: BuildSummary, command: str | None, started_utc: dt.datetime, run: RunOptions
+) -> None:
+    meta = summary.metadata
+    acc = meta.get("accuracy") or {}
+    manifest = {
+        "table": out.name,
+        "command": command or shlex.join(sys.argv),
+        "seed": meta["build"]["seed"],
+        "started_utc": started_utc.isoformat(timespec="seconds"),
+        "finished_utc": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
+        "wall_seconds_this_run": summary.wall_seconds,
+        "chunks": {
+            "total": summary.chunks_total,
+            "resumed_from_checkpoints": summary.chunks_resumed,
+            "computed_this_run": summary.chunks_computed,
+        },
+        "backend": {"ray_address": run.ray_address, "workers": run.workers},
+        "machine": machine_info(),
+        "file_bytes": out.stat().st_size,
+        "arrays_sha256": meta["arrays_sha256"],
+        "robot_name": meta["robot_name"],
+        "model_hash": meta["model_hash"],
+        "representation": meta["representation"],
+        "build": meta["build"],
+        "stats": meta["stats"],
+        "accuracy_headline": {
+            k: acc.get(k)
+            for k in (
+                "n_poses",
+                "n_reachable",
+                "precision_at_recall_90",
+                "recall_at_recall_90",
+                "brier",
+                "auc",
+            )
+        },
+        "code_version": meta["code_version"],
+    }
+    path = out.with_name(out.stem + ".manifest.json")
+    _atomic_write_text(path, json.dumps(manifest, indent=2, sort_keys=True) + "\n")

@@ -1,0 +1,186 @@
+"""The chunk function: collect IK-labelled samples for a few voxels and fit their GMMs.
+
+It is a plain top-level function of picklable inputs, run unchanged by the local process pool
+and by Ray. Voxel ``v`` draws every random number from ``SeedSequence(seed, spawn_key=(0, v))``
+(poses, IK restarts, EM initialisation, Monte Carlo), so its result depends on nothing else:
+not the chunking, the backend, the worker, or whether the build was interrupted.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from gmmgrasp.jobs.options import BuildOptions
+from gmmgrasp.kinematics import ArmKinematics, IKOptions, kinematics_for
+from gmmgrasp.reachability.gmm import fit_voxel
+from gmmgrasp.reachability.representations import Representation, get_representation, mean_rotation_quat
+from gmmgrasp.reachability.sampling import random_poses_in_boxes
+from gmmgrasp.robots import Robot, load_robot
+
+FloatArray = npt.NDArray[np.float64]
+
+VOXEL_STREAM = 0
+ACCURACY_STREAM = 1
+PREPASS_STREAM = 2
+
+
+def voxel_rng(seed: int, voxel: int) -> np.random.Generator:
+    """The random stream of voxel ``voxel`` (flat index) for root ``seed``."""
+    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(VOXEL_STREAM, int(voxel))))
+
+
+@dataclass(frozen=True)
+class ChunkTask:
+    """One unit of work: voxels (flat indices) and their lower corners, plus the build options."""
+
+    index: int
+    voxels: npt.NDArray[np.int64]
+    lower: FloatArray  # (n, 3) [m]
+    resolution: float
+    options_json: str
+    model_hash: str
+
+
+@dataclass(frozen=True)
+class VoxelSamples:
+    """What IK said about one voxel's random poses."""
+
+    attempts: int
+    reachable: int
+    R_reachable: FloatArray  # (k, 3, 3), the first ``samples`` reachable orientations
+    ik_seconds: float
+
+
+def collect_voxel(
+    kin: ArmKinematics,
+    lower: FloatArray,
+    resolution: float,
+    options: BuildOptions,
+    ik: IKOptions,
+    rng: np.random.Generator,
+) -> VoxelSamples:
+    """Sample poses in one voxel until ``options.samples`` are reachable or the attempt cap is hit.
+
+    Positions uniform in the voxel, orientations Haar-uniform; every attempt counts towards
+    ``attempts``. A first probe batch with no success ends the voxel as empty. Later batches are
+    sized from the success rate so far, so most voxels finish in two or three IK calls.
+    """
+    target, cap = options.samples, options.max_attempts
+    attempts = reachable = 0
+    kept: list[FloatArray] = []
+    batch = min(options.probe_attempts, cap)
+    ik_seconds = 0.0
+    while batch > 0:
+        T = random_poses_in_boxes(np.broadcast_to(lower, (batch, 3)), resolution, rng)
+        t0 = time.perf_counter()
+        res = kin.ik_batch(T, options=ik, rng=rng)
+        ik_seconds += time.perf_counter() - t0
+        attempts += batch
+        ok = res.success
+        n_ok = int(np.count_nonzero(ok))
+        if n_ok and reachable < target:
+            kept.append(T[ok, :3, :3][: target - reachable])
+        reachable += n_ok
+        if reachable == 0 and attempts >= options.probe_attempts:
+            break
+        if reachable >= target or attempts >= cap:
+            break
+        rate = (reachable + 0.5) / (attempts + 1.0)
+        need = math.ceil((target - reachable) / rate * 1.15) + 8
+        batch = int(min(max(need, 16), options.max_batch, cap - attempts))
+    R = np.concatenate(kept) if kept else np.zeros((0, 3, 3))
+    return VoxelSamples(attempts, reachable, R, ik_seconds)
+
+
+def voxel_coords(R: FloatArray, rep: Representation) -> tuple[FloatArray, FloatArray]:
+    """Chart coordinates of a voxel's reachable rotations and the chart's reference quaternion."""
+    q_ref = mean_rotation_quat(R) if rep.uses_reference else np.array([0.0, 0.0, 0.0, 1.0])
+    return rep.to_coords(R, q_ref), q_ref
+
+
+_WORKER_CACHE: dict[str, tuple[Robot, ArmKinematics]] = {}
+
+
+def _robot_and_kin(name: str, model_hash: str) -> tuple[Robot, ArmKinematics]:
+    cached = _WORKER_CACHE.get(name)
+    if cached is None:
+        robot = load_robot(name)
+        if robot.model_hash != model_hash:
+            # a worker with a different robot spec (e.g. a stale Ray node) must not poison the table
+            raise RuntimeError(
+                f"worker's robot {name!r} has model hash {robot.model_hash[:12]}, "
+                f"the build wants {model_hash[:12]}"
+            )
+        cached = (robot, kinematics_for(robot))
+        _WORKER_CACHE[name] = cached
+    return cached
+
+
+def limit_threads() -> None:
+    """One BLAS/OpenMP thread per worker: workers are the parallelism, and k-means stays bit-stable."""
+    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(var, "1")
+    try:
+        from threadpoolctl import threadpool_limits  # type: ignore[import-untyped]  # no stubs
+
+        threadpool_limits(1)
+    except ImportError:  # threadpoolctl comes with scikit-learn; without it the env vars still apply
+        pass
+
+
+def run_chunk(task: ChunkTask) -> dict[str, Any]:
+    """Collect and fit every voxel of ``task``; returns plain arrays (the checkpoint's content).
+
+    Keys: ``voxels``, ``attempts``, ``reachable`` (per voxel), ``n_components`` (int8, -1 for an
+    empty voxel), ``weights`` ``(n, M)``, ``means`` ``(n, M, D)``, ``chol`` ``(n, M, D, D)``,
+    ``log_z``, ``ref_quat`` ``(n, 4)``, and timings ``ik_seconds``, ``fit_seconds``.
+    """
+    limit_threads()
+    options = BuildOptions.model_validate_json(task.options_json)
+    _, kin = _robot_and_kin(options.robot, task.model_hash)
+    rep = get_representation(options.representation)
+    n = int(task.voxels.shape[0])
+    M, D = options.gmm.max_components, rep.dim
+    out: dict[str, Any] = {
+        "voxels": np.asarray(task.voxels, dtype=np.int64),
+        "attempts": np.zeros(n, dtype=np.int64),
+        "reachable": np.zeros(n, dtype=np.int64),
+        "n_components": np.full(n, -1, dtype=np.int8),
+        "weights": np.zeros((n, M), dtype=np.float32),
+        "means": np.zeros((n, M, D), dtype=np.float32),
+        "chol": np.zeros((n, M, D, D), dtype=np.float32),
+        "log_z": np.zeros(n, dtype=np.float32),
+        "ref_quat": np.tile(np.array([0.0, 0.0, 0.0, 1.0], dtype=np.float32), (n, 1)),
+    }
+    ik_seconds = fit_seconds = 0.0
+    for i in range(n):
+        rng = voxel_rng(options.seed, int(task.voxels[i]))
+        samples = collect_voxel(kin, task.lower[i], task.resolution, options, options.ik, rng)
+        ik_seconds += samples.ik_seconds
+        out["attempts"][i] = samples.attempts
+        out["reachable"][i] = samples.reachable
+        if samples.reachable == 0:
+            continue
+        t0 = time.perf_counter()
+        X, q_ref = voxel_coords(samples.R_reachable, rep)
+        fit = fit_voxel(X, rep, options.gmm, rng)
+        fit_seconds += time.perf_counter() - t0
+        m = fit.params.n_components
+        out["n_components"][i] = m
+        # float32 must not round a tiny weight to 0 (0 marks padding)
+        w = np.maximum(fit.params.weights, 1e-20)
+        out["weights"][i, :m] = w / w.sum()
+        out["means"][i, :m] = fit.params.means
+        out["chol"][i, :m] = fit.params.chol
+        out["log_z"][i] = fit.log_z
+        out["ref_quat"][i] = q_ref
+    out["ik_seconds"] = np.float64(ik_seconds)
+    out["fit_seconds"] = np.float64(fit_seconds)
+    return out

@@ -1,0 +1,87 @@
+"""``gmmgrasp build-table``: parse the CLI values into build options and run the job."""
+
+from __future__ import annotations
+
+import shlex
+import sys
+from pathlib import Path
+
+from pydantic import ValidationError
+
+from gmmgrasp.errors import GmmGraspError
+from gmmgrasp.jobs.build import build_table
+from gmmgrasp.jobs.options import BuildOptions, RunOptions
+from gmmgrasp.reachability.gmm import GMMOptions
+
+
+def parse_region(text: str | None) -> tuple[float, float, float, float, float, float] | None:
+    """``"xmin,xmax,ymin,ymax,zmin,zmax"`` in [m] -> tuple (None for None/empty)."""
+    if not text:
+        return None
+    parts = [p for p in text.replace(" ", ",").split(",") if p]
+    if len(parts) != 6:
+        raise ValueError(f"--region needs 6 numbers xmin,xmax,ymin,ymax,zmin,zmax, got {text!r}")
+    v = [float(p) for p in parts]
+    return (v[0], v[1], v[2], v[3], v[4], v[5])
+
+
+def build_command(
+    *,
+    robot: str,
+    resolution: float,
+    samples: int,
+    representation: str,
+    out: Path,
+    workers: int,
+    ray_address: str | None,
+    region: str | None,
+    seed: int,
+    max_attempts: int,
+    chunk_size: int,
+    selection: str,
+    max_components: int,
+    accuracy_poses: int,
+    checkpoint_dir: Path | None,
+    fresh: bool,
+    progress: bool,
+) -> int:
+    """Run a build; returns the process exit code (0 ok, 2 bad options, 1 build failure)."""
+    try:
+        gmm = GMMOptions.model_validate({"selection": selection, "max_components": max_components})
+        options = BuildOptions(
+            robot=robot,
+            resolution=resolution,
+            samples=samples,
+            representation=representation,
+            region=parse_region(region),
+            seed=seed,
+            max_attempts=max_attempts,
+            chunk_size=chunk_size,
+            gmm=gmm,
+            accuracy_poses=accuracy_poses,
+        )
+        run = RunOptions(workers=workers, ray_address=ray_address, progress=progress, fresh=fresh)
+    except (ValidationError, ValueError) as exc:
+        print(f"error: bad build options: {exc}", file=sys.stderr)
+        return 2
+    try:
+        summary = build_table(
+            options, out, run, checkpoint_dir, command=shlex.join(["gmmgrasp", *sys.argv[1:]])
+        )
+    except GmmGraspError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
+    meta = summary.metadata
+    acc = meta.get("accuracy") or {}
+    stats = meta["stats"]
+    print(
+        f"wrote {out} ({out.stat().st_size / 1e6:.2f} MB): {stats['voxels_nonempty']} non-empty voxels, "
+        f"{stats['ik_attempts']} IK attempts, {summary.chunks_computed} chunks computed, "
+        f"{summary.chunks_resumed} resumed, {summary.wall_seconds:.1f} s"
+    )
+    if acc:
+        print(
+            f"accuracy on {acc['n_poses']} fresh poses: precision {acc['precision_at_recall_90']:.3f} "
+            f"at recall {acc['recall_at_recall_90']:.3f}, Brier {acc['brier']:.4f}"
+        )
+    return 0

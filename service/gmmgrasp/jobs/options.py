@@ -1,0 +1,89 @@
+"""Options of a table build (what the table depends on) and of how it runs (what it does not)."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from typing import Annotated
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+
+from gmmgrasp.kinematics import IKOptions
+from gmmgrasp.reachability.gmm import GMMOptions
+from gmmgrasp.reachability.representations import REPRESENTATIONS
+
+#: The representation that scored best in the comparison (bench/table.py --compare).
+DEFAULT_REPRESENTATION = "tangent"
+
+Region = tuple[float, float, float, float, float, float]
+
+
+def _build_ik() -> IKOptions:
+    return IKOptions.table_build()
+
+
+def _oracle_ik() -> IKOptions:
+    return IKOptions.planning()
+
+
+class BuildOptions(BaseModel):
+    """Everything the table's content depends on; its hash keys the checkpoints.
+
+    Two builds with equal options (and robot model) produce tables with identical arrays, whatever
+    the backend, worker count or interruptions.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    robot: str = Field(description="robot spec name or spec file path")
+    resolution: float = Field(0.05, gt=0.0, le=1.0, description="voxel edge, in [m]")
+    samples: int = Field(1000, ge=1, description="target reachable orientations per voxel")
+    representation: str = Field(DEFAULT_REPRESENTATION, description="rotation representation of the GMMs")
+    max_attempts: int = Field(
+        20000, ge=1, description="cap on IK attempts per voxel (low-r_v voxels stop here)"
+    )
+    probe_attempts: int = Field(
+        64, ge=1, description="first batch per voxel; zero successes in it marks the voxel empty"
+    )
+    max_batch: int = Field(4096, ge=16, description="largest IK batch per voxel and round")
+    region: Region | None = Field(
+        None, description="(xmin, xmax, ymin, ymax, zmin, zmax) in [m], base frame; None: the whole reach"
+    )
+    seed: int = Field(0, ge=0, description="root seed; voxel v draws from SeedSequence(seed, (0, v))")
+    chunk_size: int = Field(16, ge=1, description="voxels per chunk (the unit of work and of checkpoints)")
+    fk_prepass_samples: int = Field(
+        300_000, ge=0, description="random configurations whose FK marks the candidate voxels (0: off)"
+    )
+    fk_prepass_dilation: int = Field(
+        1, ge=0, description="candidate voxels grow by this many voxels around every FK hit"
+    )
+    ik: IKOptions = Field(default_factory=_build_ik, description="IK used to label the build's samples")
+    gmm: GMMOptions = Field(default_factory=GMMOptions)
+    accuracy_poses: int = Field(5000, ge=0, description="fresh random poses of the accuracy report")
+    oracle_ik: IKOptions = Field(default_factory=_oracle_ik, description="IK oracle of the accuracy report")
+
+    @field_validator("representation")
+    @classmethod
+    def _known_representation(cls, v: str) -> str:
+        if v not in REPRESENTATIONS:
+            raise ValueError(f"unknown representation {v!r}; valid: {', '.join(REPRESENTATIONS)}")
+        return v
+
+    def content_hash(self, model_hash: str) -> str:
+        """sha256 of the options that shape the chunks, plus the robot model hash."""
+        payload = self.model_dump(mode="json", exclude={"accuracy_poses", "oracle_ik"})
+        text = json.dumps({"options": payload, "model_hash": model_hash, "chunk_format": 1}, sort_keys=True)
+        return hashlib.sha256(text.encode()).hexdigest()
+
+
+class RunOptions(BaseModel):
+    """How a build runs; none of it changes the table."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    workers: Annotated[int, Field(ge=1)] = Field(default=2, description="local worker processes")
+    ray_address: str | None = Field(
+        None, description="Ray cluster address ('auto', 'host:port', 'ray://...', or 'local' to start one)"
+    )
+    progress: bool = Field(True, description="show a progress bar")
+    fresh: bool = Field(False, description="discard existing checkpoints instead of resuming")

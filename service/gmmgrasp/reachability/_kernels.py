@@ -1,0 +1,271 @@
+"""Numba kernels: rotation -> representation coordinates, log-Haar densities, mixture log-densities.
+
+These are the hot path of a table query (one pass per pose, no temporaries) and are shared with the
+vectorised ``Representation.to_coords`` so that fitting and querying can never disagree.
+Quaternions are ``(x, y, z, w)`` everywhere.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba as nb
+import numpy as np
+import numpy.typing as npt
+
+FloatArray = npt.NDArray[np.float64]
+
+#: Representation codes used by the kernels (``Representation.code``).
+EULER = 0
+QUATERNION = 1
+ROTVEC = 2
+TANGENT = 3
+
+LOG_8PI2 = math.log(8.0 * math.pi * math.pi)
+LOG_PI2 = math.log(math.pi * math.pi)
+LOG_2PI = math.log(2.0 * math.pi)
+
+
+@nb.njit(cache=True, inline="always")
+def _matrix_to_quat(R: FloatArray, q: FloatArray) -> None:
+    """Shepperd's method: the numerically stable branch is the largest of w, x, y, z. Sets ``w >= 0``."""
+    r00 = R[0, 0]
+    r11 = R[1, 1]
+    r22 = R[2, 2]
+    tr = r00 + r11 + r22
+    if tr >= r00 and tr >= r11 and tr >= r22:
+        s = math.sqrt(max(1.0 + tr, 0.0)) * 2.0
+        w = 0.25 * s
+        x = (R[2, 1] - R[1, 2]) / s
+        y = (R[0, 2] - R[2, 0]) / s
+        z = (R[1, 0] - R[0, 1]) / s
+    elif r00 >= r11 and r00 >= r22:
+        s = math.sqrt(max(1.0 + r00 - r11 - r22, 0.0)) * 2.0
+        w = (R[2, 1] - R[1, 2]) / s
+        x = 0.25 * s
+        y = (R[0, 1] + R[1, 0]) / s
+        z = (R[0, 2] + R[2, 0]) / s
+    elif r11 >= r22:
+        s = math.sqrt(max(1.0 + r11 - r00 - r22, 0.0)) * 2.0
+        w = (R[0, 2] - R[2, 0]) / s
+        x = (R[0, 1] + R[1, 0]) / s
+        y = 0.25 * s
+        z = (R[1, 2] + R[2, 1]) / s
+    else:
+        s = math.sqrt(max(1.0 + r22 - r00 - r11, 0.0)) * 2.0
+        w = (R[1, 0] - R[0, 1]) / s
+        x = (R[0, 2] + R[2, 0]) / s
+        y = (R[1, 2] + R[2, 1]) / s
+        z = 0.25 * s
+    n = math.sqrt(x * x + y * y + z * z + w * w)
+    if w < 0.0:
+        n = -n
+    q[0] = x / n
+    q[1] = y / n
+    q[2] = z / n
+    q[3] = w / n
+
+
+@nb.njit(cache=True, inline="always")
+def _quat_to_rotvec(x: float, y: float, z: float, w: float, out: FloatArray) -> None:
+    """Rotation vector (angle in [0, pi] times unit axis) of a unit quaternion (any sign)."""
+    if w < 0.0:
+        x, y, z, w = -x, -y, -z, -w
+    s = math.sqrt(x * x + y * y + z * z)
+    # small angle: theta ~ 2 s / w, so x_rot ~ 2 v / w (w ~ 1)
+    f = 2.0 / w if s < 1e-12 else 2.0 * math.atan2(s, w) / s
+    out[0] = f * x
+    out[1] = f * y
+    out[2] = f * z
+
+
+@nb.njit(cache=True)
+def coords_one(R: FloatArray, code: int, q_ref: FloatArray, q_tmp: FloatArray, out: FloatArray) -> None:
+    """Coordinates of one rotation ``R`` (3, 3) in representation ``code`` into ``out``.
+
+    ``q_ref`` (x, y, z, w) is the tangent representation's reference rotation (ignored otherwise);
+    ``q_tmp`` is a (4,) scratch buffer.
+    """
+    if code == EULER:
+        # R = Rz(yaw) Ry(pitch) Rx(roll): coordinates (roll, pitch, yaw)
+        out[0] = math.atan2(R[2, 1], R[2, 2])
+        out[1] = math.asin(min(1.0, max(-1.0, -R[2, 0])))
+        out[2] = math.atan2(R[1, 0], R[0, 0])
+        return
+    _matrix_to_quat(R, q_tmp)
+    if code == QUATERNION:
+        out[0] = q_tmp[0]
+        out[1] = q_tmp[1]
+        out[2] = q_tmp[2]
+        out[3] = q_tmp[3]
+        return
+    if code == ROTVEC:
+        _quat_to_rotvec(q_tmp[0], q_tmp[1], q_tmp[2], q_tmp[3], out)
+        return
+    # TANGENT: log(R_ref^T R), i.e. the quaternion conj(q_ref) * q
+    ax, ay, az, aw = -q_ref[0], -q_ref[1], -q_ref[2], q_ref[3]
+    bx, by, bz, bw = q_tmp[0], q_tmp[1], q_tmp[2], q_tmp[3]
+    rx = aw * bx + ax * bw + ay * bz - az * by
+    ry = aw * by - ax * bz + ay * bw + az * bx
+    rz = aw * bz + ax * by - ay * bx + az * bw
+    rw = aw * bw - ax * bx - ay * by - az * bz
+    _quat_to_rotvec(rx, ry, rz, rw, out)
+
+
+@nb.njit(cache=True)
+def log_haar_one(x: FloatArray, code: int) -> float:
+    """Log of the Haar density (normalised to 1 over SO(3)) at coordinates ``x``.
+
+    euler: cos(pitch) / (8 pi^2) on (-pi, pi] x [-pi/2, pi/2] x (-pi, pi], w.r.t. Lebesgue measure;
+    rotvec / tangent: (2 - 2 cos t) / t^2 / (8 pi^2) on the ball t = |x| <= pi;
+    quaternion: 1 / pi^2 w.r.t. the surface measure of the hemisphere w >= 0 of S^3 (area pi^2).
+    Outside the chart's domain the result is ``-inf``.
+    """
+    if code == EULER:
+        c = math.cos(x[1])
+        if c <= 0.0 or abs(x[0]) > math.pi or abs(x[2]) > math.pi:
+            return -math.inf
+        return math.log(c) - LOG_8PI2
+    if code == QUATERNION:
+        return -LOG_PI2
+    t2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2]
+    if t2 > math.pi * math.pi * (1.0 + 1e-12):
+        return -math.inf
+    if t2 < 1e-8:
+        # (2 - 2 cos t) / t^2 = 1 - t^2 / 12 + O(t^4)
+        return math.log1p(-t2 / 12.0) - LOG_8PI2
+    t = math.sqrt(t2)
+    return math.log(2.0 - 2.0 * math.cos(t)) - 2.0 * math.log(t) - LOG_8PI2
+
+
+@nb.njit(cache=True)
+def coords_batch(R: FloatArray, code: int, q_ref: FloatArray, dim: int) -> FloatArray:
+    """Coordinates ``(N, dim)`` of rotations ``R`` ``(N, 3, 3)``; ``q_ref`` is ``(N, 4)`` or ``(1, 4)``."""
+    n = R.shape[0]
+    out = np.empty((n, dim))
+    q_tmp = np.empty(4)
+    shared = q_ref.shape[0] == 1
+    for i in range(n):
+        coords_one(R[i], code, q_ref[0] if shared else q_ref[i], q_tmp, out[i])
+    return out
+
+
+@nb.njit(cache=True)
+def log_haar_batch(x: FloatArray, code: int) -> FloatArray:
+    """Log-Haar density at each row of ``x`` ``(N, D)``."""
+    n = x.shape[0]
+    out = np.empty(n)
+    for i in range(n):
+        out[i] = log_haar_one(x[i], code)
+    return out
+
+
+@nb.njit(cache=True)
+def mixture_logpdf_one(x: FloatArray, log_coef: FloatArray, means: FloatArray, prec: FloatArray) -> float:
+    """Log-density of one point under a full-covariance mixture.
+
+    ``log_coef[k] = log w_k - D/2 log(2 pi) - log det L_k`` (``-inf`` for padding components),
+    ``prec[k] = L_k^{-1}`` (lower triangular, ``Sigma_k = L_k L_k^T``).
+    """
+    m = log_coef.shape[0]
+    d = x.shape[0]
+    best = -math.inf
+    acc = 0.0
+    for k in range(m):
+        c = log_coef[k]
+        if c == -math.inf:
+            continue
+        maha = 0.0
+        for i in range(d):
+            s = 0.0
+            for j in range(i + 1):
+                s += prec[k, i, j] * (x[j] - means[k, j])
+            maha += s * s
+        v = c - 0.5 * maha
+        # streaming log-sum-exp: one pass, no temporaries
+        if v > best:
+            acc = acc * math.exp(best - v) + 1.0
+            best = v
+        else:
+            acc += math.exp(v - best)
+    if best == -math.inf:
+        return -math.inf
+    return best + math.log(acc)
+
+
+@nb.njit(cache=True)
+def mixture_logpdf_batch(
+    x: FloatArray, slot: npt.NDArray[np.int64], log_coef: FloatArray, means: FloatArray, prec: FloatArray
+) -> FloatArray:
+    """Log-density of each row of ``x`` under the mixture of slot ``slot[i]`` (``-inf`` if slot < 0)."""
+    n = x.shape[0]
+    out = np.empty(n)
+    for i in range(n):
+        s = slot[i]
+        if s < 0:
+            out[i] = -math.inf
+        else:
+            out[i] = mixture_logpdf_one(x[i], log_coef[s], means[s], prec[s])
+    return out
+
+
+@nb.njit(cache=True)
+def query_kernel(
+    T: FloatArray,
+    origin: FloatArray,
+    resolution: float,
+    shape: npt.NDArray[np.int64],
+    voxel_slot: npt.NDArray[np.int32],
+    code: int,
+    dim: int,
+    q_ref: FloatArray,
+    log_coef: FloatArray,
+    means: FloatArray,
+    prec: FloatArray,
+    log_scale: FloatArray,
+    uniform: npt.NDArray[np.bool_],
+    probability: FloatArray,
+    log_density: FloatArray,
+    voxel: npt.NDArray[np.int64],
+    in_workspace: npt.NDArray[np.bool_],
+) -> None:
+    """The table query, one pass per pose (see ``ReachabilityTable.query``).
+
+    ``log_scale[s] = log r_v - log Z_v``; ``probability = clip(r_v p(x) / (Z_v h(x)), 0, 1)``;
+    ``log_density = log p(x)`` (the raw mixture density). A slot flagged ``uniform`` (too few
+    samples to fit) has the Haar model: ``P = r_v`` and ``p(x) = h(x)``.
+    """
+    n = T.shape[0]
+    x = np.empty(dim)
+    q_tmp = np.empty(4)
+    nx, ny, nz = shape[0], shape[1], shape[2]
+    inv_res = 1.0 / resolution
+    for i in range(n):
+        fx = (T[i, 0, 3] - origin[0]) * inv_res
+        fy = (T[i, 1, 3] - origin[1]) * inv_res
+        fz = (T[i, 2, 3] - origin[2]) * inv_res
+        probability[i] = 0.0
+        log_density[i] = -math.inf
+        in_workspace[i] = False
+        voxel[i] = -1
+        if not (fx >= 0.0 and fy >= 0.0 and fz >= 0.0 and fx < nx and fy < ny and fz < nz):
+            continue
+        ix, iy, iz = int(fx), int(fy), int(fz)
+        v = (ix * ny + iy) * nz + iz
+        voxel[i] = v
+        s = voxel_slot[v]
+        if s < 0:
+            continue
+        in_workspace[i] = True
+        coords_one(T[i, :3, :3], code, q_ref[s], q_tmp, x)
+        lh = log_haar_one(x, code)
+        if uniform[s]:
+            log_density[i] = lh
+            probability[i] = min(1.0, math.exp(log_scale[s]))
+            continue
+        lp = mixture_logpdf_one(x, log_coef[s], means[s], prec[s])
+        log_density[i] = lp
+        if lp == -math.inf or lh == -math.inf:
+            continue
+        z = lp - lh + log_scale[s]
+        probability[i] = 1.0 if z >= 0.0 else math.exp(z)

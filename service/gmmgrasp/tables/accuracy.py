@@ -1,0 +1,123 @@
+"""Accuracy of a reachability classifier against IK labels: precision/recall, Brier, calibration."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+FloatArray = npt.NDArray[np.float64]
+BoolArray = npt.NDArray[np.bool_]
+
+
+def _pr_at(score: FloatArray, label: BoolArray, threshold: float) -> tuple[float, float]:
+    pred = score >= threshold
+    tp = int(np.count_nonzero(pred & label))
+    pp = int(np.count_nonzero(pred))
+    pos = int(np.count_nonzero(label))
+    precision = tp / pp if pp else 1.0
+    recall = tp / pos if pos else 1.0
+    return precision, recall
+
+
+def threshold_for_recall(score: FloatArray, label: BoolArray, recall: float) -> float:
+    """The largest threshold ``t`` with recall(score >= t) >= ``recall`` (ties kept together)."""
+    pos = int(np.count_nonzero(label))
+    if pos == 0:
+        return float(np.inf)
+    order = np.argsort(-score, kind="stable")
+    s = score[order]
+    tp = np.cumsum(label[order])
+    # only the last index of each group of equal scores is a realisable cut
+    last = np.r_[s[1:] != s[:-1], True]
+    ok = np.flatnonzero(last & (tp >= recall * pos - 1e-9))
+    return float(s[ok[0]])
+
+
+def roc_auc(score: FloatArray, label: BoolArray) -> float:
+    """Area under the ROC curve (Mann-Whitney, ties counted half)."""
+    pos = int(np.count_nonzero(label))
+    neg = label.size - pos
+    if pos == 0 or neg == 0:
+        return float("nan")
+    order = np.argsort(score, kind="stable")
+    s = score[order]
+    ranks = np.empty(score.size)
+    # average ranks over ties
+    _, first, counts = np.unique(s, return_index=True, return_counts=True)
+    avg = first + (counts - 1) / 2.0 + 1.0
+    ranks[order] = np.repeat(avg, counts)
+    return float((ranks[label].sum() - pos * (pos + 1) / 2.0) / (pos * neg))
+
+
+def calibration_table(probability: FloatArray, label: BoolArray, bins: int = 10) -> list[dict[str, float]]:
+    """Predicted vs observed per probability bin ``[i/bins, (i+1)/bins)`` (last bin closed)."""
+    idx = np.minimum((probability * bins).astype(np.int64), bins - 1)
+    rows = []
+    for b in range(bins):
+        sel = idx == b
+        n = int(np.count_nonzero(sel))
+        rows.append(
+            {
+                "bin_lo": b / bins,
+                "bin_hi": (b + 1) / bins,
+                "count": n,
+                "mean_predicted": float(probability[sel].mean()) if n else float("nan"),
+                "observed": float(label[sel].mean()) if n else float("nan"),
+            }
+        )
+    return rows
+
+
+def accuracy_report(
+    probability: FloatArray,
+    density: FloatArray,
+    reachable: BoolArray,
+    threshold: float = 0.5,
+    target_recall: float = 0.9,
+) -> dict[str, Any]:
+    """The report stored in a table's metadata (JSON-ready; NaN replaced by None).
+
+    ``probability`` is the calibrated P(reachable | pose), ``density`` the raw mixture density (the
+    paper's classifier), ``reachable`` the IK oracle's labels, all ``(N,)``.
+    """
+    p = np.asarray(probability, dtype=np.float64)
+    d = np.asarray(density, dtype=np.float64)
+    y = np.asarray(reachable, dtype=bool)
+    prec, rec = _pr_at(p, y, threshold)
+    t90 = threshold_for_recall(p, y, target_recall)
+    prec90, rec90 = _pr_at(p, y, t90)
+    td90 = threshold_for_recall(d, y, target_recall)
+    dprec90, drec90 = _pr_at(d, y, td90)
+    base = float(y.mean()) if y.size else float("nan")
+    report: dict[str, Any] = {
+        "n_poses": int(y.size),
+        "n_reachable": int(np.count_nonzero(y)),
+        "base_rate": base,
+        "threshold": threshold,
+        "precision": prec,
+        "recall": rec,
+        "target_recall": target_recall,
+        "threshold_at_recall_90": t90,
+        "precision_at_recall_90": prec90,
+        "recall_at_recall_90": rec90,
+        "density_threshold_at_recall_90": td90,
+        "density_precision_at_recall_90": dprec90,
+        "density_recall_at_recall_90": drec90,
+        "brier": float(np.mean((p - y) ** 2)) if y.size else float("nan"),
+        "brier_base_rate": float(np.mean((base - y) ** 2)) if y.size else float("nan"),
+        "auc": roc_auc(p, y),
+        "calibration": calibration_table(p, y),
+    }
+    return _json_clean(report)
+
+
+def _json_clean(value: Any) -> Any:
+    if isinstance(value, float):
+        return value if np.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: _json_clean(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_json_clean(v) for v in value]
+    return value

@@ -1,0 +1,183 @@
+"""The table file: one compressed ``.npz`` of plain arrays plus a JSON metadata string, checked on read.
+
+Layout (format version 1; ``S`` slots = non-empty voxels, ``M`` max components, ``D`` coordinates):
+
+==================  =============  ================================================================
+array               dtype, shape   meaning
+==================  =============  ================================================================
+metadata            str, ()        JSON: format_version, robot_name, model_hash, representation,
+                                   grid, build parameters and seed, code version, accuracy report,
+                                   ``arrays_sha256``
+metadata_sha256     str, ()        sha256 of the metadata JSON text
+grid_origin         float32 (3,)   lower corner of voxel (0, 0, 0), base frame, [m]
+grid_resolution     float32 ()     voxel edge, [m]
+grid_shape          int32 (3,)     (nx, ny, nz)
+voxel_slot          int32 (V,)     flat voxel -> slot; -1 sampled and empty, -2 not sampled
+voxel_attempts      int32 (V,)     IK attempts made in each voxel
+voxel_reachable     int32 (V,)     attempts that IK solved
+slot_voxel          int32 (S,)     slot -> flat voxel
+slot_r              float32 (S,)   reachable fraction r_v
+slot_log_z          float32 (S,)   log of the mixture's mass on the chart domain
+slot_ref_quat       float32 (S,4)  reference rotation (x, y, z, w) (tangent; identity otherwise)
+slot_n_components   int8 (S,)      m; 0 = uniform model (too few samples to fit)
+weights             float32 (S,M)  mixture weights (0 = padding)
+means               float32 (S,M,D)
+chol                float32 (S,M,D,D)  lower Cholesky factors of the covariances
+==================  =============  ================================================================
+
+Every failure raises ``TableError(path, check, message)`` with one of the checks ``exists``,
+``readable``, ``arrays``, ``metadata``, ``format-version``, ``checksum``, ``model-hash``,
+``consistency``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+import zipfile
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from gmmgrasp.errors import TableError
+
+FORMAT_VERSION = 1
+
+#: name -> (dtype, ndim) of every array besides the two metadata strings.
+ARRAY_SPEC: dict[str, tuple[str, int]] = {
+    "grid_origin": ("float32", 1),
+    "grid_resolution": ("float32", 0),
+    "grid_shape": ("int32", 1),
+    "voxel_slot": ("int32", 1),
+    "voxel_attempts": ("int32", 1),
+    "voxel_reachable": ("int32", 1),
+    "slot_voxel": ("int32", 1),
+    "slot_r": ("float32", 1),
+    "slot_log_z": ("float32", 1),
+    "slot_ref_quat": ("float32", 2),
+    "slot_n_components": ("int8", 1),
+    "weights": ("float32", 2),
+    "means": ("float32", 3),
+    "chol": ("float32", 4),
+}
+
+SLOT_EMPTY = -1
+SLOT_NOT_SAMPLED = -2
+
+
+def arrays_sha256(arrays: Mapping[str, npt.NDArray[Any]]) -> str:
+    """sha256 over the numeric arrays: name, dtype, shape and C-order bytes, in sorted name order."""
+    h = hashlib.sha256()
+    for name in sorted(ARRAY_SPEC):
+        a = np.asarray(arrays[name], order="C")
+        h.update(name.encode())
+        h.update(a.dtype.str.encode())
+        h.update(repr(a.shape).encode())
+        h.update(a.tobytes())
+    return h.hexdigest()
+
+
+def write_table_file(
+    path: Path | str, arrays: Mapping[str, npt.NDArray[Any]], metadata: dict[str, Any]
+) -> str:
+    """Write a table atomically (temp file in the same folder, fsync, rename); returns the sha256.
+
+    ``metadata`` gets ``format_version`` (if absent) and ``arrays_sha256``; arrays are cast to the
+    dtypes of ``ARRAY_SPEC``.
+    """
+    path = Path(path)
+    cast = {name: np.asarray(arrays[name], dtype=dt, order="C") for name, (dt, _) in ARRAY_SPEC.items()}
+    meta = dict(metadata)
+    meta.setdefault("format_version", FORMAT_VERSION)
+    meta["arrays_sha256"] = arrays_sha256(cast)
+    text = json.dumps(meta, sort_keys=True, allow_nan=False)
+    payload: dict[str, npt.NDArray[Any]] = dict(cast)
+    payload["metadata"] = np.array(text)
+    payload["metadata_sha256"] = np.array(hashlib.sha256(text.encode()).hexdigest())
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            np.savez_compressed(f, **payload)  # type: ignore[arg-type]  # numpy's stub wants an explicit name
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return str(meta["arrays_sha256"])
+
+
+def read_table_file(path: Path | str) -> tuple[dict[str, npt.NDArray[Any]], dict[str, Any]]:
+    """Read and check a table file: structure, metadata, format version, checksums.
+
+    The robot model hash is checked by ``load_table`` (it needs the robot).
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise TableError(path, "exists", "no such file")
+    arrays: dict[str, npt.NDArray[Any]] = {}
+    try:
+        with np.load(path, allow_pickle=False) as npz:
+            names = set(npz.files)
+            for name in names:
+                arrays[name] = npz[name]
+    except (zipfile.BadZipFile, zipfile.LargeZipFile, OSError, EOFError, ValueError, KeyError) as exc:
+        # truncation shows as BadZipFile/EOFError, a flipped byte in compressed data as a CRC error
+        raise TableError(
+            path, "readable", f"not a readable npz archive ({type(exc).__name__}: {exc})"
+        ) from exc
+    except Exception as exc:  # zlib.error and friends: still a damaged file, never a crash
+        raise TableError(
+            path, "readable", f"not a readable npz archive ({type(exc).__name__}: {exc})"
+        ) from exc
+
+    for name in ("metadata", "metadata_sha256"):
+        if name not in arrays or arrays[name].dtype.kind != "U" or arrays[name].ndim != 0:
+            raise TableError(path, "metadata", f"missing or malformed {name!r} string")
+    text = str(arrays["metadata"])
+    if hashlib.sha256(text.encode()).hexdigest() != str(arrays["metadata_sha256"]):
+        raise TableError(path, "checksum", "metadata text does not match metadata_sha256")
+    try:
+        metadata = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise TableError(path, "metadata", f"metadata is not JSON: {exc}") from exc
+    if not isinstance(metadata, dict):
+        raise TableError(path, "metadata", "metadata JSON is not an object")
+
+    version = metadata.get("format_version")
+    if not isinstance(version, int) or isinstance(version, bool):
+        raise TableError(path, "format-version", f"format_version missing or not an integer: {version!r}")
+    if version > FORMAT_VERSION:
+        raise TableError(
+            path,
+            "format-version",
+            f"file has format version {version}, this code reads up to {FORMAT_VERSION}",
+        )
+    if version < 1:
+        raise TableError(path, "format-version", f"unknown format version {version}")
+
+    for name, (dtype, ndim) in ARRAY_SPEC.items():
+        if name not in arrays:
+            raise TableError(path, "arrays", f"array {name!r} is missing")
+        a = arrays[name]
+        if a.dtype != np.dtype(dtype) or a.ndim != ndim:
+            raise TableError(
+                path, "arrays", f"array {name!r} is {a.dtype}{list(a.shape)}, expected {dtype} ndim {ndim}"
+            )
+    for key in ("robot_name", "model_hash", "representation", "arrays_sha256"):
+        if not isinstance(metadata.get(key), str):
+            raise TableError(path, "metadata", f"metadata field {key!r} missing or not a string")
+    digest = arrays_sha256(arrays)
+    if digest != metadata["arrays_sha256"]:
+        raise TableError(
+            path,
+            "checksum",
+            f"arrays sha256 {digest[:16]}... != recorded {metadata['arrays_sha256'][:16]}...",
+        )
+    return arrays, metadata

@@ -1,0 +1,344 @@
+"""The loaded reachability table: vectorised queries and per-voxel mixtures for the samplers.
+
+Usage::
+
+    from gmmgrasp.tables import load_table
+    table = load_table("tables/panda.npz", robot)      # every check; TableError names file + check
+    q = table.query(T_base_tcp)                        # (N, 4, 4) -> ReachabilityQuery
+    q.probability                                      # (N,) calibrated P(reachable | pose) in [0, 1]
+    gmm = table.voxel_gmm(np.array([0.4, 0.0, 0.3]))   # one voxel's mixture, or None
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from gmmgrasp.errors import InvalidInputError, TableError
+from gmmgrasp.reachability import _kernels as K  # noqa: N812  # K reads as the kernels' namespace
+from gmmgrasp.reachability.gmm import MixtureParams, kernel_arrays
+from gmmgrasp.reachability.representations import Representation, get_representation
+from gmmgrasp.reachability.sampling import quaternions_to_matrices
+from gmmgrasp.robots.model import Robot
+from gmmgrasp.tables.format import read_table_file
+from gmmgrasp.tables.grid import VoxelGrid
+
+FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int64]
+BoolArray = npt.NDArray[np.bool_]
+
+
+@dataclass(frozen=True, eq=False)
+class ReachabilityQuery:
+    """The answer for a batch of ``N`` poses (all arrays ``(N,)``).
+
+    * ``probability``: calibrated P(reachable | pose) = clip(r_v p(x) / (Z_v h(x)), 0, 1); 0 outside
+      the workspace;
+    * ``density``: the raw mixture density p(x) in the table's representation coordinates (the
+      paper's threshold classifier); 0 outside the workspace;
+    * ``in_workspace``: the pose's voxel has a model (non-empty voxel);
+    * ``voxel``: flat voxel index, ``-1`` outside the grid.
+    """
+
+    probability: FloatArray
+    density: FloatArray
+    in_workspace: BoolArray
+    voxel: IntArray
+
+
+@dataclass(frozen=True, eq=False)
+class VoxelGMM:
+    """One voxel's model, for samplers that draw orientations from it (e.g. the paper's sampler).
+
+    ``params`` is the mixture in ``representation`` coordinates (``weights`` ``(m,)``, ``means``
+    ``(m, D)``, ``covariances`` / ``chol`` ``(m, D, D)``); ``m == 0`` means the uniform (Haar)
+    model. ``q_ref`` (x, y, z, w) / ``R_ref`` is the tangent chart's reference rotation (identity for
+    the other representations): ``R = representation.from_coords(x, q_ref)``.
+    """
+
+    voxel: int
+    slot: int
+    lower_corner: FloatArray
+    center: FloatArray
+    resolution: float
+    representation: Representation
+    params: MixtureParams
+    r_v: float
+    log_z: float
+    q_ref: FloatArray
+
+    @property
+    def weights(self) -> FloatArray:
+        return self.params.weights
+
+    @property
+    def means(self) -> FloatArray:
+        return self.params.means
+
+    @property
+    def covariances(self) -> FloatArray:
+        return self.params.covariances
+
+    @property
+    def chol(self) -> FloatArray:
+        return self.params.chol
+
+    @property
+    def R_ref(self) -> FloatArray:  # noqa: N802  # a rotation matrix, named like one
+        return quaternions_to_matrices(self.q_ref[None])[0]
+
+    def to_coords(self, R: FloatArray) -> FloatArray:
+        """Coordinates ``(N, D)`` of rotations ``(N, 3, 3)`` in this voxel's chart."""
+        return self.representation.to_coords(R, self.q_ref)
+
+    def from_coords(self, x: FloatArray) -> FloatArray:
+        """Rotations ``(N, 3, 3)`` from this voxel's chart coordinates ``(N, D)``."""
+        return self.representation.from_coords(x, self.q_ref)
+
+    def sample_coords(self, n: int, rng: np.random.Generator) -> FloatArray:
+        """``n`` draws ``(n, D)`` from the voxel's mixture (Haar draws for the uniform model)."""
+        if self.params.n_components == 0:
+            from gmmgrasp.reachability.sampling import haar_rotations
+
+            return self.to_coords(haar_rotations(n, rng))
+        return self.params.sample(n, rng)
+
+    def sample_rotations(self, n: int, rng: np.random.Generator) -> FloatArray:
+        """``n`` rotations ``(n, 3, 3)`` drawn from the voxel's mixture."""
+        return self.from_coords(self.sample_coords(n, rng))
+
+    def probability(self, R: FloatArray) -> FloatArray:
+        """Calibrated P(reachable | voxel, R) for rotations ``(N, 3, 3)`` (positions in this voxel)."""
+        x = self.to_coords(R)
+        lh = self.representation.log_haar_density(x)
+        if self.params.n_components == 0:
+            return np.where(np.isfinite(lh), min(1.0, self.r_v), 0.0)
+        lp = self.params.log_pdf(x)
+        with np.errstate(over="ignore", invalid="ignore"):
+            z = lp - lh + math.log(max(self.r_v, 1e-300)) - self.log_z
+            return np.where(np.isfinite(z), np.minimum(1.0, np.exp(np.minimum(z, 0.0))), 0.0)
+
+
+class ReachabilityTable:
+    """A verified, loaded table; immutable and safe to share between threads.
+
+    Attributes: ``robot_name``, ``model_hash``, ``representation`` (its name; the object is
+    ``rep``), ``resolution`` [m], ``grid`` (``VoxelGrid``), ``metadata`` (the file's JSON, dict),
+    ``path`` (or None for an in-memory table), ``n_slots`` (non-empty voxels).
+    """
+
+    def __init__(
+        self, arrays: dict[str, npt.NDArray[Any]], metadata: dict[str, Any], path: Path | None
+    ) -> None:
+        self.path = path
+        self.metadata = metadata
+        self.robot_name: str = metadata["robot_name"]
+        self.model_hash: str = metadata["model_hash"]
+        where = path if path is not None else "<memory>"
+        try:
+            self.rep = get_representation(metadata["representation"])
+        except InvalidInputError as exc:
+            raise TableError(where, "metadata", str(exc)) from exc
+        self.representation: str = self.rep.name
+        shape = tuple(int(s) for s in arrays["grid_shape"])
+        if len(shape) != 3 or min(shape) < 1:
+            raise TableError(where, "consistency", f"bad grid shape {shape}")
+        self.grid = VoxelGrid(
+            np.asarray(arrays["grid_origin"], dtype=np.float64),
+            float(arrays["grid_resolution"]),
+            (shape[0], shape[1], shape[2]),
+        )
+        self.resolution = self.grid.resolution
+        self._check_consistency(arrays, where)
+        self.voxel_slot = np.ascontiguousarray(arrays["voxel_slot"], dtype=np.int32)
+        self.voxel_attempts = np.asarray(arrays["voxel_attempts"])
+        self.voxel_reachable = np.asarray(arrays["voxel_reachable"])
+        self.slot_voxel = np.asarray(arrays["slot_voxel"], dtype=np.int64)
+        self.slot_r = np.asarray(arrays["slot_r"], dtype=np.float64)
+        self.slot_log_z = np.asarray(arrays["slot_log_z"], dtype=np.float64)
+        q = np.asarray(arrays["slot_ref_quat"], dtype=np.float64)
+        self.slot_ref_quat = (
+            np.ascontiguousarray(q / np.linalg.norm(q, axis=1, keepdims=True)) if q.size else q
+        )
+        self.slot_n_components = np.asarray(arrays["slot_n_components"], dtype=np.int64)
+        self._weights = np.asarray(arrays["weights"], dtype=np.float64)
+        self._means = np.asarray(arrays["means"], dtype=np.float64)
+        self._chol = np.asarray(arrays["chol"], dtype=np.float64)
+        self._log_coef, self._kmeans, self._prec = kernel_arrays(self._weights, self._means, self._chol)
+        with np.errstate(divide="ignore"):
+            self._log_scale = np.ascontiguousarray(np.log(self.slot_r) - self.slot_log_z)
+        self._uniform = np.ascontiguousarray(self.slot_n_components == 0)
+        self._shape = np.asarray(self.grid.shape, dtype=np.int64)
+
+    @property
+    def n_slots(self) -> int:
+        return int(self.slot_r.shape[0])
+
+    @property
+    def accuracy(self) -> dict[str, Any] | None:
+        acc = self.metadata.get("accuracy")
+        return acc if isinstance(acc, dict) else None
+
+    def _check_consistency(self, a: dict[str, npt.NDArray[Any]], where: Path | str) -> None:
+        def fail(msg: str) -> None:
+            raise TableError(where, "consistency", msg)
+
+        V = self.grid.size
+        for name in ("voxel_slot", "voxel_attempts", "voxel_reachable"):
+            if a[name].shape != (V,):
+                fail(f"{name} has shape {a[name].shape}, grid has {V} voxels")
+        S = a["slot_r"].shape[0]
+        w, mu, L = a["weights"], a["means"], a["chol"]
+        if w.shape[0] != S or mu.shape[:2] != w.shape or L.shape[:2] != w.shape:
+            fail(f"per-slot arrays disagree: weights {w.shape}, means {mu.shape}, chol {L.shape}")
+        D = mu.shape[2]
+        if self.rep.dim != D or L.shape[2:] != (D, D):
+            fail(f"coordinates have dimension {D}, representation {self.rep.name} needs {self.rep.dim}")
+        for name in ("slot_voxel", "slot_log_z", "slot_n_components"):
+            if a[name].shape != (S,):
+                fail(f"{name} has shape {a[name].shape}, expected ({S},)")
+        if a["slot_ref_quat"].shape != (S, 4):
+            fail(f"slot_ref_quat has shape {a['slot_ref_quat'].shape}, expected ({S}, 4)")
+        slot = a["voxel_slot"]
+        if np.any(slot < -2) or np.any(slot >= S):
+            fail("voxel_slot holds an index outside [-2, n_slots)")
+        sv = a["slot_voxel"]
+        if np.any(sv < 0) or np.any(sv >= V) or not np.array_equal(slot[sv], np.arange(S)):
+            fail("slot_voxel and voxel_slot are not inverse maps")
+        if np.count_nonzero(slot >= 0) != S:
+            fail("some slots are not referenced by any voxel")
+        r = a["slot_r"]
+        if not np.all(np.isfinite(r)) or np.any(r <= 0) or np.any(r > 1):
+            fail("slot_r must lie in (0, 1]")
+        for name in ("slot_log_z", "weights", "means", "chol", "slot_ref_quat"):
+            if not np.all(np.isfinite(a[name])):
+                fail(f"{name} has non-finite entries")
+        if np.any(np.linalg.norm(a["slot_ref_quat"], axis=1) < 0.5):
+            fail("slot_ref_quat has non-unit quaternions")
+        m = a["slot_n_components"].astype(np.int64)
+        M = w.shape[1]
+        if np.any(m < 0) or np.any(m > M):
+            fail("slot_n_components outside [0, M]")
+        used = np.arange(M)[None, :] < m[:, None]
+        if np.any(w[~used] != 0) or np.any(w[used] <= 0):
+            fail("weights must be > 0 for used components and 0 for padding")
+        sums = np.where(m > 0, w.sum(axis=1), 1.0)
+        if np.any(np.abs(sums - 1.0) > 1e-4):
+            fail("mixture weights do not sum to 1")
+        diag = np.diagonal(L, axis1=-2, axis2=-1)
+        if np.any(diag[used] <= 0):
+            fail("Cholesky factors need a positive diagonal")
+        if np.any(a["voxel_attempts"] < a["voxel_reachable"]) or np.any(a["voxel_reachable"] < 0):
+            fail("voxel_reachable must lie in [0, voxel_attempts]")
+
+    def query(self, T_base_tcp: FloatArray) -> ReachabilityQuery:
+        """Reachability of a batch of poses ``T_base_tcp`` ``(N, 4, 4)`` (a single ``(4, 4)`` is lifted).
+
+        Vectorised: one compiled pass over the batch. Rotations are assumed proper (callers from the
+        wire validate them); NaN or infinite entries raise ``InvalidInputError``.
+        """
+        T = np.asarray(T_base_tcp, dtype=np.float64)
+        if T.shape == (4, 4):
+            T = T[None]
+        if T.ndim != 3 or T.shape[1:] != (4, 4):
+            raise InvalidInputError(
+                f"T_base_tcp: expected shape (N, 4, 4), got {T.shape}", field="T_base_tcp"
+            )
+        T = np.ascontiguousarray(T)
+        if not np.isfinite(T).all():
+            raise InvalidInputError("T_base_tcp: contains NaN or infinite values", field="T_base_tcp")
+        n = T.shape[0]
+        probability = np.empty(n)
+        log_density = np.empty(n)
+        voxel = np.empty(n, dtype=np.int64)
+        in_ws = np.empty(n, dtype=np.bool_)
+        K.query_kernel(
+            T,
+            self.grid.origin,
+            self.grid.resolution,
+            self._shape,
+            self.voxel_slot,
+            self.rep.code,
+            self.rep.dim,
+            self.slot_ref_quat,
+            self._log_coef,
+            self._kmeans,
+            self._prec,
+            self._log_scale,
+            self._uniform,
+            probability,
+            log_density,
+            voxel,
+            in_ws,
+        )
+        return ReachabilityQuery(probability, np.exp(log_density), in_ws, voxel)
+
+    def voxel_index(self, position: FloatArray) -> IntArray:
+        """Flat voxel index of each position ``(N, 3)`` in [m] (base frame); ``-1`` outside the grid."""
+        return self.grid.index_of(position)
+
+    def voxel_gmm(self, position: FloatArray) -> VoxelGMM | None:
+        """The model of the voxel containing ``position`` ``(3,)`` [m], or None (outside / empty)."""
+        p = np.asarray(position, dtype=np.float64).reshape(-1)
+        if p.shape != (3,) or not np.all(np.isfinite(p)):
+            raise InvalidInputError(f"position must be 3 finite numbers, got {p}", field="position")
+        v = int(self.grid.index_of(p[None])[0])
+        if v < 0:
+            return None
+        s = int(self.voxel_slot[v])
+        if s < 0:
+            return None
+        m = int(self.slot_n_components[s])
+        params = MixtureParams(
+            weights=self._weights[s, :m].copy(),
+            means=self._means[s, :m].copy(),
+            chol=self._chol[s, :m].copy(),
+        )
+        return VoxelGMM(
+            voxel=v,
+            slot=s,
+            lower_corner=self.grid.lower_corner(np.array([v]))[0],
+            center=self.grid.center(np.array([v]))[0],
+            resolution=self.resolution,
+            representation=self.rep,
+            params=params,
+            r_v=float(self.slot_r[s]),
+            log_z=float(self.slot_log_z[s]),
+            q_ref=self.slot_ref_quat[s].copy(),
+        )
+
+    def reachable_fraction(self, position: FloatArray) -> FloatArray:
+        """``r_v`` of the voxel of each position ``(N, 3)`` [m] (0 for empty or outside)."""
+        v = self.grid.index_of(position)
+        s = np.where(v >= 0, self.voxel_slot[np.maximum(v, 0)], -1)
+        return np.where(s >= 0, self.slot_r[np.maximum(s, 0)], 0.0)
+
+
+def load_table(path: Path | str, robot: Robot | None = None) -> ReachabilityTable:
+    """Load and verify a table file.
+
+    Checks, in order: the file exists and is a readable npz (``allow_pickle=False``), metadata,
+    format version, sha256 of metadata and arrays, the robot model hash (when ``robot`` is given;
+    ``verify-table`` loads the robot named in the file), internal consistency. Any failure raises
+    ``TableError(path, check, message)``.
+    """
+    path = Path(path)
+    arrays, metadata = read_table_file(path)
+    if robot is not None:
+        if metadata["robot_name"] != robot.name:
+            raise TableError(
+                path, "model-hash", f"table is for robot {metadata['robot_name']!r}, not {robot.name!r}"
+            )
+        if metadata["model_hash"] != robot.model_hash:
+            raise TableError(
+                path,
+                "model-hash",
+                f"table was built for model {metadata['model_hash'][:12]}, robot {robot.name!r} is "
+                f"{robot.model_hash[:12]} (URDF, spec or limits changed: rebuild the table)",
+            )
+    return ReachabilityTable(arrays, metadata, path)

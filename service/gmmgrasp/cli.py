@@ -88,6 +88,41 @@ def verify_table_command(
     raise typer.Exit(code=verify_command(path, as_json))
 
 
+@app.command("serve")
+def serve_command(
+    host: Annotated[str | None, typer.Option(help="HTTP bind address [GMMGRASP_HOST]")] = None,
+    port: Annotated[int | None, typer.Option(help="HTTP port [GMMGRASP_PORT]")] = None,
+    tables_dir: Annotated[Path | None, typer.Option(help="folder with <robot>.npz")] = None,
+    robot: Annotated[list[str] | None, typer.Option("--robot", help="robot to serve (repeat)")] = None,
+    zenoh_mode: Annotated[str | None, typer.Option(help="peer, client or router")] = None,
+    zenoh_listen: Annotated[list[str] | None, typer.Option(help="Zenoh listen endpoint (repeat)")] = None,
+    zenoh_connect: Annotated[list[str] | None, typer.Option(help="Zenoh endpoint to dial (repeat)")] = None,
+    no_zenoh: Annotated[bool, typer.Option("--no-zenoh", help="HTTP only")] = False,
+    allow_missing_tables: Annotated[
+        bool, typer.Option("--allow-missing-tables", help="serve robots without a table (IK and info only)")
+    ] = False,
+) -> None:
+    """Run the service: HTTP and Zenoh on the shipped tables; refuses to start on a bad table."""
+    from gmmgrasp.serve import StartupError, serve, settings_with_overrides
+
+    settings = settings_with_overrides(
+        host=host,
+        port=port,
+        tables_dir=tables_dir,
+        robots=robot,
+        zenoh_mode=zenoh_mode,
+        zenoh_listen=zenoh_listen,
+        zenoh_connect=zenoh_connect,
+        no_zenoh=no_zenoh,
+        allow_missing_tables=allow_missing_tables,
+    )
+    try:
+        serve(settings)
+    except StartupError as exc:
+        typer.echo(f"gmmgrasp serve: {exc}", err=True)
+        raise typer.Exit(code=2) from None
+
+
 def main() -> None:
     app()
 

@@ -1,0 +1,70 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, TypeVar
+
+from attrs import define as _attrs_define
+
+from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.quaternion import Quaternion
+    from ..models.vector_3 import Vector3
+
+
+T = TypeVar("T", bound="Pose")
+
+
+@_attrs_define
+class Pose:
+    """``geometry_msgs/Pose``: position in [m] and orientation (x, y, z, w) of a frame.
+
+    Attributes:
+        position (Vector3): A point or vector, in [m] unless a field says otherwise (``geometry_msgs/Point``).
+        orientation (Quaternion | Unset): A rotation as a quaternion (x, y, z, w), scalar last. Normalised by the
+            server; not zero.
+    """
+
+    position: Vector3
+    orientation: Quaternion | Unset = UNSET
+
+    def to_dict(self) -> dict[str, Any]:
+        position = self.position.to_dict()
+
+        orientation: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.orientation, Unset):
+            orientation = self.orientation.to_dict()
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update(
+            {
+                "position": position,
+            }
+        )
+        if orientation is not UNSET:
+            field_dict["orientation"] = orientation
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.quaternion import Quaternion
+        from ..models.vector_3 import Vector3
+
+        d = dict(src_dict)
+        position = Vector3.from_dict(d.pop("position"))
+
+        _orientation = d.pop("orientation", UNSET)
+        orientation: Quaternion | Unset
+        if isinstance(_orientation, Unset):
+            orientation = UNSET
+        else:
+            orientation = Quaternion.from_dict(_orientation)
+
+        pose = cls(
+            position=position,
+            orientation=orientation,
+        )
+
+        return pose

@@ -1,0 +1,1 @@
+"""HTTP adapter: the FastAPI app, routers per resource, problem+json errors, limits, health, metrics."""

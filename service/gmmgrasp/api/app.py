@@ -1,0 +1,102 @@
+"""The FastAPI app factory: routers under ``/v1``, problem+json errors, limits, health and metrics."""
+
+from __future__ import annotations
+
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
+from typing import Any
+
+from fastapi import FastAPI
+from fastapi.openapi.utils import get_openapi
+from fastapi.routing import APIRoute
+
+from gmmgrasp import __version__
+from gmmgrasp.api import metrics
+from gmmgrasp.api.deps import BusStatus, ServiceState
+from gmmgrasp.api.errors import install_error_handlers
+from gmmgrasp.api.middleware import BodyLimitMiddleware, MetricsMiddleware
+from gmmgrasp.api.routers import health, ik, robots
+from gmmgrasp.pools import WorkPools
+from gmmgrasp.registry import Registry
+from gmmgrasp.schemas import Problem
+from gmmgrasp.settings import Settings
+
+API_PREFIX = "/v1"
+
+DESCRIPTION = """\
+Reachability probabilities, grasp sampling from Task Space Regions, IK and full grasp plans for
+robot arms. SI units (m, rad, s); poses are `geometry_msgs/Pose` in the robot's base frame with
+quaternions (x, y, z, w); joint vectors follow the robot's `joint_names`. Errors are RFC 9457
+`application/problem+json` with one problem type per error class (`urn:gmmgrasp:problem:<code>`).
+The same operations are served over Zenoh (`gmmgrasp/v1/<robot>/<op>`) with the same JSON bodies.
+"""
+
+
+def operation_id(route: APIRoute) -> str:
+    """Stable operationIds: the route's explicit ``name`` (``solve_ik``), never a generated path hash."""
+    return route.name
+
+
+def _openapi(app: FastAPI) -> dict[str, Any]:
+    if app.openapi_schema is not None:
+        return app.openapi_schema
+    schema = get_openapi(
+        title=app.title,
+        version=app.version,
+        description=app.description,
+        routes=app.routes,
+        separate_input_output_schemas=app.separate_input_output_schemas,
+    )
+    components = schema.setdefault("components", {}).setdefault("schemas", {})
+    problem_schema = Problem.model_json_schema(ref_template="#/components/schemas/{model}")
+    for name, sub in problem_schema.pop("$defs", {}).items():
+        components.setdefault(name, sub)
+    components["Problem"] = problem_schema
+    app.openapi_schema = schema
+    return schema
+
+
+def create_app(
+    settings: Settings,
+    registry: Registry,
+    *,
+    pools: WorkPools | None = None,
+    bus: BusStatus | None = None,
+) -> FastAPI:
+    """The HTTP app over a loaded ``registry``; ``pools`` default to fresh ones owned by the app."""
+    state = ServiceState(
+        settings=settings,
+        registry=registry,
+        pools=pools if pools is not None else WorkPools(settings.pools),
+        bus=bus,
+        owns_pools=pools is None,
+    )
+
+    @asynccontextmanager
+    async def lifespan(_app: FastAPI) -> AsyncIterator[None]:
+        try:
+            yield
+        finally:
+            if state.owns_pools:
+                state.pools.shutdown(wait=False)
+
+    app = FastAPI(
+        title="gmmgrasp",
+        version=__version__,
+        description=DESCRIPTION,
+        generate_unique_id_function=operation_id,
+        separate_input_output_schemas=False,
+        lifespan=lifespan,
+    )
+    app.state.service = state
+    install_error_handlers(app)
+    app.include_router(health.router)
+    v1 = [robots.router, ik.router]
+    for router in v1:
+        app.include_router(router, prefix=API_PREFIX)
+    app.add_middleware(BodyLimitMiddleware, max_bytes=settings.limits.max_body_bytes)
+    app.add_middleware(MetricsMiddleware)
+    app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]  # FastAPI's documented override
+    for loaded in registry:
+        metrics.TABLES_LOADED.labels(loaded.name).set(1 if loaded.table is not None else 0)
+    return app

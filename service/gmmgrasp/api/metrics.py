@@ -1,0 +1,86 @@
+"""Prometheus metrics: requests and latency per route, plus domain counters shared by both adapters."""
+
+from __future__ import annotations
+
+from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram
+
+#: One registry for the process; ``/metrics`` renders it. Not the global default registry, so
+#: importing this module twice (tests) or a library's own metrics cannot clash with ours.
+REGISTRY = CollectorRegistry(auto_describe=True)
+
+_LATENCY_BUCKETS = (0.0005, 0.001, 0.002, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0)
+
+HTTP_REQUESTS = Counter(
+    "gmmgrasp_http_requests",
+    "HTTP requests by route (operationId), method and status",
+    ["method", "route", "status"],
+    registry=REGISTRY,
+)
+HTTP_LATENCY = Histogram(
+    "gmmgrasp_http_request_duration_seconds",
+    "HTTP request latency by route (operationId), in [s]",
+    ["method", "route"],
+    buckets=_LATENCY_BUCKETS,
+    registry=REGISTRY,
+)
+ZENOH_REQUESTS = Counter(
+    "gmmgrasp_zenoh_requests",
+    "Zenoh queries and pub/sub requests by operation and outcome",
+    ["op", "transport", "outcome"],
+    registry=REGISTRY,
+)
+ZENOH_LATENCY = Histogram(
+    "gmmgrasp_zenoh_request_duration_seconds",
+    "Zenoh request handling latency by operation, in [s]",
+    ["op"],
+    buckets=_LATENCY_BUCKETS,
+    registry=REGISTRY,
+)
+IK_CALLS = Counter(
+    "gmmgrasp_ik_calls",
+    "IK solves requested through the ik operation, by robot and outcome",
+    ["robot", "outcome"],
+    registry=REGISTRY,
+)
+PLAN_IK_CALLS = Counter(
+    "gmmgrasp_plan_ik_calls",
+    "IK solves made inside plan requests, by robot",
+    ["robot"],
+    registry=REGISTRY,
+)
+PLAN_OUTCOMES = Counter(
+    "gmmgrasp_plan_outcomes",
+    "Plan results by robot and reason code (success or the failure reason)",
+    ["robot", "reason"],
+    registry=REGISTRY,
+)
+POSES_QUERIED = Counter(
+    "gmmgrasp_reachability_poses",
+    "Poses answered by the reachability operation, by robot",
+    ["robot"],
+    registry=REGISTRY,
+)
+GRASPS_SAMPLED = Counter(
+    "gmmgrasp_grasps_sampled",
+    "Grasps returned by the grasps operation, by robot and sampler",
+    ["robot", "sampler"],
+    registry=REGISTRY,
+)
+TABLES_LOADED = Gauge(
+    "gmmgrasp_tables_loaded",
+    "Reachability tables loaded (1) or not (0), by robot",
+    ["robot"],
+    registry=REGISTRY,
+)
+POOL_IN_FLIGHT = Gauge(
+    "gmmgrasp_pool_in_flight",
+    "Jobs running or waiting in a worker pool",
+    ["pool"],
+    registry=REGISTRY,
+)
+POOL_REJECTED = Counter(
+    "gmmgrasp_pool_rejected",
+    "Jobs refused because a bounded pool was full (503)",
+    ["pool"],
+    registry=REGISTRY,
+)

@@ -1,0 +1,116 @@
+"""Conversions between wire models (``schemas``) and the domain's numpy types, in one place.
+
+Quaternion order is (x, y, z, w) on both sides; the layout conversions themselves are delegated to
+``kinematics.se3`` (the one module that owns them). Errors name the offending field with a JSON
+pointer into the request (``/poses/3/orientation``), so the problem body says where to look.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+import numpy.typing as npt
+
+from gmmgrasp.errors import InvalidInputError
+from gmmgrasp.kinematics.se3 import (
+    make_transforms,
+    matrices_to_quaternions_xyzw,
+    quaternions_xyzw_to_matrices,
+)
+from gmmgrasp.schemas import Interval, Pose, Quaternion, Vector3
+
+FloatArray = npt.NDArray[np.float64]
+
+_MIN_QUAT_NORM = 1e-9
+
+
+def pose_rows(poses: Sequence[Pose]) -> FloatArray:
+    """``(N, 7)`` rows ``x, y, z, qx, qy, qz, qw`` (the one Python loop of a batch: attribute reads)."""
+    rows = np.array(
+        [
+            (
+                p.position.x,
+                p.position.y,
+                p.position.z,
+                p.orientation.x,
+                p.orientation.y,
+                p.orientation.z,
+                p.orientation.w,
+            )
+            for p in poses
+        ],
+        dtype=np.float64,
+    )
+    return rows.reshape(-1, 7)
+
+
+def rows_to_matrices(rows: FloatArray, pointer: str) -> FloatArray:
+    """``(N, 4, 4)`` from ``(N, 7)`` pose rows; a zero quaternion raises naming its index."""
+    if not np.all(np.isfinite(rows)):
+        bad = int(np.flatnonzero(~np.all(np.isfinite(rows), axis=1))[0])
+        raise InvalidInputError(f"{pointer}/{bad}: non-finite number", field=f"{pointer}/{bad}")
+    norms = np.linalg.norm(rows[:, 3:], axis=1)
+    zero = np.flatnonzero(norms < _MIN_QUAT_NORM)
+    if zero.size:
+        where = f"{pointer}/{int(zero[0])}/orientation"
+        raise InvalidInputError(
+            f"{where}: zero quaternion (x, y, z, w); it must have a non-zero norm", field=where
+        )
+    R = quaternions_xyzw_to_matrices(rows[:, 3:] / norms[:, None])
+    return make_transforms(R, rows[:, :3])
+
+
+def poses_to_matrices(poses: Sequence[Pose], pointer: str = "/poses") -> FloatArray:
+    """``T`` ``(N, 4, 4)`` from wire poses (quaternions normalised)."""
+    return rows_to_matrices(pose_rows(poses), pointer)
+
+
+def pose_to_matrix(pose: Pose, pointer: str = "/pose") -> FloatArray:
+    """``T`` ``(4, 4)`` from one wire pose; errors point at ``pointer``."""
+    try:
+        return rows_to_matrices(pose_rows([pose]), pointer)[0]
+    except InvalidInputError as exc:
+        # The batch pointer ends in "/0"; a single pose has no index.
+        msg = str(exc).replace(f"{pointer}/0", pointer)
+        field = (exc.field or pointer).replace(f"{pointer}/0", pointer)
+        raise InvalidInputError(msg, field=field) from None
+
+
+def matrices_to_wire_poses(T: FloatArray) -> list[Pose]:
+    """Wire poses from ``(N, 4, 4)`` rigid transforms (quaternion with ``w >= 0``)."""
+    q = matrices_to_quaternions_xyzw(T[:, :3, :3])
+    p = T[:, :3, 3]
+    # model_construct: the values come from our own arrays and are already valid.
+    return [
+        Pose.model_construct(
+            position=Vector3.model_construct(x=float(pi[0]), y=float(pi[1]), z=float(pi[2])),
+            orientation=Quaternion.model_construct(
+                x=float(qi[0]), y=float(qi[1]), z=float(qi[2]), w=float(qi[3])
+            ),
+        )
+        for pi, qi in zip(p.tolist(), q.tolist(), strict=True)
+    ]
+
+
+def matrix_to_wire_pose(T: FloatArray) -> Pose:
+    """A wire pose from one ``(4, 4)`` rigid transform."""
+    return matrices_to_wire_poses(T[None])[0]
+
+
+def joint_vector(values: Sequence[float] | None, dof: int, pointer: str) -> FloatArray | None:
+    """A ``(dof,)`` joint vector, or None; a wrong length raises naming ``pointer``."""
+    if values is None:
+        return None
+    q = np.asarray(values, dtype=np.float64)
+    if q.shape != (dof,):
+        raise InvalidInputError(f"{pointer}: expected {dof} joint values, got {q.size}", field=pointer)
+    return q
+
+
+def check_interval(interval: Interval, pointer: str) -> None:
+    """Raise unless ``lower <= upper``."""
+    if interval.lower > interval.upper:
+        raise InvalidInputError(
+            f"{pointer}: lower {interval.lower:g} > upper {interval.upper:g}", field=pointer
+        )

@@ -1,0 +1,127 @@
+"""What a service process serves: robots with their kinematics and reachability tables, loaded once.
+
+Loading fails at start-up, not at the first request: a served robot whose table is missing (when
+tables are required), unreadable, corrupt or built for another robot model raises ``TableError``
+naming the file and the failed check.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from gmmgrasp.errors import TableError, UnknownRobotError
+from gmmgrasp.kinematics import ArmKinematics, kinematics_for
+from gmmgrasp.robots import Robot, available_robots, load_robot
+
+TABLE_SUFFIX = ".npz"
+
+
+@dataclass(frozen=True, eq=False)
+class LoadedRobot:
+    """A served robot: model, kinematics and (optionally) its reachability table."""
+
+    robot: Robot
+    kinematics: ArmKinematics
+    table: Any | None
+    table_path: Path | None
+    table_sha256: str | None
+
+    @property
+    def name(self) -> str:
+        return self.robot.name
+
+
+@dataclass(frozen=True)
+class Registry:
+    """Name -> ``LoadedRobot`` for every served robot; read-only after start-up."""
+
+    robots: Mapping[str, LoadedRobot]
+
+    def get(self, name: str) -> LoadedRobot:
+        """The served robot ``name``; an unknown name raises with the valid names."""
+        try:
+            return self.robots[name]
+        except KeyError:
+            raise UnknownRobotError(name, self.robots) from None
+
+    def __iter__(self) -> Iterator[LoadedRobot]:
+        return iter(self.robots.values())
+
+    def __len__(self) -> int:
+        return len(self.robots)
+
+    @property
+    def names(self) -> list[str]:
+        return list(self.robots)
+
+    @property
+    def tables_loaded(self) -> int:
+        return sum(1 for r in self.robots.values() if r.table is not None)
+
+
+def _file_sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with path.open("rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def load_robot_table(robot: Robot, path: Path) -> Any:
+    """Load and verify ``path`` for ``robot``; every failure is a ``TableError`` naming the file."""
+    from gmmgrasp.tables import load_table
+
+    if not path.is_file():
+        raise TableError(path, "exists", "table file not found")
+    table = load_table(path, robot=robot)
+    table_robot = str(table.metadata.get("robot", robot.name))
+    if table_robot != robot.name:
+        raise TableError(path, "robot", f"table is for robot {table_robot!r}, not {robot.name!r}")
+    return table
+
+
+def served_robot_names(tables_dir: Path, robots: list[str] | None, specs_dir: Path | None) -> list[str]:
+    """Robots to serve: the configured list, or every known robot that has a table file."""
+    if robots is not None:
+        return list(dict.fromkeys(robots))
+    known = available_robots(specs_dir)
+    return [name for name in known if (tables_dir / f"{name}{TABLE_SUFFIX}").is_file()]
+
+
+def load_registry(
+    tables_dir: Path,
+    robots: list[str] | None = None,
+    *,
+    require_tables: bool = True,
+    specs_dir: Path | None = None,
+) -> Registry:
+    """Load every served robot with its kinematics and table (see the module docstring)."""
+    names = served_robot_names(tables_dir, robots, specs_dir)
+    if not names:
+        raise TableError(tables_dir, "exists", f"no robot table (<robot>{TABLE_SUFFIX}) in this folder")
+    loaded: dict[str, LoadedRobot] = {}
+    for name in names:
+        robot = load_robot(name, specs_dir)
+        path = tables_dir / f"{name}{TABLE_SUFFIX}"
+        table: Any | None = None
+        sha: str | None = None
+        if path.exists() or require_tables:
+            table = load_robot_table(robot, path)
+            sha = _file_sha256(path)
+        loaded[name] = LoadedRobot(
+            robot=robot,
+            kinematics=kinematics_for(robot),
+            table=table,
+            table_path=path if table is not None else None,
+            table_sha256=sha,
+        )
+    return Registry(robots=loaded)
+
+
+def table_metadata(loaded: LoadedRobot) -> dict[str, Any]:
+    """The table's metadata dict (empty when no table is loaded)."""
+    return dict(loaded.table.metadata) if loaded.table is not None else {}

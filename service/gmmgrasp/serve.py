@@ -1,0 +1,144 @@
+"""``gmmgrasp serve``: load robots and tables (fail fast), then run HTTP (uvicorn) and Zenoh together."""
+
+from __future__ import annotations
+
+import logging
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import uvicorn
+
+from gmmgrasp.api.app import create_app
+from gmmgrasp.bus.service import ZenohBus
+from gmmgrasp.errors import GmmGraspError
+from gmmgrasp.pools import WorkPools
+from gmmgrasp.registry import Registry, load_registry
+from gmmgrasp.settings import Settings
+
+log = logging.getLogger("gmmgrasp.serve")
+
+
+class StartupError(Exception):
+    """The service refused to start; the message names the file and the check that failed."""
+
+
+def load_for_serving(settings: Settings) -> Registry:
+    """Load robots, kinematics and tables; warm every IK kernel so the first request is fast."""
+    try:
+        registry = load_registry(
+            settings.tables_dir,
+            settings.robots,
+            require_tables=settings.require_tables,
+            specs_dir=settings.robot_specs_dir,
+        )
+    except GmmGraspError as exc:
+        raise StartupError(f"refusing to start: {exc}") from exc
+    for loaded in registry:
+        loaded.kinematics.warmup()
+    return registry
+
+
+@dataclass
+class Service:
+    """A running service process: registry, pools, bus, HTTP server; ``close()`` stops all of it."""
+
+    settings: Settings
+    registry: Registry
+    pools: WorkPools
+    bus: ZenohBus | None
+
+    def close(self) -> None:
+        if self.bus is not None:
+            self.bus.close()
+        self.pools.shutdown(wait=False)
+
+
+def build_service(settings: Settings) -> Service:
+    """Everything but the HTTP server loop: tables loaded, bus started (when enabled)."""
+    registry = load_for_serving(settings)
+    pools = WorkPools(settings.pools)
+    bus = None
+    if settings.zenoh_enabled:
+        try:
+            bus = ZenohBus(settings, registry, pools).start()
+        except Exception as exc:  # zenoh raises ZError (an Exception) for bad endpoints or ports in use
+            pools.shutdown(wait=False)
+            raise StartupError(f"refusing to start: zenoh session failed to open: {exc}") from exc
+    return Service(settings=settings, registry=registry, pools=pools, bus=bus)
+
+
+def serve(settings: Settings) -> None:
+    """Run until SIGINT/SIGTERM; raises ``StartupError`` on a missing or corrupt table."""
+    logging.basicConfig(
+        level=settings.log_level.upper(), format="%(asctime)s %(levelname)s %(name)s: %(message)s"
+    )
+    service = build_service(settings)
+    try:
+        if not settings.http_enabled:
+            _wait_forever()
+            return
+        app = create_app(settings, service.registry, pools=service.pools, bus=service.bus)
+        config = uvicorn.Config(
+            app,
+            host=settings.host,
+            port=settings.port,
+            log_level=settings.log_level.lower(),
+            access_log=False,  # metrics count every request; a log line per request costs latency
+            lifespan="on",
+        )
+        robots = ", ".join(
+            f"{r.name}{'' if r.table is not None else ' (no table)'}" for r in service.registry
+        )
+        print(
+            f"gmmgrasp: serving {robots} on http://{settings.host}:{settings.port}"
+            + (f" and zenoh {settings.zenoh_mode} {service.bus.zid}" if service.bus else ""),
+            file=sys.stderr,
+            flush=True,
+        )
+        uvicorn.Server(config).run()
+    finally:
+        service.close()
+
+
+def _wait_forever() -> None:
+    import signal
+    import threading
+
+    stop = threading.Event()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda *_: stop.set())
+    stop.wait()
+
+
+def settings_with_overrides(
+    *,
+    host: str | None = None,
+    port: int | None = None,
+    tables_dir: Path | None = None,
+    robots: list[str] | None = None,
+    zenoh_mode: str | None = None,
+    zenoh_listen: list[str] | None = None,
+    zenoh_connect: list[str] | None = None,
+    no_zenoh: bool = False,
+    allow_missing_tables: bool = False,
+) -> Settings:
+    """``Settings`` from the environment, with command-line values taking precedence."""
+    overrides: dict[str, object] = {
+        k: v
+        for k, v in {
+            "host": host,
+            "port": port,
+            "tables_dir": tables_dir,
+            "robots": robots or None,
+            "zenoh_mode": zenoh_mode,
+            "zenoh_listen": zenoh_listen or None,
+            "zenoh_connect": zenoh_connect or None,
+        }.items()
+        if v is not None
+    }
+    if no_zenoh:
+        overrides["zenoh_enabled"] = False
+    if allow_missing_tables:
+        overrides["require_tables"] = False
+    return Settings(**overrides)  # type: ignore[arg-type]  # validated by pydantic at run time

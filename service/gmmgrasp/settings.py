@@ -1,0 +1,83 @@
+"""Service settings: one pydantic-settings class, read from ``GMMGRASP_*`` environment variables."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, Field, field_validator
+from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
+
+#: The repository's ``tables/`` folder (the shipped tables) when running from a source tree.
+DEFAULT_TABLES_DIR = Path(__file__).resolve().parents[2] / "tables"
+
+
+class Limits(BaseModel):
+    """Per-request bounds. Over a bound the service answers 413 with a problem naming the bound."""
+
+    max_poses_per_request: int = Field(default=10_000, ge=1, description="poses per reachability call")
+    max_grasps: int = Field(default=1_000, ge=1, description="N grasps per grasps call")
+    max_tsrs: int = Field(default=64, ge=1, description="TSRs per grasps or plan call")
+    max_obstacles: int = Field(default=256, ge=0, description="scene obstacles per plan call")
+    max_mesh_triangles: int = Field(default=20_000, ge=1, description="triangles over all meshes of a scene")
+    max_mesh_vertices: int = Field(default=60_000, ge=3, description="vertices over all meshes of a scene")
+    max_plan_time: float = Field(default=10.0, gt=0.0, description="largest plan time budget, in [s]")
+    max_body_bytes: int = Field(default=8 * 1024 * 1024, ge=1024, description="HTTP body / Zenoh payload")
+
+
+class Pools(BaseModel):
+    """Worker pools that keep CPU-heavy work off the event loop (and off Zenoh's threads)."""
+
+    plan_workers: int = Field(default=4, ge=1, description="plans running at once")
+    plan_queue: int = Field(default=4, ge=0, description="plans waiting for a worker before 503")
+    compute_workers: int = Field(default=4, ge=1, description="threads for reachability, grasps, IK")
+    retry_after: float = Field(default=1.0, gt=0.0, description="Retry-After sent with 503, in [s]")
+
+
+class Settings(BaseSettings):
+    """Everything ``gmmgrasp serve`` needs. Nested fields use ``__``: ``GMMGRASP_LIMITS__MAX_GRASPS``."""
+
+    model_config = SettingsConfigDict(
+        env_prefix="GMMGRASP_", env_nested_delimiter="__", extra="ignore", frozen=True
+    )
+
+    tables_dir: Path = Field(default=DEFAULT_TABLES_DIR, description="folder with <robot>.npz tables")
+    robots: Annotated[list[str] | None, NoDecode] = Field(
+        default=None,
+        description="robots to serve; default: every robot with a table in tables_dir",
+    )
+    require_tables: bool = Field(
+        default=True,
+        description="refuse to start when a served robot has no table (False: IK/info only for it)",
+    )
+    robot_specs_dir: Path | None = Field(default=None, description="extra robot spec folder")
+
+    host: str = Field(default="127.0.0.1", description="HTTP bind address")
+    port: int = Field(default=8000, ge=0, le=65535, description="HTTP port (0: any free port)")
+    http_enabled: bool = True
+
+    zenoh_enabled: bool = True
+    zenoh_mode: Literal["peer", "client", "router"] = "peer"
+    zenoh_listen: Annotated[list[str], NoDecode] = Field(
+        default_factory=lambda: ["tcp/127.0.0.1:7447"], description="Zenoh listen endpoints"
+    )
+    zenoh_connect: Annotated[list[str], NoDecode] = Field(
+        default_factory=list, description="Zenoh endpoints to connect to"
+    )
+    zenoh_multicast_scouting: bool = False
+    zenoh_config_file: Path | None = Field(default=None, description="a zenoh JSON5 config to start from")
+
+    limits: Limits = Limits()
+    pools: Pools = Pools()
+    log_level: str = "info"
+
+    @field_validator("robots", "zenoh_listen", "zenoh_connect", mode="before")
+    @classmethod
+    def _comma_list(cls, v: object) -> object:
+        # Allow GMMGRASP_ROBOTS=panda,ur5 as well as the JSON list pydantic-settings expects.
+        if isinstance(v, str):
+            if v.strip().startswith("["):
+                return json.loads(v)
+            return [s.strip() for s in v.split(",") if s.strip()]
+        return v

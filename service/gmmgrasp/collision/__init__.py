@@ -1,0 +1,42 @@
+"""Collision checking: scene model (boxes, spheres, cylinders, meshes) and robot geometry on coal/fcl."""
+
+from gmmgrasp.collision.checker import (
+    TARGET_NAME,
+    CollisionChecker,
+    CollisionOptions,
+    ContactPair,
+    bisection_order,
+    interpolate,
+)
+from gmmgrasp.collision.robot_geometry import RobotGeometry, robot_geometry
+from gmmgrasp.collision.scene import (
+    Box,
+    Cylinder,
+    Mesh,
+    Obstacle,
+    Scene,
+    SceneLimits,
+    Sphere,
+    pose_matrix,
+    validate_scene,
+)
+
+__all__ = [
+    "TARGET_NAME",
+    "Box",
+    "CollisionChecker",
+    "CollisionOptions",
+    "ContactPair",
+    "Cylinder",
+    "Mesh",
+    "Obstacle",
+    "RobotGeometry",
+    "Scene",
+    "SceneLimits",
+    "Sphere",
+    "bisection_order",
+    "interpolate",
+    "pose_matrix",
+    "robot_geometry",
+    "validate_scene",
+]

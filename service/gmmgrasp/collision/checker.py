@@ -1,0 +1,230 @@
+"""Collision checking of robot configurations against a scene, one call into coal per state.
+
+The robot's URDF collision geometry and the scene's obstacles live in one pinocchio ``GeometryModel``;
+a pinocchio broad-phase manager (coal's dynamic AABB tree) runs forward kinematics, places every
+geometry and tests only the pairs in the model's pair list (robot vs obstacles, plus the allowed
+self-collision pairs of ``RobotGeometry``), stopping at the first contact. Measured on the Panda with a
+table and 8 boxes: ~15 us per state from Python; the same checks through python-fcl objects and
+managers (``FclCollisionChecker``, kept as the independent re-validator) cost ~65 us, because every
+link's pose must cross into fcl from Python (see the collision report in ``bench/plan.py``).
+
+The grasp **target** is an obstacle like any other, except that a checker built with
+``allow_hand_target_contact=True`` does not test the hand's geometries against it (the fingers must
+close around the object at the grasp). The planner uses such a checker only for the goal
+configuration and the final straight approach; everywhere else the target is a full obstacle.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import coal
+import numpy as np
+import numpy.typing as npt
+import pinocchio as pin
+from pydantic import BaseModel, ConfigDict, Field
+
+from gmmgrasp.collision.robot_geometry import GeometryRepresentation, RobotGeometry, robot_geometry
+from gmmgrasp.collision.scene import Box, Cylinder, Mesh, Obstacle, Scene, SceneLimits, Sphere, validate_scene
+from gmmgrasp.errors import InvalidInputError
+from gmmgrasp.kinematics.se3 import as_float_array
+from gmmgrasp.robots.model import Robot
+
+FloatArray = npt.NDArray[np.float64]
+BoolArray = npt.NDArray[np.bool_]
+
+#: Name given to the grasp target's geometry in the checker's geometry model.
+TARGET_NAME = "gmmgrasp_target"
+
+
+class CollisionOptions(BaseModel):
+    """How the robot is modelled for collision checking."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    robot_geometry: GeometryRepresentation = Field(
+        default="mesh", description="URDF collision meshes, or conservative capsules fitted to them"
+    )
+    self_collision: bool = Field(default=True, description="check the allowed self-collision pairs")
+    limits: SceneLimits = SceneLimits()
+
+
+def obstacle_to_coal(ob: Obstacle) -> coal.CollisionGeometry:
+    """The coal shape of an obstacle, in the obstacle frame."""
+    if isinstance(ob, Box):
+        return coal.Box(*ob.size.tolist())
+    if isinstance(ob, Sphere):
+        return coal.Sphere(ob.radius)
+    if isinstance(ob, Cylinder):
+        return coal.Cylinder(ob.radius, ob.length)
+    if isinstance(ob, Mesh):
+        bvh = coal.BVHModelOBBRSS()
+        bvh.beginModel(int(ob.faces.shape[0]), int(ob.vertices.shape[0]))
+        bvh.addVertices(np.ascontiguousarray(ob.vertices))
+        bvh.addTriangles(np.ascontiguousarray(ob.faces))
+        bvh.endModel()
+        return bvh
+    raise InvalidInputError(f"unsupported obstacle type {type(ob).__name__}")
+
+
+@dataclass(frozen=True)
+class ContactPair:
+    """Two geometries in contact: robot geometry or link names, or ``obstacle[i]`` / the target."""
+
+    first: str
+    second: str
+
+
+class CollisionChecker:
+    """Robot-vs-scene and self-collision tests for one robot and one scene. Not thread-safe: one per plan.
+
+    ``scene`` obstacles and the optional ``target`` are posed in the robot's base frame. Joint vectors
+    follow ``robot.joint_names``; a configuration outside the joint limits is *not* a collision (check
+    limits separately with ``robot.within_limits``).
+    """
+
+    def __init__(
+        self,
+        robot: Robot,
+        scene: Scene | None = None,
+        *,
+        target: Obstacle | None = None,
+        allow_hand_target_contact: bool = False,
+        options: CollisionOptions | None = None,
+    ) -> None:
+        self.robot = robot
+        self.scene = scene if scene is not None else Scene()
+        self.options = options or CollisionOptions()
+        validate_scene(
+            self.scene if target is None else self.scene.with_obstacles(target), self.options.limits
+        )
+        self.geometry: RobotGeometry = robot_geometry(robot, self.options.robot_geometry)
+        self.target = target
+        self.allow_hand_target_contact = allow_hand_target_contact
+
+        geo = self.geometry
+        gm = geo.geometry_model.copy()
+        T_world_base = pin.SE3(
+            np.ascontiguousarray(robot.T_world_base[:3, :3]), robot.T_world_base[:3, 3].copy()
+        )
+        obstacles: list[Obstacle] = list(self.scene.obstacles) + ([target] if target is not None else [])
+        self._labels: list[str] = list(geo.names)
+        for k, ob in enumerate(obstacles):
+            is_target = target is not None and k == len(obstacles) - 1
+            name = TARGET_NAME if is_target else f"obstacle[{k}]" + (f":{ob.name}" if ob.name else "")
+            placement = T_world_base * pin.SE3(
+                np.ascontiguousarray(ob.T_base_obj[:3, :3]), ob.T_base_obj[:3, 3].copy()
+            )
+            gm.addGeometryObject(pin.GeometryObject(name, 0, 0, placement, obstacle_to_coal(ob)))
+            self._labels.append(name)
+
+        n_robot = geo.n
+        mask = np.zeros((gm.ngeoms, gm.ngeoms), dtype=bool)
+        if self.options.self_collision:
+            for i, j in geo.self_pairs:
+                mask[i, j] = True
+        moving = np.flatnonzero(geo.moving)
+        for k in range(n_robot, gm.ngeoms):
+            rows = moving
+            if self._labels[k] == TARGET_NAME and allow_hand_target_contact:
+                rows = np.flatnonzero(geo.moving & ~geo.hand)
+            mask[rows, k] = True
+        mask = mask | mask.T
+        gm.setCollisionPairs(mask, True)  # upper triangle of a symmetric mask
+        self._gm = gm
+        self._gd = pin.GeometryData(gm)
+        self._data = robot.model.createData()
+        self._manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(robot.model, gm, self._gd)
+        self.n_pairs = len(gm.collisionPairs)
+        self.n_checks = 0
+
+    # -- single states -----------------------------------------------------------------------------
+
+    def in_collision(self, q: FloatArray) -> bool:
+        """Whether configuration ``q`` ``(dof,)`` [rad] touches an obstacle or itself (no validation)."""
+        self.n_checks += 1
+        return bool(pin.computeCollisions(self.robot.model, self._data, self._manager, q, True))
+
+    def is_free(self, q: object) -> bool:
+        """Validated ``not in_collision(q)``: ``q`` must be a finite ``(dof,)`` vector."""
+        return not self.in_collision(self._configuration(q))
+
+    def in_collision_batch(self, Q: object) -> BoolArray:
+        """Per row of ``Q`` ``(N, dof)``: in collision. One coal call per row."""
+        arr = as_float_array(Q, (self.robot.dof,), "configurations")
+        return np.fromiter((self.in_collision(q) for q in arr), dtype=bool, count=arr.shape[0])
+
+    def first_collision(self, Q: FloatArray) -> int:
+        """Index of the first row of ``Q`` in collision, or ``-1`` if every row is free."""
+        for i in range(Q.shape[0]):
+            if self.in_collision(Q[i]):
+                return i
+        return -1
+
+    # -- motions -----------------------------------------------------------------------------------
+
+    def motion_free(self, q_from: FloatArray, q_to: FloatArray, max_step: float) -> bool:
+        """Whether the straight joint-space motion is free, checking states at most ``max_step`` [rad]
+        apart in every joint (both ends included). States are visited coarse-to-fine (bisection order)
+        so that a collision in the middle is found early."""
+        Q = interpolate(q_from, q_to, max_step)
+        order = bisection_order(Q.shape[0])
+        return self.first_collision(Q[order]) < 0
+
+    # -- diagnostics -------------------------------------------------------------------------------
+
+    def contacts(self, q: object) -> list[ContactPair]:
+        """Every pair in contact at ``q`` (slow path, for diagnostics and tests)."""
+        qq = self._configuration(q)
+        gd = pin.GeometryData(self._gm)
+        data = self.robot.model.createData()
+        pin.computeCollisions(self.robot.model, data, self._gm, gd, qq, False)
+        out = []
+        for k, cp in enumerate(self._gm.collisionPairs):
+            if gd.collisionResults[k].isCollision():
+                out.append(ContactPair(self._label(cp.first), self._label(cp.second)))
+        return out
+
+    def _label(self, i: int) -> str:
+        if i < self.geometry.n:
+            return self.geometry.link_names[i]
+        return self._labels[i]
+
+    def _configuration(self, q: object) -> FloatArray:
+        arr = as_float_array(q, (self.robot.dof,), "q")
+        if arr.shape[0] != 1:
+            raise InvalidInputError(f"q: expected one configuration of {self.robot.dof} joints", field="q")
+        return arr[0]
+
+
+def interpolate(q_from: FloatArray, q_to: FloatArray, max_step: float) -> FloatArray:
+    """States on the straight joint-space segment, at most ``max_step`` apart per joint, ends included."""
+    if not max_step > 0.0:
+        raise InvalidInputError(f"max_step must be > 0, got {max_step}", field="max_step")
+    delta = np.asarray(q_to, dtype=np.float64) - np.asarray(q_from, dtype=np.float64)
+    n = max(int(np.ceil(np.max(np.abs(delta)) / max_step)), 1)
+    t = np.linspace(0.0, 1.0, n + 1)
+    return np.asarray(q_from, dtype=np.float64) + t[:, None] * delta
+
+
+def bisection_order(n: int) -> npt.NDArray[np.int64]:
+    """Indices ``0..n-1`` with both ends first, then midpoints of ever finer halvings (van der Corput)."""
+    if n <= 2:
+        return np.arange(n, dtype=np.int64)
+    order = [0, n - 1]
+    seen = np.zeros(n, dtype=bool)
+    seen[[0, n - 1]] = True
+    segments = [(0, n - 1)]
+    while segments:
+        nxt = []
+        for a, b in segments:
+            if b - a < 2:
+                continue
+            m = (a + b) // 2
+            if not seen[m]:
+                seen[m] = True
+                order.append(m)
+            nxt.append((a, m))
+            nxt.append((m, b))
+        segments = nxt
+    return np.asarray(order, dtype=np.int64)

@@ -274,16 +274,25 @@ def _evaluate(q, T_target, M, axis, jtype, parent, T_bw, ee, T_et, R, p, Rt, pt,
 
 
 @_jit
-def _solve_step(J, e, w2, lam, A, g, dq):  # type: ignore[no-untyped-def]
-    """``dq`` from (J^T W J + lam I) dq = J^T W e, by an in-place Cholesky of ``A``."""
+def _solve_step(J, e, w2, lam, free, A, g, dq):  # type: ignore[no-untyped-def]
+    """``dq`` from (J^T W J + lam I) dq = J^T W e over the free joints (others: dq = 0), by Cholesky."""
     n = J.shape[1]
     for a in range(n):
+        if not free[a]:
+            g[a] = 0.0
+            for b in range(a):
+                A[a, b] = 0.0
+            A[a, a] = 1.0
+            continue
         s = J[0, a] * e[0] + J[1, a] * e[1] + J[2, a] * e[2]
         s += w2 * (J[3, a] * e[3] + J[4, a] * e[4] + J[5, a] * e[5])
         g[a] = s
         for b in range(a + 1):
-            s = J[0, a] * J[0, b] + J[1, a] * J[1, b] + J[2, a] * J[2, b]
-            s += w2 * (J[3, a] * J[3, b] + J[4, a] * J[4, b] + J[5, a] * J[5, b])
+            if free[b]:
+                s = J[0, a] * J[0, b] + J[1, a] * J[1, b] + J[2, a] * J[2, b]
+                s += w2 * (J[3, a] * J[3, b] + J[4, a] * J[4, b] + J[5, a] * J[5, b])
+            else:
+                s = 0.0
             A[a, b] = s
         A[a, a] += lam
     for a in range(n):
@@ -310,46 +319,16 @@ def _solve_step(J, e, w2, lam, A, g, dq):  # type: ignore[no-untyped-def]
 
 
 @_jit
-def _solve_pose(  # type: ignore[no-untyped-def]
-    T_target,
-    seed,
-    use_seed,
-    home,
-    lower,
-    upper,
-    M,
-    axis,
-    jtype,
-    parent,
-    T_bw,
-    ee,
-    T_et,
-    on_path,
-    reach_center,
-    reach_radius,
-    of,
-    oi,
-    rng,
-    ws_R,
-    ws_p,
-    ws_Rn,
-    ws_pn,
-    Rt,
-    pt,
-    e,
-    en,
-    J,
-    A,
-    g,
-    dq,
-    q,
-    qn,
-    q_out,
-):
+def _solve_pose(T_target, seed, use_seed, home, lower, upper, chain, reach, of, oi, rng, ws, q_out):  # type: ignore[no-untyped-def]
     """One pose: attempts from the seed (or home) then random restarts; best q into ``q_out``.
 
-    Returns (success, position error [m], orientation error [rad], iterations, restarts).
+    ``chain`` = (M, axis, jtype, parent, T_bw, ee, T_et, on_path), ``reach`` = (centre, radius),
+    ``ws`` = scratch arrays (see ``_workspace``). Returns (success, position error [m],
+    orientation error [rad], iterations, restarts).
     """
+    M, axis, jtype, parent, T_bw, ee, T_et, on_path = chain
+    reach_center, reach_radius = reach
+    ws_R, ws_p, ws_Rn, ws_pn, Rt, pt, e, en, J, A, g, dq, free, q, qn = ws
     dof = q.shape[0]
     tol_p = of[OF_TOL_P]
     tol_o = of[OF_TOL_O]
@@ -392,7 +371,21 @@ def _solve_pose(  # type: ignore[no-untyped-def]
                 total += 1
                 if need_J:
                     _jacobian(ws_R, ws_p, pt, axis, jtype, on_path, J)
-                _solve_step(J, e, w2, lam, A, g, dq)
+                # Active set: a joint resting on a limit that the step pushes further out is frozen
+                # and the step re-solved for the others, instead of clipping a non-descent step.
+                for k in range(dof):
+                    free[k] = 1
+                for _pass in range(dof):
+                    _solve_step(J, e, w2, lam, free, A, g, dq)
+                    changed = False
+                    for k in range(dof):
+                        if free[k] and (
+                            (q[k] <= lower[k] and dq[k] < 0.0) or (q[k] >= upper[k] and dq[k] > 0.0)
+                        ):
+                            free[k] = 0
+                            changed = True
+                    if not changed:
+                        break
                 big = 0.0
                 for k in range(dof):
                     big = max(big, abs(dq[k]))
@@ -439,88 +432,43 @@ def _solve_pose(  # type: ignore[no-untyped-def]
 
 
 @_jit
+def _workspace(dof):  # type: ignore[no-untyped-def]
+    """Scratch arrays for ``_solve_pose``, allocated once per batch."""
+    return (
+        np.empty((dof + 1, 3, 3)),
+        np.empty((dof + 1, 3)),
+        np.empty((dof + 1, 3, 3)),
+        np.empty((dof + 1, 3)),
+        np.empty((3, 3)),
+        np.empty(3),
+        np.empty(6),
+        np.empty(6),
+        np.empty((6, dof)),
+        np.empty((dof, dof)),
+        np.empty(dof),
+        np.empty(dof),
+        np.empty(dof, dtype=np.int64),
+        np.empty(dof),
+        np.empty(dof),
+    )
+
+
+@_jit
 def ik_batch_kernel(  # type: ignore[no-untyped-def]
-    T_targets,
-    seeds,
-    use_seed,
-    home,
-    lower,
-    upper,
-    M,
-    axis,
-    jtype,
-    parent,
-    T_bw,
-    ee,
-    T_et,
-    on_path,
-    reach_center,
-    reach_radius,
-    of,
-    oi,
-    base_seed,
-    out_q,
-    out_ok,
-    out_perr,
-    out_oerr,
-    out_iters,
+    T_targets, seeds, use_seed, home, lower, upper, M, axis, jtype, parent, T_bw, ee, T_et, on_path,
+    reach_center, reach_radius, of, oi, base_seed, out_q, out_ok, out_perr, out_oerr, out_iters,
     out_restarts,
-):
+):  # fmt: skip
     """Solve every pose of ``T_targets (N, 4, 4)``; ``seeds (N, dof)`` used only if ``use_seed``."""
-    dof = axis.shape[0]
-    ws_R = np.empty((dof + 1, 3, 3))
-    ws_p = np.empty((dof + 1, 3))
-    ws_Rn = np.empty((dof + 1, 3, 3))
-    ws_pn = np.empty((dof + 1, 3))
-    Rt = np.empty((3, 3))
-    pt = np.empty(3)
-    e = np.empty(6)
-    en = np.empty(6)
-    J = np.empty((6, dof))
-    A = np.empty((dof, dof))
-    g = np.empty(dof)
-    dq = np.empty(dof)
-    q = np.empty(dof)
-    qn = np.empty(dof)
+    chain = (M, axis, jtype, parent, T_bw, ee, T_et, on_path)
+    reach = (reach_center, reach_radius)
+    ws = _workspace(axis.shape[0])
     rng = np.empty(1, dtype=np.uint64)
     for n in range(T_targets.shape[0]):
         _seed_stream(rng, base_seed, n)
         row = n if use_seed else 0
         ok, perr, oerr, iters, restarts = _solve_pose(
-            T_targets[n],
-            seeds[row],
-            use_seed,
-            home,
-            lower,
-            upper,
-            M,
-            axis,
-            jtype,
-            parent,
-            T_bw,
-            ee,
-            T_et,
-            on_path,
-            reach_center,
-            reach_radius,
-            of,
-            oi,
-            rng,
-            ws_R,
-            ws_p,
-            ws_Rn,
-            ws_pn,
-            Rt,
-            pt,
-            e,
-            en,
-            J,
-            A,
-            g,
-            dq,
-            q,
-            qn,
-            out_q[n],
+            T_targets[n], seeds[row], use_seed, home, lower, upper, chain, reach, of, oi, rng, ws, out_q[n]
         )
         out_ok[n] = ok
         out_perr[n] = perr

@@ -46,13 +46,13 @@ class IKOptions(BaseModel):
     max_iterations: int = Field(default=100, ge=1, description="iterations per attempt (seed or restart)")
     max_restarts: int = Field(default=40, ge=0, description="random restarts after the first attempt")
     max_total_iterations: int = Field(
-        default=2000, ge=1, description="hard cap on iterations per pose over all attempts"
+        default=1500, ge=1, description="hard cap on iterations per pose over all attempts"
     )
     rotation_weight: float = Field(
         default=0.3, gt=0.0, description="weight of orientation vs position error in the cost, in [m/rad]"
     )
     initial_damping: float = Field(
-        default=1e-2, gt=0.0, description="LM damping at an attempt's start, [m^2]"
+        default=5e-2, gt=0.0, description="LM damping at an attempt's start, [m^2]"
     )
     min_damping: float = Field(default=1e-7, gt=0.0, description="floor of the LM damping, [m^2]")
     max_damping: float = Field(
@@ -62,8 +62,8 @@ class IKOptions(BaseModel):
     damping_decrease: float = Field(
         default=0.25, gt=0.0, lt=1.0, description="damping factor on an accepted step"
     )
-    max_step: float = Field(default=0.6, gt=0.0, description="largest joint step per iteration, [rad] or [m]")
-    stall_window: int = Field(default=8, ge=1, description="iterations between stall checks")
+    max_step: float = Field(default=1.0, gt=0.0, description="largest joint step per iteration, [rad] or [m]")
+    stall_window: int = Field(default=5, ge=1, description="iterations between stall checks")
     stall_ratio: float = Field(
         default=0.5,
         gt=0.0,
@@ -85,7 +85,7 @@ class IKOptions(BaseModel):
     @classmethod
     def table_build(cls, **overrides: float) -> IKOptions:
         """Cheap failure: few restarts, small budget; for tables built from tens of millions of calls."""
-        base: dict[str, float] = {"max_restarts": 8, "max_total_iterations": 400, "max_iterations": 60}
+        base: dict[str, float] = {"max_restarts": 10, "max_total_iterations": 300, "max_iterations": 50}
         base.update(overrides)
         return cls.model_validate(base)
 

@@ -24,6 +24,7 @@ FloatArray = npt.NDArray[np.float64]
 #: A rotation matrix whose columns deviate from orthonormal by more than this is rejected.
 ORTHONORMAL_TOLERANCE = 1e-6
 _MIN_QUAT_NORM = 1e-9
+_LAST_ROW = np.array([0.0, 0.0, 0.0, 1.0])
 
 
 def as_float_array(value: object, shape_tail: tuple[int, ...], name: str) -> FloatArray:
@@ -108,7 +109,9 @@ def validate_transforms(T: object, name: str = "pose") -> FloatArray:
     """Return ``T`` as ``(N, 4, 4)``, raising on a bad rotation block or a bad last row."""
     mat = as_float_array(T, (4, 4), name)
     validate_rotations(mat[:, :3, :3], name)
-    if not np.allclose(mat[:, 3, :], [0.0, 0.0, 0.0, 1.0]):
+    # Same test as np.allclose (rtol 1e-5, atol 1e-8), written out: allclose costs ~25 us per call,
+    # which would dominate a single IK solve.
+    if not np.all(np.abs(mat[:, 3, :] - _LAST_ROW) <= 1e-8 + 1e-5 * _LAST_ROW):
         raise InvalidInputError(f"{name}: last row of a homogeneous transform must be (0, 0, 0, 1)")
     return mat
 

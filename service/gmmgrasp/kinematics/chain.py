@@ -14,13 +14,11 @@ Layout (``dof`` joints, in configuration order, which pinocchio keeps topologica
 
 from __future__ import annotations
 
-import itertools
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
-import pinocchio as pin
 
 from gmmgrasp.errors import RobotSpecError
 from gmmgrasp.kinematics.se3 import invert_transforms, se3_to_matrix
@@ -99,24 +97,25 @@ def extract_chain(robot: Robot) -> Chain:
         raise RobotSpecError(robot.name, "the TCP frame does not move with any arm joint")
     T_base_world = invert_transforms(np.asarray(robot.T_world_base, dtype=np.float64)[None])[0]
 
-    # The ball the TCP cannot leave: link lengths summed from the first joint's origin (a rigid
-    # link keeps the distance between consecutive joint origins constant, whatever q is).
-    data = model.createData()
-    q0 = pin.neutral(model)
-    pin.framesForwardKinematics(model, data, q0)
-    chain_ids = []
-    j = ee + 1
-    while j > 0:
-        chain_ids.append(j)
-        j = int(model.parents[j])
-    chain_ids.reverse()
+    path = []  # joints (0-based) from the root down to the TCP's joint
+    k = ee
+    while k >= 0:
+        path.append(k)
+        k = int(parent[k])
+    path.reverse()
     on_path = np.zeros(dof, dtype=np.int64)
-    on_path[np.asarray(chain_ids, dtype=np.int64) - 1] = 1
-    points = [np.asarray(data.oMi[j].translation) for j in chain_ids]
-    points.append(np.asarray(data.oMf[robot.tcp_frame_id].translation))
-    radius = float(sum(np.linalg.norm(b - a) for a, b in itertools.pairwise(points)))
-    center_world = np.append(points[0], 1.0)
-    reach_center = (T_base_world @ center_world)[:3].copy()
+    on_path[path] = 1
+
+    T_ee_tcp = se3_to_matrix(frame.placement)
+    # The ball the TCP cannot leave, centred on the first joint's origin before its motion (fixed,
+    # since that joint hangs on the world): each rigid link adds its length, each prismatic joint
+    # its largest travel.
+    lower = np.array(robot.lower, dtype=np.float64)
+    upper = np.array(robot.upper, dtype=np.float64)
+    radius = float(np.linalg.norm(T_ee_tcp[:3, 3]))
+    radius += sum(float(np.linalg.norm(M[k, :3, 3])) for k in path[1:])
+    radius += sum(max(abs(lower[k]), abs(upper[k])) for k in path if joint_type[k] == PRISMATIC)
+    reach_center = (T_base_world @ np.append(M[path[0], :3, 3], 1.0))[:3].copy()
 
     return Chain(
         M_parent_joint=np.ascontiguousarray(M),
@@ -124,11 +123,11 @@ def extract_chain(robot: Robot) -> Chain:
         joint_type=joint_type,
         parent=parent,
         T_base_world=np.ascontiguousarray(T_base_world),
-        T_ee_tcp=np.ascontiguousarray(se3_to_matrix(frame.placement)),
+        T_ee_tcp=np.ascontiguousarray(T_ee_tcp),
         ee=ee,
         on_path=on_path,
-        lower=np.array(robot.lower, dtype=np.float64),
-        upper=np.array(robot.upper, dtype=np.float64),
+        lower=lower,
+        upper=upper,
         home=np.array(robot.home, dtype=np.float64),
         reach_center=reach_center,
         reach_radius=radius,

@@ -119,6 +119,20 @@ def test_seed_near_the_solution_converges_in_a_few_iterations(
     assert rb.success.all() and rb.iterations[0] == 0
 
 
+def test_seed_outside_the_limits_is_clipped(panda: Robot) -> None:
+    kin = kinematics_for(panda)
+    T = kin.fk(panda.home)
+    r = kin.ik(T, seed=panda.upper + 1.0, rng=0)
+    assert r.success
+    assert panda.within_limits(r.q[None], tol=0.0)[0]
+
+
+def test_kinematics_cached_per_model_hash(any_robot: Robot) -> None:
+    kin = kinematics_for(any_robot)
+    assert kin.robot is any_robot and kin.dof == any_robot.dof
+    assert kinematics_for(any_robot) is kin
+
+
 def test_ik_is_deterministic_for_a_seed(panda: Robot) -> None:
     kin = kinematics_for(panda)
     T = kin.fk_batch(panda.random_configurations(50, np.random.default_rng(6)))

@@ -111,6 +111,159 @@ paths:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
+  /v1/robots/{robot}/reachability:
+    post:
+      tags:
+      - reachability
+      summary: Reachability of a batch of TCP poses (base frame)
+      description: 'Columnar answer: index i of every list belongs to poses[i].'
+      operationId: query_reachability
+      parameters:
+      - name: robot
+        in: path
+        required: true
+        schema:
+          type: string
+          description: robot name, as listed by GET /v1/robots
+          examples:
+          - panda
+          title: Robot
+        description: robot name, as listed by GET /v1/robots
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/ReachabilityRequest'
+      responses:
+        '200':
+          description: Successful Response
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ReachabilityResponse'
+        '404':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot
+            spec (or no loaded table) with that name.'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '409':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:no-table`: The robot
+            exists but the service has no table loaded for it.'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:limit-exceeded`: A request
+            exceeds a configured bound (poses per call, grasps, obstacles, triangles, ...).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:invalid-input`: Input
+            that is malformed: wrong shape, non-finite numbers, lower > upper, zero quaternion.; `urn:gmmgrasp:problem:unknown-frame`:
+            A frame name that the robot model does not have.; `urn:gmmgrasp:problem:unknown-joint`: A
+            joint name that the robot model does not have.; `urn:gmmgrasp:problem:ik-failed`: IK did not
+            converge within tolerance; keeps the best residual found.; (request validation errors carry
+            `errors`: pointer, message, type)'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:service-busy`: A bounded
+            worker pool is full; the caller should retry after ``retry_after`` seconds.; (sent with a
+            `Retry-After` header, in [s])'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+          headers:
+            Retry-After:
+              description: seconds to wait before retrying
+              schema:
+                type: integer
+  /v1/robots/{robot}/grasps:
+    post:
+      tags:
+      - grasps
+      summary: 'Sample N grasps for an object (gmm: reachable first)'
+      description: Give `object` (a cylinder or box template, with the robot's gripper unless `gripper`
+        overrides it) or `tsrs` (TSRs in the object frame), never both.
+      operationId: sample_grasps
+      parameters:
+      - name: robot
+        in: path
+        required: true
+        schema:
+          type: string
+          description: robot name, as listed by GET /v1/robots
+          examples:
+          - panda
+          title: Robot
+        description: robot name, as listed by GET /v1/robots
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/GraspsRequest'
+      responses:
+        '200':
+          description: Successful Response
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/GraspsResponse'
+        '404':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot
+            spec (or no loaded table) with that name.'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '409':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:no-table`: The robot
+            exists but the service has no table loaded for it.'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:limit-exceeded`: A request
+            exceeds a configured bound (poses per call, grasps, obstacles, triangles, ...).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:invalid-input`: Input
+            that is malformed: wrong shape, non-finite numbers, lower > upper, zero quaternion.; `urn:gmmgrasp:problem:unknown-frame`:
+            A frame name that the robot model does not have.; `urn:gmmgrasp:problem:unknown-joint`: A
+            joint name that the robot model does not have.; `urn:gmmgrasp:problem:ik-failed`: IK did not
+            converge within tolerance; keeps the best residual found.; (request validation errors carry
+            `errors`: pointer, message, type)'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:service-busy`: A bounded
+            worker pool is full; the caller should retry after ``retry_after`` seconds.; (sent with a
+            `Retry-After` header, in [s])'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+          headers:
+            Retry-After:
+              description: seconds to wait before retrying
+              schema:
+                type: integer
   /v1/robots/{robot}/ik:
     post:
       tags:
@@ -182,6 +335,198 @@ paths:
                 type: integer
 components:
   schemas:
+    BoxObject:
+      properties:
+        type:
+          type: string
+          const: box
+          title: Type
+          default: box
+        size_x:
+          type: number
+          exclusiveMinimum: 0.0
+          title: Size X
+          description: full edge length along x, in [m]
+        size_y:
+          type: number
+          exclusiveMinimum: 0.0
+          title: Size Y
+          description: full edge length along y, in [m]
+        size_z:
+          type: number
+          exclusiveMinimum: 0.0
+          title: Size Z
+          description: full edge length along z, in [m]
+      additionalProperties: false
+      type: object
+      required:
+      - size_x
+      - size_y
+      - size_z
+      title: BoxObject
+      description: 'A box template: frame at the centroid, axes along the edges; face grasps.'
+    CylinderObject:
+      properties:
+        type:
+          type: string
+          const: cylinder
+          title: Type
+          default: cylinder
+        radius:
+          type: number
+          exclusiveMinimum: 0.0
+          title: Radius
+          description: in [m]
+          examples:
+          - 0.033
+        height:
+          type: number
+          exclusiveMinimum: 0.0
+          title: Height
+          description: in [m]
+          examples:
+          - 0.115
+      additionalProperties: false
+      type: object
+      required:
+      - radius
+      - height
+      title: CylinderObject
+      description: 'A cylinder template: frame at the centroid, z along the axis; side and top grasps.'
+    Grasp:
+      properties:
+        pose:
+          $ref: '#/components/schemas/Pose'
+        probability:
+          type: number
+          title: Probability
+          description: calibrated P(reachable | pose), in [0, 1]
+        density:
+          type: number
+          title: Density
+          description: raw GMM density (the paper's score)
+        in_workspace:
+          type: boolean
+          title: In Workspace
+        tsr_index:
+          type: integer
+          title: Tsr Index
+          description: index of the TSR it came from
+        tsr_name:
+          type: string
+          title: Tsr Name
+      additionalProperties: false
+      type: object
+      required:
+      - pose
+      - probability
+      - density
+      - in_workspace
+      - tsr_index
+      - tsr_name
+      title: Grasp
+      description: 'One sampled grasp: the TCP pose in the base frame and how reachable it is.'
+    GraspsRequest:
+      properties:
+        object_pose:
+          $ref: '#/components/schemas/Pose'
+          description: object frame in the robot's base frame
+        object:
+          anyOf:
+          - oneOf:
+            - $ref: '#/components/schemas/CylinderObject'
+            - $ref: '#/components/schemas/BoxObject'
+            discriminator:
+              propertyName: type
+              mapping:
+                box: '#/components/schemas/BoxObject'
+                cylinder: '#/components/schemas/CylinderObject'
+          - type: 'null'
+          title: Object
+          description: a template (give this or tsrs)
+        tsrs:
+          anyOf:
+          - items:
+              $ref: '#/components/schemas/TSR'
+            type: array
+            minItems: 1
+          - type: 'null'
+          title: Tsrs
+          description: TSRs in the object frame
+        n:
+          type: integer
+          maximum: 1000000.0
+          minimum: 1.0
+          title: N
+          description: grasps to return
+          default: 10
+        sampler:
+          type: string
+          enum:
+          - gmm
+          - uniform
+          - paper
+          title: Sampler
+          default: gmm
+        seed:
+          anyOf:
+          - type: integer
+            maximum: 9.223372036854776e+18
+            minimum: 0.0
+          - type: 'null'
+          title: Seed
+          description: makes the draw deterministic
+        gripper:
+          anyOf:
+          - $ref: '#/components/schemas/GripperParams'
+          - type: 'null'
+          description: override the robot's gripper
+        template_options:
+          anyOf:
+          - $ref: '#/components/schemas/TemplateOptionsWire'
+          - type: 'null'
+      additionalProperties: false
+      type: object
+      required:
+      - object_pose
+      title: GraspsRequest
+      description: N grasps for an object at ``object_pose`` (base frame), from an object template or
+        explicit TSRs.
+    GraspsResponse:
+      properties:
+        robot:
+          type: string
+          title: Robot
+        sampler:
+          type: string
+          enum:
+          - gmm
+          - uniform
+          - paper
+          title: Sampler
+        grasps:
+          items:
+            $ref: '#/components/schemas/Grasp'
+          type: array
+          title: Grasps
+        candidates:
+          type: integer
+          title: Candidates
+          description: candidate poses scored (gmm) or orientations drawn (paper)
+        fallback:
+          type: integer
+          title: Fallback
+          description: grasps the paper sampler filled with uniform samples
+      additionalProperties: false
+      type: object
+      required:
+      - robot
+      - sampler
+      - grasps
+      - candidates
+      - fallback
+      title: GraspsResponse
+      description: 'Grasps in the sampler''s order (``gmm``: most probable first).'
     GripperInfo:
       properties:
         max_opening:
@@ -197,6 +542,23 @@ components:
       - finger_depth
       title: GripperInfo
       description: Parallel-jaw gripper parameters used by the object templates, in [m].
+    GripperParams:
+      properties:
+        max_opening:
+          type: number
+          exclusiveMinimum: 0.0
+          title: Max Opening
+        finger_depth:
+          type: number
+          exclusiveMinimum: 0.0
+          title: Finger Depth
+      additionalProperties: false
+      type: object
+      required:
+      - max_opening
+      - finger_depth
+      title: GripperParams
+      description: Parallel-jaw gripper overriding the robot's own, in [m].
     Health:
       properties:
         status:
@@ -326,6 +688,21 @@ components:
       title: IKResponse
       description: IK outcome; on failure ``positions`` is the best configuration found and errors its
         residual.
+    Interval:
+      properties:
+        lower:
+          type: number
+          title: Lower
+        upper:
+          type: number
+          title: Upper
+      additionalProperties: false
+      type: object
+      required:
+      - lower
+      - upper
+      title: Interval
+      description: A closed interval ``[lower, upper]``; ``lower <= upper`` is checked by the server.
     JointInfo:
       properties:
         name:
@@ -360,15 +737,11 @@ components:
           $ref: '#/components/schemas/Vector3'
         orientation:
           $ref: '#/components/schemas/Quaternion'
-          default:
-            x: 0.0
-            y: 0.0
-            z: 0.0
-            w: 1.0
       additionalProperties: false
       type: object
       required:
       - position
+      - orientation
       title: Pose
       description: '``geometry_msgs/Pose``: position in [m] and orientation (x, y, z, w) of a frame.'
     Quaternion:
@@ -376,24 +749,79 @@ components:
         x:
           type: number
           title: X
-          default: 0.0
         y:
           type: number
           title: Y
-          default: 0.0
         z:
           type: number
           title: Z
-          default: 0.0
         w:
           type: number
           title: W
-          default: 1.0
       additionalProperties: false
       type: object
+      required:
+      - x
+      - y
+      - z
+      - w
       title: Quaternion
       description: A rotation as a quaternion (x, y, z, w), scalar last. Normalised by the server; not
         zero.
+    ReachabilityRequest:
+      properties:
+        poses:
+          items:
+            $ref: '#/components/schemas/Pose'
+          type: array
+          minItems: 1
+          title: Poses
+          description: TCP poses, base frame
+      additionalProperties: false
+      type: object
+      required:
+      - poses
+      title: ReachabilityRequest
+      description: A batch of TCP poses in the robot's base frame.
+    ReachabilityResponse:
+      properties:
+        robot:
+          type: string
+          title: Robot
+        probability:
+          items:
+            type: number
+          type: array
+          title: Probability
+          description: calibrated P(reachable | pose), in [0, 1]
+        density:
+          items:
+            type: number
+          type: array
+          title: Density
+          description: raw GMM density at the pose (the paper's score)
+        in_workspace:
+          items:
+            type: boolean
+          type: array
+          title: In Workspace
+          description: the pose's position lies in a non-empty voxel
+        voxel:
+          items:
+            type: integer
+          type: array
+          title: Voxel
+          description: flat voxel index of the pose's position, -1 outside the grid
+      additionalProperties: false
+      type: object
+      required:
+      - robot
+      - probability
+      - density
+      - in_workspace
+      - voxel
+      title: ReachabilityResponse
+      description: 'Columnar answers: index ``i`` of every list belongs to ``poses[i]``.'
     RobotInfo:
       properties:
         name:
@@ -495,6 +923,71 @@ components:
       - table
       title: RobotSummary
       description: One served robot in the robot list.
+    TSR:
+      properties:
+        name:
+          type: string
+          maxLength: 128
+          title: Name
+          description: a free label
+          default: ''
+        T0_w:
+          $ref: '#/components/schemas/Pose'
+          description: TSR frame w in the object frame
+        Tw_e:
+          $ref: '#/components/schemas/Pose'
+          description: TCP frame in w at zero displacement
+        Bw:
+          $ref: '#/components/schemas/TSRBounds'
+      additionalProperties: false
+      type: object
+      required:
+      - T0_w
+      - Tw_e
+      - Bw
+      title: TSR
+      description: 'A Task Space Region: grasp pose ``T_object_tcp = T0_w @ Tw(d) @ Tw_e`` for ``d`` within
+        ``Bw``.'
+    TSRBounds:
+      properties:
+        x:
+          $ref: '#/components/schemas/Interval'
+          default:
+            lower: 0.0
+            upper: 0.0
+        y:
+          $ref: '#/components/schemas/Interval'
+          default:
+            lower: 0.0
+            upper: 0.0
+        z:
+          $ref: '#/components/schemas/Interval'
+          default:
+            lower: 0.0
+            upper: 0.0
+        roll:
+          $ref: '#/components/schemas/Interval'
+          default:
+            lower: 0.0
+            upper: 0.0
+        pitch:
+          $ref: '#/components/schemas/Interval'
+          default:
+            lower: 0.0
+            upper: 0.0
+        yaw:
+          $ref: '#/components/schemas/Interval'
+          default:
+            lower: 0.0
+            upper: 0.0
+      additionalProperties: false
+      type: object
+      title: TSRBounds
+      description: |-
+        Berenson's ``Bw``: displacement bounds of the TSR frame, x/y/z in [m], roll/pitch/yaw in [rad].
+
+        Angles are fixed-axis roll-pitch-yaw (``R = Rz(yaw) Ry(pitch) Rx(roll)``); an angle interval
+        means every angle congruent mod 2 pi to a value in it, ``[-pi, pi]`` is a full turn.
     TableInfo:
       properties:
         file:
@@ -550,6 +1043,59 @@ components:
       - file
       title: TableInfo
       description: The reachability table loaded for a robot, with the accuracy report of its build.
+    TemplateOptionsWire:
+      properties:
+        clearance:
+          anyOf:
+          - type: number
+            minimum: 0.0
+          - type: 'null'
+          title: Clearance
+          description: object to jaw/palm clearance, [m]
+        side:
+          anyOf:
+          - type: boolean
+          - type: 'null'
+          title: Side
+          description: 'cylinder: side grasps'
+        top:
+          anyOf:
+          - type: boolean
+          - type: 'null'
+          title: Top
+          description: 'cylinder: top-cap grasps'
+        bottom:
+          anyOf:
+          - type: boolean
+          - type: 'null'
+          title: Bottom
+          description: 'cylinder: bottom-cap grasps'
+        include_flipped:
+          anyOf:
+          - type: boolean
+          - type: 'null'
+          title: Include Flipped
+          description: also the gripper turned half a turn
+        box_faces:
+          anyOf:
+          - items:
+              type: string
+              enum:
+              - +x
+              - -x
+              - +y
+              - -y
+              - +z
+              - -z
+            type: array
+            maxItems: 6
+          - type: 'null'
+          title: Box Faces
+          description: box faces to approach
+      additionalProperties: false
+      type: object
+      title: TemplateOptionsWire
+      description: Which template grasps to generate; omitted fields take the template defaults.
     Vector3:
       properties:
         x:
@@ -568,7 +1114,7 @@ components:
       - y
       - z
       title: Vector3
-      description: A point or vector, in [m] unless a field says otherwise (``geometry_msgs/Point``).
+      description: A point or vector (``geometry_msgs/Point``), in [m] unless a field says otherwise.
     ValidationIssue:
       additionalProperties: false
       description: 'One failed validation: where (a JSON pointer into the request), what and why.'

@@ -18,7 +18,7 @@ from gmmgrasp.kinematics.se3 import (
     matrices_to_quaternions_xyzw,
     quaternions_xyzw_to_matrices,
 )
-from gmmgrasp.schemas import Interval, Pose, Quaternion, Vector3
+from gmmgrasp.schemas import Interval, Pose
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -29,16 +29,8 @@ def pose_rows(poses: Sequence[Pose]) -> FloatArray:
     """``(N, 7)`` rows ``x, y, z, qx, qy, qz, qw`` (the one Python loop of a batch: attribute reads)."""
     rows = np.array(
         [
-            (
-                p.position.x,
-                p.position.y,
-                p.position.z,
-                p.orientation.x,
-                p.orientation.y,
-                p.orientation.z,
-                p.orientation.w,
-            )
-            for p in poses
+            (pos["x"], pos["y"], pos["z"], ori["x"], ori["y"], ori["z"], ori["w"])
+            for pos, ori in ((p["position"], p["orientation"]) for p in poses)
         ],
         dtype=np.float64,
     )
@@ -81,14 +73,11 @@ def matrices_to_wire_poses(T: FloatArray) -> list[Pose]:
     """Wire poses from ``(N, 4, 4)`` rigid transforms (quaternion with ``w >= 0``)."""
     q = matrices_to_quaternions_xyzw(T[:, :3, :3])
     p = T[:, :3, 3]
-    # model_construct: the values come from our own arrays and are already valid.
     return [
-        Pose.model_construct(
-            position=Vector3.model_construct(x=float(pi[0]), y=float(pi[1]), z=float(pi[2])),
-            orientation=Quaternion.model_construct(
-                x=float(qi[0]), y=float(qi[1]), z=float(qi[2]), w=float(qi[3])
-            ),
-        )
+        {
+            "position": {"x": pi[0], "y": pi[1], "z": pi[2]},
+            "orientation": {"x": qi[0], "y": qi[1], "z": qi[2], "w": qi[3]},
+        }
         for pi, qi in zip(p.tolist(), q.tolist(), strict=True)
     ]
 

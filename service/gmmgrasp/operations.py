@@ -11,25 +11,40 @@ from typing import Any
 
 import numpy as np
 
+from gmmgrasp import grasps as grasp_domain
 from gmmgrasp.api import metrics
-from gmmgrasp.conversions import joint_vector, pose_to_matrix
-from gmmgrasp.errors import LimitExceededError
+from gmmgrasp.conversions import (
+    check_interval,
+    joint_vector,
+    matrices_to_wire_poses,
+    pose_rows,
+    pose_to_matrix,
+    rows_to_matrices,
+)
+from gmmgrasp.errors import InvalidInputError, LimitExceededError, NoTableError
 from gmmgrasp.kinematics import IKOptions
 from gmmgrasp.registry import LoadedRobot, Registry
+from gmmgrasp.robots.spec import GripperSpec
 from gmmgrasp.schemas import (
+    TSR,
+    BoxObject,
+    CylinderObject,
+    Grasp,
+    GraspsRequest,
+    GraspsResponse,
     GripperInfo,
     IKRequest,
     IKResponse,
     JointInfo,
-    Pose,
-    Quaternion,
+    ReachabilityRequest,
+    ReachabilityResponse,
     RobotInfo,
     RobotList,
     RobotSummary,
     TableInfo,
-    Vector3,
 )
 from gmmgrasp.settings import Limits
+from gmmgrasp.tables import ReachabilityTable
 
 
 def check_limit(bound: str, limit: float, got: float) -> None:
@@ -116,12 +131,15 @@ def robot_info(loaded: LoadedRobot) -> RobotInfo:
         joints=joints,
         base_frame=r.spec.base_frame,
         tip_frame=r.spec.tip_frame,
-        tcp_in_tip=Pose(
-            position=Vector3(x=tcp.position[0], y=tcp.position[1], z=tcp.position[2]),
-            orientation=Quaternion(
-                x=tcp.orientation[0], y=tcp.orientation[1], z=tcp.orientation[2], w=tcp.orientation[3]
-            ),
-        ),
+        tcp_in_tip={
+            "position": {"x": tcp.position[0], "y": tcp.position[1], "z": tcp.position[2]},
+            "orientation": {
+                "x": tcp.orientation[0],
+                "y": tcp.orientation[1],
+                "z": tcp.orientation[2],
+                "w": tcp.orientation[3],
+            },
+        },
         gripper=GripperInfo(max_opening=r.spec.gripper.max_opening, finger_depth=r.spec.gripper.finger_depth),
         model_hash=r.model_hash,
         table=table_info(loaded),
@@ -149,4 +167,136 @@ def ik(loaded: LoadedRobot, request: IKRequest, limits: Limits) -> IKResponse:
         orientation_error=result.orientation_error,
         iterations=result.iterations,
         restarts=result.restarts,
+    )
+
+
+# ----------------------------------------------------------------------------------- reachability
+
+
+def require_table(loaded: LoadedRobot) -> ReachabilityTable:
+    """The robot's table; a robot served without one raises ``NoTableError`` (409)."""
+    if loaded.table is None:
+        raise NoTableError(loaded.name)
+    table: ReachabilityTable = loaded.table
+    return table
+
+
+def _grasp_limits(limits: Limits) -> grasp_domain.GraspLimits:
+    return grasp_domain.GraspLimits(
+        max_poses=limits.max_poses_per_request, max_grasps=limits.max_grasps, max_tsrs=limits.max_tsrs
+    )
+
+
+def reachability(loaded: LoadedRobot, request: ReachabilityRequest, limits: Limits) -> ReachabilityResponse:
+    """Calibrated probability, raw density and in-workspace flag of every pose (one vectorised query)."""
+    table = require_table(loaded)
+    check_limit("max_poses_per_request", limits.max_poses_per_request, len(request.poses))
+    T_base_tcp = rows_to_matrices(pose_rows(request.poses), "/poses")
+    result = grasp_domain.reachability(table, T_base_tcp, _grasp_limits(limits))
+    metrics.POSES_QUERIED.labels(loaded.name).inc(len(request.poses))
+    # model_construct: the lists come straight from float64/bool arrays, nothing to validate.
+    return ReachabilityResponse.model_construct(
+        robot=loaded.name,
+        probability=result.probability.tolist(),
+        density=result.density.tolist(),
+        in_workspace=result.in_workspace.tolist(),
+        voxel=result.voxel.tolist(),
+    )
+
+
+# ----------------------------------------------------------------------------------- grasps
+
+
+_BOUND_NAMES = ("x", "y", "z", "roll", "pitch", "yaw")
+
+
+def tsr_from_wire(tsr: TSR, pointer: str) -> grasp_domain.TSR:
+    """A domain TSR from its wire form; bad bounds or zero quaternions raise naming ``pointer``."""
+    intervals = [getattr(tsr.Bw, name) for name in _BOUND_NAMES]
+    for name, interval in zip(_BOUND_NAMES, intervals, strict=True):
+        check_interval(interval, f"{pointer}/Bw/{name}")
+    Bw = np.array([[iv.lower, iv.upper] for iv in intervals], dtype=np.float64)
+    T0_w = pose_to_matrix(tsr.T0_w, f"{pointer}/T0_w")
+    Tw_e = pose_to_matrix(tsr.Tw_e, f"{pointer}/Tw_e")
+    try:
+        return grasp_domain.TSR.from_arrays(T0_w, Tw_e, Bw, name=tsr.name)
+    except InvalidInputError as exc:
+        raise InvalidInputError(
+            f"{pointer}: {exc}", field=f"{pointer}/{exc.field or ''}".rstrip("/")
+        ) from None
+
+
+def _template(obj: CylinderObject | BoxObject) -> grasp_domain.ObjectTemplate:
+    if isinstance(obj, CylinderObject):
+        return grasp_domain.Cylinder(radius=obj.radius, height=obj.height)
+    return grasp_domain.Box(size_x=obj.size_x, size_y=obj.size_y, size_z=obj.size_z)
+
+
+def grasp_tsr_set(loaded: LoadedRobot, request: GraspsRequest, limits: Limits) -> grasp_domain.TSRSet:
+    """The TSR set of a grasps (or plan) request: its template with the gripper, or its TSRs."""
+    if (request.object is None) == (request.tsrs is None):
+        raise InvalidInputError("give exactly one of 'object' (a template) or 'tsrs'", field="/object")
+    if request.tsrs is not None:
+        check_limit("max_tsrs", limits.max_tsrs, len(request.tsrs))
+        return grasp_domain.TSRSet.from_tsrs(
+            [tsr_from_wire(t, f"/tsrs/{i}") for i, t in enumerate(request.tsrs)]
+        )
+    assert request.object is not None
+    g = request.gripper
+    gripper = (
+        GripperSpec(max_opening=g.max_opening, finger_depth=g.finger_depth)
+        if g is not None
+        else loaded.robot.spec.gripper
+    )
+    opts = request.template_options
+    overrides: dict[str, Any] = opts.model_dump(exclude_none=True) if opts is not None else {}
+    if "box_faces" in overrides:
+        overrides["box_faces"] = tuple(overrides["box_faces"])
+    template_options = grasp_domain.TemplateOptions(**overrides)
+    return grasp_domain.template_tsr_set(_template(request.object), gripper, template_options)
+
+
+def grasps(loaded: LoadedRobot, request: GraspsRequest, limits: Limits) -> GraspsResponse:
+    """Sample ``n`` grasps for the object (``gmm`` by default), each with its calibrated probability."""
+    table = require_table(loaded)
+    check_limit("max_grasps", limits.max_grasps, request.n)
+    T_base_object = pose_to_matrix(request.object_pose, "/object_pose")
+    tsr_set = grasp_tsr_set(loaded, request, limits)
+    samples = grasp_domain.sample_grasps(
+        loaded.robot,
+        table,
+        T_base_object,
+        tsr_set,
+        request.n,
+        sampler=request.sampler,
+        seed=request.seed,
+        limits=_grasp_limits(limits),
+    )
+    poses = matrices_to_wire_poses(samples.T_base_tcp)
+    names = [t.name for t in tsr_set.tsrs]
+    out = [
+        Grasp.model_construct(
+            pose=pose,
+            probability=p,
+            density=d,
+            in_workspace=w,
+            tsr_index=i,
+            tsr_name=names[i],
+        )
+        for pose, p, d, w, i in zip(
+            poses,
+            samples.probability.tolist(),
+            samples.density.tolist(),
+            samples.in_workspace.tolist(),
+            samples.tsr_index.tolist(),
+            strict=True,
+        )
+    ]
+    metrics.GRASPS_SAMPLED.labels(loaded.name, request.sampler).inc(len(out))
+    return GraspsResponse(
+        robot=loaded.name,
+        sampler=request.sampler,
+        grasps=out,
+        candidates=samples.n_candidates,
+        fallback=samples.n_fallback,
     )

@@ -16,6 +16,7 @@ from typing import Any
 from gmmgrasp.errors import TableError, UnknownRobotError
 from gmmgrasp.kinematics import ArmKinematics, kinematics_for
 from gmmgrasp.robots import Robot, available_robots, load_robot
+from gmmgrasp.tables import ReachabilityTable, load_table
 
 TABLE_SUFFIX = ".npz"
 
@@ -26,7 +27,7 @@ class LoadedRobot:
 
     robot: Robot
     kinematics: ArmKinematics
-    table: Any | None
+    table: ReachabilityTable | None
     table_path: Path | None
     table_sha256: str | None
 
@@ -71,17 +72,12 @@ def _file_sha256(path: Path) -> str:
     return h.hexdigest()
 
 
-def load_robot_table(robot: Robot, path: Path) -> Any:
+def load_robot_table(robot: Robot, path: Path) -> ReachabilityTable:
     """Load and verify ``path`` for ``robot``; every failure is a ``TableError`` naming the file."""
-    from gmmgrasp.tables import load_table
-
     if not path.is_file():
         raise TableError(path, "exists", "table file not found")
-    table = load_table(path, robot=robot)
-    table_robot = str(table.metadata.get("robot", robot.name))
-    if table_robot != robot.name:
-        raise TableError(path, "robot", f"table is for robot {table_robot!r}, not {robot.name!r}")
-    return table
+    # load_table checks readability, format version, checksums, robot name and model hash.
+    return load_table(path, robot=robot)
 
 
 def served_robot_names(tables_dir: Path, robots: list[str] | None, specs_dir: Path | None) -> list[str]:
@@ -107,7 +103,7 @@ def load_registry(
     for name in names:
         robot = load_robot(name, specs_dir)
         path = tables_dir / f"{name}{TABLE_SUFFIX}"
-        table: Any | None = None
+        table: ReachabilityTable | None = None
         sha: str | None = None
         if path.exists() or require_tables:
             table = load_robot_table(robot, path)

@@ -1,41 +1,71 @@
 """Contains all the data models used in inputs/outputs"""
 
+from .box_object import BoxObject
+from .cylinder_object import CylinderObject
+from .grasp import Grasp
+from .grasps_request import GraspsRequest
+from .grasps_request_sampler import GraspsRequestSampler
+from .grasps_response import GraspsResponse
+from .grasps_response_sampler import GraspsResponseSampler
 from .gripper_info import GripperInfo
+from .gripper_params import GripperParams
 from .health import Health
 from .health_checks import HealthChecks
 from .health_status import HealthStatus
 from .ik_options_wire import IKOptionsWire
 from .ik_request import IKRequest
 from .ik_response import IKResponse
+from .interval import Interval
 from .joint_info import JointInfo
 from .pose import Pose
 from .problem import Problem
 from .quaternion import Quaternion
+from .reachability_request import ReachabilityRequest
+from .reachability_response import ReachabilityResponse
 from .robot_info import RobotInfo
 from .robot_list import RobotList
 from .robot_summary import RobotSummary
 from .table_info import TableInfo
 from .table_info_metadata import TableInfoMetadata
+from .template_options_wire import TemplateOptionsWire
+from .template_options_wire_box_faces_type_0_item import TemplateOptionsWireBoxFacesType0Item
+from .tsr import TSR
+from .tsr_bounds import TSRBounds
 from .validation_issue import ValidationIssue
 from .vector_3 import Vector3
 
 __all__ = (
+    "TSR",
+    "BoxObject",
+    "CylinderObject",
+    "Grasp",
+    "GraspsRequest",
+    "GraspsRequestSampler",
+    "GraspsResponse",
+    "GraspsResponseSampler",
     "GripperInfo",
+    "GripperParams",
     "Health",
     "HealthChecks",
     "HealthStatus",
     "IKOptionsWire",
     "IKRequest",
     "IKResponse",
+    "Interval",
     "JointInfo",
     "Pose",
     "Problem",
     "Quaternion",
+    "ReachabilityRequest",
+    "ReachabilityResponse",
     "RobotInfo",
     "RobotList",
     "RobotSummary",
+    "TSRBounds",
     "TableInfo",
     "TableInfoMetadata",
+    "TemplateOptionsWire",
+    "TemplateOptionsWireBoxFacesType0Item",
     "ValidationIssue",
     "Vector3",
 )

@@ -5,8 +5,6 @@ from typing import TYPE_CHECKING, Any, TypeVar
 
 from attrs import define as _attrs_define
 
-from ..types import UNSET, Unset
-
 if TYPE_CHECKING:
     from ..models.quaternion import Quaternion
     from ..models.vector_3 import Vector3
@@ -20,30 +18,27 @@ class Pose:
     """``geometry_msgs/Pose``: position in [m] and orientation (x, y, z, w) of a frame.
 
     Attributes:
-        position (Vector3): A point or vector, in [m] unless a field says otherwise (``geometry_msgs/Point``).
-        orientation (Quaternion | Unset): A rotation as a quaternion (x, y, z, w), scalar last. Normalised by the
-            server; not zero.
+        position (Vector3): A point or vector (``geometry_msgs/Point``), in [m] unless a field says otherwise.
+        orientation (Quaternion): A rotation as a quaternion (x, y, z, w), scalar last. Normalised by the server; not
+            zero.
     """
 
     position: Vector3
-    orientation: Quaternion | Unset = UNSET
+    orientation: Quaternion
 
     def to_dict(self) -> dict[str, Any]:
         position = self.position.to_dict()
 
-        orientation: dict[str, Any] | Unset = UNSET
-        if not isinstance(self.orientation, Unset):
-            orientation = self.orientation.to_dict()
+        orientation = self.orientation.to_dict()
 
         field_dict: dict[str, Any] = {}
 
         field_dict.update(
             {
                 "position": position,
+                "orientation": orientation,
             }
         )
-        if orientation is not UNSET:
-            field_dict["orientation"] = orientation
 
         return field_dict
 
@@ -55,12 +50,7 @@ class Pose:
         d = dict(src_dict)
         position = Vector3.from_dict(d.pop("position"))
 
-        _orientation = d.pop("orientation", UNSET)
-        orientation: Quaternion | Unset
-        if isinstance(_orientation, Unset):
-            orientation = UNSET
-        else:
-            orientation = Quaternion.from_dict(_orientation)
+        orientation = Quaternion.from_dict(d.pop("orientation"))
 
         pose = cls(
             position=position,

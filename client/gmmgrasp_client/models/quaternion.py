@@ -5,8 +5,6 @@ from typing import Any, TypeVar
 
 from attrs import define as _attrs_define
 
-from ..types import UNSET, Unset
-
 T = TypeVar("T", bound="Quaternion")
 
 
@@ -15,16 +13,16 @@ class Quaternion:
     """A rotation as a quaternion (x, y, z, w), scalar last. Normalised by the server; not zero.
 
     Attributes:
-        x (float | Unset):  Default: 0.0.
-        y (float | Unset):  Default: 0.0.
-        z (float | Unset):  Default: 0.0.
-        w (float | Unset):  Default: 1.0.
+        x (float):
+        y (float):
+        z (float):
+        w (float):
     """
 
-    x: float | Unset = 0.0
-    y: float | Unset = 0.0
-    z: float | Unset = 0.0
-    w: float | Unset = 1.0
+    x: float
+    y: float
+    z: float
+    w: float
 
     def to_dict(self) -> dict[str, Any]:
         x = self.x
@@ -37,28 +35,27 @@ class Quaternion:
 
         field_dict: dict[str, Any] = {}
 
-        field_dict.update({})
-        if x is not UNSET:
-            field_dict["x"] = x
-        if y is not UNSET:
-            field_dict["y"] = y
-        if z is not UNSET:
-            field_dict["z"] = z
-        if w is not UNSET:
-            field_dict["w"] = w
+        field_dict.update(
+            {
+                "x": x,
+                "y": y,
+                "z": z,
+                "w": w,
+            }
+        )
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
-        x = d.pop("x", UNSET)
+        x = d.pop("x")
 
-        y = d.pop("y", UNSET)
+        y = d.pop("y")
 
-        z = d.pop("z", UNSET)
+        z = d.pop("z")
 
-        w = d.pop("w", UNSET)
+        w = d.pop("w")
 
         quaternion = cls(
             x=x,

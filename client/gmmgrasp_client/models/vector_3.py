@@ -10,7 +10,7 @@ T = TypeVar("T", bound="Vector3")
 
 @_attrs_define
 class Vector3:
-    """A point or vector, in [m] unless a field says otherwise (``geometry_msgs/Point``).
+    """A point or vector (``geometry_msgs/Point``), in [m] unless a field says otherwise.
 
     Attributes:
         x (float):

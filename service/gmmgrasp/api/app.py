@@ -15,7 +15,7 @@ from gmmgrasp.api import metrics
 from gmmgrasp.api.deps import BusStatus, ServiceState
 from gmmgrasp.api.errors import install_error_handlers
 from gmmgrasp.api.middleware import BodyLimitMiddleware, MetricsMiddleware
-from gmmgrasp.api.routers import health, ik, robots
+from gmmgrasp.api.routers import grasps, health, ik, reachability, robots
 from gmmgrasp.pools import WorkPools
 from gmmgrasp.registry import Registry
 from gmmgrasp.schemas import Problem
@@ -91,7 +91,7 @@ def create_app(
     app.state.service = state
     install_error_handlers(app)
     app.include_router(health.router)
-    v1 = [robots.router, ik.router]
+    v1 = [robots.router, reachability.router, grasps.router, ik.router]
     for router in v1:
         app.include_router(router, prefix=API_PREFIX)
     app.add_middleware(BodyLimitMiddleware, max_bytes=settings.limits.max_body_bytes)

@@ -28,7 +28,7 @@ from gmmgrasp.bus.config import config_from_settings
 from gmmgrasp.errors import GmmGraspError, InvalidInputError, LimitExceededError
 from gmmgrasp.pools import BoundedPool, WorkPools
 from gmmgrasp.registry import LoadedRobot, Registry
-from gmmgrasp.schemas import IKRequest, Problem, TableStatus
+from gmmgrasp.schemas import GraspsRequest, IKRequest, Problem, ReachabilityRequest, TableStatus
 from gmmgrasp.settings import Limits, Settings
 
 log = logging.getLogger("gmmgrasp.bus")
@@ -54,6 +54,8 @@ def default_operations() -> dict[str, BusOperation]:
     """The per-robot operations served on ``gmmgrasp/v1/<robot>/<op>`` (those implemented so far)."""
     return {
         "info": BusOperation(None, _info, "inline"),
+        "reachability": BusOperation(ReachabilityRequest, operations.reachability, "inline"),
+        "grasps": BusOperation(GraspsRequest, operations.grasps, "compute"),
         "ik": BusOperation(IKRequest, operations.ik, "compute"),
     }
 

@@ -12,6 +12,7 @@ from scipy.spatial.transform import Rotation
 from gmmgrasp.robots import load_robot
 
 PROBLEM = "application/problem+json"
+IDENTITY = {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}
 
 
 def _pinocchio_base_tcp(robot_name: str, q: list[float]) -> np.ndarray:
@@ -93,12 +94,13 @@ def test_ik_quaternion_is_normalised_by_the_server(client: TestClient) -> None:
 
 
 def test_bad_input_is_422_problem_with_a_pointer(client: TestClient) -> None:
-    good = {"position": {"x": 0.4, "y": 0.0, "z": 0.4}}
+    good = {"position": {"x": 0.4, "y": 0.0, "z": 0.4}, "orientation": IDENTITY}
     cases = [
         ({"pose": {**good, "orientation": {"x": 0, "y": 0, "z": 0, "w": 0}}}, "/pose/orientation"),
         ({"pose": good, "seed": [0.0, 1.0]}, "/seed"),
         ({"pose": good, "extra": 1}, "/extra"),
-        ({"pose": {"position": {"x": 0.4, "y": 0.0}}}, "/pose/position/z"),
+        ({"pose": {"position": {"x": 0.4, "y": 0.0}, "orientation": IDENTITY}}, "/pose/position/z"),
+        ({"pose": {"position": {"x": 0.4, "y": 0.0, "z": 0.4}}}, "/pose/orientation"),
         ({"pose": good, "options": {"position_tolerance": -1}}, "/options/position_tolerance"),
     ]
     for body, pointer in cases:
@@ -108,7 +110,8 @@ def test_bad_input_is_422_problem_with_a_pointer(client: TestClient) -> None:
         problem = r.json()
         assert problem["type"] == "urn:gmmgrasp:problem:invalid-input"
         assert problem["field"] == pointer, problem
-    raw = b'{"pose": {"position": {"x": NaN, "y": 0, "z": Infinity}}}'
+    raw = b'{"pose": {"position": {"x": NaN, "y": 0, "z": Infinity}, "orientation": {"x": 0, "y": 0, "z": 0, '
+    raw += b'"w": 1}}}'
     r = client.post("/v1/robots/panda/ik", content=raw, headers={"content-type": "application/json"})
     assert r.status_code == 422 and r.json()["errors"][0]["pointer"] == "/pose/position/x"
     r = client.post("/v1/robots/panda/ik", content=b"{not json", headers={"content-type": "application/json"})
@@ -116,7 +119,9 @@ def test_bad_input_is_422_problem_with_a_pointer(client: TestClient) -> None:
 
 
 def test_body_over_the_bound_is_413_naming_it(small_limits_client: TestClient) -> None:
-    big = json.dumps({"pose": {"position": {"x": 0.4, "y": 0.0, "z": 0.4}}, "pad": "x" * 4096})
+    big = json.dumps(
+        {"pose": {"position": {"x": 0.4, "y": 0.0, "z": 0.4}, "orientation": IDENTITY}, "pad": "x" * 4096}
+    )
     r = small_limits_client.post(
         "/v1/robots/panda/ik", content=big, headers={"content-type": "application/json"}
     )
@@ -137,7 +142,10 @@ def test_health_and_metrics(client: TestClient) -> None:
     assert client.get("/livez").json() == {"status": "ok", "checks": {}}
     ready = client.get("/readyz")
     assert ready.status_code == 200 and ready.json()["checks"]["robots_loaded"] is True
-    client.post("/v1/robots/panda/ik", json={"pose": {"position": {"x": 0.4, "y": 0.0, "z": 0.4}}})
+    client.post(
+        "/v1/robots/panda/ik",
+        json={"pose": {"position": {"x": 0.4, "y": 0.0, "z": 0.4}, "orientation": IDENTITY}},
+    )
     text = client.get("/metrics").text
     assert 'gmmgrasp_http_requests_total{method="POST",route="solve_ik",status="200"}' in text
     assert 'gmmgrasp_ik_calls_total{outcome="success",robot="panda"}' in text

@@ -64,7 +64,14 @@ def test_bad_payloads_reply_err_with_the_problem_json(peer: zenoh.Session) -> No
     for payload, pointer in [
         (b"{not json", "/"),
         (
-            json.dumps({"pose": {"position": {"x": 0, "y": 0, "z": 0}, "orientation": {"w": 0}}}),
+            json.dumps(
+                {
+                    "pose": {
+                        "position": {"x": 0, "y": 0, "z": 0},
+                        "orientation": {"x": 0, "y": 0, "z": 0, "w": 0},
+                    }
+                }
+            ),
             "/pose/orientation",
         ),
         (None, "/"),

@@ -1,0 +1,190 @@
+"""Live processes for the integration tests: a Zenoh router, ``gmmgrasp serve`` instances, a table.
+
+Everything binds to 127.0.0.1 on free ports, every wait has a deadline, and ``Proc.stop`` kills
+what it started (SIGTERM, then SIGKILL). ``GMMGRASP_URL`` / ``GMMGRASP_ZENOH_CONNECT`` point the
+same tests at an external deployment instead (the containers use that).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.request
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import zenoh
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
+START_TIMEOUT = 90.0  # [s] a cold start compiles numba kernels (cached afterwards)
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+@dataclass
+class Proc:
+    """A child process with its log file; ``stop()`` is idempotent."""
+
+    name: str
+    popen: subprocess.Popen[bytes]
+    log_path: Path
+
+    def log(self) -> str:
+        return self.log_path.read_text(errors="replace") if self.log_path.exists() else ""
+
+    def alive(self) -> bool:
+        return self.popen.poll() is None
+
+    def stop(self, timeout: float = 10.0) -> None:
+        if self.popen.poll() is not None:
+            return
+        self.popen.send_signal(signal.SIGTERM)
+        try:
+            self.popen.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            self.popen.kill()
+            self.popen.wait(timeout=timeout)
+
+
+def _spawn(name: str, cmd: Sequence[str], log_dir: Path, env: dict[str, str] | None = None) -> Proc:
+    log_path = log_dir / f"{name}.log"
+    log = log_path.open("wb")
+    full_env = {**os.environ, **(env or {})}
+    full_env.setdefault("PYTHONUNBUFFERED", "1")
+    popen = subprocess.Popen(
+        list(cmd), stdin=subprocess.PIPE, stdout=log, stderr=subprocess.STDOUT, env=full_env, cwd=ROOT
+    )
+    log.close()
+    return Proc(name=name, popen=popen, log_path=log_path)
+
+
+def start_router(endpoint: str, log_dir: Path) -> Proc:
+    """A Zenoh router (zenoh-python, router mode) in its own process, listening on ``endpoint``."""
+    proc = _spawn("zenoh-router", [sys.executable, str(HERE / "zenoh_router.py"), endpoint], log_dir)
+    deadline = time.monotonic() + 30.0
+    while time.monotonic() < deadline:
+        if "ready" in proc.log():
+            return proc
+        if not proc.alive():
+            raise RuntimeError(f"zenoh router exited:\n{proc.log()}")
+        time.sleep(0.05)
+    proc.stop()
+    raise RuntimeError(f"zenoh router not ready after 30 s:\n{proc.log()}")
+
+
+def serve_command(
+    port: int, tables_dir: Path, zenoh_mode: str, listen: Sequence[str] = (), connect: Sequence[str] = ()
+) -> list[str]:
+    cmd = [
+        sys.executable, "-m", "gmmgrasp.cli", "serve", "--host", "127.0.0.1", "--port", str(port),
+        "--tables-dir", str(tables_dir), "--zenoh-mode", zenoh_mode,
+    ]  # fmt: skip
+    for e in listen:
+        cmd += ["--zenoh-listen", e]
+    for e in connect:
+        cmd += ["--zenoh-connect", e]
+    return cmd
+
+
+@dataclass
+class Service:
+    """A running ``gmmgrasp serve``: its HTTP base URL and Zenoh endpoints."""
+
+    proc: Proc
+    url: str
+    zenoh_listen: list[str] = field(default_factory=list)
+
+
+def start_service(
+    name: str,
+    tables_dir: Path,
+    log_dir: Path,
+    *,
+    zenoh_mode: str,
+    listen: Sequence[str] = (),
+    connect: Sequence[str] = (),
+    env: dict[str, str] | None = None,
+) -> Service:
+    """Start ``gmmgrasp serve`` and wait until ``/readyz`` says ready (tables loaded, bus up)."""
+    port = free_port()
+    cmd = serve_command(port, tables_dir, zenoh_mode, listen, connect)
+    proc = _spawn(name, cmd, log_dir, {"GMMGRASP_LOG_LEVEL": "warning", **(env or {})})
+    url = f"http://127.0.0.1:{port}"
+    try:
+        wait_ready(url, proc)
+    except BaseException:
+        proc.stop()
+        raise
+    return Service(proc=proc, url=url, zenoh_listen=list(listen))
+
+
+def wait_ready(url: str, proc: Proc | None = None, timeout: float = START_TIMEOUT) -> None:
+    deadline = time.monotonic() + timeout
+    last = ""
+    while time.monotonic() < deadline:
+        if proc is not None and not proc.alive():
+            raise RuntimeError(f"{proc.name} exited with {proc.popen.returncode}:\n{proc.log()}")
+        try:
+            with urllib.request.urlopen(f"{url}/readyz", timeout=2.0) as r:
+                if r.status == 200:
+                    return
+        except urllib.error.HTTPError as exc:
+            last = exc.read().decode(errors="replace")
+        except OSError as exc:
+            last = str(exc)
+        time.sleep(0.1)
+    raise RuntimeError(f"{url} not ready after {timeout} s ({last})\n{proc.log() if proc else ''}")
+
+
+def zenoh_session(mode: str, connect: Sequence[str]) -> zenoh.Session:
+    """A test-side session: ``client`` of a router or ``peer`` dialling the service; no multicast."""
+    conf = zenoh.Config()
+    conf.insert_json5("mode", json.dumps(mode))
+    conf.insert_json5("connect/endpoints", json.dumps(list(connect)))
+    conf.insert_json5("scouting/multicast/enabled", "false")
+    if mode == "peer":
+        conf.insert_json5("listen/endpoints", json.dumps([f"tcp/127.0.0.1:{free_port()}"]))
+    return zenoh.open(conf)
+
+
+def wait_for_queryable(session: zenoh.Session, key: str, timeout: float = 30.0) -> None:
+    """Block until ``key`` answers a query (routes propagate asynchronously after connecting)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if any(r.ok is not None for r in session.get(key, timeout=1.0)):
+            return
+        time.sleep(0.05)
+    raise RuntimeError(f"no queryable answered {key} within {timeout} s")
+
+
+def build_small_table(out_dir: Path, robot: str = "panda") -> Path:
+    """A real table built by the real job: 0.1 m voxels over a box in front of the robot (~3 s)."""
+    from gmmgrasp.jobs.build import build_table
+    from gmmgrasp.jobs.options import BuildOptions, RunOptions
+    from gmmgrasp.reachability.gmm import GMMOptions
+
+    out = out_dir / f"{robot}.npz"
+    options = BuildOptions(
+        robot=robot,
+        resolution=0.1,
+        samples=60,
+        region=(0.3, 0.6, -0.2, 0.2, 0.1, 0.5),
+        gmm=GMMOptions(selection="bic", max_components=2, domain_mc_samples=500),
+        accuracy_poses=100,
+        fk_prepass_samples=0,
+        seed=3,
+    )
+    build_table(options, out, RunOptions(workers=1, progress=False))
+    return out

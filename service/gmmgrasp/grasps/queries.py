@@ -12,6 +12,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 from gmmgrasp.errors import InvalidInputError, LimitExceededError, TableError
+from gmmgrasp.grasps._kernels import check_poses_kernel
 from gmmgrasp.grasps.samplers import (
     SAMPLERS,
     GraspSamples,
@@ -23,7 +24,7 @@ from gmmgrasp.grasps.samplers import (
 )
 from gmmgrasp.grasps.templates import Box, Cylinder, ObjectTemplate, TemplateOptions, template_tsr_set
 from gmmgrasp.grasps.tsr import TSR, TSRSet
-from gmmgrasp.kinematics.se3 import ORTHONORMAL_TOLERANCE, FloatArray, as_float_array
+from gmmgrasp.kinematics.se3 import ORTHONORMAL_TOLERANCE, FloatArray
 from gmmgrasp.robots.model import Robot
 from gmmgrasp.tables.table import ReachabilityQuery, ReachabilityTable
 
@@ -40,26 +41,29 @@ class GraspLimits(BaseModel):
 
 def _check_poses(T: object, name: str) -> FloatArray:
     """``(N, 4, 4)`` finite poses with proper rotation blocks and a (0, 0, 0, 1) last row."""
-    mat = as_float_array(T, (4, 4), name)
-    R = mat[:, :3, :3]
-    # one fused check (Gram matrix and determinant) instead of se3.validate_transforms: this sits on
-    # the reachability hot path where a single pose should cost tens of microseconds
-    gram = np.matmul(np.swapaxes(R, 1, 2), R)
-    gram[:, [0, 1, 2], [0, 1, 2]] -= 1.0
-    err = np.abs(gram).reshape(-1, 9).max(axis=1)
-    det = np.linalg.det(R)
-    bad = (err > ORTHONORMAL_TOLERANCE) | (det < 0.0)
-    if bad.any():
-        i = int(np.flatnonzero(bad)[0])
+    try:
+        mat = np.asarray(T, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise InvalidInputError(f"{name}: not a numeric array ({exc})", field=name) from exc
+    if mat.shape == (4, 4):
+        mat = mat[None]
+    if mat.ndim != 3 or mat.shape[1:] != (4, 4):
+        raise InvalidInputError(f"{name}: expected shape (N, 4, 4), got {mat.shape}", field=name)
+    mat = np.ascontiguousarray(mat)
+    # one compiled pass (finite, orthonormal, det > 0, last row) instead of se3.validate_transforms'
+    # dozen numpy calls: a single-pose reachability query should cost microseconds, not tens of them
+    i, code, err, det = check_poses_kernel(mat, ORTHONORMAL_TOLERANCE)
+    if code == 1:
+        raise InvalidInputError(f"{name}: pose {i} contains NaN or infinite values", field=name)
+    if code == 2:
         raise InvalidInputError(
             f"{name}: pose {i} has a rotation block that is not a rotation "
-            f"(|R^T R - I| = {err[i]:.2e}, det = {det[i]:.4f})",
+            f"(|R^T R - I| = {err:.2e}, det = {det:.4f})",
             field=name,
         )
-    last = mat[:, 3, :]
-    if np.any(np.abs(last - np.array([0.0, 0.0, 0.0, 1.0])) > 1e-9):
+    if code == 3:
         raise InvalidInputError(
-            f"{name}: last row of a homogeneous transform must be (0, 0, 0, 1)", field=name
+            f"{name}: pose {i}: last row of a homogeneous transform must be (0, 0, 0, 1)", field=name
         )
     return mat
 

@@ -63,7 +63,7 @@ class SamplerOptions(BaseModel):
     candidates_per_grasp: int = Field(
         default=20, ge=1, le=1000, description="gmm: uniform TSR candidates drawn per requested grasp"
     )
-    min_candidates: int = Field(default=500, ge=1, description="gmm: least candidates drawn")
+    min_candidates: int = Field(default=100, ge=1, description="gmm: least candidates drawn")
     max_candidates: int = Field(
         default=20000, ge=1, description="gmm: most candidates drawn (bounds time and memory)"
     )

@@ -19,6 +19,7 @@ with axes along its edges (``size = (x, y, z)`` full edge lengths).
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Literal
@@ -84,7 +85,10 @@ def _transform(R: FloatArray, p: FloatArray | list[float]) -> FloatArray:
 
 
 def _positive(value: float, name: str) -> float:
-    v = float(value)
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise InvalidInputError(f"{name} must be a number in [m], got {value!r}", field=name) from None
     if not (math.isfinite(v) and v > 0.0):
         raise InvalidInputError(f"{name} must be a finite number > 0 [m], got {value!r}", field=name)
     return v
@@ -98,8 +102,9 @@ class Cylinder:
     height: float
 
     def __post_init__(self) -> None:
-        _positive(self.radius, "radius")
-        _positive(self.height, "height")
+        # plain floats: the value is hashed (template TSR sets are cached) and printed in messages
+        object.__setattr__(self, "radius", _positive(self.radius, "radius"))
+        object.__setattr__(self, "height", _positive(self.height, "height"))
 
     def tsr_set(self, gripper: GripperSpec | None = None, options: TemplateOptions | None = None) -> TSRSet:
         """The grasp TSRs (``cylinder_tsrs``); raises when none fits the gripper."""
@@ -116,7 +121,7 @@ class Box:
 
     def __post_init__(self) -> None:
         for name in ("size_x", "size_y", "size_z"):
-            _positive(getattr(self, name), name)
+            object.__setattr__(self, name, _positive(getattr(self, name), name))
 
     @property
     def size(self) -> FloatArray:
@@ -242,17 +247,25 @@ def box_tsrs(
 def template_tsr_set(
     template: ObjectTemplate, gripper: GripperSpec | None = None, options: TemplateOptions | None = None
 ) -> TSRSet:
-    """The TSR set of a template; raises ``InvalidInputError`` when no grasp fits the gripper."""
+    """The TSR set of a template; raises ``InvalidInputError`` when no grasp fits the gripper.
+
+    Cached: templates, gripper specs and options are immutable values, and a service asked for grasps
+    of the same object over and over should not rebuild (and revalidate) its TSRs each time.
+    """
+    return _cached_tsr_set(template, gripper or GripperSpec(), options or TemplateOptions())
+
+
+@functools.lru_cache(maxsize=256)
+def _cached_tsr_set(template: ObjectTemplate, gripper: GripperSpec, options: TemplateOptions) -> TSRSet:
     tsrs = (
         cylinder_tsrs(template, gripper, options)
         if isinstance(template, Cylinder)
         else box_tsrs(template, gripper, options)
     )
     if not tsrs:
-        g = gripper or GripperSpec()
         raise InvalidInputError(
-            f"{template} has no grasp for this gripper (max opening {g.max_opening:g} m, "
-            f"finger depth {g.finger_depth:g} m)",
+            f"{template} has no grasp for this gripper (max opening {gripper.max_opening:g} m, "
+            f"finger depth {gripper.finger_depth:g} m)",
             field="object",
         )
-    return TSRSet.from_tsrs(tsrs, volume_options=(options or TemplateOptions()).volume)
+    return TSRSet.from_tsrs(tsrs, volume_options=options.volume)

@@ -36,6 +36,7 @@ import numpy.typing as npt
 from pydantic import BaseModel, ConfigDict, Field
 
 from gmmgrasp.errors import InvalidInputError
+from gmmgrasp.grasps._kernels import compose_kernel
 from gmmgrasp.kinematics.se3 import FloatArray, as_float_array, invert_transforms, validate_transforms
 
 IntArray = npt.NDArray[np.int64]
@@ -320,6 +321,15 @@ class TSRSet:
     Tw_e: FloatArray = field(repr=False)
     lower: FloatArray = field(repr=False)
     upper: FloatArray = field(repr=False)
+    _cdf: FloatArray = field(repr=False, init=False)
+    _Tw_e_c: FloatArray = field(repr=False, init=False)
+
+    def __post_init__(self) -> None:
+        cdf = np.cumsum(self.weights)
+        cdf.setflags(write=False)
+        object.__setattr__(self, "_cdf", cdf)
+        # the kernel wants a writeable-layout C array; keep one private copy
+        object.__setattr__(self, "_Tw_e_c", np.ascontiguousarray(self.Tw_e, dtype=np.float64).copy())
 
     @classmethod
     def from_tsrs(
@@ -362,24 +372,32 @@ class TSRSet:
 
     def sample_displacements(self, n: int, rng: np.random.Generator) -> tuple[IntArray, FloatArray]:
         """``n`` draws: TSR index ``(n,)`` (in proportion to weight), displacement ``(n, 6)`` in its box."""
-        k = len(self.tsrs)
-        idx = np.zeros(n, dtype=np.int64) if k == 1 else rng.choice(k, size=n, p=self.weights)
+        if len(self.tsrs) == 1:
+            idx = np.zeros(n, dtype=np.int64)
+        else:
+            # inverse-CDF on the cumulative weights: same law as Generator.choice(p=...), cheaper per call
+            idx = np.minimum(np.searchsorted(self._cdf, rng.random(n), side="right"), len(self.tsrs) - 1)
         lo = self.lower[idx]
         d = lo + rng.random((n, 6)) * (self.upper[idx] - lo)
-        return idx, d
+        return idx.astype(np.int64, copy=False), d
 
     def displacements_to_transforms(
         self, idx: IntArray, d: FloatArray, T_base_ref: FloatArray | None = None
     ) -> FloatArray:
         """Poses ``(N, 4, 4)`` ``T_base_ref @ T0_w[idx] @ Tw(d) @ Tw_e[idx]`` (default: no ``T_base_ref``)."""
-        T_base_w = self.T0_w if T_base_ref is None else np.asarray(T_base_ref @ self.T0_w, dtype=np.float64)
-        Rbw = T_base_w[idx, :3, :3]
-        Rwe = self.Tw_e[idx, :3, :3]
-        Rd = rpy_to_matrices(d[:, 3:])
-        R = Rbw @ Rd @ Rwe
-        p_w = d[:, :3] + np.einsum("nij,nj->ni", Rd, self.Tw_e[idx, :3, 3])
-        p = np.einsum("nij,nj->ni", Rbw, p_w) + T_base_w[idx, :3, 3]
-        return _stack_transforms(R, p)
+        # a fresh writeable array either way, so the kernel compiles for one array type only
+        T_base_w = (
+            self.T0_w.copy() if T_base_ref is None else np.asarray(T_base_ref @ self.T0_w, dtype=np.float64)
+        )
+        out = np.empty((idx.shape[0], 4, 4))
+        compose_kernel(
+            np.ascontiguousarray(T_base_w, dtype=np.float64),
+            self._Tw_e_c,
+            np.ascontiguousarray(idx, dtype=np.int64),
+            np.ascontiguousarray(d, dtype=np.float64),
+            out,
+        )
+        return out
 
     def sample(
         self, n: int, rng: np.random.Generator, T_base_ref: FloatArray | None = None

@@ -167,3 +167,13 @@ def test_set_sampling_applies_the_object_pose_and_each_sample_is_in_its_tsr() ->
         assert tsr.contains(T_obj[idx == k]).all()
     assert s.contains(T_obj).all()
     assert np.all(s.distance(T_obj) < 1e-6)
+
+
+def test_compiled_set_composition_matches_the_numpy_one_per_tsr() -> None:
+    rng = np.random.default_rng(7)
+    tsrs = [_random_tsr(rng) for _ in range(3)]
+    s = TSRSet.from_tsrs(tsrs)
+    idx, d = s.sample_displacements(500, rng)
+    T = s.displacements_to_transforms(idx, d)
+    for k, tsr in enumerate(tsrs):
+        np.testing.assert_allclose(T[idx == k], tsr.displacements_to_transforms(d[idx == k]), atol=1e-12)

@@ -116,20 +116,25 @@ def bench_ours(
     n = len(T_reach)
     # single solves, one API call each (validation and result building included)
     times = np.empty(n)
+    cpu_times = np.empty(n)  # this thread's CPU time: what the solve costs without preemption
     Q1 = np.empty((n, robot.dof))
     ok1 = np.empty(n, dtype=bool)
     for i in range(n):
+        c0 = time.thread_time()
         t0 = time.perf_counter()
         r = kin.ik(T_reach[i], options=opts, rng=seed + i)
         times[i] = time.perf_counter() - t0
+        cpu_times[i] = time.thread_time() - c0
         Q1[i], ok1[i] = r.q, r.success
     single_ok = verified(robot, T_reach, Q1, ok1, opts)
     # batch: one call over all targets; best of a few repeats (other agents load this machine)
-    batch_s = np.inf
+    batch_s = batch_cpu_s = np.inf
     for _ in range(repeats):
+        c0 = time.thread_time()
         t0 = time.perf_counter()
         res = kin.ik_batch(T_reach, options=opts, rng=seed)
         batch_s = min(batch_s, time.perf_counter() - t0)
+        batch_cpu_s = min(batch_cpu_s, time.thread_time() - c0)
     batch_ok = verified(robot, T_reach, res.q, res.success, opts)
     # workspace poses: which fail, and what a failure costs
     ws = kin.ik_batch(T_ws, options=opts, rng=seed)
@@ -144,6 +149,7 @@ def bench_ours(
     fb = kin.ik_batch(failed, options=opts, rng=seed)
     fail_batch_s = time.perf_counter() - t0
     pct = percentiles_ms(times)
+    pct_cpu = percentiles_ms(cpu_times)
     return {
         "success_reachable": float(batch_ok.mean()),
         "single_p50_ms": pct["p50_ms"],
@@ -151,6 +157,9 @@ def bench_ours(
         "batch_solves_per_s": n / batch_s,
         "unreachable_ms_per_pose": float(fail_times.mean() * 1e3) if len(failed) else float("nan"),
         "single_success_reachable": float(single_ok.mean()),
+        "single_p50_cpu_ms": pct_cpu["p50_ms"],
+        "single_p99_cpu_ms": pct_cpu["p99_ms"],
+        "batch_solves_per_cpu_s": n / batch_cpu_s,
         "single_mean_ms": float(times.mean() * 1e3),
         "unreachable_batch_ms_per_pose": fail_batch_s / max(1, len(failed)) * 1e3,
         "unreachable_mean_iterations": float(fb.iterations.mean()) if len(failed) else float("nan"),
@@ -236,7 +245,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-compile-times", action="store_true", help="skip the cold/warm compile measurement")
     args = ap.parse_args(argv)
 
-    n_reach = args.targets or (300 if args.quick else 2000)
+    n_reach = args.targets or (500 if args.quick else 2000)
     n_ws = args.workspace or (300 if args.quick else 2000)
     # The baseline is slow on unreachable poses (every restart runs to its iteration cap): subsample.
     n_base_reach = min(n_reach, 200 if args.quick else 2000)
@@ -284,6 +293,8 @@ def main(argv: list[str] | None = None) -> int:
                     f"{r['batch_solves_per_s']:.0f}",
                     r["unreachable_ms_per_pose"],
                     f"{100 * r['workspace_success']:.1f}",
+                    r.get("single_p99_cpu_ms", "-"),
+                    f"{r['batch_solves_per_cpu_s']:.0f}" if "batch_solves_per_cpu_s" in r else "-",
                 ]
             )
         print(f"{name}: done", file=sys.stderr, flush=True)
@@ -298,12 +309,14 @@ def main(argv: list[str] | None = None) -> int:
             "batch /s",
             "unreach ms/pose",
             "workspace succ %",
+            "p99 cpu ms",
+            "batch /cpu-s",
         ],
         rows,
         title=(
             f"IK benchmark ({'quick' if args.quick else 'full'}: {n_reach} reachable + {n_ws} workspace "
             f"poses per robot; baseline on {n_base_reach} + {n_base_ws}); one core; "
-            f"load avg at start {info['loadavg_1_5_15']}"
+            f"load avg at start {info['loadavg_1_5_15']}; wall times unless marked cpu"
         ),
     )
     if "compile" in result:

@@ -45,9 +45,12 @@ _S11 = np.uint64(11)
 _INV_2_53 = 1.0 / 9007199254740992.0
 
 _jit = njit(cache=True, nogil=True, error_model="numpy")
+# Helpers are inlined at numba-IR level: passing a dozen arrays per call costs more than the
+# arithmetic in them (measured ~15 % per IK iteration), at ~5 s more cold compile time.
+_jit_inline = njit(cache=True, nogil=True, error_model="numpy", inline="always")
 
 
-@_jit
+@_jit_inline
 def _next_u64(state: np.ndarray) -> np.uint64:
     # splitmix64: tiny, good enough for restart seeds, and reproducible per pose.
     z = state[0] + _GOLDEN
@@ -57,7 +60,7 @@ def _next_u64(state: np.ndarray) -> np.uint64:
     return z ^ (z >> _S31)
 
 
-@_jit
+@_jit_inline
 def _uniform(state: np.ndarray) -> float:
     return float(_next_u64(state) >> _S11) * _INV_2_53
 
@@ -68,7 +71,7 @@ def _seed_stream(state: np.ndarray, base_seed: int, index: int) -> None:
     _next_u64(state)
 
 
-@_jit
+@_jit_inline
 def _frames(q, M, axis, jtype, parent, T_bw, R, p):  # type: ignore[no-untyped-def]
     """Fill ``R (dof+1, 3, 3)`` and ``p (dof+1, 3)`` with every joint frame in the base frame."""
     for r in range(3):
@@ -117,7 +120,7 @@ def _frames(q, M, axis, jtype, parent, T_bw, R, p):  # type: ignore[no-untyped-d
                 p[i, r] = pr + (a0 * x + a1 * y + a2 * z) * q[j]
 
 
-@_jit
+@_jit_inline
 def _tcp(R, p, ee, T_et, Rt, pt):  # type: ignore[no-untyped-def]
     """TCP rotation ``Rt (3, 3)`` and position ``pt (3,)`` in base from the frames."""
     i = ee + 1
@@ -130,7 +133,7 @@ def _tcp(R, p, ee, T_et, Rt, pt):  # type: ignore[no-untyped-def]
         pt[r] = b0 * T_et[0, 3] + b1 * T_et[1, 3] + b2 * T_et[2, 3] + p[i, r]
 
 
-@_jit
+@_jit_inline
 def _jacobian(R, p, pt, axis, jtype, on_path, J):  # type: ignore[no-untyped-def]
     """Geometric TCP Jacobian ``J (6, dof)``, rows ``[v; w]`` in base axes, origin at the TCP."""
     dof = axis.shape[0]
@@ -165,7 +168,7 @@ def _jacobian(R, p, pt, axis, jtype, on_path, J):  # type: ignore[no-untyped-def
             J[5, j] = 0.0
 
 
-@_jit
+@_jit_inline
 def _pose_error(T_target, Rc, pc, e):  # type: ignore[no-untyped-def]
     """Residual ``e (6,)`` = [p_t - p_c; log(R_t R_c^T)] in base axes; returns (|e_p| [m], angle [rad])."""
     e[0] = T_target[0, 3] - pc[0]
@@ -263,7 +266,7 @@ def jacobian_kernel(q, M, axis, jtype, parent, T_bw, ee, T_et, on_path, J):  # t
     _jacobian(R, p, pt, axis, jtype, on_path, J)
 
 
-@_jit
+@_jit_inline
 def _evaluate(q, T_target, M, axis, jtype, parent, T_bw, ee, T_et, R, p, Rt, pt, e, w2):  # type: ignore[no-untyped-def]
     """FK at ``q`` then the residual; returns (cost, |e_p| [m], angle [rad])."""
     _frames(q, M, axis, jtype, parent, T_bw, R, p)
@@ -273,7 +276,7 @@ def _evaluate(q, T_target, M, axis, jtype, parent, T_bw, ee, T_et, R, p, Rt, pt,
     return cost, perr, oerr
 
 
-@_jit
+@_jit_inline
 def _solve_step(J, e, w2, lam, free, A, g, dq):  # type: ignore[no-untyped-def]
     """``dq`` from (J^T W J + lam I) dq = J^T W e over the free joints (others: dq = 0), by Cholesky."""
     n = J.shape[1]

@@ -46,6 +46,15 @@ class CollisionOptions(BaseModel):
         default="mesh", description="URDF collision meshes, or conservative capsules fitted to them"
     )
     self_collision: bool = Field(default=True, description="check the allowed self-collision pairs")
+    padding: float = Field(
+        default=0.0,
+        ge=0.0,
+        le=0.5,
+        description="robot vs obstacle: closer than this counts as a collision, [m] (coal security margin)",
+    )
+    self_padding: float = Field(
+        default=0.0, ge=0.0, le=0.5, description="the same margin for self-collision pairs, [m]"
+    )
     limits: SceneLimits = SceneLimits()
 
 
@@ -133,6 +142,13 @@ class CollisionChecker:
         gm.setCollisionPairs(mask, True)  # upper triangle of a symmetric mask
         self._gm = gm
         self._gd = pin.GeometryData(gm)
+        if self.options.padding > 0.0 or self.options.self_padding > 0.0:
+            # pinocchio's broad phase inflates each object's AABB by its pairs' margins, so the margin
+            # holds through the broad phase too
+            for k, cp in enumerate(gm.collisionPairs):
+                robot_pair = cp.first < n_robot and cp.second < n_robot
+                margin = self.options.self_padding if robot_pair else self.options.padding
+                self._gd.collisionRequests[k].security_margin = margin
         self._data = robot.model.createData()
         self._manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(robot.model, gm, self._gd)
         self.n_pairs = len(gm.collisionPairs)
@@ -177,6 +193,8 @@ class CollisionChecker:
         """Every pair in contact at ``q`` (slow path, for diagnostics and tests)."""
         qq = self._configuration(q)
         gd = pin.GeometryData(self._gm)
+        for k, req in enumerate(self._gd.collisionRequests):
+            gd.collisionRequests[k].security_margin = req.security_margin
         data = self.robot.model.createData()
         pin.computeCollisions(self.robot.model, data, self._gm, gd, qq, False)
         out = []

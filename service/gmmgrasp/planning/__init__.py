@@ -1,0 +1,1 @@
+"""Planning: OMPL RRT-Connect in joint space and the full grasp-plan pipeline."""

@@ -1,0 +1,202 @@
+"""plan_grasp end to end on a real table: success re-validated independently; every failure a reason."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from gmmgrasp.collision import Box, Cylinder, Scene, Sphere
+from gmmgrasp.collision.scene import pose_matrix
+from gmmgrasp.errors import InvalidInputError, LimitExceededError
+from gmmgrasp.grasps import PAPER_CAN, TSR, TSRSet, template_tsr_set
+from gmmgrasp.planning.pipeline import PlanOptions, PlanResult, plan_grasp, target_from_template
+from gmmgrasp.planning.validation import tcp_pose_pinocchio, validate_plan
+from gmmgrasp.robots import Robot
+from gmmgrasp.tables import ReachabilityTable
+
+FOLDED = np.array([0.0, 0.0, 0.0, -3.0, 0.0, 0.5, 0.0])
+
+
+def _top_grasp_tsr(can_height: float) -> TSRSet:
+    """One fixed top-down grasp, TCP 2 cm below the can's top (a hand-built TSR, no template)."""
+    Tw_e = np.eye(4)
+    Tw_e[:3, :3] = np.diag([-1.0, 1.0, -1.0])  # approach (TCP z) straight down
+    return TSRSet.from_tsrs(
+        [TSR.from_arrays(pose_matrix([0, 0, can_height / 2 - 0.02]), Tw_e, np.zeros((6, 2)))]
+    )
+
+
+def _check_valid(robot: Robot, scene: Scene, T_obj: np.ndarray, tsr_set: TSRSet, res: PlanResult) -> None:
+    assert res.success and res.reason is None, res.message
+    assert res.trajectory is not None and res.grasp is not None and res.goal_q is not None
+    target = target_from_template(PAPER_CAN, T_obj)
+    report = validate_plan(robot, scene, robot.home, T_obj, tsr_set, res, target=target)
+    assert report.valid, report.problems
+    assert report.states_checked > 10
+
+
+def test_gmm_plan_on_a_table_is_valid(
+    panda: Robot, plan_table: ReachabilityTable, table_scene: Scene, can_pose: np.ndarray
+) -> None:
+    res = plan_grasp(panda, plan_table, table_scene, panda.home, can_pose, PAPER_CAN)
+    _check_valid(panda, table_scene, can_pose, template_tsr_set(PAPER_CAN, panda.spec.gripper), res)
+    s = res.statistics
+    assert s.candidates_sampled == 32 and 1 <= s.candidates_tried <= 32
+    assert s.ik_calls >= s.candidates_tried and s.time_to_first_ik is not None
+    assert 0.0 < s.time_to_first_ik <= s.total_time and s.collision_checks > 0
+    assert res.grasp is not None and res.grasp.probability > 0.0
+    # the trajectory ends at the grasp: pinocchio FK of the goal is the grasp pose (IK tolerance)
+    T = tcp_pose_pinocchio(panda, res.trajectory.positions[-1])  # type: ignore[union-attr]
+    assert np.linalg.norm(T[:3, 3] - res.grasp.T_base_tcp[:3, 3]) < 1.5e-3
+    # the final approach is a straight line along the TCP's z, pregrasp_offset long
+    assert res.approach_index is not None and res.waypoints is not None and res.pregrasp_q is not None
+    T_pre = tcp_pose_pinocchio(panda, res.pregrasp_q)
+    assert np.linalg.norm(T_pre[:3, 3] - T[:3, 3]) == pytest.approx(0.08, abs=3e-3)
+
+
+def test_deterministic_for_a_seed(
+    panda: Robot, plan_table: ReachabilityTable, table_scene: Scene, can_pose: np.ndarray
+) -> None:
+    a = plan_grasp(panda, plan_table, table_scene, panda.home, can_pose, PAPER_CAN, PlanOptions(seed=5))
+    b = plan_grasp(panda, plan_table, table_scene, panda.home, can_pose, PAPER_CAN, PlanOptions(seed=5))
+    assert a.success and b.success and a.grasp is not None and b.grasp is not None
+    assert a.grasp.index == b.grasp.index and np.array_equal(a.goal_q, b.goal_q)  # type: ignore[arg-type]
+
+
+def test_plan_around_obstacles_with_a_hand_built_tsr(
+    panda: Robot, table_top: Box, can_pose: np.ndarray
+) -> None:
+    """No table (uniform sampling), a fixed top grasp, boxes around the can; the path stays valid."""
+    tsr_set = _top_grasp_tsr(PAPER_CAN.height)
+    p = can_pose[:3, 3]
+    boxes = tuple(
+        Box([0.04, 0.04, 0.25], pose_matrix(p + np.array([0.15 * np.cos(a), 0.15 * np.sin(a), 0.07])))
+        for a in (0.5, 2.5, 4.5)
+    )
+    scene = Scene((table_top, *boxes, Box([0.3, 0.05, 0.4], pose_matrix([0.3, 0.4, 0.3]))))
+    res = plan_grasp(
+        panda, None, scene, panda.home, can_pose, tsr_set, PlanOptions(sampler="uniform", n_grasps=4),
+        target=target_from_template(PAPER_CAN, can_pose),
+    )  # fmt: skip
+    _check_valid(panda, scene, can_pose, tsr_set, res)
+
+
+def test_start_in_collision(
+    panda: Robot, plan_table: ReachabilityTable, table_scene: Scene, can_pose: np.ndarray
+) -> None:
+    res = plan_grasp(panda, plan_table, table_scene, FOLDED, can_pose, PAPER_CAN)
+    assert not res.success and res.reason == "start_in_collision" and "panda_hand" in res.message
+    assert res.trajectory is None and res.grasp is None
+    on_box = Scene((Sphere(0.1, pose_matrix(tcp_pose_pinocchio(panda, panda.home)[:3, 3])),))
+    assert (
+        plan_grasp(panda, plan_table, on_box, panda.home, can_pose, PAPER_CAN).reason == "start_in_collision"
+    )
+
+
+def test_start_outside_limits(
+    panda: Robot, plan_table: ReachabilityTable, table_scene: Scene, can_pose: np.ndarray
+) -> None:
+    q = panda.home.copy()
+    q[3] = 0.5
+    res = plan_grasp(panda, plan_table, table_scene, q, can_pose, PAPER_CAN)
+    assert res.reason == "invalid_start" and "panda_joint4" in res.message
+
+
+def test_unreachable_object(panda: Robot, plan_table: ReachabilityTable, table_scene: Scene) -> None:
+    far = pose_matrix([2.5, 0.0, 0.06])
+    res = plan_grasp(panda, plan_table, table_scene, panda.home, far, PAPER_CAN)
+    assert not res.success and res.reason == "no_reachable_grasp"
+    assert res.statistics.ik_calls == 0  # the table answered; no IK was wasted
+    res = plan_grasp(
+        panda, plan_table, table_scene, panda.home, far, PAPER_CAN, PlanOptions(sampler="uniform", n_grasps=8)
+    )
+    assert res.reason == "ik_failed" and res.statistics.ik_calls == 8
+
+
+def test_goal_in_collision(
+    panda: Robot, plan_table: ReachabilityTable, table_top: Box, can_pose: np.ndarray
+) -> None:
+    cage = Box([0.25, 0.25, 0.3], pose_matrix(can_pose[:3, 3] + [0.0, 0.0, 0.1]))  # the can is inside it
+    res = plan_grasp(panda, plan_table, Scene((table_top, cage)), panda.home, can_pose, PAPER_CAN)
+    assert not res.success and res.reason == "goal_in_collision"
+    assert res.statistics.goals_in_collision > 0 and res.statistics.planner_calls == 0
+
+
+def test_approach_in_collision(panda: Robot, table_top: Box, can_pose: np.ndarray) -> None:
+    """A ball on the approach line, above the grasp: the goal is free, the way down is not."""
+    tsr_set = _top_grasp_tsr(PAPER_CAN.height)
+    T_grasp_z = can_pose[2, 3] + PAPER_CAN.height / 2 - 0.02
+    ball = Sphere(0.02, pose_matrix([can_pose[0, 3], can_pose[1, 3], T_grasp_z + 0.35]))
+    target = target_from_template(PAPER_CAN, can_pose)
+    opts = PlanOptions(sampler="uniform", n_grasps=4, pregrasp_offset=0.3)
+    res = plan_grasp(
+        panda, None, Scene((table_top, ball)), panda.home, can_pose, tsr_set, opts, target=target
+    )
+    assert not res.success and res.reason == "approach_in_collision"
+    assert res.statistics.approach_failures == 4
+    ok = plan_grasp(panda, None, Scene((table_top,)), panda.home, can_pose, tsr_set, opts, target=target)
+    assert ok.success
+
+
+def test_planning_timeout_and_budget(panda: Robot, table_top: Box, can_pose: np.ndarray) -> None:
+    """A ball on the straight way from home to the pre-grasp: RRT-Connect needs more than 1 us."""
+    tsr_set = _top_grasp_tsr(PAPER_CAN.height)
+    target = target_from_template(PAPER_CAN, can_pose)
+    scene = Scene((table_top, Sphere(0.05, pose_matrix([0.42, 0.05, 0.25]))))
+    opts = PlanOptions(sampler="uniform", n_grasps=2, planning_time_per_goal=1e-6)
+    res = plan_grasp(panda, None, scene, panda.home, can_pose, tsr_set, opts, target=target)
+    assert not res.success and res.reason == "planning_timeout", res.message
+    assert res.statistics.planner_calls >= 1
+    ok = plan_grasp(
+        panda,
+        None,
+        scene,
+        panda.home,
+        can_pose,
+        tsr_set,
+        opts.model_copy(update={"planning_time_per_goal": 2.0}),
+        target=target,
+    )
+    assert ok.success and ok.statistics.path_status == "exact"
+    _check_valid(panda, scene, can_pose, tsr_set, ok)
+    res = plan_grasp(
+        panda,
+        None,
+        scene,
+        panda.home,
+        can_pose,
+        tsr_set,
+        opts.model_copy(update={"time_budget": 1e-6}),
+        target=target,
+    )
+    assert res.reason == "time_budget_exceeded"
+
+
+def test_without_pregrasp(
+    panda: Robot, plan_table: ReachabilityTable, table_scene: Scene, can_pose: np.ndarray
+) -> None:
+    res = plan_grasp(
+        panda, plan_table, table_scene, panda.home, can_pose, PAPER_CAN, PlanOptions(pregrasp_offset=0.0)
+    )
+    _check_valid(panda, table_scene, can_pose, template_tsr_set(PAPER_CAN, panda.spec.gripper), res)
+    assert res.approach_index == 0
+
+
+def test_bad_input_raises(
+    panda: Robot, plan_table: ReachabilityTable, table_scene: Scene, can_pose: np.ndarray
+) -> None:
+    with pytest.raises(InvalidInputError):
+        plan_grasp(panda, plan_table, table_scene, np.zeros(3), can_pose, PAPER_CAN)
+    with pytest.raises(InvalidInputError):
+        plan_grasp(panda, plan_table, table_scene, np.full(7, np.nan), can_pose, PAPER_CAN)
+    with pytest.raises(InvalidInputError):
+        plan_grasp(panda, plan_table, table_scene, panda.home, np.eye(3), PAPER_CAN)
+    with pytest.raises(InvalidInputError):
+        plan_grasp(panda, None, table_scene, panda.home, can_pose, PAPER_CAN)  # gmm needs a table
+    with pytest.raises(InvalidInputError):
+        Scene((Cylinder(-1.0, 0.1),))
+    from gmmgrasp.collision import CollisionOptions, SceneLimits
+
+    tight = PlanOptions(collision=CollisionOptions(padding=0.01, limits=SceneLimits(max_obstacles=0)))
+    with pytest.raises(LimitExceededError):
+        plan_grasp(panda, plan_table, table_scene, panda.home, can_pose, PAPER_CAN, tight)

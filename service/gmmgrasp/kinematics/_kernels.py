@@ -46,7 +46,8 @@ _INV_2_53 = 1.0 / 9007199254740992.0
 
 _jit = njit(cache=True, nogil=True, error_model="numpy")
 # Helpers are inlined at numba-IR level: passing a dozen arrays per call costs more than the
-# arithmetic in them (measured ~15 % per IK iteration), at ~5 s more cold compile time.
+# arithmetic in them (measured ~15 % per IK iteration), for a one-time cold compile of ~15 s of
+# CPU instead of ~10 s (then ~1 s to load from the on-disk cache).
 _jit_inline = njit(cache=True, nogil=True, error_model="numpy", inline="always")
 
 

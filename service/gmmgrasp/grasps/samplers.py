@@ -9,12 +9,15 @@ Python loop per grasp) and deterministic for a generator state. Each returns ``G
   paper's baseline. Returned in draw order.
 * ``gmm``: draw ``C = clip(candidates_per_grasp * n, min_candidates, max_candidates)`` uniform
   candidates, look up each candidate's *own* voxel (so grasps spread over several voxels are scored
-  where they are), and draw ``n`` of them without replacement with probability proportional to the
-  calibrated probability (Efraimidis-Spirakis keys ``log(u) / w``: one vectorised pass and a partial
-  sort). Zero-probability candidates come last, in random order, only when fewer than ``n`` have a
-  positive probability. The result is ordered by probability, highest first (reachable grasps first).
-  Since candidates are uniform in the TSRs and resampled by P(reachable | pose), the draws
-  approximate the product "TSR-uniform x reachability", i.e. uniform grasps conditioned on reachable.
+  where they are), and draw ``n`` of them without replacement with probability proportional to
+  ``P ** probability_exponent``, ``P`` the calibrated probability (Efraimidis-Spirakis keys
+  ``log(u) / w``: one vectorised pass and a partial sort). With exponent 1 the draws approximate the
+  product "TSR-uniform x reachability" (uniform grasps conditioned on reachable); the default 4
+  tempers it towards the most reachable grasps, because the table's P is a coarse per-voxel estimate
+  and proportional resampling keeps many P ~ 0.3-0.5 candidates that IK then rejects (measured in
+  bench/paper.py, which reports both). Zero-probability candidates come last, in random order, only
+  when fewer than ``n`` have a positive probability. The result is ordered by probability, highest
+  first (reachable grasps first).
 * ``paper``: the paper's variant, kept for the reproduction. One mixture, the voxel that holds the
   object's origin, in the table's own representation (Euler angles for a paper-style table). Draw
   orientations ``R_base_tcp`` from it, express each in every TSR's frame
@@ -66,6 +69,14 @@ class SamplerOptions(BaseModel):
     min_candidates: int = Field(default=100, ge=1, description="gmm: least candidates drawn")
     max_candidates: int = Field(
         default=20000, ge=1, description="gmm: most candidates drawn (bounds time and memory)"
+    )
+    probability_exponent: float = Field(
+        default=4.0,
+        ge=0.0,
+        le=64.0,
+        description="gmm: candidates are drawn with weight P**exponent; 1 samples the product "
+        "'TSR x reachability' exactly, larger values concentrate on the most reachable grasps (at 4 a "
+        "candidate with P = 0.5 weighs 1/16 of one with P = 1), 0 is uniform",
     )
     paper_angle_tolerance: float = Field(
         default=0.15,
@@ -175,7 +186,8 @@ def sample_gmm(
     idx, d = tsr_set.sample_displacements(c, rng)
     T = tsr_set.displacements_to_transforms(idx, d, T_base_object)
     q = table.query(T)
-    pick = weighted_sample_without_replacement(q.probability, n, rng)
+    weights = q.probability if o.probability_exponent == 1.0 else q.probability**o.probability_exponent
+    pick = weighted_sample_without_replacement(weights, n, rng)
     # highest probability first; the key order from the draw breaks ties (e.g. among zeros)
     pick = pick[np.argsort(-q.probability[pick], kind="stable")]
     picked = ReachabilityQuery(q.probability[pick], q.density[pick], q.in_workspace[pick], q.voxel[pick])

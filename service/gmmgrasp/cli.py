@@ -56,11 +56,13 @@ def build_table_command(
     ray_address: Annotated[str | None, typer.Option(help="Ray cluster address, or 'local'")] = None,
     region: Annotated[str | None, typer.Option(help="xmin,xmax,ymin,ymax,zmin,zmax [m], base frame")] = None,
     seed: Annotated[int, typer.Option(help="root seed")] = 0,
-    max_attempts: Annotated[int, typer.Option(help="IK attempts cap per voxel")] = 20000,
+    max_attempts: Annotated[int, typer.Option(help="IK attempts cap per voxel")] = 5000,
     chunk_size: Annotated[int, typer.Option(help="voxels per chunk / checkpoint")] = 16,
     selection: Annotated[str, typer.Option(help="component count by 'cv' or 'bic'")] = "cv",
     max_components: Annotated[int, typer.Option(help="largest m tried")] = 6,
     accuracy_poses: Annotated[int, typer.Option(help="fresh poses of the accuracy report")] = 5000,
+    ik_restarts: Annotated[int, typer.Option(help="random restarts of the build's IK")] = 4,
+    ik_iterations: Annotated[int, typer.Option(help="iteration budget per attempt of the build's IK")] = 250,
     checkpoint_dir: Annotated[Path | None, typer.Option(help="default: <out>.chunks/")] = None,
     fresh: Annotated[bool, typer.Option("--fresh", help="discard checkpoints instead of resuming")] = False,
     progress: Annotated[bool, typer.Option("--progress/--no-progress", help="progress bar")] = True,
@@ -73,6 +75,7 @@ def build_table_command(
         workers=workers, ray_address=ray_address, region=region, seed=seed, max_attempts=max_attempts,
         chunk_size=chunk_size, selection=selection, max_components=max_components,
         accuracy_poses=accuracy_poses, checkpoint_dir=checkpoint_dir, fresh=fresh, progress=progress,
+        ik_restarts=ik_restarts, ik_iterations=ik_iterations,
     )  # fmt: skip
     raise typer.Exit(code=code)
 

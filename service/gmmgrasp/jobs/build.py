@@ -46,12 +46,8 @@ CHUNK_KEYS = (
     "voxels",
     "attempts",
     "reachable",
-    "n_components",
-    "weights",
-    "means",
-    "chol",
-    "log_z",
     "ref_quat",
+    *(p + k for p in ("", "c_") for k in ("n_components", "weights", "means", "chol", "log_z")),
 )
 
 
@@ -405,13 +401,14 @@ def assemble(
         "voxels": np.zeros(0, np.int64),
         "attempts": np.zeros(0, np.int64),
         "reachable": np.zeros(0, np.int64),
-        "n_components": np.zeros(0, np.int8),
-        "weights": np.zeros((0, M_opt), np.float32),
-        "means": np.zeros((0, M_opt, D), np.float32),
-        "chol": np.zeros((0, M_opt, D, D), np.float32),
-        "log_z": np.zeros(0, np.float32),
         "ref_quat": np.zeros((0, 4), np.float32),
     }
+    for p in ("", "c_"):
+        empty[p + "n_components"] = np.zeros(0, np.int8)
+        empty[p + "weights"] = np.zeros((0, M_opt), np.float32)
+        empty[p + "means"] = np.zeros((0, M_opt, D), np.float32)
+        empty[p + "chol"] = np.zeros((0, M_opt, D, D), np.float32)
+        empty[p + "log_z"] = np.zeros(0, np.float32)
     cat: dict[str, Any] = {
         k: np.concatenate([empty[k]] + [np.asarray(c[k]) for c in chunks]) for k in CHUNK_KEYS
     }
@@ -429,7 +426,9 @@ def assemble(
     slot_voxel = vox[idx]
     voxel_slot[slot_voxel] = np.arange(slot_voxel.size, dtype=np.int32)
     n_comp = cat["n_components"][idx].astype(np.int8)
+    c_comp = cat["c_n_components"][idx].astype(np.int8)
     M = max(1, int(n_comp.max()) if n_comp.size else 1)
+    Mc = max(1, int(c_comp.max()) if c_comp.size else 1)
     arrays: dict[str, Any] = {
         "grid_origin": plan.grid.origin.astype(np.float32),
         "grid_resolution": np.float32(plan.grid.resolution),
@@ -447,6 +446,11 @@ def assemble(
         "weights": cat["weights"][idx, :M],
         "means": cat["means"][idx, :M],
         "chol": cat["chol"][idx, :M],
+        "slot_c_n_components": c_comp,
+        "slot_c_log_z": cat["c_log_z"][idx],
+        "c_weights": cat["c_weights"][idx, :Mc],
+        "c_means": cat["c_means"][idx, :Mc],
+        "c_chol": cat["c_chol"][idx, :Mc],
     }
     reach_kept = voxel_reachable[slot_voxel]
     attempts_total = int(voxel_attempts.sum())
@@ -461,6 +465,7 @@ def assemble(
         "voxels_empty": int(plan.sampled.sum() - slot_voxel.size),
         "voxels_at_target": int(np.count_nonzero(reach_kept >= options.samples)),
         "voxels_uniform_model": int(np.count_nonzero(n_comp == 0)),
+        "voxels_complement_model": int(np.count_nonzero(c_comp >= 0)),
         "reachable_per_nonempty_voxel_min": int(reach_kept.min()) if reach_kept.size else 0,
         "reachable_per_nonempty_voxel_median": float(np.median(np.minimum(reach_kept, options.samples)))
         if reach_kept.size
@@ -472,6 +477,9 @@ def assemble(
         "ik_attempts_per_s_per_core": attempts_total / ik_s if ik_s > 0 else None,
         "fit_seconds_per_voxel": fit_s / slot_voxel.size if slot_voxel.size else None,
         "components_histogram": {str(m): int(np.count_nonzero(n_comp == m)) for m in range(M + 1)},
+        "complement_components_histogram": {
+            str(m): int(np.count_nonzero(c_comp == m)) for m in range(-1, Mc + 1)
+        },
     }
     return arrays, stats
 

@@ -19,7 +19,7 @@ import numpy.typing as npt
 
 from gmmgrasp.jobs.options import BuildOptions
 from gmmgrasp.kinematics import ArmKinematics, IKOptions, kinematics_for
-from gmmgrasp.reachability.gmm import fit_voxel
+from gmmgrasp.reachability.gmm import FitResult, fit_voxel
 from gmmgrasp.reachability.representations import Representation, get_representation, mean_rotation_quat
 from gmmgrasp.reachability.sampling import random_poses_in_boxes
 from gmmgrasp.robots import Robot, load_robot
@@ -55,6 +55,7 @@ class VoxelSamples:
     attempts: int
     reachable: int
     R_reachable: FloatArray  # (k, 3, 3), the first ``samples`` reachable orientations
+    R_unreachable: FloatArray  # (k', 3, 3), the first ``samples`` unreachable orientations
     ik_seconds: float
 
 
@@ -70,11 +71,16 @@ def collect_voxel(
 
     Positions uniform in the voxel, orientations Haar-uniform; every attempt counts towards
     ``attempts``. A first probe batch with no success ends the voxel as empty. Later batches are
-    sized from the success rate so far, so most voxels finish in two or three IK calls.
+    sized from the success rate so far, so most voxels finish in two or three IK calls. A voxel
+    that is mostly reachable (r_v > ``complement_threshold``) keeps sampling until it also has
+    ``complement_samples`` unreachable orientations (or ``complement_max_attempts``): its calibrated
+    probability is modelled on the minority class (see ``tables.table``).
     """
     target, cap = options.samples, options.max_attempts
-    attempts = reachable = 0
+    c_target, c_cap = options.complement_samples, min(options.complement_max_attempts, cap)
+    attempts = reachable = unreachable = 0
     kept: list[FloatArray] = []
+    kept_u: list[FloatArray] = []
     batch = min(options.probe_attempts, cap)
     ik_seconds = 0.0
     while batch > 0:
@@ -87,22 +93,44 @@ def collect_voxel(
         n_ok = int(np.count_nonzero(ok))
         if n_ok and reachable < target:
             kept.append(T[ok, :3, :3][: target - reachable])
+        if n_ok < batch and unreachable < target:
+            kept_u.append(T[~ok, :3, :3][: target - unreachable])
         reachable += n_ok
+        unreachable += batch - n_ok
         if reachable == 0 and attempts >= options.probe_attempts:
             break
-        if reachable >= target or attempts >= cap:
+        if attempts >= cap:
             break
         rate = (reachable + 0.5) / (attempts + 1.0)
-        need = math.ceil((target - reachable) / rate * 1.15) + 8
-        batch = int(min(max(need, 16), options.max_batch, cap - attempts))
+        if reachable < target:
+            need = math.ceil((target - reachable) / rate * 1.15) + 8
+            batch = int(min(max(need, 16), options.max_batch, cap - attempts))
+            continue
+        if rate > options.complement_threshold and unreachable < c_target and attempts < c_cap:
+            need = math.ceil((c_target - unreachable) / (1.0 - rate) * 1.15) + 8
+            batch = int(min(max(need, 16), options.max_batch, c_cap - attempts))
+            continue
+        break
     R = np.concatenate(kept) if kept else np.zeros((0, 3, 3))
-    return VoxelSamples(attempts, reachable, R, ik_seconds)
+    R_u = np.concatenate(kept_u) if kept_u else np.zeros((0, 3, 3))
+    return VoxelSamples(attempts, reachable, R, R_u, ik_seconds)
 
 
 def voxel_coords(R: FloatArray, rep: Representation) -> tuple[FloatArray, FloatArray]:
     """Chart coordinates of a voxel's reachable rotations and the chart's reference quaternion."""
     q_ref = mean_rotation_quat(R) if rep.uses_reference else np.array([0.0, 0.0, 0.0, 1.0])
     return rep.to_coords(R, q_ref), q_ref
+
+
+def _store_fit(out: dict[str, Any], prefix: str, i: int, fit: FitResult) -> None:
+    m = fit.params.n_components
+    out[prefix + "n_components"][i] = m
+    # float32 must not round a tiny weight to 0 (0 marks padding)
+    w = np.maximum(fit.params.weights, 1e-20)
+    out[prefix + "weights"][i, :m] = w / w.sum()
+    out[prefix + "means"][i, :m] = fit.params.means
+    out[prefix + "chol"][i, :m] = fit.params.chol
+    out[prefix + "log_z"][i] = fit.log_z
 
 
 _WORKER_CACHE: dict[str, tuple[Robot, ArmKinematics]] = {}
@@ -138,9 +166,11 @@ def limit_threads() -> None:
 def run_chunk(task: ChunkTask) -> dict[str, Any]:
     """Collect and fit every voxel of ``task``; returns plain arrays (the checkpoint's content).
 
-    Keys: ``voxels``, ``attempts``, ``reachable`` (per voxel), ``n_components`` (int8, -1 for an
-    empty voxel), ``weights`` ``(n, M)``, ``means`` ``(n, M, D)``, ``chol`` ``(n, M, D, D)``,
-    ``log_z``, ``ref_quat`` ``(n, 4)``, and timings ``ik_seconds``, ``fit_seconds``.
+    Keys: ``voxels``, ``attempts``, ``reachable`` (per voxel), ``ref_quat`` ``(n, 4)``; the
+    reachable-class mixture ``n_components`` (int8, -1 for an empty voxel), ``weights`` ``(n, M)``,
+    ``means`` ``(n, M, D)``, ``chol`` ``(n, M, D, D)``, ``log_z``; the same with prefix ``c_`` for
+    the unreachable-class (complement) mixture of mostly reachable voxels (-1: none); timings
+    ``ik_seconds``, ``fit_seconds``.
     """
     limit_threads()
     options = BuildOptions.model_validate_json(task.options_json)
@@ -152,13 +182,15 @@ def run_chunk(task: ChunkTask) -> dict[str, Any]:
         "voxels": np.asarray(task.voxels, dtype=np.int64),
         "attempts": np.zeros(n, dtype=np.int64),
         "reachable": np.zeros(n, dtype=np.int64),
-        "n_components": np.full(n, -1, dtype=np.int8),
-        "weights": np.zeros((n, M), dtype=np.float32),
-        "means": np.zeros((n, M, D), dtype=np.float32),
-        "chol": np.zeros((n, M, D, D), dtype=np.float32),
-        "log_z": np.zeros(n, dtype=np.float32),
         "ref_quat": np.tile(np.array([0.0, 0.0, 0.0, 1.0], dtype=np.float32), (n, 1)),
     }
+    for prefix in ("", "c_"):
+        # n_components -1: no model (empty voxel, or no complement model for this voxel)
+        out[prefix + "n_components"] = np.full(n, -1, dtype=np.int8)
+        out[prefix + "weights"] = np.zeros((n, M), dtype=np.float32)
+        out[prefix + "means"] = np.zeros((n, M, D), dtype=np.float32)
+        out[prefix + "chol"] = np.zeros((n, M, D, D), dtype=np.float32)
+        out[prefix + "log_z"] = np.zeros(n, dtype=np.float32)
     ik_seconds = fit_seconds = 0.0
     for i in range(n):
         rng = voxel_rng(options.seed, int(task.voxels[i]))
@@ -170,17 +202,12 @@ def run_chunk(task: ChunkTask) -> dict[str, Any]:
             continue
         t0 = time.perf_counter()
         X, q_ref = voxel_coords(samples.R_reachable, rep)
-        fit = fit_voxel(X, rep, options.gmm, rng)
-        fit_seconds += time.perf_counter() - t0
-        m = fit.params.n_components
-        out["n_components"][i] = m
-        # float32 must not round a tiny weight to 0 (0 marks padding)
-        w = np.maximum(fit.params.weights, 1e-20)
-        out["weights"][i, :m] = w / w.sum()
-        out["means"][i, :m] = fit.params.means
-        out["chol"][i, :m] = fit.params.chol
-        out["log_z"][i] = fit.log_z
         out["ref_quat"][i] = q_ref
+        _store_fit(out, "", i, fit_voxel(X, rep, options.gmm, rng))
+        if samples.reachable / samples.attempts > options.complement_threshold:
+            X_u = rep.to_coords(samples.R_unreachable, q_ref)
+            _store_fit(out, "c_", i, fit_voxel(X_u, rep, options.gmm, rng))
+        fit_seconds += time.perf_counter() - t0
     out["ik_seconds"] = np.float64(ik_seconds)
     out["fit_seconds"] = np.float64(fit_seconds)
     return out

@@ -11,6 +11,7 @@ from pydantic import ValidationError
 from gmmgrasp.errors import GmmGraspError
 from gmmgrasp.jobs.build import build_table
 from gmmgrasp.jobs.options import BuildOptions, RunOptions
+from gmmgrasp.kinematics import IKOptions
 from gmmgrasp.reachability.gmm import GMMOptions
 
 
@@ -44,6 +45,8 @@ def build_command(
     checkpoint_dir: Path | None,
     fresh: bool,
     progress: bool,
+    ik_restarts: int = 4,
+    ik_iterations: int = 250,
 ) -> int:
     """Run a build; returns the process exit code (0 ok, 2 bad options, 1 build failure)."""
     try:
@@ -59,6 +62,11 @@ def build_command(
             chunk_size=chunk_size,
             gmm=gmm,
             accuracy_poses=accuracy_poses,
+            ik=IKOptions.table_build(
+                max_restarts=ik_restarts,
+                max_total_iterations=ik_iterations,
+                max_iterations=min(50, ik_iterations),
+            ),
         )
         run = RunOptions(workers=workers, ray_address=ray_address, progress=progress, fresh=fresh)
     except (ValidationError, ValueError) as exc:

@@ -19,7 +19,9 @@ Region = tuple[float, float, float, float, float, float]
 
 
 def _build_ik() -> IKOptions:
-    return IKOptions.table_build()
+    # 4 restarts / 250 iterations: ~16k attempts/s per core on the panda, and it misses ~5 % of the
+    # poses the thorough oracle solves (measured in every table's accuracy report, ``ik_bias``)
+    return IKOptions.table_build(max_restarts=4, max_total_iterations=250, max_iterations=50)
 
 
 def _oracle_ik() -> IKOptions:
@@ -40,10 +42,22 @@ class BuildOptions(BaseModel):
     samples: int = Field(1000, ge=1, description="target reachable orientations per voxel")
     representation: str = Field(DEFAULT_REPRESENTATION, description="rotation representation of the GMMs")
     max_attempts: int = Field(
-        20000, ge=1, description="cap on IK attempts per voxel (low-r_v voxels stop here)"
+        5000, ge=1, description="cap on IK attempts per voxel (voxels with r_v < samples / cap stop here)"
     )
     probe_attempts: int = Field(
         64, ge=1, description="first batch per voxel; zero successes in it marks the voxel empty"
+    )
+    complement_threshold: float = Field(
+        0.5,
+        ge=0.0,
+        le=1.0,
+        description="voxels with r_v above this get a mixture of their unreachable orientations too",
+    )
+    complement_samples: int = Field(
+        100, ge=0, description="target unreachable orientations per mostly reachable voxel"
+    )
+    complement_max_attempts: int = Field(
+        2500, ge=1, description="attempt cap while collecting unreachable orientations"
     )
     max_batch: int = Field(4096, ge=16, description="largest IK batch per voxel and round")
     region: Region | None = Field(

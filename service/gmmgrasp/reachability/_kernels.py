@@ -224,6 +224,12 @@ def query_kernel(
     prec: FloatArray,
     log_scale: FloatArray,
     uniform: npt.NDArray[np.bool_],
+    c_mode: npt.NDArray[np.int64],
+    c_log_coef: FloatArray,
+    c_means: FloatArray,
+    c_prec: FloatArray,
+    c_log_scale: FloatArray,
+    r_v: FloatArray,
     probability: FloatArray,
     log_density: FloatArray,
     voxel: npt.NDArray[np.int64],
@@ -233,7 +239,10 @@ def query_kernel(
 
     ``log_scale[s] = log r_v - log Z_v``; ``probability = clip(r_v p(x) / (Z_v h(x)), 0, 1)``;
     ``log_density = log p(x)`` (the raw mixture density). A slot flagged ``uniform`` (too few
-    samples to fit) has the Haar model: ``P = r_v`` and ``p(x) = h(x)``.
+    samples to fit) has the Haar model: ``P = r_v`` and ``p(x) = h(x)``. A slot with a complement
+    model (``c_mode >= 0``: the mixture of its unreachable orientations, ``c_log_scale[s] =
+    log(1 - r_v) - log Z_u``) serves ``P = 1 - clip((1 - r_v) p_u(x) / (Z_u h(x)), 0, 1)``
+    (``c_mode == 0``: uniform complement, ``P = r_v``).
     """
     n = T.shape[0]
     x = np.empty(dim)
@@ -261,11 +270,20 @@ def query_kernel(
         lh = log_haar_one(x, code)
         if uniform[s]:
             log_density[i] = lh
-            probability[i] = min(1.0, math.exp(log_scale[s]))
+        else:
+            log_density[i] = mixture_logpdf_one(x, log_coef[s], means[s], prec[s])
+        if lh == -math.inf:
             continue
-        lp = mixture_logpdf_one(x, log_coef[s], means[s], prec[s])
-        log_density[i] = lp
-        if lp == -math.inf or lh == -math.inf:
-            continue
-        z = lp - lh + log_scale[s]
-        probability[i] = 1.0 if z >= 0.0 else math.exp(z)
+        cm = c_mode[s]
+        if cm == 0 or (cm < 0 and uniform[s]):
+            probability[i] = r_v[s]
+        elif cm > 0:
+            lu = mixture_logpdf_one(x, c_log_coef[s], c_means[s], c_prec[s])
+            z = lu - lh + c_log_scale[s]
+            probability[i] = 0.0 if z >= 0.0 else 1.0 - math.exp(z)
+        else:
+            lp = log_density[i]
+            if lp == -math.inf:
+                continue
+            z = lp - lh + log_scale[s]
+            probability[i] = 1.0 if z >= 0.0 else math.exp(z)

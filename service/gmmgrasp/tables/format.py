@@ -23,7 +23,19 @@ slot_n_components   int8 (S,)      m; 0 = uniform model (too few samples to fit)
 weights             float32 (S,M)  mixture weights (0 = padding)
 means               float32 (S,M,D)
 chol                float32 (S,M,D,D)  lower Cholesky factors of the covariances
+slot_c_n_components int8 (S,)      complement (unreachable-class) mixture: -1 none, 0 uniform, m
+slot_c_log_z        float32 (S,)   its log mass on the chart domain
+c_weights           float32 (S,Mc) its weights, means, Cholesky factors
+c_means             float32 (S,Mc,D)
+c_chol              float32 (S,Mc,D,D)
 ==================  =============  ================================================================
+
+The reachable-class mixture (``weights``, ...) is what samplers draw from and what the raw density
+reports; mostly reachable voxels (r_v > 0.5 at build time) serve their calibrated probability from
+the complement mixture, ``P = 1 - clip((1 - r_v) p_u(x) / (Z_u h(x)), 0, 1)``.
+
+The archive's zip comment (its last 64 bytes) is the hex sha256 of every byte before it, so a
+flipped byte anywhere, even in zip headers that no CRC covers, fails the ``checksum`` check.
 
 Every failure raises ``TableError(path, check, message)`` with one of the checks ``exists``,
 ``readable``, ``arrays``, ``metadata``, ``format-version``, ``checksum``, ``model-hash``,
@@ -33,8 +45,10 @@ Every failure raises ``TableError(path, check, message)`` with one of the checks
 from __future__ import annotations
 
 import hashlib
+import io
 import json
 import os
+import struct
 import tempfile
 import zipfile
 from collections.abc import Mapping
@@ -64,7 +78,16 @@ ARRAY_SPEC: dict[str, tuple[str, int]] = {
     "weights": ("float32", 2),
     "means": ("float32", 3),
     "chol": ("float32", 4),
+    "slot_c_n_components": ("int8", 1),
+    "slot_c_log_z": ("float32", 1),
+    "c_weights": ("float32", 2),
+    "c_means": ("float32", 3),
+    "c_chol": ("float32", 4),
 }
+
+_DIGEST_LEN = 64  # hex sha256
+_EOCD = b"PK\x05\x06"
+_EOCD_LEN = 22
 
 SLOT_EMPTY = -1
 SLOT_NOT_SAMPLED = -2
@@ -80,6 +103,16 @@ def arrays_sha256(arrays: Mapping[str, npt.NDArray[Any]]) -> str:
         h.update(repr(a.shape).encode())
         h.update(a.tobytes())
     return h.hexdigest()
+
+
+def signed_npz_bytes(payload: Mapping[str, npt.NDArray[Any]]) -> bytes:
+    """A compressed npz of ``payload`` whose zip comment is the sha256 of every byte before it."""
+    buf = io.BytesIO()
+    np.savez_compressed(buf, **payload)  # type: ignore[arg-type]  # numpy's stub types **kwds oddly
+    with zipfile.ZipFile(buf, "a") as zf:
+        zf.comment = b"0" * _DIGEST_LEN  # placeholder, replaced by the digest of everything before it
+    body = buf.getvalue()[:-_DIGEST_LEN]
+    return body + hashlib.sha256(body).hexdigest().encode()
 
 
 def write_table_file(
@@ -99,13 +132,17 @@ def write_table_file(
     payload: dict[str, npt.NDArray[Any]] = dict(cast)
     payload["metadata"] = np.array(text)
     payload["metadata_sha256"] = np.array(hashlib.sha256(text.encode()).hexdigest())
+    data = signed_npz_bytes(payload)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
         with os.fdopen(fd, "wb") as f:
-            np.savez_compressed(f, **payload)  # type: ignore[arg-type]  # numpy's stub wants an explicit name
+            f.write(data)
             f.flush()
             os.fsync(f.fileno())
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; a table is a shared, readable asset
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
@@ -121,9 +158,22 @@ def read_table_file(path: Path | str) -> tuple[dict[str, npt.NDArray[Any]], dict
     path = Path(path)
     if not path.is_file():
         raise TableError(path, "exists", "no such file")
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise TableError(path, "readable", f"cannot read: {exc}") from exc
+    end = len(data) - _DIGEST_LEN - _EOCD_LEN
+    if (
+        end < 0
+        or data[end : end + 4] != _EOCD
+        or struct.unpack("<H", data[end + 20 : end + 22])[0] != _DIGEST_LEN
+    ):
+        raise TableError(path, "readable", "truncated, or not a table file (no signed zip trailer)")
+    if hashlib.sha256(data[:-_DIGEST_LEN]).hexdigest().encode() != data[-_DIGEST_LEN:]:
+        raise TableError(path, "checksum", "file sha256 does not match its trailer (corrupted or edited)")
     arrays: dict[str, npt.NDArray[Any]] = {}
     try:
-        with np.load(path, allow_pickle=False) as npz:
+        with np.load(io.BytesIO(data), allow_pickle=False) as npz:
             names = set(npz.files)
             for name in names:
                 arrays[name] = npz[name]
@@ -173,11 +223,11 @@ def read_table_file(path: Path | str) -> tuple[dict[str, npt.NDArray[Any]], dict
     for key in ("robot_name", "model_hash", "representation", "arrays_sha256"):
         if not isinstance(metadata.get(key), str):
             raise TableError(path, "metadata", f"metadata field {key!r} missing or not a string")
-    digest = arrays_sha256(arrays)
-    if digest != metadata["arrays_sha256"]:
+    arrays_digest = arrays_sha256(arrays)
+    if arrays_digest != metadata["arrays_sha256"]:
         raise TableError(
             path,
             "checksum",
-            f"arrays sha256 {digest[:16]}... != recorded {metadata['arrays_sha256'][:16]}...",
+            f"arrays sha256 {arrays_digest[:16]}... != recorded {metadata['arrays_sha256'][:16]}...",
         )
     return arrays, metadata

@@ -11,7 +11,6 @@ Usage::
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -58,7 +57,10 @@ class VoxelGMM:
     ``params`` is the mixture in ``representation`` coordinates (``weights`` ``(m,)``, ``means``
     ``(m, D)``, ``covariances`` / ``chol`` ``(m, D, D)``); ``m == 0`` means the uniform (Haar)
     model. ``q_ref`` (x, y, z, w) / ``R_ref`` is the tangent chart's reference rotation (identity for
-    the other representations): ``R = representation.from_coords(x, q_ref)``.
+    the other representations): ``R = representation.from_coords(x, q_ref)``. ``complement`` is the
+    mixture of the voxel's unreachable orientations (mostly reachable voxels only, else None),
+    from which the table computes the calibrated probability of such voxels; for a pose's
+    probability call ``ReachabilityTable.query``.
     """
 
     voxel: int
@@ -71,6 +73,8 @@ class VoxelGMM:
     r_v: float
     log_z: float
     q_ref: FloatArray
+    complement: MixtureParams | None = None
+    complement_log_z: float = 0.0
 
     @property
     def weights(self) -> FloatArray:
@@ -111,17 +115,6 @@ class VoxelGMM:
     def sample_rotations(self, n: int, rng: np.random.Generator) -> FloatArray:
         """``n`` rotations ``(n, 3, 3)`` drawn from the voxel's mixture."""
         return self.from_coords(self.sample_coords(n, rng))
-
-    def probability(self, R: FloatArray) -> FloatArray:
-        """Calibrated P(reachable | voxel, R) for rotations ``(N, 3, 3)`` (positions in this voxel)."""
-        x = self.to_coords(R)
-        lh = self.representation.log_haar_density(x)
-        if self.params.n_components == 0:
-            return np.where(np.isfinite(lh), min(1.0, self.r_v), 0.0)
-        lp = self.params.log_pdf(x)
-        with np.errstate(over="ignore", invalid="ignore"):
-            z = lp - lh + math.log(max(self.r_v, 1e-300)) - self.log_z
-            return np.where(np.isfinite(z), np.minimum(1.0, np.exp(np.minimum(z, 0.0))), 0.0)
 
 
 class ReachabilityTable:
@@ -173,6 +166,17 @@ class ReachabilityTable:
         with np.errstate(divide="ignore"):
             self._log_scale = np.ascontiguousarray(np.log(self.slot_r) - self.slot_log_z)
         self._uniform = np.ascontiguousarray(self.slot_n_components == 0)
+        self.slot_c_n_components = np.ascontiguousarray(arrays["slot_c_n_components"], dtype=np.int64)
+        self.slot_c_log_z = np.asarray(arrays["slot_c_log_z"], dtype=np.float64)
+        self._c_weights = np.asarray(arrays["c_weights"], dtype=np.float64)
+        self._c_means = np.asarray(arrays["c_means"], dtype=np.float64)
+        self._c_chol = np.asarray(arrays["c_chol"], dtype=np.float64)
+        self._c_log_coef, self._c_kmeans, self._c_prec = kernel_arrays(
+            self._c_weights, self._c_means, self._c_chol
+        )
+        with np.errstate(divide="ignore"):
+            self._c_log_scale = np.ascontiguousarray(np.log1p(-self.slot_r) - self.slot_c_log_z)
+        self._r_v = np.ascontiguousarray(self.slot_r)
         self._shape = np.asarray(self.grid.shape, dtype=np.int64)
 
     @property
@@ -233,6 +237,26 @@ class ReachabilityTable:
         diag = np.diagonal(L, axis1=-2, axis2=-1)
         if np.any(diag[used] <= 0):
             fail("Cholesky factors need a positive diagonal")
+        cw, cmu, cL = a["c_weights"], a["c_means"], a["c_chol"]
+        if cw.shape[0] != S or cmu.shape[:2] != cw.shape or cL.shape[:2] != cw.shape:
+            fail(f"complement arrays disagree: c_weights {cw.shape}, c_means {cmu.shape}, c_chol {cL.shape}")
+        if cmu.shape[2] != D or cL.shape[2:] != (D, D):
+            fail("complement mixture has another coordinate dimension than the reachable one")
+        for name in ("slot_c_n_components", "slot_c_log_z"):
+            if a[name].shape != (S,):
+                fail(f"{name} has shape {a[name].shape}, expected ({S},)")
+        for name in ("slot_c_log_z", "c_weights", "c_means", "c_chol"):
+            if not np.all(np.isfinite(a[name])):
+                fail(f"{name} has non-finite entries")
+        cm = a["slot_c_n_components"].astype(np.int64)
+        Mc = cw.shape[1]
+        if np.any(cm < -1) or np.any(cm > Mc):
+            fail("slot_c_n_components outside [-1, Mc]")
+        c_used = np.arange(Mc)[None, :] < cm[:, None]
+        if np.any(cw[~c_used] != 0) or np.any(cw[c_used] <= 0):
+            fail("complement weights must be > 0 for used components and 0 for padding")
+        if np.any(np.diagonal(cL, axis1=-2, axis2=-1)[c_used] <= 0):
+            fail("complement Cholesky factors need a positive diagonal")
         if np.any(a["voxel_attempts"] < a["voxel_reachable"]) or np.any(a["voxel_reachable"] < 0):
             fail("voxel_reachable must lie in [0, voxel_attempts]")
 
@@ -271,6 +295,12 @@ class ReachabilityTable:
             self._prec,
             self._log_scale,
             self._uniform,
+            self.slot_c_n_components,
+            self._c_log_coef,
+            self._c_kmeans,
+            self._c_prec,
+            self._c_log_scale,
+            self._r_v,
             probability,
             log_density,
             voxel,
@@ -294,6 +324,14 @@ class ReachabilityTable:
         if s < 0:
             return None
         m = int(self.slot_n_components[s])
+        mc = int(self.slot_c_n_components[s])
+        complement = None
+        if mc >= 0:
+            complement = MixtureParams(
+                weights=self._c_weights[s, :mc].copy(),
+                means=self._c_means[s, :mc].copy(),
+                chol=self._c_chol[s, :mc].copy(),
+            )
         params = MixtureParams(
             weights=self._weights[s, :m].copy(),
             means=self._means[s, :m].copy(),
@@ -310,6 +348,8 @@ class ReachabilityTable:
             r_v=float(self.slot_r[s]),
             log_z=float(self.slot_log_z[s]),
             q_ref=self.slot_ref_quat[s].copy(),
+            complement=complement,
+            complement_log_z=float(self.slot_c_log_z[s]),
         )
 
     def reachable_fraction(self, position: FloatArray) -> FloatArray:

@@ -1,0 +1,52 @@
+"""A small real table in seconds, for tests across the project (the real job, tiny settings)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from gmmgrasp.jobs.build import build_table
+from gmmgrasp.jobs.options import BuildOptions, RunOptions
+from gmmgrasp.reachability.gmm import GMMOptions
+
+#: Regions (base frame, [m]) in front of each shipped arm where the tiny tables have data.
+TINY_REGIONS: dict[str, tuple[float, float, float, float, float, float]] = {
+    "panda": (0.25, 0.75, -0.25, 0.25, 0.0, 0.75),
+    "baxter_left": (0.5, 1.0, 0.0, 0.5, 0.0, 0.5),
+    "ur5": (0.0, 0.5, -0.5, 0.0, 0.0, 0.5),
+}
+
+
+def tiny_options(robot: str = "panda", **overrides: object) -> BuildOptions:
+    """Options of a tiny build: 0.25 m voxels over ``TINY_REGIONS[robot]``, 150 samples per voxel."""
+    base: dict[str, object] = {
+        "robot": robot,
+        "resolution": 0.25,
+        "samples": 150,
+        "region": TINY_REGIONS.get(robot),
+        "max_attempts": 1500,
+        "chunk_size": 4,
+        "accuracy_poses": 400,
+        "fk_prepass_samples": 20_000,
+        "complement_samples": 40,
+        "complement_max_attempts": 600,
+        "gmm": GMMOptions(selection="bic", max_components=3),
+    }
+    base.update(overrides)
+    return BuildOptions.model_validate(base)
+
+
+def build_tiny_table(tmp_dir: Path | str, robot: str = "panda", **overrides: object) -> Path:
+    """Build a tiny real table in ``tmp_dir`` (in-process, one worker); returns the ``.npz`` path.
+
+    A few seconds on one core; the table passes ``load_table`` with every check.
+    """
+    tmp = Path(tmp_dir)
+    out = tmp / f"{robot}_tiny.npz"
+    build_table(
+        tiny_options(robot, **overrides),
+        out,
+        RunOptions(workers=1, progress=False),
+        checkpoint_dir=tmp / f"{robot}_tiny.chunks",
+        command=f"build_tiny_table({str(tmp)!r}, robot={robot!r})",
+    )
+    return out

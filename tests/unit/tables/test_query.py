@@ -1,0 +1,140 @@
+"""Table queries: the numba kernel against a numpy reference, bounds, voxel models, accuracy."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from gmmgrasp.errors import InvalidInputError
+from gmmgrasp.kinematics import kinematics_for
+from gmmgrasp.reachability import haar_rotations
+from gmmgrasp.robots import Robot
+from gmmgrasp.tables import ReachabilityTable, load_table
+from gmmgrasp.tables.accuracy import accuracy_report, threshold_for_recall
+
+
+@pytest.fixture(scope="module")
+def table(tiny_table_path: Path, panda: Robot) -> ReachabilityTable:
+    return load_table(tiny_table_path, panda)
+
+
+def _poses(table: ReachabilityTable, n: int, seed: int, margin: float = 0.1) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    lo = table.grid.origin - margin
+    hi = table.grid.origin + table.resolution * np.asarray(table.grid.shape) + margin
+    T = np.zeros((n, 4, 4))
+    T[:, :3, 3] = rng.uniform(lo, hi, size=(n, 3))
+    T[:, :3, :3] = haar_rotations(n, rng)
+    T[:, 3, 3] = 1.0
+    return T
+
+
+def _reference(table: ReachabilityTable, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Probability and density per pose from the per-voxel models, in plain numpy."""
+    P = np.zeros(len(T))
+    dens = np.zeros(len(T))
+    for i, Ti in enumerate(T):
+        g = table.voxel_gmm(Ti[:3, 3])
+        if g is None:
+            continue
+        x = g.to_coords(Ti[None, :3, :3])
+        lh = g.representation.log_haar_density(x)[0]
+        if g.params.n_components:
+            dens[i] = np.exp(g.params.log_pdf(x)[0])
+        else:
+            dens[i] = np.exp(lh)
+        if g.complement is not None:
+            if g.complement.n_components == 0:
+                P[i] = g.r_v
+            else:
+                z = g.complement.log_pdf(x)[0] - lh - g.complement_log_z
+                P[i] = 1.0 - min(1.0, (1.0 - g.r_v) * np.exp(z))
+        elif g.params.n_components == 0:
+            P[i] = g.r_v
+        else:
+            P[i] = min(1.0, g.r_v * np.exp(g.params.log_pdf(x)[0] - lh - g.log_z))
+    return P, dens
+
+
+def test_query_matches_reference(table: ReachabilityTable) -> None:
+    T = _poses(table, 600, 0)
+    q = table.query(T)
+    P, dens = _reference(table, T)
+    np.testing.assert_allclose(q.probability, P, atol=1e-6)
+    np.testing.assert_allclose(q.density, dens, rtol=1e-6, atol=1e-12)
+    assert np.all((q.probability >= 0) & (q.probability <= 1))
+    outside = q.voxel < 0
+    assert outside.any() and q.in_workspace.any()
+    assert np.all(q.probability[~q.in_workspace] == 0) and np.all(q.density[~q.in_workspace] == 0)
+    np.testing.assert_array_equal(q.voxel, table.voxel_index(T[:, :3, 3]))
+
+
+def test_reachable_poses_score_higher(table: ReachabilityTable, panda: Robot) -> None:
+    T = _poses(table, 3000, 1, margin=0.0)
+    y = kinematics_for(panda).ik_batch(T, rng=0).success
+    q = table.query(T)
+    assert y.any() and (~y).any()
+    assert q.probability[y].mean() > q.probability[~y].mean() + 0.2
+    report = accuracy_report(q.probability, q.density, y)
+    assert report["auc"] > 0.75
+
+
+def test_query_input_checks(table: ReachabilityTable) -> None:
+    T = _poses(table, 3, 2)
+    single = table.query(T[0])
+    assert single.probability.shape == (1,)
+    T[1, 0, 0] = np.nan
+    with pytest.raises(InvalidInputError, match="NaN"):
+        table.query(T)
+    with pytest.raises(InvalidInputError, match="shape"):
+        table.query(np.zeros((3, 3, 3)))
+    assert table.query(np.zeros((0, 4, 4))).probability.shape == (0,)
+
+
+def test_voxel_gmm_samples_its_own_voxel(table: ReachabilityTable) -> None:
+    slot = int(np.argmax(table.slot_n_components))
+    center = table.grid.center(np.array([table.slot_voxel[slot]]))[0]
+    g = table.voxel_gmm(center)
+    assert g is not None and g.slot == slot
+    assert g.weights.sum() == pytest.approx(1.0, abs=1e-5)
+    R = g.sample_rotations(500, np.random.default_rng(0))
+    assert R.shape == (500, 3, 3)
+    np.testing.assert_allclose(
+        np.einsum("nji,njk->nik", R, R), np.broadcast_to(np.eye(3), R.shape), atol=1e-9
+    )
+    # orientations drawn from the voxel's model are more reachable than Haar ones
+    T = np.tile(np.eye(4), (500, 1, 1))
+    T[:, :3, 3] = center
+    T[:, :3, :3] = R
+    T_haar = T.copy()
+    T_haar[:, :3, :3] = haar_rotations(500, np.random.default_rng(1))
+    assert table.query(T).density.mean() > table.query(T_haar).density.mean()
+    assert table.voxel_gmm(np.array([10.0, 0.0, 0.0])) is None
+    with pytest.raises(InvalidInputError):
+        table.voxel_gmm(np.array([np.inf, 0.0, 0.0]))
+
+
+def test_query_throughput(table: ReachabilityTable) -> None:
+    """Not a benchmark (bench/table.py is): a regression guard well below the 1e6 poses/s target."""
+    T = _poses(table, 100_000, 3, margin=0.0)
+    table.query(T[:10])
+    t0 = time.perf_counter()
+    table.query(T)
+    rate = T.shape[0] / (time.perf_counter() - t0)
+    assert rate > 2e5, rate
+
+
+def test_accuracy_report_on_known_scores() -> None:
+    y = np.array([1, 1, 1, 1, 0, 0, 0, 0, 1, 0], dtype=bool)
+    p = np.array([0.9, 0.8, 0.7, 0.2, 0.6, 0.1, 0.1, 0.0, 0.95, 0.3])
+    r = accuracy_report(p, p, y)
+    assert r["precision"] == pytest.approx(4 / 5)  # P >= 0.5: 0.95 0.9 0.8 0.7 0.6
+    assert r["recall"] == pytest.approx(4 / 5)
+    assert threshold_for_recall(p, y, 0.9) == pytest.approx(0.2)
+    assert r["precision_at_recall_90"] == pytest.approx(5 / 7)
+    assert r["brier"] == pytest.approx(np.mean((p - y) ** 2))
+    assert r["auc"] == pytest.approx(23 / 25)
+    assert sum(b["count"] for b in r["calibration"]) == 10

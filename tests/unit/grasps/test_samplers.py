@@ -136,3 +136,16 @@ def test_paper_sampler_draws_from_the_object_voxel_and_falls_back_outside(
     tight = SamplerOptions(paper_angle_tolerance=1e-6, paper_max_rounds=1, paper_draws_per_round=50)
     g = sample_paper(can_tsrs, can_pose, 20, can_table, np.random.default_rng(0), tight)
     assert g.n_fallback == 20
+
+
+def test_probability_exponent_tempers_towards_reachable(
+    can_tsrs: TSRSet, can_table: ReachabilityTable, can_pose: np.ndarray
+) -> None:
+    def mean_p(exponent: float) -> float:
+        opts = SamplerOptions(probability_exponent=exponent)
+        return float(
+            sample_gmm(can_tsrs, can_pose, 200, can_table, np.random.default_rng(9), opts).probability.mean()
+        )
+
+    flat, proportional, tempered = mean_p(0.0), mean_p(1.0), mean_p(4.0)
+    assert flat + 0.05 < proportional < tempered

@@ -8,10 +8,11 @@ table and 8 boxes: ~15 us per state from Python; the same checks through python-
 managers (``FclCollisionChecker``, kept as the independent re-validator) cost ~65 us, because every
 link's pose must cross into fcl from Python (see the collision report in ``bench/plan.py``).
 
-The grasp **target** is an obstacle like any other, except that a checker built with
-``allow_hand_target_contact=True`` does not test the hand's geometries against it (the fingers must
-close around the object at the grasp). The planner uses such a checker only for the goal
-configuration and the final straight approach; everywhere else the target is a full obstacle.
+The grasp **target** is an obstacle like any other, except that while ``hand_target_contact`` is on
+(constructor flag ``allow_hand_target_contact`` or ``set_hand_target_contact``) the hand's geometries
+are not tested against it (the fingers must close around the object at the grasp). The planner turns
+it on only for the goal configuration and the final straight approach; everywhere else the target is
+a full obstacle.
 """
 
 from __future__ import annotations
@@ -109,7 +110,6 @@ class CollisionChecker:
         )
         self.geometry: RobotGeometry = robot_geometry(robot, self.options.robot_geometry)
         self.target = target
-        self.allow_hand_target_contact = allow_hand_target_contact
 
         geo = self.geometry
         gm = geo.geometry_model.copy()
@@ -129,15 +129,10 @@ class CollisionChecker:
 
         n_robot = geo.n
         mask = np.zeros((gm.ngeoms, gm.ngeoms), dtype=bool)
-        if self.options.self_collision:
-            for i, j in geo.self_pairs:
-                mask[i, j] = True
-        moving = np.flatnonzero(geo.moving)
-        for k in range(n_robot, gm.ngeoms):
-            rows = moving
-            if self._labels[k] == TARGET_NAME and allow_hand_target_contact:
-                rows = np.flatnonzero(geo.moving & ~geo.hand)
-            mask[rows, k] = True
+        if self.options.self_collision and geo.self_pairs:
+            ij = np.asarray(geo.self_pairs)
+            mask[ij[:, 0], ij[:, 1]] = True
+        mask[np.ix_(np.flatnonzero(geo.moving), np.arange(n_robot, gm.ngeoms))] = True
         mask = mask | mask.T
         gm.setCollisionPairs(mask, True)  # upper triangle of a symmetric mask
         self._gm = gm
@@ -145,14 +140,38 @@ class CollisionChecker:
         if self.options.padding > 0.0 or self.options.self_padding > 0.0:
             # pinocchio's broad phase inflates each object's AABB by its pairs' margins, so the margin
             # holds through the broad phase too
-            for k, cp in enumerate(gm.collisionPairs):
-                robot_pair = cp.first < n_robot and cp.second < n_robot
-                margin = self.options.self_padding if robot_pair else self.options.padding
-                self._gd.collisionRequests[k].security_margin = margin
+            margins = np.full((gm.ngeoms, gm.ngeoms), self.options.padding)
+            margins[:n_robot, :n_robot] = self.options.self_padding
+            self._gd.setSecurityMargins(gm, margins, True, True)
+        # Pairs hand x target: switched off while the hand may touch the target (one GeometryData, so
+        # the planner's two rules cost one checker).
+        self._hand_target_pairs: list[int] = []
+        if target is not None:
+            t = gm.ngeoms - 1
+            for i in np.flatnonzero(geo.moving & geo.hand):
+                self._hand_target_pairs.append(int(gm.findCollisionPair(pin.CollisionPair(int(i), t))))
+        self._contact_allowed = False
         self._data = robot.model.createData()
         self._manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(robot.model, gm, self._gd)
+        self.set_hand_target_contact(allow_hand_target_contact)
         self.n_pairs = len(gm.collisionPairs)
         self.n_checks = 0
+
+    @property
+    def hand_target_contact(self) -> bool:
+        """Whether the hand may currently touch the target (the rule at the grasp and on the approach)."""
+        return self._contact_allowed
+
+    def set_hand_target_contact(self, allowed: bool) -> None:
+        """Switch the target rule: ``True`` stops testing the hand's geometries against the target."""
+        if allowed == self._contact_allowed:
+            return
+        for k in self._hand_target_pairs:
+            if allowed:
+                self._gd.deactivateCollisionPair(k)
+            else:
+                self._gd.activateCollisionPair(k)
+        self._contact_allowed = allowed
 
     # -- single states -----------------------------------------------------------------------------
 
@@ -190,16 +209,13 @@ class CollisionChecker:
     # -- diagnostics -------------------------------------------------------------------------------
 
     def contacts(self, q: object) -> list[ContactPair]:
-        """Every pair in contact at ``q`` (slow path, for diagnostics and tests)."""
+        """Every pair in contact at ``q`` under the current rule (slow path, for diagnostics and tests)."""
         qq = self._configuration(q)
-        gd = pin.GeometryData(self._gm)
-        for k, req in enumerate(self._gd.collisionRequests):
-            gd.collisionRequests[k].security_margin = req.security_margin
         data = self.robot.model.createData()
-        pin.computeCollisions(self.robot.model, data, self._gm, gd, qq, False)
+        pin.computeCollisions(self.robot.model, data, self._gm, self._gd, qq, False)
         out = []
         for k, cp in enumerate(self._gm.collisionPairs):
-            if gd.collisionResults[k].isCollision():
+            if self._gd.activeCollisionPairs[k] and self._gd.collisionResults[k].isCollision():
                 out.append(ContactPair(self._label(cp.first), self._label(cp.second)))
         return out
 

@@ -116,6 +116,12 @@ def test_target_rule_lets_only_the_hand_touch(panda: Robot) -> None:
     assert not CollisionChecker(panda, target=can_in_hand, allow_hand_target_contact=True).in_collision(
         panda.home
     )
+    switching = CollisionChecker(panda, target=can_in_hand)  # one checker, the rule switched in place
+    assert switching.in_collision(panda.home) and not switching.hand_target_contact
+    switching.set_hand_target_contact(True)
+    assert not switching.in_collision(panda.home) and switching.contacts(panda.home) == []
+    switching.set_hand_target_contact(False)
+    assert switching.in_collision(panda.home)
     # an arm link (link 5, not the hand) touching the target is a collision even with the rule
     T5 = pose_matrix(_link_origin(panda, panda.home, "panda_link5"))
     on_forearm = Sphere(0.08, T5)
@@ -204,3 +210,35 @@ def test_biclique_cover_is_exact() -> None:
 
 def test_other_robots_home_free(any_robot: Robot) -> None:
     assert not CollisionChecker(any_robot).in_collision(any_robot.home)
+
+
+def test_gripper_check_is_a_necessary_condition(panda: Robot) -> None:
+    """Wherever the free-floating wrist body collides, the whole arm at any IK solution collides too."""
+    from gmmgrasp.collision.gripper import GripperChecker
+    from gmmgrasp.kinematics import kinematics_for
+
+    scene = Scene(
+        (
+            Box([1.2, 1.6, 0.05], pose_matrix([0.3, 0.0, -0.035])),
+            Box([0.06, 0.06, 0.3], pose_matrix([0.45, 0.1, 0.15])),
+            Sphere(0.08, pose_matrix([0.3, -0.3, 0.4])),
+        )
+    )
+    target = Cylinder(0.033, 0.115, pose_matrix([0.5, -0.1, 0.06]))
+    full = CollisionChecker(panda, scene, target=target, options=CollisionOptions(padding=0.01))
+    wrist = GripperChecker(panda, scene, target=target, options=CollisionOptions(padding=0.01))
+    assert wrist.body_links == ("panda_hand", "panda_leftfinger", "panda_link7", "panda_rightfinger")
+    Q = panda.random_configurations(400, np.random.default_rng(11))
+    T = kinematics_for(panda).fk_batch(Q)
+    for contact in (False, True):
+        full.set_hand_target_contact(contact)
+        arm_hits = full.in_collision_batch(Q)
+        wrist_hits = wrist.in_collision_batch(T, hand_target_contact=contact)
+        assert wrist_hits.sum() > 20  # the check does reject poses
+        assert not np.any(wrist_hits & ~arm_hits)
+    # the hand may touch the target with the rule on, link 7 may not
+    grasp = pose_matrix(
+        [0.5, -0.1, 0.06], np.diag([1.0, -1.0, -1.0])
+    )  # TCP at the can's centre, pointing down
+    assert wrist.in_collision_batch(grasp, hand_target_contact=False)[0]
+    assert not wrist.in_collision_batch(grasp, hand_target_contact=True)[0]

@@ -108,9 +108,15 @@ def test_unreachable_object(panda: Robot, plan_table: ReachabilityTable, table_s
     assert not res.success and res.reason == "no_reachable_grasp"
     assert res.statistics.ik_calls == 0  # the table answered; no IK was wasted
     res = plan_grasp(
-        panda, plan_table, table_scene, panda.home, far, PAPER_CAN, PlanOptions(sampler="uniform", n_grasps=8)
+        panda,
+        plan_table,
+        table_scene,
+        panda.home,
+        far,
+        PAPER_CAN,
+        PlanOptions(sampler="uniform", n_grasps=8, max_rounds=3),
     )
-    assert res.reason == "ik_failed" and res.statistics.ik_calls == 8
+    assert res.reason == "ik_failed" and res.statistics.ik_calls == 24 and res.statistics.rounds == 3
 
 
 def test_goal_in_collision(
@@ -119,7 +125,15 @@ def test_goal_in_collision(
     cage = Box([0.25, 0.25, 0.3], pose_matrix(can_pose[:3, 3] + [0.0, 0.0, 0.1]))  # the can is inside it
     res = plan_grasp(panda, plan_table, Scene((table_top, cage)), panda.home, can_pose, PAPER_CAN)
     assert not res.success and res.reason == "goal_in_collision"
-    assert res.statistics.goals_in_collision > 0 and res.statistics.planner_calls == 0
+    # the wrist body alone hits the cage at every grasp: no IK is spent at all
+    assert res.statistics.gripper_rejections == res.statistics.candidates_sampled > 0
+    assert res.statistics.ik_calls == 0 and res.statistics.planner_calls == 0
+    # without the pre-check the same answer comes from IK and the full goal check
+    res = plan_grasp(
+        panda, plan_table, Scene((table_top, cage)), panda.home, can_pose, PAPER_CAN,
+        PlanOptions(gripper_precheck=False, max_rounds=1),
+    )  # fmt: skip
+    assert res.reason == "goal_in_collision" and res.statistics.goals_in_collision > 0
 
 
 def test_approach_in_collision(panda: Robot, table_top: Box, can_pose: np.ndarray) -> None:
@@ -133,7 +147,14 @@ def test_approach_in_collision(panda: Robot, table_top: Box, can_pose: np.ndarra
         panda, None, Scene((table_top, ball)), panda.home, can_pose, tsr_set, opts, target=target
     )
     assert not res.success and res.reason == "approach_in_collision"
-    assert res.statistics.approach_failures == 4
+    assert (
+        res.statistics.gripper_rejections == res.statistics.candidates_sampled
+    )  # the wrist at the pre-grasp
+    no_precheck = opts.model_copy(update={"gripper_precheck": False, "max_rounds": 1})
+    res = plan_grasp(
+        panda, None, Scene((table_top, ball)), panda.home, can_pose, tsr_set, no_precheck, target=target
+    )
+    assert res.reason == "approach_in_collision" and res.statistics.approach_failures == 4
     ok = plan_grasp(panda, None, Scene((table_top,)), panda.home, can_pose, tsr_set, opts, target=target)
     assert ok.success
 

@@ -4,9 +4,11 @@ The robot's URDF collision geometry and the scene's obstacles live in one pinocc
 a pinocchio broad-phase manager (coal's dynamic AABB tree) runs forward kinematics, places every
 geometry and tests only the pairs in the model's pair list (robot vs obstacles, plus the allowed
 self-collision pairs of ``RobotGeometry``), stopping at the first contact. Measured on the Panda with a
-table and 8 boxes: ~15 us per state from Python; the same checks through python-fcl objects and
-managers (``FclCollisionChecker``, kept as the independent re-validator) cost ~65 us, because every
-link's pose must cross into fcl from Python (see the collision report in ``bench/plan.py``).
+table and 8 boxes: 15-21 us per state from Python (~50k states/s); the same checks through python-fcl
+objects and managers (``FclCollisionChecker``, kept as the independent re-validator) cost 65-125 us,
+because every link's pose must cross into fcl from Python one object at a time. Capsules fitted to
+the meshes save only ~25 % per check (the cost is the call, not the narrow phase) and nearly double
+the colliding fraction of random states, so meshes are the default (``bench/plan.py`` reports both).
 
 The grasp **target** is an obstacle like any other, except that while ``hand_target_contact`` is on
 (constructor flag ``allow_hand_target_contact`` or ``set_hand_target_contact``) the hand's geometries

@@ -221,3 +221,29 @@ def test_bad_input_raises(
     tight = PlanOptions(collision=CollisionOptions(padding=0.01, limits=SceneLimits(max_obstacles=0)))
     with pytest.raises(LimitExceededError):
         plan_grasp(panda, plan_table, table_scene, panda.home, can_pose, PAPER_CAN, tight)
+
+
+def test_validation_catches_bad_plans(
+    panda: Robot, plan_table: ReachabilityTable, table_scene: Scene, table_top: Box, can_pose: np.ndarray
+) -> None:
+    """The re-validator is not vacuous: a moved start, a new obstacle, a moved object all fail it."""
+    res = plan_grasp(panda, plan_table, table_scene, panda.home, can_pose, PAPER_CAN)
+    assert res.success and res.trajectory is not None
+    tsr_set = template_tsr_set(PAPER_CAN, panda.spec.gripper)
+    target = target_from_template(PAPER_CAN, can_pose)
+    assert validate_plan(panda, table_scene, panda.home, can_pose, tsr_set, res, target=target).valid
+    other_start = panda.home + 0.1
+    report = validate_plan(panda, table_scene, other_start, can_pose, tsr_set, res, target=target)
+    assert not report.valid and any("first point" in p for p in report.problems)
+    mid = res.trajectory.positions[len(res.trajectory) // 3]
+    blocker = Sphere(0.05, pose_matrix(tcp_pose_pinocchio(panda, mid)[:3, 3]))
+    report = validate_plan(
+        panda, Scene((table_top, blocker)), panda.home, can_pose, tsr_set, res, target=target
+    )
+    assert not report.valid and any("collision" in p for p in report.problems)
+    moved = can_pose.copy()
+    moved[0, 3] += 0.05
+    report = validate_plan(panda, table_scene, panda.home, moved, tsr_set, res, target=target)
+    assert not report.valid and any("TSR" in p for p in report.problems)
+    failed = plan_grasp(panda, plan_table, table_scene, FOLDED, can_pose, PAPER_CAN)
+    assert not validate_plan(panda, table_scene, FOLDED, can_pose, tsr_set, failed).valid

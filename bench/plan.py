@@ -10,7 +10,8 @@ uniform sampler, 200 grasps, IK with 20 restarts, 2 s per RRT goal, 20 s budget,
 draws placements until it has enough feasible ones (or gives up after ``10 x`` as many).
 
 Each feasible placement is then planned with the default options (``gmm``) and again with the
-``uniform`` sampler (same everything else), timed end to end (wall clock, one core). Every returned
+``uniform`` sampler (same everything else, same seed), timed end to end (wall clock, one core, after
+warm-up plans). The start is always the robot's home configuration. Every returned
 trajectory is re-validated independently (``planning.validation``: joint limits, first point ==
 start, python-fcl collision check at 4x the planner's resolution without padding, final TCP inside
 the TSR within 2 mm / 0.02 rad by pinocchio FK); an invalid trajectory counts as a failure.
@@ -36,6 +37,7 @@ from common import default_json_path, machine_info, percentiles_ms, pin_to_one_c
 from gmmgrasp.collision import Box, CollisionChecker, CollisionOptions, Scene
 from gmmgrasp.collision.fcl_checker import FclCollisionChecker
 from gmmgrasp.collision.scene import pose_matrix
+from gmmgrasp.errors import GmmGraspError
 from gmmgrasp.grasps import PAPER_CAN, template_tsr_set
 from gmmgrasp.kinematics import IKOptions, kinematics_for
 from gmmgrasp.planning.pipeline import PlanOptions, PlanResult, plan_grasp, target_from_template
@@ -283,7 +285,11 @@ def main(argv: list[str] | None = None) -> int:
             result["skipped"][name] = "no bench setup" if name not in SETUPS else f"no table at {path}"
             continue
         robot = load_robot(name)
-        table = load_table(path, robot)
+        try:
+            table = load_table(path, robot)
+        except GmmGraspError as exc:  # e.g. a table built for another model hash
+            result["skipped"][name] = str(exc)
+            continue
         setup = SETUPS[name]
         res = bench_robot(robot, table, setup, n_place, args.seed)
         result["robots"][name] = res

@@ -58,7 +58,7 @@ class Robot:
     spec_path: Path | None
     urdf_path: Path
     srdf_path: Path | None
-    package_dir: Path
+    package_dir: Path  # resolves the URDF's package:// mesh URIs (for a user URDF: its folder)
     model: pin.Model = field(repr=False)
     joint_names: tuple[str, ...]
     lower: FloatArray = field(repr=False)  # joint lower limits, [rad] or [m]
@@ -197,7 +197,11 @@ def build_robot(spec: RobotSpec, spec_path: Path | None = None) -> Robot:
         spec_path=spec_path,
         urdf_path=urdf_path,
         srdf_path=srdf_path,
-        package_dir=example_robot_data_dir() if spec.urdf.startswith(ERD_PREFIX) else urdf_path.parent,
+        # example-robot-data's URDFs say package://example-robot-data/robots/...: the package root is
+        # the folder that contains example-robot-data/, two levels above robots/.
+        package_dir=(
+            example_robot_data_dir().parent.parent if spec.urdf.startswith(ERD_PREFIX) else urdf_path.parent
+        ),
         model=model,
         joint_names=joint_names,
         lower=lower,

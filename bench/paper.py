@@ -13,8 +13,9 @@ baxter_left), with the shipped table ``tables/<robot>.npz``:
 * **Fig. 4**: 5000 poses at one position with Haar-random orientations, labelled by IK; precision of
   the raw-density classifier (the paper's) and of the calibrated probability (ours) at 90 % recall,
   plus precision/recall at the paper's density threshold 0.0075 (Euler density).
-* **Table 2**: IK success of ``--grasps`` ``gmm`` grasps per rotation representation (euler,
-  quaternion, rotvec, tangent), each from mixtures fitted to the same fresh data.
+* **Table 2**: IK success of ``--grasps`` grasps per rotation representation (euler, quaternion,
+  rotvec, tangent) at the Fig. 4 position, each from mixtures fitted (auto m) to the same fresh data;
+  the ``gmm`` sampler (headline) and the ``paper`` sampler (the paper's own Table 2 setting).
 * **First IK**: 50 random can placements (upright, random yaw, graspable: some uniform grasp has an IK
   solution, checked beforehand), time from the start of grasp generation to the first IK solution,
   ``gmm`` vs ``uniform``, the same IK (``IKOptions.planning()``, seeded at home), batches of 10 grasps.
@@ -461,9 +462,12 @@ def run_robot(name: str, cfg: Config, tables_dir: Path, seed: int, log: Any) -> 
     # ---------------------------------------------------------------- Table 2
     T_rep = T_objs[fig_pos_name]
     table2 = {}
+    table2_paper = {}
     for rep in REPS:
         g = sample_gmm(tsr_set, T_rep, n, local[(rep, "auto")], np.random.default_rng(seed + 11))
         table2[rep] = ik_successes(kin, g, seed + 12)
+        g = sample_paper(tsr_set, T_rep, n, local[(rep, "auto")], np.random.default_rng(seed + 13))
+        table2_paper[rep] = ik_successes(kin, g, seed + 12)
 
     # ---------------------------------------------------------------- first IK
     rng = np.random.default_rng(seed + 21)
@@ -544,6 +548,7 @@ def run_robot(name: str, cfg: Config, tables_dir: Path, seed: int, log: Any) -> 
             "table1_improvement_pct": improvements,
             "fig4": fig4,
             "table2_position": fig_pos_name,
+            "table2_paper_sampler": table2_paper,
             "first_ik": {
                 **first_ik,
                 "ratio_p50": ratio_p50,
@@ -623,10 +628,19 @@ def report(results: dict[str, Any], cfg: Config) -> str:
             "(paper: 0.808 at 0.901)"
         )
         out.append(
-            f"\n### {name}: Table 2, IK successes of {d['grasps_per_method']} gmm grasps "
+            f"\n### {name}: Table 2, IK successes of {d['grasps_per_method']} grasps per representation "
             f"at '{d['table2_position']}'"
         )
-        out.append(markdown(list(r["representations"]), [list(r["representations"].values())]))
+        reps = list(r["representations"])
+        out.append(
+            markdown(
+                ["sampler", *reps],
+                [
+                    ["gmm", *[r["representations"][k] for k in reps]],
+                    ["paper", *[d["table2_paper_sampler"][k] for k in reps]],
+                ],
+            )
+        )
         fi = d["first_ik"]
         out.append(
             f"\n### {name}: time to first IK solution, {fi['placements']} placements "

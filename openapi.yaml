@@ -129,12 +129,6 @@ paths:
           - panda
           title: Robot
         description: robot name, as listed by GET /v1/robots
-      requestBody:
-        required: true
-        content:
-          application/json:
-            schema:
-              $ref: '#/components/schemas/ReachabilityRequest'
       responses:
         '200':
           description: Successful Response
@@ -187,6 +181,12 @@ paths:
               description: seconds to wait before retrying
               schema:
                 type: integer
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/ReachabilityRequest'
   /v1/robots/{robot}/grasps:
     post:
       tags:
@@ -333,6 +333,84 @@ paths:
               description: seconds to wait before retrying
               schema:
                 type: integer
+  /v1/robots/{robot}/plan:
+    post:
+      tags:
+      - planning
+      summary: Plan a collision-free trajectory to a grasp of the object
+      description: 'Grasps (gmm by default) -> IK -> collision-free goal -> pre-grasp and straight approach
+        -> RRT-Connect -> JointTrajectory. A plan that fails is a 200 with `success: false` and a `reason`
+        code; bad input is a 422 and a full planning pool a 503 with Retry-After.'
+      operationId: plan_grasp
+      parameters:
+      - name: robot
+        in: path
+        required: true
+        schema:
+          type: string
+          description: robot name, as listed by GET /v1/robots
+          examples:
+          - panda
+          title: Robot
+        description: robot name, as listed by GET /v1/robots
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/PlanRequest'
+      responses:
+        '200':
+          description: Successful Response
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/PlanResponse'
+        '404':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot
+            spec (or no loaded table) with that name.'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '409':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:no-table`: The robot
+            exists but the service has no table loaded for it.'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:limit-exceeded`: A request
+            exceeds a configured bound (poses per call, grasps, obstacles, triangles, ...).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:invalid-input`: Input
+            that is malformed: wrong shape, non-finite numbers, lower > upper, zero quaternion.; `urn:gmmgrasp:problem:unknown-frame`:
+            A frame name that the robot model does not have.; `urn:gmmgrasp:problem:unknown-joint`: A
+            joint name that the robot model does not have.; `urn:gmmgrasp:problem:ik-failed`: IK did not
+            converge within tolerance; keeps the best residual found.; (request validation errors carry
+            `errors`: pointer, message, type)'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:service-busy`: A bounded
+            worker pool is full; the caller should retry after ``retry_after`` seconds.; (sent with a
+            `Retry-After` header, in [s])'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+          headers:
+            Retry-After:
+              description: seconds to wait before retrying
+              schema:
+                type: integer
 components:
   schemas:
     BoxObject:
@@ -344,16 +422,19 @@ components:
           default: box
         size_x:
           type: number
+          maximum: 1000.0
           exclusiveMinimum: 0.0
           title: Size X
           description: full edge length along x, in [m]
         size_y:
           type: number
+          maximum: 1000.0
           exclusiveMinimum: 0.0
           title: Size Y
           description: full edge length along y, in [m]
         size_z:
           type: number
+          maximum: 1000.0
           exclusiveMinimum: 0.0
           title: Size Z
           description: full edge length along z, in [m]
@@ -365,6 +446,30 @@ components:
       - size_z
       title: BoxObject
       description: 'A box template: frame at the centroid, axes along the edges; face grasps.'
+    BoxObstacle:
+      properties:
+        type:
+          type: string
+          const: box
+          title: Type
+          default: box
+        name:
+          type: string
+          maxLength: 128
+          title: Name
+          default: ''
+        pose:
+          $ref: '#/components/schemas/Pose'
+          description: obstacle frame in the robot's base frame
+        size:
+          $ref: '#/components/schemas/Vector3'
+      additionalProperties: false
+      type: object
+      required:
+      - pose
+      - size
+      title: BoxObstacle
+      description: A box centred on its pose; ``size`` holds the full edge lengths in [m].
     CylinderObject:
       properties:
         type:
@@ -374,6 +479,7 @@ components:
           default: cylinder
         radius:
           type: number
+          maximum: 1000.0
           exclusiveMinimum: 0.0
           title: Radius
           description: in [m]
@@ -381,6 +487,7 @@ components:
           - 0.033
         height:
           type: number
+          maximum: 1000.0
           exclusiveMinimum: 0.0
           title: Height
           description: in [m]
@@ -393,6 +500,40 @@ components:
       - height
       title: CylinderObject
       description: 'A cylinder template: frame at the centroid, z along the axis; side and top grasps.'
+    CylinderObstacle:
+      properties:
+        type:
+          type: string
+          const: cylinder
+          title: Type
+          default: cylinder
+        name:
+          type: string
+          maxLength: 128
+          title: Name
+          default: ''
+        pose:
+          $ref: '#/components/schemas/Pose'
+        radius:
+          type: number
+          maximum: 1000.0
+          exclusiveMinimum: 0.0
+          title: Radius
+          description: in [m]
+        length:
+          type: number
+          maximum: 1000.0
+          exclusiveMinimum: 0.0
+          title: Length
+          description: full height, in [m]
+      additionalProperties: false
+      type: object
+      required:
+      - pose
+      - radius
+      - length
+      title: CylinderObstacle
+      description: A solid cylinder centred on its pose, axis along the pose's z.
     Grasp:
       properties:
         pose:
@@ -546,10 +687,12 @@ components:
       properties:
         max_opening:
           type: number
+          maximum: 1000.0
           exclusiveMinimum: 0.0
           title: Max Opening
         finger_depth:
           type: number
+          maximum: 1000.0
           exclusiveMinimum: 0.0
           title: Finger Depth
       additionalProperties: false
@@ -692,9 +835,13 @@ components:
       properties:
         lower:
           type: number
+          maximum: 1000000.0
+          minimum: -1000000.0
           title: Lower
         upper:
           type: number
+          maximum: 1000000.0
+          minimum: -1000000.0
           title: Upper
       additionalProperties: false
       type: object
@@ -731,6 +878,405 @@ components:
       title: JointInfo
       description: 'One arm joint: limits in [rad] (revolute) or [m] (prismatic), velocity in [rad/s]
         or [m/s].'
+    JointTrajectory:
+      properties:
+        joint_names:
+          items:
+            type: string
+          type: array
+          title: Joint Names
+        points:
+          items:
+            $ref: '#/components/schemas/JointTrajectoryPoint'
+          type: array
+          title: Points
+      additionalProperties: false
+      type: object
+      required:
+      - joint_names
+      - points
+      title: JointTrajectory
+      description: '``trajectory_msgs/JointTrajectory``; the first point is the start configuration.'
+    JointTrajectoryPoint:
+      properties:
+        positions:
+          items:
+            type: number
+          type: array
+          title: Positions
+        velocities:
+          items:
+            type: number
+          type: array
+          title: Velocities
+        time_from_start:
+          type: number
+          title: Time From Start
+          description: in [s]
+      additionalProperties: false
+      type: object
+      required:
+      - positions
+      - velocities
+      - time_from_start
+      title: JointTrajectoryPoint
+      description: '``trajectory_msgs/JointTrajectoryPoint``: positions [rad], velocities [rad/s], time
+        [s].'
+    MeshObstacle:
+      properties:
+        type:
+          type: string
+          const: mesh
+          title: Type
+          default: mesh
+        name:
+          type: string
+          maxLength: 128
+          title: Name
+          default: ''
+        pose:
+          $ref: '#/components/schemas/Pose'
+        vertices:
+          items:
+            $ref: '#/components/schemas/Vector3'
+          type: array
+          minItems: 3
+          title: Vertices
+        triangles:
+          items:
+            $ref: '#/components/schemas/MeshTriangle'
+          type: array
+          minItems: 1
+          title: Triangles
+      additionalProperties: false
+      type: object
+      required:
+      - pose
+      - vertices
+      - triangles
+      title: MeshObstacle
+      description: '``shape_msgs/Mesh`` posed in the base frame: vertices in [m] in the obstacle frame.'
+    MeshTriangle:
+      properties:
+        vertex_indices:
+          items:
+            type: integer
+            minimum: 0.0
+          type: array
+          maxItems: 3
+          minItems: 3
+          title: Vertex Indices
+      additionalProperties: false
+      type: object
+      required:
+      - vertex_indices
+      title: MeshTriangle
+      description: '``shape_msgs/MeshTriangle``: three indices into the mesh''s vertices.'
+    PlanOptionsWire:
+      properties:
+        time_budget:
+          type: number
+          exclusiveMinimum: 0.0
+          title: Time Budget
+          description: bound on the whole call, in [s]
+          default: 2.0
+        n_grasps:
+          anyOf:
+          - type: integer
+            maximum: 1000.0
+            minimum: 1.0
+          - type: 'null'
+          title: N Grasps
+          description: grasp candidates
+        pregrasp_offset:
+          anyOf:
+          - type: number
+            maximum: 0.5
+            minimum: 0.0
+          - type: 'null'
+          title: Pregrasp Offset
+          description: 'pre-grasp distance back along the TCP -z axis, [m]; 0: no pre-grasp'
+        planning_time_per_goal:
+          anyOf:
+          - type: number
+            exclusiveMinimum: 0.0
+          - type: 'null'
+          title: Planning Time Per Goal
+          description: RRT-Connect limit per goal, [s]
+        goal_retries:
+          anyOf:
+          - type: integer
+            maximum: 50.0
+            minimum: 0.0
+          - type: 'null'
+          title: Goal Retries
+          description: IK re-solves from random seeds when a goal collides
+      additionalProperties: false
+      type: object
+      title: PlanOptionsWire
+      description: Planning tunables; omitted fields take the planner's defaults.
+    PlanRequest:
+      properties:
+        start:
+          anyOf:
+          - items:
+              type: number
+            type: array
+          - type: 'null'
+          title: Start
+          description: 'start joint positions; default: home'
+        object_pose:
+          $ref: '#/components/schemas/Pose'
+          description: object frame in the robot's base frame
+        object:
+          anyOf:
+          - oneOf:
+            - $ref: '#/components/schemas/CylinderObject'
+            - $ref: '#/components/schemas/BoxObject'
+            discriminator:
+              propertyName: type
+              mapping:
+                box: '#/components/schemas/BoxObject'
+                cylinder: '#/components/schemas/CylinderObject'
+          - type: 'null'
+          title: Object
+          description: a template (give this or tsrs)
+        tsrs:
+          anyOf:
+          - items:
+              $ref: '#/components/schemas/TSR'
+            type: array
+            minItems: 1
+          - type: 'null'
+          title: Tsrs
+          description: TSRs in the object frame
+        target:
+          anyOf:
+          - oneOf:
+            - $ref: '#/components/schemas/BoxObstacle'
+            - $ref: '#/components/schemas/SphereObstacle'
+            - $ref: '#/components/schemas/CylinderObstacle'
+            - $ref: '#/components/schemas/MeshObstacle'
+            discriminator:
+              propertyName: type
+              mapping:
+                box: '#/components/schemas/BoxObstacle'
+                cylinder: '#/components/schemas/CylinderObstacle'
+                mesh: '#/components/schemas/MeshObstacle'
+                sphere: '#/components/schemas/SphereObstacle'
+          - type: 'null'
+          title: Target
+          description: 'collision shape of the grasped object (default: the template''s shape; none for
+            tsrs)'
+        obstacles:
+          items:
+            oneOf:
+            - $ref: '#/components/schemas/BoxObstacle'
+            - $ref: '#/components/schemas/SphereObstacle'
+            - $ref: '#/components/schemas/CylinderObstacle'
+            - $ref: '#/components/schemas/MeshObstacle'
+            discriminator:
+              propertyName: type
+              mapping:
+                box: '#/components/schemas/BoxObstacle'
+                cylinder: '#/components/schemas/CylinderObstacle'
+                mesh: '#/components/schemas/MeshObstacle'
+                sphere: '#/components/schemas/SphereObstacle'
+          type: array
+          title: Obstacles
+          description: the scene, without the target
+        gripper:
+          anyOf:
+          - $ref: '#/components/schemas/GripperParams'
+          - type: 'null'
+        template_options:
+          anyOf:
+          - $ref: '#/components/schemas/TemplateOptionsWire'
+          - type: 'null'
+        sampler:
+          type: string
+          enum:
+          - gmm
+          - uniform
+          - paper
+          title: Sampler
+          default: gmm
+        seed:
+          anyOf:
+          - type: integer
+            maximum: 9.223372036854776e+18
+            minimum: 0.0
+          - type: 'null'
+          title: Seed
+          description: 'grasp sampling and IK restarts; null: fresh entropy'
+          default: 0
+        options:
+          anyOf:
+          - $ref: '#/components/schemas/PlanOptionsWire'
+          - type: 'null'
+      additionalProperties: false
+      type: object
+      required:
+      - object_pose
+      title: PlanRequest
+      description: Plan from ``start`` to a grasp of the object, avoiding ``obstacles`` (all in the base
+        frame).
+    PlanResponse:
+      properties:
+        success:
+          type: boolean
+          title: Success
+        reason:
+          anyOf:
+          - type: string
+            enum:
+            - invalid_start
+            - start_in_collision
+            - no_reachable_grasp
+            - ik_failed
+            - goal_in_collision
+            - approach_in_collision
+            - planning_timeout
+            - time_budget_exceeded
+          - type: 'null'
+          title: Reason
+          description: null on success
+        message:
+          type: string
+          title: Message
+        grasp:
+          anyOf:
+          - $ref: '#/components/schemas/PlannedGrasp'
+          - type: 'null'
+        goal:
+          anyOf:
+          - items:
+              type: number
+            type: array
+          - type: 'null'
+          title: Goal
+          description: goal joint positions
+        pregrasp:
+          anyOf:
+          - items:
+              type: number
+            type: array
+          - type: 'null'
+          title: Pregrasp
+          description: pre-grasp joint positions
+        approach_start:
+          anyOf:
+          - type: integer
+          - type: 'null'
+          title: Approach Start
+          description: trajectory point where the final approach begins
+        trajectory:
+          anyOf:
+          - $ref: '#/components/schemas/JointTrajectory'
+          - type: 'null'
+        statistics:
+          $ref: '#/components/schemas/PlanStatistics'
+      additionalProperties: false
+      type: object
+      required:
+      - success
+      - reason
+      - message
+      - grasp
+      - goal
+      - pregrasp
+      - approach_start
+      - trajectory
+      - statistics
+      title: PlanResponse
+      description: 'A plan, or on failure the reason code (a result, not an error: the request was fine).'
+    PlanStatistics:
+      properties:
+        candidates_sampled:
+          type: integer
+          title: Candidates Sampled
+        candidates_tried:
+          type: integer
+          title: Candidates Tried
+        ik_calls:
+          type: integer
+          title: Ik Calls
+        ik_solutions:
+          type: integer
+          title: Ik Solutions
+        goals_in_collision:
+          type: integer
+          title: Goals In Collision
+        approach_failures:
+          type: integer
+          title: Approach Failures
+        planner_calls:
+          type: integer
+          title: Planner Calls
+        collision_checks:
+          type: integer
+          title: Collision Checks
+        time_to_first_ik:
+          anyOf:
+          - type: number
+          - type: 'null'
+          title: Time To First Ik
+          description: from the call's start, [s]
+        sampling_time:
+          type: number
+          title: Sampling Time
+        ik_time:
+          type: number
+          title: Ik Time
+        planning_time:
+          type: number
+          title: Planning Time
+        total_time:
+          type: number
+          title: Total Time
+      additionalProperties: false
+      type: object
+      required:
+      - candidates_sampled
+      - candidates_tried
+      - ik_calls
+      - ik_solutions
+      - goals_in_collision
+      - approach_failures
+      - planner_calls
+      - collision_checks
+      - time_to_first_ik
+      - sampling_time
+      - ik_time
+      - planning_time
+      - total_time
+      title: PlanStatistics
+      description: What the plan call did; times in [s].
+    PlannedGrasp:
+      properties:
+        pose:
+          $ref: '#/components/schemas/Pose'
+          description: TCP pose in the base frame
+        probability:
+          type: number
+          title: Probability
+          description: calibrated P(reachable | pose)
+        candidate_index:
+          type: integer
+          title: Candidate Index
+          description: index in the sampler's order
+        tsr_index:
+          type: integer
+          title: Tsr Index
+      additionalProperties: false
+      type: object
+      required:
+      - pose
+      - probability
+      - candidate_index
+      - tsr_index
+      title: PlannedGrasp
+      description: The grasp a plan ends at.
     Pose:
       properties:
         position:
@@ -748,15 +1294,23 @@ components:
       properties:
         x:
           type: number
+          maximum: 1000000.0
+          minimum: -1000000.0
           title: X
         y:
           type: number
+          maximum: 1000000.0
+          minimum: -1000000.0
           title: Y
         z:
           type: number
+          maximum: 1000000.0
+          minimum: -1000000.0
           title: Z
         w:
           type: number
+          maximum: 1000000.0
+          minimum: -1000000.0
           title: W
       additionalProperties: false
       type: object
@@ -768,21 +1322,6 @@ components:
       title: Quaternion
       description: A rotation as a quaternion (x, y, z, w), scalar last. Normalised by the server; not
         zero.
-    ReachabilityRequest:
-      properties:
-        poses:
-          items:
-            $ref: '#/components/schemas/Pose'
-          type: array
-          minItems: 1
-          title: Poses
-          description: TCP poses, base frame
-      additionalProperties: false
-      type: object
-      required:
-      - poses
-      title: ReachabilityRequest
-      description: A batch of TCP poses in the robot's base frame.
     ReachabilityResponse:
       properties:
         robot:
@@ -923,6 +1462,33 @@ components:
       - table
       title: RobotSummary
       description: One served robot in the robot list.
+    SphereObstacle:
+      properties:
+        type:
+          type: string
+          const: sphere
+          title: Type
+          default: sphere
+        name:
+          type: string
+          maxLength: 128
+          title: Name
+          default: ''
+        pose:
+          $ref: '#/components/schemas/Pose'
+        radius:
+          type: number
+          maximum: 1000.0
+          exclusiveMinimum: 0.0
+          title: Radius
+          description: in [m]
+      additionalProperties: false
+      type: object
+      required:
+      - pose
+      - radius
+      title: SphereObstacle
+      description: A sphere centred on its pose.
     TSR:
       properties:
         name:
@@ -1100,12 +1666,18 @@ components:
       properties:
         x:
           type: number
+          maximum: 1000000.0
+          minimum: -1000000.0
           title: X
         y:
           type: number
+          maximum: 1000000.0
+          minimum: -1000000.0
           title: Y
         z:
           type: number
+          maximum: 1000000.0
+          minimum: -1000000.0
           title: Z
       additionalProperties: false
       type: object
@@ -1221,4 +1793,19 @@ components:
       - detail
       - code
       title: Problem
+      type: object
+    ReachabilityRequest:
+      additionalProperties: false
+      description: A batch of TCP poses in the robot's base frame.
+      properties:
+        poses:
+          description: TCP poses, base frame
+          items:
+            $ref: '#/components/schemas/Pose'
+          minItems: 1
+          title: Poses
+          type: array
+      required:
+      - poses
+      title: ReachabilityRequest
       type: object

@@ -11,24 +11,29 @@ from typing import Any
 
 import numpy as np
 
+from gmmgrasp import collision
 from gmmgrasp import grasps as grasp_domain
 from gmmgrasp.api import metrics
 from gmmgrasp.conversions import (
     check_interval,
     joint_vector,
     matrices_to_wire_poses,
+    matrix_to_wire_pose,
     pose_rows,
     pose_to_matrix,
     rows_to_matrices,
 )
 from gmmgrasp.errors import InvalidInputError, LimitExceededError, NoTableError
 from gmmgrasp.kinematics import IKOptions
+from gmmgrasp.planning import pipeline as planning
 from gmmgrasp.registry import LoadedRobot, Registry
 from gmmgrasp.robots.spec import GripperSpec
 from gmmgrasp.schemas import (
     TSR,
     BoxObject,
+    BoxObstacle,
     CylinderObject,
+    CylinderObstacle,
     Grasp,
     GraspsRequest,
     GraspsResponse,
@@ -36,15 +41,26 @@ from gmmgrasp.schemas import (
     IKRequest,
     IKResponse,
     JointInfo,
+    JointTrajectory,
+    JointTrajectoryPoint,
+    MeshObstacle,
+    PlannedGrasp,
+    PlanOptionsWire,
+    PlanRequest,
+    PlanResponse,
+    PlanStatistics,
     ReachabilityRequest,
     ReachabilityResponse,
     RobotInfo,
     RobotList,
     RobotSummary,
+    SphereObstacle,
     TableInfo,
 )
 from gmmgrasp.settings import Limits
 from gmmgrasp.tables import ReachabilityTable
+
+AnyObstacle = BoxObstacle | SphereObstacle | CylinderObstacle | MeshObstacle
 
 
 def check_limit(bound: str, limit: float, got: float) -> None:
@@ -256,6 +272,19 @@ def grasp_tsr_set(loaded: LoadedRobot, request: GraspsRequest, limits: Limits) -
     return grasp_domain.template_tsr_set(_template(request.object), gripper, template_options)
 
 
+#: Largest pose coordinate on the wire, in [m] (``schemas.Coordinate``).
+_MAX_COORDINATE = 1e6
+
+
+def _check_in_range(T: np.ndarray, pointer: str) -> None:
+    """Poses composed from in-range inputs can still leave the wire's range: refuse them as input."""
+    if T.size and float(np.abs(T[:, :3, 3]).max()) > _MAX_COORDINATE:
+        raise InvalidInputError(
+            f"{pointer}: the resulting grasp poses lie beyond {_MAX_COORDINATE:g} m of the base",
+            field=pointer,
+        )
+
+
 def grasps(loaded: LoadedRobot, request: GraspsRequest, limits: Limits) -> GraspsResponse:
     """Sample ``n`` grasps for the object (``gmm`` by default), each with its calibrated probability."""
     table = require_table(loaded)
@@ -272,6 +301,7 @@ def grasps(loaded: LoadedRobot, request: GraspsRequest, limits: Limits) -> Grasp
         seed=request.seed,
         limits=_grasp_limits(limits),
     )
+    _check_in_range(samples.T_base_tcp, "/object_pose")
     poses = matrices_to_wire_poses(samples.T_base_tcp)
     names = [t.name for t in tsr_set.tsrs]
     out = [
@@ -299,4 +329,143 @@ def grasps(loaded: LoadedRobot, request: GraspsRequest, limits: Limits) -> Grasp
         grasps=out,
         candidates=samples.n_candidates,
         fallback=samples.n_fallback,
+    )
+
+
+# ----------------------------------------------------------------------------------- plan
+
+
+def _obstacle_from_wire(ob: AnyObstacle, pointer: str) -> collision.Obstacle:
+    try:
+        T = pose_to_matrix(ob.pose, f"{pointer}/pose")
+        if isinstance(ob, BoxObstacle):
+            size = np.array([ob.size["x"], ob.size["y"], ob.size["z"]])
+            return collision.Box(size, T, name=ob.name)
+        if isinstance(ob, SphereObstacle):
+            return collision.Sphere(ob.radius, T, name=ob.name)
+        if isinstance(ob, CylinderObstacle):
+            return collision.Cylinder(ob.radius, ob.length, T, name=ob.name)
+        vertices = np.array([(v["x"], v["y"], v["z"]) for v in ob.vertices], dtype=np.float64)
+        faces = np.array([t.vertex_indices for t in ob.triangles], dtype=np.int64)
+        return collision.Mesh(vertices, faces, T, name=ob.name)
+    except InvalidInputError as exc:
+        if exc.field and exc.field.startswith(pointer):
+            raise
+        raise InvalidInputError(f"{pointer}: {exc}", field=pointer) from None
+
+
+def scene_from_wire(obstacles: list[AnyObstacle], limits: Limits) -> collision.Scene:
+    """The domain scene; bounds on obstacles, triangles and vertices are checked before any work."""
+    check_limit("max_obstacles", limits.max_obstacles, len(obstacles))
+    meshes = [ob for ob in obstacles if isinstance(ob, MeshObstacle)]
+    check_limit("max_mesh_triangles", limits.max_mesh_triangles, sum(len(m.triangles) for m in meshes))
+    check_limit("max_mesh_vertices", limits.max_mesh_vertices, sum(len(m.vertices) for m in meshes))
+    scene = collision.Scene(
+        tuple(_obstacle_from_wire(ob, f"/obstacles/{i}") for i, ob in enumerate(obstacles))
+    )
+    collision.validate_scene(
+        scene,
+        collision.SceneLimits(
+            max_obstacles=limits.max_obstacles,
+            max_mesh_triangles=limits.max_mesh_triangles,
+            max_total_triangles=limits.max_mesh_triangles,
+        ),
+    )
+    return scene
+
+
+def _plan_options(request: PlanRequest, limits: Limits) -> planning.PlanOptions:
+    wire = request.options or PlanOptionsWire()
+    check_limit("max_plan_time", limits.max_plan_time, wire.time_budget)
+    overrides: dict[str, Any] = wire.model_dump(exclude_none=True)
+    overrides.update(sampler=request.sampler, seed=request.seed)
+    return planning.PlanOptions(**overrides)
+
+
+def plan(loaded: LoadedRobot, request: PlanRequest, limits: Limits) -> PlanResponse:
+    """Grasp sampling, IK, collision checks and RRT-Connect; failures are reason codes, not errors."""
+    robot = loaded.robot
+    options = _plan_options(request, limits)
+    if loaded.table is None and options.sampler != "uniform":
+        raise NoTableError(loaded.name)
+    start = joint_vector(request.start, robot.dof, "/start")
+    T_base_object = pose_to_matrix(request.object_pose, "/object_pose")
+    grasp_request = GraspsRequest(
+        object_pose=request.object_pose,
+        object=request.object,
+        tsrs=request.tsrs,
+        gripper=request.gripper,
+        template_options=request.template_options,
+    )
+    tsr_set = grasp_tsr_set(loaded, grasp_request, limits)
+    scene = scene_from_wire(request.obstacles, limits)
+    if request.target is not None:
+        target: collision.Obstacle | None = _obstacle_from_wire(request.target, "/target")
+    elif request.object is not None:
+        target = planning.target_from_template(_template(request.object), T_base_object)
+    else:
+        target = None
+    result = planning.plan_grasp(
+        robot,
+        loaded.table,
+        scene,
+        start if start is not None else robot.home,
+        T_base_object,
+        tsr_set,
+        options,
+        target=target,
+    )
+    st = result.statistics
+    metrics.PLAN_OUTCOMES.labels(robot.name, result.reason or "success").inc()
+    metrics.PLAN_IK_CALLS.labels(robot.name).inc(st.ik_calls)
+    grasp = None
+    if result.grasp is not None:
+        grasp = PlannedGrasp(
+            pose=matrix_to_wire_pose(result.grasp.T_base_tcp),
+            probability=result.grasp.probability,
+            candidate_index=result.grasp.index,
+            tsr_index=result.grasp.tsr_index,
+        )
+    trajectory = None
+    approach_start = None
+    if result.trajectory is not None:
+        traj = result.trajectory
+        trajectory = JointTrajectory(
+            joint_names=list(traj.joint_names),
+            points=[
+                JointTrajectoryPoint(positions=p, velocities=v, time_from_start=t)
+                for p, v, t in zip(
+                    traj.positions.tolist(),
+                    traj.velocities.tolist(),
+                    traj.time_from_start.tolist(),
+                    strict=True,
+                )
+            ],
+        )
+        if result.approach_index is not None:
+            approach_start = int(traj.waypoint_indices[result.approach_index])
+    return PlanResponse(
+        success=result.success,
+        reason=result.reason,
+        message=result.message,
+        grasp=grasp,
+        goal=None if result.goal_q is None else result.goal_q.tolist(),
+        pregrasp=None if result.pregrasp_q is None else result.pregrasp_q.tolist(),
+        approach_start=approach_start,
+        trajectory=trajectory,
+        statistics=PlanStatistics(
+            candidates_sampled=st.candidates_sampled,
+            candidates_tried=st.candidates_tried,
+            ik_calls=st.ik_calls,
+            ik_solutions=st.ik_solutions,
+            goals_in_collision=st.goals_in_collision,
+            approach_failures=st.approach_failures,
+            planner_calls=st.planner_calls,
+            collision_checks=st.collision_checks,
+            time_to_first_ik=st.time_to_first_ik,
+            sampling_time=st.sampling_time,
+            ik_time=st.ik_time,
+            planning_time=st.planning_time,
+            total_time=st.total_time,
+        ),
     )

@@ -19,6 +19,11 @@ from typing_extensions import TypedDict
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 NonNegative = Annotated[float, Field(allow_inf_nan=False, ge=0.0)]
 Positive = Annotated[float, Field(allow_inf_nan=False, gt=0.0)]
+#: A pose coordinate or quaternion component: finite and within +-1e6 (a bound far beyond any arm's
+#: workspace, which keeps squared norms and IK residuals finite instead of overflowing).
+Coordinate = Annotated[float, Field(allow_inf_nan=False, ge=-1e6, le=1e6)]
+#: A size (radius, edge, height): positive and at most 1 km.
+Length = Annotated[float, Field(allow_inf_nan=False, gt=0.0, le=1e3)]
 RobotName = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]{0,63}$", examples=["panda"])]
 
 
@@ -40,19 +45,19 @@ class WireModel(BaseModel):
 class Vector3(TypedDict):
     """A point or vector (``geometry_msgs/Point``), in [m] unless a field says otherwise."""
 
-    x: Finite
-    y: Finite
-    z: Finite
+    x: Coordinate
+    y: Coordinate
+    z: Coordinate
 
 
 @with_config(ConfigDict(extra="forbid"))
 class Quaternion(TypedDict):
     """A rotation as a quaternion (x, y, z, w), scalar last. Normalised by the server; not zero."""
 
-    x: Finite
-    y: Finite
-    z: Finite
-    w: Finite
+    x: Coordinate
+    y: Coordinate
+    z: Coordinate
+    w: Coordinate
 
 
 @with_config(ConfigDict(extra="forbid"))
@@ -79,8 +84,8 @@ def make_pose(x: float, y: float, z: float, orientation: Quaternion = IDENTITY) 
 class Interval(WireModel):
     """A closed interval ``[lower, upper]``; ``lower <= upper`` is checked by the server."""
 
-    lower: Finite
-    upper: Finite
+    lower: Coordinate
+    upper: Coordinate
 
 
 # ----------------------------------------------------------------------------------- robots
@@ -212,17 +217,17 @@ class CylinderObject(WireModel):
     """A cylinder template: frame at the centroid, z along the axis; side and top grasps."""
 
     type: Literal["cylinder"] = "cylinder"
-    radius: Positive = Field(description="in [m]", examples=[0.033])
-    height: Positive = Field(description="in [m]", examples=[0.115])
+    radius: Length = Field(description="in [m]", examples=[0.033])
+    height: Length = Field(description="in [m]", examples=[0.115])
 
 
 class BoxObject(WireModel):
     """A box template: frame at the centroid, axes along the edges; face grasps."""
 
     type: Literal["box"] = "box"
-    size_x: Positive = Field(description="full edge length along x, in [m]")
-    size_y: Positive = Field(description="full edge length along y, in [m]")
-    size_z: Positive = Field(description="full edge length along z, in [m]")
+    size_x: Length = Field(description="full edge length along x, in [m]")
+    size_y: Length = Field(description="full edge length along y, in [m]")
+    size_z: Length = Field(description="full edge length along z, in [m]")
 
 
 ObjectTemplate = Annotated[CylinderObject | BoxObject, Field(discriminator="type")]
@@ -232,8 +237,8 @@ BoxFace = Literal["+x", "-x", "+y", "-y", "+z", "-z"]
 class GripperParams(WireModel):
     """Parallel-jaw gripper overriding the robot's own, in [m]."""
 
-    max_opening: Positive
-    finger_depth: Positive
+    max_opening: Length
+    finger_depth: Length
 
 
 class TemplateOptionsWire(WireModel):
@@ -304,7 +309,7 @@ class SphereObstacle(WireModel):
     type: Literal["sphere"] = "sphere"
     name: str = Field(default="", max_length=128)
     pose: Pose
-    radius: Positive = Field(description="in [m]")
+    radius: Length = Field(description="in [m]")
 
 
 class CylinderObstacle(WireModel):
@@ -313,8 +318,8 @@ class CylinderObstacle(WireModel):
     type: Literal["cylinder"] = "cylinder"
     name: str = Field(default="", max_length=128)
     pose: Pose
-    radius: Positive = Field(description="in [m]")
-    length: Positive = Field(description="full height, in [m]")
+    radius: Length = Field(description="in [m]")
+    length: Length = Field(description="full height, in [m]")
 
 
 class MeshTriangle(WireModel):
@@ -336,6 +341,116 @@ class MeshObstacle(WireModel):
 Obstacle = Annotated[
     BoxObstacle | SphereObstacle | CylinderObstacle | MeshObstacle, Field(discriminator="type")
 ]
+
+
+# ----------------------------------------------------------------------------------- plan
+
+
+class PlanOptionsWire(WireModel):
+    """Planning tunables; omitted fields take the planner's defaults."""
+
+    time_budget: Positive = Field(default=2.0, description="bound on the whole call, in [s]")
+    n_grasps: Annotated[int, Field(ge=1, le=1000)] | None = Field(
+        default=None, description="grasp candidates"
+    )
+    pregrasp_offset: Annotated[float, Field(ge=0.0, le=0.5, allow_inf_nan=False)] | None = Field(
+        default=None, description="pre-grasp distance back along the TCP -z axis, [m]; 0: no pre-grasp"
+    )
+    planning_time_per_goal: Positive | None = Field(
+        default=None, description="RRT-Connect limit per goal, [s]"
+    )
+    goal_retries: Annotated[int, Field(ge=0, le=50)] | None = Field(
+        default=None, description="IK re-solves from random seeds when a goal collides"
+    )
+
+
+PlanReason = Literal[
+    "invalid_start",
+    "start_in_collision",
+    "no_reachable_grasp",
+    "ik_failed",
+    "goal_in_collision",
+    "approach_in_collision",
+    "planning_timeout",
+    "time_budget_exceeded",
+]
+
+
+class PlanRequest(WireModel):
+    """Plan from ``start`` to a grasp of the object, avoiding ``obstacles`` (all in the base frame)."""
+
+    start: list[Finite] | None = Field(default=None, description="start joint positions; default: home")
+    object_pose: Pose = Field(description="object frame in the robot's base frame")
+    object: ObjectTemplate | None = Field(default=None, description="a template (give this or tsrs)")
+    tsrs: list[TSR] | None = Field(default=None, min_length=1, description="TSRs in the object frame")
+    target: Obstacle | None = Field(
+        default=None,
+        description="collision shape of the grasped object (default: the template's shape; none for tsrs)",
+    )
+    obstacles: list[Obstacle] = Field(default_factory=list, description="the scene, without the target")
+    gripper: GripperParams | None = None
+    template_options: TemplateOptionsWire | None = None
+    sampler: Sampler = "gmm"
+    seed: Annotated[int, Field(ge=0, le=2**63 - 1)] | None = Field(
+        default=0, description="grasp sampling and IK restarts; null: fresh entropy"
+    )
+    options: PlanOptionsWire | None = None
+
+
+class JointTrajectoryPoint(WireModel):
+    """``trajectory_msgs/JointTrajectoryPoint``: positions [rad], velocities [rad/s], time [s]."""
+
+    positions: list[float]
+    velocities: list[float]
+    time_from_start: float = Field(description="in [s]")
+
+
+class JointTrajectory(WireModel):
+    """``trajectory_msgs/JointTrajectory``; the first point is the start configuration."""
+
+    joint_names: list[str]
+    points: list[JointTrajectoryPoint]
+
+
+class PlannedGrasp(WireModel):
+    """The grasp a plan ends at."""
+
+    pose: Pose = Field(description="TCP pose in the base frame")
+    probability: float = Field(description="calibrated P(reachable | pose)")
+    candidate_index: int = Field(description="index in the sampler's order")
+    tsr_index: int
+
+
+class PlanStatistics(WireModel):
+    """What the plan call did; times in [s]."""
+
+    candidates_sampled: int
+    candidates_tried: int
+    ik_calls: int
+    ik_solutions: int
+    goals_in_collision: int
+    approach_failures: int
+    planner_calls: int
+    collision_checks: int
+    time_to_first_ik: float | None = Field(description="from the call's start, [s]")
+    sampling_time: float
+    ik_time: float
+    planning_time: float
+    total_time: float
+
+
+class PlanResponse(WireModel):
+    """A plan, or on failure the reason code (a result, not an error: the request was fine)."""
+
+    success: bool
+    reason: PlanReason | None = Field(description="null on success")
+    message: str
+    grasp: PlannedGrasp | None
+    goal: list[float] | None = Field(description="goal joint positions")
+    pregrasp: list[float] | None = Field(description="pre-grasp joint positions")
+    approach_start: int | None = Field(description="trajectory point where the final approach begins")
+    trajectory: JointTrajectory | None
+    statistics: PlanStatistics
 
 
 # ----------------------------------------------------------------------------------- IK

@@ -13,8 +13,8 @@ from gmmgrasp.api.app import create_app
 from gmmgrasp.bus.service import ZenohBus
 from gmmgrasp.errors import GmmGraspError
 from gmmgrasp.pools import WorkPools
-from gmmgrasp.registry import Registry, load_registry
-from gmmgrasp.settings import Settings
+from gmmgrasp.registry import LoadedRobot, Registry, load_registry
+from gmmgrasp.settings import Limits, Settings
 
 log = logging.getLogger("gmmgrasp.serve")
 
@@ -36,7 +36,26 @@ def load_for_serving(settings: Settings) -> Registry:
         raise StartupError(f"refusing to start: {exc}") from exc
     for loaded in registry:
         loaded.kinematics.warmup()
+        _warm_up_planning(loaded)
     return registry
+
+
+def _warm_up_planning(loaded: LoadedRobot) -> None:
+    """One small plan, so collision models and compiled kernels are ready before the first request."""
+    from gmmgrasp import operations
+    from gmmgrasp.schemas import CylinderObject, PlanOptionsWire, PlanRequest, make_pose
+
+    reach = 0.5 * loaded.robot.reach_radius()
+    request = PlanRequest(
+        object_pose=make_pose(reach, 0.0, 0.3),
+        object=CylinderObject(radius=0.03, height=0.1),
+        sampler="gmm" if loaded.table is not None else "uniform",
+        options=PlanOptionsWire(time_budget=0.5),
+    )
+    try:
+        operations.plan(loaded, request, Limits())
+    except GmmGraspError as exc:  # warm-up only: a robot whose warm-up plan is refused still serves
+        log.warning("planning warm-up for %s skipped: %s", loaded.name, exc)
 
 
 @dataclass
@@ -73,6 +92,7 @@ def serve(settings: Settings) -> None:
     logging.basicConfig(
         level=settings.log_level.upper(), format="%(asctime)s %(levelname)s %(name)s: %(message)s"
     )
+    sys.setswitchinterval(settings.gil_switch_interval)
     service = build_service(settings)
     try:
         if not settings.http_enabled:
@@ -85,6 +105,8 @@ def serve(settings: Settings) -> None:
             port=settings.port,
             log_level=settings.log_level.lower(),
             access_log=False,  # metrics count every request; a log line per request costs latency
+            http=settings.http_parser,
+            loop=settings.event_loop,
             lifespan="on",
         )
         robots = ", ".join(

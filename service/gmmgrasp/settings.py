@@ -56,6 +56,12 @@ class Settings(BaseSettings):
     host: str = Field(default="127.0.0.1", description="HTTP bind address")
     port: int = Field(default=8000, ge=0, le=65535, description="HTTP port (0: any free port)")
     http_enabled: bool = True
+    http_parser: Literal["auto", "h11", "httptools"] = Field(
+        default="auto", description="uvicorn HTTP parser; auto: httptools when installed"
+    )
+    event_loop: Literal["auto", "asyncio", "uvloop"] = Field(
+        default="auto", description="uvicorn event loop; auto: uvloop when installed"
+    )
 
     zenoh_enabled: bool = True
     zenoh_mode: Literal["peer", "client", "router"] = "peer"
@@ -68,6 +74,13 @@ class Settings(BaseSettings):
     zenoh_multicast_scouting: bool = False
     zenoh_config_file: Path | None = Field(default=None, description="a zenoh JSON5 config to start from")
 
+    gil_switch_interval: float = Field(
+        default=0.001,
+        gt=0.0,
+        le=0.1,
+        description="sys.setswitchinterval, in [s]: short, so the event loop gets the GIL back quickly "
+        "from plan threads (/livez and reachability stay responsive under plan load)",
+    )
     limits: Limits = Limits()
     pools: Pools = Pools()
     log_level: str = "info"

@@ -10,13 +10,12 @@ from __future__ import annotations
 import os
 import sys
 from collections.abc import Iterator
-from dataclasses import dataclass
-from pathlib import Path
 
 import pytest
 import zenoh
 from service_harness import (
     ROOT,
+    Deployment,
     build_small_table,
     free_port,
     start_router,
@@ -29,16 +28,6 @@ sys.path.insert(0, str(ROOT / "client"))  # the generated client, as a user woul
 
 EXTERNAL_URL = os.environ.get("GMMGRASP_URL")
 EXTERNAL_ZENOH = [e.strip() for e in os.environ.get("GMMGRASP_ZENOH_CONNECT", "").split(",") if e.strip()]
-
-
-@dataclass
-class Deployment:
-    """Where the tests send traffic: HTTP base URLs and, per Zenoh topology, how to connect."""
-
-    http_urls: list[str]
-    zenoh: dict[str, tuple[str, list[str]]]  # topology -> (session mode, connect endpoints)
-    local: bool
-    tables_dir: Path | None
 
 
 @pytest.fixture(scope="session")

@@ -27,6 +27,16 @@ ROOT = HERE.parents[1]
 START_TIMEOUT = 90.0  # [s] a cold start compiles numba kernels (cached afterwards)
 
 
+@dataclass
+class Deployment:
+    """Where the tests send traffic: HTTP base URLs and, per Zenoh topology, how to connect."""
+
+    http_urls: list[str]
+    zenoh: dict[str, tuple[str, list[str]]]  # topology -> (session mode, connect endpoints)
+    local: bool
+    tables_dir: Path | None
+
+
 def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))

@@ -27,6 +27,7 @@ from gmmgrasp_client.models import (
     Vector3,
 )
 from scipy.spatial.transform import Rotation
+from service_harness import Deployment
 
 from gmmgrasp.kinematics import kinematics_for
 from gmmgrasp.robots import load_robot
@@ -114,10 +115,7 @@ def test_grasps(api: Client) -> None:
     assert probs == sorted(probs, reverse=True)
 
 
-def test_every_replica_answers(deployment: object) -> None:
-    from conftest import Deployment
-
-    assert isinstance(deployment, Deployment)
+def test_every_replica_answers(deployment: Deployment) -> None:
     for url in deployment.http_urls:
         r = httpx.get(f"{url}/v1/robots/panda", timeout=10.0)
         assert r.status_code == 200 and r.json()["name"] == "panda"

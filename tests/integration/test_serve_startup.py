@@ -7,7 +7,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from service_harness import free_port, serve_command
+from service_harness import Deployment, free_port, serve_command
 
 pytestmark = pytest.mark.integration
 
@@ -21,10 +21,7 @@ def _refused(tables_dir: Path, robot: str) -> str:
 
 
 @pytest.fixture()
-def local_tables(deployment: object) -> Path:
-    from conftest import Deployment
-
-    assert isinstance(deployment, Deployment)
+def local_tables(deployment: Deployment) -> Path:
     if not deployment.local or deployment.tables_dir is None:
         pytest.skip("start-up checks need a local deployment")
     return deployment.tables_dir

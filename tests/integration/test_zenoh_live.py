@@ -17,6 +17,7 @@ from gmmgrasp.robots import load_robot
 from gmmgrasp.schemas import (
     GraspsResponse,
     IKResponse,
+    PlanResponse,
     ReachabilityResponse,
     RobotInfo,
     RobotList,
@@ -131,3 +132,17 @@ def test_liveliness_and_table_status(bus_session: zenoh.Session) -> None:
     assert replies
     status = TableStatus.model_validate_json(replies[0].ok.payload.to_bytes())
     assert status.loaded and status.table is not None and status.table.file == "panda.npz"
+
+
+def test_plan_over_zenoh(bus_session: zenoh.Session) -> None:
+    request = {
+        "object_pose": {
+            "position": {"x": 0.45, "y": 0.0, "z": 0.25},
+            "orientation": {"x": 0, "y": 0, "z": 0, "w": 1},
+        },
+        "object": {"type": "cylinder", "radius": 0.033, "height": 0.115},
+        "seed": 0,
+    }
+    plan = PlanResponse.model_validate_json(_ok(_get(bus_session, "gmmgrasp/v1/panda/plan", request)))
+    assert plan.success, plan.message
+    assert plan.trajectory is not None and len(plan.trajectory.points) >= 2

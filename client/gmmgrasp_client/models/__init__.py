@@ -1,7 +1,9 @@
 """Contains all the data models used in inputs/outputs"""
 
 from .box_object import BoxObject
+from .box_obstacle import BoxObstacle
 from .cylinder_object import CylinderObject
+from .cylinder_obstacle import CylinderObstacle
 from .grasp import Grasp
 from .grasps_request import GraspsRequest
 from .grasps_request_sampler import GraspsRequestSampler
@@ -17,6 +19,17 @@ from .ik_request import IKRequest
 from .ik_response import IKResponse
 from .interval import Interval
 from .joint_info import JointInfo
+from .joint_trajectory import JointTrajectory
+from .joint_trajectory_point import JointTrajectoryPoint
+from .mesh_obstacle import MeshObstacle
+from .mesh_triangle import MeshTriangle
+from .plan_options_wire import PlanOptionsWire
+from .plan_request import PlanRequest
+from .plan_request_sampler import PlanRequestSampler
+from .plan_response import PlanResponse
+from .plan_response_reason_type_0 import PlanResponseReasonType0
+from .plan_statistics import PlanStatistics
+from .planned_grasp import PlannedGrasp
 from .pose import Pose
 from .problem import Problem
 from .quaternion import Quaternion
@@ -25,6 +38,7 @@ from .reachability_response import ReachabilityResponse
 from .robot_info import RobotInfo
 from .robot_list import RobotList
 from .robot_summary import RobotSummary
+from .sphere_obstacle import SphereObstacle
 from .table_info import TableInfo
 from .table_info_metadata import TableInfoMetadata
 from .template_options_wire import TemplateOptionsWire
@@ -37,7 +51,9 @@ from .vector_3 import Vector3
 __all__ = (
     "TSR",
     "BoxObject",
+    "BoxObstacle",
     "CylinderObject",
+    "CylinderObstacle",
     "Grasp",
     "GraspsRequest",
     "GraspsRequestSampler",
@@ -53,6 +69,17 @@ __all__ = (
     "IKResponse",
     "Interval",
     "JointInfo",
+    "JointTrajectory",
+    "JointTrajectoryPoint",
+    "MeshObstacle",
+    "MeshTriangle",
+    "PlanOptionsWire",
+    "PlanRequest",
+    "PlanRequestSampler",
+    "PlanResponse",
+    "PlanResponseReasonType0",
+    "PlanStatistics",
+    "PlannedGrasp",
     "Pose",
     "Problem",
     "Quaternion",
@@ -61,6 +88,7 @@ __all__ = (
     "RobotInfo",
     "RobotList",
     "RobotSummary",
+    "SphereObstacle",
     "TSRBounds",
     "TableInfo",
     "TableInfoMetadata",

@@ -15,10 +15,10 @@ from gmmgrasp.api import metrics
 from gmmgrasp.api.deps import BusStatus, ServiceState
 from gmmgrasp.api.errors import install_error_handlers
 from gmmgrasp.api.middleware import BodyLimitMiddleware, MetricsMiddleware
-from gmmgrasp.api.routers import grasps, health, ik, reachability, robots
+from gmmgrasp.api.routers import grasps, health, ik, plan, reachability, robots
 from gmmgrasp.pools import WorkPools
 from gmmgrasp.registry import Registry
-from gmmgrasp.schemas import Problem
+from gmmgrasp.schemas import Problem, ReachabilityRequest
 from gmmgrasp.settings import Settings
 
 API_PREFIX = "/v1"
@@ -52,6 +52,12 @@ def _openapi(app: FastAPI) -> dict[str, Any]:
     for name, sub in problem_schema.pop("$defs", {}).items():
         components.setdefault(name, sub)
     components["Problem"] = problem_schema
+    # Bodies validated from raw bytes (see routers/reachability.py) are declared by reference.
+    for model in (ReachabilityRequest,):
+        model_schema = model.model_json_schema(ref_template="#/components/schemas/{model}")
+        for name, sub in model_schema.pop("$defs", {}).items():
+            components.setdefault(name, sub)
+        components.setdefault(model.__name__, model_schema)
     app.openapi_schema = schema
     return schema
 
@@ -91,7 +97,7 @@ def create_app(
     app.state.service = state
     install_error_handlers(app)
     app.include_router(health.router)
-    v1 = [robots.router, reachability.router, grasps.router, ik.router]
+    v1 = [robots.router, reachability.router, grasps.router, ik.router, plan.router]
     for router in v1:
         app.include_router(router, prefix=API_PREFIX)
     app.add_middleware(BodyLimitMiddleware, max_bytes=settings.limits.max_body_bytes)

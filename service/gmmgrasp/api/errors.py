@@ -60,6 +60,11 @@ async def _on_validation_error(request: Request, exc: Exception) -> Response:
 async def _on_http_error(request: Request, exc: Exception) -> Response:
     assert isinstance(exc, StarletteHTTPException)
     detail = exc.detail if isinstance(exc.detail, str) else str(exc.detail)
+    if exc.status_code == 400 and request.method == "POST":
+        # FastAPI's 400 for a body it cannot decode (not UTF-8, not JSON): the same invalid-input
+        # problem as any other malformed body, so clients handle one status for bad bodies.
+        issue = {"loc": (), "msg": f"the request body is not valid JSON ({detail})", "type": "json_invalid"}
+        return problem_response(problem_from_validation([issue], instance=request.url.path))
     headers = dict(exc.headers) if exc.headers else None
     return problem_response(problem_from_status(exc.status_code, detail, request.url.path), headers)
 

@@ -28,7 +28,7 @@ from gmmgrasp.bus.config import config_from_settings
 from gmmgrasp.errors import GmmGraspError, InvalidInputError, LimitExceededError
 from gmmgrasp.pools import BoundedPool, WorkPools
 from gmmgrasp.registry import LoadedRobot, Registry
-from gmmgrasp.schemas import GraspsRequest, IKRequest, Problem, ReachabilityRequest, TableStatus
+from gmmgrasp.schemas import GraspsRequest, IKRequest, PlanRequest, Problem, ReachabilityRequest, TableStatus
 from gmmgrasp.settings import Limits, Settings
 
 log = logging.getLogger("gmmgrasp.bus")
@@ -51,12 +51,13 @@ def _info(loaded: LoadedRobot, _request: Any, _limits: Limits) -> BaseModel:
 
 
 def default_operations() -> dict[str, BusOperation]:
-    """The per-robot operations served on ``gmmgrasp/v1/<robot>/<op>`` (those implemented so far)."""
+    """The per-robot operations served on ``gmmgrasp/v1/<robot>/<op>``."""
     return {
         "info": BusOperation(None, _info, "inline"),
         "reachability": BusOperation(ReachabilityRequest, operations.reachability, "inline"),
         "grasps": BusOperation(GraspsRequest, operations.grasps, "compute"),
         "ik": BusOperation(IKRequest, operations.ik, "compute"),
+        "plan": BusOperation(PlanRequest, operations.plan, "plan"),
     }
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import pytest
@@ -17,10 +17,9 @@ from gmmgrasp.settings import Limits, Settings
 
 
 @pytest.fixture(scope="session")
-def registry_without_tables() -> Registry:
-    """panda and ur5 served for IK and info only (no table files needed)."""
-    s = Settings(robots=["panda", "ur5"], require_tables=False, zenoh_enabled=False)
-    return load_registry(s.tables_dir, s.robots, require_tables=False)
+def registry_without_tables(tmp_path_factory: pytest.TempPathFactory) -> Registry:
+    """panda and ur5 served for IK and info only, from an empty tables folder."""
+    return load_registry(tmp_path_factory.mktemp("no-tables"), ["panda", "ur5"], require_tables=False)
 
 
 def make_client(registry: Registry, **settings: object) -> TestClient:
@@ -73,3 +72,9 @@ def registry_with_table(tables_dir: Path) -> Registry:
 def table_client(registry_with_table: Registry) -> Iterator[TestClient]:
     with make_client(registry_with_table, limits=Limits(max_poses_per_request=50, max_grasps=40)) as c:
         yield c
+
+
+@pytest.fixture()
+def client_factory() -> Callable[..., TestClient]:
+    """``make_client(registry, **settings)`` for tests that need their own settings."""
+    return make_client

@@ -29,8 +29,9 @@ def free_port_fixture() -> Callable[[], int]:
 
 
 @pytest.fixture(scope="module")
-def bus_registry() -> Registry:
-    return load_registry(Settings().tables_dir, ["panda"], require_tables=False)
+def bus_registry(tmp_path_factory: pytest.TempPathFactory) -> Registry:
+    """panda without a table (an empty tables folder): the bus is tested apart from the tables."""
+    return load_registry(tmp_path_factory.mktemp("no-tables"), ["panda"], require_tables=False)
 
 
 @pytest.fixture(scope="module")

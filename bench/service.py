@@ -1,0 +1,433 @@
+"""Service latency and throughput over HTTP and Zenoh, against a live ``gmmgrasp serve`` on loopback.
+
+Per operation (reachability of 1 and 1000 poses, grasps N=100, IK, plan): p50/p99 latency with one
+sequential client and with 16 concurrent clients, and requests/s; plus ``/livez`` p99 while 4 plan
+requests run. Starts its own service (peer-mode Zenoh on a loopback port) on ``--tables-dir`` (default:
+the shipped tables; a small table is built when panda has none), or measures ``--url`` /
+``--zenoh-connect``. ``--quick`` finishes in under a minute. The machine is shared: the JSON records
+the load average at the start.
+
+    python bench/service.py --quick --json bench/results/service.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import http.client
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import urllib.parse
+import urllib.request
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import zenoh
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from common import default_json_path, machine_info, percentiles_ms, print_table, write_json
+
+ROOT = Path(__file__).resolve().parents[1]
+ROBOT = "panda"
+DOWN = {"x": 1.0, "y": 0.0, "z": 0.0, "w": 0.0}
+IDENTITY = {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}
+CONCURRENCY = 16
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+# ----------------------------------------------------------------------------------- requests
+
+
+def requests_by_op() -> dict[str, dict[str, Any]]:
+    """The request body of each measured operation (same JSON over HTTP and Zenoh)."""
+    rng = np.random.default_rng(0)
+    pts = rng.uniform([0.35, -0.15, 0.15], [0.55, 0.15, 0.45], size=(1000, 3))
+    quats = rng.normal(size=(1000, 4))
+    quats /= np.linalg.norm(quats, axis=1, keepdims=True)
+    poses = [
+        {"position": dict(zip("xyz", p, strict=True)), "orientation": dict(zip("xyzw", q, strict=True))}
+        for p, q in zip(pts.tolist(), quats.tolist(), strict=True)
+    ]
+    can = {"type": "cylinder", "radius": 0.033, "height": 0.115}
+    obj = {"position": {"x": 0.5, "y": 0.0, "z": 0.2}, "orientation": IDENTITY}
+    table_top = {
+        "type": "box",
+        "name": "table",
+        "pose": {"position": {"x": 0.5, "y": 0.0, "z": 0.1}, "orientation": IDENTITY},
+        "size": {"x": 0.6, "y": 1.0, "z": 0.085},
+    }
+    return {
+        "reachability_1": {"poses": poses[:1]},
+        "reachability_1000": {"poses": poses},
+        "grasps_100": {"object_pose": obj, "object": can, "n": 100, "seed": 1},
+        "ik": {"pose": {"position": {"x": 0.45, "y": 0.1, "z": 0.35}, "orientation": DOWN}, "random_seed": 1},
+        "plan": {"object_pose": obj, "object": can, "obstacles": [table_top], "seed": 0},
+    }
+
+
+ZENOH_KEY = {
+    "reachability_1": "reachability",
+    "reachability_1000": "reachability",
+    "grasps_100": "grasps",
+    "ik": "ik",
+    "plan": "plan",
+}
+HTTP_PATH = {op: f"/v1/robots/{ROBOT}/{key}" for op, key in ZENOH_KEY.items()}
+
+
+# ----------------------------------------------------------------------------------- service
+
+
+class LocalService:
+    """``gmmgrasp serve`` in a subprocess: HTTP and peer-mode Zenoh on loopback; killed on close."""
+
+    def __init__(self, tables_dir: Path, log: Path) -> None:
+        self.http_port = free_port()
+        self.zenoh_endpoint = f"tcp/127.0.0.1:{free_port()}"
+        cmd = [
+            sys.executable, "-m", "gmmgrasp.cli", "serve", "--host", "127.0.0.1",
+            "--port", str(self.http_port), "--tables-dir", str(tables_dir), "--robot", ROBOT,
+            "--zenoh-mode", "peer", "--zenoh-listen", self.zenoh_endpoint,
+        ]  # fmt: skip
+        self.log = log
+        with log.open("wb") as fh:
+            env = {**os.environ, "GMMGRASP_LOG_LEVEL": "warning"}
+            self.proc = subprocess.Popen(cmd, stdout=fh, stderr=subprocess.STDOUT, cwd=ROOT, env=env)
+        self.url = f"http://127.0.0.1:{self.http_port}"
+        deadline = time.monotonic() + 120.0
+        while time.monotonic() < deadline:
+            if self.proc.poll() is not None:
+                raise RuntimeError(f"service exited:\n{log.read_text()}")
+            try:
+                with urllib.request.urlopen(f"{self.url}/readyz", timeout=2.0) as r:
+                    if r.status == 200:
+                        return
+            except OSError:
+                pass
+            time.sleep(0.1)
+        self.close()
+        raise RuntimeError(f"service not ready after 120 s:\n{log.read_text()}")
+
+    def close(self) -> None:
+        if self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGTERM)
+            try:
+                self.proc.wait(timeout=15)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait(timeout=15)
+
+
+def ensure_tables(tables_dir: Path | None, scratch: Path) -> Path:
+    """The tables folder to serve: the given/shipped one if it has panda, else a small built table."""
+    candidate = tables_dir or ROOT / "tables"
+    if (candidate / f"{ROBOT}.npz").is_file():
+        return candidate
+    from gmmgrasp.jobs.build import build_table
+    from gmmgrasp.jobs.options import BuildOptions, RunOptions
+    from gmmgrasp.reachability.gmm import GMMOptions
+
+    print(f"no {ROBOT}.npz in {candidate}: building a small table (0.1 m voxels in front of the robot)")
+    options = BuildOptions(
+        robot=ROBOT,
+        resolution=0.1,
+        samples=60,
+        region=(0.3, 0.7, -0.2, 0.2, 0.1, 0.5),
+        gmm=GMMOptions(selection="bic", max_components=2, domain_mc_samples=500),
+        accuracy_poses=100,
+        fk_prepass_samples=0,
+        seed=3,
+    )
+    build_table(options, scratch / f"{ROBOT}.npz", RunOptions(workers=1, progress=False))
+    return scratch
+
+
+# ----------------------------------------------------------------------------------- measurement
+
+
+def summarise(latencies: list[float], wall: float) -> dict[str, float]:
+    out = percentiles_ms(latencies)
+    out["requests_per_s"] = len(latencies) / wall if wall > 0 else float("nan")
+    out["n"] = len(latencies)
+    return out
+
+
+def http_sequential(url: str, path: str, body: bytes, n: int) -> dict[str, float]:
+    """One keep-alive connection through the stdlib client (thin: the numbers are the server's)."""
+    parsed = urllib.parse.urlsplit(url)
+    conn = http.client.HTTPConnection(parsed.hostname or "127.0.0.1", parsed.port or 80, timeout=60.0)
+    headers = {"content-type": "application/json"}
+
+    def once() -> None:
+        conn.request("POST", path, body=body, headers=headers)
+        r = conn.getresponse()
+        data = r.read()
+        if r.status != 200:
+            raise RuntimeError(f"POST {path}: {r.status} {data[:300]!r}")
+
+    try:
+        for _ in range(min(3, n)):  # warm the connection and any lazy server state
+            once()
+        lat = []
+        t0 = time.perf_counter()
+        for _ in range(n):
+            t = time.perf_counter()
+            once()
+            lat.append(time.perf_counter() - t)
+        return summarise(lat, time.perf_counter() - t0)
+    finally:
+        conn.close()
+
+
+def http_concurrent(url: str, path: str, body: bytes, n: int, clients: int) -> dict[str, float]:
+    """``clients`` threads, each with its own keep-alive connection, ``n`` requests in total."""
+    parsed = urllib.parse.urlsplit(url)
+    lat: list[float] = []
+    lock = threading.Lock()
+    errors = [0]
+    per_client = max(1, n // clients)
+    headers = {"content-type": "application/json"}
+
+    def worker() -> None:
+        conn = http.client.HTTPConnection(parsed.hostname or "127.0.0.1", parsed.port or 80, timeout=120.0)
+        try:
+            for _ in range(per_client):
+                t = time.perf_counter()
+                conn.request("POST", path, body=body, headers=headers)
+                r = conn.getresponse()
+                r.read()
+                dt = time.perf_counter() - t
+                with lock:
+                    lat.append(dt)
+                    if r.status != 200:  # 503 when the plan pool is full: counted, not fatal
+                        errors[0] += 1
+        finally:
+            conn.close()
+
+    t0 = time.perf_counter()
+    with ThreadPoolExecutor(clients) as pool:
+        for f in [pool.submit(worker) for _ in range(clients)]:
+            f.result()
+    out = summarise(lat, time.perf_counter() - t0)
+    out["non_200"] = errors[0]
+    return out
+
+
+def zenoh_sequential(session: zenoh.Session, key: str, body: bytes, n: int) -> dict[str, float]:
+    def once() -> None:
+        replies = list(session.get(key, payload=body, timeout=60.0))
+        if len(replies) != 1 or replies[0].ok is None:
+            err = replies[0].err.payload.to_string() if replies and replies[0].err else "no reply"
+            raise RuntimeError(f"{key}: {err}")
+
+    for _ in range(min(3, n)):
+        once()
+    lat = []
+    t0 = time.perf_counter()
+    for _ in range(n):
+        t = time.perf_counter()
+        once()
+        lat.append(time.perf_counter() - t)
+    return summarise(lat, time.perf_counter() - t0)
+
+
+def zenoh_concurrent(session: zenoh.Session, key: str, body: bytes, n: int, clients: int) -> dict[str, float]:
+    lat: list[float] = []
+    lock = threading.Lock()
+    errors = [0]
+    per_client = max(1, n // clients)
+
+    def worker() -> None:
+        for _ in range(per_client):
+            t = time.perf_counter()
+            replies = list(session.get(key, payload=body, timeout=120.0))
+            dt = time.perf_counter() - t
+            with lock:
+                lat.append(dt)
+                if len(replies) != 1 or replies[0].ok is None:
+                    errors[0] += 1
+
+    t0 = time.perf_counter()
+    with ThreadPoolExecutor(clients) as pool:
+        for f in [pool.submit(worker) for _ in range(clients)]:
+            f.result()
+    out = summarise(lat, time.perf_counter() - t0)
+    out["non_ok"] = errors[0]
+    return out
+
+
+def livez_under_plan_load(url: str, plan_body: bytes, seconds: float, planners: int = 4) -> dict[str, float]:
+    """``/livez`` latency while ``planners`` clients keep a plan request in flight each."""
+    stop = threading.Event()
+    plans = [0]
+
+    parsed = urllib.parse.urlsplit(url)
+    host, port = parsed.hostname or "127.0.0.1", parsed.port or 80
+    headers = {"content-type": "application/json"}
+
+    def planner() -> None:
+        conn = http.client.HTTPConnection(host, port, timeout=120.0)
+        try:
+            while not stop.is_set():
+                conn.request("POST", HTTP_PATH["plan"], body=plan_body, headers=headers)
+                conn.getresponse().read()
+                plans[0] += 1
+        finally:
+            conn.close()
+
+    threads = [threading.Thread(target=planner, daemon=True) for _ in range(planners)]
+    for t in threads:
+        t.start()
+    time.sleep(0.5)  # let the plans start
+    lat = []
+    conn = http.client.HTTPConnection(host, port, timeout=10.0)
+    try:
+        t_end = time.monotonic() + seconds
+        while time.monotonic() < t_end:
+            t = time.perf_counter()
+            conn.request("GET", "/livez")
+            r = conn.getresponse()
+            r.read()
+            lat.append(time.perf_counter() - t)
+            if r.status != 200:
+                raise RuntimeError(f"/livez answered {r.status}")
+            time.sleep(0.01)
+    finally:
+        conn.close()
+    stop.set()
+    for t in threads:
+        t.join(timeout=60)
+    out = percentiles_ms(lat)
+    out["n"] = len(lat)
+    out["plans_completed"] = plans[0]
+    return out
+
+
+# ----------------------------------------------------------------------------------- main
+
+
+def _row(transport: str, op: str, seq: dict[str, float], con: dict[str, float]) -> list[Any]:
+    return [transport, op, seq["p50_ms"], seq["p99_ms"], seq["requests_per_s"], con["p50_ms"],
+            con["p99_ms"], con["requests_per_s"]]  # fmt: skip
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("--quick", action="store_true", help="fewer requests; under 60 s")
+    parser.add_argument("--json", type=Path, default=default_json_path("service"))
+    parser.add_argument("--url", help="measure this HTTP service instead of starting one")
+    parser.add_argument("--zenoh-connect", help="Zenoh endpoint of that service (peer mode dials it)")
+    parser.add_argument("--tables-dir", type=Path, default=None)
+    args = parser.parse_args(argv)
+
+    counts = (
+        {"reachability_1": 200, "reachability_1000": 40, "grasps_100": 40, "ik": 100, "plan": 8}
+        if args.quick
+        else {"reachability_1": 2000, "reachability_1000": 300, "grasps_100": 300, "ik": 1000, "plan": 50}
+    )
+    concurrent_counts = {op: max(CONCURRENCY, c) for op, c in counts.items()}
+    concurrent_counts["plan"] = CONCURRENCY if args.quick else 4 * CONCURRENCY
+    livez_seconds = 4.0 if args.quick else 15.0
+
+    bodies = {op: json.dumps(b).encode() for op, b in requests_by_op().items()}
+    info = machine_info()
+    service = None
+    scratch = tempfile.TemporaryDirectory(prefix="gmmgrasp-bench-")
+    try:
+        if args.url:
+            url, endpoint = args.url.rstrip("/"), args.zenoh_connect
+        else:
+            tables = ensure_tables(args.tables_dir, Path(scratch.name))
+            service = LocalService(tables, Path(scratch.name) / "service.log")
+            url, endpoint = service.url, service.zenoh_endpoint
+        results: dict[str, Any] = {"http": {}, "zenoh": {}, "machine": info, "quick": args.quick}
+        rows = []
+        for op, body in bodies.items():
+            seq = http_sequential(url, HTTP_PATH[op], body, counts[op])
+            con = http_concurrent(url, HTTP_PATH[op], body, concurrent_counts[op], CONCURRENCY)
+            results["http"][op] = {"sequential": seq, f"concurrent_{CONCURRENCY}": con}
+            rows.append(_row("http", op, seq, con))
+        if endpoint:
+            conf = zenoh.Config()
+            conf.insert_json5("mode", '"peer"')
+            conf.insert_json5("connect/endpoints", json.dumps([endpoint]))
+            conf.insert_json5("scouting/multicast/enabled", "false")
+            with zenoh.open(conf) as session:
+                deadline = time.monotonic() + 10.0
+                while (
+                    not list(session.get("gmmgrasp/v1/robots", timeout=1.0)) and time.monotonic() < deadline
+                ):
+                    time.sleep(0.05)
+                for op, body in bodies.items():
+                    key = f"gmmgrasp/v1/{ROBOT}/{ZENOH_KEY[op]}"
+                    seq = zenoh_sequential(session, key, body, counts[op])
+                    con = zenoh_concurrent(session, key, body, concurrent_counts[op], CONCURRENCY)
+                    results["zenoh"][op] = {"sequential": seq, f"concurrent_{CONCURRENCY}": con}
+                    rows.append(_row("zenoh", op, seq, con))
+        livez = livez_under_plan_load(url, bodies["plan"], livez_seconds)
+        results["livez_under_plan_load"] = livez
+    finally:
+        if service is not None:
+            service.close()
+        scratch.cleanup()
+
+    print_table(
+        [
+            "transport",
+            "operation",
+            "seq p50 ms",
+            "seq p99 ms",
+            "seq req/s",
+            "16x p50 ms",
+            "16x p99 ms",
+            "16x req/s",
+        ],
+        rows,
+        title=f"gmmgrasp service on loopback ({ROBOT}; load average at start {info['loadavg_1_5_15']})",
+    )
+    print(f"\n/livez under 4 concurrent plans: p50 {livez['p50_ms']:.2f} ms, p99 {livez['p99_ms']:.2f} ms "
+          f"({livez['n']} probes, {livez['plans_completed']} plans completed)")  # fmt: skip
+
+    def p50(transport: str, op: str) -> float:
+        return float(results[transport].get(op, {}).get("sequential", {}).get("p50_ms", float("nan")))
+
+    headline = {
+        "http": {
+            "reachability_1_ms_p50": p50("http", "reachability_1"),
+            "reachability_1000_ms_p50": p50("http", "reachability_1000"),
+            "grasps_100_ms_p50": p50("http", "grasps_100"),
+            "ik_ms_p50": p50("http", "ik"),
+            "plan_ms_p50": p50("http", "plan"),
+        },
+        "zenoh": {
+            "reachability_1_ms_p50": p50("zenoh", "reachability_1"),
+            "reachability_1000_ms_p50": p50("zenoh", "reachability_1000"),
+            "grasps_100_ms_p50": p50("zenoh", "grasps_100"),
+            "ik_ms_p50": p50("zenoh", "ik"),
+            "plan_ms_p50": p50("zenoh", "plan"),
+        },
+        "livez_ms_p99_under_plan_load": float(livez["p99_ms"]),
+        "details": results,
+    }
+    path = write_json(args.json, headline)
+    print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,27 @@
+"""``/v1/robots/{robot}/plan``: the full grasp plan, on the bounded plan pool (503 when full)."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter
+
+from gmmgrasp import operations
+from gmmgrasp.api.deps import LimitsDep, PoolsDep, RobotDep
+from gmmgrasp.api.errors import problem_responses
+from gmmgrasp.api.offload import run_on
+from gmmgrasp.schemas import PlanRequest, PlanResponse
+
+router = APIRouter(prefix="/robots/{robot}", tags=["planning"])
+
+
+@router.post(
+    "/plan",
+    name="plan_grasp",
+    response_model=PlanResponse,
+    summary="Plan a collision-free trajectory to a grasp of the object",
+    description="Grasps (gmm by default) -> IK -> collision-free goal -> pre-grasp and straight approach "
+    "-> RRT-Connect -> JointTrajectory. A plan that fails is a 200 with `success: false` and a `reason` "
+    "code; bad input is a 422 and a full planning pool a 503 with Retry-After.",
+    responses=problem_responses(404, 409, 413, 422, 503),
+)
+async def plan_grasp(robot: RobotDep, body: PlanRequest, limits: LimitsDep, pools: PoolsDep) -> PlanResponse:
+    return await run_on(pools.plan, operations.plan, robot, body, limits)

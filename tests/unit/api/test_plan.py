@@ -1,0 +1,131 @@
+"""Plan over HTTP on a real table: trajectories re-checked independently, reason codes, 503 when full."""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Callable
+
+import numpy as np
+from fastapi.testclient import TestClient
+
+from gmmgrasp.grasps import PAPER_CAN, template_tsr_set
+from gmmgrasp.planning import tcp_pose_pinocchio
+from gmmgrasp.registry import Registry
+from gmmgrasp.robots import load_robot
+from gmmgrasp.settings import Pools
+
+IDENTITY = {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}
+CAN = {"type": "cylinder", "radius": 0.033, "height": 0.115}
+OBJECT_POSE = {"position": {"x": 0.45, "y": 0.0, "z": 0.25}, "orientation": IDENTITY}
+TABLE_TOP = {
+    "type": "box",
+    "name": "table",
+    "pose": {"position": {"x": 0.45, "y": 0.0, "z": 0.15}, "orientation": IDENTITY},
+    "size": {"x": 0.4, "y": 0.8, "z": 0.085},
+}
+
+
+def test_plan_trajectory_is_valid(table_client: TestClient) -> None:
+    robot = load_robot("panda")
+    r = table_client.post(
+        "/v1/robots/panda/plan",
+        json={"object_pose": OBJECT_POSE, "object": CAN, "obstacles": [TABLE_TOP], "seed": 0},
+    )
+    assert r.status_code == 200, r.text
+    body = r.json()
+    assert body["success"] is True, body["message"]
+    assert body["reason"] is None
+    traj = body["trajectory"]
+    assert traj["joint_names"] == list(robot.joint_names)
+    q = np.array([p["positions"] for p in traj["points"]])
+    t = np.array([p["time_from_start"] for p in traj["points"]])
+    np.testing.assert_allclose(q[0], robot.home, atol=1e-12)  # default start: home
+    assert np.all(np.diff(t) > 0.0)
+    assert np.all(q >= robot.lower - 1e-9) and np.all(q <= robot.upper + 1e-9)
+    np.testing.assert_allclose(q[-1], body["goal"], atol=1e-9)
+    # The final TCP pose (pinocchio FK, not the planner's kinematics) lies in the can's TSR set.
+    T_obj = np.eye(4)
+    T_obj[:3, 3] = [0.45, 0.0, 0.25]
+    T_final = tcp_pose_pinocchio(robot, q[-1])
+    tsrs = template_tsr_set(PAPER_CAN, robot.spec.gripper)
+    T_obj_tcp = np.linalg.inv(T_obj) @ T_final
+    assert tsrs.distance(T_obj_tcp[None]).min() < 5e-3
+    assert 0 < body["approach_start"] < len(traj["points"])
+    stats = body["statistics"]
+    assert stats["ik_calls"] >= 1 and stats["time_to_first_ik"] is not None
+
+
+def test_plan_reason_codes_are_results(table_client: TestClient) -> None:
+    robot = load_robot("panda")
+    inside = {**TABLE_TOP, "size": {"x": 2.0, "y": 2.0, "z": 2.0}, "name": "engulfing"}
+    r = table_client.post(
+        "/v1/robots/panda/plan", json={"object_pose": OBJECT_POSE, "object": CAN, "obstacles": [inside]}
+    )
+    assert r.status_code == 200 and r.json()["reason"] == "start_in_collision", r.text
+    far = {"position": {"x": 3.0, "y": 0.0, "z": 0.25}, "orientation": IDENTITY}
+    r = table_client.post("/v1/robots/panda/plan", json={"object_pose": far, "object": CAN})
+    assert r.status_code == 200 and r.json()["reason"] == "no_reachable_grasp", r.text
+    start = (robot.upper + 1.0).tolist()
+    r = table_client.post(
+        "/v1/robots/panda/plan", json={"object_pose": OBJECT_POSE, "object": CAN, "start": start}
+    )
+    assert r.status_code == 200 and r.json()["reason"] == "invalid_start", r.text
+
+
+def test_plan_bad_input_and_bounds(table_client: TestClient) -> None:
+    cases = [
+        ({"object_pose": OBJECT_POSE, "object": CAN, "options": {"time_budget": 60.0}}, 413, "max_plan_time"),
+        ({"object_pose": OBJECT_POSE, "object": CAN, "start": [0.0, 1.0]}, 422, "/start"),
+        (
+            {
+                "object_pose": OBJECT_POSE,
+                "object": CAN,
+                "obstacles": [{**TABLE_TOP, "size": {"x": -1, "y": 1, "z": 1}}],
+            },
+            422,
+            "/obstacles/0",
+        ),
+        (
+            {
+                "object_pose": OBJECT_POSE,
+                "object": CAN,
+                "obstacles": [
+                    {
+                        "type": "mesh",
+                        "pose": OBJECT_POSE,
+                        "vertices": [
+                            {"x": 0, "y": 0, "z": 0},
+                            {"x": 1, "y": 0, "z": 0},
+                            {"x": 2, "y": 0, "z": 0},
+                        ],
+                        "triangles": [{"vertex_indices": [0, 1, 2]}],
+                    }
+                ],
+            },
+            422,
+            "/obstacles/0",
+        ),
+    ]
+    for body, status, field in cases:
+        r = table_client.post("/v1/robots/panda/plan", json=body)
+        assert r.status_code == status, (body, r.text)
+        assert r.json()["field"] == field, r.json()
+
+
+def test_full_plan_pool_is_503_with_retry_after(
+    registry_with_table: Registry, client_factory: Callable[..., TestClient]
+) -> None:
+    pools = Pools(plan_workers=1, plan_queue=0, retry_after=3.0)
+    with client_factory(registry_with_table, pools=pools) as client:
+        pool = client.app.state.service.pools.plan  # type: ignore[attr-defined]  # FastAPI app state
+        gate = threading.Event()
+        try:
+            pool.submit(gate.wait, 10.0)  # occupy the only slot
+            r = client.post("/v1/robots/panda/plan", json={"object_pose": OBJECT_POSE, "object": CAN})
+            assert r.status_code == 503, r.text
+            assert r.headers["retry-after"] == "3"
+            assert r.json()["type"] == "urn:gmmgrasp:problem:service-busy"
+        finally:
+            gate.set()
+        r = client.post("/v1/robots/panda/plan", json={"object_pose": OBJECT_POSE, "object": CAN})
+        assert r.status_code == 200

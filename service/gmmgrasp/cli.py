@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 
@@ -24,7 +24,7 @@ def robots_command(as_json: bool = typer.Option(False, "--json", help="print JSO
     """List the robot specs this install knows, with DOF and model hash."""
     from gmmgrasp.robots import available_robots, load_robot
 
-    rows = []
+    rows: list[dict[str, Any]] = []
     for name in available_robots():
         robot = load_robot(name)
         rows.append(

@@ -423,7 +423,9 @@ def _solve_pose(T_target, seed, use_seed, home, lower, upper, chain, reach, of, 
                         break
                     stall_ref = cost
                     since = 0
-        if ok or cost < best_cost:
+        # attempt 0 always writes q_out: a cost that overflows to inf (a target ~1e290 m away) must
+        # still return a configuration within the limits, never the scratch buffer's garbage.
+        if ok or cost < best_cost or attempt == 0:
             best_cost = cost
             best_perr = perr
             best_oerr = oerr

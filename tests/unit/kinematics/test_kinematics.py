@@ -169,6 +169,11 @@ def test_unreachable_poses_fail_within_the_budget(any_robot: Robot, kin_any: Arm
     r = kin_any.ik(far)
     assert not r.success and r.iterations == 0  # outside the reach ball: no iteration spent
     assert any_robot.within_limits(r.q[None], tol=0.0)[0]
+    # So far away that the squared error overflows: still a configuration within the limits.
+    absurd = np.eye(4)
+    absurd[0, 3] = 1e290
+    r = kin_any.ik(absurd)
+    assert not r.success and any_robot.within_limits(r.q[None], tol=0.0)[0]
 
     # Random poses inside the reach ball: many unreachable; each stops within the hard budget.
     rng = np.random.default_rng(9)

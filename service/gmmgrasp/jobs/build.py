@@ -133,6 +133,29 @@ class CheckpointStore:
     def path(self, index: int) -> Path:
         return self.directory / f"chunk_{index:06d}.npz"
 
+    def record_run(self, started_utc: dt.datetime, wall_seconds: float, chunks: int, command: str) -> None:
+        """Note this run's progress (rewritten after every chunk, so a killed run is still counted)."""
+        path = self.directory / "runs.json"
+        try:
+            runs = json.loads(path.read_text()) if path.exists() else {}
+        except json.JSONDecodeError:
+            runs = {}
+        runs[started_utc.isoformat(timespec="seconds")] = {
+            "wall_seconds": wall_seconds,
+            "chunks_computed": chunks,
+            "command": command,
+            "last_update_utc": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
+        }
+        _atomic_write_text(path, json.dumps(runs, indent=1, sort_keys=True))
+
+    def runs(self) -> dict[str, Any]:
+        """Every run of this build so far (see ``record_run``)."""
+        path = self.directory / "runs.json"
+        try:
+            return dict(json.loads(path.read_text())) if path.exists() else {}
+        except json.JSONDecodeError:
+            return {}
+
     def load(self, index: int, voxels: IntArray) -> dict[str, Any] | None:
         """The checkpoint of chunk ``index`` if present and valid for ``voxels``, else None."""
         p = self.path(index)
@@ -304,6 +327,7 @@ def build_table(
     ckpt_dir = checkpoint_dir or out.with_name(out.name + ".chunks")
     store = CheckpointStore(ckpt_dir, content_hash, len(plan.chunks), fresh=run.fresh)
     options_json = options.model_dump_json()
+    cmd = command or shlex.join(sys.argv)
 
     results: dict[int, dict[str, Any]] = {}
     tasks: list[ChunkTask] = []
@@ -345,6 +369,7 @@ def build_table(
         store.save(task.index, result)
         results[task.index] = result
         summary.chunks_computed += 1
+        store.record_run(started_utc, time.perf_counter() - started, summary.chunks_computed, cmd)
         attempts_done += int(np.sum(result["attempts"]))
         if bar is not None:
             rate = attempts_done / max(time.perf_counter() - t_run, 1e-9)
@@ -384,10 +409,14 @@ def build_table(
         metadata["accuracy"] = measure_accuracy(table, plan, kin, options)
     summary.wall_seconds = time.perf_counter() - started
     stats["wall_seconds"] = summary.wall_seconds
+    store.record_run(started_utc, summary.wall_seconds, summary.chunks_computed, cmd)
+    runs = store.runs()
+    stats["wall_seconds_all_runs"] = float(sum(r["wall_seconds"] for r in runs.values()))
+    stats["runs"] = len(runs)
     write_table_file(out, arrays, metadata)
     loaded = load_table(out, robot)  # the written file must pass every check
     summary.metadata = loaded.metadata
-    _write_manifest(out, summary, command, started_utc, run)
+    _write_manifest(out, summary, cmd, started_utc, run, runs)
     return summary
 
 
@@ -530,17 +559,24 @@ def measure_accuracy(
 
 
 def _write_manifest(
-    out: Path, summary: BuildSummary, command: str | None, started_utc: dt.datetime, run: RunOptions
+    out: Path,
+    summary: BuildSummary,
+    command: str,
+    started_utc: dt.datetime,
+    run: RunOptions,
+    runs: dict[str, Any],
 ) -> None:
     meta = summary.metadata
     acc = meta.get("accuracy") or {}
     manifest = {
         "table": out.name,
-        "command": command or shlex.join(sys.argv),
+        "command": command,
         "seed": meta["build"]["seed"],
         "started_utc": started_utc.isoformat(timespec="seconds"),
         "finished_utc": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
         "wall_seconds_this_run": summary.wall_seconds,
+        "wall_seconds_all_runs": float(sum(r["wall_seconds"] for r in runs.values())),
+        "runs": runs,
         "chunks": {
             "total": summary.chunks_total,
             "resumed_from_checkpoints": summary.chunks_resumed,

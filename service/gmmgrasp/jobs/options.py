@@ -12,7 +12,9 @@ from gmmgrasp.kinematics import IKOptions
 from gmmgrasp.reachability.gmm import GMMOptions
 from gmmgrasp.reachability.representations import REPRESENTATIONS
 
-#: The representation that scored best in the comparison (bench/table.py --compare).
+#: The representation with the best held-out log-likelihood on SO(3) in the comparison
+#: (bench/table.py --compare: 30 panda voxels x 1000 samples, bench/results/table_compare.json);
+#: rotvec was within noise of it on precision at 90 % recall and Brier, euler and quaternion behind.
 DEFAULT_REPRESENTATION = "tangent"
 
 Region = tuple[float, float, float, float, float, float]

@@ -52,16 +52,20 @@ def bench_load(path: Path, repeats: int) -> tuple[ReachabilityTable, dict[str, A
     meta_robot = json.loads(str(np.load(path, allow_pickle=False)["metadata"]))["robot_name"]
     robot = load_robot(meta_robot)
     times = []
+    cpu = []
     rss0 = _rss_bytes()
     table = load_table(path, robot)
     rss1 = _rss_bytes()
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         table = load_table(path, robot)
         times.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
     return table, {
         "load_s": float(np.median(times)),
         "load_s_max": float(np.max(times)),
+        # the machine is shared: CPU time is what one uncontended core would take
+        "load_cpu_s": float(np.median(cpu)),
         "table_mb": path.stat().st_size / 1e6,
         "resident_mb": (rss1 - rss0) / 1e6,
     }
@@ -77,14 +81,17 @@ def bench_query(table: ReachabilityTable, n: int, repeats: int) -> dict[str, Any
     T[:, 3, 3] = 1.0
     table.query(T[:100])  # compile / load the kernel cache
     times = []
+    cpu = []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         q = table.query(T)
         times.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
     best = float(np.min(times))
     return {
         "query_batch": n,
         "query_poses_per_s": n / best,
+        "query_poses_per_cpu_s": n / float(np.min(cpu)),
         "query_batch_ms": best * 1e3,
         "query_in_workspace_fraction": float(q.in_workspace.mean()),
     }
@@ -99,9 +106,10 @@ def bench_build(options: BuildOptions, n_ik: int, n_voxels: int) -> dict[str, An
     cand = np.flatnonzero(plan.candidate)
     v = rng.choice(cand, size=n_ik)
     T = random_poses_in_boxes(plan.grid.lower_corner(v), plan.grid.resolution, rng)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     res = kin.ik_batch(T, options=options.ik, rng=2)
     ik_s = time.perf_counter() - t0
+    ik_cpu = time.process_time() - c0
     thorough = kin.ik_batch(T, options=options.oracle_ik, rng=3)
     vox = np.sort(rng.choice(cand, size=n_voxels, replace=False))
     task = ChunkTask(
@@ -114,6 +122,7 @@ def bench_build(options: BuildOptions, n_ik: int, n_voxels: int) -> dict[str, An
     n_pos = max(int(thorough.success.sum()), 1)
     return {
         "ik_attempts_per_s_per_core": n_ik / ik_s,
+        "ik_attempts_per_cpu_s": n_ik / ik_cpu,
         "ik_success_rate_build_options": float(res.success.mean()),
         "ik_success_rate_oracle": float(thorough.success.mean()),
         "ik_build_misses_of_oracle_reachable": float(
@@ -163,8 +172,11 @@ def main() -> None:
             ["build voxels/s per core", result["build_voxels_per_s_per_core"]],
             ["GMM fit s per voxel", result["gmm_fit_s_per_voxel"]],
             ["est. full build, core-s", result["estimated_full_build_core_s"]],
+            ["IK attempts per CPU-second", result["ik_attempts_per_cpu_s"]],
             ["query poses/s (100k batch)", result["query_poses_per_s"]],
+            ["query poses per CPU-second", result["query_poses_per_cpu_s"]],
             ["table load s (median)", result["load_s"]],
+            ["table load CPU-s (median)", result["load_cpu_s"]],
             ["table MB on disk", result["table_mb"]],
             ["resident MB after load", result["resident_mb"]],
         ],

@@ -162,7 +162,9 @@ class ReachabilityTable:
         self._weights = np.asarray(arrays["weights"], dtype=np.float64)
         self._means = np.asarray(arrays["means"], dtype=np.float64)
         self._chol = np.asarray(arrays["chol"], dtype=np.float64)
-        self._log_coef, self._kmeans, self._prec = kernel_arrays(self._weights, self._means, self._chol)
+        self._log_coef, self._kmeans, self._prec = kernel_arrays(
+            self._weights, self._means, self._chol, fast_inverse=True
+        )
         with np.errstate(divide="ignore"):
             self._log_scale = np.ascontiguousarray(np.log(self.slot_r) - self.slot_log_z)
         self._uniform = np.ascontiguousarray(self.slot_n_components == 0)

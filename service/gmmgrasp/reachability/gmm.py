@@ -133,11 +133,8 @@ def kernel_arrays(
     with np.errstate(divide="ignore"):
         log_det = np.sum(np.log(np.diagonal(safe_L, axis1=-2, axis2=-1)), axis=-1)
         log_coef = np.where(valid, np.log(np.where(valid, w, 1.0)) - 0.5 * d * K.LOG_2PI - log_det, -np.inf)
-    if fast_inverse:
-        prec = lower_triangular_inverse(safe_L)
-    else:
-        # inv of a lower-triangular matrix is lower triangular; zero the round-off above the diagonal
-        prec = np.tril(np.linalg.inv(safe_L))
+    # inv of a lower-triangular matrix is lower triangular: tril drops LAPACK's round-off above it
+    prec = lower_triangular_inverse(safe_L) if fast_inverse else np.tril(np.linalg.inv(safe_L))
     return (
         np.ascontiguousarray(log_coef),
         np.ascontiguousarray(np.asarray(means, dtype=np.float64)),

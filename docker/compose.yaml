@@ -1,19 +1,30 @@
 # gmmgrasp deployment: a Zenoh router, service replicas (Zenoh clients of the router) behind an nginx
 # reverse proxy, and on demand a table-build worker, a Ray cluster and the integration tests.
+# Run from the repository root (docs/DEPLOYING.md has the details):
 #
 #   docker compose -f docker/compose.yaml up --wait                      # router + 2 replicas + proxy
 #   docker compose -f docker/compose.yaml up --wait --scale gmmgrasp=4   # more replicas
 #   docker compose -f docker/compose.yaml --profile tests run --rm tests # integration suite
 #   docker compose -f docker/compose.yaml --profile worker run --rm worker --robot panda --out /data/tables/panda.npz
-#   docker compose -f docker/compose.yaml --profile cluster up --wait    # Ray head + workers, then ray-build
+#   docker compose -f docker/compose.yaml --profile cluster up --wait ray-head ray-worker
+#   docker compose -f docker/compose.yaml --profile cluster run --rm ray-build
+#
+# Tables: the replicas read GMMGRASP_TABLES_DIR=/opt/gmmgrasp/tables from the named volume `tables`,
+# which Docker seeds with the image's shipped tables the first time it is mounted there. The worker
+# and the Ray build write into the same volume (at /data/tables); restart the replicas to load them.
 name: gmmgrasp
 
-x-image: &image
+x-service-build: &service-build
+  context: ..
+  dockerfile: docker/Dockerfile
+  target: service
+
+x-worker-image: &worker-image
   build:
     context: ..
     dockerfile: docker/Dockerfile
-    target: service
-  image: gmmgrasp:latest
+    target: worker
+  image: gmmgrasp-worker:latest
 
 services:
   zenoh-router:
@@ -22,36 +33,42 @@ services:
     volumes:
       - ./zenoh-router.json5:/zenoh/router.json5:ro
     ports:
-      - "7447:7447"
+      - "7447:7447"  # robots connect here: tcp/<host>:7447
+    restart: unless-stopped
     healthcheck:
-      # the image is alpine: busybox nc checks that the router accepts connections
+      # the image is alpine: busybox nc checks that the router accepts TCP connections
       test: ["CMD-SHELL", "nc -z 127.0.0.1 7447"]
       interval: 5s
       timeout: 3s
       retries: 10
 
   gmmgrasp:
-    <<: *image
+    build: *service-build
+    image: gmmgrasp:latest
     deploy:
       replicas: 2
     environment:
       GMMGRASP_ZENOH_MODE: client
       GMMGRASP_ZENOH_CONNECT: tcp/zenoh-router:7447
-      GMMGRASP_ZENOH_LISTEN: "[]"
+      GMMGRASP_ZENOH_LISTEN: "[]"  # clients do not listen; the router is the only way in
       GMMGRASP_HOST: 0.0.0.0
       GMMGRASP_PORT: "8000"
+      GMMGRASP_TABLES_DIR: /opt/gmmgrasp/tables
+    volumes:
+      - tables:/opt/gmmgrasp/tables
     depends_on:
       zenoh-router:
         condition: service_healthy
+    restart: unless-stopped
     healthcheck:
-      test: ["CMD", "python", "-c", "import sys, urllib.request; sys.exit(0 if urllib.request.urlopen('http://127.0.0.1:8000/readyz', timeout=2).status == 200 else 1)"]
+      test: ["CMD", "python", "/opt/gmmgrasp/docker/service_health.py"]
       interval: 10s
       timeout: 3s
-      start_period: 60s
+      start_period: 120s  # a cold start compiles the numba kernels the image could not cache
       retries: 3
 
   proxy:
-    image: nginx:1.27-alpine
+    image: nginx:1.28-alpine  # >= 1.27.3: `server ... resolve` follows --scale without a reload
     volumes:
       - ./nginx.conf:/etc/nginx/nginx.conf:ro
     ports:
@@ -59,6 +76,7 @@ services:
     depends_on:
       gmmgrasp:
         condition: service_healthy
+    restart: unless-stopped
     healthcheck:
       test: ["CMD-SHELL", "wget -q -O /dev/null http://127.0.0.1/readyz"]
       interval: 5s
@@ -66,12 +84,8 @@ services:
       retries: 10
 
   worker:
+    <<: *worker-image
     profiles: ["worker"]
-    build:
-      context: ..
-      dockerfile: docker/Dockerfile
-      target: worker
-    image: gmmgrasp-worker:latest
     volumes:
       - tables:/data/tables
     command: ["--robot", "panda", "--out", "/data/tables/panda.npz"]
@@ -84,42 +98,63 @@ services:
       retries: 3
 
   ray-head:
+    <<: *worker-image
     profiles: ["cluster"]
-    image: gmmgrasp-worker:latest
-    entrypoint: ["ray", "start", "--head", "--block", "--port=6379", "--dashboard-host=0.0.0.0", "--num-cpus=1"]
+    entrypoint:
+      - ray
+      - start
+      - --head
+      - --block
+      - --port=6379
+      - --dashboard-host=0.0.0.0
+      - --num-cpus=1
+      - --disable-usage-stats
     command: []
+    ports:
+      - "8265:8265"  # Ray dashboard and job API: ray job submit --address http://<host>:8265
+    shm_size: "1gb"  # Ray's object store lives in /dev/shm (Docker's default is 64 MB)
     volumes:
-      - tables:/data/tables
+      - tables:/data/tables  # for `ray job submit` builds, which run on the head
     healthcheck:
-      test: ["CMD", "ray", "status", "--address", "127.0.0.1:6379"]
+      # no --address: the address `ray start` recorded in this container
+      test: ["CMD", "ray", "status"]
       interval: 10s
       timeout: 10s
       start_period: 30s
       retries: 5
 
   ray-worker:
+    <<: *worker-image
     profiles: ["cluster"]
-    image: gmmgrasp-worker:latest
     deploy:
       replicas: 2
-    entrypoint: ["ray", "start", "--block", "--address=ray-head:6379"]
+    entrypoint: ["ray", "start", "--block", "--address=ray-head:6379", "--disable-usage-stats"]
     command: []
+    shm_size: "1gb"
     depends_on:
       ray-head:
         condition: service_healthy
     healthcheck:
-      test: ["CMD", "ray", "status", "--address", "ray-head:6379"]
+      test: ["CMD", "ray", "status"]
       interval: 10s
       timeout: 10s
       start_period: 30s
       retries: 5
 
   ray-build:
+    <<: *worker-image
     profiles: ["cluster"]
-    image: gmmgrasp-worker:latest
+    # A Ray driver must run on a node of the cluster (ray.init finds its local raylet), so this
+    # container joins with no CPUs of its own, then runs the same `--ray-address` build CI tests.
+    entrypoint:
+      - sh
+      - -c
+      - ray start --address=ray-head:6379 --num-cpus=0 --disable-usage-stats && exec gmmgrasp build-table "$$@"
+      - ray-build
+    command: ["--robot", "panda", "--ray-address", "ray-head:6379", "--out", "/data/tables/panda.npz"]
+    shm_size: "1gb"
     volumes:
       - tables:/data/tables
-    command: ["--robot", "panda", "--ray-address", "ray-head:6379", "--out", "/data/tables/panda.npz"]
     depends_on:
       ray-worker:
         condition: service_healthy
@@ -137,11 +172,14 @@ services:
       dockerfile: docker/Dockerfile
       target: tests
     image: gmmgrasp-tests:latest
+    # no command/entrypoint here: the image's ENTRYPOINT is the command scripts/local_deploy.py runs
     environment:
       GMMGRASP_URL: http://proxy
       GMMGRASP_ZENOH_CONNECT: tcp/zenoh-router:7447
     depends_on:
       proxy:
+        condition: service_healthy
+      zenoh-router:
         condition: service_healthy
     healthcheck:
       # a one-shot job: healthy once its interpreter and the generated client import

@@ -1,20 +1,50 @@
-"""The deployment files hold together without a Docker engine: compose, Dockerfile, entry points."""
+"""The deployment files hold together without a Docker engine: compose, Dockerfile, entry points, configs.
+
+Each assumption compose makes about the code is checked against the code itself: the settings the
+replicas get, the CLI options the worker and Ray build pass, the ``ray start`` flags, the router config,
+the proxy's upstream, the command the ``tests`` service runs.
+"""
 
 from __future__ import annotations
 
+import ast
+import copy
+import json
+import os
+import re
+import shlex
 import shutil
 import subprocess
+import sys
+import time
+import tomllib
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
+import pytest
+import typer.main
 import yaml
+import zenoh
 from typer.testing import CliRunner
 
+from gmmgrasp.bus.config import config_from_settings
 from gmmgrasp.cli import app
+from gmmgrasp.settings import Limits, Settings
 
-from .compose_check import check_compose, dockerfile_targets
+from .compose_check import (
+    check_compose,
+    dockerfile_targets,
+    dockerignored,
+    read_dockerignore,
+)
+from .conftest import load_local_deploy
 
 ROOT = Path(__file__).resolve().parents[2]
 DOCKER = ROOT / "docker"
+DOCKERFILE = DOCKER / "Dockerfile"
+COMPOSE: dict[str, Any] = yaml.safe_load((DOCKER / "compose.yaml").read_text())
+SERVICES: dict[str, Any] = COMPOSE["services"]
 
 
 def test_compose_is_sound() -> None:
@@ -22,20 +52,36 @@ def test_compose_is_sound() -> None:
 
 
 def test_compose_has_the_deployment_services() -> None:
-    services = yaml.safe_load((DOCKER / "compose.yaml").read_text())["services"]
-    assert {"zenoh-router", "gmmgrasp", "proxy", "worker", "tests", "ray-head", "ray-worker"} <= set(services)
-    assert services["gmmgrasp"]["deploy"]["replicas"] == 2
-    assert services["gmmgrasp"]["environment"]["GMMGRASP_ZENOH_MODE"] == "client"
-    assert services["tests"]["environment"]["GMMGRASP_URL"].startswith("http://")
+    assert {
+        "zenoh-router",
+        "gmmgrasp",
+        "proxy",
+        "worker",
+        "tests",
+        "ray-head",
+        "ray-worker",
+        "ray-build",
+    } <= set(SERVICES)
+    assert SERVICES["gmmgrasp"]["deploy"]["replicas"] == 2
+    assert (
+        "container_name" not in SERVICES["gmmgrasp"] and "ports" not in SERVICES["gmmgrasp"]
+    )  # --scale works
+    assert SERVICES["gmmgrasp"]["environment"]["GMMGRASP_ZENOH_MODE"] == "client"
+    assert SERVICES["tests"]["environment"]["GMMGRASP_URL"].startswith("http://")
+    assert SERVICES["zenoh-router"]["image"].startswith("eclipse/zenoh:")
 
 
-def _broken_copy(tmp_path: Path, edit: str, replacement: str) -> Path:
+# ------------------------------------------------------------------------- broken copies are caught
+def _broken_copy(
+    tmp_path: Path, mutate: Callable[[dict[str, Any]], None], dockerignore_extra: str = ""
+) -> Path:
+    """docker/ copied under ``tmp_path`` with ``mutate`` applied to compose; the context links to the repo."""
     target = tmp_path / "docker"
     shutil.copytree(DOCKER, target)
+    doc = copy.deepcopy(COMPOSE)
+    mutate(doc)
     compose = target / "compose.yaml"
-    text = compose.read_text()
-    assert edit in text
-    compose.write_text(text.replace(edit, replacement, 1))
+    compose.write_text(yaml.safe_dump(doc, sort_keys=False))
     # the build context ".." must still resolve to a tree with the COPY sources
     for name in (
         "service",
@@ -50,32 +96,68 @@ def _broken_copy(tmp_path: Path, edit: str, replacement: str) -> Path:
         src = ROOT / name
         if src.exists():
             (tmp_path / name).symlink_to(src)
+    (tmp_path / ".dockerignore").write_text((ROOT / ".dockerignore").read_text() + dockerignore_extra)
     return compose
 
 
+def test_the_unbroken_copy_is_sound(tmp_path: Path) -> None:
+    assert check_compose(_broken_copy(tmp_path, lambda doc: None)) == []
+
+
 def test_missing_file_is_caught(tmp_path: Path) -> None:
-    compose = _broken_copy(tmp_path, "./nginx.conf:", "./nginx-missing.conf:")
-    assert any("nginx-missing.conf" in p for p in check_compose(compose))
+    def mutate(doc: dict[str, Any]) -> None:
+        doc["services"]["proxy"]["volumes"] = ["./nginx-missing.conf:/etc/nginx/nginx.conf:ro"]
+
+    assert any("nginx-missing.conf" in p for p in check_compose(_broken_copy(tmp_path, mutate)))
 
 
 def test_missing_healthcheck_is_caught(tmp_path: Path) -> None:
-    proxy_health = '    healthcheck:\n      test: ["CMD-SHELL", "wget'
-    compose = _broken_copy(tmp_path, proxy_health, proxy_health.replace("healthcheck", "x-off"))
-    assert any(p.startswith("proxy: no healthcheck") for p in check_compose(compose))
+    compose = _broken_copy(tmp_path, lambda doc: doc["services"]["proxy"].pop("healthcheck"))
+    assert check_compose(compose) == ["proxy: no healthcheck"]
+
+
+def test_disabled_healthcheck_is_caught(tmp_path: Path) -> None:
+    compose = _broken_copy(
+        tmp_path, lambda doc: doc["services"]["gmmgrasp"]["healthcheck"].update(disable=True)
+    )
+    assert check_compose(compose) == ["gmmgrasp: no healthcheck"]
 
 
 def test_missing_build_target_is_caught(tmp_path: Path) -> None:
-    compose = _broken_copy(tmp_path, "target: worker", "target: nonexistent")
+    compose = _broken_copy(
+        tmp_path, lambda doc: doc["services"]["worker"]["build"].update(target="nonexistent")
+    )
     assert any("nonexistent" in p for p in check_compose(compose))
 
 
+def test_healthcheck_script_missing_from_the_image_is_caught(tmp_path: Path) -> None:
+    def mutate(doc: dict[str, Any]) -> None:
+        doc["services"]["gmmgrasp"]["healthcheck"]["test"] = ["CMD", "python", "/opt/gmmgrasp/docker/nope.py"]
+
+    assert any("nope.py" in p for p in check_compose(_broken_copy(tmp_path, mutate)))
+
+
+def test_copy_source_excluded_by_dockerignore_is_caught(tmp_path: Path) -> None:
+    compose = _broken_copy(tmp_path, lambda doc: None, dockerignore_extra="\ntables\n")
+    assert any("'tables' is excluded by .dockerignore" in p for p in check_compose(compose))
+
+
+def test_image_built_only_by_another_profile_is_caught(tmp_path: Path) -> None:
+    def mutate(doc: dict[str, Any]) -> None:
+        for name in ("ray-head", "ray-worker", "ray-build"):
+            doc["services"][name].pop("build")  # left to the `worker` profile's build: absent under `cluster`
+
+    problems = check_compose(_broken_copy(tmp_path, mutate))
+    assert any(p.startswith("ray-head: image 'gmmgrasp-worker:latest' is built only by") for p in problems)
+
+
+# ------------------------------------------------------------------------- Dockerfile
 def test_dockerfile_targets_and_entry_points() -> None:
-    dockerfile = DOCKER / "Dockerfile"
-    assert {"build", "service", "worker", "tests"} <= dockerfile_targets(dockerfile)
-    text = dockerfile.read_text()
+    assert {"build", "service", "worker", "tests"} <= dockerfile_targets(DOCKERFILE)
+    text = DOCKERFILE.read_text()
     assert 'ENTRYPOINT ["gmmgrasp"]' in text and 'CMD ["serve"]' in text
     assert 'ENTRYPOINT ["gmmgrasp", "build-table"]' in text
-    assert "HEALTHCHECK" in text and "/readyz" in text
+    assert "HEALTHCHECK" in text and "service_health.py" in text
     assert "USER 10001:10001" in text
     # the entry points are real subcommands of the installed CLI
     runner = CliRunner()
@@ -85,7 +167,195 @@ def test_dockerfile_targets_and_entry_points() -> None:
 
 
 def test_dockerfile_lint() -> None:
-    proc = subprocess.run(
-        ["hadolint", str(DOCKER / "Dockerfile")], capture_output=True, text=True, timeout=60
-    )
+    hadolint = shutil.which("hadolint") or str(Path(sys.executable).with_name("hadolint"))
+    proc = subprocess.run([hadolint, str(DOCKERFILE)], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 0, proc.stdout + proc.stderr
+
+
+def _requirement_name(spec: str) -> str:
+    return re.split(r"[\[<>=!~; ]", spec.strip().strip('"'), maxsplit=1)[0].lower().replace("_", "-")
+
+
+def test_dockerfile_installs_what_pyproject_declares() -> None:
+    """The cached dependency layer lists the packages by hand: it must match pyproject.toml (+ ray)."""
+    text = DOCKERFILE.read_text().replace("\\\n", " ")
+    first_install = next(
+        line for line in text.splitlines() if line.startswith("RUN pip install -c constraints.txt")
+    )
+    words = shlex.split(first_install)[len(["RUN", "pip", "install", "-c", "constraints.txt"]) :]
+    installed = {_requirement_name(w) for w in words}
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    declared = {_requirement_name(d) for d in project["dependencies"]}
+    declared |= {_requirement_name(d) for d in project["optional-dependencies"]["ray"]}
+    assert installed == declared
+
+
+def test_dockerignore_keeps_the_context_small_and_the_sources_in() -> None:
+    patterns = read_dockerignore(ROOT)
+    for heavy in (
+        ".venv",
+        ".git",
+        "service/gmmgrasp/__pycache__/x.pyc",
+        "tables/panda.npz.chunks/chunk_0.npz",
+    ):
+        assert dockerignored(patterns, heavy), heavy
+    for needed in ("service/gmmgrasp/cli.py", "tables/panda.npz", "tests/integration/conftest.py", "client"):
+        assert not dockerignored(patterns, needed), needed
+
+
+def test_shipped_tables_exist_for_the_image() -> None:
+    assert sorted(p.name for p in (ROOT / "tables").glob("*.npz")), "the service image ships no table"
+
+
+# ------------------------------------------------------------------------- the tests service's command
+def test_tests_service_runs_the_integration_marker() -> None:
+    """The image runs ``-m integration``: the marker is declared and every module applies it."""
+    local_deploy = load_local_deploy()
+    cmd = local_deploy.stage_entrypoint(DOCKERFILE, "tests")
+    assert cmd == ["python", "-m", "pytest", "-q", "tests/integration", "-m", "integration"]
+    assert not {"command", "entrypoint"} & set(SERVICES["tests"])  # compose runs the image's command as is
+    markers = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["pytest"]["ini_options"]["markers"]
+    assert any(m.startswith("integration:") for m in markers)
+    modules = sorted((ROOT / "tests" / "integration").glob("test_*.py"))
+    assert modules
+    for module in modules:
+        tree = ast.parse(module.read_text())
+        marks = [
+            ast.unparse(node.value)
+            for node in tree.body
+            if isinstance(node, ast.Assign)
+            and any(getattr(t, "id", None) == "pytestmark" for t in node.targets)
+        ]
+        assert any("pytest.mark.integration" in m for m in marks), (
+            f"{module.name} lacks pytestmark integration"
+        )
+
+
+# ------------------------------------------------------------------------- compose vs the code
+def test_replica_environment_reaches_the_settings(monkeypatch: pytest.MonkeyPatch) -> None:
+    """What compose sets on the replicas is what ``gmmgrasp serve`` ends up with (env only, no flags)."""
+    for key in list(os.environ):
+        if key.startswith("GMMGRASP_"):
+            monkeypatch.delenv(key)
+    env = {k: str(v) for k, v in SERVICES["gmmgrasp"]["environment"].items()}
+    for key, value in env.items():
+        monkeypatch.setenv(key, value)
+    settings = Settings()
+    assert settings.zenoh_mode == "client"
+    assert settings.zenoh_listen == []
+    assert settings.zenoh_connect == ["tcp/zenoh-router:7447"]
+    assert settings.host == "0.0.0.0" and settings.port == 8000
+    mount = next(v for v in SERVICES["gmmgrasp"]["volumes"] if v.startswith("tables:"))
+    assert str(settings.tables_dir) == mount.split(":")[1] == "/opt/gmmgrasp/tables"
+    assert "GMMGRASP_TABLES_DIR=/opt/gmmgrasp/tables" in DOCKERFILE.read_text()
+    conf = config_from_settings(settings)
+    assert json.loads(conf.get_json("mode")) == "client"
+    assert json.loads(conf.get_json("connect/endpoints")) == ["tcp/zenoh-router:7447"]
+    assert json.loads(conf.get_json("scouting/multicast/enabled")) is False
+    # the local deployment configures its replicas the same way
+    local = load_local_deploy().replica_env(1234, "tcp/127.0.0.1:7447", ROOT / "tables")
+    for key in ("GMMGRASP_ZENOH_MODE", "GMMGRASP_ZENOH_LISTEN"):
+        assert local[key] == env[key]
+
+
+def _build_table_context(args: list[str]) -> dict[str, Any]:
+    """Parse ``args`` exactly as ``gmmgrasp build-table`` would (raises on an unknown option)."""
+    group = typer.main.get_command(app)
+    command = group.commands["build-table"]  # type: ignore[attr-defined]
+    return dict(command.make_context("build-table", list(args)).params)
+
+
+def test_worker_and_ray_build_commands_parse_against_the_cli() -> None:
+    worker = _build_table_context(SERVICES["worker"]["command"])
+    assert str(worker["out"]).startswith("/data/tables/") and worker["ray_address"] is None
+    assert "tables:/data/tables" in SERVICES["worker"]["volumes"]
+    worker_stage = DOCKERFILE.read_text().split(" AS worker\n", 1)[1].split("\nFROM ", 1)[0]
+    cmd_line = re.search(r"^CMD (\[.*\])$", worker_stage, re.MULTILINE)
+    assert cmd_line, "the worker stage has no exec-form CMD"
+    assert str(_build_table_context(json.loads(cmd_line.group(1)))["out"]).startswith("/data/tables/")
+    ray_build = SERVICES["ray-build"]
+    params = _build_table_context(ray_build["command"])
+    assert params["ray_address"] == "ray-head:6379"
+    # the entrypoint joins the cluster (a Ray driver needs a local raylet), then runs the same build
+    script = ray_build["entrypoint"][2]
+    assert ray_build["entrypoint"][:2] == ["sh", "-c"]
+    assert 'exec gmmgrasp build-table "$$@"' in script  # $$: compose's escape for a literal $
+    assert "ray start --address=ray-head:6379" in script
+
+
+# ray.scripts imports ray.serve, whose pydantic models warn about deprecated Field arguments
+@pytest.mark.filterwarnings("ignore::DeprecationWarning")
+def test_ray_start_flags_are_valid() -> None:
+    from ray.scripts.scripts import start, status
+
+    head = SERVICES["ray-head"]["entrypoint"]
+    assert head[:2] == ["ray", "start"]
+    params = start.make_context("start", head[2:]).params
+    assert params["head"] and params["block"] and params["port"] == 6379
+    worker = SERVICES["ray-worker"]["entrypoint"]
+    assert start.make_context("start", worker[2:]).params["address"] == f"ray-head:{params['port']}"
+    join = shlex.split(SERVICES["ray-build"]["entrypoint"][2].split("&&")[0])
+    assert start.make_context("start", join[2:]).params["num_cpus"] == 0
+    for name in ("ray-head", "ray-worker"):
+        test = SERVICES[name]["healthcheck"]["test"]
+        assert test[:3] == ["CMD", "ray", "status"]
+        status.make_context("status", test[3:])
+
+
+def test_router_config_is_a_router_on_the_published_port() -> None:
+    conf = zenoh.Config.from_file(str(DOCKER / "zenoh-router.json5"))
+    assert json.loads(conf.get_json("mode")) == "router"
+    assert json.loads(conf.get_json("scouting/multicast/enabled")) is False
+    endpoints = json.loads(conf.get_json("listen/endpoints"))
+    assert endpoints == ["tcp/0.0.0.0:7447"]
+    assert "7447:7447" in SERVICES["zenoh-router"]["ports"]
+    assert SERVICES["gmmgrasp"]["environment"]["GMMGRASP_ZENOH_CONNECT"] == "tcp/zenoh-router:7447"
+    assert SERVICES["tests"]["environment"]["GMMGRASP_ZENOH_CONNECT"] == "tcp/zenoh-router:7447"
+    assert SERVICES["zenoh-router"]["command"] == ["-c", "/zenoh/router.json5"]
+    assert "./zenoh-router.json5:/zenoh/router.json5:ro" in SERVICES["zenoh-router"]["volumes"]
+
+
+def test_proxy_config_matches_the_service() -> None:
+    text = (DOCKER / "nginx.conf").read_text()
+    code = re.sub(r"#.*", "", text)
+    assert code.count("{") == code.count("}")
+    server = re.search(r"upstream gmmgrasp \{[^}]*server (\S+):(\d+) ([^;]*);", code)
+    assert server and server.group(1) == "gmmgrasp" and int(server.group(2)) == 8000
+    assert SERVICES["gmmgrasp"]["environment"]["GMMGRASP_PORT"] == server.group(2)
+    if "resolve" in server.group(3).split():  # open-source nginx has `resolve` since 1.27.3; it needs both
+        assert re.search(r"^\s*zone gmmgrasp \d+k;", code, re.MULTILINE)
+        assert re.search(r"^\s*resolver 127\.0\.0\.11\b", code, re.MULTILINE)  # Docker's embedded DNS
+        version = re.match(r"nginx:(\d+)\.(\d+)", SERVICES["proxy"]["image"])
+        assert version and (int(version.group(1)), int(version.group(2))) >= (1, 28)
+    body = re.search(r"client_max_body_size (\d+)m;", code)
+    assert body and int(body.group(1)) * 1024 * 1024 == Limits().max_body_bytes
+    read_timeout = re.search(r"proxy_read_timeout (\d+)s;", code)
+    assert read_timeout and int(read_timeout.group(1)) > Limits().max_plan_time
+    assert "wget" in SERVICES["proxy"]["healthcheck"]["test"][1]  # busybox wget: the image is alpine
+    assert SERVICES["proxy"]["image"].endswith("-alpine")
+
+
+# ------------------------------------------------------------------------- healthcheck scripts
+def _worker_health(directory: Path) -> int:
+    proc = subprocess.run(
+        [sys.executable, str(DOCKER / "worker_health.py"), str(directory)], capture_output=True, timeout=30
+    )
+    return proc.returncode
+
+
+def test_worker_health_follows_checkpoint_writes(tmp_path: Path) -> None:
+    assert _worker_health(tmp_path) == 0  # nothing written yet, but the folder is new
+    chunk = tmp_path / "panda.npz.chunks" / "chunk_00000.npz"
+    chunk.parent.mkdir()
+    chunk.write_bytes(b"x")
+    assert _worker_health(tmp_path) == 0
+    old = time.time() - 3600
+    os.utime(chunk, (old, old))
+    assert _worker_health(tmp_path) == 1  # an hour without a checkpoint: stuck
+
+
+def test_tests_image_healthcheck_imports_the_client() -> None:
+    test = SERVICES["tests"]["healthcheck"]["test"]
+    assert test[:3] == ["CMD", "python", "-c"]
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "client")}
+    assert subprocess.run([sys.executable, "-c", test[3]], env=env, timeout=60).returncode == 0

@@ -1,0 +1,39 @@
+"""Image build step: compile the service's numba kernels into NUMBA_CACHE_DIR, so containers start fast.
+
+Loads every robot with a table the way ``gmmgrasp serve`` does (which warms the IK kernels), then
+answers one reachability and one grasps request per robot (the table-query and grasp kernels).
+A cache built on another CPU model is ignored by numba and rebuilt at start-up (slower, still correct).
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+from gmmgrasp import operations
+from gmmgrasp.schemas import GraspsRequest, ReachabilityRequest
+from gmmgrasp.serve import load_for_serving
+from gmmgrasp.settings import Settings
+
+POSE = {"position": {"x": 0.45, "y": 0.0, "z": 0.3}, "orientation": {"x": 1.0, "y": 0.0, "z": 0.0, "w": 0.0}}
+CYLINDER = {"type": "cylinder", "radius": 0.033, "height": 0.115}  # the paper's can, [m]
+
+
+def main() -> int:
+    t0 = time.monotonic()
+    settings = Settings()
+    registry = load_for_serving(settings)
+    for loaded in registry:
+        if loaded.table is None:
+            continue
+        poses = ReachabilityRequest.model_validate({"poses": [POSE]})
+        operations.reachability(loaded, poses, settings.limits)
+        request = GraspsRequest.model_validate({"object_pose": POSE, "object": CYLINDER, "n": 5, "seed": 0})
+        operations.grasps(loaded, request, settings.limits)
+    names = ", ".join(r.name for r in registry)
+    print(f"numba kernels cached for {names} in {time.monotonic() - t0:.1f} s", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -11,7 +11,7 @@ tables in ``tables/``. Every child runs in its own process group; teardown signa
 
     python scripts/local_deploy.py up                 # until Ctrl-C
     python scripts/local_deploy.py test               # exit code: non-zero if any run failed
-    python scripts/local_deploy.py test -- -k "not fuzz"   # extra pytest arguments
+    python scripts/local_deploy.py test -- -k "not slow"   # extra pytest arguments (a fast subset)
 """
 
 from __future__ import annotations
@@ -39,7 +39,7 @@ HARNESS_DIR = ROOT / "tests" / "integration"
 DOCKERFILE = ROOT / "docker" / "Dockerfile"
 SHIPPED_TABLES = ROOT / "tables"
 
-# The integration harness owns the loopback helpers (free ports, readiness polling, the router program).
+# The integration harness owns the loopback helpers: free ports, readiness polling, the process record.
 if str(HARNESS_DIR) not in sys.path:
     sys.path.insert(0, str(HARNESS_DIR))
 from service_harness import START_TIMEOUT, Proc, free_port, wait_ready  # noqa: E402
@@ -248,26 +248,30 @@ def local_deployment(
 
 
 # ------------------------------------------------------------------------------------ the tests command
-_STAGE_RE = re.compile(r"^FROM\s+\S+(?:\s+AS\s+(\S+))?\s*$", re.IGNORECASE)
+_STAGE_RE = re.compile(r"^FROM\s+(?:--\S+\s+)*(\S+)(?:\s+AS\s+(\S+))?\s*$", re.IGNORECASE)
 _ENTRYPOINT_RE = re.compile(r"^ENTRYPOINT\s+(\[.*\])\s*$", re.IGNORECASE)
 
 
 def stage_entrypoint(dockerfile: Path, stage: str) -> list[str]:
-    """The exec-form ENTRYPOINT in effect at the end of ``stage`` (its own, else its last one declared)."""
+    """The exec-form ENTRYPOINT in effect in ``stage``: its last own one, else its parent stage's."""
+    bases: dict[str, str] = {}
+    entrypoints: dict[str, list[str]] = {}
     current: str | None = None
-    found: list[str] | None = None
     for line in dockerfile.read_text().splitlines():
         if m := _STAGE_RE.match(line.strip()):
-            if current == stage:
-                break
-            current = m.group(1)
-        elif current == stage and (m := _ENTRYPOINT_RE.match(line.strip())):
-            found = json.loads(m.group(1))
-    if current != stage:
+            current = m.group(2) or f"#{len(bases)}"
+            bases[current] = m.group(1)
+        elif current is not None and (m := _ENTRYPOINT_RE.match(line.strip())):
+            entrypoints[current] = json.loads(m.group(1))
+    if stage not in bases:
         raise DeployError(f"{dockerfile}: no stage named {stage!r}")
-    if not found:
-        raise DeployError(f"{dockerfile}: stage {stage!r} declares no exec-form ENTRYPOINT")
-    return found
+    name, seen = stage, set()
+    while name in bases and name not in seen:
+        if name in entrypoints:
+            return entrypoints[name]
+        seen.add(name)
+        name = bases[name]
+    raise DeployError(f"{dockerfile}: stage {stage!r} declares no exec-form ENTRYPOINT, nor do its parents")
 
 
 def tests_command(extra: Sequence[str] = (), dockerfile: Path = DOCKERFILE) -> list[str]:

@@ -335,6 +335,37 @@ def test_proxy_config_matches_the_service() -> None:
     assert SERVICES["proxy"]["image"].endswith("-alpine")
 
 
+def test_proxy_config_passes_nginx_t(tmp_path: Path) -> None:
+    """``nginx -t`` where nginx is installed; `gmmgrasp` (Docker DNS) becomes 127.0.0.1 to parse offline."""
+    nginx = shutil.which("nginx") or ("/usr/sbin/nginx" if Path("/usr/sbin/nginx").exists() else None)
+    if nginx is None:
+        pytest.skip("nginx is not installed here (the compose proxy image runs it)")
+    version = subprocess.run([nginx, "-v"], capture_output=True, text=True, timeout=30).stderr
+    m = re.search(r"nginx/(\d+)\.(\d+)\.(\d+)", version)
+    assert m, version
+    text = (DOCKER / "nginx.conf").read_text().replace("server gmmgrasp:8000", "server 127.0.0.1:8000")
+    if tuple(int(g) for g in m.groups()) < (1, 27, 3):  # older open-source nginx lacks `resolve`
+        text = text.replace(" resolve ", " ")
+    conf = tmp_path / "nginx.conf"
+    conf.write_text(text)
+    proc = subprocess.run(
+        [
+            nginx,
+            "-t",
+            "-c",
+            str(conf),
+            "-e",
+            str(tmp_path / "error.log"),
+            "-g",
+            f"pid {tmp_path / 'nginx.pid'};",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=30,
+    )
+    assert proc.returncode == 0, proc.stderr
+
+
 # ------------------------------------------------------------------------- healthcheck scripts
 def _worker_health(directory: Path) -> int:
     proc = subprocess.run(

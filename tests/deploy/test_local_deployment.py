@@ -184,6 +184,21 @@ def test_http_reaches_each_replica(local: Any, router_session: zenoh.Session) ->
     assert len(ports) == 2
 
 
+def test_the_documented_robot_snippet_works(local: Any) -> None:
+    """docs/DEPLOYING.md's zenoh config and zenoh-python snippet, pointed at this router, get an answer."""
+    doc = (ROOT / "docs" / "DEPLOYING.md").read_text()
+    conf = re.findall(r"```json5\n(.*?)```", doc, re.DOTALL)[0]
+    parsed = zenoh.Config.from_json5(conf.replace("<docker host>", "127.0.0.1"))
+    assert json.loads(parsed.get_json("mode")) == "client"
+    snippet = re.findall(r"```python\n(.*?)```", doc, re.DOTALL)[0]
+    assert snippet.count("tcp/<docker host>:7447") == 1
+    code = snippet.replace("tcp/<docker host>:7447", local.router_endpoint)
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    probabilities = json.loads(proc.stdout.strip())
+    assert len(probabilities) == 1 and 0.0 <= probabilities[0] <= 1.0
+
+
 def test_container_healthcheck_script_against_a_replica(local: Any, local_deploy: ModuleType) -> None:
     script = ROOT / "docker" / "service_health.py"
 

@@ -28,7 +28,7 @@ import pinocchio as pin
 
 import gmmgrasp
 from gmmgrasp.errors import GmmGraspError, InvalidInputError
-from gmmgrasp.jobs.chunk import ACCURACY_STREAM, PREPASS_STREAM, ChunkTask, run_chunk
+from gmmgrasp.jobs.chunk import ACCURACY_STREAM, CALIBRATION_STREAM, PREPASS_STREAM, ChunkTask, run_chunk
 from gmmgrasp.jobs.options import BuildOptions, RunOptions
 from gmmgrasp.kinematics import ArmKinematics, kinematics_for
 from gmmgrasp.reachability.sampling import random_poses_in_boxes
@@ -404,9 +404,15 @@ def build_table(
         "created_utc": started_utc.isoformat(timespec="seconds"),
         "stats": stats,
     }
-    table = ReachabilityTable(arrays, metadata, None)
+    bayes = ReachabilityTable(arrays, metadata, None)
+    table = bayes
+    if options.recalibration_poses > 0:
+        arrays["calib_x"], arrays["calib_y"], metadata["recalibration"] = recalibrate(
+            bayes, plan, kin, options
+        )
+        table = ReachabilityTable(arrays, metadata, None)
     if options.accuracy_poses > 0:
-        metadata["accuracy"] = measure_accuracy(table, plan, kin, options)
+        metadata["accuracy"] = measure_accuracy(table, plan, kin, options, uncalibrated=bayes)
     summary.wall_seconds = time.perf_counter() - started
     stats["wall_seconds"] = summary.wall_seconds
     store.record_run(started_utc, summary.wall_seconds, summary.chunks_computed, cmd)
@@ -480,6 +486,8 @@ def assemble(
         "c_weights": cat["c_weights"][idx, :Mc],
         "c_means": cat["c_means"][idx, :Mc],
         "c_chol": cat["c_chol"][idx, :Mc],
+        "calib_x": np.zeros(0, np.float32),
+        "calib_y": np.zeros(0, np.float32),
     }
     reach_kept = voxel_reachable[slot_voxel]
     attempts_total = int(voxel_attempts.sum())
@@ -522,8 +530,44 @@ def accuracy_poses(plan: BuildPlan, n: int, rng: np.random.Generator) -> FloatAr
     return random_poses_in_boxes(plan.grid.lower_corner(v), plan.grid.resolution, rng)
 
 
-def measure_accuracy(
+def recalibrate(
     table: ReachabilityTable, plan: BuildPlan, kin: ArmKinematics, options: BuildOptions
+) -> tuple[npt.NDArray[np.float32], npt.NDArray[np.float32], dict[str, Any]]:
+    """Isotonic map from the Bayes probability to the IK oracle's frequency, on fresh poses.
+
+    The Bayes estimate ranks poses well but is biased low in the middle range: the build's cheap IK
+    misses some reachable poses and the mixtures smooth sharp reachability edges. A monotone map
+    fitted on its own fresh, oracle-labelled poses (never the accuracy report's) fixes the scale
+    without changing the ranking. Only in-workspace poses are used; outside, P stays 0.
+    """
+    from sklearn.isotonic import IsotonicRegression
+
+    rng = np.random.default_rng(np.random.SeedSequence(options.seed, spawn_key=(CALIBRATION_STREAM,)))
+    T = accuracy_poses(plan, options.recalibration_poses, rng)
+    y = kin.ik_batch(T, options=options.oracle_ik, rng=int(rng.integers(0, 2**62))).success
+    q = table.query(T)
+    sel = q.in_workspace
+    info: dict[str, Any] = {"poses": int(T.shape[0]), "in_workspace": int(sel.sum()), "method": "isotonic"}
+    if int(sel.sum()) < 50 or y[sel].all() or not y[sel].any():
+        info["skipped"] = "too few in-workspace poses of both classes"
+        return np.zeros(0, np.float32), np.zeros(0, np.float32), info
+    iso = IsotonicRegression(y_min=0.0, y_max=1.0, increasing=True, out_of_bounds="clip")
+    iso.fit(q.probability[sel], y[sel].astype(np.float64))
+    xs, first = np.unique(np.asarray(iso.X_thresholds_, dtype=np.float64), return_index=True)
+    ys = np.clip(np.asarray(iso.y_thresholds_, dtype=np.float64)[first], 0.0, 1.0)
+    # a small slope makes the map strictly increasing: isotonic steps would create ties and move
+    # the precision-at-recall cut; with it, the ranking of poses is exactly the Bayes one
+    ys = (np.maximum.accumulate(ys) + 1e-3 * xs) / (1.0 + 1e-3)
+    info["knots"] = int(xs.size)
+    return xs.astype(np.float32), ys.astype(np.float32), info
+
+
+def measure_accuracy(
+    table: ReachabilityTable,
+    plan: BuildPlan,
+    kin: ArmKinematics,
+    options: BuildOptions,
+    uncalibrated: ReachabilityTable | None = None,
 ) -> dict[str, Any]:
     """The accuracy report on ``options.accuracy_poses`` fresh poses against the IK oracle."""
     rng = np.random.default_rng(np.random.SeedSequence(options.seed, spawn_key=(ACCURACY_STREAM,)))
@@ -535,6 +579,12 @@ def measure_accuracy(
     q = table.query(T)
     y = oracle.success
     report = accuracy_report(q.probability, q.density, y)
+    if uncalibrated is not None and uncalibrated is not table:
+        raw = accuracy_report(uncalibrated.query(T).probability, q.density, y)
+        report["bayes_before_recalibration"] = {
+            k: raw[k]
+            for k in ("precision_at_recall_90", "brier", "auc", "precision", "recall", "calibration")
+        }
     n_pos = max(int(y.sum()), 1)
     report["oracle"] = {
         "ik": options.oracle_ik.model_dump(mode="json"),

@@ -29,6 +29,7 @@ FloatArray = npt.NDArray[np.float64]
 VOXEL_STREAM = 0
 ACCURACY_STREAM = 1
 PREPASS_STREAM = 2
+CALIBRATION_STREAM = 3
 
 
 def voxel_rng(seed: int, voxel: int) -> np.random.Generator:

@@ -76,6 +76,11 @@ class BuildOptions(BaseModel):
     ik: IKOptions = Field(default_factory=_build_ik, description="IK used to label the build's samples")
     gmm: GMMOptions = Field(default_factory=GMMOptions)
     accuracy_poses: int = Field(5000, ge=0, description="fresh random poses of the accuracy report")
+    recalibration_poses: int = Field(
+        5000,
+        ge=0,
+        description="fresh IK-labelled poses (not the accuracy ones) fitting the isotonic recalibration",
+    )
     oracle_ik: IKOptions = Field(default_factory=_oracle_ik, description="IK oracle of the accuracy report")
 
     @field_validator("representation")
@@ -87,7 +92,7 @@ class BuildOptions(BaseModel):
 
     def content_hash(self, model_hash: str) -> str:
         """sha256 of the options that shape the chunks, plus the robot model hash."""
-        payload = self.model_dump(mode="json", exclude={"accuracy_poses", "oracle_ik"})
+        payload = self.model_dump(mode="json", exclude={"accuracy_poses", "oracle_ik", "recalibration_poses"})
         text = json.dumps({"options": payload, "model_hash": model_hash, "chunk_format": 1}, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()
 

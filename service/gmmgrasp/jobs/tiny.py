@@ -26,6 +26,7 @@ def tiny_options(robot: str = "panda", **overrides: object) -> BuildOptions:
         "max_attempts": 1500,
         "chunk_size": 4,
         "accuracy_poses": 400,
+        "recalibration_poses": 300,
         "fk_prepass_samples": 20_000,
         "complement_samples": 40,
         "complement_max_attempts": 600,

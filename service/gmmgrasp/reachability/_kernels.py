@@ -210,6 +210,27 @@ def mixture_logpdf_batch(
 
 
 @nb.njit(cache=True)
+def interp_one(p: float, xs: FloatArray, ys: FloatArray) -> float:
+    """``np.interp(p, xs, ys)`` for ascending ``xs`` (clamped at the ends), by bisection."""
+    k = xs.shape[0]
+    if p <= xs[0]:
+        return float(ys[0])
+    if p >= xs[k - 1]:
+        return float(ys[k - 1])
+    lo, hi = 0, k - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if xs[mid] <= p:
+            lo = mid
+        else:
+            hi = mid
+    dx = xs[hi] - xs[lo]
+    if dx <= 0.0:
+        return float(ys[hi])
+    return float(ys[lo] + (ys[hi] - ys[lo]) * (p - xs[lo]) / dx)
+
+
+@nb.njit(cache=True)
 def query_kernel(
     T: FloatArray,
     origin: FloatArray,
@@ -230,6 +251,8 @@ def query_kernel(
     c_prec: FloatArray,
     c_log_scale: FloatArray,
     r_v: FloatArray,
+    calib_x: FloatArray,
+    calib_y: FloatArray,
     probability: FloatArray,
     log_density: FloatArray,
     voxel: npt.NDArray[np.int64],
@@ -242,7 +265,8 @@ def query_kernel(
     samples to fit) has the Haar model: ``P = r_v`` and ``p(x) = h(x)``. A slot with a complement
     model (``c_mode >= 0``: the mixture of its unreachable orientations, ``c_log_scale[s] =
     log(1 - r_v) - log Z_u``) serves ``P = 1 - clip((1 - r_v) p_u(x) / (Z_u h(x)), 0, 1)``
-    (``c_mode == 0``: uniform complement, ``P = r_v``).
+    (``c_mode == 0``: uniform complement, ``P = r_v``). Non-empty ``calib_x`` / ``calib_y`` knots
+    map the in-workspace Bayes probability through a monotone piecewise-linear recalibration.
     """
     n = T.shape[0]
     x = np.empty(dim)
@@ -287,3 +311,7 @@ def query_kernel(
                 continue
             z = lp - lh + log_scale[s]
             probability[i] = 1.0 if z >= 0.0 else math.exp(z)
+    if calib_x.shape[0] > 0:
+        for i in range(n):
+            if in_workspace[i]:
+                probability[i] = interp_one(probability[i], calib_x, calib_y)

@@ -28,6 +28,7 @@ slot_c_log_z        float32 (S,)   its log mass on the chart domain
 c_weights           float32 (S,Mc) its weights, means, Cholesky factors
 c_means             float32 (S,Mc,D)
 c_chol              float32 (S,Mc,D,D)
+calib_x, calib_y    float32 (K,)   isotonic recalibration knots (P_bayes -> P), K = 0: none
 ==================  =============  ================================================================
 
 The reachable-class mixture (``weights``, ...) is what samplers draw from and what the raw density
@@ -83,6 +84,8 @@ ARRAY_SPEC: dict[str, tuple[str, int]] = {
     "c_weights": ("float32", 2),
     "c_means": ("float32", 3),
     "c_chol": ("float32", 4),
+    "calib_x": ("float32", 1),
+    "calib_y": ("float32", 1),
 }
 
 _DIGEST_LEN = 64  # hex sha256

@@ -36,8 +36,9 @@ BoolArray = npt.NDArray[np.bool_]
 class ReachabilityQuery:
     """The answer for a batch of ``N`` poses (all arrays ``(N,)``).
 
-    * ``probability``: calibrated P(reachable | pose) = clip(r_v p(x) / (Z_v h(x)), 0, 1); 0 outside
-      the workspace;
+    * ``probability``: calibrated P(reachable | pose): the Bayes estimate clip(r_v p(x) / (Z_v h(x)),
+      0, 1) (or its complement form in mostly reachable voxels), passed through the table's
+      isotonic recalibration when it has one (``calib_x`` / ``calib_y``); 0 outside the workspace;
     * ``density``: the raw mixture density p(x) in the table's representation coordinates (the
       paper's threshold classifier); 0 outside the workspace;
     * ``in_workspace``: the pose's voxel has a model (non-empty voxel);
@@ -179,6 +180,8 @@ class ReachabilityTable:
         with np.errstate(divide="ignore"):
             self._c_log_scale = np.ascontiguousarray(np.log1p(-self.slot_r) - self.slot_c_log_z)
         self._r_v = np.ascontiguousarray(self.slot_r)
+        self.calib_x = np.ascontiguousarray(arrays["calib_x"], dtype=np.float64)
+        self.calib_y = np.ascontiguousarray(arrays["calib_y"], dtype=np.float64)
         self._shape = np.asarray(self.grid.shape, dtype=np.int64)
 
     @property
@@ -259,6 +262,11 @@ class ReachabilityTable:
             fail("complement weights must be > 0 for used components and 0 for padding")
         if np.any(np.diagonal(cL, axis1=-2, axis2=-1)[c_used] <= 0):
             fail("complement Cholesky factors need a positive diagonal")
+        cx, cy = a["calib_x"], a["calib_y"]
+        if cx.shape != cy.shape or not (np.all(np.isfinite(cx)) and np.all(np.isfinite(cy))):
+            fail("calib_x and calib_y must be finite and of equal length")
+        if np.any(np.diff(cx) < 0) or np.any(np.diff(cy) < 0) or np.any((cy < 0) | (cy > 1)):
+            fail("the recalibration must be monotone and map into [0, 1]")
         if np.any(a["voxel_attempts"] < a["voxel_reachable"]) or np.any(a["voxel_reachable"] < 0):
             fail("voxel_reachable must lie in [0, voxel_attempts]")
 
@@ -303,6 +311,8 @@ class ReachabilityTable:
             self._c_prec,
             self._c_log_scale,
             self._r_v,
+            self.calib_x,
+            self.calib_y,
             probability,
             log_density,
             voxel,

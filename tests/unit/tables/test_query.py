@@ -56,6 +56,8 @@ def _reference(table: ReachabilityTable, T: np.ndarray) -> tuple[np.ndarray, np.
             P[i] = g.r_v
         else:
             P[i] = min(1.0, g.r_v * np.exp(g.params.log_pdf(x)[0] - lh - g.log_z))
+        if table.calib_x.size:
+            P[i] = np.interp(P[i], table.calib_x, table.calib_y)
     return P, dens
 
 
@@ -80,6 +82,17 @@ def test_reachable_poses_score_higher(table: ReachabilityTable, panda: Robot) ->
     assert q.probability[y].mean() > q.probability[~y].mean() + 0.2
     report = accuracy_report(q.probability, q.density, y)
     assert report["auc"] > 0.75
+
+
+def test_recalibration_is_monotone_and_keeps_the_ranking(table: ReachabilityTable) -> None:
+    assert table.calib_x.size > 1, table.metadata.get("recalibration")
+    assert np.all(np.diff(table.calib_x) > 0) and np.all(np.diff(table.calib_y) > 0)
+    acc = table.accuracy
+    assert acc is not None
+    before = acc["bayes_before_recalibration"]
+    # a strictly increasing map does not change which poses pass a threshold, only the numbers
+    assert acc["precision_at_recall_90"] == pytest.approx(before["precision_at_recall_90"])
+    assert acc["auc"] == pytest.approx(before["auc"])
 
 
 def test_query_input_checks(table: ReachabilityTable) -> None:

@@ -235,6 +235,9 @@ def local_table(
         "c_weights": np.zeros((S, 1)),
         "c_means": np.zeros((S, 1, D)),
         "c_chol": np.zeros((S, 1, D, D)),
+        # no isotonic recalibration either: the local tables show the plain per-voxel model
+        "calib_x": np.zeros(0),
+        "calib_y": np.zeros(0),
     }
     for d in data:
         arrays["voxel_slot"][d.voxel] = SLOT_EMPTY
@@ -252,6 +255,9 @@ def local_table(
         arrays["weights"][s, :k] = w / w.sum() if k else w
         arrays["means"][s, :k] = p.means
         arrays["chol"][s, :k] = p.chol
+    missing = sorted(set(ARRAY_SPEC) - set(arrays))
+    if missing:
+        raise SystemExit(f"bench/paper.py: the table format gained arrays {missing}; teach local_table them")
     # the file's dtypes, so the in-memory table rounds exactly like a written one
     cast = {name: np.asarray(arrays[name], dtype=dt) for name, (dt, _) in ARRAY_SPEC.items()}
     meta = {

@@ -12,12 +12,13 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import queue
 import re
-import selectors
 import signal
 import socket
 import subprocess
 import sys
+import threading
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -258,19 +259,33 @@ def test_the_test_subcommand_passes_end_to_end(tmp_path: Path) -> None:
     assert time.monotonic() - t0 < 600
 
 
-def _read_until(proc: subprocess.Popen[str], pattern: str, timeout: float) -> str:
-    assert proc.stdout is not None
-    text = ""
-    sel = selectors.DefaultSelector()
-    sel.register(proc.stdout, selectors.EVENT_READ)
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline and not re.search(pattern, text):
-        if sel.select(timeout=0.5):
-            line = proc.stdout.readline()
-            if not line:
+class _Lines:
+    """A process's stdout, read by a thread (select() on a buffered text stream misses buffered lines)."""
+
+    def __init__(self, proc: subprocess.Popen[str]) -> None:
+        assert proc.stdout is not None
+        self._stdout = proc.stdout
+        self._queue: queue.Queue[str] = queue.Queue()
+        self._eof = False
+        threading.Thread(target=self._pump, daemon=True).start()
+
+    def _pump(self) -> None:
+        for line in self._stdout:
+            self._queue.put(line)
+        self._queue.put("")  # EOF
+
+    def until(self, pattern: str, timeout: float) -> str:
+        """Lines until one matches ``pattern``, EOF, or ``timeout`` [s] passes."""
+        text = ""
+        deadline = time.monotonic() + timeout
+        while not self._eof and not re.search(pattern, text) and (left := deadline - time.monotonic()) > 0:
+            try:
+                line = self._queue.get(timeout=left)
+            except queue.Empty:
                 break
+            self._eof = not line
             text += line
-    return text
+        return text
 
 
 def _port_open(port: int) -> bool:
@@ -290,15 +305,17 @@ def test_up_stops_everything_on_a_signal(tmp_path: Path, sig: signal.Signals) ->
         start_new_session=True,  # our signal goes to the script only, as a terminal's Ctrl-C would
     )
     out = ""
+    lines = _Lines(proc)
     try:
-        out = _read_until(proc, r"# logs:", timeout=120)
+        out = lines.until(r"# logs:", timeout=120)
         router = re.search(r"GMMGRASP_ZENOH_CONNECT=tcp/127\.0\.0\.1:(\d+)", out)
         urls = re.findall(r"GMMGRASP_URL=(http://127\.0\.0\.1:(\d+))", out)
         assert router and len(urls) == 2, out
         for url, _port in urls:
             assert httpx.get(f"{url}/readyz", timeout=TIMEOUT).status_code == 200
         proc.send_signal(sig)
-        rest, _ = proc.communicate(timeout=60)
+        proc.wait(timeout=60)
+        rest = lines.until(r"# stopped", timeout=10)
         assert proc.returncode == 0, out + rest
         assert "# stopped" in rest
         ports = [int(router.group(1))] + [int(p) for _url, p in urls]

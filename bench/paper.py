@@ -67,8 +67,8 @@ from gmmgrasp.tables.grid import VoxelGrid
 ROOT = Path(__file__).resolve().parents[1]
 ROBOTS = ["panda", "baxter_left"]
 REPS = ["euler", "quaternion", "rotvec", "tangent"]
-PAPER_DENSITY_THRESHOLD = 0.0075
-PROPORTIONAL = SamplerOptions(probability_exponent=1.0)  # the paper's Fig. 4 threshold (Euler-angle density)
+PAPER_DENSITY_THRESHOLD = 0.0075  # the paper's Fig. 4 threshold (Euler-angle density)
+PROPORTIONAL = SamplerOptions(probability_exponent=1.0)  # gmm weights P instead of the default P**4
 
 #: Can centroids in the base frame, [m]. Each named position sits towards the edge of the arm's
 #: workspace in its direction, where roughly 30-50 % of uniform TSR grasps have an IK solution (found
@@ -112,6 +112,7 @@ class Config:
     first_ik_batch: int  # grasps sampled per batch in the first-IK timing
     first_ik_max_grasps: int  # give up on a placement after this many IK calls
     perf_repeats: int
+    first_ik_sets: int  # independent sets of placements (set 0 is the headline)
     ms: tuple[int, ...]
     mc_samples: int  # Monte Carlo draws of the chart-domain mass per fit
     selection: str  # how "auto" picks m: "cv" (the paper's k-fold CV, as the table build) or "bic"
@@ -125,6 +126,7 @@ FULL = Config(
     first_ik_batch=10,
     first_ik_max_grasps=200,
     perf_repeats=300,
+    first_ik_sets=5,
     ms=(1, 2, 3, 4),
     mc_samples=20000,
     selection="cv",
@@ -137,6 +139,7 @@ QUICK = Config(
     first_ik_batch=10,
     first_ik_max_grasps=60,
     perf_repeats=40,
+    first_ik_sets=1,
     ms=(1, 2, 3, 4),
     mc_samples=2000,
     selection="bic",
@@ -347,6 +350,53 @@ def pr_curve(score: np.ndarray, label: np.ndarray, recalls: tuple[float, ...]) -
     return out
 
 
+def first_ik_experiment(
+    name: str, kin: ArmKinematics, tsr_set: TSRSet, table: ReachabilityTable, cfg: Config, seed: int
+) -> dict[str, Any]:
+    """``cfg.placements`` random graspable placements; both samplers side by side on each."""
+    rng = np.random.default_rng(seed + 21)
+    lo = np.array(PLACEMENT_REGION[name][0::2])
+    hi = np.array(PLACEMENT_REGION[name][1::2])
+    placements: list[np.ndarray] = []
+    tries = 0
+    while len(placements) < cfg.placements and tries < 50 * cfg.placements:
+        tries += 1
+        T_obj = object_pose(lo + rng.random(3) * (hi - lo), float(rng.uniform(-math.pi, math.pi)))
+        # graspable: some of 200 uniform grasps has an IK solution (untimed pre-check)
+        g = sample_uniform(tsr_set, T_obj, 200, table, rng)
+        if kin.ik_batch(g.T_base_tcp, options=IKOptions.planning(), rng=tries).success.any():
+            placements.append(T_obj)
+    # warm both paths once before timing
+    first_ik_time(kin, "gmm", tsr_set, placements[0], table, cfg, 0)
+    first_ik_time(kin, "uniform", tsr_set, placements[0], table, cfg, 0)
+    times: dict[str, list[float]] = {"gmm": [], "uniform": []}
+    found: dict[str, int] = {"gmm": 0, "uniform": 0}
+    calls: dict[str, list[int]] = {"gmm": [], "uniform": []}
+    for i, T_obj in enumerate(placements):
+        for sampler in ("gmm", "uniform"):  # side by side, same placement, same IK
+            t, ok, c = first_ik_time(kin, sampler, tsr_set, T_obj, table, cfg, seed + 100 + i)
+            times[sampler].append(t)
+            found[sampler] += int(ok)
+            calls[sampler].append(c)
+    out: dict[str, Any] = {
+        s: {
+            "p50_ms": float(np.median(times[s]) * 1e3),
+            "mean_ms": float(np.mean(times[s]) * 1e3),
+            **percentiles_ms(times[s], (90,)),
+            "found": found[s],
+            "mean_ik_calls": float(np.mean(calls[s])),
+            "first_grasp_solved": float(np.mean(np.asarray(calls[s]) == 1)),
+        }
+        for s in times
+    }
+    out["ratio_p50"] = out["uniform"]["p50_ms"] / out["gmm"]["p50_ms"]
+    out["ratio_mean"] = out["uniform"]["mean_ms"] / out["gmm"]["mean_ms"]
+    out["placements"] = len(placements)
+    out["batch"] = cfg.first_ik_batch
+    out["max_grasps"] = cfg.first_ik_max_grasps
+    return out
+
+
 def run_robot(name: str, cfg: Config, tables_dir: Path, seed: int, log: Any) -> dict[str, Any]:
     t_start = time.perf_counter()
     robot = load_robot(name)
@@ -476,42 +526,13 @@ def run_robot(name: str, cfg: Config, tables_dir: Path, seed: int, log: Any) -> 
         table2_paper[rep] = ik_successes(kin, g, seed + 12)
 
     # ---------------------------------------------------------------- first IK
-    rng = np.random.default_rng(seed + 21)
-    lo = np.array(PLACEMENT_REGION[name][0::2])
-    hi = np.array(PLACEMENT_REGION[name][1::2])
-    placements: list[np.ndarray] = []
-    tries = 0
-    while len(placements) < cfg.placements and tries < 50 * cfg.placements:
-        tries += 1
-        T_obj = object_pose(lo + rng.random(3) * (hi - lo), float(rng.uniform(-math.pi, math.pi)))
-        # graspable: some of 200 uniform grasps has an IK solution (untimed pre-check)
-        g = sample_uniform(tsr_set, T_obj, 200, table, rng)
-        if kin.ik_batch(g.T_base_tcp, options=IKOptions.planning(), rng=tries).success.any():
-            placements.append(T_obj)
-    # warm both paths once before timing
-    first_ik_time(kin, "gmm", tsr_set, placements[0], table, cfg, 0)
-    first_ik_time(kin, "uniform", tsr_set, placements[0], table, cfg, 0)
-    times: dict[str, list[float]] = {"gmm": [], "uniform": []}
-    found: dict[str, int] = {"gmm": 0, "uniform": 0}
-    calls: dict[str, list[int]] = {"gmm": [], "uniform": []}
-    for i, T_obj in enumerate(placements):
-        for sampler in ("gmm", "uniform"):  # side by side, same placement, same IK
-            t, ok, c = first_ik_time(kin, sampler, tsr_set, T_obj, table, cfg, seed + 100 + i)
-            times[sampler].append(t)
-            found[sampler] += int(ok)
-            calls[sampler].append(c)
-    first_ik = {
-        s: {
-            "p50_ms": float(np.median(times[s]) * 1e3),
-            "mean_ms": float(np.mean(times[s]) * 1e3),
-            **percentiles_ms(times[s], (90,)),
-            "found": found[s],
-            "mean_ik_calls": float(np.mean(calls[s])),
-        }
-        for s in times
-    }
-    ratio_p50 = first_ik["uniform"]["p50_ms"] / first_ik["gmm"]["p50_ms"]
-    ratio_mean = first_ik["uniform"]["mean_ms"] / first_ik["gmm"]["mean_ms"]
+    # set 0 is the headline (the paper's 50 trials); further sets of fresh placements show how much a
+    # p50 over 50 placements moves: it sits where uniform's first grasp succeeds about half the time
+    sets = [
+        first_ik_experiment(name, kin, tsr_set, table, cfg, seed + 1000 * k) for k in range(cfg.first_ik_sets)
+    ]
+    first_ik = sets[0]
+    ratio_p50 = first_ik["ratio_p50"]
 
     # ---------------------------------------------------------------- in-process timing
     T_obj = T_objs["near"]
@@ -555,14 +576,12 @@ def run_robot(name: str, cfg: Config, tables_dir: Path, seed: int, log: Any) -> 
             "fig4": fig4,
             "table2_position": fig_pos_name,
             "table2_paper_sampler": table2_paper,
-            "first_ik": {
-                **first_ik,
-                "ratio_p50": ratio_p50,
-                "ratio_mean": ratio_mean,
-                "placements": len(placements),
-                "batch": cfg.first_ik_batch,
-                "max_grasps": cfg.first_ik_max_grasps,
-            },
+            "first_ik": first_ik,
+            "first_ik_more_sets": [
+                {k: v for k, v in st.items() if k in ("ratio_p50", "ratio_mean")}
+                | {"gmm_p50_ms": st["gmm"]["p50_ms"], "uniform_p50_ms": st["uniform"]["p50_ms"]}
+                for st in sets[1:]
+            ],
             "sample_100_gmm_ms": percentiles_ms(t_sample),
             "reachability_1_pose_us_p50": float(np.median(t_reach) * 1e6),
             "seconds": time.perf_counter() - t_start,
@@ -672,6 +691,16 @@ def report(results: dict[str, Any], cfg: Config) -> str:
             f"ratio uniform/gmm: p50 {fi['ratio_p50']:.2f}, mean {fi['ratio_mean']:.2f} "
             "(paper: 41.7/14.3 = 2.92)"
         )
+        more = d["first_ik_more_sets"]
+        if more:
+            out.append(
+                f"{len(more)} more sets of {fi['placements']} fresh placements, ratio p50: "
+                + ", ".join(f"{m['ratio_p50']:.2f}" for m in more)
+                + "; ratio mean: "
+                + ", ".join(f"{m['ratio_mean']:.2f}" for m in more)
+                + f"; uniform's first grasp solved on {fi['uniform']['first_grasp_solved']:.0%} of the "
+                f"headline placements, gmm's on {fi['gmm']['first_grasp_solved']:.0%}"
+            )
         out.append(
             f"\nin-process: sample 100 gmm grasps p50 {d['sample_100_gmm_ms']['p50_ms']:.2f} ms; "
             f"reachability of one pose p50 {d['reachability_1_pose_us_p50']:.1f} us; run {d['seconds']:.0f} s"

@@ -153,8 +153,9 @@ def sample_uniform(
 ) -> GraspSamples:
     """Berenson's uniform TSR sampling; ``n`` grasps in draw order, scored by the table."""
     n = _check_n(n)
-    idx, d = tsr_set.sample_displacements(n, rng)
-    return _result(tsr_set, T_base_object, idx, d, table, "uniform", n)
+    T, idx, d = tsr_set.sample_with_displacements(n, rng, T_base_object)
+    q = table.query(T)
+    return GraspSamples(T, q.probability, q.density, q.in_workspace, idx, d, "uniform", n)
 
 
 def weighted_sample_without_replacement(weights: FloatArray, n: int, rng: np.random.Generator) -> IntArray:
@@ -183,8 +184,7 @@ def sample_gmm(
     n = _check_n(n)
     o = options or SamplerOptions()
     c = max(n, min(max(n * o.candidates_per_grasp, o.min_candidates), o.max_candidates))
-    idx, d = tsr_set.sample_displacements(c, rng)
-    T = tsr_set.displacements_to_transforms(idx, d, T_base_object)
+    T, idx, d = tsr_set.sample_with_displacements(c, rng, T_base_object)
     q = table.query(T)
     weights = q.probability if o.probability_exponent == 1.0 else q.probability**o.probability_exponent
     pick = weighted_sample_without_replacement(weights, n, rng)

@@ -36,7 +36,7 @@ import numpy.typing as npt
 from pydantic import BaseModel, ConfigDict, Field
 
 from gmmgrasp.errors import InvalidInputError
-from gmmgrasp.grasps._kernels import compose_kernel
+from gmmgrasp.grasps._kernels import compose_kernel, sample_compose_kernel
 from gmmgrasp.kinematics.se3 import FloatArray, as_float_array, invert_transforms, validate_transforms
 
 IntArray = npt.NDArray[np.int64]
@@ -323,13 +323,19 @@ class TSRSet:
     upper: FloatArray = field(repr=False)
     _cdf: FloatArray = field(repr=False, init=False)
     _Tw_e_c: FloatArray = field(repr=False, init=False)
+    _lower_c: FloatArray = field(repr=False, init=False)
+    _upper_c: FloatArray = field(repr=False, init=False)
+    _cdf_c: FloatArray = field(repr=False, init=False)
 
     def __post_init__(self) -> None:
         cdf = np.cumsum(self.weights)
         cdf.setflags(write=False)
         object.__setattr__(self, "_cdf", cdf)
-        # the kernel wants a writeable-layout C array; keep one private copy
+        # the kernels take writeable C arrays (one numba specialisation); keep private copies
         object.__setattr__(self, "_Tw_e_c", np.ascontiguousarray(self.Tw_e, dtype=np.float64).copy())
+        object.__setattr__(self, "_lower_c", np.ascontiguousarray(self.lower, dtype=np.float64).copy())
+        object.__setattr__(self, "_upper_c", np.ascontiguousarray(self.upper, dtype=np.float64).copy())
+        object.__setattr__(self, "_cdf_c", np.array(cdf, dtype=np.float64))
 
     @classmethod
     def from_tsrs(
@@ -403,8 +409,36 @@ class TSRSet:
         self, n: int, rng: np.random.Generator, T_base_ref: FloatArray | None = None
     ) -> tuple[FloatArray, IntArray]:
         """``n`` uniform poses ``(n, 4, 4)`` (base frame if ``T_base_ref`` is given) and their TSR indices."""
-        idx, d = self.sample_displacements(n, rng)
-        return self.displacements_to_transforms(idx, d, T_base_ref), idx
+        T, idx, _ = self.sample_with_displacements(n, rng, T_base_ref)
+        return T, idx
+
+    def sample_with_displacements(
+        self, n: int, rng: np.random.Generator, T_base_ref: FloatArray | None = None
+    ) -> tuple[FloatArray, IntArray, FloatArray]:
+        """Poses ``(n, 4, 4)``, TSR indices ``(n,)`` and displacements ``(n, 6)`` in one compiled pass.
+
+        Draws ``rng.random((n, 7))`` (TSR choice by inverse CDF, then the displacement), so it follows the
+        same law as ``sample_displacements`` + ``displacements_to_transforms``, without the temporaries.
+        """
+        T_base_w = (
+            self.T0_w.copy() if T_base_ref is None else np.asarray(T_base_ref @ self.T0_w, dtype=np.float64)
+        )
+        u = rng.random((n, 7))
+        idx = np.empty(n, dtype=np.int64)
+        d = np.empty((n, 6))
+        out = np.empty((n, 4, 4))
+        sample_compose_kernel(
+            np.ascontiguousarray(T_base_w),
+            self._Tw_e_c,
+            self._lower_c,
+            self._upper_c,
+            self._cdf_c,
+            u,
+            idx,
+            d,
+            out,
+        )
+        return out, idx, d
 
     def contains(self, T_ref_tcp: object, tol: float = CONTAINS_TOLERANCE) -> BoolArray:
         """Per pose ``(N,)``: inside at least one TSR of the set."""

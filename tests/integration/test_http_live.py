@@ -122,7 +122,10 @@ def test_every_replica_answers(deployment: Deployment) -> None:
 
 
 def test_metrics_count_requests(api: Client) -> None:
-    livez.sync(client=api)
+    # Behind a round-robin proxy /metrics may come from another replica than one /livez call reached:
+    # a few calls reach every replica of a small deployment.
+    for _ in range(8):
+        livez.sync(client=api)
     r = metrics.sync_detailed(client=api)
     text = r.content.decode()
     assert 'route="livez"' in text and "gmmgrasp_tables_loaded" in text

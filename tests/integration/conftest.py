@@ -16,13 +16,14 @@ import zenoh
 from service_harness import (
     ROOT,
     Deployment,
-    build_small_table,
     free_port,
     start_router,
     start_service,
     wait_for_queryable,
     zenoh_session,
 )
+
+from gmmgrasp.jobs.tiny import build_small_table
 
 sys.path.insert(0, str(ROOT / "client"))  # the generated client, as a user would install it
 

@@ -177,24 +177,3 @@ def wait_for_queryable(session: zenoh.Session, key: str, timeout: float = 30.0) 
             return
         time.sleep(0.05)
     raise RuntimeError(f"no queryable answered {key} within {timeout} s")
-
-
-def build_small_table(out_dir: Path, robot: str = "panda") -> Path:
-    """A real table built by the real job: 0.1 m voxels over a box in front of the robot (~3 s)."""
-    from gmmgrasp.jobs.build import build_table
-    from gmmgrasp.jobs.options import BuildOptions, RunOptions
-    from gmmgrasp.reachability.gmm import GMMOptions
-
-    out = out_dir / f"{robot}.npz"
-    options = BuildOptions(
-        robot=robot,
-        resolution=0.1,
-        samples=60,
-        region=(0.3, 0.6, -0.2, 0.2, 0.1, 0.5),
-        gmm=GMMOptions(selection="bic", max_components=2, domain_mc_samples=500),
-        accuracy_poses=100,
-        fk_prepass_samples=0,
-        seed=3,
-    )
-    build_table(options, out, RunOptions(workers=1, progress=False))
-    return out

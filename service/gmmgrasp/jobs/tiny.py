@@ -51,3 +51,24 @@ def build_tiny_table(tmp_dir: Path | str, robot: str = "panda", **overrides: obj
         command=f"build_tiny_table({str(tmp)!r}, robot={robot!r})",
     )
     return out
+
+
+def build_small_table(out_dir: Path | str, robot: str = "panda") -> Path:
+    """A real table at ``<out_dir>/<robot>.npz`` (the name a tables folder needs), ~3 s on one core.
+
+    0.1 m voxels over a box in front of the robot (the HTTP/Zenoh tests' workspace), 60 samples
+    per voxel, a 100-pose accuracy report.
+    """
+    out = Path(out_dir) / f"{robot}.npz"
+    options = BuildOptions(
+        robot=robot,
+        resolution=0.1,
+        samples=60,
+        region=(0.3, 0.6, -0.2, 0.2, 0.1, 0.5),
+        gmm=GMMOptions(selection="bic", max_components=2, domain_mc_samples=500),
+        accuracy_poses=100,
+        fk_prepass_samples=0,
+        seed=3,
+    )
+    build_table(options, out, RunOptions(workers=1, progress=False))
+    return out

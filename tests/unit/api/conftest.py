@@ -9,9 +9,7 @@ import pytest
 from fastapi.testclient import TestClient
 
 from gmmgrasp.api.app import create_app
-from gmmgrasp.jobs.build import build_table
-from gmmgrasp.jobs.options import BuildOptions, RunOptions
-from gmmgrasp.reachability.gmm import GMMOptions
+from gmmgrasp.jobs.tiny import build_small_table
 from gmmgrasp.registry import Registry, load_registry
 from gmmgrasp.settings import Limits, Settings
 
@@ -37,23 +35,6 @@ def client(registry_without_tables: Registry) -> Iterator[TestClient]:
 def small_limits_client(registry_without_tables: Registry) -> Iterator[TestClient]:
     with make_client(registry_without_tables, limits=Limits(max_body_bytes=2048)) as c:
         yield c
-
-
-def build_small_table(out_dir: Path, robot: str = "panda") -> Path:
-    """A real table built by the real job: 0.1 m voxels over a box in front of the robot (~3 s)."""
-    out = out_dir / f"{robot}.npz"
-    options = BuildOptions(
-        robot=robot,
-        resolution=0.1,
-        samples=60,
-        region=(0.3, 0.6, -0.2, 0.2, 0.1, 0.5),
-        gmm=GMMOptions(selection="bic", max_components=2, domain_mc_samples=500),
-        accuracy_poses=100,
-        fk_prepass_samples=0,
-        seed=3,
-    )
-    build_table(options, out, RunOptions(workers=1, progress=False))
-    return out
 
 
 @pytest.fixture(scope="session")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -29,7 +30,14 @@ class Limits(BaseModel):
 class Pools(BaseModel):
     """Worker pools that keep CPU-heavy work off the event loop (and off Zenoh's threads)."""
 
-    plan_workers: int = Field(default=4, ge=1, description="plans running at once")
+    # Plans hold the GIL for part of their time (collision checks, OMPL callbacks): more plan threads
+    # than cores only adds contention and delays the event loop (/livez p99 under 4 plans on 2 cores:
+    # 24-67 ms with 4 workers, 15-38 ms with 2; bench/service.py). Extra plans wait in the queue.
+    plan_workers: int = Field(
+        default_factory=lambda: max(1, min(4, os.cpu_count() or 1)),
+        ge=1,
+        description="plans running at once (default: the CPU count, at most 4)",
+    )
     plan_queue: int = Field(default=4, ge=0, description="plans waiting for a worker before 503")
     compute_workers: int = Field(default=4, ge=1, description="threads for reachability, grasps, IK")
     retry_after: float = Field(default=1.0, gt=0.0, description="Retry-After sent with 503, in [s]")

@@ -18,7 +18,12 @@ baxter_left), with the shipped table ``tables/<robot>.npz``:
   the ``gmm`` sampler (headline) and the ``paper`` sampler (the paper's own Table 2 setting).
 * **First IK**: 50 random can placements (upright, random yaw, graspable: some uniform grasp has an IK
   solution, checked beforehand), time from the start of grasp generation to the first IK solution,
-  ``gmm`` vs ``uniform``, the same IK (``IKOptions.planning()``, seeded at home), batches of 10 grasps.
+  ``gmm`` vs ``uniform``, the same IK (``IKOptions.planning()``, seeded at home), batches of 10 grasps,
+  the samplers configured as ``plan_grasp`` uses them (``PlanOptions().sampler_options``: the planner
+  is what waits for the first IK). Each placement is timed ``first_ik_trials`` times per sampler with
+  fresh seeds, interleaved, and p50 / mean / p90 are over all trials: one trial per placement leaves
+  the p50 on a knife edge, because about half of uniform's first grasps solve (one IK, ~0.05 ms) and
+  the other half fail first (~0.5 ms per failed IK).
 * **In-process timing**: ``sample_grasps(..., 100, "gmm")`` and ``reachability`` of one pose.
 
 IK success is the kinematics package's verdict with ``IKOptions.planning()`` (1 mm, 0.01 rad).
@@ -56,6 +61,7 @@ from gmmgrasp.grasps.samplers import GraspSamples
 from gmmgrasp.jobs.chunk import collect_voxel, limit_threads, voxel_coords, voxel_rng
 from gmmgrasp.jobs.options import BuildOptions
 from gmmgrasp.kinematics import ArmKinematics, IKOptions, kinematics_for
+from gmmgrasp.planning import PlanOptions
 from gmmgrasp.reachability.gmm import GMMOptions, MixtureParams, domain_log_mass, fit_voxel
 from gmmgrasp.reachability.representations import get_representation
 from gmmgrasp.reachability.sampling import haar_rotations
@@ -69,6 +75,8 @@ ROBOTS = ["panda", "baxter_left"]
 REPS = ["euler", "quaternion", "rotvec", "tangent"]
 PAPER_DENSITY_THRESHOLD = 0.0075  # the paper's Fig. 4 threshold (Euler-angle density)
 PROPORTIONAL = SamplerOptions(probability_exponent=1.0)  # gmm weights P instead of the default P**4
+#: the first-IK timing draws gmm grasps as the planner does (64 candidates for a batch of 10)
+FIRST_IK_SAMPLER = PlanOptions().sampler_options
 
 #: Can centroids in the base frame, [m]. Each named position sits towards the edge of the arm's
 #: workspace in its direction, where roughly 30-50 % of uniform TSR grasps have an IK solution (found
@@ -111,6 +119,7 @@ class Config:
     placements: int
     first_ik_batch: int  # grasps sampled per batch in the first-IK timing
     first_ik_max_grasps: int  # give up on a placement after this many IK calls
+    first_ik_trials: int  # timed trials per placement and sampler (fresh seeds)
     perf_repeats: int
     first_ik_sets: int  # independent sets of placements (set 0 is the headline)
     ms: tuple[int, ...]
@@ -125,6 +134,7 @@ FULL = Config(
     placements=50,
     first_ik_batch=10,
     first_ik_max_grasps=200,
+    first_ik_trials=10,
     perf_repeats=300,
     first_ik_sets=5,
     ms=(1, 2, 3, 4),
@@ -138,6 +148,7 @@ QUICK = Config(
     placements=8,
     first_ik_batch=10,
     first_ik_max_grasps=60,
+    first_ik_trials=2,
     perf_repeats=40,
     first_ik_sets=1,
     ms=(1, 2, 3, 4),
@@ -320,7 +331,7 @@ def first_ik_time(
     t0 = time.perf_counter()
     while calls < cfg.first_ik_max_grasps:
         if sampler == "gmm":
-            g = sample_gmm(tsr_set, T_obj, cfg.first_ik_batch, table, rng)
+            g = sample_gmm(tsr_set, T_obj, cfg.first_ik_batch, table, rng, FIRST_IK_SAMPLER)
         else:
             g = sample_uniform(tsr_set, T_obj, cfg.first_ik_batch, table, rng)
         for T in g.T_base_tcp:
@@ -373,11 +384,13 @@ def first_ik_experiment(
     found: dict[str, int] = {"gmm": 0, "uniform": 0}
     calls: dict[str, list[int]] = {"gmm": [], "uniform": []}
     for i, T_obj in enumerate(placements):
-        for sampler in ("gmm", "uniform"):  # side by side, same placement, same IK
-            t, ok, c = first_ik_time(kin, sampler, tsr_set, T_obj, table, cfg, seed + 100 + i)
-            times[sampler].append(t)
-            found[sampler] += int(ok)
-            calls[sampler].append(c)
+        for trial in range(cfg.first_ik_trials):
+            trial_seed = seed + 100 + i * cfg.first_ik_trials + trial
+            for sampler in ("gmm", "uniform"):  # side by side, same placement, same seed, same IK
+                t, ok, c = first_ik_time(kin, sampler, tsr_set, T_obj, table, cfg, trial_seed)
+                times[sampler].append(t)
+                found[sampler] += int(ok)
+                calls[sampler].append(c)
     out: dict[str, Any] = {
         s: {
             "p50_ms": float(np.median(times[s]) * 1e3),
@@ -392,6 +405,8 @@ def first_ik_experiment(
     out["ratio_p50"] = out["uniform"]["p50_ms"] / out["gmm"]["p50_ms"]
     out["ratio_mean"] = out["uniform"]["mean_ms"] / out["gmm"]["mean_ms"]
     out["placements"] = len(placements)
+    out["trials_per_placement"] = cfg.first_ik_trials
+    out["gmm_sampler_options"] = FIRST_IK_SAMPLER.model_dump()
     out["batch"] = cfg.first_ik_batch
     out["max_grasps"] = cfg.first_ik_max_grasps
     return out
@@ -554,6 +569,7 @@ def run_robot(name: str, cfg: Config, tables_dir: Path, seed: int, log: Any) -> 
         "ik_success_improvement_pct": improvements["gmm_shipped"],
         "first_ik_ms_p50": {"gmm": first_ik["gmm"]["p50_ms"], "uniform": first_ik["uniform"]["p50_ms"]},
         "first_ik_ratio": ratio_p50,
+        "first_ik_ratio_mean": first_ik["ratio_mean"],
         "precision_at_recall_90": {
             "density": fig4["shipped_table"]["density_precision_at_recall_90"],
             "calibrated": fig4["shipped_table"]["calibrated_precision_at_recall_90"],
@@ -668,12 +684,12 @@ def report(results: dict[str, Any], cfg: Config) -> str:
         )
         fi = d["first_ik"]
         out.append(
-            f"\n### {name}: time to first IK solution, {fi['placements']} placements "
-            f"(batches of {fi['batch']}, give up after {fi['max_grasps']})"
+            f"\n### {name}: time to first IK solution, {fi['placements']} placements x "
+            f"{fi['trials_per_placement']} trials (batches of {fi['batch']}, give up after {fi['max_grasps']})"
         )
         out.append(
             markdown(
-                ["sampler", "p50 ms", "mean ms", "p90 ms", "found", "mean IK calls"],
+                ["sampler", "p50 ms", "mean ms", "p90 ms", "found (trials)", "mean IK calls"],
                 [
                     [
                         s,
@@ -698,8 +714,8 @@ def report(results: dict[str, Any], cfg: Config) -> str:
                 + ", ".join(f"{m['ratio_p50']:.2f}" for m in more)
                 + "; ratio mean: "
                 + ", ".join(f"{m['ratio_mean']:.2f}" for m in more)
-                + f"; uniform's first grasp solved on {fi['uniform']['first_grasp_solved']:.0%} of the "
-                f"headline placements, gmm's on {fi['gmm']['first_grasp_solved']:.0%}"
+                + f"; uniform's first grasp solved in {fi['uniform']['first_grasp_solved']:.0%} of the "
+                f"headline trials, gmm's in {fi['gmm']['first_grasp_solved']:.0%}"
             )
         out.append(
             f"\nin-process: sample 100 gmm grasps p50 {d['sample_100_gmm_ms']['p50_ms']:.2f} ms; "

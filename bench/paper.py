@@ -685,7 +685,8 @@ def report(results: dict[str, Any], cfg: Config) -> str:
         fi = d["first_ik"]
         out.append(
             f"\n### {name}: time to first IK solution, {fi['placements']} placements x "
-            f"{fi['trials_per_placement']} trials (batches of {fi['batch']}, give up after {fi['max_grasps']})"
+            f"{fi['trials_per_placement']} trials (batches of {fi['batch']}, "
+            f"give up after {fi['max_grasps']})"
         )
         out.append(
             markdown(

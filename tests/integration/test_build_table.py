@@ -91,6 +91,9 @@ def test_local_pool_build_verifies_and_matches(reference: Path, tmp_path: Path) 
     assert meta["verify"]["ok"] and meta["robot_name"] == "panda"
     assert meta["accuracy"]["n_poses"] == 300
     assert 0.0 <= meta["accuracy"]["precision_at_recall_90"] <= 1.0
+    groups = meta["accuracy"]["by_voxel_sampling"]["groups"]
+    assert sum(g["n_poses"] for g in groups.values()) == 300
+    assert set(groups) == {"at_target", "capped_below_target", "no_model"}
     manifest = json.loads((tmp_path / "pool.manifest.json").read_text())
     assert manifest["seed"] == 3 and "build-table" in manifest["command"]
     assert manifest["machine"]["cpu_count"] >= 1 and manifest["wall_seconds_this_run"] > 0

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import datetime as dt
 import json
+import math
 import os
 import platform
 import shlex
@@ -33,7 +34,7 @@ from gmmgrasp.jobs.options import BuildOptions, RunOptions
 from gmmgrasp.kinematics import ArmKinematics, kinematics_for
 from gmmgrasp.reachability.sampling import random_poses_in_boxes
 from gmmgrasp.robots import Robot, load_robot
-from gmmgrasp.tables.accuracy import accuracy_report
+from gmmgrasp.tables.accuracy import accuracy_report, group_report
 from gmmgrasp.tables.format import FORMAT_VERSION, SLOT_EMPTY, SLOT_NOT_SAMPLED, write_table_file
 from gmmgrasp.tables.grid import VoxelGrid
 from gmmgrasp.tables.table import ReachabilityTable, load_table
@@ -598,6 +599,20 @@ def measure_accuracy(
         "build_ik_misses_of_oracle_reachable": float(np.count_nonzero(y & ~build_ik.success) / n_pos),
         "build_ik_false_successes": int(np.count_nonzero(build_ik.success & ~y)),
     }
+    # the attempt cap stops voxels with r_v < samples / max_attempts short of the target: how do
+    # poses there fare against voxels that reached it?
+    voxel = np.maximum(q.voxel, 0)
+    count = np.where(q.in_workspace, table.voxel_reachable[voxel], 0)
+    report["by_voxel_sampling"] = group_report(
+        q.probability,
+        y,
+        {
+            "at_target": q.in_workspace & (count >= options.samples),
+            "capped_below_target": q.in_workspace & (count < options.samples),
+            "no_model": ~q.in_workspace,
+        },
+        report["threshold_at_recall_90"] if report["threshold_at_recall_90"] is not None else math.inf,
+    )
     report["reachable_outside_model"] = {
         "count": int(np.count_nonzero(y & ~q.in_workspace)),
         "fraction_of_reachable": float(np.count_nonzero(y & ~q.in_workspace) / n_pos),

@@ -113,6 +113,32 @@ def accuracy_report(
     return _json_clean(report)
 
 
+def group_report(
+    probability: FloatArray, reachable: BoolArray, groups: dict[str, BoolArray], threshold: float
+) -> dict[str, Any]:
+    """Per group of poses (masks ``(N,)``): count, base rate, Brier, AUC, precision/recall at ``threshold``.
+
+    For the accuracy report's split by how a voxel was sampled: one global threshold (the report's
+    90 %-recall one), so a weaker group shows as lower precision or recall at the same operating point.
+    """
+    p = np.asarray(probability, dtype=np.float64)
+    y = np.asarray(reachable, dtype=bool)
+    out: dict[str, Any] = {}
+    for name, mask in groups.items():
+        pg, yg = p[mask], y[mask]
+        prec, rec = _pr_at(pg, yg, threshold)
+        out[name] = {
+            "n_poses": int(yg.size),
+            "n_reachable": int(np.count_nonzero(yg)),
+            "base_rate": float(yg.mean()) if yg.size else float("nan"),
+            "brier": float(np.mean((pg - yg) ** 2)) if yg.size else float("nan"),
+            "auc": roc_auc(pg, yg),
+            "precision_at_threshold": prec,
+            "recall_at_threshold": rec,
+        }
+    return _json_clean({"threshold": threshold, "groups": out})
+
+
 def _json_clean(value: Any) -> Any:
     if isinstance(value, float):
         return value if np.isfinite(value) else None

@@ -112,6 +112,15 @@ def render_report(table: ReachabilityTable, checks: list[str]) -> str:
             f"  Brier {_fmt(acc['brier'])} (base-rate predictor {_fmt(acc['brier_base_rate'])}), "
             f"AUC {_fmt(acc['auc'])}"
         )
+        split = acc.get("by_voxel_sampling")
+        if split:
+            lines.append(f"  by voxel sampling, at P >= {_fmt(split['threshold'])}:")
+            for name, g in split["groups"].items():
+                lines.append(
+                    f"    {name:<20} {g['n_poses']:>5} poses, {g['n_reachable']:>5} reachable: "
+                    f"precision {_fmt(g['precision_at_threshold'])}, "
+                    f"recall {_fmt(g['recall_at_threshold'])}, Brier {_fmt(g['brier'])}"
+                )
         lines.append("  calibration  bin          count  predicted  observed")
         for row in acc.get("calibration", []):
             if row["count"]:

@@ -13,7 +13,7 @@ from gmmgrasp.kinematics import kinematics_for
 from gmmgrasp.reachability import haar_rotations
 from gmmgrasp.robots import Robot
 from gmmgrasp.tables import ReachabilityTable, load_table
-from gmmgrasp.tables.accuracy import accuracy_report, threshold_for_recall
+from gmmgrasp.tables.accuracy import accuracy_report, group_report, threshold_for_recall
 
 
 @pytest.fixture(scope="module")
@@ -151,3 +151,18 @@ def test_accuracy_report_on_known_scores() -> None:
     assert r["brier"] == pytest.approx(np.mean((p - y) ** 2))
     assert r["auc"] == pytest.approx(23 / 25)
     assert sum(b["count"] for b in r["calibration"]) == 10
+
+
+def test_group_report_splits_at_one_threshold() -> None:
+    y = np.array([1, 1, 0, 0, 1, 1, 0, 0], dtype=bool)
+    p = np.array([0.9, 0.8, 0.1, 0.2, 0.6, 0.3, 0.7, 0.1])
+    first = np.arange(8) < 4
+    r = group_report(p, y, {"a": first, "b": ~first, "none": np.zeros(8, dtype=bool)}, 0.5)
+    a, b, none = (r["groups"][k] for k in ("a", "b", "none"))
+    assert r["threshold"] == 0.5
+    assert (a["precision_at_threshold"], a["recall_at_threshold"], a["auc"]) == (1.0, 1.0, 1.0)
+    # group b: P >= 0.5 picks 0.6 (reachable) and 0.7 (not); 0.3 (reachable) is missed
+    assert b["precision_at_threshold"] == pytest.approx(0.5)
+    assert b["recall_at_threshold"] == pytest.approx(0.5)
+    assert b["brier"] == pytest.approx(np.mean((p[4:] - y[4:]) ** 2))
+    assert none["n_poses"] == 0 and none["brier"] is None and none["auc"] is None

@@ -1,0 +1,59 @@
+"""The shipped tables in ``tables/``: they verify, match their manifests and meet the shipped targets.
+
+A guard on the product's asset: replacing a table with a coarser, less accurate, oversized or
+unsigned one, or forgetting to update its manifest, fails here.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from gmmgrasp.robots import load_robot
+from gmmgrasp.tables.verify import verify_table
+
+TABLES = Path(__file__).resolve().parents[3] / "tables"
+SHIPPED = sorted(p.stem for p in TABLES.glob("*.npz"))
+#: tables that ship at the full resolution with >= 1000 reachable orientations as the voxel target
+FULL_RESOLUTION = ("panda", "baxter_left")
+
+
+def test_the_full_resolution_tables_ship() -> None:
+    assert set(FULL_RESOLUTION) <= set(SHIPPED), SHIPPED
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_shipped_table_verifies_and_matches_its_manifest(name: str) -> None:
+    path = TABLES / f"{name}.npz"
+    table, passed = verify_table(path, load_robot(name))  # raises, naming the check, on any failure
+    assert {"checksum", "model-hash", "format-version"} <= set(passed), passed
+    meta = table.metadata
+    manifest = json.loads((TABLES / f"{name}.manifest.json").read_text())
+    assert manifest["arrays_sha256"] == meta["arrays_sha256"]
+    assert manifest["model_hash"] == meta["model_hash"] == load_robot(name).model_hash
+    assert manifest["file_bytes"] == path.stat().st_size <= 20 * 2**20
+    assert (
+        manifest["command"].startswith("gmmgrasp build-table")
+        and f"--out tables/{name}.npz" in manifest["command"]
+    )
+    assert manifest["build"] == meta["build"]
+    assert meta["accuracy"]["n_poses"] >= 5000
+
+
+@pytest.mark.parametrize("name", FULL_RESOLUTION)
+def test_full_resolution_tables(name: str) -> None:
+    table, _ = verify_table(TABLES / f"{name}.npz", load_robot(name))
+    build = table.metadata["build"]
+    assert build["resolution"] == pytest.approx(0.05) and build["samples"] >= 1000
+    # every voxel with r_v >= samples / max_attempts reached the target (the rest stop at the cap)
+    r, a = table.voxel_reachable, table.voxel_attempts
+    reaches = (r > 0) & (r * build["max_attempts"] >= build["samples"] * a)
+    assert (r[reaches] >= build["samples"]).all()
+
+
+def test_panda_table_accuracy() -> None:
+    table, _ = verify_table(TABLES / "panda.npz", load_robot("panda"))
+    acc = table.metadata["accuracy"]
+    assert acc["precision_at_recall_90"] >= 0.90 and acc["recall_at_recall_90"] >= 0.90

@@ -61,6 +61,36 @@ class CollisionOptions(BaseModel):
     limits: SceneLimits = SceneLimits()
 
 
+def checked_scene(scene: Scene | None, target: Obstacle | None, options: CollisionOptions) -> Scene:
+    """The scene a checker works on (empty for ``None``), validated with the target against the limits."""
+    scene = scene if scene is not None else Scene()
+    validate_scene(scene if target is None else scene.with_obstacles(target), options.limits)
+    return scene
+
+
+class HandTargetSwitch:
+    """The target rule of the coal checkers: their hand-vs-target pairs, switched on and off in place.
+
+    The subclass fills ``_gd`` (its ``pin.GeometryData``) and ``_hand_target_pairs`` (collision pair
+    indices, active at first) and sets ``_contact_allowed = False``.
+    """
+
+    _gd: pin.GeometryData
+    _hand_target_pairs: list[int]
+    _contact_allowed: bool
+
+    def set_hand_target_contact(self, allowed: bool) -> None:
+        """Switch the target rule: ``True`` stops testing the hand's geometries against the target."""
+        if allowed == self._contact_allowed:
+            return
+        for k in self._hand_target_pairs:
+            if allowed:
+                self._gd.deactivateCollisionPair(k)
+            else:
+                self._gd.activateCollisionPair(k)
+        self._contact_allowed = allowed
+
+
 def obstacle_to_coal(ob: Obstacle) -> coal.CollisionGeometry:
     """The coal shape of an obstacle, in the obstacle frame."""
     if isinstance(ob, Box):
@@ -87,7 +117,7 @@ class ContactPair:
     second: str
 
 
-class CollisionChecker:
+class CollisionChecker(HandTargetSwitch):
     """Robot-vs-scene and self-collision tests for one robot and one scene. Not thread-safe: one per plan.
 
     ``scene`` obstacles and the optional ``target`` are posed in the robot's base frame. Joint vectors
@@ -105,11 +135,8 @@ class CollisionChecker:
         options: CollisionOptions | None = None,
     ) -> None:
         self.robot = robot
-        self.scene = scene if scene is not None else Scene()
         self.options = options or CollisionOptions()
-        validate_scene(
-            self.scene if target is None else self.scene.with_obstacles(target), self.options.limits
-        )
+        self.scene = checked_scene(scene, target, self.options)
         self.geometry: RobotGeometry = robot_geometry(robot, self.options.robot_geometry)
         self.target = target
 
@@ -163,17 +190,6 @@ class CollisionChecker:
     def hand_target_contact(self) -> bool:
         """Whether the hand may currently touch the target (the rule at the grasp and on the approach)."""
         return self._contact_allowed
-
-    def set_hand_target_contact(self, allowed: bool) -> None:
-        """Switch the target rule: ``True`` stops testing the hand's geometries against the target."""
-        if allowed == self._contact_allowed:
-            return
-        for k in self._hand_target_pairs:
-            if allowed:
-                self._gd.deactivateCollisionPair(k)
-            else:
-                self._gd.activateCollisionPair(k)
-        self._contact_allowed = allowed
 
     # -- single states -----------------------------------------------------------------------------
 

@@ -19,9 +19,9 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
-from gmmgrasp.collision.checker import CollisionOptions
+from gmmgrasp.collision.checker import CollisionOptions, checked_scene
 from gmmgrasp.collision.robot_geometry import mesh_arrays, robot_geometry
-from gmmgrasp.collision.scene import Box, Cylinder, Mesh, Obstacle, Scene, Sphere, validate_scene
+from gmmgrasp.collision.scene import Box, Cylinder, Mesh, Obstacle, Scene, Sphere
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.robots.model import Robot
 
@@ -110,11 +110,8 @@ class FclCollisionChecker:
         options: CollisionOptions | None = None,
     ) -> None:
         self.robot = robot
-        self.scene = scene if scene is not None else Scene()
         self.options = options or CollisionOptions()
-        validate_scene(
-            self.scene if target is None else self.scene.with_obstacles(target), self.options.limits
-        )
+        self.scene = checked_scene(scene, target, self.options)
         geo = robot_geometry(robot, self.options.robot_geometry)
         self.geometry = geo
         self._model = robot.model

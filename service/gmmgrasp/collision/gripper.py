@@ -17,9 +17,15 @@ import numpy.typing as npt
 import pinocchio as pin
 from scipy.spatial.transform import Rotation
 
-from gmmgrasp.collision.checker import TARGET_NAME, CollisionOptions, obstacle_to_coal
+from gmmgrasp.collision.checker import (
+    TARGET_NAME,
+    CollisionOptions,
+    HandTargetSwitch,
+    checked_scene,
+    obstacle_to_coal,
+)
 from gmmgrasp.collision.robot_geometry import robot_geometry
-from gmmgrasp.collision.scene import Obstacle, Scene, validate_scene
+from gmmgrasp.collision.scene import Obstacle, Scene
 from gmmgrasp.kinematics.se3 import as_float_array
 from gmmgrasp.robots.model import Robot
 
@@ -27,7 +33,7 @@ FloatArray = npt.NDArray[np.float64]
 BoolArray = npt.NDArray[np.bool_]
 
 
-class GripperChecker:
+class GripperChecker(HandTargetSwitch):
     """Collision of the TCP's rigid body alone, posed by ``T_base_tcp``, against a scene and target."""
 
     def __init__(
@@ -39,11 +45,8 @@ class GripperChecker:
         options: CollisionOptions | None = None,
     ) -> None:
         self.robot = robot
-        self.scene = scene if scene is not None else Scene()
         self.options = options or CollisionOptions()
-        validate_scene(
-            self.scene if target is None else self.scene.with_obstacles(target), self.options.limits
-        )
+        self.scene = checked_scene(scene, target, self.options)
         geo = robot_geometry(robot, self.options.robot_geometry)
         tcp = robot.model.frames[robot.tcp_frame_id]
         body = np.flatnonzero(geo.parent_joints == tcp.parentJoint)
@@ -93,17 +96,6 @@ class GripperChecker:
         self._manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(model, gm, self._gd)
         self.body_links = tuple(sorted({geo.link_names[i] for i in body}))
         self.n_checks = 0
-
-    def set_hand_target_contact(self, allowed: bool) -> None:
-        """``True``: the hand's geometries are not tested against the target (as at the grasp)."""
-        if allowed == self._contact_allowed:
-            return
-        for k in self._hand_target_pairs:
-            if allowed:
-                self._gd.deactivateCollisionPair(k)
-            else:
-                self._gd.activateCollisionPair(k)
-        self._contact_allowed = allowed
 
     def in_collision_batch(self, T_base_tcp: object, *, hand_target_contact: bool) -> BoolArray:
         """Per pose ``(N, 4, 4)``: whether the TCP's body collides there (one coal call per pose)."""

@@ -136,22 +136,10 @@ def ensure_tables(tables_dir: Path | None, scratch: Path) -> Path:
     candidate = tables_dir or ROOT / "tables"
     if (candidate / f"{ROBOT}.npz").is_file():
         return candidate
-    from gmmgrasp.jobs.build import build_table
-    from gmmgrasp.jobs.options import BuildOptions, RunOptions
-    from gmmgrasp.reachability.gmm import GMMOptions
+    from gmmgrasp.jobs.tiny import build_small_table
 
     print(f"no {ROBOT}.npz in {candidate}: building a small table (0.1 m voxels in front of the robot)")
-    options = BuildOptions(
-        robot=ROBOT,
-        resolution=0.1,
-        samples=60,
-        region=(0.3, 0.7, -0.2, 0.2, 0.1, 0.5),
-        gmm=GMMOptions(selection="bic", max_components=2, domain_mc_samples=500),
-        accuracy_poses=100,
-        fk_prepass_samples=0,
-        seed=3,
-    )
-    build_table(options, scratch / f"{ROBOT}.npz", RunOptions(workers=1, progress=False))
+    build_small_table(scratch, ROBOT, region=(0.3, 0.7, -0.2, 0.2, 0.1, 0.5))
     return scratch
 
 

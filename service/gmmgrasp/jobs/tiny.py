@@ -53,10 +53,18 @@ def build_tiny_table(tmp_dir: Path | str, robot: str = "panda", **overrides: obj
     return out
 
 
-def build_small_table(out_dir: Path | str, robot: str = "panda") -> Path:
+#: The small tables' box in front of the robot (the HTTP/Zenoh tests' workspace), [m].
+SMALL_REGION: tuple[float, float, float, float, float, float] = (0.3, 0.6, -0.2, 0.2, 0.1, 0.5)
+
+
+def build_small_table(
+    out_dir: Path | str,
+    robot: str = "panda",
+    region: tuple[float, float, float, float, float, float] = SMALL_REGION,
+) -> Path:
     """A real table at ``<out_dir>/<robot>.npz`` (the name a tables folder needs), ~3 s on one core.
 
-    0.1 m voxels over a box in front of the robot (the HTTP/Zenoh tests' workspace), 60 samples
+    0.1 m voxels over ``region`` ((xmin, xmax, ymin, ymax, zmin, zmax), base frame), 60 samples
     per voxel, a 100-pose accuracy report.
     """
     out = Path(out_dir) / f"{robot}.npz"
@@ -64,7 +72,7 @@ def build_small_table(out_dir: Path | str, robot: str = "panda") -> Path:
         robot=robot,
         resolution=0.1,
         samples=60,
-        region=(0.3, 0.6, -0.2, 0.2, 0.1, 0.5),
+        region=region,
         gmm=GMMOptions(selection="bic", max_components=2, domain_mc_samples=500),
         accuracy_poses=100,
         fk_prepass_samples=0,

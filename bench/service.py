@@ -25,6 +25,7 @@ import threading
 import time
 import urllib.parse
 import urllib.request
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
@@ -153,6 +154,19 @@ def summarise(latencies: list[float], wall: float) -> dict[str, float]:
     return out
 
 
+def time_sequential(once: Callable[[], None], n: int) -> dict[str, float]:
+    """``once()`` ``n`` times in a row, after up to 3 untimed calls (connection and lazy server state)."""
+    for _ in range(min(3, n)):
+        once()
+    lat = []
+    t0 = time.perf_counter()
+    for _ in range(n):
+        t = time.perf_counter()
+        once()
+        lat.append(time.perf_counter() - t)
+    return summarise(lat, time.perf_counter() - t0)
+
+
 def http_sequential(url: str, path: str, body: bytes, n: int) -> dict[str, float]:
     """One keep-alive connection through the stdlib client (thin: the numbers are the server's)."""
     parsed = urllib.parse.urlsplit(url)
@@ -167,15 +181,7 @@ def http_sequential(url: str, path: str, body: bytes, n: int) -> dict[str, float
             raise RuntimeError(f"POST {path}: {r.status} {data[:300]!r}")
 
     try:
-        for _ in range(min(3, n)):  # warm the connection and any lazy server state
-            once()
-        lat = []
-        t0 = time.perf_counter()
-        for _ in range(n):
-            t = time.perf_counter()
-            once()
-            lat.append(time.perf_counter() - t)
-        return summarise(lat, time.perf_counter() - t0)
+        return time_sequential(once, n)
     finally:
         conn.close()
 
@@ -221,15 +227,7 @@ def zenoh_sequential(session: zenoh.Session, key: str, body: bytes, n: int) -> d
             err = replies[0].err.payload.to_string() if replies and replies[0].err else "no reply"
             raise RuntimeError(f"{key}: {err}")
 
-    for _ in range(min(3, n)):
-        once()
-    lat = []
-    t0 = time.perf_counter()
-    for _ in range(n):
-        t = time.perf_counter()
-        once()
-        lat.append(time.perf_counter() - t)
-    return summarise(lat, time.perf_counter() - t0)
+    return time_sequential(once, n)
 
 
 def zenoh_concurrent(session: zenoh.Session, key: str, body: bytes, n: int, clients: int) -> dict[str, float]:

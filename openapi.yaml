@@ -909,6 +909,11 @@ components:
             type: number
           type: array
           title: Velocities
+        accelerations:
+          items:
+            type: number
+          type: array
+          title: Accelerations
         time_from_start:
           type: number
           title: Time From Start
@@ -918,10 +923,12 @@ components:
       required:
       - positions
       - velocities
+      - accelerations
       - time_from_start
       title: JointTrajectoryPoint
-      description: '``trajectory_msgs/JointTrajectoryPoint``: positions [rad], velocities [rad/s], time
-        [s].'
+      description: |-
+        ``trajectory_msgs/JointTrajectoryPoint``: positions [rad], velocities [rad/s], accelerations
+        [rad/s^2], time [s]. A controller interpolates between points with the quintic matching all three.
     MeshObstacle:
       properties:
         type:

@@ -433,10 +433,11 @@ def plan(loaded: LoadedRobot, request: PlanRequest, limits: Limits) -> PlanRespo
         trajectory = JointTrajectory(
             joint_names=list(traj.joint_names),
             points=[
-                JointTrajectoryPoint(positions=p, velocities=v, time_from_start=t)
-                for p, v, t in zip(
+                JointTrajectoryPoint(positions=p, velocities=v, accelerations=a, time_from_start=t)
+                for p, v, a, t in zip(
                     traj.positions.tolist(),
                     traj.velocities.tolist(),
+                    (traj.velocities * 0.0 if traj.accelerations is None else traj.accelerations).tolist(),
                     traj.time_from_start.tolist(),
                     strict=True,
                 )

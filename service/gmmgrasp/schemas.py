@@ -398,10 +398,12 @@ class PlanRequest(WireModel):
 
 
 class JointTrajectoryPoint(WireModel):
-    """``trajectory_msgs/JointTrajectoryPoint``: positions [rad], velocities [rad/s], time [s]."""
+    """``trajectory_msgs/JointTrajectoryPoint``: positions [rad], velocities [rad/s], accelerations
+    [rad/s^2], time [s]. A controller interpolates between points with the quintic matching all three."""
 
     positions: list[float]
     velocities: list[float]
+    accelerations: list[float]
     time_from_start: float = Field(description="in [s]")
 
 

@@ -10,22 +10,27 @@ T = TypeVar("T", bound="JointTrajectoryPoint")
 
 @_attrs_define
 class JointTrajectoryPoint:
-    """``trajectory_msgs/JointTrajectoryPoint``: positions [rad], velocities [rad/s], time [s].
+    """``trajectory_msgs/JointTrajectoryPoint``: positions [rad], velocities [rad/s], accelerations
+    [rad/s^2], time [s]. A controller interpolates between points with the quintic matching all three.
 
-    Attributes:
-        positions (list[float]):
-        velocities (list[float]):
-        time_from_start (float): in [s]
+        Attributes:
+            positions (list[float]):
+            velocities (list[float]):
+            accelerations (list[float]):
+            time_from_start (float): in [s]
     """
 
     positions: list[float]
     velocities: list[float]
+    accelerations: list[float]
     time_from_start: float
 
     def to_dict(self) -> dict[str, Any]:
         positions = self.positions
 
         velocities = self.velocities
+
+        accelerations = self.accelerations
 
         time_from_start = self.time_from_start
 
@@ -35,6 +40,7 @@ class JointTrajectoryPoint:
             {
                 "positions": positions,
                 "velocities": velocities,
+                "accelerations": accelerations,
                 "time_from_start": time_from_start,
             }
         )
@@ -48,11 +54,14 @@ class JointTrajectoryPoint:
 
         velocities = cast(list[float], d.pop("velocities"))
 
+        accelerations = cast(list[float], d.pop("accelerations"))
+
         time_from_start = d.pop("time_from_start")
 
         joint_trajectory_point = cls(
             positions=positions,
             velocities=velocities,
+            accelerations=accelerations,
             time_from_start=time_from_start,
         )
 

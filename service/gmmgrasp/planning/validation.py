@@ -1,14 +1,23 @@
 """Independent re-validation of a planned grasp trajectory (for tests, benchmarks and cautious callers).
 
-Nothing here reuses the planner's checker or kinematics: collisions are tested by a freshly built
-``FclCollisionChecker`` (python-fcl narrow phase, placements from pinocchio, no padding) on the
-trajectory's own points, interpolated at ``resolution`` (default 0.005 rad, 4x finer than the
-planner's 0.02 rad); the final TCP pose comes from pinocchio's forward kinematics. Checks:
+Nothing here reuses the planner's checker, kinematics or timing code (in particular not toppra):
+collisions are tested by a freshly built ``FclCollisionChecker`` (python-fcl narrow phase, placements
+from pinocchio, no padding); the final TCP pose comes from pinocchio's forward kinematics; the motion
+between the points is this module's own interpolation. Checks:
 
 * the trajectory's joint names are the robot's; positions finite and within the joint limits;
-* the first point equals the start configuration; times strictly increase; velocities within limits;
-* no collision anywhere along the trajectory (the target is a full obstacle up to the final approach,
-  then only the hand may touch it, the planner's documented rule);
+* the first point equals the start configuration; times strictly increase; velocities and
+  accelerations at the points within the robot's limits (``velocity_limits``, ``acceleration_limits``);
+* **the motion a controller runs**: every interval between two points interpolated as a controller
+  given positions, velocities and accelerations does (the quintic matching all three at both ends;
+  ros_control's joint_trajectory_controller does this), sampled every ``sample_period`` (1 ms): every
+  sampled velocity and acceleration within its limit times ``1 + limit_tolerance`` (1 %). A
+  trajectory without accelerations (built from an old wire response) is interpolated by the cubic
+  matching positions and velocities, and only its velocities are checked;
+* no collision anywhere along that interpolated motion, sampled so that consecutive checked states
+  are at most ``resolution`` apart in every joint (default 0.005 rad, 4x finer than the planner's
+  0.02 rad); the target is a full obstacle up to the final approach, then only the hand may touch
+  it, the planner's documented rule;
 * the final TCP pose lies inside one TSR of the set within ``position_tolerance`` [m] and
   ``angle_tolerance`` [rad] per dimension (IK converges to 1 mm and 0.01 rad by default).
 """
@@ -21,7 +30,7 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
-from gmmgrasp.collision.checker import CollisionOptions, interpolate
+from gmmgrasp.collision.checker import CollisionOptions
 from gmmgrasp.collision.fcl_checker import FclCollisionChecker
 from gmmgrasp.collision.scene import Obstacle, Scene
 from gmmgrasp.grasps import TSRSet
@@ -29,6 +38,80 @@ from gmmgrasp.planning.pipeline import PlanResult
 from gmmgrasp.robots.model import Robot
 
 FloatArray = npt.NDArray[np.float64]
+
+
+def interpolate_points(
+    times: FloatArray,
+    positions: FloatArray,
+    velocities: FloatArray,
+    accelerations: FloatArray | None,
+    sample_period: float,
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """Sample the controller's interpolation of trajectory points every ``sample_period`` [s] (and at
+    every point): times ``(S,)``, positions, velocities, accelerations ``(S, dof)``.
+
+    Per interval the quintic Hermite polynomial matching positions, velocities and accelerations at
+    both ends, in Hermite-basis form; with ``accelerations=None`` the cubic matching positions and
+    velocities.
+    """
+    T = np.asarray(times, dtype=np.float64)
+    grid = np.union1d(np.arange(0.0, T[-1], sample_period) + T[0], T)
+    k = np.clip(np.searchsorted(T, grid, side="right") - 1, 0, T.shape[0] - 2)
+    h = (T[k + 1] - T[k])[:, None]
+    u = ((grid - T[k])[:, None]) / h
+    p0, p1 = positions[k], positions[k + 1]
+    v0, v1 = velocities[k] * h, velocities[k + 1] * h
+    H: tuple[FloatArray, ...]
+    dH: tuple[FloatArray, ...]
+    ddH: tuple[FloatArray, ...]
+    coef: tuple[FloatArray, ...]
+    if accelerations is None:
+        # cubic Hermite basis and its derivatives in u
+        H = (2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u, -2 * u**3 + 3 * u**2, u**3 - u**2)
+        dH = (6 * u**2 - 6 * u, 3 * u**2 - 4 * u + 1, -6 * u**2 + 6 * u, 3 * u**2 - 2 * u)
+        ddH = (12 * u - 6, 6 * u - 4, -12 * u + 6, 6 * u - 2)
+        coef = (p0, v0, p1, v1)
+    else:
+        a0, a1 = accelerations[k] * h**2, accelerations[k + 1] * h**2
+        H = (
+            1 - 10 * u**3 + 15 * u**4 - 6 * u**5,
+            u - 6 * u**3 + 8 * u**4 - 3 * u**5,
+            0.5 * u**2 - 1.5 * u**3 + 1.5 * u**4 - 0.5 * u**5,
+            0.5 * u**3 - u**4 + 0.5 * u**5,
+            -4 * u**3 + 7 * u**4 - 3 * u**5,
+            10 * u**3 - 15 * u**4 + 6 * u**5,
+        )
+        dH = (
+            -30 * u**2 + 60 * u**3 - 30 * u**4,
+            1 - 18 * u**2 + 32 * u**3 - 15 * u**4,
+            u - 4.5 * u**2 + 6 * u**3 - 2.5 * u**4,
+            1.5 * u**2 - 4 * u**3 + 2.5 * u**4,
+            -12 * u**2 + 28 * u**3 - 15 * u**4,
+            30 * u**2 - 60 * u**3 + 30 * u**4,
+        )
+        ddH = (
+            -60 * u + 180 * u**2 - 120 * u**3,
+            -36 * u + 96 * u**2 - 60 * u**3,
+            1 - 9 * u + 18 * u**2 - 10 * u**3,
+            3 * u - 12 * u**2 + 10 * u**3,
+            -24 * u + 84 * u**2 - 60 * u**3,
+            60 * u - 180 * u**2 + 120 * u**3,
+        )
+        coef = (p0, v0, a0, a1, v1, p1)
+    Q = sum(b * c for b, c in zip(H, coef, strict=True))
+    dQ = sum(b * c for b, c in zip(dH, coef, strict=True)) / h
+    ddQ = sum(b * c for b, c in zip(ddH, coef, strict=True)) / h**2
+    return grid, np.asarray(Q), np.asarray(dQ), np.asarray(ddQ)
+
+
+def _thin(Q: FloatArray, resolution: float) -> npt.NDArray[np.int64]:
+    """Every ``stride``-th sample and the last, consecutive kept samples at most ``resolution`` apart in
+    every joint (``stride`` from the largest step between samples; 1 when the samples are coarser)."""
+    if Q.shape[0] < 2:
+        return np.arange(Q.shape[0], dtype=np.int64)
+    step = float(np.max(np.abs(np.diff(Q, axis=0))))
+    stride = max(int(resolution // step), 1) if step > 0.0 else Q.shape[0]
+    return np.union1d(np.arange(0, Q.shape[0], stride), [Q.shape[0] - 1]).astype(np.int64)
 
 
 @dataclass(frozen=True)
@@ -57,6 +140,8 @@ def validate_plan(
     *,
     target: Obstacle | None = None,
     resolution: float = 0.005,
+    sample_period: float = 1e-3,
+    limit_tolerance: float = 0.01,
     position_tolerance: float = 2e-3,
     angle_tolerance: float = 2e-2,
     collision: CollisionOptions | None = None,
@@ -80,24 +165,51 @@ def validate_plan(
     dt = np.diff(traj.time_from_start)
     if np.any(dt <= 0.0):
         problems.append("time_from_start does not strictly increase")
-    if np.any(np.abs(traj.velocities) > robot.velocity_limits * (1.0 + 1e-6)):
+    vmax, amax = robot.velocity_limits, robot.acceleration_limits
+    if np.any(np.abs(traj.velocities) > vmax * (1.0 + 1e-6)):
         problems.append("a velocity exceeds its joint's limit")
+    A = traj.accelerations
+    if A is not None and (A.shape != P.shape or not np.all(np.isfinite(A))):
+        problems.append("accelerations must be finite, one per joint and point")
+        A = None
+    if A is not None and np.any(np.abs(A) > amax * (1.0 + 1e-6)):
+        problems.append("an acceleration exceeds its joint's limit")
+    if np.any(dt <= 0.0):
+        return PlanValidation(False, tuple(problems), 0)
+
+    # the motion a controller runs between the points, every sample_period
+    t, Q, dQ, ddQ = interpolate_points(traj.time_from_start, P, traj.velocities, A, sample_period)
+    for name, X, limit in (("velocity", dQ, vmax), ("acceleration", ddQ if A is not None else None, amax)):
+        if X is None:
+            continue
+        ratio = np.abs(X) / limit
+        i, j = np.unravel_index(int(np.argmax(ratio)), ratio.shape)
+        if ratio[i, j] > 1.0 + limit_tolerance:
+            n_over = int(np.sum(np.any(ratio > 1.0 + limit_tolerance, axis=1)))
+            problems.append(
+                f"interpolated {name} of {robot.joint_names[j]} at t = {t[i]:.3f} s is "
+                f"{ratio[i, j]:.3f} x its limit ({n_over} samples over by > {limit_tolerance:.0%})"
+            )
+    out = np.flatnonzero(~robot.within_limits(Q, tol=1e-6))
+    if out.size:
+        problems.append(f"the interpolated motion leaves the joint limits (first at t = {t[out[0]]:.3f} s)")
 
     opts = (collision or CollisionOptions()).model_copy(update={"padding": 0.0, "self_padding": 0.0})
     transit = FclCollisionChecker(robot, scene, target=target, options=opts)
     approach = FclCollisionChecker(robot, scene, target=target, allow_hand_target_contact=True, options=opts)
     split = int(traj.waypoint_indices[result.approach_index])
+    t_split = float(traj.time_from_start[split])
     checks = 0
-    for checker, lo, hi in ((transit, 0, split), (approach, split, P.shape[0] - 1)):
-        for i in range(lo, hi):
-            Q = interpolate(P[i], P[i + 1], resolution)
-            hit = checker.in_collision_batch(Q)
-            checks += Q.shape[0]
-            if hit.any():
-                problems.append(
-                    f"collision between points {i} and {i + 1} (at {np.round(Q[np.argmax(hit)], 4).tolist()})"
-                )
-                break
+    for checker, part in ((transit, t <= t_split), (approach, t >= t_split)):
+        if split == P.shape[0] - 1 and checker is approach:
+            break  # no approach segment: the final point is checked below with the target rule
+        idx = np.flatnonzero(part)
+        Qp = Q[idx][_thin(Q[idx], resolution)]
+        hit = checker.in_collision_batch(Qp)
+        checks += Qp.shape[0]
+        if hit.any():
+            first = int(np.argmax(hit))
+            problems.append(f"collision on the interpolated motion (at {np.round(Qp[first], 4).tolist()})")
     if split == P.shape[0] - 1:  # no approach segment: the final point was checked with the target rule
         checks += 1
         if approach.in_collision(P[-1]):

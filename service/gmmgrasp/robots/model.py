@@ -16,7 +16,7 @@ import pinocchio as pin
 
 from gmmgrasp.errors import RobotSpecError, UnknownFrameError, UnknownJointError, UnknownRobotError
 from gmmgrasp.kinematics.se3 import quaternions_xyzw_to_matrices
-from gmmgrasp.robots.spec import RobotSpec, available_robots, load_spec_file
+from gmmgrasp.robots.spec import DEFAULT_ACCELERATION_LIMIT, RobotSpec, available_robots, load_spec_file
 
 ERD_PREFIX = "example-robot-data:"
 TCP_FRAME = "gmmgrasp_tcp"
@@ -64,6 +64,7 @@ class Robot:
     lower: FloatArray = field(repr=False)  # joint lower limits, [rad] or [m]
     upper: FloatArray = field(repr=False)
     velocity_limits: FloatArray = field(repr=False)  # [rad/s] or [m/s]
+    acceleration_limits: FloatArray = field(repr=False)  # [rad/s^2] or [m/s^2], from the spec
     home: FloatArray = field(repr=False)
     base_frame_id: int
     tcp_frame_id: int
@@ -108,7 +109,9 @@ class Robot:
 def _model_hash(urdf_text: str, spec: RobotSpec, lower: FloatArray, upper: FloatArray) -> str:
     h = hashlib.sha256()
     h.update(urdf_text.encode())
-    h.update(json.dumps(spec.model_dump(mode="json"), sort_keys=True).encode())
+    # acceleration limits only time trajectories: a table does not depend on them
+    spec_json = spec.model_dump(mode="json", exclude={"acceleration_limits"})
+    h.update(json.dumps(spec_json, sort_keys=True).encode())
     h.update(np.round(lower, 9).tobytes())
     h.update(np.round(upper, 9).tobytes())
     return h.hexdigest()
@@ -188,8 +191,16 @@ def build_robot(spec: RobotSpec, spec_path: Path | None = None) -> Robot:
         raise RobotSpecError(where, "home configuration is outside the joint limits")
     vel = np.array(model.velocityLimit, dtype=np.float64)
     vel = np.where((vel > 0) & np.isfinite(vel), vel, 1.0)
+    acc = np.asarray(
+        spec.acceleration_limits
+        if spec.acceleration_limits is not None
+        else [DEFAULT_ACCELERATION_LIMIT] * len(joint_names),
+        dtype=np.float64,
+    )
+    if acc.shape != lower.shape:
+        raise RobotSpecError(where, f"acceleration_limits has {acc.size} values for {lower.size} joints")
 
-    for arr in (lower, upper, vel, home, T_world_base, T_tip_tcp):
+    for arr in (lower, upper, vel, acc, home, T_world_base, T_tip_tcp):
         arr.setflags(write=False)
     return Robot(
         name=spec.name,
@@ -207,6 +218,7 @@ def build_robot(spec: RobotSpec, spec_path: Path | None = None) -> Robot:
         lower=lower,
         upper=upper,
         velocity_limits=vel,
+        acceleration_limits=acc,
         home=home,
         base_frame_id=int(base_id),
         tcp_frame_id=int(tcp_id),

@@ -13,6 +13,10 @@ from gmmgrasp.errors import RobotSpecError
 #: Specs shipped with the package; a user adds more with ``GMMGRASP_ROBOT_SPECS_DIR`` or a path.
 BUILTIN_SPECS_DIR = Path(__file__).resolve().parent / "specs"
 
+#: Acceleration limit of every joint of a spec without ``acceleration_limits``, [rad/s^2] or [m/s^2]
+#: (a cautious value below every shipped arm's datasheet; the old trajectory default).
+DEFAULT_ACCELERATION_LIMIT = 5.0
+
 
 class TcpOffset(BaseModel):
     """Pose of the tool centre point in the tip frame."""
@@ -65,8 +69,23 @@ class RobotSpec(BaseModel):
         default_factory=dict, description="other joints and the value they are locked at; unlisted: 0"
     )
     home: list[float] | None = Field(default=None, description="home configuration, [rad] or [m]")
+    acceleration_limits: list[float] | None = Field(
+        default=None,
+        description=(
+            "per-joint acceleration limits for trajectory timing, [rad/s^2] or [m/s^2], in ``joints`` "
+            f"order; unset: {DEFAULT_ACCELERATION_LIMIT:g} for every joint (URDFs carry no acceleration "
+            "limits). Not part of the model hash: tables do not depend on it"
+        ),
+    )
     tcp: TcpOffset = TcpOffset()
     gripper: GripperSpec = GripperSpec()
+
+    @field_validator("acceleration_limits")
+    @classmethod
+    def _positive(cls, v: list[float] | None) -> list[float] | None:
+        if v is not None and not all(math.isfinite(x) and x > 0.0 for x in v):
+            raise ValueError("acceleration_limits must be finite numbers > 0")
+        return v
 
 
 def load_spec_file(path: Path) -> RobotSpec:

@@ -1,4 +1,4 @@
-"""Planning: OMPL RRT-Connect in joint space, trajectories, and the full grasp-plan pipeline."""
+"""Planning: OMPL RRT-Connect in joint space, smoothing and trajectories, the grasp-plan pipeline."""
 
 from gmmgrasp.planning.pipeline import (
     ChosenGrasp,
@@ -10,7 +10,8 @@ from gmmgrasp.planning.pipeline import (
     target_from_template,
 )
 from gmmgrasp.planning.rrt import JointPath, RRTConnectOptions, configure_ompl, plan_rrt_connect
-from gmmgrasp.planning.trajectory import JointTrajectory, TimingOptions, time_parameterize
+from gmmgrasp.planning.smoothing import SmoothingReport, SmoothingResult, smooth_path, smooth_trajectory
+from gmmgrasp.planning.trajectory import JointTrajectory, ShortcutOptions, TimingOptions, time_parameterize
 from gmmgrasp.planning.validation import PlanValidation, tcp_pose_pinocchio, validate_plan
 
 __all__ = [
@@ -23,10 +24,15 @@ __all__ = [
     "PlanStatistics",
     "PlanValidation",
     "RRTConnectOptions",
+    "ShortcutOptions",
+    "SmoothingReport",
+    "SmoothingResult",
     "TimingOptions",
     "configure_ompl",
     "plan_grasp",
     "plan_rrt_connect",
+    "smooth_path",
+    "smooth_trajectory",
     "target_from_template",
     "tcp_pose_pinocchio",
     "time_parameterize",

@@ -244,7 +244,22 @@ class GripperParams(WireModel):
 class TemplateOptionsWire(WireModel):
     """Which template grasps to generate; omitted fields take the template defaults."""
 
-    clearance: NonNegative | None = Field(default=None, description="object to jaw/palm clearance, [m]")
+    clearance: NonNegative | None = Field(
+        default=None, description="free space between the object and the palm at the deepest grasp, [m]"
+    )
+    jaw_clearance: NonNegative | None = Field(
+        default=None, description="free space between the object and each open jaw, [m]"
+    )
+    min_grasp_depth: NonNegative | None = Field(
+        default=None, description="shallowest grasp: fingertips this far past a rim or face edge, [m]"
+    )
+    max_short_of_axis: Annotated[float, Field(ge=-1.0, le=1.0, allow_inf_nan=False)] | None = Field(
+        default=None,
+        description="cylinder side grasps: farthest the fingertips may stop short of the axis, in radii",
+    )
+    edge_margin: NonNegative | None = Field(
+        default=None, description="fingers stay this far from an object's edges when sliding, [m]"
+    )
     side: bool | None = Field(default=None, description="cylinder: side grasps")
     top: bool | None = Field(default=None, description="cylinder: top-cap grasps")
     bottom: bool | None = Field(default=None, description="cylinder: bottom-cap grasps")
@@ -357,10 +372,16 @@ class PlanOptionsWire(WireModel):
         default=None, description="pre-grasp distance back along the TCP -z axis, [m]; 0: no pre-grasp"
     )
     planning_time_per_goal: Positive | None = Field(
-        default=None, description="RRT-Connect limit per goal, [s]"
+        default=None, description="RRT-Connect limit of a goal's first try, [s] (later tries double it)"
     )
     goal_retries: Annotated[int, Field(ge=0, le=50)] | None = Field(
         default=None, description="IK re-solves from random seeds when a goal collides"
+    )
+    min_pregrasp_offset: Annotated[float, Field(ge=0.0, le=0.5, allow_inf_nan=False)] | None = Field(
+        default=None, description="shortest pre-grasp distance tried when longer ones are blocked, [m]"
+    )
+    uniform_share: Annotated[float, Field(ge=0.0, le=1.0, allow_inf_nan=False)] | None = Field(
+        default=None, description="gmm: share of each round drawn uniformly, tried whatever the table says"
     )
 
 
@@ -368,6 +389,7 @@ PlanReason = Literal[
     "invalid_start",
     "start_in_collision",
     "no_reachable_grasp",
+    "grasp_in_collision",
     "ik_failed",
     "goal_in_collision",
     "approach_in_collision",
@@ -424,21 +446,35 @@ class PlannedGrasp(WireModel):
 
 
 class PlanStatistics(WireModel):
-    """What the plan call did; times in [s]."""
+    """What the plan call did; times in [s]. Field for field ``planning.PlanStatistics``.
 
+    Per stage, how many candidate grasps stopped there: ``gripper_rejections`` (the hand alone collides
+    at the grasp or at every pre-grasp), ``ik_failures``, ``goals_in_collision``, ``approach_failures``,
+    ``planner_failures`` (goals that passed every check but RRT-Connect found no path in time).
+    """
+
+    rounds: int = Field(description="sampling rounds (fresh draws of candidates)")
     candidates_sampled: int
-    candidates_tried: int
+    uniform_candidates: int = Field(description="of those, drawn uniformly whatever the table says")
+    gripper_rejections: int
+    candidates_tried: int = Field(description="candidates that reached IK")
     ik_calls: int
     ik_solutions: int
+    ik_failures: int
     goals_in_collision: int
     approach_failures: int
     planner_calls: int
+    planner_failures: int
     collision_checks: int
     time_to_first_ik: float | None = Field(description="from the call's start, [s]")
     sampling_time: float
     ik_time: float
     planning_time: float
-    total_time: float
+    total_time: float = Field(description="from the call's start, [s] (queue_time is before it)")
+    queue_time: float = Field(description="from the request's arrival to the call's start, [s]")
+    budget_exhausted: bool = Field(description="the time budget ended the search")
+    path_status: str | None = Field(description="direct (straight segment) or exact (RRT-Connect)")
+    padding: float = Field(description="collision margin the plan used, [m]")
 
 
 class PlanResponse(WireModel):
@@ -538,7 +574,10 @@ class Problem(BaseModel):
     detail: str
     instance: str | None = None
     code: str = Field(description="machine-readable slug of the error class")
-    errors: list[ValidationIssue] | None = Field(default=None, description="request validation issues")
+    errors: list[ValidationIssue] | None = Field(
+        default=None, description="request validation issues (the first 20; errors_total counts all)"
+    )
+    errors_total: int | None = Field(default=None, description="how many validation issues there were")
     field: str | None = Field(default=None, description="the offending field or bound, if known")
     bound: str | None = Field(default=None, description="the bound exceeded (limit-exceeded)")
     limit: float | None = None

@@ -8,6 +8,7 @@ from gmmgrasp.collision.checker import (
     bisection_order,
     interpolate,
 )
+from gmmgrasp.collision.moveit import obstacles_from_planning_scene, read_planning_scene
 from gmmgrasp.collision.robot_geometry import RobotGeometry, robot_geometry
 from gmmgrasp.collision.scene import (
     Box,
@@ -36,7 +37,9 @@ __all__ = [
     "Sphere",
     "bisection_order",
     "interpolate",
+    "obstacles_from_planning_scene",
     "pose_matrix",
+    "read_planning_scene",
     "robot_geometry",
     "validate_scene",
 ]

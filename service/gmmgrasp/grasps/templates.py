@@ -10,8 +10,15 @@ the frame's y axis):
 * TCP origin = the midpoint between the fingertips (Panda spec: 0.1034 m along ``panda_hand`` z).
 
 ``finger_depth`` is how far an object may enter between the fingers, measured from the fingertips back
-towards the palm; ``max_opening`` is the widest jaw opening. A face or section wider than
-``max_opening - 2 * clearance`` yields no TSR.
+towards the palm; ``max_opening`` is the widest jaw opening (the gap between the finger collision
+geometries at the spec's finger positions). A face or section wider than
+``max_opening - 2 * jaw_clearance`` yields no TSR.
+
+**Why ranges.** The grasps real scenes need are rarely the deepest one: a can deep in a bin is held by
+its rim (the arm cannot reach further down), a can in a shelf by a chord short of its axis (the hand
+cannot pass the shelf's back), a cube in a cage near its top edge. So every template grasp spans its
+depth (``min_grasp_depth`` to the palm) and side grasps span how far short of the axis they stop; the
+reachability table and the collision checks then choose within the range.
 
 Object frames: a cylinder's origin is its centroid with z along the axis; a box's origin is its centroid
 with axes along its edges (``size = (x, y, z)`` full edge lengths).
@@ -46,22 +53,41 @@ _R_W_TCP_DOWN_FLIPPED = np.diag([1.0, -1.0, -1.0])
 
 
 class TemplateOptions(BaseModel):
-    """Tunables of the grasp templates (defaults suit a parallel-jaw gripper and the paper's can)."""
+    """Tunables of the grasp templates (defaults suit a parallel-jaw gripper and the MotionBenchMaker cans).
+
+    Grasp depth is a range, not one value: from ``min_grasp_depth`` (fingertips just past the rim or the
+    face's edge) to as deep as the palm allows (``finger_depth - clearance``). Cylinder side grasps may
+    stop short of the axis, gripping a chord, by up to ``max_short_of_axis`` of the radius.
+    """
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     clearance: float = Field(
-        default=0.005, ge=0.0, description="free space kept between the object and jaws or palm, [m]"
+        default=0.005, ge=0.0, description="free space kept between the object and the palm, [m]"
+    )
+    jaw_clearance: float = Field(
+        default=0.001,
+        ge=0.0,
+        description="free space between the object and each open jaw, [m]: an object fits when its width "
+        "is at most max_opening - 2 jaw_clearance (max_opening is the gap between the finger collision "
+        "geometries, which a test checks for the shipped robots)",
+    )
+    min_grasp_depth: float = Field(
+        default=0.0,
+        ge=0.0,
+        description="shallowest grasp: how far the fingertips reach past a cap's rim or a face's edge, [m] "
+        "(0: from the rim, a fingertip pinch; raise it to demand more of the fingers on the object)",
     )
     edge_margin: float = Field(
-        default=0.01, ge=0.0, description="fingers stay this far from an object's edges when sliding, [m]"
+        default=0.005, ge=0.0, description="fingers stay this far from an object's edges when sliding, [m]"
     )
-    min_tip_past_axis: float = Field(
-        default=-0.5,
+    max_short_of_axis: float = Field(
+        default=0.6,
         ge=-1.0,
         le=1.0,
-        description="cylinder side grasps: least fingertip travel past the axis, as a fraction of the "
-        "radius (negative: the tips may stop short of the axis, gripping a chord)",
+        description="cylinder side grasps: farthest the fingertips may stop short of the axis, as a "
+        "fraction of the radius (0.6: the jaws touch the can 37 deg off their closing line; 0: the tips "
+        "must reach the axis; negative: they must pass it)",
     )
     side: bool = Field(default=True, description="cylinder: grasps from the side (radial approach)")
     top: bool = Field(default=True, description="cylinder: grasps from the top cap (approach -z)")
@@ -138,58 +164,95 @@ ObjectTemplate = Cylinder | Box
 PAPER_CAN = Cylinder(radius=0.033, height=0.115)
 
 
+#: Largest spacing of the radial levels of cylinder side grasps, [m].
+SIDE_LEVEL_STEP = 0.004
+
+
+def _levels(lo: float, hi: float) -> list[float]:
+    """Evenly spaced values from ``lo`` to ``hi`` (both included) at most ``SIDE_LEVEL_STEP`` apart."""
+    if hi < lo:
+        return []
+    n = max(math.ceil((hi - lo) / SIDE_LEVEL_STEP - 1e-9), 0) + 1
+    return [float(v) for v in np.linspace(lo, hi, n)] if n > 1 else [lo]
+
+
+def _depth_range(gripper: GripperSpec, options: TemplateOptions, extent: float) -> tuple[float, float] | None:
+    """``(shallowest, deepest)`` fingertip depth [m] into an object ``extent`` [m] deep; None: no grasp."""
+    deepest = min(gripper.finger_depth, extent) - options.clearance
+    if deepest <= 0.0:
+        return None
+    return min(options.min_grasp_depth, deepest), deepest
+
+
 def cylinder_tsrs(
     cylinder: Cylinder, gripper: GripperSpec | None = None, options: TemplateOptions | None = None
 ) -> list[TSR]:
     """Parallel-jaw grasp TSRs of a cylinder; empty when nothing fits the gripper.
 
     * side (and flipped): approach radially, full turn of yaw about the axis, TCP height along the axis
-      within ``+-(height/2 - edge_margin)``; the fingertips go as deep as the palm allows
-      (``finger_depth - radius - clearance`` past the axis), which must be at least ``min_tip_past_axis``
-      times the radius; needs ``2 radius <= max_opening - 2 clearance``.
+      within ``+-(height/2 - edge_margin)``; the fingertips stop anywhere from as deep as the palm allows
+      (``finger_depth - radius - clearance`` past the axis) to ``max_short_of_axis`` radii short of it
+      (and at least ``min_grasp_depth`` past the near surface). Needs
+      ``2 radius <= max_opening - 2 jaw_clearance``.
     * top (bottom): approach along -z (+z) onto the cap, full turn about the axis (which covers the
-      flipped grasp), fingertips ``min(finger_depth, height) - clearance`` below the cap; same width rule.
+      flipped grasp), fingertips from ``min_grasp_depth`` to ``min(finger_depth, height) - clearance``
+      below the cap; same width rule.
     """
-    g = gripper or GripperSpec()
-    o = options or TemplateOptions()
+    return _cylinder_tsrs_weighted(cylinder, gripper or GripperSpec(), options or TemplateOptions())[0]
+
+
+def _cylinder_tsrs_weighted(
+    cylinder: Cylinder, g: GripperSpec, o: TemplateOptions
+) -> tuple[list[TSR], list[float]]:
+    """``cylinder_tsrs`` and each TSR's sampling weight: its volume, the side levels sharing theirs.
+
+    The levels of a side grasp share the volume of the continuous radial range they stand for, so
+    splitting the range into levels does not change how often side grasps are drawn against top ones.
+    """
     r, h = cylinder.radius, cylinder.height
-    fits = 2.0 * r <= g.max_opening - 2.0 * o.clearance
     out: list[TSR] = []
-    if not fits:
-        return out
+    weights: list[float] = []
+    if 2.0 * r > g.max_opening - 2.0 * o.jaw_clearance:
+        return out, weights
     full_turn = [-math.pi, math.pi]
     if o.side:
-        tip_past_axis = g.finger_depth - r - o.clearance
-        if tip_past_axis >= o.min_tip_past_axis * r:
-            half_z = max(h / 2.0 - o.edge_margin, 0.0)
-            Bw = np.array([[0.0, 0.0], [0.0, 0.0], [-half_z, half_z], [0.0, 0.0], [0.0, 0.0], full_turn])
-            # TSR frame = object frame; yaw turns it about the axis, so +x_w is the radial direction the
-            # gripper comes from and the TCP sits tip_past_axis beyond the axis along -x_w.
-            p_w_tcp = [-tip_past_axis, 0.0, 0.0]
-            out.append(TSR.from_arrays(np.eye(4), _transform(_R_W_TCP_SIDE, p_w_tcp), Bw, name="side"))
-            if o.include_flipped:
-                out.append(
-                    TSR.from_arrays(
-                        np.eye(4), _transform(_R_W_TCP_SIDE_FLIPPED, p_w_tcp), Bw, name="side-flipped"
-                    )
-                )
-    depth = min(g.finger_depth, h) - o.clearance
-    Bw_cap = np.array([[0.0, 0.0]] * 5 + [full_turn])
-    if o.top and depth > 0.0:
-        out.append(
-            TSR.from_arrays(
-                np.eye(4), _transform(_R_W_TCP_DOWN, [0.0, 0.0, h / 2.0 - depth]), Bw_cap, name="top"
-            )
+        # s: how far the fingertips (the TCP) stop short of the axis, along the radial direction the
+        # gripper comes from; negative: past the axis.
+        s_deep = -(g.finger_depth - r - o.clearance)
+        s_shallow = min(o.max_short_of_axis * r, r - o.min_grasp_depth)
+        half_z = max(h / 2.0 - o.edge_margin, 0.0)
+        Bw = np.array([[0.0, 0.0], [0.0, 0.0], [-half_z, half_z], [0.0, 0.0], [0.0, 0.0], full_turn])
+        # A TSR's translation bounds live in its unrotated frame, so a radial range under a free yaw is
+        # not one TSR: the range becomes levels at most SIDE_LEVEL_STEP apart, one TSR each (TSR frame =
+        # object frame; yaw turns the TCP offset, so +x_w is the radial direction the gripper comes from
+        # and the TCP sits at x_w = s, beyond the axis when negative).
+        levels = _levels(s_deep, s_shallow)
+        res = o.volume.translation_resolution
+        share = max(s_shallow - s_deep, res) / res / max(len(levels), 1)
+        rotations = [("side", _R_W_TCP_SIDE)] + (
+            [("side-flipped", _R_W_TCP_SIDE_FLIPPED)] if o.include_flipped else []
         )
-    if o.bottom and depth > 0.0:
-        # TSR frame turned half a turn about x so that its +z is the outward normal of the bottom cap.
-        T0_w = _transform(np.diag([1.0, -1.0, -1.0]), [0.0, 0.0, 0.0])
-        out.append(
-            TSR.from_arrays(
-                T0_w, _transform(_R_W_TCP_DOWN, [0.0, 0.0, h / 2.0 - depth]), Bw_cap, name="bottom"
-            )
-        )
-    return out
+        for s_k in levels:
+            tag = f"@{1e3 * s_k:+.1f}mm" if len(levels) > 1 else ""
+            for name, R in rotations:
+                tsr = TSR.from_arrays(np.eye(4), _transform(R, [s_k, 0.0, 0.0]), Bw, name=name + tag)
+                out.append(tsr)
+                weights.append(tsr.volume(o.volume) * share)
+    depths = _depth_range(g, o, h)
+    if depths is not None:
+        shallow, deep = depths
+        # TSR frame z is the cap's outward normal: +Bw z moves the TCP out, from the deepest grasp up.
+        Bw_cap = np.array([[0.0, 0.0], [0.0, 0.0], [0.0, deep - shallow], [0.0, 0.0], [0.0, 0.0], full_turn])
+        T_w_tcp = _transform(_R_W_TCP_DOWN, [0.0, 0.0, h / 2.0 - deep])
+        caps = [("top", np.eye(4))] if o.top else []
+        if o.bottom:
+            # TSR frame turned half a turn about x so that its +z is the outward normal of the bottom cap.
+            caps.append(("bottom", _transform(np.diag([1.0, -1.0, -1.0]), [0.0, 0.0, 0.0])))
+        for name, T0_w in caps:
+            tsr = TSR.from_arrays(T0_w, T_w_tcp, Bw_cap, name=name)
+            out.append(tsr)
+            weights.append(tsr.volume(o.volume))
+    return out, weights
 
 
 def box_tsrs(
@@ -198,23 +261,24 @@ def box_tsrs(
     """Parallel-jaw grasp TSRs of a box: per face in ``options.box_faces``, per closing axis that fits.
 
     For a face with outward normal ``n`` and tangent axes ``a``, ``b``: closing along ``a`` needs
-    ``size_a <= max_opening - 2 clearance``; the TCP then slides along ``b`` within
-    ``+-(size_b/2 - edge_margin)`` (0 if the face is narrower), approach ``-n``, fingertips
-    ``min(finger_depth, size_n) - clearance`` inside the face. Each fitting (face, closing axis) gives one
-    TSR, and a second one turned half a turn about the approach when ``include_flipped``. A face wider
-    than the gripper in both tangent directions gives none.
+    ``size_a <= max_opening - 2 jaw_clearance``; the TCP then slides along ``b`` within
+    ``+-(size_b/2 - edge_margin)`` (0 if the face is narrower), approach ``-n``, fingertips from
+    ``min_grasp_depth`` to ``min(finger_depth, size_n) - clearance`` inside the face. Each fitting (face,
+    closing axis) gives one TSR, and a second one turned half a turn about the approach when
+    ``include_flipped``. A face wider than the gripper in both tangent directions gives none.
     """
     g = gripper or GripperSpec()
     o = options or TemplateOptions()
     size = box.size
-    width_limit = g.max_opening - 2.0 * o.clearance
+    width_limit = g.max_opening - 2.0 * o.jaw_clearance
     out: list[TSR] = []
     for face in o.box_faces:
         sign = 1.0 if face[0] == "+" else -1.0
         n_axis = "xyz".index(face[1])
-        depth = min(g.finger_depth, size[n_axis]) - o.clearance
-        if depth <= 0.0:
+        depths = _depth_range(g, o, float(size[n_axis]))
+        if depths is None:
             continue
+        shallow, deep = depths
         tangents = [a for a in range(3) if a != n_axis]
         for close_axis in tangents:
             if size[close_axis] > width_limit:
@@ -231,7 +295,8 @@ def box_tsrs(
             half_slide = max(size[slide_axis] / 2.0 - o.edge_margin, 0.0)
             Bw = np.zeros((6, 2))
             Bw[0] = [-half_slide, half_slide]
-            p_w_tcp = [0.0, 0.0, size[n_axis] / 2.0 - depth]
+            Bw[2] = [0.0, deep - shallow]  # from the deepest grasp out towards the face
+            p_w_tcp = [0.0, 0.0, size[n_axis] / 2.0 - deep]
             label = f"{face}/close-{'xyz'[close_axis]}"
             T0_w = _transform(R0_w, [0.0, 0.0, 0.0])
             out.append(TSR.from_arrays(T0_w, _transform(_R_W_TCP_DOWN, p_w_tcp), Bw, name=label))
@@ -257,15 +322,15 @@ def template_tsr_set(
 
 @functools.lru_cache(maxsize=256)
 def _cached_tsr_set(template: ObjectTemplate, gripper: GripperSpec, options: TemplateOptions) -> TSRSet:
-    tsrs = (
-        cylinder_tsrs(template, gripper, options)
-        if isinstance(template, Cylinder)
-        else box_tsrs(template, gripper, options)
-    )
+    if isinstance(template, Cylinder):
+        tsrs, weights = _cylinder_tsrs_weighted(template, gripper, options)
+    else:
+        tsrs = box_tsrs(template, gripper, options)
+        weights = [t.volume(options.volume) for t in tsrs]
     if not tsrs:
         raise InvalidInputError(
             f"{template} has no grasp for this gripper (max opening {gripper.max_opening:g} m, "
             f"finger depth {gripper.finger_depth:g} m)",
             field="object",
         )
-    return TSRSet.from_tsrs(tsrs, volume_options=options.volume)
+    return TSRSet.from_tsrs(tsrs, weights=weights)

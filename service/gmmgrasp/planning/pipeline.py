@@ -1,32 +1,34 @@
 """The grasp-plan pipeline: grasps -> IK -> collision-free goal -> pre-grasp and approach -> RRT-Connect.
 
-``plan_grasp`` is domain-pure (numpy and domain types in and out, no HTTP or Zenoh types). Steps:
+``plan_grasp`` is domain-pure (numpy and domain types in and out, no HTTP or Zenoh types). It searches
+while its time budget lasts, in rounds; each candidate grasp goes through the stages of ``Stage`` in
+order, and the first that passes them all returns the plan:
 
-1. **Grasps.** ``n_grasps`` per round from the object's TSR set with the chosen sampler (``gmm`` by
-   default: ordered by calibrated reachability, zero-probability grasps skipped; ``uniform``: draw
-   order, every grasp tried, the paper's baseline). A new round (fresh draw) starts when a round's
-   grasps are used up, at most ``max_rounds``. Without a table only ``uniform`` is possible.
-2. **Wrist pre-check** (``gripper_precheck``): the body rigid with the TCP (Panda: link 7, hand,
-   fingers) is placed free-floating at the grasp (hand may touch the target) and at the pre-grasp
-   (target is an obstacle); a grasp whose wrist collides cannot have a free IK solution and is dropped
-   before IK (``GripperChecker``, ~15 us a pose). Done per IK chunk, lazily.
-3. **IK**, in chunks of ``ik_chunk`` grasps (one compiled batch call per chunk), seeded from the start
-   configuration, with the solver's random restarts. ``time_to_first_ik`` is measured from the call's
-   start to the return of the chunk holding the first solution.
-4. **Goal check.** A solution that collides (robot vs scene, self, and arm links vs the target; the
-   hand may touch the target) is re-solved from ``goal_retries`` random seeds before the grasp is
-   dropped.
-5. **Pre-grasp and approach** (``pregrasp_offset > 0``): the pre-grasp pose is the grasp moved back
-   ``pregrasp_offset`` [m] along the TCP's -z (the approach axis points from the palm into the object).
-   Its IK is seeded from the goal. The approach is the straight joint-space segment pre-grasp -> goal,
-   checked for collision (hand may touch the target) at ``rrt.resolution``; its TCP must stay within
+1. **Grasps** (``Stage.PRECHECK`` onwards). Round ``r`` draws ``n_grasps * round_growth**r`` candidates
+   (at most ``max_round_grasps``) from the object's TSR set, a fresh draw each round. ``gmm`` (default)
+   orders them by calibrated reachability and skips those the table gives probability 0; a
+   ``uniform_share`` of every round is drawn uniformly instead and tried whatever the table says, so a
+   false zero in the table costs time, never the grasp. ``uniform``: draw order, every grasp tried.
+2. **Wrist pre-check** (``Stage.PRECHECK``, ``gripper_precheck``): the body rigid with the TCP (Panda:
+   link 7, hand, fingers) is placed free-floating at the grasp (hand may touch the target) and at the
+   pre-grasp offsets (target is an obstacle); a grasp whose wrist collides at the grasp, or at every
+   offset, cannot have a free IK solution and is dropped before IK (``GripperChecker``, ~15 us a pose).
+3. **IK** (``Stage.IK``), in chunks of ``ik_chunk`` grasps (one compiled batch call per chunk), seeded
+   from the start configuration, with the solver's random restarts.
+4. **Goal check** (``Stage.GOAL``). A solution that collides (robot vs scene, self, and arm links vs the
+   target; the hand may touch the target) is re-solved from ``goal_retries`` random seeds.
+5. **Pre-grasp and approach** (``Stage.APPROACH``, ``pregrasp_offset > 0``): the pre-grasp is the grasp
+   moved back along the TCP's -z (the approach axis points from the palm into the object). The offset is
+   ``pregrasp_offset`` [m], halved while it is blocked, down to ``min_pregrasp_offset`` (a can deep in a
+   cage has no room for 8 cm). Its IK is seeded from the goal; the approach is the straight joint-space
+   segment pre-grasp -> goal, checked for collision (hand may touch the target); its TCP must stay within
    ``approach_tolerance`` [m] of the Cartesian line and ``approach_angle_tolerance`` [rad] of the grasp
-   orientation. If the joint-space segment strays, the approach is rebuilt from IK solutions every
-   ``approach_step`` [m] along the line (each seeded from the previous) and checked again.
-6. **RRT-Connect** from the start to the pre-grasp with the target as a full obstacle, at most
-   ``planning_time_per_goal`` [s] (and never past the budget); the straight joint-space segment is
-   tried first (``rrt.try_direct``). Without a pre-grasp (``pregrasp_offset = 0``) it plans straight
-   to the goal and the hand may touch the target anywhere.
+   orientation, else it is rebuilt from IK every ``approach_step`` [m] along the line.
+6. **RRT-Connect** (``Stage.PATH``) from the start to the pre-grasp with the target as a full obstacle
+   (straight segment first, ``rrt.try_direct``). A goal's first try gets ``planning_time_per_goal`` [s];
+   a goal that passed every check but found no path joins a pool of at most ``goal_pool`` goals, and
+   after every round each pooled goal is tried again with twice its last limit (at most
+   ``max_planning_time_per_goal``): narrow passages get time, easy goals are not starved.
 7. **Trajectory**: waypoints (planner path + approach) timed rest-to-rest per segment.
 
 **The target rule.** The grasped object is never in ``scene``; it is passed as ``target`` (or derived
@@ -38,17 +40,23 @@ approach and at the grasp only the hand's geometries may touch it (``RobotGeomet
 between robot and obstacles so that a path checked at ``rrt.resolution`` also passes a finer check of
 the unpadded geometry. A start that is free but within the margin is planned without padding.
 
-A time budget ``time_budget`` [s] bounds the whole call (checked between steps; one IK chunk or one
-collision check may overrun it by a fraction of a millisecond). Failures are results, not exceptions:
-``PlanResult.reason`` is one of ``PlanFailure``, the furthest stage any grasp reached (``ik_failed`` <
-``goal_in_collision`` < ``approach_in_collision`` < ``planning_timeout``), or ``no_reachable_grasp``
-when the table gives every sampled grasp probability 0, ``invalid_start`` / ``start_in_collision``
-before any grasp, ``time_budget_exceeded`` when the budget ends the search. Bad input (shapes, NaN,
-bad scene, over a limit) raises ``InvalidInputError`` / ``LimitExceededError``.
+**Time.** ``time_budget`` [s] bounds the whole call, counted from ``received_at`` when the caller gives
+it (the adapters pass the request's arrival, so time spent queued for a worker counts): every stage
+checks the clock, RRT-Connect gets at most what is left minus ``time_reserve``, and a call that cannot
+finish in time answers ``time_budget_exceeded`` (when no candidate got anywhere) or the furthest stage
+reached, with ``statistics.budget_exhausted`` set. Failures are results, not exceptions:
+``PlanResult.reason`` is the furthest stage any candidate reached (``grasp_in_collision`` <
+``ik_failed`` < ``goal_in_collision`` < ``approach_in_collision`` < ``planning_timeout``), or
+``no_reachable_grasp`` when no IK ever succeeded and the table gives every sampled grasp probability 0,
+``invalid_start`` / ``start_in_collision`` before any grasp. ``statistics`` counts the candidates that
+stopped at each stage. Bad input (shapes, NaN, bad scene, over a limit) raises ``InvalidInputError`` /
+``LimitExceededError``.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import enum
 import itertools
 import time
 from collections.abc import Callable, Sequence
@@ -89,6 +97,7 @@ PlanFailure = Literal[
     "invalid_start",
     "start_in_collision",
     "no_reachable_grasp",
+    "grasp_in_collision",
     "ik_failed",
     "goal_in_collision",
     "approach_in_collision",
@@ -96,13 +105,24 @@ PlanFailure = Literal[
     "time_budget_exceeded",
 ]
 
-#: Failure stages in order of progress; the reported reason is the furthest any grasp got.
-_STAGES: tuple[PlanFailure, ...] = (
-    "ik_failed",
-    "goal_in_collision",
-    "approach_in_collision",
-    "planning_timeout",
-)
+
+class Stage(enum.IntEnum):
+    """Stages a candidate grasp passes, in order; a failure's reason is the furthest one reached."""
+
+    PRECHECK = 0  # the wrist alone collides at the grasp or at every pre-grasp offset
+    IK = 1  # no IK solution
+    GOAL = 2  # every IK solution collides
+    APPROACH = 3  # no free pre-grasp and straight approach
+    PATH = 4  # RRT-Connect found no path to the pre-grasp in the time it had
+
+
+_REASONS: dict[Stage, PlanFailure] = {
+    Stage.PRECHECK: "grasp_in_collision",
+    Stage.IK: "ik_failed",
+    Stage.GOAL: "goal_in_collision",
+    Stage.APPROACH: "approach_in_collision",
+    Stage.PATH: "planning_timeout",
+}
 
 
 def _planning_ik() -> IKOptions:
@@ -124,9 +144,21 @@ class PlanOptions(BaseModel):
 
     time_budget: float = Field(default=2.0, gt=0.0, le=60.0, description="whole call, [s]")
     sampler: SamplerName = Field(default="gmm", description="grasp sampler: gmm, uniform or paper")
-    n_grasps: int = Field(default=32, ge=1, le=1000, description="grasp candidates sampled per round")
+    n_grasps: int = Field(
+        default=32, ge=1, le=1000, description="grasp candidates sampled in the first round"
+    )
+    round_growth: float = Field(
+        default=2.0, ge=1.0, le=8.0, description="each later round draws this many times more candidates"
+    )
+    max_round_grasps: int = Field(default=512, ge=1, le=1000, description="most candidates one round draws")
     max_rounds: int = Field(
-        default=4, ge=1, le=100, description="sampling rounds (fresh draws) while no grasp has worked"
+        default=64, ge=1, le=1000, description="sampling rounds (fresh draws) while the budget lasts"
+    )
+    uniform_share: float = Field(
+        default=0.25,
+        ge=0.0,
+        le=1.0,
+        description="gmm/paper: share of each round drawn uniformly and tried whatever the table says",
     )
     gripper_precheck: bool = Field(
         default=True, description="drop grasps whose wrist body collides at the grasp or pre-grasp, before IK"
@@ -154,6 +186,12 @@ class PlanOptions(BaseModel):
         le=0.5,
         description="pre-grasp distance back along the TCP -z axis, [m]; 0: none",
     )
+    min_pregrasp_offset: float = Field(
+        default=0.02,
+        ge=0.0,
+        le=0.5,
+        description="shortest pre-grasp distance tried when longer ones are blocked, [m]",
+    )
     approach_step: float = Field(default=0.01, gt=0.0, description="IK spacing on the approach line, [m]")
     approach_tolerance: float = Field(
         default=0.005, gt=0.0, description="TCP deviation allowed from the approach line, [m]"
@@ -162,11 +200,29 @@ class PlanOptions(BaseModel):
         default=0.05, gt=0.0, description="TCP orientation deviation allowed on the approach, [rad]"
     )
     planning_time_per_goal: float = Field(
-        default=0.5, gt=0.0, description="RRT-Connect time limit for one goal, [s]"
+        default=0.05, gt=0.0, description="RRT-Connect time limit of a goal's first try, [s]"
+    )
+    max_planning_time_per_goal: float = Field(
+        default=1.0, gt=0.0, description="largest RRT-Connect time limit of one try (limits double), [s]"
+    )
+    goal_pool: int = Field(
+        default=8, ge=0, le=256, description="goals that passed every check kept for longer RRT tries"
+    )
+    time_reserve: float = Field(
+        default=0.002, ge=0.0, description="time kept back from RRT-Connect for the trajectory, [s]"
     )
     rrt: RRTConnectOptions = RRTConnectOptions()
     collision: CollisionOptions = Field(default_factory=_planning_collision)
     timing: TimingOptions = TimingOptions()
+
+    def pregrasp_offsets(self) -> tuple[float, ...]:
+        """Pre-grasp offsets to try, longest first: halving from ``pregrasp_offset`` to the minimum."""
+        if self.pregrasp_offset <= 0.0:
+            return (0.0,)
+        out = [self.pregrasp_offset]
+        while out[-1] / 2.0 >= self.min_pregrasp_offset - 1e-12 and out[-1] / 2.0 > 0.0:
+            out.append(out[-1] / 2.0)
+        return tuple(out)
 
 
 @dataclass(frozen=True, eq=False)
@@ -178,27 +234,38 @@ class ChosenGrasp:
     index: int  # in the sampler's order
     tsr_index: int
     round: int = 0  # which sampling round drew it
+    pregrasp_offset: float = 0.0  # [m]
 
 
-@dataclass(frozen=True)
+@dataclass
 class PlanStatistics:
-    """What the call did. Times in [s] from the call's start (``time_to_first_ik``) or as durations."""
+    """What the call did. Times in [s] from the call's start (``time_to_first_ik``) or as durations.
+
+    Per stage, how many candidates stopped there: ``gripper_rejections`` (``Stage.PRECHECK``),
+    ``ik_failures``, ``goals_in_collision``, ``approach_failures``, ``planner_failures`` (goals whose
+    every RRT-Connect try ran out of time). ``queue_time``: from ``received_at`` to the call's start.
+    """
 
     rounds: int = 0
     candidates_sampled: int = 0
+    uniform_candidates: int = 0
     gripper_rejections: int = 0
     candidates_tried: int = 0
     ik_calls: int = 0
     ik_solutions: int = 0
+    ik_failures: int = 0
     goals_in_collision: int = 0
     approach_failures: int = 0
     planner_calls: int = 0
+    planner_failures: int = 0
     collision_checks: int = 0
     time_to_first_ik: float | None = None
     sampling_time: float = 0.0
     ik_time: float = 0.0
     planning_time: float = 0.0
     total_time: float = 0.0
+    queue_time: float = 0.0
+    budget_exhausted: bool = False
     path_status: str | None = None
     padding: float = 0.0
 
@@ -209,6 +276,7 @@ class PlanResult:
 
     ``waypoints`` ``(K, dof)``: the straight joint-space segments the trajectory follows, start first;
     ``approach_index``: the waypoint where the final approach (hand may touch the target) begins.
+    ``statistics`` is a copy the search no longer touches.
     """
 
     success: bool
@@ -233,9 +301,13 @@ def target_from_template(template: ObjectTemplate, T_base_object: FloatArray) ->
 
 
 class _Clock:
-    def __init__(self, budget: float) -> None:
+    """The call's deadline: ``budget`` [s] from ``received_at`` (a ``time.perf_counter()`` value)."""
+
+    def __init__(self, budget: float, received_at: float | None = None) -> None:
         self.t0 = time.perf_counter()
-        self.deadline = self.t0 + budget
+        start = self.t0 if received_at is None else min(received_at, self.t0)
+        self.queued = self.t0 - start
+        self.deadline = start + budget
 
     def now(self) -> float:
         return time.perf_counter() - self.t0
@@ -245,22 +317,29 @@ class _Clock:
 
 
 @dataclass
-class _Stats:
-    rounds: int = 0
-    candidates_sampled: int = 0
-    gripper_rejections: int = 0
-    candidates_tried: int = 0
-    ik_calls: int = 0
-    ik_solutions: int = 0
-    goals_in_collision: int = 0
-    approach_failures: int = 0
-    planner_calls: int = 0
-    time_to_first_ik: float | None = None
-    sampling_time: float = 0.0
-    ik_time: float = 0.0
-    planning_time: float = 0.0
-    path_status: str | None = None
-    padding: float = 0.0
+class _Candidates:
+    """One round's grasps in the order they are tried; ``uniform`` marks the defensive share."""
+
+    samples: GraspSamples
+    uniform: npt.NDArray[np.bool_]
+    order: npt.NDArray[np.int64]
+
+
+@dataclass
+class _Goal:
+    """A grasp whose goal, pre-grasp and approach passed every check, waiting for a path."""
+
+    grasp: ChosenGrasp
+    q_goal: FloatArray
+    approach_path: FloatArray  # (M, dof), pre-grasp first
+    limit: float  # RRT-Connect time of the last try, [s]
+
+
+class _SearchDone(Exception):  # noqa: N818  # control flow, not an error
+    """Raised inside the search to return a result from any depth (a plan, or the budget's end)."""
+
+    def __init__(self, result: PlanResult) -> None:
+        self.result = result
 
 
 def plan_grasp(
@@ -273,16 +352,17 @@ def plan_grasp(
     options: PlanOptions | None = None,
     *,
     target: Obstacle | None = None,
+    received_at: float | None = None,
 ) -> PlanResult:
     """Plan a collision-free joint trajectory from ``start_q`` to a grasp of the object.
 
     ``T_base_object`` (4, 4): the object in the base frame, [m]; ``grasps_from``: its TSR set (TSRs in
     the object frame) or a template (``Cylinder``/``Box`` from ``gmmgrasp.grasps``), which also gives
     the target obstacle unless ``target`` is passed. ``scene`` must not contain the target.
+    ``received_at``: ``time.perf_counter()`` when the request arrived; the budget counts from there.
     """
     opts = options or PlanOptions()
-    clock = _Clock(opts.time_budget)
-    st = _Stats()
+    clock = _Clock(opts.time_budget, received_at)
     q0 = _start(robot, start_q)
     T_obj = validate_transforms(T_base_object, "T_base_object")
     if T_obj.shape[0] != 1:
@@ -292,176 +372,367 @@ def plan_grasp(
         target = target_from_template(grasps_from, T_obj)
     if table is None and opts.sampler != "uniform":
         raise InvalidInputError(f"sampler {opts.sampler!r} needs a reachability table", field="sampler")
+    search = _GraspSearch(robot, table, scene, q0, T_obj, grasps_from, opts, clock, target)
+    try:
+        return search.run()
+    except _SearchDone as done:
+        return done.result
 
-    def result(reason: PlanFailure | None, message: str, checks: int, **plan: object) -> PlanResult:
-        stats = PlanStatistics(**st.__dict__, collision_checks=checks, total_time=clock.now())
+
+class _GraspSearch:
+    """One ``plan_grasp`` call's state: checkers, counters, the goal pool; ``run`` is the search."""
+
+    def __init__(
+        self,
+        robot: Robot,
+        table: ReachabilityTable | None,
+        scene: Scene,
+        q0: FloatArray,
+        T_obj: FloatArray,
+        grasps_from: TSRSet | ObjectTemplate | Sequence[TSR],
+        opts: PlanOptions,
+        clock: _Clock,
+        target: Obstacle | None,
+    ) -> None:
+        self.robot, self.table, self.scene, self.q0 = robot, table, scene, q0
+        self.T_obj, self.grasps_from, self.opts, self.clock, self.target = (
+            T_obj,
+            grasps_from,
+            opts,
+            clock,
+            target,
+        )
+        self.st = PlanStatistics(queue_time=clock.queued)
+        self.kin = kinematics_for(robot)
+        self.rng = np.random.default_rng(opts.seed)
+        self.offsets = opts.pregrasp_offsets()
+        self.furthest: Stage | None = None
+        self.any_positive = False  # a candidate with probability > 0 (or no table) was seen
+        self.pool: list[_Goal] = []
+        self.checkers: list[CollisionChecker] = []
+        self.gripper: GripperChecker | None = None
+
+    # ------------------------------------------------------------------------------ results
+
+    def result(self, reason: PlanFailure | None, message: str, **plan: object) -> PlanResult:
+        self.st.collision_checks = sum(c.n_checks for c in self.checkers) + (
+            self.gripper.n_checks if self.gripper is not None else 0
+        )
+        self.st.total_time = self.clock.now()
+        stats = dataclasses.replace(self.st)
         return PlanResult(success=reason is None, reason=reason, message=message, statistics=stats, **plan)  # type: ignore[arg-type]  # plan fields by name
 
-    if not robot.within_limits(q0[None])[0]:
-        bad = [robot.joint_names[i] for i in np.flatnonzero((q0 < robot.lower) | (q0 > robot.upper))]
-        return result("invalid_start", f"start configuration outside the joint limits: {', '.join(bad)}", 0)
+    def reached(self, stage: Stage) -> None:
+        if self.furthest is None or stage > self.furthest:
+            self.furthest = stage
 
-    coll = opts.collision
-    checker = CollisionChecker(robot, scene, target=target, options=coll)
-    checkers = [checker]
-    if checker.in_collision(q0):
-        exact = CollisionChecker(
-            robot, scene, target=target, options=coll.model_copy(update={"padding": 0.0, "self_padding": 0.0})
-        )
-        checkers.append(exact)
-        if exact.in_collision(q0):
-            names = sorted({n for p in exact.contacts(q0) for n in (p.first, p.second)})
-            return result(
-                "start_in_collision",
-                f"start configuration in collision: {', '.join(names)}",
-                _checks(checkers),
+    def check_time(self) -> None:
+        """End the search with the furthest stage reached when the budget is spent."""
+        if self.clock.left() <= 0.0:
+            self.st.budget_exhausted = True
+            raise _SearchDone(self.failure())
+
+    def failure(self) -> PlanResult:
+        st, opts = self.st, self.opts
+        spent = f" within the time budget of {opts.time_budget:g} s" if st.budget_exhausted else ""
+        if self.furthest is None:
+            if st.candidates_sampled and not self.any_positive and not st.budget_exhausted:
+                return self.result(
+                    "no_reachable_grasp",
+                    f"none of the {st.candidates_sampled} sampled grasps is reachable according to the table",
+                )
+            return self.result(
+                "time_budget_exceeded",
+                f"time budget of {opts.time_budget:g} s spent after {st.candidates_tried} grasps"
+                + (f" ({st.queue_time:.3f} s queued)" if st.queue_time > 0.001 else ""),
             )
-        coll = exact.options  # free, but inside the margin: plan without padding
-        checker = exact
-    st.padding = coll.padding
-    transit = _free_fn(checker, hand_target_contact=False)
-    approach = _free_fn(checker, hand_target_contact=True)
+        if self.furthest <= Stage.IK and st.ik_solutions == 0 and not self.any_positive:
+            return self.result(
+                "no_reachable_grasp",
+                f"no IK solution for any of the {st.candidates_tried} grasps tried, and the table gives "
+                f"every one of the {st.candidates_sampled} sampled grasps probability 0",
+            )
+        reason = _REASONS[self.furthest]
+        messages = {
+            "grasp_in_collision": f"the hand alone collides at every one of the {st.gripper_rejections} "
+            "grasps (or at their pre-grasps) checked",
+            "ik_failed": f"no IK solution for any of the {st.candidates_tried} grasps tried",
+            "goal_in_collision": f"every IK solution of the {st.candidates_tried} grasps tried collides",
+            "approach_in_collision": "no grasp with a collision-free pre-grasp and straight approach "
+            f"({st.approach_failures} tried)",
+            "planning_timeout": f"RRT-Connect found no path to any of the {st.planner_failures} goals that "
+            "passed every check",
+        }
+        return self.result(reason, messages[reason] + spent)
 
-    gripper = GripperChecker(robot, scene, target=target, options=coll) if opts.gripper_precheck else None
-    kin = kinematics_for(robot)
-    rng = np.random.default_rng(opts.seed)
-    furthest = -1
-    any_reachable = False
-    off = np.eye(4)
-    off[2, 3] = -opts.pregrasp_offset
-    for rnd in range(opts.max_rounds):
-        if clock.left() <= 0.0:
-            return result("time_budget_exceeded", _budget_message(opts, st), _checks(checkers))
-        # 1. grasps (a fresh draw per round)
+    # ------------------------------------------------------------------------------ the search
+
+    def run(self) -> PlanResult:
+        robot, q0, opts = self.robot, self.q0, self.opts
+        if not robot.within_limits(q0[None])[0]:
+            bad = [robot.joint_names[i] for i in np.flatnonzero((q0 < robot.lower) | (q0 > robot.upper))]
+            return self.result(
+                "invalid_start", f"start configuration outside the joint limits: {', '.join(bad)}"
+            )
+        coll = opts.collision
+        checker = CollisionChecker(robot, self.scene, target=self.target, options=coll)
+        self.checkers.append(checker)
+        if checker.in_collision(q0):
+            no_pad = coll.model_copy(update={"padding": 0.0, "self_padding": 0.0})
+            exact = CollisionChecker(robot, self.scene, target=self.target, options=no_pad)
+            self.checkers.append(exact)
+            if exact.in_collision(q0):
+                names = sorted({n for p in exact.contacts(q0) for n in (p.first, p.second)})
+                return self.result(
+                    "start_in_collision", f"start configuration in collision: {', '.join(names)}"
+                )
+            coll, checker = no_pad, exact  # free, but inside the margin: plan without padding
+        self.st.padding = coll.padding
+        self.transit = _free_fn(checker, hand_target_contact=False)
+        self.approach = _free_fn(checker, hand_target_contact=True)
+        if opts.gripper_precheck:
+            self.gripper = GripperChecker(robot, self.scene, target=self.target, options=coll)
+        empty_rounds = 0
+        for rnd in range(opts.max_rounds):
+            self.check_time()
+            cands = self.draw(rnd)
+            # rounds draw from one distribution: two in a row with nothing worth trying end the search
+            empty_rounds = 0 if cands.order.size else empty_rounds + 1
+            if empty_rounds >= 2 and not self.pool:
+                break
+            for c0 in range(0, cands.order.size, opts.ik_chunk):
+                self.check_time()
+                self.try_chunk(cands, cands.order[c0 : c0 + opts.ik_chunk], rnd)
+            self.retry_pool()
+        return self.failure()
+
+    def draw(self, rnd: int) -> _Candidates:
+        """Round ``rnd``'s candidates: sampler order, with the defensive uniform share interleaved."""
+        opts = self.opts
+        n = min(round(opts.n_grasps * opts.round_growth**rnd), opts.max_round_grasps)
+        seed = None if opts.seed is None else opts.seed + 7919 * rnd
+        n_uniform = 0 if opts.sampler == "uniform" else round(opts.uniform_share * n)
         t = time.perf_counter()
-        samples = _sample(
-            robot, table, T_obj, grasps_from, opts, None if opts.seed is None else opts.seed + 7919 * rnd
+        main = _sample(
+            self.robot,
+            self.table,
+            self.T_obj,
+            self.grasps_from,
+            opts,
+            max(n - n_uniform, 1),
+            opts.sampler,
+            seed,
         )
-        st.sampling_time += time.perf_counter() - t
-        st.rounds += 1
-        st.candidates_sampled += len(samples)
-        order = np.arange(len(samples))
-        if opts.sampler != "uniform" and opts.skip_unreachable:
-            order = order[samples.probability > 0.0]
-        if opts.sampler != "uniform" and opts.grasp_order == "weighted" and order.size > 1:
-            keys = weighted_sample_without_replacement(samples.probability[order], order.size, rng)
-            order = order[keys]
-        if order.size == 0:
-            continue
-        any_reachable = True
-        for c0 in range(0, order.size, opts.ik_chunk):
-            if clock.left() <= 0.0:
-                return result("time_budget_exceeded", _budget_message(opts, st), _checks(checkers))
-            chunk = order[c0 : c0 + opts.ik_chunk]
-            # 1b. drop grasps whose wrist body (rigid with the TCP) collides at the grasp or the
-            # pre-grasp: no IK solution of theirs can be free (checked per chunk, lazily)
-            if gripper is not None:
-                n_chunk = chunk.size
-                hit = gripper.in_collision_batch(samples.T_base_tcp[chunk], hand_target_contact=True)
-                if hit.any():
-                    furthest = max(furthest, 1)
-                chunk = chunk[~hit]
-                if opts.pregrasp_offset > 0.0 and chunk.size:
-                    T_pre = samples.T_base_tcp[chunk] @ off
-                    hit = gripper.in_collision_batch(T_pre, hand_target_contact=False)
-                    if hit.any():
-                        furthest = max(furthest, 2)
-                    chunk = chunk[~hit]
-                st.gripper_rejections += n_chunk - chunk.size
-                if chunk.size == 0:
-                    continue
-            # 2. IK, one batch per chunk, seeded from the start
-            t = time.perf_counter()
-            ik = kin.ik_batch(
-                samples.T_base_tcp[chunk], seeds=np.tile(q0, (chunk.size, 1)), options=opts.ik, rng=rng
+        order = np.arange(len(main))
+        if opts.sampler != "uniform":
+            if opts.skip_unreachable:
+                order = order[main.probability > 0.0]
+            if opts.grasp_order == "weighted" and order.size > 1:
+                order = order[
+                    weighted_sample_without_replacement(main.probability[order], order.size, self.rng)
+                ]
+        samples, uniform = main, np.zeros(len(main), dtype=bool)
+        if n_uniform:
+            extra = _sample(
+                self.robot, self.table, self.T_obj, self.grasps_from, opts, n_uniform, "uniform",
+                None if seed is None else seed + 1,
+            )  # fmt: skip
+            samples = _concat(main, extra)
+            uniform = np.concatenate([uniform, np.ones(len(extra), dtype=bool)])
+            # outside every voxel with a model the build found no reachable pose at all (of up to its
+            # attempt cap): not worth an IK call; a false zero sits in a modelled voxel
+            tryable = np.flatnonzero(extra.in_workspace)
+            order = _interleave(order, len(main) + tryable, opts.ik_chunk)
+        self.st.sampling_time += time.perf_counter() - t
+        self.st.rounds += 1
+        self.st.candidates_sampled += len(samples)
+        self.st.uniform_candidates += int(uniform.sum())
+        if self.table is None or opts.sampler == "uniform" or np.any(samples.probability > 0.0):
+            self.any_positive = True
+        return _Candidates(samples, uniform, order.astype(np.int64))
+
+    def precheck(self, T: FloatArray) -> tuple[npt.NDArray[np.bool_], FloatArray]:
+        """Per grasp: kept, and the longest pre-grasp offset whose wrist is free (NaN: none)."""
+        n = T.shape[0]
+        best = np.full(n, np.nan)
+        if self.gripper is None:
+            best[:] = self.offsets[0]
+            return np.ones(n, dtype=bool), best
+        keep = ~self.gripper.in_collision_batch(T, hand_target_contact=True)
+        for off in self.offsets:
+            todo = np.flatnonzero(keep & np.isnan(best))
+            if todo.size == 0:
+                break
+            if off <= 0.0:
+                best[todo] = 0.0
+                break
+            hit = self.gripper.in_collision_batch(T[todo] @ _back(off), hand_target_contact=False)
+            best[todo[~hit]] = off
+        keep &= ~np.isnan(best)
+        return keep, best
+
+    def try_chunk(self, cands: _Candidates, chunk: npt.NDArray[np.int64], rnd: int) -> None:
+        st, opts, samples = self.st, self.opts, cands.samples
+        keep, offsets = self.precheck(samples.T_base_tcp[chunk])
+        if not keep.all():
+            self.reached(Stage.PRECHECK)
+        st.gripper_rejections += int((~keep).sum())
+        chunk, offsets = chunk[keep], offsets[keep]
+        if chunk.size == 0:
+            return
+        t = time.perf_counter()
+        ik = self.kin.ik_batch(
+            samples.T_base_tcp[chunk], seeds=np.tile(self.q0, (chunk.size, 1)), options=opts.ik, rng=self.rng
+        )
+        st.ik_time += time.perf_counter() - t
+        st.ik_calls += int(chunk.size)
+        st.ik_solutions += int(ik.success.sum())
+        if st.time_to_first_ik is None and ik.success.any():
+            st.time_to_first_ik = self.clock.now()
+        for k, cand in enumerate(chunk):
+            self.check_time()
+            st.candidates_tried += 1
+            if not ik.success[k]:
+                st.ik_failures += 1
+                self.reached(Stage.IK)
+                continue
+            T_grasp = samples.T_base_tcp[cand]
+            q_goal = _free_goal(ik.q[k], T_grasp, self.approach, self.kin, opts, self.rng, st, self.robot)
+            if q_goal is None:
+                st.goals_in_collision += 1
+                self.reached(Stage.GOAL)
+                continue
+            found = self.find_approach(q_goal, T_grasp, float(offsets[k]))
+            if found is None:
+                st.approach_failures += 1
+                self.reached(Stage.APPROACH)
+                continue
+            offset, approach_path = found
+            grasp = ChosenGrasp(
+                T_base_tcp=T_grasp.copy(),
+                probability=float(samples.probability[cand]),
+                index=int(cand),
+                tsr_index=int(samples.tsr_index[cand]),
+                round=rnd,
+                pregrasp_offset=offset,
             )
-            st.ik_time += time.perf_counter() - t
-            st.ik_calls += int(chunk.size)
-            st.ik_solutions += int(ik.success.sum())
-            if st.time_to_first_ik is None and ik.success.any():
-                st.time_to_first_ik = clock.now()
-            for k, cand in enumerate(chunk):
-                if clock.left() <= 0.0:
-                    return result("time_budget_exceeded", _budget_message(opts, st), _checks(checkers))
-                st.candidates_tried += 1
-                T_grasp = samples.T_base_tcp[cand]
-                if not ik.success[k]:
-                    furthest = max(furthest, 0)
-                    continue
-                # 3. a collision-free goal
-                q_goal = _free_goal(ik.q[k], T_grasp, approach, kin, opts, rng, st, robot)
-                if q_goal is None:
-                    st.goals_in_collision += 1
-                    furthest = max(furthest, 1)
-                    continue
-                # 4. pre-grasp and straight approach
-                approach_path = _approach(q_goal, T_grasp @ off, T_grasp, transit, approach, kin, opts, st)
-                if approach_path is None:  # no IK for the pre-grasp or the approach line
-                    furthest = max(furthest, 0)
-                    continue
-                if approach_path.shape[0] == 0:  # pre-grasp or approach in collision
-                    st.approach_failures += 1
-                    furthest = max(furthest, 2)
-                    continue
-                q_pre = approach_path[0]
-                limit = min(opts.planning_time_per_goal, clock.left())
-                if limit <= 0.0:
-                    return result("time_budget_exceeded", _budget_message(opts, st), _checks(checkers))
-                # 5. RRT-Connect; without a pre-grasp the path ends at the object, so the hand-contact
-                # rule holds throughout
-                st.planner_calls += 1
-                path: JointPath = plan_rrt_connect(
-                    robot.lower,
-                    robot.upper,
-                    transit if opts.pregrasp_offset > 0.0 else approach,
-                    q0,
-                    q_pre,
-                    limit,
-                    opts.rrt,
-                )
-                st.planning_time += path.planning_time + path.simplify_time
-                if not path.success:
-                    furthest = max(furthest, 3)
-                    continue
-                # 6. trajectory
-                st.path_status = path.status
-                waypoints = np.concatenate([path.waypoints, approach_path[1:]])
-                trajectory = time_parameterize(
-                    waypoints, robot.velocity_limits, robot.joint_names, opts.timing
-                )
-                grasp = ChosenGrasp(
-                    T_base_tcp=T_grasp.copy(),
-                    probability=float(samples.probability[cand]),
-                    index=int(cand),
-                    tsr_index=int(samples.tsr_index[cand]),
-                    round=rnd,
-                )
-                return result(
-                    None,
-                    f"planned to grasp {int(cand)} of round {rnd} (p = {grasp.probability:.3f}), "
-                    f"{path.status} path",
-                    _checks(checkers, gripper),
-                    grasp=grasp,
-                    goal_q=q_goal,
-                    pregrasp_q=q_pre,
-                    waypoints=waypoints,
-                    approach_index=int(path.waypoints.shape[0] - 1) if opts.pregrasp_offset > 0.0 else 0,
-                    trajectory=trajectory,
-                )
-    if not any_reachable:
-        return result(
-            "no_reachable_grasp",
-            f"none of the {st.candidates_sampled} sampled grasps is reachable according to the table",
-            _checks(checkers, gripper),
+            self.reached(Stage.PATH)
+            self.try_path(_Goal(grasp, q_goal, approach_path, 0.0))
+
+    def find_approach(
+        self, q_goal: FloatArray, T_grasp: FloatArray, longest: float
+    ) -> tuple[float, FloatArray] | None:
+        """The longest offset (from ``longest`` down) with a free pre-grasp and approach, and its path."""
+        for off in self.offsets:
+            if off > longest + 1e-12:
+                continue
+            path = _approach(
+                q_goal,
+                T_grasp @ _back(off),
+                T_grasp,
+                off,
+                self.transit,
+                self.approach,
+                self.kin,
+                self.opts,
+                self.st,
+            )
+            if path is not None and path.shape[0] > 0:
+                return off, path
+        return None
+
+    def try_path(self, goal: _Goal) -> None:
+        """One RRT-Connect try at ``goal`` with twice its last limit; a plan ends the search."""
+        opts = self.opts
+        first = goal.limit == 0.0
+        want = (
+            opts.planning_time_per_goal if first else min(2.0 * goal.limit, opts.max_planning_time_per_goal)
         )
-    reason = _STAGES[furthest] if furthest >= 0 else "ik_failed"
-    messages = {
-        "ik_failed": f"no IK solution for any of the {st.candidates_tried} grasps tried",
-        "goal_in_collision": f"every IK solution of the {st.candidates_tried} grasps tried is in collision",
-        "approach_in_collision": "no grasp with a collision-free pre-grasp and straight approach",
-        "planning_timeout": f"RRT-Connect found no path within {opts.planning_time_per_goal:g} s per goal",
-    }
-    return result(reason, messages[reason], _checks(checkers, gripper))
+        limit = min(want, self.clock.left() - opts.time_reserve)
+        if limit <= 0.0:
+            if first:
+                self.keep(goal)
+            self.check_time()
+            return
+        self.st.planner_calls += 1
+        q_pre = goal.approach_path[0]
+        # without a pre-grasp the path ends at the object, so the hand-contact rule holds throughout
+        free = self.transit if goal.grasp.pregrasp_offset > 0.0 else self.approach
+        path: JointPath = plan_rrt_connect(
+            self.robot.lower, self.robot.upper, free, self.q0, q_pre, limit, opts.rrt
+        )
+        self.st.planning_time += path.planning_time + path.simplify_time
+        goal.limit = want
+        if path.success:
+            raise _SearchDone(self.plan(goal, path))
+        if first:
+            self.keep(goal)
+
+    def keep(self, goal: _Goal) -> None:
+        self.st.planner_failures += 1
+        if len(self.pool) < self.opts.goal_pool:
+            self.pool.append(goal)
+
+    def retry_pool(self) -> None:
+        """After a round: every pooled goal gets one more try, least-tried first."""
+        for goal in sorted(self.pool, key=lambda g: g.limit):
+            self.check_time()
+            self.try_path(goal)
+
+    def plan(self, goal: _Goal, path: JointPath) -> PlanResult:
+        self.st.planner_failures -= goal in self.pool
+        self.st.path_status = path.status
+        waypoints = np.concatenate([path.waypoints, goal.approach_path[1:]])
+        trajectory = time_parameterize(
+            waypoints, self.robot.velocity_limits, self.robot.joint_names, self.opts.timing
+        )
+        g = goal.grasp
+        return self.result(
+            None,
+            f"planned to grasp {g.index} of round {g.round} (p = {g.probability:.3f}), {path.status} path"
+            + (f", pre-grasp {g.pregrasp_offset:g} m" if g.pregrasp_offset > 0.0 else ""),
+            grasp=g,
+            goal_q=goal.q_goal,
+            pregrasp_q=goal.approach_path[0],
+            waypoints=waypoints,
+            approach_index=int(path.waypoints.shape[0] - 1) if g.pregrasp_offset > 0.0 else 0,
+            trajectory=trajectory,
+        )
+
+
+def _back(offset: float) -> FloatArray:
+    """``T_tcp_pre``: ``offset`` [m] back along the TCP's -z (the approach axis)."""
+    T = np.eye(4)
+    T[2, 3] = -offset
+    return T
+
+
+def _interleave(
+    first: npt.NDArray[np.int64], second: npt.NDArray[np.int64], head: int
+) -> npt.NDArray[np.int64]:
+    """``first[:head]``, then the rest of ``first`` and ``second`` merged evenly by relative position."""
+    rest = first[head:]
+    if rest.size == 0 or second.size == 0:
+        return np.concatenate([first[:head], rest, second])
+    keys = np.concatenate(
+        [(np.arange(rest.size) + 0.5) / rest.size, (np.arange(second.size) + 0.5) / second.size]
+    )
+    merged = np.concatenate([rest, second])[np.argsort(keys, kind="stable")]
+    return np.concatenate([first[:head], merged])
+
+
+def _concat(a: GraspSamples, b: GraspSamples) -> GraspSamples:
+    return GraspSamples(
+        T_base_tcp=np.concatenate([a.T_base_tcp, b.T_base_tcp]),
+        probability=np.concatenate([a.probability, b.probability]),
+        density=np.concatenate([a.density, b.density]),
+        in_workspace=np.concatenate([a.in_workspace, b.in_workspace]),
+        tsr_index=np.concatenate([a.tsr_index, b.tsr_index]),
+        displacement=np.concatenate([a.displacement, b.displacement]),
+        sampler=a.sampler,
+        n_candidates=a.n_candidates + b.n_candidates,
+        n_fallback=a.n_fallback + b.n_fallback,
+    )
 
 
 def _free_fn(checker: CollisionChecker, *, hand_target_contact: bool) -> Callable[[FloatArray], bool]:
@@ -472,14 +743,6 @@ def _free_fn(checker: CollisionChecker, *, hand_target_contact: bool) -> Callabl
         return not checker.in_collision(q)
 
     return free
-
-
-def _checks(checkers: list[CollisionChecker], gripper: GripperChecker | None = None) -> int:
-    return sum(c.n_checks for c in checkers) + (gripper.n_checks if gripper is not None else 0)
-
-
-def _budget_message(opts: PlanOptions, st: _Stats) -> str:
-    return f"time budget of {opts.time_budget:g} s spent after {st.candidates_tried} grasps"
 
 
 def _start(robot: Robot, start_q: object) -> FloatArray:
@@ -495,23 +758,19 @@ def _sample(
     T_obj: FloatArray,
     grasps_from: TSRSet | ObjectTemplate | Sequence[TSR],
     opts: PlanOptions,
+    n: int,
+    sampler: SamplerName,
     seed: int | None,
 ) -> GraspSamples:
+    """``n`` grasps with ``sampler`` (probabilities from the table; NaN without one)."""
     if table is not None:
         return sample_grasps(
-            robot,
-            table,
-            T_obj,
-            grasps_from,
-            opts.n_grasps,
-            opts.sampler,
-            seed=seed,
-            options=opts.sampler_options,
+            robot, table, T_obj, grasps_from, n, sampler, seed=seed, options=opts.sampler_options
         )
     # No table: Berenson's uniform sampling, probabilities unknown (NaN).
     tsr_set = resolve_tsr_set(grasps_from, robot)
     rng = np.random.default_rng(seed)
-    idx, d = tsr_set.sample_displacements(opts.n_grasps, rng)
+    idx, d = tsr_set.sample_displacements(n, rng)
     T = tsr_set.displacements_to_transforms(idx, d, T_obj)
     n = T.shape[0]
     return GraspSamples(
@@ -533,7 +792,7 @@ def _free_goal(
     kin: ArmKinematics,
     opts: PlanOptions,
     rng: np.random.Generator,
-    st: _Stats,
+    st: PlanStatistics,
     robot: Robot,
 ) -> FloatArray | None:
     """``q`` if it is free (hand may touch the target), else a free re-solve from a random seed."""
@@ -554,17 +813,19 @@ def _approach(
     q_goal: FloatArray,
     T_pre: FloatArray,
     T_grasp: FloatArray,
+    offset: float,
     transit: Callable[[FloatArray], bool],
     approach: Callable[[FloatArray], bool],
     kin: ArmKinematics,
     opts: PlanOptions,
-    st: _Stats,
+    st: PlanStatistics,
 ) -> FloatArray | None:
-    """Approach waypoints ``(M, dof)`` from the pre-grasp to ``q_goal`` (just ``q_goal`` without one).
+    """Approach waypoints ``(M, dof)`` from the pre-grasp ``offset`` [m] back to ``q_goal`` (just ``q_goal``
+    without one).
 
     ``None``: no IK solution for the pre-grasp or along the line; an empty array: in collision.
     """
-    if opts.pregrasp_offset <= 0.0:
+    if offset <= 0.0:
         return q_goal[None]
     st.ik_calls += 1
     pre = kin.ik(T_pre, seed=q_goal, options=opts.ik.model_copy(update={"max_restarts": 0}))
@@ -577,7 +838,7 @@ def _approach(
         return blocked
     path = np.stack([q_pre, q_goal])
     if not _on_line(path, T_pre, T_grasp, kin, opts):
-        line = _ik_line(q_pre, q_goal, T_pre, T_grasp, kin, opts, st)
+        line = _ik_line(q_pre, q_goal, T_pre, T_grasp, offset, kin, opts, st)
         if line is None or not _on_line(line, T_pre, T_grasp, kin, opts):
             return None
         path = line
@@ -613,12 +874,13 @@ def _ik_line(
     q_goal: FloatArray,
     T_pre: FloatArray,
     T_grasp: FloatArray,
+    offset: float,
     kin: ArmKinematics,
     opts: PlanOptions,
-    st: _Stats,
+    st: PlanStatistics,
 ) -> FloatArray | None:
     """Joint waypoints from IK every ``approach_step`` along the line, each seeded from the last."""
-    n = max(int(np.ceil(opts.pregrasp_offset / opts.approach_step)), 1)
+    n = max(int(np.ceil(offset / opts.approach_step)), 1)
     qs = [q_pre]
     ik_opts = opts.ik.model_copy(update={"max_restarts": 0})
     for k in range(1, n):

@@ -9,74 +9,105 @@ import pytest
 
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.grasps import PAPER_CAN, Box, Cylinder, TemplateOptions, box_tsrs, cylinder_tsrs
+from gmmgrasp.grasps.templates import SIDE_LEVEL_STEP
 from gmmgrasp.robots import Robot
 from gmmgrasp.robots.spec import GripperSpec
 
 PANDA_HAND = GripperSpec(max_opening=0.08, finger_depth=0.04)
 
 
-def test_paper_can_gives_side_flipped_side_and_top() -> None:
+def test_paper_can_gives_side_levels_flipped_and_top() -> None:
     tsrs = cylinder_tsrs(PAPER_CAN, PANDA_HAND)
-    assert [t.name for t in tsrs] == ["side", "side-flipped", "top"]
-    assert tsrs[0].free_dims == ("z", "yaw") and tsrs[2].free_dims == ("yaw",)
+    names = [t.name for t in tsrs]
+    # side grasps from 2 mm past the axis (finger depth 0.04 - radius 0.033 - clearance 0.005) to 0.6 r
+    # short of it, in levels at most 4 mm apart, each also flipped; one top TSR spanning its depth
+    assert names[0] == "side@-2.0mm" and names[1] == "side-flipped@-2.0mm" and names[-1] == "top"
+    levels = [t.Tw_e[0, 3] for t in tsrs if t.name.startswith("side@")]
+    np.testing.assert_allclose(levels[0], -0.002, atol=1e-12)
+    np.testing.assert_allclose(levels[-1], 0.6 * 0.033, atol=1e-12)
+    assert np.all(np.diff(levels) <= SIDE_LEVEL_STEP + 1e-12) and len(levels) == 7
+    assert tsrs[0].free_dims == ("z", "yaw") and tsrs[-1].free_dims == ("z", "yaw")
     s = PAPER_CAN.tsr_set(PANDA_HAND)
-    # volume rule: side (0.095 m x 2pi) weighs 9.5 times the top (2pi only) at 0.01 m resolution
-    np.testing.assert_allclose(s.weights[0] / s.weights[2], 9.5, rtol=1e-9)
+    # the levels share the volume of the continuous radial range they stand for: side (0.105 m height x
+    # 0.0218 m radial x 2 pi, twice with the flip) against the top (0.035 m depth x 2 pi), at 0.01 m and
+    # 0.1 rad resolution
+    side = s.weights[[i for i, n in enumerate(names) if n.startswith("side")]].sum()
+    top = s.weights[-1]
+    np.testing.assert_allclose(side / top, 2 * 0.105 * 0.0218 / (0.01 * 0.035), rtol=1e-9)
 
 
 def test_can_grasp_geometry_follows_the_gripper_convention() -> None:
     s = PAPER_CAN.tsr_set(PANDA_HAND)
-    T, idx = s.sample(3000, np.random.default_rng(0))
+    T, idx = s.sample(4000, np.random.default_rng(0))
     approach, closing, x_axis, p = T[:, :3, 2], T[:, :3, 1], T[:, :3, 0], T[:, :3, 3]
-    side = idx < 2
-    # side grasps: horizontal approach pointing at the axis, fingers closing horizontally,
-    # TCP 2 mm past the axis (finger depth 0.04 - radius 0.033 - clearance 0.005), height within the can
+    names = np.array([t.name for t in s.tsrs])[idx]
+    side = np.char.startswith(names, "side")
+    # side grasps: horizontal approach pointing at the axis, fingers closing horizontally, the TCP on the
+    # approach line through the axis, from 2 mm past the axis to 0.6 r short of it, height within the can
     np.testing.assert_allclose(approach[side, 2], 0.0, atol=1e-12)
     np.testing.assert_allclose(closing[side, 2], 0.0, atol=1e-12)
     np.testing.assert_allclose(np.abs(x_axis[side, 2]), 1.0, atol=1e-12)
     radial = p[side, :2]
-    np.testing.assert_allclose(np.linalg.norm(radial, axis=1), 0.002, atol=1e-12)
-    np.testing.assert_allclose(np.einsum("ni,ni->n", radial, approach[side, :2]), 0.002, atol=1e-12)
-    assert np.all(np.abs(p[side, 2]) <= 0.115 / 2 - 0.01 + 1e-12)
+    along = np.einsum("ni,ni->n", radial, approach[side, :2])  # > 0: past the axis
+    np.testing.assert_allclose(np.linalg.norm(radial, axis=1), np.abs(along), atol=1e-12)
+    assert along.max() <= 0.002 + 1e-12 and along.min() >= -0.6 * 0.033 - 1e-12
+    assert along.max() > 0.0 > along.min()  # both ends of the range are drawn
+    assert np.all(np.abs(p[side, 2]) <= 0.115 / 2 - 0.005 + 1e-12)
     # the flipped TSR is the same grasp turned half a turn about the approach axis
-    assert np.all(x_axis[idx == 0, 2] > 0) and np.all(x_axis[idx == 1, 2] < 0)
-    # top grasps: approach straight down, fingertips 35 mm below the cap on the axis
-    top = idx == 2
+    flipped = np.char.startswith(names, "side-flipped")
+    assert np.all(x_axis[side & ~flipped, 2] > 0) and np.all(x_axis[flipped, 2] < 0)
+    # top grasps: approach straight down on the axis, fingertips from the rim to 35 mm below the cap
+    top = names == "top"
     np.testing.assert_allclose(approach[top], np.tile([0, 0, -1.0], (top.sum(), 1)), atol=1e-12)
-    np.testing.assert_allclose(p[top], np.tile([0, 0, 0.0575 - 0.035], (top.sum(), 1)), atol=1e-12)
+    np.testing.assert_allclose(p[top, :2], 0.0, atol=1e-12)
+    depth = 0.0575 - p[top, 2]
+    assert depth.min() >= -1e-12 and depth.max() <= 0.035 + 1e-12 and np.ptp(depth) > 0.03
+
+
+def test_min_grasp_depth_and_max_short_of_axis_bound_the_ranges() -> None:
+    opts = TemplateOptions(min_grasp_depth=0.01, max_short_of_axis=0.3)
+    tsrs = cylinder_tsrs(PAPER_CAN, PANDA_HAND, opts)
+    levels = [t.Tw_e[0, 3] for t in tsrs if t.name.startswith("side@")]
+    np.testing.assert_allclose([levels[0], levels[-1]], [-0.002, 0.3 * 0.033], atol=1e-12)
+    top = tsrs[-1]
+    np.testing.assert_allclose(top.upper[2] - top.lower[2], 0.035 - 0.01, atol=1e-12)
 
 
 def test_too_wide_cylinder_has_no_tsr_and_the_set_raises() -> None:
     wide = Cylinder(radius=0.05, height=0.1)
     assert cylinder_tsrs(wide, PANDA_HAND) == []
+    # up to the hand's opening less 1 mm a side: 78 mm fits the 80 mm Panda hand, 79 mm does not
+    assert cylinder_tsrs(Cylinder(radius=0.039, height=0.1), PANDA_HAND)
+    assert cylinder_tsrs(Cylinder(radius=0.0395, height=0.1), PANDA_HAND) == []
     with pytest.raises(InvalidInputError, match="no grasp for this gripper"):
         wide.tsr_set(PANDA_HAND)
 
 
 def test_short_fingers_still_grip_the_can_short_of_the_axis() -> None:
-    # Baxter's fingers (0.03 m) stop 8 mm short of the can's axis: allowed (min_tip_past_axis = -0.5 r)
+    # Baxter's fingers (0.03 m) reach at most 8 mm short of the can's axis: allowed (up to 0.6 r)
     side = cylinder_tsrs(PAPER_CAN, GripperSpec(max_opening=0.08, finger_depth=0.03))[0]
     np.testing.assert_allclose(side.Tw_e[0, 3], 0.008, atol=1e-12)
     strict = cylinder_tsrs(
-        PAPER_CAN, GripperSpec(max_opening=0.08, finger_depth=0.03), TemplateOptions(min_tip_past_axis=0.0)
+        PAPER_CAN, GripperSpec(max_opening=0.08, finger_depth=0.03), TemplateOptions(max_short_of_axis=0.0)
     )
     assert [t.name for t in strict] == ["top"]
 
 
 def test_template_options_select_grasp_families() -> None:
     only_side = cylinder_tsrs(PAPER_CAN, PANDA_HAND, TemplateOptions(top=False, include_flipped=False))
-    assert [t.name for t in only_side] == ["side"]
+    assert {t.name.split("@")[0] for t in only_side} == {"side"}
     with_bottom = cylinder_tsrs(PAPER_CAN, PANDA_HAND, TemplateOptions(bottom=True))
     bottom = with_bottom[-1]
     T = bottom.sample(50, np.random.default_rng(1))
     np.testing.assert_allclose(T[:, :3, 2], np.tile([0, 0, 1.0], (50, 1)), atol=1e-12)  # approach up
-    np.testing.assert_allclose(T[:, 2, 3], -(0.0575 - 0.035), atol=1e-12)
+    depth = 0.0575 + T[:, 2, 3]  # fingertips above the bottom cap, from the rim to 35 mm
+    assert depth.min() >= -1e-12 and depth.max() <= 0.035 + 1e-12
 
 
 def test_box_faces_too_wide_for_the_gripper_give_no_tsr() -> None:
     box = Box(0.05, 0.2, 0.1)  # only x (0.05 m) fits between the jaws
     names = [t.name for t in box_tsrs(box, PANDA_HAND)]
-    # +-x faces are 0.2 x 0.1 (both wider than 0.07 m usable opening): none; bottom -z is off by default
+    # +-x faces are 0.2 x 0.1 (both wider than the 0.078 m usable opening): none; bottom -z is off by default
     assert names == [
         "+y/close-x",
         "+y/close-x-flipped",
@@ -105,9 +136,9 @@ def test_box_face_grasp_geometry() -> None:
         normal = np.zeros(3)
         normal[axis] = 1.0 if face == "+" else -1.0
         np.testing.assert_allclose(approach[sel], np.tile(-normal, (sel.sum(), 1)), atol=1e-12)
-        # fingertips 35 mm inside the face, sliding along the free edge within the margins
-        depth = np.einsum("ni,i->n", p[sel], normal)
-        np.testing.assert_allclose(depth, box.size[axis] / 2 - 0.035, atol=1e-12)
+        # fingertips from the face's edge to 35 mm inside it, sliding along the free edge within the margins
+        depth = box.size[axis] / 2 - np.einsum("ni,i->n", p[sel], normal)
+        assert depth.min() >= -1e-12 and depth.max() <= 0.035 + 1e-12
         assert np.all(np.abs(p[sel, 0]) < 1e-12)
 
 
@@ -120,4 +151,35 @@ def test_templates_reject_bad_dimensions() -> None:
 
 def test_robot_gripper_defaults(panda: Robot) -> None:
     assert panda.spec.gripper.max_opening == 0.08 and panda.spec.gripper.finger_depth == 0.04
-    assert len(PAPER_CAN.tsr_set(panda.spec.gripper)) == 3
+    assert len(PAPER_CAN.tsr_set(panda.spec.gripper)) == 15  # 7 side levels x 2 flips + top
+
+
+def test_panda_max_opening_is_the_gap_between_its_finger_collision_geometries(panda: Robot) -> None:
+    """The width rule trusts ``max_opening``: it must not exceed what the hand's geometry leaves free."""
+    import coal
+    import pinocchio as pin
+
+    from gmmgrasp.collision import robot_geometry
+
+    geo = robot_geometry(panda)
+    gm = geo.geometry_model
+    data = panda.model.createData()
+    gd = pin.GeometryData(gm)
+    pin.updateGeometryPlacements(panda.model, data, gm, gd, panda.home)
+    left = [i for i, n in enumerate(geo.names) if "leftfinger" in n]
+    right = [i for i, n in enumerate(geo.names) if "rightfinger" in n]
+    gap = min(
+        coal.distance(
+            gm.geometryObjects[a].geometry,
+            gd.oMg[a],
+            gm.geometryObjects[b].geometry,
+            gd.oMg[b],
+            coal.DistanceRequest(),
+            coal.DistanceResult(),
+        )
+        for a in left
+        for b in right
+    )
+    # the widest object a template accepts fits between the finger geometries with room to spare
+    widest = panda.spec.gripper.max_opening - 2 * TemplateOptions().jaw_clearance
+    assert widest < gap and abs(panda.spec.gripper.max_opening - gap) < 0.5e-3

@@ -106,7 +106,10 @@ def test_unreachable_object(panda: Robot, plan_table: ReachabilityTable, table_s
     far = pose_matrix([2.5, 0.0, 0.06])
     res = plan_grasp(panda, plan_table, table_scene, panda.home, far, PAPER_CAN)
     assert not res.success and res.reason == "no_reachable_grasp"
-    assert res.statistics.ik_calls == 0  # the table answered; no IK was wasted
+    # the table answered: every grasp is outside the modelled workspace, so not even the defensive
+    # uniform share is worth an IK call, and the search stops after two empty rounds
+    assert res.statistics.ik_calls == 0 and res.statistics.rounds == 2
+    assert res.statistics.uniform_candidates > 0 and not res.statistics.budget_exhausted
     res = plan_grasp(
         panda,
         plan_table,
@@ -116,7 +119,9 @@ def test_unreachable_object(panda: Robot, plan_table: ReachabilityTable, table_s
         PAPER_CAN,
         PlanOptions(sampler="uniform", n_grasps=8, max_rounds=3),
     )
-    assert res.reason == "ik_failed" and res.statistics.ik_calls == 24 and res.statistics.rounds == 3
+    # uniform tries every grasp: rounds of 8, 16 and 32 (round_growth 2)
+    assert res.reason == "ik_failed" and res.statistics.ik_calls == 56 and res.statistics.rounds == 3
+    assert res.statistics.ik_failures == 56
 
 
 def test_goal_in_collision(
@@ -124,10 +129,12 @@ def test_goal_in_collision(
 ) -> None:
     cage = Box([0.25, 0.25, 0.3], pose_matrix(can_pose[:3, 3] + [0.0, 0.0, 0.1]))  # the can is inside it
     res = plan_grasp(panda, plan_table, Scene((table_top, cage)), panda.home, can_pose, PAPER_CAN)
-    assert not res.success and res.reason == "goal_in_collision"
-    # the wrist body alone hits the cage at every grasp: no IK is spent at all
-    assert res.statistics.gripper_rejections == res.statistics.candidates_sampled > 0
-    assert res.statistics.ik_calls == 0 and res.statistics.planner_calls == 0
+    assert not res.success and res.reason == "grasp_in_collision"
+    # the wrist body alone hits the cage at every grasp: no IK is spent at all, and the reason says so
+    st = res.statistics
+    assert st.gripper_rejections > 0 and st.ik_calls == 0 and st.planner_calls == 0
+    # every grasp the table does not rule out was pre-checked (the search stops at the budget's end)
+    assert st.budget_exhausted and "hand alone collides" in res.message
     # without the pre-check the same answer comes from IK and the full goal check
     res = plan_grasp(
         panda, plan_table, Scene((table_top, cage)), panda.home, can_pose, PAPER_CAN,
@@ -142,14 +149,16 @@ def test_approach_in_collision(panda: Robot, table_top: Box, can_pose: np.ndarra
     T_grasp_z = can_pose[2, 3] + PAPER_CAN.height / 2 - 0.02
     ball = Sphere(0.02, pose_matrix([can_pose[0, 3], can_pose[1, 3], T_grasp_z + 0.35]))
     target = target_from_template(PAPER_CAN, can_pose)
-    opts = PlanOptions(sampler="uniform", n_grasps=4, pregrasp_offset=0.3)
+    # one pre-grasp offset only (no shorter ones tried), two rounds
+    opts = PlanOptions(
+        sampler="uniform", n_grasps=4, pregrasp_offset=0.3, min_pregrasp_offset=0.3, max_rounds=2
+    )
     res = plan_grasp(
         panda, None, Scene((table_top, ball)), panda.home, can_pose, tsr_set, opts, target=target
     )
-    assert not res.success and res.reason == "approach_in_collision"
-    assert (
-        res.statistics.gripper_rejections == res.statistics.candidates_sampled
-    )  # the wrist at the pre-grasp
+    assert not res.success and res.reason == "grasp_in_collision"
+    st = res.statistics
+    assert st.gripper_rejections == st.candidates_sampled and st.ik_calls == 0  # the wrist at the pre-grasp
     no_precheck = opts.model_copy(update={"gripper_precheck": False, "max_rounds": 1})
     res = plan_grasp(
         panda, None, Scene((table_top, ball)), panda.home, can_pose, tsr_set, no_precheck, target=target
@@ -247,3 +256,62 @@ def test_validation_catches_bad_plans(
     assert not report.valid and any("TSR" in p for p in report.problems)
     failed = plan_grasp(panda, plan_table, table_scene, FOLDED, can_pose, PAPER_CAN)
     assert not validate_plan(panda, table_scene, FOLDED, can_pose, tsr_set, failed).valid
+
+
+def test_a_blocked_pregrasp_falls_back_to_a_shorter_one(
+    panda: Robot, table_top: Box, can_pose: np.ndarray
+) -> None:
+    """A ball above the grasp blocks the wrist at the 8 cm pre-grasp; at 4 cm it is free."""
+    tsr_set = _top_grasp_tsr(PAPER_CAN.height)
+    T_grasp_z = can_pose[2, 3] + PAPER_CAN.height / 2 - 0.02
+    ball = Sphere(0.02, pose_matrix([can_pose[0, 3], can_pose[1, 3], T_grasp_z + 0.24]))
+    target = target_from_template(PAPER_CAN, can_pose)
+    scene = Scene((table_top, ball))
+    opts = PlanOptions(sampler="uniform", n_grasps=4, max_rounds=1, time_budget=10.0, goal_pool=0)
+    assert opts.pregrasp_offsets() == (0.08, 0.04, 0.02)
+    res = plan_grasp(panda, None, scene, panda.home, can_pose, tsr_set, opts, target=target)
+    # every grasp passes the wrist pre-check on its 4 cm pre-grasp and goes on to IK
+    assert res.statistics.gripper_rejections == 0 and res.statistics.candidates_tried == 4
+    if res.success:
+        _check_valid(panda, scene, can_pose, tsr_set, res)
+        assert res.grasp is not None and res.grasp.pregrasp_offset == pytest.approx(0.04)
+    only_long = plan_grasp(
+        panda, None, scene, panda.home, can_pose, tsr_set,
+        opts.model_copy(update={"min_pregrasp_offset": 0.08}), target=target,
+    )  # fmt: skip
+    assert only_long.reason == "grasp_in_collision" and only_long.statistics.gripper_rejections == 4
+
+
+def test_time_queued_before_the_call_counts_against_the_budget(
+    panda: Robot, plan_table: ReachabilityTable, table_scene: Scene, can_pose: np.ndarray
+) -> None:
+    import time
+
+    opts = PlanOptions(time_budget=0.5)
+    late = plan_grasp(
+        panda, plan_table, table_scene, panda.home, can_pose, PAPER_CAN, opts,
+        received_at=time.perf_counter() - 0.6,
+    )  # fmt: skip
+    assert not late.success and late.reason == "time_budget_exceeded"
+    assert late.statistics.queue_time >= 0.6 and late.statistics.budget_exhausted
+    assert late.statistics.ik_calls == 0 and "queued" in late.message
+    ok = plan_grasp(
+        panda, plan_table, table_scene, panda.home, can_pose, PAPER_CAN, opts,
+        received_at=time.perf_counter() - 0.01,
+    )  # fmt: skip
+    assert ok.success and 0.01 <= ok.statistics.queue_time < 0.5
+
+
+def test_every_candidate_is_counted_at_the_stage_it_stopped(
+    panda: Robot, plan_table: ReachabilityTable, table_top: Box, can_pose: np.ndarray
+) -> None:
+    cage = Box([0.25, 0.25, 0.3], pose_matrix(can_pose[:3, 3] + [0.0, 0.0, 0.1]))
+    res = plan_grasp(
+        panda, plan_table, Scene((table_top, cage)), panda.home, can_pose, PAPER_CAN,
+        PlanOptions(gripper_precheck=False, max_rounds=2),
+    )  # fmt: skip
+    st = res.statistics
+    assert st.candidates_tried == st.ik_failures + st.goals_in_collision + st.approach_failures + (
+        st.planner_failures
+    )
+    assert st.goals_in_collision > 0 and res.reason == "goal_in_collision"

@@ -1,0 +1,327 @@
+"""MotionBenchMaker (MBM) panda benchmark: grasp plans in shelves, boxes, cages and cluttered tables.
+
+Problems come from an MBM tarball (default: ``../shared/benchmarks/mbm-panda/problems-dev.tar.bz2``,
+``problems/<scenario>_panda/sceneNNNN.yaml`` + ``requestNNNN.yaml``, MoveIt YAML, base frame
+``panda_link0``). Each scene is read by the library's MoveIt reader
+(``gmmgrasp.collision.read_planning_scene``).
+
+**Grasp mode** (default). Every MBM goal configuration holds one object of the scene in the hand: the
+target is the object whose centre is nearest the goal's TCP (pinocchio FK); a cylinder becomes a
+``cylinder`` template, a box a ``box`` template, with the object's own pose; every other object is an
+obstacle; the request's start (the arm joints; the finger values are dropped) is the start. The
+problem becomes a JSON ``/plan`` body with default options, parsed by the wire model
+(``PlanRequest.model_validate_json``) and answered by ``operations.plan``, the function both the HTTP
+and the Zenoh adapters call. Time is the server side ``statistics.total_time`` of one plan at a time
+(warm: a few plans run first). Every returned trajectory is re-validated independently
+(``planning.validate_plan``: python-fcl at 0.005 rad without padding, joint and velocity limits, the
+first point is the start, the final TCP inside the object's TSR set by pinocchio FK); an invalid
+trajectory counts as a failure.
+
+    python bench/mbm.py [--quick] [--json PATH] [--scenarios box cage] [--problems 1-50]
+"""
+
+from __future__ import annotations
+
+import argparse
+import io
+import json
+import sys
+import tarfile
+import time
+from collections import Counter
+from collections.abc import Iterable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from common import default_json_path, machine_info, print_table, write_json
+from gmmgrasp import operations
+from gmmgrasp.collision import Box, Cylinder, Mesh, Obstacle, Sphere, obstacles_from_planning_scene
+from gmmgrasp.conversions import matrix_to_wire_pose
+from gmmgrasp.planning import PlanResult, validate_plan
+from gmmgrasp.planning.trajectory import JointTrajectory
+from gmmgrasp.registry import LoadedRobot, load_registry
+from gmmgrasp.schemas import GraspsRequest, PlanRequest, PlanResponse
+from gmmgrasp.settings import Limits
+
+ROOT = Path(__file__).resolve().parent.parent
+DEFAULT_PROBLEMS = ROOT.parent / "shared" / "benchmarks" / "mbm-panda" / "problems-dev.tar.bz2"
+SCENARIOS = (
+    "bookshelf_small",
+    "bookshelf_tall",
+    "bookshelf_thin",
+    "box",
+    "cage",
+    "table_pick",
+    "table_under_pick",
+)
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One MBM problem: the scene's obstacles, the arm's start and goal joints [rad]."""
+
+    scenario: str
+    index: int
+    obstacles: tuple[Obstacle, ...]
+    start: np.ndarray
+    goal: np.ndarray
+
+    @property
+    def id(self) -> str:
+        return f"{self.scenario}/{self.index:04d}"
+
+
+def load_problems(path: Path, scenarios: Iterable[str], indices: set[int] | None) -> list[Problem]:
+    """Read scene and request YAML straight from the tarball (nothing is extracted to disk)."""
+    wanted = set(scenarios)
+    scenes: dict[tuple[str, int], Any] = {}
+    requests: dict[tuple[str, int], Any] = {}
+    with tarfile.open(path) as tar:
+        for member in tar:
+            parts = Path(member.name).parts
+            if not member.isfile() or len(parts) < 2 or not parts[-1].endswith(".yaml"):
+                continue
+            scenario = parts[-2].removesuffix("_panda")
+            stem = parts[-1].removesuffix(".yaml")
+            kind, num = stem.rstrip("0123456789"), stem[len(stem.rstrip("0123456789")) :]
+            if scenario not in wanted or not num or (indices is not None and int(num) not in indices):
+                continue
+            f = tar.extractfile(member)
+            assert f is not None
+            data = yaml.safe_load(io.TextIOWrapper(f, encoding="utf-8"))
+            (scenes if kind == "scene" else requests)[(scenario, int(num))] = data
+    out = []
+    for key in sorted(scenes.keys() & requests.keys(), key=lambda k: (SCENARIOS.index(k[0]), k[1])):
+        req = requests[key]
+        start = np.asarray(req["start_state"]["joint_state"]["position"][:7], dtype=np.float64)
+        joints = {c["joint_name"]: c["position"] for c in req["goal_constraints"][0]["joint_constraints"]}
+        goal = np.array([joints[f"panda_joint{i}"] for i in range(1, 8)], dtype=np.float64)
+        obstacles = tuple(obstacles_from_planning_scene(scenes[key]))
+        out.append(Problem(key[0], key[1], obstacles, start, goal))
+    return out
+
+
+def obstacle_to_wire(ob: Obstacle) -> dict[str, Any]:
+    """An obstacle as the JSON the HTTP API takes (what a MoveIt user's client would send)."""
+    pose = matrix_to_wire_pose(ob.T_base_obj)
+    if isinstance(ob, Box):
+        return {
+            "type": "box",
+            "name": ob.name,
+            "pose": pose,
+            "size": dict(zip("xyz", ob.size.tolist(), strict=True)),
+        }
+    if isinstance(ob, Sphere):
+        return {"type": "sphere", "name": ob.name, "pose": pose, "radius": ob.radius}
+    if isinstance(ob, Cylinder):
+        return {"type": "cylinder", "name": ob.name, "pose": pose, "radius": ob.radius, "length": ob.length}
+    assert isinstance(ob, Mesh)
+    return {
+        "type": "mesh",
+        "name": ob.name,
+        "pose": pose,
+        "vertices": [dict(zip("xyz", v, strict=True)) for v in ob.vertices.tolist()],
+        "triangles": [{"vertex_indices": f} for f in ob.faces.tolist()],
+    }
+
+
+def held_object(loaded: LoadedRobot, problem: Problem) -> int:
+    """Index of the object nearest the goal's TCP (the one the MBM goal holds)."""
+    p_tcp = loaded.kinematics.fk(problem.goal)[:3, 3]
+    d = [np.linalg.norm(ob.T_base_obj[:3, 3] - p_tcp) for ob in problem.obstacles]
+    return int(np.argmin(d))
+
+
+def plan_body(loaded: LoadedRobot, problem: Problem, options: dict[str, Any] | None) -> dict[str, Any]:
+    """The ``/plan`` JSON body of a problem (see the module docstring)."""
+    k = held_object(loaded, problem)
+    target = problem.obstacles[k]
+    if isinstance(target, Cylinder):
+        obj: dict[str, Any] = {"type": "cylinder", "radius": target.radius, "height": target.length}
+    elif isinstance(target, Box):
+        obj = {"type": "box", **dict(zip(("size_x", "size_y", "size_z"), target.size.tolist(), strict=True))}
+    else:
+        raise ValueError(f"{problem.id}: held object {target.name!r} is a {type(target).__name__}")
+    body: dict[str, Any] = {
+        "start": problem.start.tolist(),
+        "object_pose": matrix_to_wire_pose(target.T_base_obj),
+        "object": obj,
+        "obstacles": [obstacle_to_wire(ob) for i, ob in enumerate(problem.obstacles) if i != k],
+    }
+    if options:
+        body["options"] = options
+    return body
+
+
+def validate_response(
+    loaded: LoadedRobot, limits: Limits, request: PlanRequest, response: PlanResponse
+) -> tuple[bool, tuple[str, ...]]:
+    """Re-validate a wire response with ``planning.validate_plan`` (independent checker and FK)."""
+    traj = response.trajectory
+    assert traj is not None and response.approach_start is not None
+    P = np.array([p.positions for p in traj.points])
+    domain = JointTrajectory(
+        joint_names=tuple(traj.joint_names),
+        positions=P,
+        velocities=np.array([p.velocities for p in traj.points]),
+        time_from_start=np.array([p.time_from_start for p in traj.points]),
+        waypoint_indices=np.array([0, response.approach_start], dtype=np.int64),
+    )
+    result = PlanResult(
+        success=True,
+        reason=None,
+        message="",
+        statistics=None,
+        trajectory=domain,
+        approach_index=1,  # type: ignore[arg-type]  # validate_plan reads only the trajectory
+    )
+    T_obj = operations.pose_to_matrix(request.object_pose)
+    grasp_request = GraspsRequest(object_pose=request.object_pose, object=request.object)
+    tsr_set = operations.grasp_tsr_set(loaded, grasp_request, limits)
+    scene = operations.scene_from_wire(request.obstacles, limits)
+    assert request.object is not None
+    target = operations.planning.target_from_template(operations._template(request.object), T_obj)
+    check = validate_plan(loaded.robot, scene, np.array(request.start), T_obj, tsr_set, result, target=target)
+    return check.valid, check.problems
+
+
+def run_problem(
+    loaded: LoadedRobot, limits: Limits, problem: Problem, options: dict[str, Any] | None
+) -> dict[str, Any]:
+    body = json.dumps(plan_body(loaded, problem, options))
+    request = PlanRequest.model_validate_json(body)
+    t = time.perf_counter()
+    response = operations.plan(loaded, request, limits)
+    wall = time.perf_counter() - t
+    st = response.statistics
+    rec: dict[str, Any] = {
+        "id": problem.id,
+        "success": response.success,
+        "reason": response.reason,
+        "plan_s": st.total_time,
+        "wall_s": wall,
+        "candidates_tried": st.candidates_tried,
+        "ik_calls": st.ik_calls,
+        "planner_calls": st.planner_calls,
+        "collision_checks": st.collision_checks,
+        "valid": None,
+        "path_length": None,
+        "duration": None,
+    }
+    if response.success and response.trajectory is not None:
+        valid, problems = validate_response(loaded, limits, request, response)
+        rec["valid"] = valid
+        if not valid:
+            rec["problems"] = list(problems)
+        P = np.array([p.positions for p in response.trajectory.points])
+        rec["path_length"] = float(np.linalg.norm(np.diff(P, axis=0), axis=1).sum())
+        rec["duration"] = response.trajectory.points[-1].time_from_start
+    return rec
+
+
+def summarise(records: list[dict[str, Any]]) -> dict[str, Any]:
+    n = len(records)
+    ok = [r for r in records if r["success"] and r["valid"]]
+    invalid = sum(1 for r in records if r["success"] and not r["valid"])
+    times = np.array([r["plan_s"] for r in records]) * 1e3
+    lengths = [r["path_length"] for r in ok]
+    return {
+        "problems": n,
+        "solved": len(ok),
+        "success_rate": len(ok) / n if n else float("nan"),
+        "plan_ms_p50": float(np.percentile(times, 50)) if n else float("nan"),
+        "plan_ms_p95": float(np.percentile(times, 95)) if n else float("nan"),
+        "invalid_trajectories": invalid,
+        "path_length_p50": float(np.median(lengths)) if lengths else None,
+        "reasons": dict(Counter(r["reason"] for r in records if not r["success"])),
+    }
+
+
+def parse_range(text: str | None) -> set[int] | None:
+    if not text:
+        return None
+    out: set[int] = set()
+    for part in text.split(","):
+        lo, _, hi = part.partition("-")
+        out.update(range(int(lo), int(hi or lo) + 1))
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
+    ap.add_argument("--problems-file", type=Path, default=DEFAULT_PROBLEMS, help="MBM tarball")
+    ap.add_argument("--quick", action="store_true", help="problems 1-4 of each scenario (< 60 s)")
+    ap.add_argument("--scenarios", nargs="+", default=list(SCENARIOS), choices=SCENARIOS)
+    ap.add_argument("--problems", default=None, help="problem numbers, e.g. 1-10,17")
+    ap.add_argument("--time-budget", type=float, default=None, help="plan options.time_budget [s]")
+    ap.add_argument("--tables-dir", type=Path, default=ROOT / "tables")
+    ap.add_argument("--json", type=Path, default=default_json_path("mbm"))
+    ap.add_argument("--verbose", action="store_true", help="one line per problem")
+    args = ap.parse_args(argv)
+    if not args.problems_file.is_file():
+        print(f"no MBM problems at {args.problems_file}", file=sys.stderr)
+        return 2
+    indices = parse_range(args.problems) or (set(range(1, 5)) if args.quick else None)
+    registry = load_registry(args.tables_dir, ["panda"])
+    loaded = registry.get("panda")
+    limits = Limits()
+    problems = load_problems(args.problems_file, args.scenarios, indices)
+    options = {"time_budget": args.time_budget} if args.time_budget else None
+    for p in problems[:3]:  # warm-up: numba kernels, coal models, OMPL
+        run_problem(loaded, limits, p, options)
+    records: dict[str, list[dict[str, Any]]] = {s: [] for s in args.scenarios}
+    t0 = time.perf_counter()
+    for p in problems:
+        rec = run_problem(loaded, limits, p, options)
+        records[p.scenario].append(rec)
+        if args.verbose:
+            print(
+                f"{rec['id']}: {'ok' if rec['success'] else rec['reason']}"
+                f"{'' if rec['valid'] in (None, True) else ' INVALID ' + str(rec.get('problems'))}"
+                f" {rec['plan_s'] * 1e3:.1f} ms, {rec['candidates_tried']} tried, {rec['planner_calls']} rrt",
+                flush=True,
+            )
+    wall = time.perf_counter() - t0
+    grasp = {s: summarise(r) for s, r in records.items() if r}
+    grasp["overall"] = summarise([x for r in records.values() for x in r])
+    rows = [
+        [
+            s,
+            f"{g['solved']}/{g['problems']}",
+            f"{100 * g['success_rate']:.1f} %",
+            g["plan_ms_p50"],
+            g["plan_ms_p95"],
+            g["invalid_trajectories"],
+            g["path_length_p50"],
+            ", ".join(f"{k} {v}" for k, v in sorted(g["reasons"].items())),
+        ]
+        for s, g in grasp.items()
+    ]
+    budget = f", time_budget {args.time_budget:g} s" if options else ""
+    print_table(
+        ["scenario", "solved", "success", "p50 ms", "p95 ms", "invalid", "path rad", "failures"],
+        rows,
+        title=f"MBM grasp plans (panda, default /plan options{budget})",
+    )
+    out = {
+        "benchmark": "mbm",
+        "mode": "grasp",
+        "quick": bool(args.quick),
+        "problems_file": args.problems_file.name,
+        "options": options or {},
+        "wall_s": wall,
+        "machine": machine_info(),
+        "grasp": grasp,
+        "records": records,
+    }
+    path = write_json(args.json, out)
+    print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

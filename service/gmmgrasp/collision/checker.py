@@ -29,6 +29,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from gmmgrasp.collision.robot_geometry import GeometryRepresentation, RobotGeometry, robot_geometry
 from gmmgrasp.collision.scene import Box, Cylinder, Mesh, Obstacle, Scene, SceneLimits, Sphere, validate_scene
+from gmmgrasp.collision.spheres import SphereFilter, UnsupportedGeometryError
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.kinematics.se3 import as_float_array
 from gmmgrasp.robots.model import Robot
@@ -57,6 +58,11 @@ class CollisionOptions(BaseModel):
     )
     self_padding: float = Field(
         default=0.0, ge=0.0, le=0.5, description="the same margin for self-collision pairs, [m]"
+    )
+    sphere_prefilter: bool = Field(
+        default=True,
+        description="answer 'free' without coal when spheres around the robot clear every pair by more "
+        "than its margin (conservative: verdicts are unchanged, only faster; see collision.spheres)",
     )
     limits: SceneLimits = SceneLimits()
 
@@ -184,7 +190,24 @@ class CollisionChecker(HandTargetSwitch):
         self._manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(robot.model, gm, self._gd)
         self.set_hand_target_contact(allow_hand_target_contact)
         self.n_pairs = len(gm.collisionPairs)
+        # The sphere pre-filter tests the same pairs with the same margins and target rule.
+        self._spheres: SphereFilter | None = None
+        if self.options.sphere_prefilter:
+            try:
+                self._spheres = SphereFilter(
+                    robot,
+                    geo,
+                    obstacles,
+                    len(obstacles) - 1 if target is not None else -1,
+                    list(geo.self_pairs) if self.options.self_collision else [],
+                    self.options.padding,
+                    self.options.self_padding,
+                )
+            except UnsupportedGeometryError:  # a geometry type without a sphere cover: coal alone
+                self._spheres = None
         self.n_checks = 0
+        #: How many of the ``n_checks`` went to coal (the rest the sphere pre-filter answered "free").
+        self.n_coal_checks = 0
 
     @property
     def hand_target_contact(self) -> bool:
@@ -193,10 +216,27 @@ class CollisionChecker(HandTargetSwitch):
 
     # -- single states -----------------------------------------------------------------------------
 
+    @property
+    def sphere_prefilter(self) -> bool:
+        """Whether the sphere pre-filter runs (asked for in the options and every geometry covered)."""
+        return self._spheres is not None
+
     def in_collision(self, q: FloatArray) -> bool:
         """Whether configuration ``q`` ``(dof,)`` [rad] touches an obstacle or itself (no validation)."""
         self.n_checks += 1
+        if self._spheres is not None and self._spheres.certainly_free(q, self._contact_allowed):
+            return False
+        return self._coal_in_collision(q)
+
+    def _coal_in_collision(self, q: FloatArray) -> bool:
+        self.n_coal_checks += 1
         return bool(pin.computeCollisions(self.robot.model, self._data, self._manager, q, True))
+
+    def _certainly_free(self, Q: FloatArray) -> BoolArray:
+        """Per row of ``Q``: the sphere pre-filter's "certainly free" (all False without the filter)."""
+        if self._spheres is None:
+            return np.zeros(Q.shape[0], dtype=bool)
+        return self._spheres.certainly_free_batch(Q, self._contact_allowed)
 
     def is_free(self, q: object) -> bool:
         """Validated ``not in_collision(q)``: ``q`` must be a finite ``(dof,)`` vector."""
@@ -205,12 +245,19 @@ class CollisionChecker(HandTargetSwitch):
     def in_collision_batch(self, Q: object) -> BoolArray:
         """Per row of ``Q`` ``(N, dof)``: in collision. One coal call per row."""
         arr = as_float_array(Q, (self.robot.dof,), "configurations")
-        return np.fromiter((self.in_collision(q) for q in arr), dtype=bool, count=arr.shape[0])
+        free = self._certainly_free(arr)
+        self.n_checks += arr.shape[0]
+        out = np.zeros(arr.shape[0], dtype=bool)
+        for i in np.flatnonzero(~free):
+            out[i] = self._coal_in_collision(arr[i])
+        return out
 
     def first_collision(self, Q: FloatArray) -> int:
         """Index of the first row of ``Q`` in collision, or ``-1`` if every row is free."""
+        free = self._certainly_free(Q)  # the filter on every row at once: ~0.1-1 us a row
         for i in range(Q.shape[0]):
-            if self.in_collision(Q[i]):
+            self.n_checks += 1
+            if not free[i] and self._coal_in_collision(Q[i]):
                 return i
         return -1
 

@@ -8,8 +8,10 @@
    random points on the path (uniform in arc length, L2), and if the straight segment between them is
    free (``rrt.straight_line_free`` with the caller's ``free`` at ``resolution``) replace the path
    between them by it. Both new vertices lie on segments that were already free, the new segment is
-   checked, so the path never shortens into collision. Bounded by ``ShortcutOptions.max_iterations``
-   and ``time_limit``; deterministic for ``ShortcutOptions.seed``.
+   checked, so the path never shortens into collision. A shortcut must gain ``MIN_SHORTCUT_GAIN``
+   (tiny corner cuts only add spline knots). Bounded by ``ShortcutOptions.max_iterations`` and
+   ``time_limit``; deterministic for ``ShortcutOptions.seed``. (OMPL's simplification has usually
+   shortened the path already; ``bench/trajectory.py`` measures what is left to gain.)
 2. **TOPP-RA** (``toppra`` 0.6): a cubic spline through the shortcut waypoints (chord-length
    parameter, zero end tangents, so it starts and ends at rest), timed time-optimally within every
    joint's velocity limit (``robot.velocity_limits`` x ``velocity_scale``) and acceleration limit
@@ -20,9 +22,12 @@
    lies on the checked segment, so the spline is pulled towards it) and it is timed again, at most
    ``MAX_REFINEMENTS`` times. The sampled points are checked as a controller interpolates them (a
    quintic per interval from positions, velocities and accelerations, every 1 ms); if a limit is
-   exceeded, TOPP-RA runs again with limits scaled down by the overshoot. If all that fails, the
-   shortcut path is timed rest to rest (``trajectory.add_rest_to_rest``, always valid: it stays on
-   checked segments). ``SmoothingReport.fallback`` says which happened.
+   exceeded, TOPP-RA runs once more with limits scaled down by the overshoot, and what overshoot is
+   left is removed by slowing the samples down uniformly. If all that fails, the shortcut path is
+   timed rest to rest (``trajectory.add_rest_to_rest``, always valid: it stays on checked segments).
+   So it is, without TOPP-RA, when the transit is one straight segment (the synchronised trapezoid
+   is time-optimal on a line) or when rest to rest turns out faster. ``SmoothingReport.fallback``
+   says which happened.
 
 **The final approach stays straight.** Waypoints from ``keep_from`` on (the pre-grasp and the
 straight Cartesian approach to the grasp) are kept exactly and timed rest to rest along their straight
@@ -54,7 +59,6 @@ import numpy.typing as npt
 import toppra
 import toppra.algorithm
 import toppra.constraint
-import toppra.interpolator
 
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.planning.rrt import straight_line_free
@@ -72,8 +76,15 @@ FreeFn = Callable[[FloatArray], bool]
 
 #: Midpoints added to a spline that collides or leaves the joint limits, rounds at most.
 MAX_REFINEMENTS = 6
-#: TOPP-RA runs with limits scaled down after a quintic-check overshoot, at most.
-MAX_RESCALES = 4
+#: TOPP-RA re-runs with limits scaled down after a quintic-check overshoot, at most; an overshoot left
+#: after them is removed by slowing the sampled trajectory down uniformly (exact: see _slow_down).
+MAX_RESCALES = 1
+#: TOPP-RA gridpoints: at most this far apart in the path parameter (L2 arc length), [rad]; at least
+#: MIN_GRID intervals.
+GRID_STEP = 0.04
+MIN_GRID = 50
+#: A shortcut must shorten the path by at least this (L2), [rad].
+MIN_SHORTCUT_GAIN = 0.01
 #: Interpolation step of the quintic self-check, [s].
 CHECK_PERIOD = 1e-3
 
@@ -129,9 +140,10 @@ def shortcut_path(
     free: FreeFn,
     resolution: float,
     *,
-    max_iterations: int = 200,
-    time_limit: float = 0.05,
+    max_iterations: int = 100,
+    time_limit: float = 0.02,
     rng: np.random.Generator | int | None = 0,
+    min_gain: float = MIN_SHORTCUT_GAIN,
 ) -> tuple[FloatArray, ShortcutReport]:
     """Random shortcuts of the polyline ``waypoints`` ``(K, dof)``; ends kept exactly.
 
@@ -158,8 +170,9 @@ def shortcut_path(
             continue  # both on one straight segment: nothing to gain
         a = W[i] + (s1 - cum[i]) / max(seg[i], 1e-300) * (W[i + 1] - W[i])
         b = W[j] + (s2 - cum[j]) / max(seg[j], 1e-300) * (W[j + 1] - W[j])
-        # the replaced stretch a -> W[i+1] -> ... -> W[j] -> b must be longer than the new segment
-        if np.linalg.norm(b - a) >= (s2 - s1) - 1e-9:
+        # the replaced stretch a -> W[i+1] -> ... -> W[j] -> b must be longer than the new segment by
+        # min_gain: tiny corner cuts add vertices (spline knots) and gain nothing
+        if np.linalg.norm(b - a) > (s2 - s1) - min_gain:
             continue
         ok, n = straight_line_free(free, a, b, resolution)
         checks += n
@@ -191,7 +204,7 @@ def _dense_path(
     path: toppra.SplineInterpolator, ss: FloatArray, resolution: float
 ) -> tuple[FloatArray, FloatArray]:
     """Parameters and states of the spline, consecutive states at most ``resolution`` apart per joint."""
-    n = max(math.ceil(ss[-1] / resolution) * 2, 8)
+    n = max(math.ceil(float(np.max(np.abs(np.diff(path(ss), axis=0)), axis=1).sum()) / resolution), 8)
     for _ in range(8):
         s = np.linspace(0.0, ss[-1], n + 1)
         Q = np.asarray(path(s))
@@ -244,6 +257,13 @@ def quintic_peaks(
     vel = (v0 + a0 * u + 3.0 * c3 * u**2 + 4.0 * c4 * u**3 + 5.0 * c5 * u**4) / h
     acc = (a0 + 6.0 * c3 * u + 12.0 * c4 * u**2 + 20.0 * c5 * u**3) / h**2
     return np.abs(vel).max(axis=(0, 1)), np.abs(acc).max(axis=(0, 1))
+
+
+def _gridpoints(ss: FloatArray) -> FloatArray:
+    """TOPP-RA's grid: uniform, at most ``GRID_STEP`` apart (and at least ``MIN_GRID`` intervals), plus
+    the waypoints' parameters (toppra's ``propose_gridpoints`` costs ~80 ms here; this is as fine)."""
+    n = max(math.ceil(ss[-1] / GRID_STEP), MIN_GRID)
+    return np.union1d(np.linspace(0.0, ss[-1], n + 1), ss)
 
 
 def _toppra_samples(
@@ -324,9 +344,13 @@ def smooth_path(
         )
 
     t_top = time.perf_counter()
-    short, timed, refinements, rescales, checks, fallback, check_time = _time_transit(
-        short, robot, free, vmax, amax, resolution, opts.spline_sample_period
-    )
+    if short.shape[0] == 2:  # one straight segment: the synchronised trapezoid is time-optimal on it
+        timed, refinements, rescales, checks, check_time = None, 0, 0, 0, 0.0
+        fallback = "rest_to_rest_faster"
+    else:
+        short, timed, refinements, rescales, checks, fallback, check_time = _time_transit(
+            short, robot, free, vmax, amax, resolution, opts.spline_sample_period
+        )
     toppra_time = time.perf_counter() - t_top - check_time
     if timed is not None and _rest_to_rest_duration(short, vmax, amax) <= float(timed[0][-1]):
         # one straight segment (or nearly): the synchronised trapezoid is already time-optimal there
@@ -402,10 +426,7 @@ def _time_transit(
         mids = [(k, 0.5 * (W[k] + W[k + 1])) for k in sorted(bad)]
         for k, q in reversed(mids):
             W = np.insert(W, k + 1, q, axis=0)
-    try:
-        gridpoints = np.asarray(toppra.interpolator.propose_gridpoints(path), dtype=np.float64)
-    except Exception:  # as in _toppra_samples
-        return W, None, refinement, 0, checks, "toppra_failed", check_time
+    gridpoints = _gridpoints(ss)
     # TOPP-RA enforces the limits at its gridpoints and the acceleration jumps between them; the
     # quintic a controller runs through the points may overshoot (by up to ~25 % at 10 ms): rescale
     scale_v, scale_a = 1.0, 1.0
@@ -418,9 +439,27 @@ def _time_transit(
         over_v, over_a = float(np.max(peak_v / vmax)), float(np.max(peak_a / amax))
         if over_v <= 1.0 and over_a <= 1.0:
             return W, samples, refinement, rescale, checks, "none", check_time
+        if rescale == MAX_RESCALES:
+            return (
+                W,
+                _slow_down(samples, max(over_v, math.sqrt(over_a))),
+                refinement,
+                rescale,
+                checks,
+                "none",
+                check_time,
+            )
         scale_v *= min(0.998 / over_v, 1.0)
         scale_a *= min(0.99 / over_a, 1.0)
-    return W, None, refinement, MAX_RESCALES, checks, "limits", check_time
+    raise AssertionError("unreachable")  # pragma: no cover
+
+
+def _slow_down(samples: _Samples, factor: float) -> _Samples:
+    """The same motion ``factor`` (>= 1) times slower: times x factor, velocities / factor, accelerations
+    / factor^2. The quintic through the points slows down identically, so its peaks scale the same."""
+    t, P, V, A = samples
+    k = factor * (1.0 + 1e-9)
+    return t * k, P, V / k, A / (k * k)
 
 
 def smooth_trajectory(

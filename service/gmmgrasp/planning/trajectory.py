@@ -51,9 +51,9 @@ class ShortcutOptions(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     enabled: bool = Field(default=True, description="shortcut the transit path before timing it")
-    max_iterations: int = Field(default=200, ge=0, le=100_000, description="shortcut attempts at most")
+    max_iterations: int = Field(default=100, ge=0, le=100_000, description="shortcut attempts at most")
     time_limit: float = Field(
-        default=0.05, gt=0.0, le=10.0, description="no shortcut attempt starts after this, [s]"
+        default=0.02, gt=0.0, le=10.0, description="no shortcut attempt starts after this, [s]"
     )
     seed: int = Field(default=0, description="seed of the shortcut sampler (deterministic for a seed)")
 

@@ -10,6 +10,12 @@ because every link's pose must cross into fcl from Python one object at a time. 
 the meshes save only ~25 % per check (the cost is the call, not the narrow phase) and nearly double
 the colliding fraction of random states, so meshes are the default (``bench/plan.py`` reports both).
 
+Before coal, a compiled **sphere pre-filter** (``collision.spheres``, option ``sphere_prefilter``, on
+by default) tests spheres that enclose every robot geometry against the same pairs with the same
+margins and target rule; when they clear everything the answer is "free" without coal, otherwise
+coal answers as before, so verdicts are identical. On RRT-Connect's states in a MotionBenchMaker
+bookshelf nearly every check ends there (``bench/collision.py``); ``n_coal_checks`` counts the rest.
+
 The grasp **target** is an obstacle like any other, except that while ``hand_target_contact`` is on
 (constructor flag ``allow_hand_target_contact`` or ``set_hand_target_contact``) the hand's geometries
 are not tested against it (the fingers must close around the object at the grasp). The planner turns

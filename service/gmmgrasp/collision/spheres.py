@@ -128,12 +128,13 @@ def split_triangles(corners: FloatArray, max_edge: float) -> FloatArray:
     return np.concatenate(done)
 
 
-def _cover_triangles(corners: FloatArray, k: int) -> tuple[FloatArray, FloatArray]:
+def _cover_triangles(corners: FloatArray, k: int, refine: bool = True) -> tuple[FloatArray, FloatArray]:
     """``k`` (or fewer) balls, each holding every corner of the triangles ``(F, 3, 3)`` assigned to it.
 
     k-means on the triangle centroids (started from ``k`` equal slices of the principal axis), then
-    each cluster's ball is centred near its smallest enclosing ball and every triangle moves to the
-    ball that must grow least for it (its farthest corner is nearest); radii are measured last.
+    (``refine``) each cluster's ball is centred near its smallest enclosing ball and every triangle
+    moves to the ball that must grow least for it (its farthest corner is nearest); radii are
+    measured last, so the balls hold the triangles either way.
     """
     centroid = corners.mean(axis=1)
     mean = centroid.mean(axis=0)
@@ -142,20 +143,32 @@ def _cover_triangles(corners: FloatArray, k: int) -> tuple[FloatArray, FloatArra
     edges = np.linspace(s.min(), s.max(), k + 1)
     label = np.clip(np.searchsorted(edges, s, side="right") - 1, 0, k - 1)
     for _ in range(20):
-        used = np.unique(label)
-        centres = np.array([centroid[label == j].mean(axis=0) for j in used])
+        centres = _cluster_means(centroid, label, k)
         d2 = ((centroid[:, None, :] - centres[None, :, :]) ** 2).sum(axis=2)
-        new = used[np.argmin(d2, axis=1)]
+        new = np.argmin(d2, axis=1)
         if np.array_equal(new, label):
             break
         label = new
     used = np.unique(label)
-    centres = np.array([_enclosing_centre(corners[label == j].reshape(-1, 3)) for j in used])
+    if refine:
+        centres = np.array([_enclosing_centre(corners[label == j].reshape(-1, 3)) for j in used])
+    else:
+        centres = _cluster_means(centroid, label, k)[used]
     d = _farthest_corner(corners, centres)
     label = np.argmin(d, axis=1)
-    used = np.unique(label)
-    radii = np.array([d[label == j, j].max() for j in used])
-    return centres[used], radii
+    radii = np.full(centres.shape[0], -1.0)
+    np.maximum.at(radii, label, d[np.arange(d.shape[0]), label])
+    keep = radii >= 0.0  # balls no triangle went to
+    return centres[keep], radii[keep]
+
+
+def _cluster_means(points: FloatArray, label: IntArray, k: int) -> FloatArray:
+    """``(k, 3)``: the mean of each cluster's points (``inf`` for an empty one: it attracts nothing)."""
+    sums = np.zeros((k, 3))
+    np.add.at(sums, label, points)
+    counts = np.bincount(label, minlength=k)[:, None]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(counts > 0, sums / np.maximum(counts, 1), np.inf)
 
 
 def _farthest_corner(corners: FloatArray, centres: FloatArray) -> FloatArray:
@@ -179,19 +192,17 @@ def fit_mesh_spheres(
     corners = vertices[tris]
     diagonal = float(np.linalg.norm(np.ptp(vertices, axis=0)))
     corners = split_triangles(corners, max(diagonal / 10.0, 1e-6))
-    best = _cover_triangles(corners, 1)
-    score = float(np.mean(best[1])) + SPHERE_COST
-    worse = 0
-    for k in range(2, max_spheres + 1):
-        cand = _cover_triangles(corners, k)
-        s = float(np.mean(cand[1])) + SPHERE_COST * cand[1].shape[0]
+    best_k, score, worse = 1, np.inf, 0
+    for k in range(1, max_spheres + 1):  # scored on the quick (k-means centred) covers
+        _, radii = _cover_triangles(corners, k, refine=False)
+        s = float(np.mean(radii)) + SPHERE_COST * radii.shape[0]
         if s < score:
-            best, score, worse = cand, s, 0
+            best_k, score, worse = k, s, 0
         else:
             worse += 1
             if worse == 2:
                 break
-    return best
+    return _cover_triangles(corners, best_k)
 
 
 def _slabs(half_length: float, half_width: float, max_spheres: int) -> int:
@@ -576,7 +587,7 @@ def _obstacle_distance(x, y, z, frec, o, kind):  # type: ignore[no-untyped-def]
     return math.sqrt(er * er + ez * ez)
 
 
-@_jit_inline
+@_jit  # called, not inlined, by the kernels below: compiled once instead of once per kernel
 def _certainly_free(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def]
     G = _h(irec, _HI_G)
     n_obs = _h(irec, _HI_O)

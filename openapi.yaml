@@ -206,12 +206,6 @@ paths:
           - panda
           title: Robot
         description: robot name, as listed by GET /v1/robots
-      requestBody:
-        required: true
-        content:
-          application/json:
-            schema:
-              $ref: '#/components/schemas/GraspsRequest'
       responses:
         '200':
           description: Successful Response
@@ -264,6 +258,12 @@ paths:
               description: seconds to wait before retrying
               schema:
                 type: integer
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/GraspsRequest'
   /v1/robots/{robot}/ik:
     post:
       tags:
@@ -282,12 +282,6 @@ paths:
           - panda
           title: Robot
         description: robot name, as listed by GET /v1/robots
-      requestBody:
-        required: true
-        content:
-          application/json:
-            schema:
-              $ref: '#/components/schemas/IKRequest'
       responses:
         '200':
           description: Successful Response
@@ -333,6 +327,12 @@ paths:
               description: seconds to wait before retrying
               schema:
                 type: integer
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/IKRequest'
   /v1/robots/{robot}/plan:
     post:
       tags:
@@ -353,12 +353,6 @@ paths:
           - panda
           title: Robot
         description: robot name, as listed by GET /v1/robots
-      requestBody:
-        required: true
-        content:
-          application/json:
-            schema:
-              $ref: '#/components/schemas/PlanRequest'
       responses:
         '200':
           description: Successful Response
@@ -411,6 +405,12 @@ paths:
               description: seconds to wait before retrying
               schema:
                 type: integer
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/PlanRequest'
 components:
   schemas:
     BoxObject:
@@ -1009,7 +1009,7 @@ components:
             exclusiveMinimum: 0.0
           - type: 'null'
           title: Planning Time Per Goal
-          description: RRT-Connect limit per goal, [s]
+          description: RRT-Connect limit of a goal's first try, [s] (later tries double it)
         goal_retries:
           anyOf:
           - type: integer
@@ -1018,6 +1018,22 @@ components:
           - type: 'null'
           title: Goal Retries
           description: IK re-solves from random seeds when a goal collides
+        min_pregrasp_offset:
+          anyOf:
+          - type: number
+            maximum: 0.5
+            minimum: 0.0
+          - type: 'null'
+          title: Min Pregrasp Offset
+          description: shortest pre-grasp distance tried when longer ones are blocked, [m]
+        uniform_share:
+          anyOf:
+          - type: number
+            maximum: 1.0
+            minimum: 0.0
+          - type: 'null'
+          title: Uniform Share
+          description: 'gmm: share of each round drawn uniformly, tried whatever the table says'
       additionalProperties: false
       type: object
       title: PlanOptionsWire
@@ -1140,6 +1156,7 @@ components:
             - invalid_start
             - start_in_collision
             - no_reachable_grasp
+            - grasp_in_collision
             - ik_failed
             - goal_in_collision
             - approach_in_collision
@@ -1199,18 +1216,33 @@ components:
       description: 'A plan, or on failure the reason code (a result, not an error: the request was fine).'
     PlanStatistics:
       properties:
+        rounds:
+          type: integer
+          title: Rounds
+          description: sampling rounds (fresh draws of candidates)
         candidates_sampled:
           type: integer
           title: Candidates Sampled
+        uniform_candidates:
+          type: integer
+          title: Uniform Candidates
+          description: of those, drawn uniformly whatever the table says
+        gripper_rejections:
+          type: integer
+          title: Gripper Rejections
         candidates_tried:
           type: integer
           title: Candidates Tried
+          description: candidates that reached IK
         ik_calls:
           type: integer
           title: Ik Calls
         ik_solutions:
           type: integer
           title: Ik Solutions
+        ik_failures:
+          type: integer
+          title: Ik Failures
         goals_in_collision:
           type: integer
           title: Goals In Collision
@@ -1220,6 +1252,9 @@ components:
         planner_calls:
           type: integer
           title: Planner Calls
+        planner_failures:
+          type: integer
+          title: Planner Failures
         collision_checks:
           type: integer
           title: Collision Checks
@@ -1241,24 +1276,57 @@ components:
         total_time:
           type: number
           title: Total Time
+          description: from the call's start, [s] (queue_time is before it)
+        queue_time:
+          type: number
+          title: Queue Time
+          description: from the request's arrival to the call's start, [s]
+        budget_exhausted:
+          type: boolean
+          title: Budget Exhausted
+          description: the time budget ended the search
+        path_status:
+          anyOf:
+          - type: string
+          - type: 'null'
+          title: Path Status
+          description: direct (straight segment) or exact (RRT-Connect)
+        padding:
+          type: number
+          title: Padding
+          description: collision margin the plan used, [m]
       additionalProperties: false
       type: object
       required:
+      - rounds
       - candidates_sampled
+      - uniform_candidates
+      - gripper_rejections
       - candidates_tried
       - ik_calls
       - ik_solutions
+      - ik_failures
       - goals_in_collision
       - approach_failures
       - planner_calls
+      - planner_failures
       - collision_checks
       - time_to_first_ik
       - sampling_time
       - ik_time
       - planning_time
       - total_time
+      - queue_time
+      - budget_exhausted
+      - path_status
+      - padding
       title: PlanStatistics
-      description: What the plan call did; times in [s].
+      description: |-
+        What the plan call did; times in [s]. Field for field ``planning.PlanStatistics``.
+
+        Per stage, how many candidate grasps stopped there: ``gripper_rejections`` (the hand alone collides
+        at the grasp or at every pre-grasp), ``ik_failures``, ``goals_in_collision``, ``approach_failures``,
+        ``planner_failures`` (goals that passed every check but RRT-Connect found no path in time).
     PlannedGrasp:
       properties:
         pose:
@@ -1297,6 +1365,99 @@ components:
       - orientation
       title: Pose
       description: '``geometry_msgs/Pose``: position in [m] and orientation (x, y, z, w) of a frame.'
+    Problem:
+      additionalProperties: true
+      description: RFC 9457 problem details (``application/problem+json``) with gmmgrasp extension members.
+      properties:
+        type:
+          description: URI of the problem type, one per error class
+          title: Type
+          type: string
+        title:
+          title: Title
+          type: string
+        status:
+          title: Status
+          type: integer
+        detail:
+          title: Detail
+          type: string
+        instance:
+          anyOf:
+          - type: string
+          - type: 'null'
+          default: null
+          title: Instance
+        code:
+          description: machine-readable slug of the error class
+          title: Code
+          type: string
+        errors:
+          anyOf:
+          - items:
+              $ref: '#/components/schemas/ValidationIssue'
+            type: array
+          - type: 'null'
+          default: null
+          description: request validation issues (the first 20; errors_total counts all)
+          title: Errors
+        errors_total:
+          anyOf:
+          - type: integer
+          - type: 'null'
+          default: null
+          description: how many validation issues there were
+          title: Errors Total
+        field:
+          anyOf:
+          - type: string
+          - type: 'null'
+          default: null
+          description: the offending field or bound, if known
+          title: Field
+        bound:
+          anyOf:
+          - type: string
+          - type: 'null'
+          default: null
+          description: the bound exceeded (limit-exceeded)
+          title: Bound
+        limit:
+          anyOf:
+          - type: number
+          - type: 'null'
+          default: null
+          title: Limit
+        got:
+          anyOf:
+          - type: number
+          - type: 'null'
+          default: null
+          title: Got
+        valid:
+          anyOf:
+          - items:
+              type: string
+            type: array
+          - type: 'null'
+          default: null
+          description: valid names (unknown-robot, ...)
+          title: Valid
+        retry_after:
+          anyOf:
+          - type: number
+          - type: 'null'
+          default: null
+          description: in [s] (service-busy)
+          title: Retry After
+      required:
+      - type
+      - title
+      - status
+      - detail
+      - code
+      title: Problem
+      type: object
     Quaternion:
       properties:
         x:
@@ -1329,6 +1490,21 @@ components:
       title: Quaternion
       description: A rotation as a quaternion (x, y, z, w), scalar last. Normalised by the server; not
         zero.
+    ReachabilityRequest:
+      properties:
+        poses:
+          items:
+            $ref: '#/components/schemas/Pose'
+          type: array
+          minItems: 1
+          title: Poses
+          description: TCP poses, base frame
+      additionalProperties: false
+      type: object
+      required:
+      - poses
+      title: ReachabilityRequest
+      description: A batch of TCP poses in the robot's base frame.
     ReachabilityResponse:
       properties:
         robot:
@@ -1624,7 +1800,36 @@ components:
             minimum: 0.0
           - type: 'null'
           title: Clearance
-          description: object to jaw/palm clearance, [m]
+          description: free space between the object and the palm at the deepest grasp, [m]
+        jaw_clearance:
+          anyOf:
+          - type: number
+            minimum: 0.0
+          - type: 'null'
+          title: Jaw Clearance
+          description: free space between the object and each open jaw, [m]
+        min_grasp_depth:
+          anyOf:
+          - type: number
+            minimum: 0.0
+          - type: 'null'
+          title: Min Grasp Depth
+          description: 'shallowest grasp: fingertips this far past a rim or face edge, [m]'
+        max_short_of_axis:
+          anyOf:
+          - type: number
+            maximum: 1.0
+            minimum: -1.0
+          - type: 'null'
+          title: Max Short Of Axis
+          description: 'cylinder side grasps: farthest the fingertips may stop short of the axis, in radii'
+        edge_margin:
+          anyOf:
+          - type: number
+            minimum: 0.0
+          - type: 'null'
+          title: Edge Margin
+          description: fingers stay this far from an object's edges when sliding, [m]
         side:
           anyOf:
           - type: boolean
@@ -1669,6 +1874,27 @@ components:
       type: object
       title: TemplateOptionsWire
       description: Which template grasps to generate; omitted fields take the template defaults.
+    ValidationIssue:
+      additionalProperties: false
+      description: 'One failed validation: where (a JSON pointer into the request), what and why.'
+      properties:
+        pointer:
+          examples:
+          - /body/poses/0/orientation/w
+          title: Pointer
+          type: string
+        message:
+          title: Message
+          type: string
+        type:
+          title: Type
+          type: string
+      required:
+      - pointer
+      - message
+      - type
+      title: ValidationIssue
+      type: object
     Vector3:
       properties:
         x:
@@ -1694,125 +1920,3 @@ components:
       - z
       title: Vector3
       description: A point or vector (``geometry_msgs/Point``), in [m] unless a field says otherwise.
-    ValidationIssue:
-      additionalProperties: false
-      description: 'One failed validation: where (a JSON pointer into the request), what and why.'
-      properties:
-        pointer:
-          examples:
-          - /body/poses/0/orientation/w
-          title: Pointer
-          type: string
-        message:
-          title: Message
-          type: string
-        type:
-          title: Type
-          type: string
-      required:
-      - pointer
-      - message
-      - type
-      title: ValidationIssue
-      type: object
-    Problem:
-      additionalProperties: true
-      description: RFC 9457 problem details (``application/problem+json``) with gmmgrasp extension members.
-      properties:
-        type:
-          description: URI of the problem type, one per error class
-          title: Type
-          type: string
-        title:
-          title: Title
-          type: string
-        status:
-          title: Status
-          type: integer
-        detail:
-          title: Detail
-          type: string
-        instance:
-          anyOf:
-          - type: string
-          - type: 'null'
-          default: null
-          title: Instance
-        code:
-          description: machine-readable slug of the error class
-          title: Code
-          type: string
-        errors:
-          anyOf:
-          - items:
-              $ref: '#/components/schemas/ValidationIssue'
-            type: array
-          - type: 'null'
-          default: null
-          description: request validation issues
-          title: Errors
-        field:
-          anyOf:
-          - type: string
-          - type: 'null'
-          default: null
-          description: the offending field or bound, if known
-          title: Field
-        bound:
-          anyOf:
-          - type: string
-          - type: 'null'
-          default: null
-          description: the bound exceeded (limit-exceeded)
-          title: Bound
-        limit:
-          anyOf:
-          - type: number
-          - type: 'null'
-          default: null
-          title: Limit
-        got:
-          anyOf:
-          - type: number
-          - type: 'null'
-          default: null
-          title: Got
-        valid:
-          anyOf:
-          - items:
-              type: string
-            type: array
-          - type: 'null'
-          default: null
-          description: valid names (unknown-robot, ...)
-          title: Valid
-        retry_after:
-          anyOf:
-          - type: number
-          - type: 'null'
-          default: null
-          description: in [s] (service-busy)
-          title: Retry After
-      required:
-      - type
-      - title
-      - status
-      - detail
-      - code
-      title: Problem
-      type: object
-    ReachabilityRequest:
-      additionalProperties: false
-      description: A batch of TCP poses in the robot's base frame.
-      properties:
-        poses:
-          description: TCP poses, base frame
-          items:
-            $ref: '#/components/schemas/Pose'
-          minItems: 1
-          title: Poses
-          type: array
-      required:
-      - poses
-      title: ReachabilityRequest
-      type: object

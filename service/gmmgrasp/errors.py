@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from pathlib import Path
+from typing import Any
 
 
 class GmmGraspError(Exception):
@@ -25,6 +26,22 @@ class InvalidInputError(GmmGraspError, ValueError):
     def __init__(self, message: str, *, field: str | None = None) -> None:
         super().__init__(message)
         self.field = field
+
+
+class _RequestValidationFailedError(InvalidInputError):
+    """A request body that fails schema validation; keeps the first issues and how many there were.
+
+    Not a problem type of its own (hence private): it is rendered as the ``invalid-input`` problem
+    with the issue list (``problems.problem_from_validation``).
+    """
+
+    def __init__(self, issues: list[dict[str, Any]], total: int) -> None:
+        first = issues[0] if issues else {}
+        super().__init__(str(first.get("msg", "request validation failed")), field=None)
+        #: The first issues (pydantic's ``loc``, ``msg``, ``type``), at most ``MAX_ISSUES`` of them.
+        self.issues = issues
+        #: How many issues validation found in all.
+        self.total = total
 
 
 class LimitExceededError(InvalidInputError):

@@ -335,6 +335,18 @@ def grasps(loaded: LoadedRobot, request: GraspsRequest, limits: Limits) -> Grasp
 # ----------------------------------------------------------------------------------- plan
 
 
+def _mesh_faces(ob: MeshObstacle, pointer: str) -> np.ndarray:
+    """``(F, 3)`` int64 vertex indices; an index past the vertices (even past int64) names its triangle."""
+    n = len(ob.vertices)
+    for j, t in enumerate(ob.triangles):
+        if any(i >= n for i in t.vertex_indices):
+            where = f"{pointer}/triangles/{j}/vertex_indices"
+            raise InvalidInputError(
+                f"{where}: vertex index {max(t.vertex_indices)} out of range for {n} vertices", field=where
+            )
+    return np.array([t.vertex_indices for t in ob.triangles], dtype=np.int64)
+
+
 def _obstacle_from_wire(ob: AnyObstacle, pointer: str) -> collision.Obstacle:
     try:
         T = pose_to_matrix(ob.pose, f"{pointer}/pose")
@@ -346,7 +358,7 @@ def _obstacle_from_wire(ob: AnyObstacle, pointer: str) -> collision.Obstacle:
         if isinstance(ob, CylinderObstacle):
             return collision.Cylinder(ob.radius, ob.length, T, name=ob.name)
         vertices = np.array([(v["x"], v["y"], v["z"]) for v in ob.vertices], dtype=np.float64)
-        faces = np.array([t.vertex_indices for t in ob.triangles], dtype=np.int64)
+        faces = _mesh_faces(ob, pointer)
         return collision.Mesh(vertices, faces, T, name=ob.name)
     except InvalidInputError as exc:
         if exc.field and exc.field.startswith(pointer):
@@ -354,24 +366,32 @@ def _obstacle_from_wire(ob: AnyObstacle, pointer: str) -> collision.Obstacle:
         raise InvalidInputError(f"{pointer}: {exc}", field=pointer) from None
 
 
-def scene_from_wire(obstacles: list[AnyObstacle], limits: Limits) -> collision.Scene:
-    """The domain scene; bounds on obstacles, triangles and vertices are checked before any work."""
+def scene_from_wire(
+    obstacles: list[AnyObstacle], limits: Limits, target: AnyObstacle | None = None
+) -> collision.Scene:
+    """The domain scene; bounds on obstacles, triangles and vertices are checked before any work.
+
+    ``max_obstacles`` counts the caller's ``obstacles`` only (the target, sent or from the template,
+    is not a scene obstacle); the mesh bounds count every mesh the caller sent, ``target`` included.
+    """
     check_limit("max_obstacles", limits.max_obstacles, len(obstacles))
-    meshes = [ob for ob in obstacles if isinstance(ob, MeshObstacle)]
+    meshes = [ob for ob in (*obstacles, target) if isinstance(ob, MeshObstacle)]
     check_limit("max_mesh_triangles", limits.max_mesh_triangles, sum(len(m.triangles) for m in meshes))
     check_limit("max_mesh_vertices", limits.max_mesh_vertices, sum(len(m.vertices) for m in meshes))
     scene = collision.Scene(
         tuple(_obstacle_from_wire(ob, f"/obstacles/{i}") for i, ob in enumerate(obstacles))
     )
-    collision.validate_scene(
-        scene,
-        collision.SceneLimits(
-            max_obstacles=limits.max_obstacles,
-            max_mesh_triangles=limits.max_mesh_triangles,
-            max_total_triangles=limits.max_mesh_triangles,
-        ),
-    )
+    collision.validate_scene(scene, _scene_limits(limits, extra_obstacles=0))
     return scene
+
+
+def _scene_limits(limits: Limits, extra_obstacles: int) -> collision.SceneLimits:
+    """The collision layer's limits for the service's: room for ``extra_obstacles`` (the target)."""
+    return collision.SceneLimits(
+        max_obstacles=limits.max_obstacles + extra_obstacles,
+        max_mesh_triangles=limits.max_mesh_triangles,
+        max_total_triangles=limits.max_mesh_triangles,
+    )
 
 
 def _plan_options(request: PlanRequest, limits: Limits) -> planning.PlanOptions:
@@ -379,7 +399,10 @@ def _plan_options(request: PlanRequest, limits: Limits) -> planning.PlanOptions:
     check_limit("max_plan_time", limits.max_plan_time, wire.time_budget)
     overrides: dict[str, Any] = wire.model_dump(exclude_none=True)
     overrides.update(sampler=request.sampler, seed=request.seed)
-    return planning.PlanOptions(**overrides)
+    options = planning.PlanOptions(**overrides)
+    # The checker validates the scene with the target added: one more than the caller's obstacles.
+    collision_options = options.collision.model_copy(update={"limits": _scene_limits(limits, 1)})
+    return options.model_copy(update={"collision": collision_options})
 
 
 def plan(loaded: LoadedRobot, request: PlanRequest, limits: Limits) -> PlanResponse:
@@ -398,7 +421,7 @@ def plan(loaded: LoadedRobot, request: PlanRequest, limits: Limits) -> PlanRespo
         template_options=request.template_options,
     )
     tsr_set = grasp_tsr_set(loaded, grasp_request, limits)
-    scene = scene_from_wire(request.obstacles, limits)
+    scene = scene_from_wire(request.obstacles, limits, request.target)
     if request.target is not None:
         target: collision.Obstacle | None = _obstacle_from_wire(request.target, "/target")
     elif request.object is not None:

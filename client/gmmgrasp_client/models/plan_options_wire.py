@@ -18,8 +18,11 @@ class PlanOptionsWire:
         time_budget (float | Unset): bound on the whole call, in [s] Default: 2.0.
         n_grasps (int | None | Unset): grasp candidates
         pregrasp_offset (float | None | Unset): pre-grasp distance back along the TCP -z axis, [m]; 0: no pre-grasp
-        planning_time_per_goal (float | None | Unset): RRT-Connect limit per goal, [s]
+        planning_time_per_goal (float | None | Unset): RRT-Connect limit of a goal's first try, [s] (later tries double
+            it)
         goal_retries (int | None | Unset): IK re-solves from random seeds when a goal collides
+        min_pregrasp_offset (float | None | Unset): shortest pre-grasp distance tried when longer ones are blocked, [m]
+        uniform_share (float | None | Unset): gmm: share of each round drawn uniformly, tried whatever the table says
     """
 
     time_budget: float | Unset = 2.0
@@ -27,6 +30,8 @@ class PlanOptionsWire:
     pregrasp_offset: float | Unset | None = UNSET
     planning_time_per_goal: float | Unset | None = UNSET
     goal_retries: int | Unset | None = UNSET
+    min_pregrasp_offset: float | Unset | None = UNSET
+    uniform_share: float | Unset | None = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         time_budget = self.time_budget
@@ -55,6 +60,18 @@ class PlanOptionsWire:
         else:
             goal_retries = self.goal_retries
 
+        min_pregrasp_offset: float | Unset | None
+        if isinstance(self.min_pregrasp_offset, Unset):
+            min_pregrasp_offset = UNSET
+        else:
+            min_pregrasp_offset = self.min_pregrasp_offset
+
+        uniform_share: float | Unset | None
+        if isinstance(self.uniform_share, Unset):
+            uniform_share = UNSET
+        else:
+            uniform_share = self.uniform_share
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update({})
@@ -68,6 +85,10 @@ class PlanOptionsWire:
             field_dict["planning_time_per_goal"] = planning_time_per_goal
         if goal_retries is not UNSET:
             field_dict["goal_retries"] = goal_retries
+        if min_pregrasp_offset is not UNSET:
+            field_dict["min_pregrasp_offset"] = min_pregrasp_offset
+        if uniform_share is not UNSET:
+            field_dict["uniform_share"] = uniform_share
 
         return field_dict
 
@@ -112,12 +133,32 @@ class PlanOptionsWire:
 
         goal_retries = _parse_goal_retries(d.pop("goal_retries", UNSET))
 
+        def _parse_min_pregrasp_offset(data: object) -> float | Unset | None:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        min_pregrasp_offset = _parse_min_pregrasp_offset(d.pop("min_pregrasp_offset", UNSET))
+
+        def _parse_uniform_share(data: object) -> float | Unset | None:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        uniform_share = _parse_uniform_share(d.pop("uniform_share", UNSET))
+
         plan_options_wire = cls(
             time_budget=time_budget,
             n_grasps=n_grasps,
             pregrasp_offset=pregrasp_offset,
             planning_time_per_goal=planning_time_per_goal,
             goal_retries=goal_retries,
+            min_pregrasp_offset=min_pregrasp_offset,
+            uniform_share=uniform_share,
         )
 
         return plan_options_wire

@@ -29,7 +29,11 @@ class PlanResponse:
         pregrasp (list[float] | None): pre-grasp joint positions
         approach_start (int | None): trajectory point where the final approach begins
         trajectory (JointTrajectory | None):
-        statistics (PlanStatistics): What the plan call did; times in [s].
+        statistics (PlanStatistics): What the plan call did; times in [s]. Field for field ``planning.PlanStatistics``.
+
+            Per stage, how many candidate grasps stopped there: ``gripper_rejections`` (the hand alone collides
+            at the grasp or at every pre-grasp), ``ik_failures``, ``goals_in_collision``, ``approach_failures``,
+            ``planner_failures`` (goals that passed every check but RRT-Connect found no path in time).
     """
 
     success: bool

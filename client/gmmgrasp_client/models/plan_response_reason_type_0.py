@@ -4,6 +4,7 @@ from enum import StrEnum
 class PlanResponseReasonType0(StrEnum):
     APPROACH_IN_COLLISION = "approach_in_collision"
     GOAL_IN_COLLISION = "goal_in_collision"
+    GRASP_IN_COLLISION = "grasp_in_collision"
     IK_FAILED = "ik_failed"
     INVALID_START = "invalid_start"
     NO_REACHABLE_GRASP = "no_reachable_grasp"

@@ -26,7 +26,8 @@ class Problem:
         detail (str):
         code (str): machine-readable slug of the error class
         instance (None | str | Unset):
-        errors (list[ValidationIssue] | None | Unset): request validation issues
+        errors (list[ValidationIssue] | None | Unset): request validation issues (the first 20; errors_total counts all)
+        errors_total (int | None | Unset): how many validation issues there were
         field (None | str | Unset): the offending field or bound, if known
         bound (None | str | Unset): the bound exceeded (limit-exceeded)
         limit (float | None | Unset):
@@ -42,6 +43,7 @@ class Problem:
     code: str
     instance: str | Unset | None = UNSET
     errors: list[ValidationIssue] | Unset | None = UNSET
+    errors_total: int | Unset | None = UNSET
     field: str | Unset | None = UNSET
     bound: str | Unset | None = UNSET
     limit: float | Unset | None = UNSET
@@ -78,6 +80,12 @@ class Problem:
 
         else:
             errors = self.errors
+
+        errors_total: int | Unset | None
+        if isinstance(self.errors_total, Unset):
+            errors_total = UNSET
+        else:
+            errors_total = self.errors_total
 
         field: str | Unset | None
         if isinstance(self.field, Unset):
@@ -133,6 +141,8 @@ class Problem:
             field_dict["instance"] = instance
         if errors is not UNSET:
             field_dict["errors"] = errors
+        if errors_total is not UNSET:
+            field_dict["errors_total"] = errors_total
         if field is not UNSET:
             field_dict["field"] = field
         if bound is not UNSET:
@@ -193,6 +203,15 @@ class Problem:
             return cast(list[ValidationIssue] | None | Unset, data)
 
         errors = _parse_errors(d.pop("errors", UNSET))
+
+        def _parse_errors_total(data: object) -> int | Unset | None:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(int | None | Unset, data)
+
+        errors_total = _parse_errors_total(d.pop("errors_total", UNSET))
 
         def _parse_field(data: object) -> str | Unset | None:
             if data is None:
@@ -264,6 +283,7 @@ class Problem:
             code=code,
             instance=instance,
             errors=errors,
+            errors_total=errors_total,
             field=field,
             bound=bound,
             limit=limit,

@@ -16,7 +16,12 @@ class TemplateOptionsWire:
     """Which template grasps to generate; omitted fields take the template defaults.
 
     Attributes:
-        clearance (float | None | Unset): object to jaw/palm clearance, [m]
+        clearance (float | None | Unset): free space between the object and the palm at the deepest grasp, [m]
+        jaw_clearance (float | None | Unset): free space between the object and each open jaw, [m]
+        min_grasp_depth (float | None | Unset): shallowest grasp: fingertips this far past a rim or face edge, [m]
+        max_short_of_axis (float | None | Unset): cylinder side grasps: farthest the fingertips may stop short of the
+            axis, in radii
+        edge_margin (float | None | Unset): fingers stay this far from an object's edges when sliding, [m]
         side (bool | None | Unset): cylinder: side grasps
         top (bool | None | Unset): cylinder: top-cap grasps
         bottom (bool | None | Unset): cylinder: bottom-cap grasps
@@ -25,6 +30,10 @@ class TemplateOptionsWire:
     """
 
     clearance: float | Unset | None = UNSET
+    jaw_clearance: float | Unset | None = UNSET
+    min_grasp_depth: float | Unset | None = UNSET
+    max_short_of_axis: float | Unset | None = UNSET
+    edge_margin: float | Unset | None = UNSET
     side: bool | Unset | None = UNSET
     top: bool | Unset | None = UNSET
     bottom: bool | Unset | None = UNSET
@@ -37,6 +46,30 @@ class TemplateOptionsWire:
             clearance = UNSET
         else:
             clearance = self.clearance
+
+        jaw_clearance: float | Unset | None
+        if isinstance(self.jaw_clearance, Unset):
+            jaw_clearance = UNSET
+        else:
+            jaw_clearance = self.jaw_clearance
+
+        min_grasp_depth: float | Unset | None
+        if isinstance(self.min_grasp_depth, Unset):
+            min_grasp_depth = UNSET
+        else:
+            min_grasp_depth = self.min_grasp_depth
+
+        max_short_of_axis: float | Unset | None
+        if isinstance(self.max_short_of_axis, Unset):
+            max_short_of_axis = UNSET
+        else:
+            max_short_of_axis = self.max_short_of_axis
+
+        edge_margin: float | Unset | None
+        if isinstance(self.edge_margin, Unset):
+            edge_margin = UNSET
+        else:
+            edge_margin = self.edge_margin
 
         side: bool | Unset | None
         if isinstance(self.side, Unset):
@@ -79,6 +112,14 @@ class TemplateOptionsWire:
         field_dict.update({})
         if clearance is not UNSET:
             field_dict["clearance"] = clearance
+        if jaw_clearance is not UNSET:
+            field_dict["jaw_clearance"] = jaw_clearance
+        if min_grasp_depth is not UNSET:
+            field_dict["min_grasp_depth"] = min_grasp_depth
+        if max_short_of_axis is not UNSET:
+            field_dict["max_short_of_axis"] = max_short_of_axis
+        if edge_margin is not UNSET:
+            field_dict["edge_margin"] = edge_margin
         if side is not UNSET:
             field_dict["side"] = side
         if top is not UNSET:
@@ -104,6 +145,42 @@ class TemplateOptionsWire:
             return cast(float | None | Unset, data)
 
         clearance = _parse_clearance(d.pop("clearance", UNSET))
+
+        def _parse_jaw_clearance(data: object) -> float | Unset | None:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        jaw_clearance = _parse_jaw_clearance(d.pop("jaw_clearance", UNSET))
+
+        def _parse_min_grasp_depth(data: object) -> float | Unset | None:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        min_grasp_depth = _parse_min_grasp_depth(d.pop("min_grasp_depth", UNSET))
+
+        def _parse_max_short_of_axis(data: object) -> float | Unset | None:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        max_short_of_axis = _parse_max_short_of_axis(d.pop("max_short_of_axis", UNSET))
+
+        def _parse_edge_margin(data: object) -> float | Unset | None:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        edge_margin = _parse_edge_margin(d.pop("edge_margin", UNSET))
 
         def _parse_side(data: object) -> bool | Unset | None:
             if data is None:
@@ -165,6 +242,10 @@ class TemplateOptionsWire:
 
         template_options_wire = cls(
             clearance=clearance,
+            jaw_clearance=jaw_clearance,
+            min_grasp_depth=min_grasp_depth,
+            max_short_of_axis=max_short_of_axis,
+            edge_margin=edge_margin,
             side=side,
             top=top,
             bottom=bottom,

@@ -12,13 +12,14 @@ from fastapi.routing import APIRoute
 
 from gmmgrasp import __version__
 from gmmgrasp.api import metrics
+from gmmgrasp.api.body import BODY_MODELS
 from gmmgrasp.api.deps import BusStatus, ServiceState
 from gmmgrasp.api.errors import install_error_handlers
 from gmmgrasp.api.middleware import BodyLimitMiddleware, MetricsMiddleware
 from gmmgrasp.api.routers import grasps, health, ik, plan, reachability, robots
 from gmmgrasp.pools import WorkPools
 from gmmgrasp.registry import Registry
-from gmmgrasp.schemas import Problem, ReachabilityRequest
+from gmmgrasp.schemas import Problem
 from gmmgrasp.settings import Settings
 
 API_PREFIX = "/v1"
@@ -37,6 +38,21 @@ def operation_id(route: APIRoute) -> str:
     return route.name
 
 
+def _body_schemas(app: FastAPI) -> dict[str, Any]:
+    """Component schemas of ``BODY_MODELS`` as FastAPI renders body parameters (no validation errors)."""
+    doc = FastAPI(separate_input_output_schemas=app.separate_input_output_schemas)
+    for model in BODY_MODELS:
+
+        def endpoint(body: Any) -> None:
+            del body
+
+        endpoint.__annotations__ = {"body": model, "return": None}
+        doc.post(f"/{model.__name__}", name=model.__name__)(endpoint)
+    bodies = get_openapi(title="bodies", version="0", routes=doc.routes)
+    schemas: dict[str, Any] = bodies.get("components", {}).get("schemas", {})
+    return {k: v for k, v in schemas.items() if k not in ("HTTPValidationError", "ValidationError")}
+
+
 def _openapi(app: FastAPI) -> dict[str, Any]:
     if app.openapi_schema is not None:
         return app.openapi_schema
@@ -52,12 +68,11 @@ def _openapi(app: FastAPI) -> dict[str, Any]:
     for name, sub in problem_schema.pop("$defs", {}).items():
         components.setdefault(name, sub)
     components["Problem"] = problem_schema
-    # Bodies validated from raw bytes (see routers/reachability.py) are declared by reference.
-    for model in (ReachabilityRequest,):
-        model_schema = model.model_json_schema(ref_template="#/components/schemas/{model}")
-        for name, sub in model_schema.pop("$defs", {}).items():
-            components.setdefault(name, sub)
-        components.setdefault(model.__name__, model_schema)
+    # Bodies decoded from raw bytes (api/body.py) are declared by reference; their schemas are
+    # rendered by FastAPI as for a body parameter, so the document reads as if FastAPI parsed them.
+    for name, sub in _body_schemas(app).items():
+        components.setdefault(name, sub)
+    schema["components"]["schemas"] = dict(sorted(components.items()))
     app.openapi_schema = schema
     return schema
 

@@ -7,12 +7,14 @@ subclass in ``errors.py`` gets its own type and its parent's status without touc
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Sequence, Sized
 from http import HTTPStatus
+from itertools import islice
 from typing import Any
 
 from gmmgrasp import errors
 from gmmgrasp.schemas import Problem, ValidationIssue
+from gmmgrasp.wire import MAX_ISSUES
 
 PROBLEM_TYPE_PREFIX = "urn:gmmgrasp:problem:"
 PROBLEM_JSON = "application/problem+json"
@@ -55,6 +57,8 @@ def _title(code: str) -> str:
 
 def problem_from_error(exc: errors.GmmGraspError, instance: str | None = None) -> Problem:
     """The problem body for a domain error, with its diagnostics as extension members."""
+    if isinstance(exc, errors._RequestValidationFailedError):
+        return problem_from_validation(exc.issues, instance=instance, total=exc.total)
     status = status_for(type(exc))
     extra: dict[str, Any] = {}
     if isinstance(exc, errors.InvalidInputError):
@@ -88,18 +92,27 @@ def _pointer(loc: Sequence[Any]) -> str:
     return "/" + "/".join(str(p).replace("~", "~0").replace("/", "~1") for p in loc)
 
 
-def problem_from_validation(issues: Iterable[dict[str, Any]], instance: str | None = None) -> Problem:
-    """A 422 ``invalid-input`` problem from pydantic's error list (``loc``, ``msg``, ``type``)."""
+def problem_from_validation(
+    issues: Iterable[dict[str, Any]], instance: str | None = None, *, total: int | None = None
+) -> Problem:
+    """A 422 ``invalid-input`` problem from pydantic's error list (``loc``, ``msg``, ``type``).
+
+    Lists the first ``MAX_ISSUES`` issues; ``errors_total`` (and the detail) count all of them,
+    ``total`` when the caller already cut the list.
+    """
     items = [
         ValidationIssue(
             pointer=_pointer(e.get("loc", ())), message=str(e.get("msg", "")), type=str(e.get("type", ""))
         )
-        for e in issues
+        for e in islice(issues, MAX_ISSUES)
     ]
+    if total is None:
+        total = len(items) + sum(1 for _ in issues) if not isinstance(issues, Sized) else len(issues)
+    total = max(total, len(items))
     first = items[0] if items else None
     detail = f"{first.pointer}: {first.message}" if first else "request validation failed"
-    if len(items) > 1:
-        detail += f" (and {len(items) - 1} more)"
+    if total > 1:
+        detail += f" (and {total - 1} more)"
     code = errors.InvalidInputError.code
     return Problem(
         type=problem_type(code),
@@ -109,6 +122,7 @@ def problem_from_validation(issues: Iterable[dict[str, Any]], instance: str | No
         instance=instance,
         code=code,
         errors=items,
+        errors_total=total,
         field=first.pointer if first else None,
     )
 

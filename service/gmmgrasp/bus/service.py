@@ -30,6 +30,7 @@ from gmmgrasp.pools import BoundedPool, WorkPools
 from gmmgrasp.registry import LoadedRobot, Registry
 from gmmgrasp.schemas import GraspsRequest, IKRequest, PlanRequest, Problem, ReachabilityRequest, TableStatus
 from gmmgrasp.settings import Limits, Settings
+from gmmgrasp.wire import decode_request
 
 log = logging.getLogger("gmmgrasp.bus")
 
@@ -273,7 +274,11 @@ class ZenohBus:
         def work() -> BaseModel:
             if len(payload) > limits.max_body_bytes:
                 raise LimitExceededError("max_body_bytes", limits.max_body_bytes, len(payload))
-            request = spec.request_model.model_validate_json(payload) if spec.request_model else None
+            request = (
+                decode_request(spec.request_model, payload, limits, dof=loaded.robot.dof)
+                if spec.request_model
+                else None
+            )
             return spec.run(loaded, request, limits)
 
         if spec.pool == "inline":

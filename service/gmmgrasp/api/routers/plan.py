@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
-from fastapi import APIRouter
+from fastapi import APIRouter, Request
 
 from gmmgrasp import operations
+from gmmgrasp.api.body import json_body, read_body
 from gmmgrasp.api.deps import LimitsDep, PoolsDep, RobotDep
 from gmmgrasp.api.errors import problem_responses
 from gmmgrasp.api.offload import run_on
@@ -22,6 +23,10 @@ router = APIRouter(prefix="/robots/{robot}", tags=["planning"])
     "-> RRT-Connect -> JointTrajectory. A plan that fails is a 200 with `success: false` and a `reason` "
     "code; bad input is a 422 and a full planning pool a 503 with Retry-After.",
     responses=problem_responses(404, 409, 413, 422, 503),
+    openapi_extra=json_body(PlanRequest),
 )
-async def plan_grasp(robot: RobotDep, body: PlanRequest, limits: LimitsDep, pools: PoolsDep) -> PlanResponse:
+async def plan_grasp(
+    robot: RobotDep, request: Request, limits: LimitsDep, pools: PoolsDep
+) -> PlanResponse:
+    body = await read_body(request, PlanRequest, robot, limits)
     return await run_on(pools.plan, operations.plan, robot, body, limits)

@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 from fastapi import APIRouter, Request
-from fastapi.exceptions import RequestValidationError
-from pydantic import ValidationError
 
 from gmmgrasp import operations
+from gmmgrasp.api.body import json_body, read_body
 from gmmgrasp.api.deps import LimitsDep, PoolsDep, RobotDep
 from gmmgrasp.api.errors import problem_responses
 from gmmgrasp.api.offload import run_on
@@ -26,24 +25,12 @@ INLINE_POSES = 256
     summary="Reachability of a batch of TCP poses (base frame)",
     description="Columnar answer: index i of every list belongs to poses[i].",
     responses=problem_responses(404, 409, 413, 422, 503),
-    openapi_extra={
-        "requestBody": {
-            "required": True,
-            "content": {"application/json": {"schema": {"$ref": "#/components/schemas/ReachabilityRequest"}}},
-        }
-    },
+    openapi_extra=json_body(ReachabilityRequest),
 )
 async def query_reachability(
     robot: RobotDep, request: Request, limits: LimitsDep, pools: PoolsDep
 ) -> ReachabilityResponse:
-    # The body is validated from the raw bytes (pydantic's JSON parser) instead of json.loads +
-    # validation of Python objects: the same model and errors, ~1 ms less for 1000 poses.
-    try:
-        body = ReachabilityRequest.model_validate_json(await request.body())
-    except ValidationError as exc:
-        raise RequestValidationError(
-            [{**e, "loc": ("body", *e["loc"])} for e in exc.errors(include_url=False)]
-        ) from None
+    body = await read_body(request, ReachabilityRequest, robot, limits)
     if len(body.poses) <= INLINE_POSES:
         return operations.reachability(robot, body, limits)
     return await run_on(pools.compute, operations.reachability, robot, body, limits)

@@ -1,0 +1,36 @@
+"""Request bodies of the POST routes: read raw, decoded by ``wire.decode_request`` (as over Zenoh).
+
+FastAPI's own body handling would parse and validate with unbounded error lists and turn every read
+failure (a body over ``max_body_bytes``, a client gone mid-body) into a 400/422; reading the raw
+bytes here lets the body-limit middleware answer 413 and keeps validation cost bounded by the
+bytes received. The OpenAPI ``requestBody`` is declared by reference (``json_body``).
+"""
+
+from __future__ import annotations
+
+from typing import Any, TypeVar
+
+from fastapi import Request
+from pydantic import BaseModel
+
+from gmmgrasp.registry import LoadedRobot
+from gmmgrasp.settings import Limits
+from gmmgrasp.wire import decode_request
+
+M = TypeVar("M", bound=BaseModel)
+
+#: Request models whose schemas ``app._openapi`` adds to the components (bodies declared by reference).
+BODY_MODELS: list[type[BaseModel]] = []
+
+
+def json_body(model: type[BaseModel]) -> dict[str, Any]:
+    """``openapi_extra`` declaring a required JSON body of ``model`` (registered in ``BODY_MODELS``)."""
+    if model not in BODY_MODELS:
+        BODY_MODELS.append(model)
+    ref = {"$ref": f"#/components/schemas/{model.__name__}"}
+    return {"requestBody": {"required": True, "content": {"application/json": {"schema": ref}}}}
+
+
+async def read_body(request: Request, model: type[M], robot: LoadedRobot, limits: Limits) -> M:
+    """The request's body as ``model`` (joint vectors checked against ``robot``'s DOF first)."""
+    return decode_request(model, await request.body(), limits, dof=robot.robot.dof)

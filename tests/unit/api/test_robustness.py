@@ -1,0 +1,143 @@
+"""Hostile or odd HTTP input (issue #13): floods of tiny invalid elements, huge indices, chunked
+bodies over the bound, the target in the obstacle count."""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Iterator
+
+from fastapi.testclient import TestClient
+
+from gmmgrasp.schemas import GraspsRequest, PlanRequest
+from gmmgrasp.settings import Limits
+from gmmgrasp.wire import decode_request
+
+PROBLEM = "application/problem+json"
+POSE = {"position": {"x": 0.4, "y": 0.0, "z": 0.3}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}
+TEMPLATE = {"object_pose": POSE, "object": {"type": "cylinder", "radius": 0.03, "height": 0.1}}
+#: Generous for a loaded CI machine; before the fix these took 20-50 s.
+FAST = 2.0
+
+
+def _post(client: TestClient, op: str, body: bytes) -> tuple[float, object]:
+    t0 = time.perf_counter()
+    r = client.post(f"/v1/robots/panda/{op}", content=body, headers={"content-type": "application/json"})
+    return time.perf_counter() - t0, r
+
+
+def test_a_flood_of_tiny_invalid_elements_is_refused_fast(client: TestClient) -> None:
+    floods = [
+        ("reachability", {"poses": [1] * 1_000_000}, 413, "max_poses_per_request"),
+        ("grasps", {"object_pose": POSE, "tsrs": [1] * 1_000_000}, 413, "max_tsrs"),
+        ("plan", {**TEMPLATE, "obstacles": [1] * 1_000_000}, 413, "max_obstacles"),
+        ("plan", {**TEMPLATE, "start": ["a"] * 500_000}, 422, None),
+        ("ik", {"pose": POSE, "seed": ["a"] * 500_000}, 422, None),
+    ]
+    for op, body, status, bound in floods:
+        elapsed, r = _post(client, op, json.dumps(body).encode())
+        assert r.status_code == status, (op, r.text[:500])
+        assert r.headers["content-type"] == PROBLEM
+        assert elapsed < FAST, (op, elapsed)
+        assert len(r.content) < 4096, (op, len(r.content))
+        if bound is not None:
+            assert r.json()["bound"] == bound
+
+
+def test_the_error_list_is_capped_with_a_count_of_all(client: TestClient) -> None:
+    elapsed, r = _post(client, "reachability", json.dumps({"poses": [1] * 10_000}).encode())
+    assert r.status_code == 422 and elapsed < FAST
+    problem = r.json()
+    assert len(problem["errors"]) == 20 and problem["errors_total"] == 10_000
+    assert problem["errors"][0]["pointer"] == "/poses/0"
+    assert "(and 9999 more)" in problem["detail"]
+    assert len(r.content) < 8192
+
+
+def test_a_flood_of_unknown_keys_is_one_issue(client: TestClient) -> None:
+    keys = ",".join(f'"k{i}":1' for i in range(200_000))
+    for op, body in [
+        ("reachability", '{"poses": [{' + keys + "}]}"),
+        ("ik", '{"pose": {"position": {' + keys + '}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}}'),
+        ("plan", json.dumps(TEMPLATE)[:-1] + ', "options": {' + keys + "}}"),
+    ]:
+        elapsed, r = _post(client, op, body.encode())
+        assert r.status_code == 422, (op, r.text[:300])
+        assert elapsed < FAST, (op, elapsed)
+        assert len(r.content) < 4096
+
+
+def test_a_valid_request_at_every_bound_passes_the_member_check() -> None:
+    """The member bound must never refuse a valid body: all lists at their limits, names full of colons."""
+
+    limits = Limits(max_obstacles=8, max_tsrs=4, max_mesh_vertices=30, max_mesh_triangles=10)
+    name = ":" * 128
+    interval = {"lower": 0.0, "upper": 0.0}
+    bounds = {k: interval for k in ("x", "y", "z", "roll", "pitch", "yaw")}
+    tsr = {"name": name, "T0_w": POSE, "Tw_e": POSE, "Bw": bounds}
+    mesh = {
+        "type": "mesh", "name": name, "pose": POSE,
+        "vertices": [{"x": 0.0, "y": 0.0, "z": float(i)} for i in range(15)],
+        "triangles": [{"vertex_indices": [0, 1, 2]}] * 5,
+    }  # fmt: skip
+    box = {"type": "box", "name": name, "pose": POSE, "size": {"x": 0.1, "y": 0.1, "z": 0.1}}
+    body = {
+        "start": [0.0] * 7, "object_pose": POSE, "tsrs": [tsr] * 4, "target": mesh,
+        "obstacles": [mesh] + [box] * 7, "gripper": {"max_opening": 0.08, "finger_depth": 0.04},
+        "template_options": {"clearance": 0.01, "side": True, "top": True, "bottom": False,
+                             "include_flipped": True, "box_faces": ["+x"]},
+        "sampler": "uniform", "seed": 1,
+        "options": {"time_budget": 1.0, "n_grasps": 5, "pregrasp_offset": 0.1,
+                    "planning_time_per_goal": 0.5, "goal_retries": 2},
+    }  # fmt: skip
+    decode_request(PlanRequest, json.dumps(body).encode(), limits, dof=7)
+    grasps = {"object_pose": POSE, "tsrs": [tsr] * 4, "n": 3, "sampler": "uniform", "seed": 1}
+    decode_request(GraspsRequest, json.dumps(grasps).encode(), limits)
+
+
+def _chunks(n: int) -> Iterator[bytes]:
+    body = json.dumps({"pose": POSE, "pad": "x" * n}).encode()
+    for i in range(0, len(body), 512):
+        yield body[i : i + 512]
+
+
+def test_an_oversized_chunked_body_is_413_on_every_route(small_limits_client: TestClient) -> None:
+    for op in ("reachability", "grasps", "ik", "plan"):
+        r = small_limits_client.post(
+            f"/v1/robots/panda/{op}", content=_chunks(4096), headers={"content-type": "application/json"}
+        )
+        assert r.status_code == 413, (op, r.text)
+        assert r.json()["bound"] == "max_body_bytes"
+
+
+def _mesh(indices: list[int]) -> dict[str, object]:
+    return {
+        "type": "mesh",
+        "pose": POSE,
+        "vertices": [{"x": 0.0, "y": 0.0, "z": 0.0}, {"x": 0.1, "y": 0.0, "z": 0.0}, {"x": 0.0, "y": 0.1, "z": 0.0}],  # noqa: E501
+        "triangles": [{"vertex_indices": [0, 1, 2]}, {"vertex_indices": indices}],
+    }
+
+
+def test_a_vertex_index_past_int64_is_422(client: TestClient) -> None:
+    huge = [0, 1, 2**63]
+    plan = {**TEMPLATE, "sampler": "uniform"}
+    for body, pointer in [
+        ({**plan, "obstacles": [_mesh(huge)]}, "/obstacles/0/triangles/1/vertex_indices"),
+        ({**plan, "target": _mesh(huge)}, "/target/triangles/1/vertex_indices"),
+        ({**plan, "target": _mesh([0, 1, 3])}, "/target/triangles/1/vertex_indices"),
+    ]:
+        r = client.post("/v1/robots/panda/plan", json=body)
+        assert r.status_code == 422, r.text
+        assert r.json()["field"] == pointer
+
+
+def test_the_target_does_not_count_as_an_obstacle(client: TestClient) -> None:
+    """256 obstacles (the default max_obstacles) plus an object template: the template is the target."""
+    far = {"position": {"x": 3.0, "y": 3.0, "z": 0.0}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}
+    sphere = {"type": "sphere", "pose": far, "radius": 0.01}
+    body = {**TEMPLATE, "sampler": "uniform", "obstacles": [sphere] * 256, "options": {"time_budget": 0.3}}
+    r = client.post("/v1/robots/panda/plan", json=body)
+    assert r.status_code == 200, r.text
+    r = client.post("/v1/robots/panda/plan", json={**body, "obstacles": [sphere] * 257})
+    assert r.status_code == 413 and r.json()["got"] == 257, r.text

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 PREFIX = "gmmgrasp/v1"
 ROBOTS = f"{PREFIX}/robots"
 #: Per-robot queryable operations, ``gmmgrasp/v1/<robot>/<op>``.
@@ -20,13 +22,22 @@ def requests(robot: str) -> str:
     return f"{PREFIX}/{robot}/requests/*/*"
 
 
+#: A pub/sub request id: one literal key chunk (no ``*``, ``$``, ``/``, ``?``, ``#``), 1-128 characters.
+REQUEST_ID = re.compile(r"[A-Za-z0-9_.-]{1,128}")
+
+
+def valid_request_id(request_id: str) -> bool:
+    """Whether ``request_id`` may name a result key (a literal chunk, never a wildcard)."""
+    return REQUEST_ID.fullmatch(request_id) is not None
+
+
 def request(robot: str, op: str, request_id: str) -> str:
     """Where a client publishes one request."""
     return f"{PREFIX}/{robot}/requests/{op}/{request_id}"
 
 
 def result(robot: str, request_id: str) -> str:
-    """Where the service publishes the result of request ``request_id``."""
+    """Where the service publishes the result of request ``request_id`` (``*``: every result)."""
     return f"{PREFIX}/{robot}/results/{request_id}"
 
 

@@ -122,7 +122,20 @@ class ZenohBus:
     # ----------------------------------------------------------------- lifecycle
     @property
     def is_up(self) -> bool:
-        return self._session is not None and not self._session.is_closed()
+        """The session is open and, in client mode, connected to at least one router.
+
+        A client session stays open while its router is down (it keeps trying to reconnect), but
+        nothing it declares is reachable then: not ready.
+        """
+        session = self._session
+        if session is None or session.is_closed():
+            return False
+        if self.settings.zenoh_mode == "client":
+            try:
+                return any(True for _ in session.info.routers_zid())
+            except zenoh.ZError:  # closing under us
+                return False
+        return True
 
     @property
     def zid(self) -> str:
@@ -256,6 +269,16 @@ class ZenohBus:
         def handler(sample: zenoh.Sample) -> None:
             parts = str(sample.key_expr).split("/")
             op, request_id = parts[-2], parts[-1]
+            if not keys.valid_request_id(request_id):
+                # A wildcard id (``*``, ``**``, ``$*``) would publish the result to every client's
+                # result key: drop the request; nothing is published.
+                log.warning(
+                    "dropped a request on %s: the request id must match %s",
+                    sample.key_expr,
+                    keys.REQUEST_ID.pattern,
+                )
+                metrics.ZENOH_REQUESTS.labels(op="invalid", transport="pubsub", outcome="dropped").inc()
+                return
             reply = _Reply(
                 self, None, keys.result(loaded.name, request_id), keys.result(loaded.name, request_id)
             )

@@ -1,13 +1,23 @@
-"""Hostile Zenoh input (issue #13): floods and huge mesh indices."""
+"""Hostile Zenoh input (issue #13): floods, huge mesh indices, wildcard request ids; readiness in
+client mode follows the router."""
 
 from __future__ import annotations
 
 import json
+import queue
 import time
+from collections.abc import Callable
 
 import zenoh
+from fastapi.testclient import TestClient
 
+from gmmgrasp.api.app import create_app
 from gmmgrasp.bus import keys
+from gmmgrasp.bus.config import zenoh_config
+from gmmgrasp.bus.service import ZenohBus
+from gmmgrasp.pools import WorkPools
+from gmmgrasp.registry import Registry
+from gmmgrasp.settings import Settings
 
 POSE = {"position": {"x": 0.4, "y": 0.0, "z": 0.3}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}
 TEMPLATE = {"object_pose": POSE, "object": {"type": "cylinder", "radius": 0.03, "height": 0.1}}
@@ -48,3 +58,57 @@ def test_a_vertex_index_past_int64_is_422(peer: zenoh.Session) -> None:
     ]:
         _, problem = _problem(peer, "plan", json.dumps(body).encode())
         assert problem["status"] == 422 and problem["field"] == pointer, problem
+
+
+def test_wildcard_request_ids_are_dropped_never_published(peer: zenoh.Session) -> None:
+    results: queue.Queue[zenoh.Sample] = queue.Queue()
+    bystander: queue.Queue[zenoh.Sample] = queue.Queue()
+    with (
+        peer.declare_subscriber("gmmgrasp/v1/panda/results/**", results.put),
+        peer.declare_subscriber("gmmgrasp/v1/panda/results/someone-else", bystander.put),
+    ):
+        time.sleep(0.3)  # let the subscriptions propagate to the service
+        for bad in ("*", "**", "a$*", "x" * 129):
+            peer.put(f"gmmgrasp/v1/panda/requests/info/{bad}", b"")
+        peer.put("gmmgrasp/v1/panda/requests/info/**", b"")
+        peer.put(keys.request("panda", "info", "good-1"), b"")
+        got = []
+        deadline = time.monotonic() + 3.0
+        while time.monotonic() < deadline:
+            try:
+                got.append(str(results.get(timeout=0.2).key_expr))
+            except queue.Empty:
+                if "gmmgrasp/v1/panda/results/good-1" in got:
+                    break
+    assert got == ["gmmgrasp/v1/panda/results/good-1"], got
+    assert bystander.empty()
+
+
+def test_readyz_in_client_mode_follows_the_router(
+    bus_registry: Registry, free_port: Callable[[], int]
+) -> None:
+    endpoint = f"tcp/127.0.0.1:{free_port()}"
+    router = zenoh.open(zenoh_config("router", listen=[endpoint]))
+    settings = Settings(robots=["panda"], require_tables=False, zenoh_mode="client", zenoh_connect=[endpoint])
+    pools = WorkPools(settings.pools)
+    bus = ZenohBus(settings, bus_registry, pools).start()
+    try:
+        with TestClient(create_app(settings, bus_registry, pools=pools, bus=bus)) as http:
+
+            def ready(expected: bool, timeout: float = 15.0) -> int:
+                deadline = time.monotonic() + timeout
+                while True:
+                    r = http.get("/readyz")
+                    if r.json()["checks"]["bus_up"] is expected or time.monotonic() > deadline:
+                        return r.status_code
+                    time.sleep(0.1)
+
+            assert ready(True) == 200
+            router.close()
+            assert ready(False) == 503
+            assert not bus.is_up
+    finally:
+        bus.close()
+        pools.shutdown()
+        if not router.is_closed():
+            router.close()

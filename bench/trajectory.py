@@ -10,7 +10,8 @@ four ways, on the same path:
   acceleration limit ``TimingOptions().acceleration_limit`` for every joint);
 * ``rest``: rest to rest with the robot's own acceleration limits (the same limits as TOPP-RA);
 * ``toppra``: ``planning.smoothing.smooth_path`` without shortcutting (OMPL's simplification only);
-* ``smooth``: ``smooth_path`` with its default shortcutting, then TOPP-RA (the new default).
+* ``smooth``: ``smooth_path`` with its default shortcutting, then TOPP-RA (the new default; when a
+  shortcut was accepted it times both paths and keeps the faster).
 
 The transit (start -> pre-grasp) is smoothed with the planner's collision rule (the same padded coal
 checker, the target a full obstacle); the approach is kept straight. Every trajectory is
@@ -99,6 +100,7 @@ def time_four_ways(
             rec["transit_length_before"] = out.report.shortcut.length_before
             rec["transit_length_after"] = out.report.shortcut.length_after
             rec["shortcuts_accepted"] = out.report.shortcut.accepted
+            rec["shortcut_used"] = out.report.shortcut_used
         trajectories[name] = out.trajectory
     tsr_set = template_tsr_set(PAPER_CAN, robot.spec.gripper)
     for name, traj in trajectories.items():
@@ -142,6 +144,7 @@ def summarise(records: list[dict[str, Any]]) -> dict[str, Any]:
     after = np.array([r["transit_length_after"] for r in records])
     out["transit_length_ratio_median"] = float(np.median(after / np.maximum(before, 1e-12)))
     out["plans_with_accepted_shortcuts"] = sum(1 for r in records if r["shortcuts_accepted"] > 0)
+    out["plans_where_the_shortcut_path_was_faster"] = sum(1 for r in records if r["shortcut_used"])
     return out
 
 
@@ -247,7 +250,8 @@ def main(argv: list[str] | None = None) -> int:
     if a["plans"]:
         print(
             f"\nshortcutting: median transit length ratio {a['transit_length_ratio_median']:.3f}, "
-            f"{a['plans_with_accepted_shortcuts']} of {a['plans']} plans shortened; "
+            f"{a['plans_with_accepted_shortcuts']} of {a['plans']} plans shortened, "
+            f"{a['plans_where_the_shortcut_path_was_faster']} timed faster for it; "
             f"fallbacks {a['smooth']['fallbacks']}"
         )
     out = write_json(args.json, result)

@@ -10,8 +10,10 @@
    between them by it. Both new vertices lie on segments that were already free, the new segment is
    checked, so the path never shortens into collision. A shortcut must gain ``MIN_SHORTCUT_GAIN``
    (tiny corner cuts only add spline knots). Bounded by ``ShortcutOptions.max_iterations`` and
-   ``time_limit``; deterministic for ``ShortcutOptions.seed``. (OMPL's simplification has usually
-   shortened the path already; ``bench/trajectory.py`` measures what is left to gain.)
+   ``time_limit``; deterministic for ``ShortcutOptions.seed``. OMPL's simplification has usually
+   shortened the path already, and the extra vertices a shortcut adds can make the spline slower
+   (``bench/trajectory.py``: median 5 % slower on RRT paths): when any shortcut was accepted, both
+   paths are timed and the faster kept (``SmoothingReport.shortcut_used``).
 2. **TOPP-RA** (``toppra`` 0.6): a cubic spline through the shortcut waypoints (chord-length
    parameter, zero end tangents, so it starts and ends at rest), timed time-optimally within every
    joint's velocity limit (``robot.velocity_limits`` x ``velocity_scale``) and acceleration limit
@@ -108,9 +110,11 @@ class ShortcutReport:
 
 @dataclass(frozen=True)
 class SmoothingReport:
-    """What ``smooth_path`` did; times in [s]. ``fallback`` is ``"none"`` when TOPP-RA timed the transit."""
+    """What ``smooth_path`` did; times in [s]. ``fallback`` is ``"none"`` when TOPP-RA timed the transit;
+    ``shortcut_used``: the shortcut path was timed faster than the original one (and is returned)."""
 
     shortcut: ShortcutReport = ShortcutReport()
+    shortcut_used: bool = False
     refinements: int = 0
     rescales: int = 0
     fallback: Fallback = "none"
@@ -344,17 +348,29 @@ def smooth_path(
         )
 
     t_top = time.perf_counter()
-    if short.shape[0] == 2:  # one straight segment: the synchronised trapezoid is time-optimal on it
-        timed, refinements, rescales, checks, check_time = None, 0, 0, 0, 0.0
-        fallback = "rest_to_rest_faster"
-    else:
-        short, timed, refinements, rescales, checks, fallback, check_time = _time_transit(
-            short, robot, free, vmax, amax, resolution, opts.spline_sample_period
-        )
+    candidates = [short] if sc_report.accepted == 0 else [short, transit]
+    best: tuple[float, FloatArray, _Samples | None, int, int, Fallback, int] | None = None
+    checks = 0
+    check_time = 0.0
+    for index, cand in enumerate(candidates):
+        if cand.shape[0] == 2:  # one straight segment: the synchronised trapezoid is time-optimal on it
+            timed, refinements, rescales, fallback = None, 0, 0, "rest_to_rest_faster"
+            used = cand
+        else:
+            used, timed, refinements, rescales, n, fallback, dt = _time_transit(
+                cand, robot, free, vmax, amax, resolution, opts.spline_sample_period
+            )
+            checks += n
+            check_time += dt
+        rest = _rest_to_rest_duration(used, vmax, amax)
+        if timed is not None and rest <= float(timed[0][-1]):
+            timed, fallback = None, "rest_to_rest_faster"  # e.g. nearly one straight segment
+        duration = rest if timed is None else float(timed[0][-1])
+        if best is None or duration < best[0]:
+            best = (duration, used, timed, refinements, rescales, fallback, index)
+    assert best is not None
+    _, short, timed, refinements, rescales, fallback, best_index = best
     toppra_time = time.perf_counter() - t_top - check_time
-    if timed is not None and _rest_to_rest_duration(short, vmax, amax) <= float(timed[0][-1]):
-        # one straight segment (or nearly): the synchronised trapezoid is already time-optimal there
-        timed, fallback = None, "rest_to_rest_faster"
     if timed is None:
         add_rest_to_rest(builder, short, vmax, amax, opts.sample_period)
     else:
@@ -372,6 +388,7 @@ def smooth_path(
     ]
     report = SmoothingReport(
         shortcut=sc_report,
+        shortcut_used=sc_report.accepted > 0 and best_index == 0,
         refinements=refinements,
         rescales=rescales,
         fallback=fallback,

@@ -375,19 +375,22 @@ def pair_clearances(
 # The per-checker filter: packed arrays and the kernel
 
 # Packed layout. ``frec`` (float64, rows of 16) and ``irec`` (int64, rows of 4) hold records; the first
-# four rows of ``irec`` are a header of counts and record offsets (row indices):
+# five rows of ``irec`` are a header of counts and record offsets (row indices):
 _HI_DOF, _HI_G, _HI_S, _HI_O, _HI_P = 0, 1, 2, 3, 4  # counts
 _HF_JOINT, _HF_TBW, _HF_FRAME, _HF_SPH, _HF_GEO, _HF_OBS, _HF_PRM = 5, 6, 7, 8, 9, 10, 11  # rows of frec
 _HI_JOINT, _HI_GEO, _HI_OBS, _HI_PAIR = 12, 13, 14, 15  # rows of irec
-_N_HEADER_ROWS = 4
+_HI_B, _HF_BODY, _HI_BODY, _HI_MEMBER = 16, 17, 18, 19  # bodies: count, rows of frec and irec
+_N_HEADER_ROWS = 5
 _FW = 16
 _IW = 4
 # frec records: joint j: M_parent_joint[:3, :4] row-major (0:12), axis (12:15); T_base_world and
 # frame slot i (scratch) as rotation row-major (0:9), translation (9:12); sphere s: local centre,
 # radius (0:4), centre in the base frame (scratch, 4:7); geometry g: the same for its bounding
-# ball; obstacle: see ``obstacle_record``; parameters: padding, self padding, tolerance.
+# ball; body b (the geometries tested against obstacles on one joint): the same for a ball around
+# theirs; obstacle: see ``obstacle_record``; parameters: padding, self padding, tolerance.
 # irec records: joint (type, parent); geometry (frame slot, first sphere, end sphere, flags); obstacle
-# (kind, is target); self pair (geometry a, geometry b).
+# (kind, is target); self pair (geometry a, geometry b); body (frame slot, first member, end member);
+# member (geometry).
 
 
 def obstacle_record(ob: Obstacle) -> tuple[int, FloatArray]:
@@ -488,6 +491,22 @@ def pack_filter(
         target[target_index] = 1
     add_i(_HI_OBS, np.column_stack([kinds, target]))
     add_i(_HI_PAIR, np.asarray(self_pairs, dtype=np.int64).reshape(P, 2))
+    # bodies: a ball around the bounding balls of each joint's geometries, tested first
+    body_rows: list[list[int]] = []
+    body_balls: list[list[float]] = []
+    members: list[int] = []
+    for slot in np.unique(slots[geo.moving]):
+        g = np.flatnonzero(geo.moving & (slots == slot))
+        bc = spheres.bound_centres[g]
+        c = _enclosing_centre(bc)
+        r = float(np.max(np.linalg.norm(bc - c, axis=1) + spheres.bound_radii[g])) * (1.0 + 1e-9) + 1e-9
+        body_rows.append([slot, len(members), len(members) + g.shape[0]])
+        body_balls.append([*c, r])
+        members.extend(g.tolist())
+    header[_HI_B] = len(body_rows)
+    add_f(_HF_BODY, np.asarray(body_balls, dtype=np.float64).reshape(-1, 4))
+    add_i(_HI_BODY, np.asarray(body_rows, dtype=np.int64).reshape(-1, 3))
+    add_i(_HI_MEMBER, np.asarray(members, dtype=np.int64).reshape(-1, 1))
     frec = np.ascontiguousarray(np.concatenate(f_blocks))
     irec = np.ascontiguousarray(np.concatenate([header.reshape(_N_HEADER_ROWS, _IW), *i_blocks]))
     return PackedFilter(frec, irec)
@@ -600,6 +619,10 @@ def _certainly_free(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def
     ogi = _h(irec, _HI_GEO)
     ooi = _h(irec, _HI_OBS)
     opi = _h(irec, _HI_PAIR)
+    n_bodies = _h(irec, _HI_B)
+    obf = _h(irec, _HF_BODY)
+    obi = _h(irec, _HI_BODY)
+    omem = _h(irec, _HI_MEMBER)
     _frames_rec(q, frec, irec, _h(irec, _HF_JOINT), _h(irec, _HF_TBW), ofr, _h(irec, _HI_JOINT))
     for g in range(G):
         fr = ofr + irec[ogi + g, 0]
@@ -607,39 +630,53 @@ def _certainly_free(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def
         for s in range(irec[ogi + g, 1], irec[ogi + g, 2]):
             _place(frec, fr, osp + s)
 
-    # robot vs obstacles: bounding ball vs the obstacle's ball, vs the obstacle, then every sphere
+    # robot vs obstacles: per body, then per geometry, then per sphere; at each level the ball vs the
+    # obstacle's ball, then vs the obstacle itself
     margin = frec[oprm, 0] + frec[oprm, 2]
-    for g in range(G):
-        gi = ogi + g
-        flags = irec[gi, 3]
-        if (flags & _VS_OBSTACLES) == 0:
-            continue
-        skip_target = hand_contact and (flags & _HAND) != 0
-        gr = ogf + g
-        gx = frec[gr, 4]
-        gy = frec[gr, 5]
-        gz = frec[gr, 6]
-        grad = frec[gr, 3]
+    for b in range(n_bodies):
+        br = obf + b
+        _place(frec, ofr + irec[obi + b, 0], br)
+        bx = frec[br, 4]
+        by = frec[br, 5]
+        bz = frec[br, 6]
+        brad = frec[br, 3]
         for k in range(n_obs):
-            if skip_target and irec[ooi + k, 1] != 0:
-                continue
             ob = oob + k
-            dx = gx - frec[ob, 9]
-            dy = gy - frec[ob, 10]
-            dz = gz - frec[ob, 11]
-            reach = grad + frec[ob, 15] + margin
+            dx = bx - frec[ob, 9]
+            dy = by - frec[ob, 10]
+            dz = bz - frec[ob, 11]
+            reach = brad + frec[ob, 15] + margin
             if dx * dx + dy * dy + dz * dz > reach * reach:
                 continue
             kind = irec[ooi + k, 0]
-            if _obstacle_distance(gx, gy, gz, frec, ob, kind) > grad + margin:
+            if _obstacle_distance(bx, by, bz, frec, ob, kind) > brad + margin:
                 continue
-            for s in range(irec[gi, 1], irec[gi, 2]):
-                sr = osp + s
-                if (
-                    _obstacle_distance(frec[sr, 4], frec[sr, 5], frec[sr, 6], frec, ob, kind)
-                    <= frec[sr, 3] + margin
-                ):
-                    return False
+            target = irec[ooi + k, 1] != 0
+            for m in range(irec[obi + b, 1], irec[obi + b, 2]):
+                g = irec[omem + m, 0]
+                gi = ogi + g
+                if hand_contact and target and (irec[gi, 3] & _HAND) != 0:
+                    continue
+                gr = ogf + g
+                gx = frec[gr, 4]
+                gy = frec[gr, 5]
+                gz = frec[gr, 6]
+                grad = frec[gr, 3]
+                dx = gx - frec[ob, 9]
+                dy = gy - frec[ob, 10]
+                dz = gz - frec[ob, 11]
+                reach = grad + frec[ob, 15] + margin
+                if dx * dx + dy * dy + dz * dz > reach * reach:
+                    continue
+                if _obstacle_distance(gx, gy, gz, frec, ob, kind) > grad + margin:
+                    continue
+                for s in range(irec[gi, 1], irec[gi, 2]):
+                    sr = osp + s
+                    if (
+                        _obstacle_distance(frec[sr, 4], frec[sr, 5], frec[sr, 6], frec, ob, kind)
+                        <= frec[sr, 3] + margin
+                    ):
+                        return False
 
     # self-collision pairs: bounding balls, then every sphere pair
     margin = frec[oprm, 1] + frec[oprm, 2]

@@ -623,6 +623,9 @@ def _certainly_free(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def
     obf = _h(irec, _HF_BODY)
     obi = _h(irec, _HI_BODY)
     omem = _h(irec, _HI_MEMBER)
+    for j in range(q.shape[0]):
+        if not math.isfinite(q[j]):  # NaN fails every comparison below: it would pass as "free"
+            return False
     _frames_rec(q, frec, irec, _h(irec, _HF_JOINT), _h(irec, _HF_TBW), ofr, _h(irec, _HI_JOINT))
     for g in range(G):
         fr = ofr + irec[ogi + g, 0]

@@ -260,3 +260,22 @@ def test_a_wrong_filter_would_be_caught(panda: Robot) -> None:
     rec[:, 3] = np.maximum(rec[:, 3] - 0.02, 0.0)
     Q = panda.random_configurations(2000, np.random.default_rng(9))
     assert np.any(fast.in_collision_batch(Q) != exact.in_collision_batch(Q))
+
+
+def test_capsule_robots_and_odd_inputs(panda: Robot) -> None:
+    scene, target = _shelf_scene()
+    opts = CollisionOptions(robot_geometry="capsules", padding=0.01)
+    exact = CollisionChecker(
+        panda, scene, target=target, options=opts.model_copy(update={"sphere_prefilter": False})
+    )
+    fast = CollisionChecker(panda, scene, target=target, options=opts)
+    Q = panda.random_configurations(1500, np.random.default_rng(4))
+    assert np.array_equal(fast.in_collision_batch(Q), exact.in_collision_batch(Q))
+    assert fast.n_coal_checks < fast.n_checks
+    # a non-finite joint is never "certainly free"; a strided or integer q is checked like any other
+    bad = panda.home.copy()
+    bad[3] = np.nan
+    assert not fast._spheres.certainly_free(bad, False)  # type: ignore[union-attr]
+    strided = np.repeat(panda.home, 2)[::2]
+    assert fast.in_collision(strided) == exact.in_collision(strided)
+    assert fast.in_collision(np.zeros(7, dtype=np.int64)) == exact.in_collision(np.zeros(7))

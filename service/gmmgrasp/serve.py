@@ -10,6 +10,7 @@ from pathlib import Path
 import uvicorn
 
 from gmmgrasp.api.app import create_app
+from gmmgrasp.api.protocol import protocol_class
 from gmmgrasp.bus.service import ZenohBus
 from gmmgrasp.errors import GmmGraspError
 from gmmgrasp.pools import WorkPools
@@ -105,9 +106,12 @@ def serve(settings: Settings) -> None:
             port=settings.port,
             log_level=settings.log_level.lower(),
             access_log=False,  # metrics count every request; a log line per request costs latency
-            http=settings.http_parser,
+            http=protocol_class(settings.http_parser, settings.http_header_timeout),
             loop=settings.event_loop,
             lifespan="on",
+            timeout_keep_alive=settings.http_keep_alive_timeout,
+            limit_concurrency=settings.http_max_connections,
+            h11_max_incomplete_event_size=settings.http_max_header_bytes,
         )
         robots = ", ".join(
             f"{r.name}{'' if r.table is not None else ' (no table)'}" for r in service.registry

@@ -70,6 +70,27 @@ class Settings(BaseSettings):
     event_loop: Literal["auto", "asyncio", "uvloop"] = Field(
         default="auto", description="uvicorn event loop; auto: uvloop when installed"
     )
+    http_keep_alive_timeout: int = Field(
+        default=5, ge=1, description="close a keep-alive connection idle this long after a response, in [s]"
+    )
+    http_header_timeout: float = Field(
+        default=10.0,
+        gt=0.0,
+        description="close a connection whose request headers are not complete this long after it opened "
+        "or after its last response (idle or trickling clients), in [s]",
+    )
+    http_body_timeout: float = Field(
+        default=30.0, gt=0.0, description="answer 408 to a request whose body takes longer to arrive, in [s]"
+    )
+    http_max_connections: int = Field(
+        default=256,
+        ge=1,
+        description="open connections (or requests in flight) beyond which new requests get a 503 "
+        "(uvicorn limit_concurrency)",
+    )
+    http_max_header_bytes: int = Field(
+        default=64 * 1024, ge=1024, description="request line + headers, in bytes (h11 parser only)"
+    )
 
     zenoh_enabled: bool = True
     zenoh_mode: Literal["peer", "client", "router"] = "peer"

@@ -108,6 +108,9 @@ def create_app(
         generate_unique_id_function=operation_id,
         separate_input_output_schemas=False,
         lifespan=lifespan,
+        # No 307 to the path without its slash: Starlette builds that Location from the Host header
+        # the client sent. An unknown path with a trailing slash is a 404 naming the right path.
+        redirect_slashes=False,
     )
     app.state.service = state
     install_error_handlers(app)
@@ -115,7 +118,9 @@ def create_app(
     v1 = [robots.router, reachability.router, grasps.router, ik.router, plan.router]
     for router in v1:
         app.include_router(router, prefix=API_PREFIX)
-    app.add_middleware(BodyLimitMiddleware, max_bytes=settings.limits.max_body_bytes)
+    app.add_middleware(
+        BodyLimitMiddleware, max_bytes=settings.limits.max_body_bytes, timeout=settings.http_body_timeout
+    )
     app.add_middleware(MetricsMiddleware)
     app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]  # FastAPI's documented override
     for loaded in registry:

@@ -10,6 +10,7 @@ from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import Response
 from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.routing import Match
 
 from gmmgrasp.api.metrics import POOL_REJECTED
 from gmmgrasp.api.problems import (
@@ -66,7 +67,28 @@ async def _on_http_error(request: Request, exc: Exception) -> Response:
         issue = {"loc": (), "msg": f"the request body is not valid JSON ({detail})", "type": "json_invalid"}
         return problem_response(problem_from_validation([issue], instance=request.url.path))
     headers = dict(exc.headers) if exc.headers else None
+    if exc.status_code == 404 and detail == "Not Found":
+        detail = _not_found_detail(request)
+    elif exc.status_code == 405 and detail == "Method Not Allowed":
+        allowed = (headers or {}).get("allow", (headers or {}).get("Allow", ""))
+        detail = f"{request.method} is not allowed on {request.url.path}; allowed: {allowed or 'none'}"
     return problem_response(problem_from_status(exc.status_code, detail, request.url.path), headers)
+
+
+def _not_found_detail(request: Request) -> str:
+    """Say what exists: the path without its trailing slash when that is a route, else where to look."""
+    path = request.url.path
+    stripped = path.rstrip("/")
+    if stripped and stripped != path:
+        scope = {**request.scope, "path": stripped}
+        for route in request.app.router.routes:
+            match, _ = route.matches(scope)
+            if match != Match.NONE:
+                return f"no route {path}; did you mean {stripped} (without the trailing slash)?"
+    return (
+        f"no route {path}; the API is under /v1 (GET /v1/robots lists the robots), "
+        "health under /livez, /readyz, /metrics; the contract is /openapi.json"
+    )
 
 
 async def _on_unexpected(request: Request, exc: Exception) -> Response:

@@ -1,40 +1,60 @@
-"""Pure ASGI middleware: request body size limit (413 problem) and per-route Prometheus metrics."""
+"""Pure ASGI middleware: request body size limit and deadline (413/408 problems), per-route metrics."""
 
 from __future__ import annotations
 
+import asyncio
+import logging
 import time
 
+from starlette.requests import ClientDisconnect
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from gmmgrasp.api.metrics import HTTP_LATENCY, HTTP_REQUESTS
-from gmmgrasp.api.problems import PROBLEM_JSON, problem_from_error
+from gmmgrasp.api.problems import PROBLEM_JSON, problem_from_error, problem_from_status
 from gmmgrasp.errors import LimitExceededError
+from gmmgrasp.schemas import Problem
+
+log = logging.getLogger("gmmgrasp.api")
+
+#: Scope key set when the client went away before its request body was complete (metrics: 499).
+CLIENT_GONE = "gmmgrasp.client_gone"
+#: The status recorded for such requests (nginx's "client closed request"); nothing is sent.
+CLIENT_CLOSED_REQUEST = 499
 
 
 class _BodyTooLargeError(Exception):
     pass
 
 
+class _BodyTimeoutError(Exception):
+    pass
+
+
+class _ClientGoneError(Exception):
+    pass
+
+
 class BodyLimitMiddleware:
-    """Refuse bodies over ``max_bytes`` with a 413 problem naming the ``max_body_bytes`` bound.
+    """Refuse bodies over ``max_bytes`` (413) or slower than ``timeout`` seconds in all (408).
 
     Checks ``Content-Length`` up front and counts streamed chunks as they arrive, so a lying or
-    chunked client cannot make the server buffer more than the bound.
+    chunked client cannot make the server buffer more than the bound; the deadline runs from the
+    first read of the body to its last chunk, so a client trickling a byte a second is cut off. A
+    client that disconnects mid-body is not an error of ours: logged at debug, counted as 499.
     """
 
-    def __init__(self, app: ASGIApp, max_bytes: int) -> None:
+    def __init__(self, app: ASGIApp, max_bytes: int, timeout: float | None = None) -> None:
         self.app = app
         self.max_bytes = max_bytes
+        self.timeout = timeout
 
-    async def _reject(self, scope: Scope, send: Send, got: int) -> None:
-        problem = problem_from_error(
-            LimitExceededError("max_body_bytes", self.max_bytes, got), instance=scope.get("path")
-        )
+    @staticmethod
+    async def _send_problem(send: Send, problem: Problem) -> None:
         body = problem.model_dump_json(exclude_none=True).encode()
         await send(
             {
                 "type": "http.response.start",
-                "status": 413,
+                "status": problem.status,
                 "headers": [
                     (b"content-type", PROBLEM_JSON.encode()),
                     (b"content-length", str(len(body)).encode()),
@@ -43,6 +63,10 @@ class BodyLimitMiddleware:
             }
         )
         await send({"type": "http.response.body", "body": body})
+
+    async def _reject(self, scope: Scope, send: Send, got: int) -> None:
+        error = LimitExceededError("max_body_bytes", self.max_bytes, got)
+        await self._send_problem(send, problem_from_error(error, instance=scope.get("path")))
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
@@ -61,14 +85,30 @@ class BodyLimitMiddleware:
             return
         received = 0
         started = False
+        body_done = False
+        deadline: float | None = None
 
         async def limited_receive() -> Message:
-            nonlocal received
-            message = await receive()
+            nonlocal received, body_done, deadline
+            if body_done:
+                return await receive()  # after the body: disconnect notices, no deadline
+            if self.timeout is None:
+                message = await receive()
+            else:
+                loop = asyncio.get_running_loop()
+                if deadline is None:
+                    deadline = loop.time() + self.timeout
+                try:
+                    message = await asyncio.wait_for(receive(), max(0.0, deadline - loop.time()))
+                except TimeoutError:
+                    raise _BodyTimeoutError from None
             if message["type"] == "http.request":
                 received += len(message.get("body", b""))
                 if received > self.max_bytes:
                     raise _BodyTooLargeError
+                body_done = not message.get("more_body", False)
+            elif message["type"] == "http.disconnect":
+                raise _ClientGoneError
             return message
 
         async def tracking_send(message: Message) -> None:
@@ -83,6 +123,15 @@ class BodyLimitMiddleware:
             if started:
                 raise
             await self._reject(scope, send, received)
+        except _BodyTimeoutError:
+            if started:
+                raise
+            detail = f"the request body did not arrive within {self.timeout:g} s ({received} bytes read)"
+            await self._send_problem(send, problem_from_status(408, detail, scope.get("path")))
+        except (_ClientGoneError, ClientDisconnect):
+            scope[CLIENT_GONE] = True
+            log.debug("client went away during %s %s (%d body bytes read)", scope.get("method"),
+                      scope.get("path"), received)
 
 
 class MetricsMiddleware:
@@ -107,6 +156,8 @@ class MetricsMiddleware:
         try:
             await self.app(scope, receive, status_send)
         finally:
+            if scope.get(CLIENT_GONE) and status == 500:
+                status = CLIENT_CLOSED_REQUEST  # nothing was sent: the client had gone
             route = scope.get("route")
             # The route's operationId (solve_ik), never the raw path: bounded label cardinality.
             name = getattr(route, "name", None) or "unmatched"

@@ -1,5 +1,5 @@
 """Hostile or odd HTTP input (issue #13): floods of tiny invalid elements, huge indices, chunked
-bodies over the bound, the target in the obstacle count."""
+bodies over the bound, the target in the obstacle count, unknown paths and trailing slashes."""
 
 from __future__ import annotations
 
@@ -141,3 +141,21 @@ def test_the_target_does_not_count_as_an_obstacle(client: TestClient) -> None:
     assert r.status_code == 200, r.text
     r = client.post("/v1/robots/panda/plan", json={**body, "obstacles": [sphere] * 257})
     assert r.status_code == 413 and r.json()["got"] == 257, r.text
+
+
+def test_unknown_paths_and_methods_are_useful_problems(client: TestClient) -> None:
+    r = client.get("/v1/nothing")
+    assert r.status_code == 404 and r.headers["content-type"] == PROBLEM
+    assert r.json()["detail"] != r.json()["title"] and "/v1/robots" in r.json()["detail"]
+    r = client.delete("/v1/robots")
+    assert r.status_code == 405 and r.headers["content-type"] == PROBLEM
+    assert "DELETE" in r.json()["detail"] and "GET" in r.json()["detail"]
+
+
+def test_a_trailing_slash_is_a_404_naming_the_path_never_a_redirect(client: TestClient) -> None:
+    r = client.get("/v1/robots/", headers={"host": "evil.example"}, follow_redirects=False)
+    assert r.status_code == 404 and "location" not in r.headers
+    assert r.headers["content-type"] == PROBLEM
+    assert "did you mean /v1/robots " in r.json()["detail"]
+    r = client.post("/v1/robots/panda/ik/", json={"pose": POSE}, follow_redirects=False)
+    assert r.status_code == 404 and "/v1/robots/panda/ik" in r.json()["detail"]

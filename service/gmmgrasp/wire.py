@@ -5,13 +5,16 @@ took 1.4 s to validate and 5 s more to list the errors), so a small body of many
 elements would cost far more than its size. ``decode_request`` therefore
 
 1. refuses a body over ``max_body_bytes`` (413), before parsing it;
-2. parses it once (pydantic-core's JSON parser, linear in the bytes);
-3. checks the lengths of the lists the limits bound (poses, TSRs, obstacles, mesh vertices and
+2. refuses, before parsing, a body with more JSON values than twice the largest valid request
+   within the limits could hold (413 ``max_json_values``; the values are counted as the body's
+   ``,`` and ``:`` bytes, a C-speed scan), so floods never reach the parser;
+3. parses it once (pydantic-core's JSON parser, linear in the bytes);
+4. checks the lengths of the lists the limits bound (poses, TSRs, obstacles, mesh vertices and
    triangles, joint vectors) on the parsed JSON, before any item is validated (413 naming the
    bound; joint vectors longer than the robot's DOF are a 422);
-4. bounds the object members: a valid request with those list lengths has at most a known number
+5. bounds the object members: a valid request with those list lengths has at most a known number
    of ``"key":`` members, so a flood of unknown keys (one issue each) is refused in one 422;
-5. validates, and keeps only the first ``MAX_ISSUES`` issues (with the total count).
+6. validates, and keeps only the first ``MAX_ISSUES`` issues (with the total count).
 """
 
 from __future__ import annotations
@@ -97,6 +100,31 @@ def precheck(model: type[BaseModel], data: Any, limits: Limits, dof: int | None 
     return -1  # a model without bounded lists: no member bound
 
 
+def value_bound(model: type[BaseModel], limits: Limits, dof: int | None = None) -> int:
+    """Twice the ``,`` and ``:`` bytes of the largest valid ``model`` request within ``limits``.
+
+    A valid request holds at most ``2 * members + elements`` of them (a colon and a comma per object
+    member, a comma per array element; the colons and commas names may hold are in ``_TSR`` and
+    ``_OBSTACLE``). Twice that, so a request somewhat over a limit still gets the 413 naming it.
+    ``-1``: no bound for ``model``.
+    """
+    joints = dof if dof is not None else 64
+    if model is ReachabilityRequest:
+        members, elements = _POSE * limits.max_poses_per_request, limits.max_poses_per_request
+    elif model is GraspsRequest:
+        members, elements = _TSR * limits.max_tsrs, limits.max_tsrs + 6
+    elif model is IKRequest:
+        members, elements = 0, joints
+    elif model is PlanRequest:
+        obstacles, vertices = limits.max_obstacles, limits.max_mesh_vertices
+        triangles = limits.max_mesh_triangles
+        members = _TSR * limits.max_tsrs + _OBSTACLE * (obstacles + 1) + 3 * vertices + triangles
+        elements = limits.max_tsrs + obstacles + vertices + 4 * triangles + joints + 6
+    else:
+        return -1
+    return 2 * (2 * (_SLACK + members) + _SLACK + elements)
+
+
 def issues_of(exc: ValidationError, limit: int = MAX_ISSUES) -> list[dict[str, Any]]:
     """The first ``limit`` issues of ``exc`` (``loc``, ``msg``, ``type``), at a cost independent of the rest.
 
@@ -127,6 +155,11 @@ def decode_request(model: type[M], raw: bytes, limits: Limits, *, dof: int | Non
     """
     if len(raw) > limits.max_body_bytes:
         raise LimitExceededError("max_body_bytes", limits.max_body_bytes, len(raw))
+    bound = value_bound(model, limits, dof)
+    if bound >= 0:
+        values = raw.count(b",") + raw.count(b":")
+        if values > bound:
+            raise LimitExceededError("max_json_values", bound, values)
     try:
         data = pydantic_core.from_json(raw)
     except ValueError as exc:

@@ -9,7 +9,7 @@ from collections.abc import Iterator
 
 from fastapi.testclient import TestClient
 
-from gmmgrasp.schemas import GraspsRequest, PlanRequest
+from gmmgrasp.schemas import GraspsRequest, PlanRequest, ReachabilityRequest
 from gmmgrasp.settings import Limits
 from gmmgrasp.wire import decode_request
 
@@ -28,14 +28,20 @@ def _post(client: TestClient, op: str, body: bytes) -> tuple[float, object]:
 
 def test_a_flood_of_tiny_invalid_elements_is_refused_fast(client: TestClient) -> None:
     floods = [
-        ("reachability", {"poses": [1] * 1_000_000}, 413, "max_poses_per_request"),
-        ("grasps", {"object_pose": POSE, "tsrs": [1] * 1_000_000}, 413, "max_tsrs"),
+        # far beyond anything valid: refused before parsing
+        ("reachability", {"poses": [1] * 1_000_000}, 413, "max_json_values"),
+        ("grasps", {"object_pose": POSE, "tsrs": [1] * 1_000_000}, 413, "max_json_values"),
+        ("plan", {**TEMPLATE, "obstacles": [1] * 3_000_000}, 413, "max_json_values"),  # 6 MB
+        ("ik", {"pose": POSE, "seed": ["a"] * 500_000}, 413, "max_json_values"),
+        # over a limit but within twice the largest valid body: the list check names the limit
+        ("reachability", {"poses": [1] * 20_000}, 413, "max_poses_per_request"),
+        ("grasps", {"object_pose": POSE, "tsrs": [1] * 1_000}, 413, "max_tsrs"),
         ("plan", {**TEMPLATE, "obstacles": [1] * 1_000_000}, 413, "max_obstacles"),
-        ("plan", {**TEMPLATE, "start": ["a"] * 500_000}, 422, None),
-        ("ik", {"pose": POSE, "seed": ["a"] * 500_000}, 422, None),
+        ("plan", {**TEMPLATE, "start": ["a"] * 500_000}, 422, None),  # plans may hold big meshes
+        ("ik", {"pose": POSE, "seed": ["a"] * 100}, 422, None),
     ]
     for op, body, status, bound in floods:
-        elapsed, r = _post(client, op, json.dumps(body).encode())
+        elapsed, r = _post(client, op, json.dumps(body, separators=(",", ":")).encode())
         assert r.status_code == status, (op, r.text[:500])
         assert r.headers["content-type"] == PROBLEM
         assert elapsed < FAST, (op, elapsed)
@@ -55,14 +61,18 @@ def test_the_error_list_is_capped_with_a_count_of_all(client: TestClient) -> Non
 
 
 def test_a_flood_of_unknown_keys_is_one_issue(client: TestClient) -> None:
-    keys = ",".join(f'"k{i}":1' for i in range(200_000))
+    keys = ",".join(f'"k{i}":1' for i in range(200_000))  # over max_json_values: 413
+    few = ",".join(f'"k{i}":1' for i in range(20_000))  # within it, over the member check: 422
+    poses = ",".join([json.dumps(POSE)] * 100)
+    elapsed, r = _post(client, "reachability", ('{"poses": [' + poses + ", {" + few + "}]}").encode())
+    assert r.status_code == 422 and elapsed < FAST and r.json()["field"] == "/", r.text[:300]
     for op, body in [
         ("reachability", '{"poses": [{' + keys + "}]}"),
         ("ik", '{"pose": {"position": {' + keys + '}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}}'),
         ("plan", json.dumps(TEMPLATE)[:-1] + ', "options": {' + keys + "}}"),
     ]:
         elapsed, r = _post(client, op, body.encode())
-        assert r.status_code == 422, (op, r.text[:300])
+        assert r.status_code in (413, 422), (op, r.text[:300])
         assert elapsed < FAST, (op, elapsed)
         assert len(r.content) < 4096
 
@@ -93,6 +103,9 @@ def test_a_valid_request_at_every_bound_passes_the_member_check() -> None:
     decode_request(PlanRequest, json.dumps(body).encode(), limits, dof=7)
     grasps = {"object_pose": POSE, "tsrs": [tsr] * 4, "n": 3, "sampler": "uniform", "seed": 1}
     decode_request(GraspsRequest, json.dumps(grasps).encode(), limits)
+    full = Limits()
+    poses = {"poses": [POSE] * full.max_poses_per_request}
+    assert len(decode_request(ReachabilityRequest, json.dumps(poses).encode(), full).poses) == 10_000
 
 
 def _chunks(n: int) -> Iterator[bytes]:

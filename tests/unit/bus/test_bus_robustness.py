@@ -34,6 +34,8 @@ def _problem(session: zenoh.Session, op: str, payload: bytes) -> tuple[float, di
 
 def test_floods_are_refused_fast_with_a_capped_error_list(peer: zenoh.Session) -> None:
     elapsed, problem = _problem(peer, "reachability", json.dumps({"poses": [1] * 1_000_000}).encode())
+    assert elapsed < FAST and problem["status"] == 413 and problem["bound"] == "max_json_values"
+    elapsed, problem = _problem(peer, "reachability", json.dumps({"poses": [1] * 20_000}).encode())
     assert elapsed < FAST and problem["status"] == 413 and problem["bound"] == "max_poses_per_request"
     elapsed, problem = _problem(peer, "reachability", json.dumps({"poses": [1] * 10_000}).encode())
     assert elapsed < FAST and problem["status"] == 422
@@ -42,7 +44,10 @@ def test_floods_are_refused_fast_with_a_capped_error_list(peer: zenoh.Session) -
     assert elapsed < FAST and problem["status"] == 413 and problem["bound"] == "max_obstacles"
     keys_flood = ",".join(f'"k{i}":1' for i in range(200_000))
     elapsed, problem = _problem(peer, "ik", ('{"pose": {' + keys_flood + "}}").encode())
-    assert elapsed < FAST and problem["status"] == 422
+    assert elapsed < FAST and problem["status"] == 413 and problem["bound"] == "max_json_values"
+    few = ",".join(f'"k{i}":1' for i in range(1_000))
+    elapsed, problem = _problem(peer, "ik", ('{"pose": {' + few + "}}").encode())
+    assert elapsed < FAST and problem["status"] == 422 and problem["field"] == "/"
 
 
 def test_a_vertex_index_past_int64_is_422(peer: zenoh.Session) -> None:

@@ -16,7 +16,7 @@ ENV PATH=/opt/venv/bin:$PATH
 # Dependencies first (a cached layer), pinned by the constraints file CI uses. The list is
 # pyproject.toml's [project.dependencies] plus the ray extra; tests/deploy checks they agree.
 COPY constraints.txt ./
-RUN pip install -c constraints.txt numpy scipy scikit-learn numba pin example-robot-data python-fcl ompl \
+RUN pip install -c constraints.txt numpy scipy scikit-learn numba pin example-robot-data python-fcl ompl toppra \
       eclipse-zenoh fastapi uvicorn pydantic pydantic-settings prometheus-client typer tqdm rich pyyaml "ray[default]"
 COPY pyproject.toml README.md ./
 COPY service ./service

@@ -6,6 +6,7 @@ The service runs with short deadlines (1 s) so every wait here stays short and b
 
 from __future__ import annotations
 
+import json
 import socket
 import time
 from collections.abc import Iterator
@@ -141,6 +142,16 @@ def test_a_keep_alive_connection_idle_after_a_response_is_closed(target: Target)
     elapsed, got = _closed_within(s, 10.0)
     assert got.startswith(b"HTTP/1.1 200")
     assert elapsed < 1.0 + 3.0
+
+
+def test_a_malformed_request_is_a_400_problem(target: Target) -> None:
+    s = _connect(target)
+    s.sendall(b"NOT HTTP AT ALL\r\n\r\n")
+    _, got = _closed_within(s, 5.0)
+    head, _, body = got.partition(b"\r\n\r\n")
+    assert head.startswith(b"HTTP/1.1 400"), got[:200]
+    assert b"content-type: application/problem+json" in head.lower()
+    assert json.loads(body)["status"] == 400
 
 
 def test_connections_beyond_the_limit_get_503(target: Target) -> None:

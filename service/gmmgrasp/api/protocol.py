@@ -4,7 +4,8 @@ uvicorn closes a keep-alive connection idle after a response (``timeout_keep_ali
 forever for the first request of a connection and for headers arriving a byte at a time. These
 subclasses arm a timer when a connection opens and after every response; when it fires while no
 request is being served (its headers never completed), the connection is closed. The body has its
-own deadline (``BodyLimitMiddleware``).
+own deadline (``BodyLimitMiddleware``). A request the parser cannot read gets a 400 problem (JSON)
+instead of uvicorn's text/plain line.
 """
 
 from __future__ import annotations
@@ -15,6 +16,8 @@ import logging
 from typing import Any
 
 from uvicorn.protocols.http.h11_impl import H11Protocol
+
+from gmmgrasp.api.problems import PROBLEM_JSON, problem_from_status
 
 log = logging.getLogger("gmmgrasp.api")
 
@@ -51,6 +54,17 @@ class _HeaderDeadline:
     def connection_lost(self, exc: Exception | None) -> None:
         self._disarm_header_timer()
         super().connection_lost(exc)  # type: ignore[misc]
+
+    def send_400_response(self, msg: str) -> None:
+        """A malformed request (the parser gave up): a 400 problem, then close (uvicorn: text/plain)."""
+        problem = problem_from_status(400, f"malformed HTTP request: {msg}")
+        body = problem.model_dump_json(exclude_none=True).encode()
+        head = (
+            f"HTTP/1.1 400 Bad Request\r\ncontent-type: {PROBLEM_JSON}\r\n"
+            f"content-length: {len(body)}\r\nconnection: close\r\n\r\n"
+        )
+        self.transport.write(head.encode("ascii") + body)
+        self.transport.close()
 
     def on_response_complete(self) -> None:
         super().on_response_complete()  # type: ignore[misc]

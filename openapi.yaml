@@ -1343,6 +1343,18 @@ components:
         tsr_index:
           type: integer
           title: Tsr Index
+        approach:
+          type: string
+          enum:
+          - tcp
+          - vertical
+          title: Approach
+          description: 'how the hand moves onto the grasp from the pre-grasp: back along the TCP z axis,
+            or down the base frame''s z axis'
+        pregrasp_offset:
+          type: number
+          title: Pregrasp Offset
+          description: 'pre-grasp distance from the grasp, [m] (0: no pre-grasp)'
       additionalProperties: false
       type: object
       required:
@@ -1350,6 +1362,8 @@ components:
       - probability
       - candidate_index
       - tsr_index
+      - approach
+      - pregrasp_offset
       title: PlannedGrasp
       description: The grasp a plan ends at.
     Pose:

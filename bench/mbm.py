@@ -170,6 +170,7 @@ def validate_response(
         velocities=np.array([p.velocities for p in traj.points]),
         time_from_start=np.array([p.time_from_start for p in traj.points]),
         waypoint_indices=np.array([0, response.approach_start], dtype=np.int64),
+        accelerations=np.array([p.accelerations for p in traj.points]),
     )
     result = PlanResult(
         success=True,
@@ -241,6 +242,43 @@ def summarise(records: list[dict[str, Any]]) -> dict[str, Any]:
     }
 
 
+def budget_check(
+    loaded: LoadedRobot, limits: Limits, problems: list[Problem], n: int, budget: float
+) -> dict[str, Any]:
+    """``n`` plans with ``time_budget = budget``: wall time of ``operations.plan`` past the budget."""
+    over = []
+    for i in range(n):
+        p = problems[i % len(problems)]
+        request = PlanRequest.model_validate_json(json.dumps(plan_body(loaded, p, {"time_budget": budget})))
+        t = time.perf_counter()
+        operations.plan(loaded, request, limits, received_at=t)
+        over.append(time.perf_counter() - t - budget)
+    ms = np.array(over) * 1e3
+    res = {
+        "budget_ms": budget * 1e3,
+        "calls": n,
+        "overrun_ms_p50": float(np.percentile(ms, 50)),
+        "overrun_ms_p99": float(np.percentile(ms, 99)),
+        "overrun_ms_max": float(ms.max()),
+        "over_2ms": int((ms > 2.0).sum()),
+    }
+    print_table(
+        ["budget ms", "calls", "overrun p50 ms", "p99 ms", "max ms", "> 2 ms"],
+        [
+            [
+                res["budget_ms"],
+                n,
+                res["overrun_ms_p50"],
+                res["overrun_ms_p99"],
+                res["overrun_ms_max"],
+                res["over_2ms"],
+            ]
+        ],
+        title="A 10 ms time budget: wall time of operations.plan past it (negative: finished early)",
+    )
+    return res
+
+
 def parse_range(text: str | None) -> set[int] | None:
     if not text:
         return None
@@ -261,6 +299,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--tables-dir", type=Path, default=ROOT / "tables")
     ap.add_argument("--json", type=Path, default=default_json_path("mbm"))
     ap.add_argument("--verbose", action="store_true", help="one line per problem")
+    ap.add_argument(
+        "--budget-check",
+        type=int,
+        default=0,
+        metavar="N",
+        help="also time N plans with a 10 ms budget (cycling the problems): how far past it they run",
+    )
     args = ap.parse_args(argv)
     if not args.problems_file.is_file():
         print(f"no MBM problems at {args.problems_file}", file=sys.stderr)
@@ -318,6 +363,8 @@ def main(argv: list[str] | None = None) -> int:
         "grasp": grasp,
         "records": records,
     }
+    if args.budget_check:
+        out["budget_check"] = budget_check(loaded, limits, problems, args.budget_check, 0.010)
     path = write_json(args.json, out)
     print(f"wrote {path}")
     return 0

@@ -7,6 +7,7 @@ be CPU-heavy; the adapters decide which thread runs it (see ``pools``).
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Any
 
 import numpy as np
@@ -405,8 +406,14 @@ def _plan_options(request: PlanRequest, limits: Limits) -> planning.PlanOptions:
     return options.model_copy(update={"collision": collision_options})
 
 
-def plan(loaded: LoadedRobot, request: PlanRequest, limits: Limits) -> PlanResponse:
-    """Grasp sampling, IK, collision checks and RRT-Connect; failures are reason codes, not errors."""
+def plan(
+    loaded: LoadedRobot, request: PlanRequest, limits: Limits, *, received_at: float | None = None
+) -> PlanResponse:
+    """Grasp sampling, IK, collision checks and RRT-Connect; failures are reason codes, not errors.
+
+    ``received_at``: ``time.perf_counter()`` when the request arrived; the time budget counts from there,
+    so time spent waiting for a plan worker is part of it.
+    """
     robot = loaded.robot
     options = _plan_options(request, limits)
     if loaded.table is None and options.sampler != "uniform":
@@ -437,6 +444,7 @@ def plan(loaded: LoadedRobot, request: PlanRequest, limits: Limits) -> PlanRespo
         tsr_set,
         options,
         target=target,
+        received_at=received_at,
     )
     st = result.statistics
     metrics.PLAN_OUTCOMES.labels(robot.name, result.reason or "success").inc()
@@ -448,6 +456,8 @@ def plan(loaded: LoadedRobot, request: PlanRequest, limits: Limits) -> PlanRespo
             probability=result.grasp.probability,
             candidate_index=result.grasp.index,
             tsr_index=result.grasp.tsr_index,
+            approach=result.grasp.approach,
+            pregrasp_offset=result.grasp.pregrasp_offset,
         )
     trajectory = None
     approach_start = None
@@ -477,19 +487,5 @@ def plan(loaded: LoadedRobot, request: PlanRequest, limits: Limits) -> PlanRespo
         pregrasp=None if result.pregrasp_q is None else result.pregrasp_q.tolist(),
         approach_start=approach_start,
         trajectory=trajectory,
-        statistics=PlanStatistics(
-            candidates_sampled=st.candidates_sampled,
-            candidates_tried=st.candidates_tried,
-            ik_calls=st.ik_calls,
-            ik_solutions=st.ik_solutions,
-            goals_in_collision=st.goals_in_collision,
-            approach_failures=st.approach_failures,
-            planner_calls=st.planner_calls,
-            collision_checks=st.collision_checks,
-            time_to_first_ik=st.time_to_first_ik,
-            sampling_time=st.sampling_time,
-            ik_time=st.ik_time,
-            planning_time=st.planning_time,
-            total_time=st.total_time,
-        ),
+        statistics=PlanStatistics(**dataclasses.asdict(st)),
     )

@@ -443,6 +443,11 @@ class PlannedGrasp(WireModel):
     probability: float = Field(description="calibrated P(reachable | pose)")
     candidate_index: int = Field(description="index in the sampler's order")
     tsr_index: int
+    approach: Literal["tcp", "vertical"] = Field(
+        description="how the hand moves onto the grasp from the pre-grasp: back along the TCP z axis, or "
+        "down the base frame's z axis"
+    )
+    pregrasp_offset: float = Field(description="pre-grasp distance from the grasp, [m] (0: no pre-grasp)")
 
 
 class PlanStatistics(WireModel):

@@ -30,6 +30,7 @@ from .plan_response import PlanResponse
 from .plan_response_reason_type_0 import PlanResponseReasonType0
 from .plan_statistics import PlanStatistics
 from .planned_grasp import PlannedGrasp
+from .planned_grasp_approach import PlannedGraspApproach
 from .pose import Pose
 from .problem import Problem
 from .quaternion import Quaternion
@@ -80,6 +81,7 @@ __all__ = (
     "PlanResponseReasonType0",
     "PlanStatistics",
     "PlannedGrasp",
+    "PlannedGraspApproach",
     "Pose",
     "Problem",
     "Quaternion",

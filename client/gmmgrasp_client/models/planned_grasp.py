@@ -5,6 +5,8 @@ from typing import TYPE_CHECKING, Any, TypeVar
 
 from attrs import define as _attrs_define
 
+from ..models.planned_grasp_approach import PlannedGraspApproach
+
 if TYPE_CHECKING:
     from ..models.pose import Pose
 
@@ -21,12 +23,17 @@ class PlannedGrasp:
         probability (float): calibrated P(reachable | pose)
         candidate_index (int): index in the sampler's order
         tsr_index (int):
+        approach (PlannedGraspApproach): how the hand moves onto the grasp from the pre-grasp: back along the TCP z
+            axis, or down the base frame's z axis
+        pregrasp_offset (float): pre-grasp distance from the grasp, [m] (0: no pre-grasp)
     """
 
     pose: Pose
     probability: float
     candidate_index: int
     tsr_index: int
+    approach: PlannedGraspApproach
+    pregrasp_offset: float
 
     def to_dict(self) -> dict[str, Any]:
         pose = self.pose.to_dict()
@@ -37,6 +44,10 @@ class PlannedGrasp:
 
         tsr_index = self.tsr_index
 
+        approach = self.approach.value
+
+        pregrasp_offset = self.pregrasp_offset
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update(
@@ -45,6 +56,8 @@ class PlannedGrasp:
                 "probability": probability,
                 "candidate_index": candidate_index,
                 "tsr_index": tsr_index,
+                "approach": approach,
+                "pregrasp_offset": pregrasp_offset,
             }
         )
 
@@ -63,11 +76,17 @@ class PlannedGrasp:
 
         tsr_index = d.pop("tsr_index")
 
+        approach = PlannedGraspApproach(d.pop("approach"))
+
+        pregrasp_offset = d.pop("pregrasp_offset")
+
         planned_grasp = cls(
             pose=pose,
             probability=probability,
             candidate_index=candidate_index,
             tsr_index=tsr_index,
+            approach=approach,
+            pregrasp_offset=pregrasp_offset,
         )
 
         return planned_grasp

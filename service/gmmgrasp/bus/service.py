@@ -43,7 +43,7 @@ class BusOperation:
     """How the bus serves one per-robot operation."""
 
     request_model: type[BaseModel] | None  # None: the payload is ignored (info)
-    run: Callable[[LoadedRobot, Any, Limits], BaseModel]
+    run: Callable[..., BaseModel]  # (loaded, request, limits, **timing); plans also take received_at
     pool: PoolName
 
 
@@ -293,6 +293,8 @@ class ZenohBus:
     def _dispatch(self, loaded: LoadedRobot, op: str, payload: bytes, reply: _Reply, transport: str) -> None:
         spec = self.ops[op]
         limits = self.settings.limits
+        # a plan's time budget counts from here, so time queued for a plan worker is part of it
+        timing: dict[str, float] = {"received_at": time.perf_counter()} if spec.pool == "plan" else {}
 
         def work() -> BaseModel:
             if len(payload) > limits.max_body_bytes:
@@ -302,7 +304,7 @@ class ZenohBus:
                 if spec.request_model
                 else None
             )
-            return spec.run(loaded, request, limits)
+            return spec.run(loaded, request, limits, **timing)
 
         if spec.pool == "inline":
             self._serve(reply, op, transport, work)

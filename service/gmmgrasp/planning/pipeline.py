@@ -18,17 +18,22 @@ order, and the first that passes them all returns the plan:
 4. **Goal check** (``Stage.GOAL``). A solution that collides (robot vs scene, self, and arm links vs the
    target; the hand may touch the target) is re-solved from ``goal_retries`` random seeds.
 5. **Pre-grasp and approach** (``Stage.APPROACH``, ``pregrasp_offset > 0``): the pre-grasp is the grasp
-   moved back along the TCP's -z (the approach axis points from the palm into the object). The offset is
-   ``pregrasp_offset`` [m], halved while it is blocked, down to ``min_pregrasp_offset`` (a can deep in a
-   cage has no room for 8 cm). Its IK is seeded from the goal; the approach is the straight joint-space
-   segment pre-grasp -> goal, checked for collision (hand may touch the target); its TCP must stay within
-   ``approach_tolerance`` [m] of the Cartesian line and ``approach_angle_tolerance`` [rad] of the grasp
-   orientation, else it is rebuilt from IK every ``approach_step`` [m] along the line.
+   moved back along the TCP's -z (``tcp``: the approach axis points from the palm into the object) or,
+   failing that, straight up the base frame's +z (``vertical``: the hand comes down onto the grasp, as
+   into a cage over its front bar). The offset is ``pregrasp_offset`` [m], halved while it is blocked,
+   down to ``min_pregrasp_offset``. Its IK is seeded from the goal; the approach is the straight
+   joint-space segment pre-grasp -> goal; its TCP must stay within ``approach_tolerance`` [m] of the
+   Cartesian line and ``approach_angle_tolerance`` [rad] of the grasp orientation, else it is rebuilt
+   from IK every ``approach_step`` [m] along the line. A ``tcp`` approach is checked with the hand allowed
+   to touch the target (the fingers slide onto it along their length, never deeper than at the grasp);
+   a ``vertical`` one with the target a full obstacle (``vertical_padding`` at ``vertical_resolution``),
+   since moving across the fingers could otherwise pass through it.
 6. **RRT-Connect** (``Stage.PATH``) from the start to the pre-grasp with the target as a full obstacle
    (straight segment first, ``rrt.try_direct``). A goal's first try gets ``planning_time_per_goal`` [s];
    a goal that passed every check but found no path joins a pool of at most ``goal_pool`` goals, and
    after every round each pooled goal is tried again with twice its last limit (at most
-   ``max_planning_time_per_goal``): narrow passages get time, easy goals are not starved.
+   ``max_planning_time_per_goal``), its RRT-Connect trees growing on from where the last try stopped:
+   narrow passages get time, easy goals are not starved, and no search is thrown away.
 7. **Trajectory**: waypoints (planner path + approach) timed rest-to-rest per segment.
 
 **The target rule.** The grasped object is never in ``scene``; it is passed as ``target`` (or derived
@@ -86,7 +91,7 @@ from gmmgrasp.grasps import Cylinder as CylinderTemplate
 from gmmgrasp.grasps.queries import resolve_tsr_set
 from gmmgrasp.kinematics import ArmKinematics, IKOptions, kinematics_for
 from gmmgrasp.kinematics.se3 import as_float_array, validate_transforms
-from gmmgrasp.planning.rrt import JointPath, RRTConnectOptions, plan_rrt_connect, straight_line_free
+from gmmgrasp.planning.rrt import JointPath, RRTConnectOptions, RRTConnectSession, straight_line_free
 from gmmgrasp.planning.trajectory import JointTrajectory, TimingOptions, time_parameterize
 from gmmgrasp.robots.model import Robot
 from gmmgrasp.tables.table import ReachabilityTable
@@ -104,6 +109,9 @@ PlanFailure = Literal[
     "planning_timeout",
     "time_budget_exceeded",
 ]
+
+
+ApproachName = Literal["tcp", "vertical"]
 
 
 class Stage(enum.IntEnum):
@@ -177,6 +185,11 @@ class PlanOptions(BaseModel):
     )
     ik: IKOptions = Field(default_factory=_planning_ik)
     ik_chunk: int = Field(default=8, ge=1, le=256, description="grasps solved per batched IK call")
+    late_ik: IKOptions = Field(
+        default_factory=lambda: IKOptions.planning(max_restarts=16, max_total_iterations=1200),
+        description="IK from the third round on, when the first rounds found nothing: grasps at the edge "
+        "of the reach need more restarts",
+    )
     goal_retries: int = Field(
         default=2, ge=0, le=50, description="IK re-solves from random seeds when a goal collides"
     )
@@ -185,6 +198,20 @@ class PlanOptions(BaseModel):
         ge=0.0,
         le=0.5,
         description="pre-grasp distance back along the TCP -z axis, [m]; 0: none",
+    )
+    approaches: tuple[ApproachName, ...] = Field(
+        default=("tcp", "vertical"),
+        min_length=1,
+        description="approach motions to try, in order: tcp (back along the TCP -z axis) and vertical "
+        "(down onto the grasp along the base frame's -z, the target a full obstacle all the way)",
+    )
+    vertical_padding: float = Field(
+        default=0.002,
+        ge=0.0,
+        description="collision margin on vertical approaches (checked at vertical_resolution), [m]",
+    )
+    vertical_resolution: float = Field(
+        default=0.004, gt=0.0, description="joint step between checks on vertical approaches, [rad]"
     )
     min_pregrasp_offset: float = Field(
         default=0.02,
@@ -206,7 +233,11 @@ class PlanOptions(BaseModel):
         default=1.0, gt=0.0, description="largest RRT-Connect time limit of one try (limits double), [s]"
     )
     goal_pool: int = Field(
-        default=8, ge=0, le=256, description="goals that passed every check kept for longer RRT tries"
+        default=4,
+        ge=0,
+        le=256,
+        description="goals that passed every check kept for longer RRT tries; once this many wait, the "
+        "search draws no more grasps and gives them the rest of the budget",
     )
     time_reserve: float = Field(
         default=0.002, ge=0.0, description="time kept back from RRT-Connect for the trajectory, [s]"
@@ -214,6 +245,10 @@ class PlanOptions(BaseModel):
     rrt: RRTConnectOptions = RRTConnectOptions()
     collision: CollisionOptions = Field(default_factory=_planning_collision)
     timing: TimingOptions = TimingOptions()
+
+    def approach_options(self) -> tuple[tuple[ApproachName, float], ...]:
+        """``(approach, offset)`` pairs in the order they are tried: each approach, longest offset first."""
+        return tuple((a, off) for a in self.approaches for off in self.pregrasp_offsets())
 
     def pregrasp_offsets(self) -> tuple[float, ...]:
         """Pre-grasp offsets to try, longest first: halving from ``pregrasp_offset`` to the minimum."""
@@ -235,6 +270,7 @@ class ChosenGrasp:
     tsr_index: int
     round: int = 0  # which sampling round drew it
     pregrasp_offset: float = 0.0  # [m]
+    approach: ApproachName = "tcp"  # how the hand moves from the pre-grasp onto the grasp
 
 
 @dataclass
@@ -333,6 +369,7 @@ class _Goal:
     q_goal: FloatArray
     approach_path: FloatArray  # (M, dof), pre-grasp first
     limit: float  # RRT-Connect time of the last try, [s]
+    session: RRTConnectSession | None = None  # its trees, grown further by every try
 
 
 class _SearchDone(Exception):  # noqa: N818  # control flow, not an error
@@ -405,7 +442,11 @@ class _GraspSearch:
         self.st = PlanStatistics(queue_time=clock.queued)
         self.kin = kinematics_for(robot)
         self.rng = np.random.default_rng(opts.seed)
-        self.offsets = opts.pregrasp_offsets()
+        # (approach, offset) options; without a pre-grasp there is one: none
+        self.options: tuple[tuple[ApproachName, float], ...] = (
+            opts.approach_options() if opts.pregrasp_offset > 0.0 else (("tcp", 0.0),)
+        )
+        self.strict: Callable[[FloatArray], bool] | None = None  # vertical approaches, made when needed
         self.furthest: Stage | None = None
         self.any_positive = False  # a candidate with probability > 0 (or no table) was seen
         self.pool: list[_Goal] = []
@@ -502,9 +543,18 @@ class _GraspSearch:
                 break
             for c0 in range(0, cands.order.size, opts.ik_chunk):
                 self.check_time()
+                if self.pool_full():
+                    break
                 self.try_chunk(cands, cands.order[c0 : c0 + opts.ik_chunk], rnd)
             self.retry_pool()
+            if self.pool_full():
+                # enough goals passed every check: the rest of the budget grows their trees
+                while True:
+                    self.retry_pool()
         return self.failure()
+
+    def pool_full(self) -> bool:
+        return self.opts.goal_pool > 0 and len(self.pool) >= self.opts.goal_pool
 
     def draw(self, rnd: int) -> _Candidates:
         """Round ``rnd``'s candidates: sampler order, with the defensive uniform share interleaved."""
@@ -551,38 +601,38 @@ class _GraspSearch:
             self.any_positive = True
         return _Candidates(samples, uniform, order.astype(np.int64))
 
-    def precheck(self, T: FloatArray) -> tuple[npt.NDArray[np.bool_], FloatArray]:
-        """Per grasp: kept, and the longest pre-grasp offset whose wrist is free (NaN: none)."""
+    def precheck(self, T: FloatArray) -> npt.NDArray[np.bool_]:
+        """Per grasp and approach option ``(N, len(options))``: the wrist is free at grasp and pre-grasp."""
         n = T.shape[0]
-        best = np.full(n, np.nan)
+        ok = np.ones((n, len(self.options)), dtype=bool)
         if self.gripper is None:
-            best[:] = self.offsets[0]
-            return np.ones(n, dtype=bool), best
-        keep = ~self.gripper.in_collision_batch(T, hand_target_contact=True)
-        for off in self.offsets:
-            todo = np.flatnonzero(keep & np.isnan(best))
-            if todo.size == 0:
-                break
-            if off <= 0.0:
-                best[todo] = 0.0
-                break
-            hit = self.gripper.in_collision_batch(T[todo] @ _back(off), hand_target_contact=False)
-            best[todo[~hit]] = off
-        keep &= ~np.isnan(best)
-        return keep, best
+            return ok
+        at_grasp = ~self.gripper.in_collision_batch(T, hand_target_contact=True)
+        ok &= at_grasp[:, None]
+        todo = np.flatnonzero(at_grasp)
+        for j, (approach, off) in enumerate(self.options):
+            if off <= 0.0 or todo.size == 0:
+                continue
+            T_pre = _pregrasp(T[todo], approach, off)
+            ok[todo, j] = ~self.gripper.in_collision_batch(T_pre, hand_target_contact=False)
+        return ok
 
     def try_chunk(self, cands: _Candidates, chunk: npt.NDArray[np.int64], rnd: int) -> None:
         st, opts, samples = self.st, self.opts, cands.samples
-        keep, offsets = self.precheck(samples.T_base_tcp[chunk])
+        feasible = self.precheck(samples.T_base_tcp[chunk])
+        keep = feasible.any(axis=1)
         if not keep.all():
             self.reached(Stage.PRECHECK)
         st.gripper_rejections += int((~keep).sum())
-        chunk, offsets = chunk[keep], offsets[keep]
+        chunk, feasible = chunk[keep], feasible[keep]
         if chunk.size == 0:
             return
         t = time.perf_counter()
         ik = self.kin.ik_batch(
-            samples.T_base_tcp[chunk], seeds=np.tile(self.q0, (chunk.size, 1)), options=opts.ik, rng=self.rng
+            samples.T_base_tcp[chunk],
+            seeds=np.tile(self.q0, (chunk.size, 1)),
+            options=opts.ik if rnd < 2 else opts.late_ik,
+            rng=self.rng,
         )
         st.ik_time += time.perf_counter() - t
         st.ik_calls += int(chunk.size)
@@ -602,12 +652,12 @@ class _GraspSearch:
                 st.goals_in_collision += 1
                 self.reached(Stage.GOAL)
                 continue
-            found = self.find_approach(q_goal, T_grasp, float(offsets[k]))
+            found = self.find_approach(q_goal, T_grasp, feasible[k])
             if found is None:
                 st.approach_failures += 1
                 self.reached(Stage.APPROACH)
                 continue
-            offset, approach_path = found
+            (approach, offset), approach_path = found
             grasp = ChosenGrasp(
                 T_base_tcp=T_grasp.copy(),
                 probability=float(samples.probability[cand]),
@@ -615,31 +665,39 @@ class _GraspSearch:
                 tsr_index=int(samples.tsr_index[cand]),
                 round=rnd,
                 pregrasp_offset=offset,
+                approach=approach,
             )
             self.reached(Stage.PATH)
             self.try_path(_Goal(grasp, q_goal, approach_path, 0.0))
 
     def find_approach(
-        self, q_goal: FloatArray, T_grasp: FloatArray, longest: float
-    ) -> tuple[float, FloatArray] | None:
-        """The longest offset (from ``longest`` down) with a free pre-grasp and approach, and its path."""
-        for off in self.offsets:
-            if off > longest + 1e-12:
+        self, q_goal: FloatArray, T_grasp: FloatArray, feasible: npt.NDArray[np.bool_]
+    ) -> tuple[tuple[ApproachName, float], FloatArray] | None:
+        """The first option whose wrist pre-check passed with a free pre-grasp and approach, and its path."""
+        for j, (approach, off) in enumerate(self.options):
+            if not feasible[j]:
                 continue
+            if approach == "vertical":
+                # the hand comes down onto the grasp from above, not along its fingers: only the target as
+                # a full obstacle (at a fine step, small margin) keeps the fingers from passing through it
+                along, resolution = self.strict_fn(), self.opts.vertical_resolution
+            else:
+                along, resolution = self.approach, self.opts.rrt.resolution
+            T_pre = _pregrasp(T_grasp[None], approach, off)[0]
             path = _approach(
-                q_goal,
-                T_grasp @ _back(off),
-                T_grasp,
-                off,
-                self.transit,
-                self.approach,
-                self.kin,
-                self.opts,
-                self.st,
+                q_goal, T_pre, T_grasp, off, self.transit, along, resolution, self.kin, self.opts, self.st
             )
             if path is not None and path.shape[0] > 0:
-                return off, path
+                return (approach, off), path
         return None
+
+    def strict_fn(self) -> Callable[[FloatArray], bool]:
+        if self.strict is None:
+            opts = self.opts.collision.model_copy(update={"padding": self.opts.vertical_padding})
+            checker = CollisionChecker(self.robot, self.scene, target=self.target, options=opts)
+            self.checkers.append(checker)
+            self.strict = _free_fn(checker, hand_target_contact=False)
+        return self.strict
 
     def try_path(self, goal: _Goal) -> None:
         """One RRT-Connect try at ``goal`` with twice its last limit; a plan ends the search."""
@@ -656,11 +714,13 @@ class _GraspSearch:
             return
         self.st.planner_calls += 1
         q_pre = goal.approach_path[0]
-        # without a pre-grasp the path ends at the object, so the hand-contact rule holds throughout
-        free = self.transit if goal.grasp.pregrasp_offset > 0.0 else self.approach
-        path: JointPath = plan_rrt_connect(
-            self.robot.lower, self.robot.upper, free, self.q0, q_pre, limit, opts.rrt
-        )
+        if goal.session is None:
+            # without a pre-grasp the path ends at the object, so the hand-contact rule holds throughout
+            free = self.transit if goal.grasp.pregrasp_offset > 0.0 else self.approach
+            goal.session = RRTConnectSession(
+                self.robot.lower, self.robot.upper, free, self.q0, q_pre, opts.rrt
+            )
+        path: JointPath = goal.session.solve(limit)
         self.st.planning_time += path.planning_time + path.simplify_time
         goal.limit = want
         if path.success:
@@ -690,7 +750,7 @@ class _GraspSearch:
         return self.result(
             None,
             f"planned to grasp {g.index} of round {g.round} (p = {g.probability:.3f}), {path.status} path"
-            + (f", pre-grasp {g.pregrasp_offset:g} m" if g.pregrasp_offset > 0.0 else ""),
+            + (f", {g.approach} approach from {g.pregrasp_offset:g} m" if g.pregrasp_offset > 0.0 else ""),
             grasp=g,
             goal_q=goal.q_goal,
             pregrasp_q=goal.approach_path[0],
@@ -700,10 +760,14 @@ class _GraspSearch:
         )
 
 
-def _back(offset: float) -> FloatArray:
-    """``T_tcp_pre``: ``offset`` [m] back along the TCP's -z (the approach axis)."""
-    T = np.eye(4)
-    T[2, 3] = -offset
+def _pregrasp(T_grasp: FloatArray, approach: ApproachName, offset: float) -> FloatArray:
+    """Pre-grasp poses ``(N, 4, 4)``: ``offset`` [m] back along each TCP's -z (``tcp``) or up the base
+    frame's +z (``vertical``), orientation unchanged."""
+    T = T_grasp.copy()
+    if approach == "tcp":
+        T[:, :3, 3] -= offset * T_grasp[:, :3, 2]
+    else:
+        T[:, 2, 3] += offset
     return T
 
 
@@ -816,6 +880,7 @@ def _approach(
     offset: float,
     transit: Callable[[FloatArray], bool],
     approach: Callable[[FloatArray], bool],
+    resolution: float,
     kin: ArmKinematics,
     opts: PlanOptions,
     st: PlanStatistics,
@@ -843,7 +908,7 @@ def _approach(
             return None
         path = line
     for a, b in itertools.pairwise(path):
-        free, _ = straight_line_free(approach, a, b, opts.rrt.resolution)
+        free, _ = straight_line_free(approach, a, b, resolution)
         if not free:
             return blocked
     return path

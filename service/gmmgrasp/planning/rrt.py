@@ -13,8 +13,8 @@ OMPL facts this module relies on (checked against ompl 2.0.1):
   OMPL allows.
 * **Leak warnings.** nanobind reports OMPL objects still alive at interpreter exit ("nanobind: leaked
   N instances"). The bindings expose no ``set_leak_warnings``, so we do not leak instead: every OMPL
-  object lives in ``plan_rrt_connect``'s frame (allocated states are owned by their Python
-  wrappers), nothing is cached.
+  object lives in an ``RRTConnectSession`` (allocated states are owned by their Python wrappers), which
+  the caller drops when the plan is done; nothing is cached across calls.
   ``tests/unit/planning`` checks a fresh interpreter's stderr for the message.
 * Log output is set to errors only (OMPL logs every solve at Info level by default).
 """
@@ -130,117 +130,169 @@ def plan_rrt_connect(
 
     ``time_limit`` [s] bounds the search (simplification gets at most ``options.simplify_time`` more,
     and never more than the time the search left unused). Both ends must be free and within bounds.
+    One try of an ``RRTConnectSession``.
     """
-    opts = options or RRTConnectOptions()
-    lo = np.asarray(lower, dtype=np.float64)
-    hi = np.asarray(upper, dtype=np.float64)
-    qs = np.asarray(q_start, dtype=np.float64)
-    qg = np.asarray(q_goal, dtype=np.float64)
-    dof = lo.shape[0]
-    if lo.shape != (dof,) or hi.shape != (dof,) or qs.shape != (dof,) or qg.shape != (dof,):
-        raise InvalidInputError(f"bounds, start and goal must all have {dof} joints")
-    if not time_limit > 0.0:
-        raise InvalidInputError(f"time_limit must be > 0 s, got {time_limit}", field="time_limit")
-    t0 = time.perf_counter()
-    checks = 0
-
-    def counted(q: FloatArray) -> bool:
-        nonlocal checks
-        checks += 1
-        return bool(is_free(q))
-
-    def failed(status: PathStatus) -> JointPath:
-        return JointPath(False, status, np.empty((0, dof)), time.perf_counter() - t0, 0.0, checks)
-
-    tol = 1e-9
-    if np.any(qs < lo - tol) or np.any(qs > hi + tol) or not counted(qs):
-        return failed("invalid_start")
-    if np.any(qg < lo - tol) or np.any(qg > hi + tol) or not counted(qg):
-        return failed("invalid_goal")
-    if opts.try_direct:
-        free, n = straight_line_free(is_free, qs, qg, opts.resolution)
-        checks += n
-        if free:
-            return JointPath(True, "direct", np.stack([qs, qg]), time.perf_counter() - t0, 0.0, checks)
-    remaining = time_limit - (time.perf_counter() - t0)
-    if remaining <= 0.0:
-        return failed("timeout")
-    waypoints, solved, simplify_time, n = _solve(lo, hi, is_free, qs, qg, remaining, opts)
-    checks += n
-    elapsed = time.perf_counter() - t0
-    if not solved:
-        return JointPath(False, "timeout", np.empty((0, dof)), elapsed, 0.0, checks)
-    return JointPath(True, "exact", waypoints, elapsed - simplify_time, simplify_time, checks)
+    return RRTConnectSession(lower, upper, is_free, q_start, q_goal, options).solve(time_limit)
 
 
-def _solve(
-    lo: FloatArray,
-    hi: FloatArray,
-    is_free: Callable[[FloatArray], bool],
-    qs: FloatArray,
-    qg: FloatArray,
-    time_limit: float,
-    opts: RRTConnectOptions,
-) -> tuple[FloatArray, bool, float, int]:
-    """One OMPL solve; every OMPL object is local so that nothing outlives the call."""
-    dof = lo.shape[0]
-    space = ob.RealVectorStateSpace(dof)
-    bounds = ob.RealVectorBounds(dof)
-    for i in range(dof):
-        # OMPL rejects empty intervals; a locked joint (lo == hi) gets a hair of width
-        bounds.setLow(i, float(lo[i]))
-        bounds.setHigh(i, float(max(hi[i], lo[i] + 1e-9)))
-    space.setBounds(bounds)
-    ss = og.SimpleSetup(space)
-    checks = 0
-    errors: list[BaseException] = []
+class RRTConnectSession:
+    """One start-goal problem whose RRT-Connect trees survive between tries.
 
-    def valid(state: ob.State) -> bool:
-        nonlocal checks
-        checks += 1
-        try:
-            return bool(is_free(np.array(state[0:dof], dtype=np.float64)))
-        except Exception as exc:  # an exception must not unwind through OMPL's C++ frames
-            errors.append(exc)
-            return False
+    ``solve(t)`` searches for at most ``t`` [s]; when it fails, the next ``solve`` continues growing the
+    same two trees (OMPL planners keep their data until cleared), so a caller that shares its time
+    between several goals loses no work by coming back to one. The first try checks both ends and the
+    straight segment (``options.try_direct``). The OMPL objects live as long as the session (drop it to
+    free them; see the module docstring on leaks at exit).
+    """
 
-    ss.setStateValidityChecker(valid)
-    si = ss.getSpaceInformation()
-    si.setStateValidityCheckingResolution(opts.resolution / space.getMaximumExtent())
-    planner = og.RRTConnect(si)
-    if opts.range > 0.0:
-        planner.setRange(opts.range)
-    ss.setPlanner(planner)
-    # The wrappers returned by allocState own their states (freeing them by hand is a double free).
-    start, goal = si.allocState(), si.allocState()
-    for i in range(dof):
-        start[i] = float(qs[i])
-        goal[i] = float(qg[i])
-    ss.setStartAndGoalStates(start, goal)
-    t_solve = time.perf_counter()
-    status = ss.solve(float(time_limit))
-    used = time.perf_counter() - t_solve
-    if errors:
-        raise errors[0]
-    solved = bool(status) and ss.haveExactSolutionPath()
-    simplify_time = 0.0
-    path = ss.getSolutionPath() if solved else None
-    if path is not None and opts.simplify:
-        # OMPL's all-in-one simplify() overruns its time limit by far (it polls the limit only between
-        # rounds); these three steps measured 5-15 ms on the Panda and get the path within a few
-        # percent of the full simplifier's length. Rope shortcutting is deterministic.
-        budget = min(opts.simplify_time, max(time_limit - used, 0.0))
-        simplifier = ss.getPathSimplifier()
-        t_simp = time.perf_counter()
-        for step in (simplifier.reduceVertices, simplifier.ropeShortcutPath, simplifier.reduceVertices):
-            if time.perf_counter() - t_simp >= budget:
-                break
-            step(path)
-        simplify_time = time.perf_counter() - t_simp
-        if errors:
-            raise errors[0]
-    waypoints = np.empty((0, dof))
-    if path is not None:
-        waypoints = np.array([path.getState(i)[0:dof] for i in range(path.getStateCount())], dtype=np.float64)
-        waypoints[0], waypoints[-1] = qs, qg  # exact ends (OMPL copies them; this drops float noise)
-    return waypoints, solved, simplify_time, checks
+    def __init__(
+        self,
+        lower: FloatArray,
+        upper: FloatArray,
+        is_free: Callable[[FloatArray], bool],
+        q_start: FloatArray,
+        q_goal: FloatArray,
+        options: RRTConnectOptions | None = None,
+    ) -> None:
+        self.opts = options or RRTConnectOptions()
+        self.lo = np.asarray(lower, dtype=np.float64)
+        self.hi = np.asarray(upper, dtype=np.float64)
+        self.qs = np.asarray(q_start, dtype=np.float64)
+        self.qg = np.asarray(q_goal, dtype=np.float64)
+        dof = self.lo.shape[0]
+        if any(a.shape != (dof,) for a in (self.hi, self.qs, self.qg)):
+            raise InvalidInputError(f"bounds, start and goal must all have {dof} joints")
+        self.is_free = is_free
+        self.checks = 0
+        self.tries = 0
+        self._ss: og.SimpleSetup | None = None
+        self._errors: list[BaseException] = []
+        self._result: JointPath | None = None  # a final answer (solved, or an invalid end)
+
+    def _counted(self, q: FloatArray) -> bool:
+        self.checks += 1
+        return bool(self.is_free(q))
+
+    def solve(self, time_limit: float) -> JointPath:
+        """Search for at most ``time_limit`` [s] more; a solved or invalid problem answers at once."""
+        if not time_limit > 0.0:
+            raise InvalidInputError(f"time_limit must be > 0 s, got {time_limit}", field="time_limit")
+        if self._result is not None:
+            return self._result
+        t0 = time.perf_counter()
+        dof = self.lo.shape[0]
+        checks0 = self.checks
+
+        def failed(status: PathStatus) -> JointPath:
+            return JointPath(
+                False, status, np.empty((0, dof)), time.perf_counter() - t0, 0.0, self.checks - checks0
+            )
+
+        self.tries += 1
+        if self.tries == 1:
+            tol = 1e-9
+            qs, qg, lo, hi = self.qs, self.qg, self.lo, self.hi
+            if np.any(qs < lo - tol) or np.any(qs > hi + tol) or not self._counted(qs):
+                self._result = failed("invalid_start")
+                return self._result
+            if np.any(qg < lo - tol) or np.any(qg > hi + tol) or not self._counted(qg):
+                self._result = failed("invalid_goal")
+                return self._result
+            if self.opts.try_direct:
+                free, n = straight_line_free(self.is_free, qs, qg, self.opts.resolution)
+                self.checks += n
+                if free:
+                    self._result = JointPath(
+                        True,
+                        "direct",
+                        np.stack([qs, qg]),
+                        time.perf_counter() - t0,
+                        0.0,
+                        self.checks - checks0,
+                    )
+                    return self._result
+        remaining = time_limit - (time.perf_counter() - t0)
+        if remaining <= 0.0:
+            return failed("timeout")
+        waypoints, solved, simplify_time = self._solve(remaining)
+        elapsed = time.perf_counter() - t0
+        if not solved:
+            return JointPath(False, "timeout", np.empty((0, dof)), elapsed, 0.0, self.checks - checks0)
+        self._result = JointPath(
+            True, "exact", waypoints, elapsed - simplify_time, simplify_time, self.checks - checks0
+        )
+        return self._result
+
+    def _setup(self) -> og.SimpleSetup:
+        lo, hi, opts = self.lo, self.hi, self.opts
+        dof = lo.shape[0]
+        space = ob.RealVectorStateSpace(dof)
+        bounds = ob.RealVectorBounds(dof)
+        for i in range(dof):
+            # OMPL rejects empty intervals; a locked joint (lo == hi) gets a hair of width
+            bounds.setLow(i, float(lo[i]))
+            bounds.setHigh(i, float(max(hi[i], lo[i] + 1e-9)))
+        space.setBounds(bounds)
+        ss = og.SimpleSetup(space)
+        errors = self._errors
+
+        def valid(state: ob.State) -> bool:
+            self.checks += 1
+            try:
+                return bool(self.is_free(np.array(state[0:dof], dtype=np.float64)))
+            except Exception as exc:  # an exception must not unwind through OMPL's C++ frames
+                errors.append(exc)
+                return False
+
+        ss.setStateValidityChecker(valid)
+        si = ss.getSpaceInformation()
+        si.setStateValidityCheckingResolution(opts.resolution / space.getMaximumExtent())
+        planner = og.RRTConnect(si)
+        if opts.range > 0.0:
+            planner.setRange(opts.range)
+        ss.setPlanner(planner)
+        # The wrappers returned by allocState own their states (freeing them by hand is a double free).
+        start, goal = si.allocState(), si.allocState()
+        for i in range(dof):
+            start[i] = float(self.qs[i])
+            goal[i] = float(self.qg[i])
+        ss.setStartAndGoalStates(start, goal)
+        return ss
+
+    def _solve(self, time_limit: float) -> tuple[FloatArray, bool, float]:
+        """One more OMPL solve on the session's trees; simplification as documented on the options."""
+        if self._ss is None:
+            self._ss = self._setup()
+        ss, opts, dof = self._ss, self.opts, self.lo.shape[0]
+        t_solve = time.perf_counter()
+        status = ss.solve(float(time_limit))
+        used = time.perf_counter() - t_solve
+        if self._errors:
+            raise self._errors[0]
+        solved = bool(status) and ss.haveExactSolutionPath()
+        simplify_time = 0.0
+        path = ss.getSolutionPath() if solved else None
+        if path is not None and opts.simplify:
+            # OMPL's all-in-one simplify() overruns its time limit by far (it polls the limit only between
+            # rounds); these three steps measured 5-15 ms on the Panda and get the path within a few
+            # percent of the full simplifier's length. Rope shortcutting is deterministic.
+            budget = min(opts.simplify_time, max(time_limit - used, 0.0))
+            simplifier = ss.getPathSimplifier()
+            t_simp = time.perf_counter()
+            for step in (simplifier.reduceVertices, simplifier.ropeShortcutPath, simplifier.reduceVertices):
+                if time.perf_counter() - t_simp >= budget:
+                    break
+                step(path)
+            simplify_time = time.perf_counter() - t_simp
+            if self._errors:
+                raise self._errors[0]
+        waypoints = np.empty((0, dof))
+        if path is not None:
+            waypoints = np.array(
+                [path.getState(i)[0:dof] for i in range(path.getStateCount())], dtype=np.float64
+            )
+            waypoints[0], waypoints[-1] = (
+                self.qs,
+                self.qg,
+            )  # exact ends (OMPL copies them; this drops float noise)
+        return waypoints, solved, simplify_time

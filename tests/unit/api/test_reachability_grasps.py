@@ -83,7 +83,9 @@ def test_grasps_from_the_can_template_equal_the_domain_call(
     np.testing.assert_allclose([g["probability"] for g in body["grasps"]], expected.probability, atol=1e-12)
     probs = [g["probability"] for g in body["grasps"]]
     assert probs == sorted(probs, reverse=True)  # gmm: most probable first
-    assert {g["tsr_name"] for g in body["grasps"]} <= {"side", "side-flipped", "top", "top-flipped"}
+    # side grasps carry their radial level ("side@+5.3mm": TCP 5.3 mm short of the axis)
+    families = {g["tsr_name"].split("@")[0] for g in body["grasps"]}
+    assert families <= {"side", "side-flipped", "top"}
 
 
 def test_grasps_from_explicit_tsrs_lie_in_the_tsr(table_client: TestClient) -> None:

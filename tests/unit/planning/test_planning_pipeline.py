@@ -9,7 +9,7 @@ from gmmgrasp.collision import Box, Cylinder, Scene, Sphere
 from gmmgrasp.collision.scene import pose_matrix
 from gmmgrasp.errors import InvalidInputError, LimitExceededError
 from gmmgrasp.grasps import PAPER_CAN, TSR, TSRSet, template_tsr_set
-from gmmgrasp.planning.pipeline import PlanOptions, PlanResult, plan_grasp, target_from_template
+from gmmgrasp.planning.pipeline import PlanFailure, PlanOptions, PlanResult, plan_grasp, target_from_template
 from gmmgrasp.planning.validation import tcp_pose_pinocchio, validate_plan
 from gmmgrasp.robots import Robot
 from gmmgrasp.tables import ReachabilityTable
@@ -173,10 +173,25 @@ def test_planning_timeout_and_budget(panda: Robot, table_top: Box, can_pose: np.
     tsr_set = _top_grasp_tsr(PAPER_CAN.height)
     target = target_from_template(PAPER_CAN, can_pose)
     scene = Scene((table_top, Sphere(0.05, pose_matrix([0.42, 0.05, 0.25]))))
-    opts = PlanOptions(sampler="uniform", n_grasps=2, planning_time_per_goal=1e-6)
+    # 1 us per try, and retries never longer: every goal that passes its checks runs out of time
+    opts = PlanOptions(
+        sampler="uniform",
+        n_grasps=2,
+        planning_time_per_goal=1e-6,
+        max_planning_time_per_goal=1e-6,
+        max_rounds=3,
+    )
     res = plan_grasp(panda, None, scene, panda.home, can_pose, tsr_set, opts, target=target)
     assert not res.success and res.reason == "planning_timeout", res.message
-    assert res.statistics.planner_calls >= 1
+    st = res.statistics
+    assert st.planner_calls > st.planner_failures >= 1  # pooled goals were tried again
+    # with retries allowed to grow (doubling from 1 us), the same search finds the path
+    grown = plan_grasp(
+        panda, None, scene, panda.home, can_pose, tsr_set,
+        opts.model_copy(update={"max_planning_time_per_goal": 1.0, "max_rounds": 64}), target=target,
+    )  # fmt: skip
+    assert grown.success, grown.message
+    _check_valid(panda, scene, can_pose, tsr_set, grown)
     ok = plan_grasp(
         panda,
         None,
@@ -315,3 +330,14 @@ def test_every_candidate_is_counted_at_the_stage_it_stopped(
         st.planner_failures
     )
     assert st.goals_in_collision > 0 and res.reason == "goal_in_collision"
+
+
+def test_wire_statistics_mirror_the_domain_record() -> None:
+    """operations.plan copies the record field for field; a field added on one side only fails here."""
+    import dataclasses
+
+    from gmmgrasp import schemas
+    from gmmgrasp.planning import PlanStatistics
+
+    assert set(schemas.PlanStatistics.model_fields) == {f.name for f in dataclasses.fields(PlanStatistics)}
+    assert set(schemas.PlanReason.__args__) == set(PlanFailure.__args__)  # type: ignore[attr-defined]  # Literal members

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import time
+
 from fastapi import APIRouter, Request
 
 from gmmgrasp import operations
@@ -28,5 +30,6 @@ router = APIRouter(prefix="/robots/{robot}", tags=["planning"])
 async def plan_grasp(
     robot: RobotDep, request: Request, limits: LimitsDep, pools: PoolsDep
 ) -> PlanResponse:
+    received_at = time.perf_counter()  # the time budget counts from here, queue wait included
     body = await read_body(request, PlanRequest, robot, limits)
-    return await run_on(pools.plan, operations.plan, robot, body, limits)
+    return await run_on(pools.plan, operations.plan, robot, body, limits, received_at=received_at)

@@ -336,6 +336,10 @@ def target_from_template(template: ObjectTemplate, T_base_object: FloatArray) ->
     raise InvalidInputError(f"no obstacle for template {type(template).__name__}")
 
 
+#: Time left [s] below which the search takes smaller steps between clock checks.
+_SHORT_ON_TIME = 0.005
+
+
 class _Clock:
     """The call's deadline: ``budget`` [s] from ``received_at`` (a ``time.perf_counter()`` value)."""
 
@@ -541,11 +545,14 @@ class _GraspSearch:
             empty_rounds = 0 if cands.order.size else empty_rounds + 1
             if empty_rounds >= 2 and not self.pool:
                 break
-            for c0 in range(0, cands.order.size, opts.ik_chunk):
+            c0 = 0
+            while c0 < cands.order.size and not self.pool_full():
                 self.check_time()
-                if self.pool_full():
-                    break
-                self.try_chunk(cands, cands.order[c0 : c0 + opts.ik_chunk], rnd)
+                # one IK chunk runs to its end (up to ~0.5 ms a grasp that has no solution): near the
+                # deadline, smaller chunks keep the overrun small
+                step = opts.ik_chunk if self.clock.left() > _SHORT_ON_TIME else min(opts.ik_chunk, 2)
+                self.try_chunk(cands, cands.order[c0 : c0 + step], rnd)
+                c0 += step
             self.retry_pool()
             if self.pool_full():
                 # enough goals passed every check: the rest of the budget grows their trees
@@ -677,6 +684,7 @@ class _GraspSearch:
         for j, (approach, off) in enumerate(self.options):
             if not feasible[j]:
                 continue
+            self.check_time()
             if approach == "vertical":
                 # the hand comes down onto the grasp from above, not along its fingers: only the target as
                 # a full obstacle (at a fine step, small margin) keeps the fingers from passing through it

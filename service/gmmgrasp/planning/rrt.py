@@ -108,9 +108,23 @@ def straight_line_free(
     is_free: Callable[[FloatArray], bool], q_from: FloatArray, q_to: FloatArray, resolution: float
 ) -> tuple[bool, int]:
     """Whether every state on the segment (at most ``resolution`` apart per joint) is free; and checks."""
+    free, checks = _segment_free(is_free, q_from, q_to, resolution, None)
+    return bool(free), checks
+
+
+def _segment_free(
+    is_free: Callable[[FloatArray], bool],
+    q_from: FloatArray,
+    q_to: FloatArray,
+    resolution: float,
+    deadline: float | None,
+) -> tuple[bool | None, int]:
+    """``straight_line_free`` that gives up (``None``) once ``time.perf_counter()`` passes ``deadline``."""
     Q = interpolate(q_from, q_to, resolution)
     checks = 0
     for i in bisection_order(Q.shape[0]):
+        if deadline is not None and checks % 16 == 15 and time.perf_counter() > deadline:
+            return None, checks
         checks += 1
         if not is_free(Q[i]):
             return False, checks
@@ -168,6 +182,8 @@ class RRTConnectSession:
         self._ss: og.SimpleSetup | None = None
         self._errors: list[BaseException] = []
         self._result: JointPath | None = None  # a final answer (solved, or an invalid end)
+        self._ends_checked = False
+        self._direct_pending = self.opts.try_direct
 
     def _counted(self, q: FloatArray) -> bool:
         self.checks += 1
@@ -189,7 +205,8 @@ class RRTConnectSession:
             )
 
         self.tries += 1
-        if self.tries == 1:
+        if not self._ends_checked:
+            self._ends_checked = True
             tol = 1e-9
             qs, qg, lo, hi = self.qs, self.qg, self.lo, self.hi
             if np.any(qs < lo - tol) or np.any(qs > hi + tol) or not self._counted(qs):
@@ -198,19 +215,17 @@ class RRTConnectSession:
             if np.any(qg < lo - tol) or np.any(qg > hi + tol) or not self._counted(qg):
                 self._result = failed("invalid_goal")
                 return self._result
-            if self.opts.try_direct:
-                free, n = straight_line_free(self.is_free, qs, qg, self.opts.resolution)
-                self.checks += n
-                if free:
-                    self._result = JointPath(
-                        True,
-                        "direct",
-                        np.stack([qs, qg]),
-                        time.perf_counter() - t0,
-                        0.0,
-                        self.checks - checks0,
-                    )
-                    return self._result
+        if self._direct_pending:
+            # the straight segment, checked while this try's time lasts (finished by the next try)
+            free, n = _segment_free(self.is_free, self.qs, self.qg, self.opts.resolution, t0 + time_limit)
+            self.checks += n
+            self._direct_pending = free is None
+            if free:
+                path = np.stack([self.qs, self.qg])
+                self._result = JointPath(
+                    True, "direct", path, time.perf_counter() - t0, 0.0, self.checks - checks0
+                )
+                return self._result
         remaining = time_limit - (time.perf_counter() - t0)
         if remaining <= 0.0:
             return failed("timeout")

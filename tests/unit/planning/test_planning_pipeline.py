@@ -133,8 +133,9 @@ def test_goal_in_collision(
     # the wrist body alone hits the cage at every grasp: no IK is spent at all, and the reason says so
     st = res.statistics
     assert st.gripper_rejections > 0 and st.ik_calls == 0 and st.planner_calls == 0
-    # every grasp the table does not rule out was pre-checked (the search stops at the budget's end)
-    assert st.budget_exhausted and "hand alone collides" in res.message
+    # every candidate the table does not rule out was pre-checked, over every round the budget allowed
+    assert 0 < st.gripper_rejections <= st.candidates_sampled and st.candidates_tried == 0
+    assert "hand alone collides" in res.message
     # without the pre-check the same answer comes from IK and the full goal check
     res = plan_grasp(
         panda, plan_table, Scene((table_top, cage)), panda.home, can_pose, PAPER_CAN,

@@ -8,6 +8,7 @@ be CPU-heavy; the adapters decide which thread runs it (see ``pools``).
 from __future__ import annotations
 
 import dataclasses
+import re
 from typing import Any
 
 import numpy as np
@@ -22,6 +23,7 @@ from gmmgrasp.conversions import (
     matrix_to_wire_pose,
     pose_rows,
     pose_to_matrix,
+    poses_to_matrices,
     rows_to_matrices,
 )
 from gmmgrasp.errors import InvalidInputError, LimitExceededError, NoTableError
@@ -348,9 +350,11 @@ def _mesh_faces(ob: MeshObstacle, pointer: str) -> np.ndarray:
     return np.array([t.vertex_indices for t in ob.triangles], dtype=np.int64)
 
 
-def _obstacle_from_wire(ob: AnyObstacle, pointer: str) -> collision.Obstacle:
+def _obstacle_from_wire(ob: AnyObstacle, pointer: str, T: np.ndarray | None = None) -> collision.Obstacle:
+    """One wire obstacle in the domain; ``T``: its pose already converted (a scene converts in one batch)."""
     try:
-        T = pose_to_matrix(ob.pose, f"{pointer}/pose")
+        if T is None:
+            T = pose_to_matrix(ob.pose, f"{pointer}/pose")
         if isinstance(ob, BoxObstacle):
             size = np.array([ob.size["x"], ob.size["y"], ob.size["z"]])
             return collision.Box(size, T, name=ob.name)
@@ -379,8 +383,17 @@ def scene_from_wire(
     meshes = [ob for ob in (*obstacles, target) if isinstance(ob, MeshObstacle)]
     check_limit("max_mesh_triangles", limits.max_mesh_triangles, sum(len(m.triangles) for m in meshes))
     check_limit("max_mesh_vertices", limits.max_mesh_vertices, sum(len(m.vertices) for m in meshes))
+    # every pose in one batch: per obstacle, the conversion cost more than the obstacle itself
+    try:
+        T_all = poses_to_matrices([ob.pose for ob in obstacles], "/obstacles") if obstacles else None
+    except InvalidInputError as exc:
+        where = re.sub(r"^(/obstacles/\d+)", r"\1/pose", exc.field or "/obstacles")
+        raise InvalidInputError(re.sub(r"^(/obstacles/\d+)", r"\1/pose", str(exc)), field=where) from None
     scene = collision.Scene(
-        tuple(_obstacle_from_wire(ob, f"/obstacles/{i}") for i, ob in enumerate(obstacles))
+        tuple(
+            _obstacle_from_wire(ob, f"/obstacles/{i}", None if T_all is None else T_all[i])
+            for i, ob in enumerate(obstacles)
+        )
     )
     collision.validate_scene(scene, _scene_limits(limits, extra_obstacles=0))
     return scene

@@ -438,6 +438,32 @@ class PackedFilter:
         return self.frec[first : first + n]
 
 
+@functools.lru_cache(maxsize=16)
+def _bodies(spheres: RobotSpheres, geo: RobotGeometry) -> tuple[FloatArray, IntArray, IntArray]:
+    """Per joint, a ball around the bounding balls of its geometries (tested first), with its members.
+
+    Depends on the robot only, so it is computed once per robot rather than for every checker (the
+    centre fit cost ~1 ms a joint, more than the rest of a scene's packing).
+    """
+    slots = geo.parent_joints
+    body_rows: list[list[int]] = []
+    body_balls: list[list[float]] = []
+    members: list[int] = []
+    for slot in np.unique(slots[geo.moving]):
+        g = np.flatnonzero(geo.moving & (slots == slot))
+        bc = spheres.bound_centres[g]
+        c = _enclosing_centre(bc)
+        r = float(np.max(np.linalg.norm(bc - c, axis=1) + spheres.bound_radii[g])) * (1.0 + 1e-9) + 1e-9
+        body_rows.append([slot, len(members), len(members) + g.shape[0]])
+        body_balls.append([*c, r])
+        members.extend(g.tolist())
+    return (
+        np.asarray(body_balls, dtype=np.float64).reshape(-1, 4),
+        np.asarray(body_rows, dtype=np.int64).reshape(-1, 3),
+        np.asarray(members, dtype=np.int64).reshape(-1, 1),
+    )
+
+
 def pack_filter(
     chain: Chain,
     spheres: RobotSpheres,
@@ -491,22 +517,11 @@ def pack_filter(
         target[target_index] = 1
     add_i(_HI_OBS, np.column_stack([kinds, target]))
     add_i(_HI_PAIR, np.asarray(self_pairs, dtype=np.int64).reshape(P, 2))
-    # bodies: a ball around the bounding balls of each joint's geometries, tested first
-    body_rows: list[list[int]] = []
-    body_balls: list[list[float]] = []
-    members: list[int] = []
-    for slot in np.unique(slots[geo.moving]):
-        g = np.flatnonzero(geo.moving & (slots == slot))
-        bc = spheres.bound_centres[g]
-        c = _enclosing_centre(bc)
-        r = float(np.max(np.linalg.norm(bc - c, axis=1) + spheres.bound_radii[g])) * (1.0 + 1e-9) + 1e-9
-        body_rows.append([slot, len(members), len(members) + g.shape[0]])
-        body_balls.append([*c, r])
-        members.extend(g.tolist())
-    header[_HI_B] = len(body_rows)
-    add_f(_HF_BODY, np.asarray(body_balls, dtype=np.float64).reshape(-1, 4))
-    add_i(_HI_BODY, np.asarray(body_rows, dtype=np.int64).reshape(-1, 3))
-    add_i(_HI_MEMBER, np.asarray(members, dtype=np.int64).reshape(-1, 1))
+    body_balls, body_rows, members = _bodies(spheres, geo)
+    header[_HI_B] = body_rows.shape[0]
+    add_f(_HF_BODY, body_balls)
+    add_i(_HI_BODY, body_rows)
+    add_i(_HI_MEMBER, members)
     frec = np.ascontiguousarray(np.concatenate(f_blocks))
     irec = np.ascontiguousarray(np.concatenate([header.reshape(_N_HEADER_ROWS, _IW), *i_blocks]))
     return PackedFilter(frec, irec)

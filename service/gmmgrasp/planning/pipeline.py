@@ -733,6 +733,10 @@ class _GraspSearch:
         goal.limit = want
         if path.success:
             raise _SearchDone(self.plan(goal, path))
+        if path.status != "timeout":  # an end in collision (cannot happen after the checks): drop it
+            if goal in self.pool:
+                self.pool.remove(goal)
+            return
         if first:
             self.keep(goal)
 

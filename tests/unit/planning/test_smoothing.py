@@ -106,9 +106,12 @@ def test_shortcut_is_deterministic_for_a_seed(panda: Robot, wall_path) -> None: 
 
 def test_toppra_trajectory_within_limits_and_collision_free(panda: Robot, wall_path) -> None:  # type: ignore[no-untyped-def]
     scene, W, checker = wall_path
-    res = smooth_path(W, panda, lambda q: not checker.in_collision(q), resolution=0.02)
+    # no shortcutting: the RRT path differs from run to run (OMPL's process-wide seed follows the test
+    # order), and a path that shortcuts to one straight segment is rightly timed rest to rest instead
+    no_shortcut = TimingOptions(shortcut=ShortcutOptions(enabled=False))
+    res = smooth_path(W, panda, lambda q: not checker.in_collision(q), no_shortcut, resolution=0.02)
     traj = res.trajectory
-    assert res.report.fallback == "none"
+    assert res.report.fallback == "none", res.report
     assert traj.accelerations is not None and traj.accelerations.shape == traj.positions.shape
     assert np.any(np.abs(traj.accelerations) > 0.1)  # really filled in
     # ends at rest, exactly at the path's ends

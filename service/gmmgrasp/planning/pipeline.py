@@ -617,11 +617,13 @@ class _GraspSearch:
         at_grasp = ~self.gripper.in_collision_batch(T, hand_target_contact=True)
         ok &= at_grasp[:, None]
         todo = np.flatnonzero(at_grasp)
-        for j, (approach, off) in enumerate(self.options):
-            if off <= 0.0 or todo.size == 0:
-                continue
-            T_pre = _pregrasp(T[todo], approach, off)
-            ok[todo, j] = ~self.gripper.in_collision_batch(T_pre, hand_target_contact=False)
+        columns = [j for j, (_, off) in enumerate(self.options) if off > 0.0]
+        if todo.size == 0 or not columns:
+            return ok
+        # every pre-grasp of every grasp in one batch (a call costs ~0.5 ms before its first pose)
+        T_pre = np.concatenate([_pregrasp(T[todo], *self.options[j]) for j in columns])
+        free = ~self.gripper.in_collision_batch(T_pre, hand_target_contact=False)
+        ok[np.ix_(todo, np.asarray(columns, dtype=np.int64))] = free.reshape(len(columns), todo.size).T
         return ok
 
     def try_chunk(self, cands: _Candidates, chunk: npt.NDArray[np.int64], rnd: int) -> None:

@@ -8,32 +8,19 @@ import sys
 import textwrap
 
 import numpy as np
-import pinocchio as pin
 import pytest
+from wall_scene import wall_problem
 
-from gmmgrasp.collision import Box, CollisionChecker, Scene, interpolate
+from gmmgrasp.collision import CollisionChecker, interpolate
 from gmmgrasp.collision.fcl_checker import FclCollisionChecker
-from gmmgrasp.collision.scene import pose_matrix
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.planning.rrt import RRTConnectOptions, plan_rrt_connect, straight_line_free
 from gmmgrasp.planning.trajectory import TimingOptions, time_parameterize
 from gmmgrasp.robots import Robot
 
 
-def _wall_problem(robot: Robot) -> tuple[Scene, np.ndarray, np.ndarray]:
-    """Swing joint 1 from -1.2 to 1.2 rad with a wall where the hand passes at joint 1 = 0."""
-    data = robot.model.createData()
-    pin.framesForwardKinematics(robot.model, data, robot.home)
-    p = data.oMf[robot.tcp_frame_id].translation
-    wall = Box([0.3, 0.05, 0.6], pose_matrix([p[0], 0.0, p[2]]))
-    floor = Box([2.0, 2.0, 0.05], pose_matrix([0.0, 0.0, -0.03]))
-    q0, q1 = robot.home.copy(), robot.home.copy()
-    q0[0], q1[0] = -1.2, 1.2
-    return Scene((wall, floor)), q0, q1
-
-
 def test_path_around_a_wall_revalidated(panda: Robot) -> None:
-    scene, q0, q1 = _wall_problem(panda)
+    scene, q0, q1 = wall_problem(panda)
     c = CollisionChecker(panda, scene)
     assert not straight_line_free(lambda q: not c.in_collision(q), q0, q1, 0.02)[0]
     path = plan_rrt_connect(panda.lower, panda.upper, lambda q: not c.in_collision(q), q0, q1, 5.0)
@@ -67,7 +54,7 @@ def test_direct_path_when_free(panda: Robot) -> None:
 
 
 def test_ends_and_timeout(panda: Robot) -> None:
-    scene, q0, q1 = _wall_problem(panda)
+    scene, q0, q1 = wall_problem(panda)
     c = CollisionChecker(panda, scene)
     free = lambda q: not c.in_collision(q)  # noqa: E731
     inside_wall = panda.home.copy()

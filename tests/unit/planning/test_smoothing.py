@@ -9,12 +9,11 @@ from __future__ import annotations
 import itertools
 
 import numpy as np
-import pinocchio as pin
 import pytest
+from wall_scene import wall_problem
 
-from gmmgrasp.collision import Box, CollisionChecker, CollisionOptions, Scene, interpolate
+from gmmgrasp.collision import CollisionChecker, CollisionOptions, Scene, interpolate
 from gmmgrasp.collision.fcl_checker import FclCollisionChecker
-from gmmgrasp.collision.scene import pose_matrix
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.grasps import TSR, TSRSet
 from gmmgrasp.planning.pipeline import PlanResult, PlanStatistics
@@ -35,23 +34,11 @@ TOL = 1e-2  # relative slack of the limit checks below: validate_plan's limit_to
 # interpolation peaks measured up to 0.8 % over on some RRT paths; the code aims at <= 1.0)
 
 
-def _wall(robot: Robot) -> tuple[Scene, np.ndarray, np.ndarray]:
-    """Swing joint 1 from -1.2 to 1.2 rad; a wall stands where the hand passes at joint 1 = 0."""
-    data = robot.model.createData()
-    pin.framesForwardKinematics(robot.model, data, robot.home)
-    p = data.oMf[robot.tcp_frame_id].translation
-    wall = Box([0.3, 0.05, 0.6], pose_matrix([p[0], 0.0, p[2]]))
-    floor = Box([2.0, 2.0, 0.05], pose_matrix([0.0, 0.0, -0.03]))
-    q0, q1 = robot.home.copy(), robot.home.copy()
-    q0[0], q1[0] = -1.2, 1.2
-    return Scene((wall, floor)), q0, q1
-
-
 @pytest.fixture(scope="module")
 def wall_path(panda: Robot) -> tuple[Scene, np.ndarray, CollisionChecker]:
     """An unsimplified RRT-Connect path around the wall (many waypoints to shortcut), checked as the
     pipeline checks: 1 cm padding at 0.02 rad, so that a finer unpadded re-check passes."""
-    scene, q0, q1 = _wall(panda)
+    scene, q0, q1 = wall_problem(panda)
     checker = CollisionChecker(panda, scene, options=CollisionOptions(padding=0.01))
     path = plan_rrt_connect(
         panda.lower,
@@ -295,7 +282,7 @@ def test_validate_plan_checks_the_interpolated_motion(panda: Robot, wall_path) -
     )  # fmt: skip
     assert any("acceleration" in p for p in check(jerky))
     # two points on either side of the wall: free points, but the motion between them is not
-    _, q0, q1 = _wall(panda)
+    _, q0, q1 = wall_problem(panda)
     jump = time_parameterize(np.stack([q0, q1]), panda.velocity_limits, panda.joint_names)
     jump_res = PlanResult(
         success=True, reason=None, message="", statistics=PlanStatistics(), trajectory=jump, approach_index=1

@@ -20,6 +20,11 @@ between the points is this module's own interpolation. Checks:
   it, the planner's documented rule;
 * the final TCP pose lies inside one TSR of the set within ``position_tolerance`` [m] and
   ``angle_tolerance`` [rad] per dimension (IK converges to 1 mm and 0.01 rad by default).
+
+``validate_motion`` checks a ``planning.motion`` trajectory the same way, with the motion's target rule
+(the hand may touch the held object all along, no other link may) and its goal: a joint goal within its
+tolerance, a pose goal by pinocchio FK within its position and orientation tolerances, a TSR goal inside
+one TSR within ``position_tolerance`` / ``angle_tolerance``.
 """
 
 from __future__ import annotations
@@ -34,7 +39,9 @@ from gmmgrasp.collision.checker import CollisionOptions
 from gmmgrasp.collision.fcl_checker import FclCollisionChecker
 from gmmgrasp.collision.scene import Obstacle, Scene
 from gmmgrasp.grasps import TSRSet
+from gmmgrasp.planning.motion import JointGoal, MotionGoal, PoseGoal
 from gmmgrasp.planning.pipeline import PlanResult
+from gmmgrasp.planning.trajectory import JointTrajectory
 from gmmgrasp.robots.model import Robot
 
 FloatArray = npt.NDArray[np.float64]
@@ -130,33 +137,18 @@ def tcp_pose_pinocchio(robot: Robot, q: FloatArray) -> FloatArray:
     return np.asarray(np.linalg.inv(robot.T_world_base) @ data.oMf[robot.tcp_frame_id].homogeneous)
 
 
-def validate_plan(
-    robot: Robot,
-    scene: Scene,
-    start_q: FloatArray,
-    T_base_object: FloatArray,
-    tsr_set: TSRSet,
-    result: PlanResult,
-    *,
-    target: Obstacle | None = None,
-    resolution: float = 0.005,
-    sample_period: float = 1e-3,
-    limit_tolerance: float = 0.01,
-    position_tolerance: float = 2e-3,
-    angle_tolerance: float = 2e-2,
-    collision: CollisionOptions | None = None,
-) -> PlanValidation:
-    """Re-check ``result``'s trajectory from scratch; see the module docstring for the checks."""
+def _check_timing(
+    robot: Robot, traj: JointTrajectory, start_q: FloatArray, sample_period: float, limit_tolerance: float
+) -> tuple[list[str], tuple[FloatArray, FloatArray] | None]:
+    """The checks of the points and of the controller's motion between them (module docstring); the
+    problems found and the sampled motion ``(t, Q)`` (``None`` when it cannot be sampled)."""
     problems: list[str] = []
-    traj = result.trajectory
-    if not result.success or traj is None or result.approach_index is None:
-        return PlanValidation(False, ("no trajectory to validate",), 0)
     P = traj.positions
     if traj.joint_names != robot.joint_names:
         problems.append(f"joint names {traj.joint_names} are not the robot's {robot.joint_names}")
     if not np.all(np.isfinite(P)):
         problems.append("non-finite positions")
-        return PlanValidation(False, tuple(problems), 0)
+        return problems, None
     out = np.flatnonzero(~robot.within_limits(P, tol=1e-9))
     if out.size:
         problems.append(f"{out.size} points outside the joint limits (first: point {int(out[0])})")
@@ -175,7 +167,11 @@ def validate_plan(
     if A is not None and np.any(np.abs(A) > amax * (1.0 + 1e-6)):
         problems.append("an acceleration exceeds its joint's limit")
     if np.any(dt <= 0.0):
-        return PlanValidation(False, tuple(problems), 0)
+        return problems, None
+    if P.shape[0] == 1:  # at rest at the start: nothing moves
+        if np.any(traj.velocities != 0.0):
+            problems.append("a single-point trajectory must be at rest")
+        return problems, (traj.time_from_start.copy(), P.copy())
 
     # the motion a controller runs between the points, every sample_period
     t, Q, dQ, ddQ = interpolate_points(traj.time_from_start, P, traj.velocities, A, sample_period)
@@ -193,6 +189,34 @@ def validate_plan(
     out = np.flatnonzero(~robot.within_limits(Q, tol=1e-6))
     if out.size:
         problems.append(f"the interpolated motion leaves the joint limits (first at t = {t[out[0]]:.3f} s)")
+    return problems, (t, Q)
+
+
+def validate_plan(
+    robot: Robot,
+    scene: Scene,
+    start_q: FloatArray,
+    T_base_object: FloatArray,
+    tsr_set: TSRSet,
+    result: PlanResult,
+    *,
+    target: Obstacle | None = None,
+    resolution: float = 0.005,
+    sample_period: float = 1e-3,
+    limit_tolerance: float = 0.01,
+    position_tolerance: float = 2e-3,
+    angle_tolerance: float = 2e-2,
+    collision: CollisionOptions | None = None,
+) -> PlanValidation:
+    """Re-check ``result``'s trajectory from scratch; see the module docstring for the checks."""
+    traj = result.trajectory
+    if not result.success or traj is None or result.approach_index is None:
+        return PlanValidation(False, ("no trajectory to validate",), 0)
+    problems, motion = _check_timing(robot, traj, start_q, sample_period, limit_tolerance)
+    if motion is None:
+        return PlanValidation(False, tuple(problems), 0)
+    t, Q = motion
+    P = traj.positions
 
     opts = (collision or CollisionOptions()).model_copy(update={"padding": 0.0, "self_padding": 0.0})
     transit = FclCollisionChecker(robot, scene, target=target, options=opts)
@@ -226,3 +250,58 @@ def validate_plan(
     if not inside:
         problems.append("the final TCP pose is not inside any TSR of the set within tolerance")
     return PlanValidation(not problems, tuple(problems), checks)
+
+
+def validate_motion(
+    robot: Robot,
+    scene: Scene,
+    start_q: FloatArray,
+    trajectory: JointTrajectory,
+    goal: MotionGoal,
+    *,
+    target: Obstacle | None = None,
+    resolution: float = 0.005,
+    sample_period: float = 1e-3,
+    limit_tolerance: float = 0.01,
+    position_tolerance: float = 2e-3,
+    angle_tolerance: float = 2e-2,
+    collision: CollisionOptions | None = None,
+) -> PlanValidation:
+    """Re-check a motion trajectory from scratch (module docstring): limits, timing, collisions, goal."""
+    problems, motion = _check_timing(robot, trajectory, start_q, sample_period, limit_tolerance)
+    if motion is None:
+        return PlanValidation(False, tuple(problems), 0)
+    _, Q = motion
+    opts = (collision or CollisionOptions()).model_copy(update={"padding": 0.0, "self_padding": 0.0})
+    checker = FclCollisionChecker(robot, scene, target=target, allow_hand_target_contact=True, options=opts)
+    Qc = Q[_thin(Q, resolution)]
+    hit = checker.in_collision_batch(Qc)
+    if hit.any():
+        first = int(np.argmax(hit))
+        problems.append(f"collision on the interpolated motion (at {np.round(Qc[first], 4).tolist()})")
+    q_end = trajectory.positions[-1]
+    if isinstance(goal, JointGoal):
+        err = float(np.abs(q_end - np.asarray(goal.q, dtype=np.float64)).max())
+        if err > goal.tolerance + 1e-9:
+            problems.append(f"the final configuration is {err:.3g} rad from the joint goal")
+    else:
+        T_base_tcp = tcp_pose_pinocchio(robot, q_end)
+        if isinstance(goal, PoseGoal):
+            T_goal = np.asarray(goal.T_base_tcp, dtype=np.float64)
+            dp = float(np.linalg.norm(T_base_tcp[:3, 3] - T_goal[:3, 3]))
+            cos = 0.5 * (np.trace(T_goal[:3, :3].T @ T_base_tcp[:3, :3]) - 1.0)
+            angle = float(np.arccos(np.clip(cos, -1.0, 1.0)))
+            if dp > goal.position_tolerance + 1e-9 or angle > goal.orientation_tolerance + 1e-9:
+                problems.append(
+                    f"the final TCP pose is {dp * 1e3:.3f} mm and {angle:.4f} rad from the goal pose "
+                    f"(tolerances {goal.position_tolerance * 1e3:g} mm, {goal.orientation_tolerance:g} rad)"
+                )
+        else:
+            T_obj_tcp = np.linalg.inv(np.asarray(goal.T_base_object, dtype=np.float64)) @ T_base_tcp
+            inside = any(
+                np.abs(e[:3]).max() <= position_tolerance and np.abs(e[3:]).max() <= angle_tolerance
+                for e in (tsr.excess(T_obj_tcp)[0] for tsr in goal.tsr_set.tsrs)
+            )
+            if not inside:
+                problems.append("the final TCP pose is not inside any TSR of the goal within tolerance")
+    return PlanValidation(not problems, tuple(problems), int(Qc.shape[0]))

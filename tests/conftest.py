@@ -17,3 +17,12 @@ def panda() -> Robot:
 @pytest.fixture(scope="session", params=ROBOT_NAMES)
 def any_robot(request: pytest.FixtureRequest) -> Robot:
     return load_robot(request.param)
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _compiled_planner_ready() -> None:
+    """The compiled RRT-Connect kernels loaded once (compiled on a fresh clone), as the service does at
+    start-up: a test's plan budget must not pay for numba's compiler."""
+    from gmmgrasp.planning import fast_rrt
+
+    fast_rrt.warm_up(load_robot("panda"))

@@ -44,6 +44,9 @@ def load_for_serving(settings: Settings) -> Registry:
 def _warm_up_planning(loaded: LoadedRobot) -> None:
     """One small plan, so collision models and compiled kernels are ready before the first request."""
     from gmmgrasp import operations
+    from gmmgrasp.planning import fast_rrt
+
+    fast_rrt.warm_up(loaded.robot)  # the warm-up plan below may never need the RRT kernels
     from gmmgrasp.schemas import CylinderObject, PlanOptionsWire, PlanRequest, make_pose
 
     reach = 0.5 * loaded.robot.reach_radius()

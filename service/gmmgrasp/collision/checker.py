@@ -238,6 +238,31 @@ class CollisionChecker(HandTargetSwitch):
         self.n_coal_checks += 1
         return bool(pin.computeCollisions(self.robot.model, self._data, self._manager, q, True))
 
+    @property
+    def sphere_filter(self) -> SphereFilter | None:
+        """The sphere pre-filter (its packed arrays feed compiled planners), or None without one."""
+        return self._spheres
+
+    def coal_free(self, q: FloatArray) -> bool:
+        """Coal's verdict alone (no sphere filter, not counted): ``q`` a float64 ``(dof,)`` array."""
+        return not pin.computeCollisions(self.robot.model, self._data, self._manager, q, True)
+
+    def coal_first_collision_on_path(self, waypoints: FloatArray, max_step: float) -> int:
+        """Index of the first segment of ``waypoints`` ``(K, dof)`` with a state in collision by coal
+        alone (every state ``interpolate`` gives at ``max_step``, ends included), or ``-1``.
+
+        The exact verifier of planned paths: it does not trust the sphere pre-filter.
+        """
+        W = np.ascontiguousarray(waypoints, dtype=np.float64)
+        for k in range(W.shape[0] - 1):
+            Q = interpolate(W[k], W[k + 1], max_step)
+            order = bisection_order(Q.shape[0])
+            for i in order[order != 0] if k > 0 else order:  # a shared vertex is checked once
+                self.n_checks += 1
+                if self._coal_in_collision(Q[i]):
+                    return k
+        return -1
+
     def _certainly_free(self, Q: FloatArray) -> BoolArray:
         """Per row of ``Q``: the sphere pre-filter's "certainly free" (all False without the filter)."""
         if self._spheres is None:

@@ -33,7 +33,10 @@ order, and the first that passes them all returns the plan:
    a goal that passed every check but found no path joins a pool of at most ``goal_pool`` goals, and
    after every round each pooled goal is tried again with twice its last limit (at most
    ``max_planning_time_per_goal``), its RRT-Connect trees growing on from where the last try stopped:
-   narrow passages get time, easy goals are not starved, and no search is thrown away.
+   narrow passages get time, easy goals are not starved, and no search is thrown away. With the
+   default ``planner="compiled"`` (``planning.fast_rrt``) every goal of one target rule is a root of
+   ONE goal tree, facing one start tree: each try grows both, and a path to any pooled goal ends the
+   search; ``planner="ompl"`` keeps one OMPL session per goal.
 7. **Trajectory**: waypoints (planner path + approach) timed rest-to-rest per segment.
 
 **The target rule.** The grasped object is never in ``scene``; it is passed as ``target`` (or derived
@@ -91,6 +94,7 @@ from gmmgrasp.grasps import Cylinder as CylinderTemplate
 from gmmgrasp.grasps.queries import resolve_tsr_set
 from gmmgrasp.kinematics import ArmKinematics, IKOptions, kinematics_for
 from gmmgrasp.kinematics.se3 import as_float_array, validate_transforms
+from gmmgrasp.planning.fast_rrt import CompiledRRTConnect
 from gmmgrasp.planning.rrt import JointPath, RRTConnectOptions, RRTConnectSession, straight_line_free
 from gmmgrasp.planning.trajectory import JointTrajectory, TimingOptions, time_parameterize
 from gmmgrasp.robots.model import Robot
@@ -243,6 +247,10 @@ class PlanOptions(BaseModel):
         default=0.002, ge=0.0, description="time kept back from RRT-Connect for the trajectory, [s]"
     )
     rrt: RRTConnectOptions = RRTConnectOptions()
+    planner: Literal["compiled", "ompl"] = Field(
+        default="compiled",
+        description="joint-space search: compiled multi-goal RRT-Connect (planning.fast_rrt) or OMPL's",
+    )
     collision: CollisionOptions = Field(default_factory=_planning_collision)
     timing: TimingOptions = TimingOptions()
 
@@ -373,7 +381,7 @@ class _Goal:
     q_goal: FloatArray
     approach_path: FloatArray  # (M, dof), pre-grasp first
     limit: float  # RRT-Connect time of the last try, [s]
-    session: RRTConnectSession | None = None  # its trees, grown further by every try
+    session: RRTConnectSession | CompiledRRTConnect | None = None  # its trees, grown by every try
 
 
 class _SearchDone(Exception):  # noqa: N818  # control flow, not an error
@@ -456,6 +464,10 @@ class _GraspSearch:
         self.pool: list[_Goal] = []
         self.checkers: list[CollisionChecker] = []
         self.gripper: GripperChecker | None = None
+        # compiled planner: one session per target rule (hand may touch the target or not), whose
+        # goal tree holds every goal tried so far (session goal index -> goal)
+        self.sessions: dict[bool, CompiledRRTConnect] = {}
+        self.session_goals: dict[tuple[bool, int], _Goal] = {}
 
     # ------------------------------------------------------------------------------ results
 
@@ -533,6 +545,7 @@ class _GraspSearch:
                 )
             coll, checker = no_pad, exact  # free, but inside the margin: plan without padding
         self.st.padding = coll.padding
+        self.path_checker = checker
         self.transit = _free_fn(checker, hand_target_contact=False)
         self.approach = _free_fn(checker, hand_target_contact=True)
         if opts.gripper_precheck:
@@ -724,9 +737,22 @@ class _GraspSearch:
             return
         self.st.planner_calls += 1
         q_pre = goal.approach_path[0]
-        if goal.session is None:
-            # without a pre-grasp the path ends at the object, so the hand-contact rule holds throughout
-            free = self.transit if goal.grasp.pregrasp_offset > 0.0 else self.approach
+        # without a pre-grasp the path ends at the object, so the hand-contact rule holds throughout
+        contact = goal.grasp.pregrasp_offset <= 0.0
+        if goal.session is None and opts.planner == "compiled":
+            goal.session = self.sessions.get(contact)
+            if goal.session is None:
+                goal.session = self.sessions[contact] = CompiledRRTConnect(
+                    self.path_checker,
+                    self.q0,
+                    np.empty((0, self.robot.dof)),
+                    hand_target_contact=contact,
+                    options=opts.rrt,
+                    seed=int(self.rng.integers(1, 2**62)),
+                )
+            self.session_goals[(contact, goal.session.add_goal(q_pre))] = goal
+        elif goal.session is None:
+            free = self.approach if contact else self.transit
             goal.session = RRTConnectSession(
                 self.robot.lower, self.robot.upper, free, self.q0, q_pre, opts.rrt
             )
@@ -734,7 +760,20 @@ class _GraspSearch:
         self.st.planning_time += path.planning_time + path.simplify_time
         goal.limit = want
         if path.success:
+            if isinstance(goal.session, CompiledRRTConnect):  # the path may end at another goal
+                goal = self.session_goals[(contact, goal.session.goal_index)]
             raise _SearchDone(self.plan(goal, path))
+        if path.status == "verify_failed":  # coal rejected a sphere-checked path (a kernel bug): OMPL
+            self.sessions.pop(contact, None)
+            goal.session = RRTConnectSession(
+                self.robot.lower,
+                self.robot.upper,
+                self.approach if contact else self.transit,
+                self.q0,
+                q_pre,
+                opts.rrt,
+            )
+            return
         if path.status != "timeout":  # an end in collision (cannot happen after the checks): drop it
             if goal in self.pool:
                 self.pool.remove(goal)

@@ -59,7 +59,7 @@ def configure_ompl(seed: int | None = None) -> None:
 
 configure_ompl()
 
-PathStatus = Literal["direct", "exact", "timeout", "invalid_start", "invalid_goal"]
+PathStatus = Literal["direct", "exact", "timeout", "invalid_start", "invalid_goal", "verify_failed"]
 
 
 class RRTConnectOptions(BaseModel):

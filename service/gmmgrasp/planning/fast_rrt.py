@@ -1,0 +1,673 @@
+"""Compiled RRT-Connect: the whole search loop in one numba kernel, spheres first, coal when unsure.
+
+OMPL's RRT-Connect (``planning.rrt``) calls back into Python for every state it checks; that call,
+the NumPy conversion and coal cost ~19 us a state, and a hard MotionBenchMaker problem needs
+thousands. Here the sampling, the nearest-neighbour search, the extension and connection steps, the
+motion checks and the path simplification all run in one compiled kernel, and a state is checked by
+the checker's sphere kernel (``collision.spheres``, ~1 us) compiled into the same loop. Only a state
+the spheres cannot clear ("maybe": about one free state in ten, most of them close to an obstacle or
+to the arm itself) goes to coal, through a numba ``objmode`` block (~4 us of overhead on top of
+coal). Verdicts are the checker's: the spheres enclose the robot's collision geometry, so "free" from
+them is "free" from coal.
+
+The algorithm is OMPL's RRT-Connect (Kuffner and LaValle, 2000), as ``og.RRTConnect`` runs it:
+
+* two trees, one rooted at the start, one rooted at **every goal** (a multi-root tree: a path to any
+  goal solves the problem; ``add_goal`` plants one more root between tries);
+* each iteration samples a state uniformly in the joint box, extends the current tree towards it by
+  at most ``range`` (L2, OMPL's default ``0.2 x`` the box's diagonal), then grows the other tree
+  towards the new state step by step until it is reached (solved) or blocked; the trees swap roles;
+* a motion is valid when every state on it, at most ``resolution`` [rad] apart in every joint
+  (``collision.checker.interpolate``'s states), is free; its far end is checked first, then the
+  interior coarse to fine.
+
+The path is then simplified in the kernel: greedy vertex reduction (from each vertex, the farthest
+later vertex in straight sight), then random shortcuts between points on the path (as OMPL's
+``shortcutPath``), each new segment checked the same way. Finally **coal re-checks every state of the
+returned path** (``CollisionChecker.coal_first_collision``, no sphere filter), an exact mesh verifier
+independent of the kernel; a path that fails it is not returned (``verify_failed``; never seen, it
+would mean a bug in the spheres).
+
+Trees live in the session's arrays, so ``solve(t)`` continues where the last try stopped, like
+``rrt.RRTConnectSession``, which this class can replace (same ``JointPath`` answers). Random numbers
+come from a per-session xorshift64* stream (``seed``), so one session's answers do not depend on any
+other planner in the process. Nearest neighbours are found by a linear scan (the trees of a
+problem solved in a few ms hold tens to a few thousand nodes; the scan costs ~1 us per hundred nodes).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import time
+import weakref
+from collections.abc import Callable
+
+import numpy as np
+import numpy.typing as npt
+from numba import njit, objmode
+
+from gmmgrasp.collision.checker import CollisionChecker
+from gmmgrasp.collision.spheres import _certainly_free
+from gmmgrasp.errors import InvalidInputError
+from gmmgrasp.planning.rrt import JointPath, PathStatus, RRTConnectOptions
+from gmmgrasp.robots.model import Robot
+
+FloatArray = npt.NDArray[np.float64]
+
+#: Nodes per tree before the session stops growing it (answers ``timeout`` from then on).
+DEFAULT_CAPACITY = 50_000
+#: Random shortcut attempts after vertex reduction.
+SHORTCUT_ATTEMPTS = 64
+#: The kernel reads the clock (an ``objmode`` call) once every this many iterations.
+CLOCK_EVERY = 16
+
+# Kernel answers.
+_SOLVED = 0
+_TIMEOUT = 1
+_FULL = 2
+
+# stats slots
+_ST_CHECKS, _ST_COAL, _ST_ITER, _ST_SIMPLIFY_CHECKS = 0, 1, 2, 3
+
+# -- the coal callback, reached from the kernel through objmode -------------------------------------
+
+#: Per live session: ``q -> free`` by coal under the session's target rule. numba cannot take a Python
+#: callable as an argument of a nopython function, so the kernel passes the session's slot number
+#: into an ``objmode`` block that looks the callable up here.
+_COAL: dict[int, Callable[[FloatArray], bool]] = {}
+_slots = itertools.count(1)
+
+
+def _coal_free(slot: int, q: FloatArray) -> bool:
+    return _COAL[slot](q)
+
+
+def _clock() -> float:
+    return time.perf_counter()
+
+
+# no nogil: the objmode blocks take the GIL back anyway (numba warns that nogil is moot)
+_jit = njit(cache=True, error_model="numpy")
+
+
+@_jit
+def _next(rng):  # type: ignore[no-untyped-def]
+    """xorshift64* (Vigna 2016): the next float in [0, 1) from the state ``rng[0]`` (uint64)."""
+    x = rng[0]
+    x ^= x >> np.uint64(12)
+    x ^= x << np.uint64(25)
+    x ^= x >> np.uint64(27)
+    rng[0] = x
+    r = x * np.uint64(2685821657736338717)
+    return float(r >> np.uint64(11)) * (1.0 / 9007199254740992.0)
+
+
+@_jit
+def _state_free(q, frec, irec, use_spheres, hand_contact, slot, stats):  # type: ignore[no-untyped-def]
+    stats[_ST_CHECKS] += 1
+    if use_spheres and _certainly_free(q, frec, irec, hand_contact):
+        return True
+    stats[_ST_COAL] += 1
+    with objmode(free="boolean"):
+        free = _coal_free(slot, q)
+    return free
+
+
+@_jit
+def _motion_free(a, b, check_a, res, frec, irec, use_spheres, hand_contact, slot, stats, q):  # type: ignore[no-untyped-def]
+    """Every state of ``interpolate(a, b, res)`` free (``a`` itself only if ``check_a``); ``q`` scratch.
+
+    The far end first, then the interior in bisection order (every odd multiple of ``s`` for ``s``
+    halving from the largest power of two below ``n``), so a blocked middle is found early.
+    """
+    dof = a.shape[0]
+    dmax = 0.0
+    for j in range(dof):
+        dmax = max(dmax, abs(b[j] - a[j]))
+    n = max(math.ceil(dmax / res), 1)
+    if not _state_free(b, frec, irec, use_spheres, hand_contact, slot, stats):
+        return False
+    if check_a and not _state_free(a, frec, irec, use_spheres, hand_contact, slot, stats):
+        return False
+    s = 1
+    while s * 2 < n:
+        s *= 2
+    while s >= 1:
+        i = s
+        while i < n:
+            if (i // s) % 2 == 1:
+                t = i / n
+                for j in range(dof):
+                    q[j] = a[j] + t * (b[j] - a[j])
+                if not _state_free(q, frec, irec, use_spheres, hand_contact, slot, stats):
+                    return False
+            i += s
+        s //= 2
+    return True
+
+
+@_jit
+def _nearest(nodes, count, q):  # type: ignore[no-untyped-def]
+    best = 0
+    best_d = np.inf
+    dof = q.shape[0]
+    for i in range(count):
+        d = 0.0
+        for j in range(dof):
+            e = nodes[i, j] - q[j]
+            d += e * e
+            if d >= best_d:
+                break
+        if d < best_d:
+            best_d = d
+            best = i
+    return best, math.sqrt(best_d)
+
+
+# grow() answers
+_TRAPPED = 0
+_ADVANCED = 1
+_REACHED = 2
+
+
+@_jit
+def _grow(  # type: ignore[no-untyped-def]
+    t,
+    q,
+    nodes,
+    parent,
+    counts,
+    rng_range,
+    res,
+    frec,
+    irec,
+    use_spheres,
+    hand_contact,
+    slot,
+    stats,
+    qnew,
+    scratch,
+):
+    """Extend tree ``t`` towards ``q`` by at most ``rng_range``; the new node index in ``counts`` order."""
+    cap = nodes.shape[1]
+    if counts[t] >= cap:
+        return _TRAPPED
+    near, d = _nearest(nodes[t], counts[t], q)
+    reach = d <= rng_range
+    dof = q.shape[0]
+    if reach:
+        for j in range(dof):
+            qnew[j] = q[j]
+    else:
+        f = rng_range / d
+        for j in range(dof):
+            qnew[j] = nodes[t, near, j] + f * (q[j] - nodes[t, near, j])
+    if not _motion_free(
+        nodes[t, near], qnew, False, res, frec, irec, use_spheres, hand_contact, slot, stats, scratch
+    ):
+        return _TRAPPED
+    k = counts[t]
+    for j in range(dof):
+        nodes[t, k, j] = qnew[j]
+    parent[t, k] = near
+    counts[t] = k + 1
+    return _REACHED if reach else _ADVANCED
+
+
+@_jit
+def rrt_connect_kernel(  # type: ignore[no-untyped-def]
+    nodes,
+    parent,
+    counts,
+    lo,
+    hi,
+    rng,
+    rng_range,
+    res,
+    frec,
+    irec,
+    use_spheres,
+    hand_contact,
+    slot,
+    stats,
+    deadline,
+    ends,
+):
+    """Grow both trees until they connect (``_SOLVED``, ``ends`` = the two joined nodes), the clock
+    passes ``deadline`` (``_TIMEOUT``) or a tree is full (``_FULL``)."""
+    dof = lo.shape[0]
+    qrand = np.empty(dof)
+    qnew = np.empty(dof)
+    scratch = np.empty(dof)
+    cap = nodes.shape[1]
+    t = stats[_ST_ITER] % 2  # trees swap every iteration; a resumed search keeps the alternation
+    while True:
+        if stats[_ST_ITER] % CLOCK_EVERY == 0:
+            with objmode(now="float64"):
+                now = _clock()
+            if now > deadline:
+                return _TIMEOUT
+        if counts[0] >= cap or counts[1] >= cap:
+            return _FULL
+        stats[_ST_ITER] += 1
+        for j in range(dof):
+            qrand[j] = lo[j] + _next(rng) * (hi[j] - lo[j])
+        o = 1 - t
+        if (
+            _grow(
+                t,
+                qrand,
+                nodes,
+                parent,
+                counts,
+                rng_range,
+                res,
+                frec,
+                irec,
+                use_spheres,
+                hand_contact,
+                slot,
+                stats,
+                qnew,
+                scratch,
+            )
+            != _TRAPPED
+        ):
+            new = counts[t] - 1
+            target = nodes[t, new].copy()
+            g = _ADVANCED
+            while g == _ADVANCED:
+                g = _grow(
+                    o,
+                    target,
+                    nodes,
+                    parent,
+                    counts,
+                    rng_range,
+                    res,
+                    frec,
+                    irec,
+                    use_spheres,
+                    hand_contact,
+                    slot,
+                    stats,
+                    qnew,
+                    scratch,
+                )
+            if g == _REACHED:
+                ends[t] = new
+                ends[o] = counts[o] - 1
+                return _SOLVED
+        t = o
+
+
+@_jit
+def simplify_kernel(  # type: ignore[no-untyped-def]
+    W, res, frec, irec, use_spheres, hand_contact, slot, stats, rng, attempts, deadline
+):
+    """Shorten the path ``W`` ``(K, dof)`` (ends fixed); returns the simplified ``(K', dof)`` copy.
+
+        Greedy vertex reduction, then ``attempts`` random shortcuts between points uniform in arc length
+        (L2), a shortcut kept when it is shorter and free: its new segment and the two pieces it leaves of
+    the segments it cuts (their states differ from the ones checked before). Stops at ``deadline``.
+    """
+    dof = W.shape[1]
+    scratch = np.empty(dof)
+    # 1. from each kept vertex, the farthest later vertex in straight sight
+    keep = [0]
+    i = 0
+    n = W.shape[0]
+    while i < n - 1:
+        j = n - 1
+        while j > i + 1:
+            if _motion_free(
+                W[i], W[j], False, res, frec, irec, use_spheres, hand_contact, slot, stats, scratch
+            ):
+                break
+            j -= 1
+        keep.append(j)
+        i = j
+    P = np.empty((len(keep), dof))
+    for k in range(len(keep)):
+        P[k] = W[keep[k]]
+    # 2. random shortcuts
+    for it in range(attempts):
+        if P.shape[0] < 3:
+            break
+        if it % 4 == 0:
+            with objmode(now="float64"):
+                now = _clock()
+            if now > deadline:
+                break
+        m = P.shape[0]
+        cum = np.zeros(m)
+        for k in range(1, m):
+            d = 0.0
+            for j in range(dof):
+                e = P[k, j] - P[k - 1, j]
+                d += e * e
+            cum[k] = cum[k - 1] + math.sqrt(d)
+        total = cum[m - 1]
+        if total <= 0.0:
+            break
+        s1 = _next(rng) * total
+        s2 = _next(rng) * total
+        if s1 > s2:
+            s1, s2 = s2, s1
+        a = np.searchsorted(cum, s1, side="right") - 1
+        b = np.searchsorted(cum, s2, side="right") - 1
+        a = min(max(a, 0), m - 2)
+        b = min(max(b, 0), m - 2)
+        if b <= a:  # both points on one segment: nothing to cut
+            continue
+        ta = (s1 - cum[a]) / max(cum[a + 1] - cum[a], 1e-300)
+        tb = (s2 - cum[b]) / max(cum[b + 1] - cum[b], 1e-300)
+        pa = P[a] + ta * (P[a + 1] - P[a])
+        pb = P[b] + tb * (P[b + 1] - P[b])
+        # the cut replaces pa -> P[a+1] ... P[b] -> pb; worth it only if shorter by a hair
+        old = (cum[a + 1] - s1) + (cum[b] - cum[a + 1]) + (s2 - cum[b])
+        d = 0.0
+        for j in range(dof):
+            e = pb[j] - pa[j]
+            d += e * e
+        if math.sqrt(d) >= old - 1e-6:
+            continue
+        if not _motion_free(pa, pb, True, res, frec, irec, use_spheres, hand_contact, slot, stats, scratch):
+            continue
+        # the two cut segments' own states too: they are not the states their parents were checked at,
+        # and the returned path must be free at exactly the states the final verifier visits
+        if not _motion_free(
+            P[a], pa, False, res, frec, irec, use_spheres, hand_contact, slot, stats, scratch
+        ):
+            continue
+        if not _motion_free(
+            pb, P[b + 1], False, res, frec, irec, use_spheres, hand_contact, slot, stats, scratch
+        ):
+            continue
+        Q = np.empty((a + 1 + 2 + (m - b - 1), dof))
+        r = 0
+        for k in range(a + 1):
+            Q[r] = P[k]
+            r += 1
+        Q[r] = pa
+        Q[r + 1] = pb
+        r += 2
+        for k in range(b + 1, m):
+            Q[r] = P[k]
+            r += 1
+        P = Q
+    return P
+
+
+def _path_from_trees(
+    nodes: FloatArray, parent: npt.NDArray[np.int64], ends: npt.NDArray[np.int64]
+) -> tuple[FloatArray, int]:
+    """Start root -> ends[0] in tree 0, then ends[1] -> its root in tree 1; and that root's index."""
+
+    def branch(t: int, k: int) -> list[int]:
+        out = [k]
+        while parent[t, k] >= 0:
+            k = int(parent[t, k])
+            out.append(k)
+        return out
+
+    a = branch(0, int(ends[0]))[::-1]
+    b = branch(1, int(ends[1]))
+    W = np.concatenate([nodes[0, a], nodes[1, b]])
+    return W, b[-1]
+
+
+class CompiledRRTConnect:
+    """One start to many goals: RRT-Connect compiled around ``checker``'s sphere kernel and coal.
+
+    ``checker`` decides validity under the rule ``hand_target_contact`` (set on the checker for coal
+    calls; the sphere kernel is told the same rule). ``goals`` ``(k, dof)``; ``add_goal`` adds more
+    between tries. ``solve(t)`` answers a ``JointPath`` like ``RRTConnectSession.solve``; the path
+    ends at one of the goals (``goal_index`` after a success). Not thread-safe (the checker is not).
+    """
+
+    def __init__(
+        self,
+        checker: CollisionChecker,
+        q_start: FloatArray,
+        goals: FloatArray,
+        *,
+        hand_target_contact: bool = False,
+        lower: FloatArray | None = None,
+        upper: FloatArray | None = None,
+        options: RRTConnectOptions | None = None,
+        seed: int = 1,
+        capacity: int = DEFAULT_CAPACITY,
+    ) -> None:
+        robot = checker.robot
+        self.opts = options or RRTConnectOptions()
+        self.checker = checker
+        self.rule = bool(hand_target_contact)
+        self.lo = np.ascontiguousarray(robot.lower if lower is None else lower, dtype=np.float64)
+        self.hi = np.ascontiguousarray(robot.upper if upper is None else upper, dtype=np.float64)
+        dof = robot.dof
+        self.qs = np.ascontiguousarray(q_start, dtype=np.float64).reshape(-1)
+        G = (
+            np.ascontiguousarray(goals, dtype=np.float64).reshape(-1, dof)
+            if np.size(goals)
+            else np.empty((0, dof))
+        )
+        if self.lo.shape != (dof,) or self.hi.shape != (dof,) or self.qs.shape != (dof,):
+            raise InvalidInputError(f"bounds and start must have {dof} joints")
+        extent = float(np.linalg.norm(self.hi - self.lo))
+        self.range = self.opts.range if self.opts.range > 0.0 else 0.2 * extent  # OMPL's default
+        self.nodes = np.empty((2, capacity, dof))
+        self.parent = np.full((2, capacity), -1, dtype=np.int64)
+        self.counts = np.zeros(2, dtype=np.int64)
+        self.root_nodes: list[int] = []  # goal-tree roots (node indices), in the order added
+        self.goal_of_root: list[int] = []  # per root: its index among every goal offered
+        self._n_direct = 0  # roots whose straight segment from the start was checked
+        self.n_goals = 0
+        self.stats = np.zeros(4, dtype=np.int64)
+        self.rng = np.array([((int(seed) * 0x9E3779B97F4A7C15) | 1) & 0xFFFFFFFFFFFFFFFF], dtype=np.uint64)
+        self.ends = np.zeros(2, dtype=np.int64)
+        spheres = checker.sphere_filter
+        self._use_spheres = spheres is not None
+        if spheres is not None:
+            self._frec, self._irec = spheres.packed.frec, spheres.packed.irec
+        else:  # the kernel never reads them
+            self._frec, self._irec = np.zeros((1, 16)), np.zeros((5, 4), dtype=np.int64)
+        self.slot = next(_slots)
+        rule = self.rule
+
+        def coal_free(q: FloatArray) -> bool:
+            checker.set_hand_target_contact(rule)
+            return checker.coal_free(q)
+
+        _COAL[self.slot] = coal_free
+        weakref.finalize(self, _COAL.pop, self.slot, None)
+        self._start_checked: bool | None = None
+        self._result: JointPath | None = None
+        self.goal_index = -1
+        self.tries = 0
+        #: Time spent in the final coal re-check, [s] (part of ``JointPath.simplify_time``).
+        self.verify_time = 0.0
+        for g in G:
+            self.add_goal(g)
+
+    # -- goals -------------------------------------------------------------------------------------
+
+    def add_goal(self, q_goal: FloatArray) -> int:
+        """Root one more goal in the goal tree; its index (the ``goal_index`` a path to it answers), or
+        ``-1`` if it was not added (out of bounds, not free, a full tree or a solved problem)."""
+        q = np.ascontiguousarray(q_goal, dtype=np.float64).reshape(self.lo.shape)
+        index = self.n_goals
+        self.n_goals += 1
+        if self._result is not None and self._result.success:
+            return -1
+        if not self._within(q) or not self._free(q):
+            return -1
+        k = int(self.counts[1])
+        if k >= self.nodes.shape[1]:
+            return -1
+        self.nodes[1, k] = q
+        self.parent[1, k] = -1
+        self.counts[1] = k + 1
+        self.root_nodes.append(k)
+        self.goal_of_root.append(index)
+        return index
+
+    def _within(self, q: FloatArray) -> bool:
+        return bool(np.all(q >= self.lo - 1e-9) and np.all(q <= self.hi + 1e-9))
+
+    def _free(self, q: FloatArray) -> bool:
+        self.stats[_ST_CHECKS] += 1
+        spheres = self.checker.sphere_filter
+        if spheres is not None and spheres.certainly_free(q, self.rule):
+            return True
+        self.stats[_ST_COAL] += 1
+        return _COAL[self.slot](q)
+
+    @property
+    def checks(self) -> int:
+        """States checked so far (spheres or coal)."""
+        return int(self.stats[_ST_CHECKS])
+
+    @property
+    def coal_checks(self) -> int:
+        """States the spheres could not clear, checked by coal."""
+        return int(self.stats[_ST_COAL])
+
+    # -- solving -----------------------------------------------------------------------------------
+
+    def solve(self, time_limit: float) -> JointPath:
+        """Search for at most ``time_limit`` [s] more (simplification and the coal re-check included).
+
+        With no valid goal yet it answers ``invalid_goal`` (not final: ``add_goal`` may bring one).
+        """
+        if not time_limit > 0.0:
+            raise InvalidInputError(f"time_limit must be > 0 s, got {time_limit}", field="time_limit")
+        if self._result is not None:
+            return self._result
+        t0 = time.perf_counter()
+        deadline = t0 + time_limit
+        checks0, coal0 = self.checks, self.coal_checks
+        self.tries += 1
+        try:
+            return self._solve(t0, deadline, checks0)
+        finally:  # the checker's counters include the kernel's checks (plan statistics read them)
+            self.checker.n_checks += self.checks - checks0
+            self.checker.n_coal_checks += self.coal_checks - coal0
+
+    def _failed(self, status: PathStatus, t0: float, checks0: int) -> JointPath:
+        dof = self.lo.shape[0]
+        return JointPath(
+            False, status, np.empty((0, dof)), time.perf_counter() - t0, 0.0, self.checks - checks0
+        )
+
+    def _solve(self, t0: float, deadline: float, checks0: int) -> JointPath:
+        dof = self.lo.shape[0]
+        if self._start_checked is None:
+            self._start_checked = self._within(self.qs) and self._free(self.qs)
+            if self._start_checked:
+                self.nodes[0, 0] = self.qs
+                self.counts[0] = 1
+        if not self._start_checked:
+            self._result = self._failed("invalid_start", t0, checks0)
+            return self._result
+        if not self.root_nodes:
+            return self._failed("invalid_goal", t0, checks0)
+        rule_args = (self._frec, self._irec, self._use_spheres, self.rule, self.slot, self.stats)
+        # each goal's straight segment from the start, once, before any tree grows towards it
+        while self.opts.try_direct and self._n_direct < len(self.root_nodes):
+            if time.perf_counter() > deadline:
+                return self._failed("timeout", t0, checks0)
+            r = self._n_direct
+            self._n_direct += 1
+            q_goal = self.nodes[1, self.root_nodes[r]]
+            if _motion_free(self.qs, q_goal, False, self.opts.resolution, *rule_args, np.empty(dof)):
+                W = np.stack([self.qs, q_goal])
+                return self._finish(W, self.goal_of_root[r], "direct", t0, checks0, deadline)
+        status = rrt_connect_kernel(
+            self.nodes,
+            self.parent,
+            self.counts,
+            self.lo,
+            self.hi,
+            self.rng,
+            self.range,
+            self.opts.resolution,
+            *rule_args,
+            deadline,
+            self.ends,
+        )
+        if status != _SOLVED:
+            return self._failed("timeout", t0, checks0)
+        W, root = _path_from_trees(self.nodes, self.parent, self.ends)
+        r = self.root_nodes.index(root)
+        return self._finish(W, self.goal_of_root[r], "exact", t0, checks0, deadline)
+
+    def _finish(
+        self, W: FloatArray, goal: int, status: PathStatus, t0: float, checks0: int, deadline: float
+    ) -> JointPath:
+        t_s = time.perf_counter()
+        if self.opts.simplify and W.shape[0] > 2:
+            simplify_deadline = min(t_s + self.opts.simplify_time, deadline)
+            W = simplify_kernel(
+                np.ascontiguousarray(W),
+                self.opts.resolution,
+                self._frec,
+                self._irec,
+                self._use_spheres,
+                self.rule,
+                self.slot,
+                self.stats,
+                self.rng,
+                SHORTCUT_ATTEMPTS,
+                simplify_deadline,
+            )
+        W = np.array(W)
+        W[0] = self.qs
+        # the independent exact check: every state of every segment, coal only
+        t_v = time.perf_counter()
+        self.checker.set_hand_target_contact(self.rule)
+        bad = self.checker.coal_first_collision_on_path(W, self.opts.resolution)
+        self.verify_time += time.perf_counter() - t_v
+        if bad >= 0:
+            self._result = JointPath(
+                False,
+                "verify_failed",
+                np.empty((0, W.shape[1])),
+                time.perf_counter() - t0,
+                0.0,
+                self.checks - checks0,
+            )
+            return self._result
+        simplify = time.perf_counter() - t_s
+        self.goal_index = goal
+        self._result = JointPath(
+            True, status, W, time.perf_counter() - t0 - simplify, simplify, self.checks - checks0
+        )
+        return self._result
+
+
+def warm_up(robot: Robot) -> None:
+    """Compile (or load from numba's on-disk cache) every kernel of this module with the argument types
+    the planners use, on one small problem in an empty scene: ~12 s the first time on a fresh clone,
+    well under a second once cached. Call it before serving so no request pays for it."""
+    checker = CollisionChecker(robot)
+    q0 = robot.home.copy()
+    q1 = np.clip(q0 + 0.3, robot.lower, robot.upper)
+    opts = RRTConnectOptions(try_direct=False)
+    CompiledRRTConnect(checker, q0, q1[None], options=opts).solve(1.0)
+    # the simplifier runs only on paths of 3 or more waypoints: call it once directly
+    session = CompiledRRTConnect(checker, q0, q1[None], options=opts)
+    simplify_kernel(
+        np.stack([q0, 0.5 * (q0 + q1), q1]),
+        opts.resolution,
+        session._frec,
+        session._irec,
+        session._use_spheres,
+        False,
+        session.slot,
+        session.stats,
+        session.rng,
+        SHORTCUT_ATTEMPTS,
+        time.perf_counter() + 1.0,
+    )

@@ -1,0 +1,126 @@
+"""Compiled RRT-Connect: paths re-validated by python-fcl, many goals, resumed searches, seeds, ends."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+from wall_scene import wall_problem
+
+from gmmgrasp.collision import CollisionChecker, Scene, Sphere, interpolate
+from gmmgrasp.collision.fcl_checker import FclCollisionChecker
+from gmmgrasp.collision.scene import pose_matrix
+from gmmgrasp.errors import InvalidInputError
+from gmmgrasp.planning.fast_rrt import CompiledRRTConnect
+from gmmgrasp.planning.rrt import RRTConnectOptions
+from gmmgrasp.planning.validation import tcp_pose_pinocchio
+from gmmgrasp.robots import Robot
+
+
+def _assert_free_finely(robot: Robot, scene: Scene, W: np.ndarray) -> None:
+    """Every segment free at 4x the planner's resolution for python-fcl (no shared code with coal)."""
+    fresh = FclCollisionChecker(robot, scene)
+    for a, b in itertools.pairwise(W):
+        assert not fresh.in_collision_batch(interpolate(a, b, 0.005)).any()
+
+
+def test_path_around_a_wall_revalidated(panda: Robot) -> None:
+    scene, q0, q1 = wall_problem(panda)
+    checker = CollisionChecker(panda, scene)
+    assert not checker.motion_free(q0, q1, 0.02)
+    session = CompiledRRTConnect(checker, q0, q1[None], seed=3)
+    path = session.solve(5.0)
+    assert path.success and path.status == "exact" and session.goal_index == 0
+    W = path.waypoints
+    assert np.array_equal(W[0], q0) and np.array_equal(W[-1], q1)
+    assert panda.within_limits(W).all()
+    _assert_free_finely(panda, scene, W)
+    # the kernel's checks are counted on the checker (plan statistics read it) and most never
+    # reached coal
+    assert checker.n_checks >= path.validity_checks > 0
+    assert 0 < session.coal_checks < session.checks
+    assert session.verify_time > 0.0
+
+
+def test_same_seed_same_path_other_seed_other_path(panda: Robot) -> None:
+    scene, q0, q1 = wall_problem(panda)
+    paths = [
+        CompiledRRTConnect(CollisionChecker(panda, scene), q0, q1[None], seed=s).solve(5.0).waypoints
+        for s in (7, 7, 8)
+    ]
+    assert np.array_equal(paths[0], paths[1])
+    assert paths[0].shape != paths[2].shape or not np.array_equal(paths[0], paths[2])
+
+
+def test_direct_segment_and_simplification(panda: Robot) -> None:
+    checker = CollisionChecker(panda)
+    q0, q1 = panda.home.copy(), panda.home.copy()
+    q1[0] = 0.5
+    path = CompiledRRTConnect(checker, q0, q1[None]).solve(1.0)
+    assert path.status == "direct" and path.waypoints.shape == (2, 7)
+    # without the direct check the trees solve it, and simplification brings the free segment back
+    opts = RRTConnectOptions(try_direct=False)
+    path = CompiledRRTConnect(checker, q0, q1[None], options=opts).solve(1.0)
+    assert path.status == "exact" and path.waypoints.shape == (2, 7)
+
+
+def test_many_goals_blocked_ones_refused(panda: Robot) -> None:
+    scene, q0, q1 = wall_problem(panda)
+    checker = CollisionChecker(panda, scene)
+    inside_wall = panda.home.copy()  # the hand in the wall
+    beyond = q1.copy()
+    beyond[6] += 10.0
+    session = CompiledRRTConnect(checker, q0, np.empty((0, 7)))
+    assert session.solve(0.1).status == "invalid_goal"  # no goal yet: not final
+    assert session.add_goal(inside_wall) == -1
+    assert session.add_goal(beyond) == -1  # out of the joint limits
+    assert session.add_goal(q1) == 2
+    path = session.solve(5.0)
+    assert path.success and session.goal_index == 2 and np.array_equal(path.waypoints[-1], q1)
+    _assert_free_finely(panda, scene, path.waypoints)
+
+
+def test_a_search_resumes_where_it_stopped(panda: Robot) -> None:
+    """A tiny limit times out; later tries grow the same trees until they connect."""
+    slot, q0, q1 = wall_problem(panda)
+    checker = CollisionChecker(panda, slot)
+    session = CompiledRRTConnect(checker, q0, q1[None], seed=1)
+    first = session.solve(1e-4)
+    assert not first.success and first.status == "timeout"
+    grown = int(session.counts.sum())
+    path = first
+    for _ in range(200):
+        path = session.solve(0.02)
+        if path.success:
+            break
+        assert int(session.counts.sum()) >= grown
+        grown = int(session.counts.sum())
+    assert path.success and session.tries > 1
+    _assert_free_finely(panda, slot, path.waypoints)
+    assert session.solve(1.0) is path  # a solved session answers at once
+
+
+def test_invalid_start_and_bad_arguments(panda: Robot) -> None:
+    scene, q0, q1 = wall_problem(panda)
+    checker = CollisionChecker(panda, scene)
+    path = CompiledRRTConnect(checker, panda.home, q1[None]).solve(1.0)  # home: hand in the wall
+    assert path.status == "invalid_start" and not path.success
+    with pytest.raises(InvalidInputError):
+        CompiledRRTConnect(checker, q0, q1[None]).solve(0.0)
+    with pytest.raises(InvalidInputError):
+        CompiledRRTConnect(checker, q0[:5], q1[None])
+
+
+def test_hand_may_touch_the_target_only_under_that_rule(panda: Robot) -> None:
+    """A target around the hand at the goal: a goal under the contact rule, refused without it."""
+    scene, q0, q1 = wall_problem(panda)
+    p = tcp_pose_pinocchio(panda, q1)[:3, 3]
+    target = Sphere(0.06, pose_matrix(p))  # through both fingers
+    checker = CollisionChecker(panda, scene, target=target)
+    assert CompiledRRTConnect(checker, q0, q1[None]).add_goal(q1) == -1
+    session = CompiledRRTConnect(checker, q0, q1[None], hand_target_contact=True)
+    path = session.solve(5.0)
+    assert path.success
+    checker.set_hand_target_contact(False)
+    assert not checker.is_free(path.waypoints[-1])  # the rule was the session's, not the checker's

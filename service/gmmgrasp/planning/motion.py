@@ -34,8 +34,8 @@ configuration collides), ``planning_timeout`` (RRT-Connect found no path in time
 scene, over a limit) raises ``InvalidInputError`` / ``LimitExceededError``.
 
 **Seams** (one call site each, so faster implementations swap in without touching the rest):
-``_joint_path`` is the joint-space search (today one ``RRTConnectSession`` per goal, time shared
-round-robin); ``_timed`` turns the waypoints into a trajectory (today ``time_parameterize``, rest to rest).
+``_joint_path`` is the joint-space search (the compiled multi-goal RRT-Connect; OMPL on request);
+``_timed`` turns the waypoints into a trajectory (today ``time_parameterize``, rest to rest).
 """
 
 from __future__ import annotations
@@ -55,6 +55,7 @@ from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.grasps import TSRSet
 from gmmgrasp.kinematics import ArmKinematics, IKOptions, kinematics_for
 from gmmgrasp.kinematics.se3 import as_float_array, validate_transforms
+from gmmgrasp.planning.fast_rrt import CompiledRRTConnect
 from gmmgrasp.planning.rrt import JointPath, RRTConnectOptions, RRTConnectSession
 from gmmgrasp.planning.trajectory import JointTrajectory, TimingOptions, time_parameterize
 from gmmgrasp.robots.model import Robot
@@ -153,6 +154,10 @@ class MotionOptions(BaseModel):
         default=0.002, ge=0.0, description="time kept back from RRT-Connect for the trajectory, [s]"
     )
     rrt: RRTConnectOptions = RRTConnectOptions()
+    planner: Literal["compiled", "ompl"] = Field(
+        default="compiled",
+        description="joint-space search: compiled multi-goal RRT-Connect (planning.fast_rrt) or OMPL's",
+    )
     collision: CollisionOptions = Field(default_factory=_motion_collision)
     timing: TimingOptions = TimingOptions()
 
@@ -246,10 +251,37 @@ def _joint_path(
       ``q_start`` and ``waypoints[-1]`` exactly one of the goals; ``status`` is ``direct`` / ``exact``,
       else ``timeout``.
 
-    Today: one ``RRTConnectSession`` per goal (straight segment first), the time shared round-robin:
-    round ``r`` gives each goal ``planning_time_per_goal * 2**r`` [s] (at most
-    ``max_planning_time_per_goal``), its trees growing on from the last round.
+    ``options.planner = "compiled"`` (default): one ``fast_rrt.CompiledRRTConnect`` whose goal tree is
+    rooted at every goal, seeded from ``options.seed``. ``"ompl"``: ``_ompl_path``.
     """
+    if options.planner == "compiled":
+        seed = options.seed if options.seed is not None else int(np.random.default_rng().integers(1, 2**62))
+        session = CompiledRRTConnect(
+            checker,
+            q_start,
+            goals,
+            hand_target_contact=checker.hand_target_contact,
+            lower=lower,
+            upper=upper,
+            options=options.rrt,
+            seed=seed + 1,
+        )
+        return session.solve(time_limit)
+    return _ompl_path(checker, lower, upper, q_start, goals, time_limit, options)
+
+
+def _ompl_path(
+    checker: CollisionChecker,
+    lower: FloatArray,
+    upper: FloatArray,
+    q_start: FloatArray,
+    goals: FloatArray,
+    time_limit: float,
+    options: MotionOptions,
+) -> JointPath:
+    """``_joint_path`` on OMPL: one ``RRTConnectSession`` per goal (straight segment first), the time
+    shared round-robin: round ``r`` gives each goal ``planning_time_per_goal * 2**r`` [s] (at most
+    ``max_planning_time_per_goal``), its trees growing on from the last round."""
     t0 = time.perf_counter()
     deadline = t0 + time_limit
 

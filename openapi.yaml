@@ -3,10 +3,11 @@ openapi: 3.1.0
 info:
   title: gmmgrasp
   description: |
-    Reachability probabilities, grasp sampling from Task Space Regions, IK and full grasp plans for
-    robot arms. SI units (m, rad, s); poses are `geometry_msgs/Pose` in the robot's base frame with
-    quaternions (x, y, z, w); joint vectors follow the robot's `joint_names`. Errors are RFC 9457
-    `application/problem+json` with one problem type per error class (`urn:gmmgrasp:problem:<code>`).
+    Reachability probabilities, grasp sampling from Task Space Regions, IK, full grasp plans and motions
+    to joint, pose or TSR goals for robot arms. SI units (m, rad, s); poses are `geometry_msgs/Pose` in
+    the robot's base frame with quaternions (x, y, z, w); joint vectors follow the robot's
+    `joint_names`. Errors are RFC 9457 `application/problem+json` with one problem type per error class
+    (`urn:gmmgrasp:problem:<code>`).
     The same operations are served over Zenoh (`gmmgrasp/v1/<robot>/<op>`) with the same JSON bodies.
   version: 0.1.0
 paths:
@@ -411,6 +412,79 @@ paths:
           application/json:
             schema:
               $ref: '#/components/schemas/PlanRequest'
+  /v1/robots/{robot}/motion:
+    post:
+      tags:
+      - planning
+      summary: Plan a collision-free trajectory to a joint, pose or TSR goal
+      description: 'Exactly one goal (`type`: `joints`, `pose` or `tsrs`) -> goal configurations (IK for
+        poses and TSRs) -> collision checks -> RRT-Connect to any of them -> JointTrajectory. The optional
+        `target` is a held object only the hand may touch. A motion that fails is a 200 with `success:
+        false` and a `reason` code; bad input is a 422, a request over a bound a 413 and a full planning
+        pool a 503 with Retry-After.'
+      operationId: plan_motion
+      parameters:
+      - name: robot
+        in: path
+        required: true
+        schema:
+          type: string
+          description: robot name, as listed by GET /v1/robots
+          examples:
+          - panda
+          title: Robot
+        description: robot name, as listed by GET /v1/robots
+      responses:
+        '200':
+          description: Successful Response
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/MotionResponse'
+        '404':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot
+            spec (or no loaded table) with that name.'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:limit-exceeded`: A request
+            exceeds a configured bound (poses per call, grasps, obstacles, triangles, ...).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:invalid-input`: Input
+            that is malformed: wrong shape, non-finite numbers, lower > upper, zero quaternion.; `urn:gmmgrasp:problem:unknown-frame`:
+            A frame name that the robot model does not have.; `urn:gmmgrasp:problem:unknown-joint`: A
+            joint name that the robot model does not have.; `urn:gmmgrasp:problem:ik-failed`: IK did not
+            converge within tolerance; keeps the best residual found.; (request validation errors carry
+            `errors`: pointer, message, type)'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:service-busy`: A bounded
+            worker pool is full; the caller should retry after ``retry_after`` seconds.; (sent with a
+            `Retry-After` header, in [s])'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+          headers:
+            Retry-After:
+              description: seconds to wait before retrying
+              schema:
+                type: integer
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/MotionRequest'
 components:
   schemas:
     BoxObject:
@@ -850,6 +924,33 @@ components:
       - upper
       title: Interval
       description: A closed interval ``[lower, upper]``; ``lower <= upper`` is checked by the server.
+    JointGoal:
+      properties:
+        type:
+          type: string
+          const: joints
+          title: Type
+        positions:
+          items:
+            type: number
+          type: array
+          title: Positions
+          description: goal joint positions, [rad] or [m]
+        tolerance:
+          type: number
+          maximum: 0.1
+          minimum: 0.0
+          title: Tolerance
+          description: how far outside the joint limits a position may lie and be moved onto them, [rad]
+          default: 0.0
+      additionalProperties: false
+      type: object
+      required:
+      - type
+      - positions
+      title: JointGoal
+      description: 'A goal configuration (MoveIt joint constraints): joint positions in ``joint_names``
+        order.'
     JointInfo:
       properties:
         name:
@@ -979,6 +1080,263 @@ components:
       - vertex_indices
       title: MeshTriangle
       description: '``shape_msgs/MeshTriangle``: three indices into the mesh''s vertices.'
+    MotionOptionsWire:
+      properties:
+        time_budget:
+          type: number
+          exclusiveMinimum: 0.0
+          title: Time Budget
+          description: bound on the whole call, in [s]
+          default: 2.0
+        resolution:
+          anyOf:
+          - type: number
+            maximum: 0.5
+            minimum: 0.001
+          - type: 'null'
+          title: Resolution
+          description: largest joint change between collision-checked states, [rad]
+        range:
+          anyOf:
+          - type: number
+            maximum: 10.0
+            minimum: 0.0
+          - type: 'null'
+          title: Range
+          description: 'RRT-Connect extension length, [rad] (L2); 0: OMPL''s default'
+        max_goals:
+          anyOf:
+          - type: integer
+            maximum: 64.0
+            minimum: 1.0
+          - type: 'null'
+          title: Max Goals
+          description: 'pose and TSR goals: goal configurations searched for at once'
+        goal_samples:
+          anyOf:
+          - type: integer
+            maximum: 256.0
+            minimum: 1.0
+          - type: 'null'
+          title: Goal Samples
+          description: 'pose and TSR goals: IK problems per goal-sampling round'
+        planning_time_per_goal:
+          anyOf:
+          - type: number
+            exclusiveMinimum: 0.0
+          - type: 'null'
+          title: Planning Time Per Goal
+          description: each goal configuration's RRT-Connect time in the first round, [s]
+      additionalProperties: false
+      type: object
+      title: MotionOptionsWire
+      description: Motion planning tunables; omitted fields take the planner's defaults.
+    MotionRequest:
+      properties:
+        start:
+          anyOf:
+          - items:
+              type: number
+            type: array
+          - type: 'null'
+          title: Start
+          description: 'start joint positions; default: home'
+        goal:
+          oneOf:
+          - $ref: '#/components/schemas/JointGoal'
+          - $ref: '#/components/schemas/PoseGoal'
+          - $ref: '#/components/schemas/TSRGoal'
+          title: Goal
+          discriminator:
+            propertyName: type
+            mapping:
+              joints: '#/components/schemas/JointGoal'
+              pose: '#/components/schemas/PoseGoal'
+              tsrs: '#/components/schemas/TSRGoal'
+        target:
+          anyOf:
+          - oneOf:
+            - $ref: '#/components/schemas/BoxObstacle'
+            - $ref: '#/components/schemas/SphereObstacle'
+            - $ref: '#/components/schemas/CylinderObstacle'
+            - $ref: '#/components/schemas/MeshObstacle'
+            discriminator:
+              propertyName: type
+              mapping:
+                box: '#/components/schemas/BoxObstacle'
+                cylinder: '#/components/schemas/CylinderObstacle'
+                mesh: '#/components/schemas/MeshObstacle'
+                sphere: '#/components/schemas/SphereObstacle'
+          - type: 'null'
+          title: Target
+          description: 'held object: the hand''s geometries may touch it, no other link may'
+        obstacles:
+          items:
+            oneOf:
+            - $ref: '#/components/schemas/BoxObstacle'
+            - $ref: '#/components/schemas/SphereObstacle'
+            - $ref: '#/components/schemas/CylinderObstacle'
+            - $ref: '#/components/schemas/MeshObstacle'
+            discriminator:
+              propertyName: type
+              mapping:
+                box: '#/components/schemas/BoxObstacle'
+                cylinder: '#/components/schemas/CylinderObstacle'
+                mesh: '#/components/schemas/MeshObstacle'
+                sphere: '#/components/schemas/SphereObstacle'
+          type: array
+          title: Obstacles
+          description: the scene, without the target
+        seed:
+          anyOf:
+          - type: integer
+            maximum: 9.223372036854776e+18
+            minimum: 0.0
+          - type: 'null'
+          title: Seed
+          description: 'IK seeds and restarts, TSR samples; null: fresh entropy'
+          default: 0
+        options:
+          anyOf:
+          - $ref: '#/components/schemas/MotionOptionsWire'
+          - type: 'null'
+      additionalProperties: false
+      type: object
+      required:
+      - goal
+      title: MotionRequest
+      description: |-
+        Plan from ``start`` to one goal (joints, TCP pose or TSR set), avoiding ``obstacles`` (base frame).
+
+        ``target``: an object the hand may touch all along the motion (held, or about to be grasped); every
+        other link treats it as an obstacle. It is not one of ``obstacles``.
+    MotionResponse:
+      properties:
+        success:
+          type: boolean
+          title: Success
+        reason:
+          anyOf:
+          - type: string
+            enum:
+            - invalid_start
+            - start_in_collision
+            - goal_out_of_limits
+            - ik_failed
+            - goal_in_collision
+            - planning_timeout
+            - time_budget_exceeded
+          - type: 'null'
+          title: Reason
+          description: null on success
+        message:
+          type: string
+          title: Message
+        goal:
+          anyOf:
+          - items:
+              type: number
+            type: array
+          - type: 'null'
+          title: Goal
+          description: goal joint positions reached (the trajectory's last point)
+        trajectory:
+          anyOf:
+          - $ref: '#/components/schemas/JointTrajectory'
+          - type: 'null'
+        statistics:
+          $ref: '#/components/schemas/MotionStatistics'
+      additionalProperties: false
+      type: object
+      required:
+      - success
+      - reason
+      - message
+      - goal
+      - trajectory
+      - statistics
+      title: MotionResponse
+      description: 'A motion, or on failure the reason code (a result, not an error: the request was fine).'
+    MotionStatistics:
+      properties:
+        goal_rounds:
+          type: integer
+          title: Goal Rounds
+          description: goal-sampling rounds (pose and TSR goals)
+        ik_calls:
+          type: integer
+          title: Ik Calls
+        ik_solutions:
+          type: integer
+          title: Ik Solutions
+        goal_candidates:
+          type: integer
+          title: Goal Candidates
+          description: distinct goal configurations found
+        goals_in_collision:
+          type: integer
+          title: Goals In Collision
+        goals:
+          type: integer
+          title: Goals
+          description: free goal configurations the search went to
+        collision_checks:
+          type: integer
+          title: Collision Checks
+        time_to_first_goal:
+          anyOf:
+          - type: number
+          - type: 'null'
+          title: Time To First Goal
+          description: first free goal configuration, from the call's start
+        ik_time:
+          type: number
+          title: Ik Time
+        planning_time:
+          type: number
+          title: Planning Time
+        total_time:
+          type: number
+          title: Total Time
+          description: from the call's start, [s] (queue_time is before it)
+        queue_time:
+          type: number
+          title: Queue Time
+          description: from the request's arrival to the call's start, [s]
+        budget_exhausted:
+          type: boolean
+          title: Budget Exhausted
+          description: the time budget ended the search
+        path_status:
+          anyOf:
+          - type: string
+          - type: 'null'
+          title: Path Status
+          description: direct (straight segment) or exact (RRT-Connect)
+        padding:
+          type: number
+          title: Padding
+          description: collision margin the motion used, [m]
+      additionalProperties: false
+      type: object
+      required:
+      - goal_rounds
+      - ik_calls
+      - ik_solutions
+      - goal_candidates
+      - goals_in_collision
+      - goals
+      - collision_checks
+      - time_to_first_goal
+      - ik_time
+      - planning_time
+      - total_time
+      - queue_time
+      - budget_exhausted
+      - path_status
+      - padding
+      title: MotionStatistics
+      description: What the motion call did; times in [s]. Field for field ``planning.MotionStatistics``.
     PlanOptionsWire:
       properties:
         time_budget:
@@ -1379,6 +1737,36 @@ components:
       - orientation
       title: Pose
       description: '``geometry_msgs/Pose``: position in [m] and orientation (x, y, z, w) of a frame.'
+    PoseGoal:
+      properties:
+        type:
+          type: string
+          const: pose
+          title: Type
+        pose:
+          $ref: '#/components/schemas/Pose'
+          description: TCP pose in the robot's base frame
+        position_tolerance:
+          type: number
+          maximum: 0.1
+          exclusiveMinimum: 0.0
+          title: Position Tolerance
+          description: largest distance of the TCP from the goal position, [m]
+          default: 0.001
+        orientation_tolerance:
+          type: number
+          maximum: 3.1416
+          exclusiveMinimum: 0.0
+          title: Orientation Tolerance
+          description: largest rotation angle of the TCP from the goal orientation, [rad]
+          default: 0.01
+      additionalProperties: false
+      type: object
+      required:
+      - type
+      - pose
+      title: PoseGoal
+      description: A TCP pose in the base frame (MoveIt position and orientation constraints on the TCP).
     Problem:
       additionalProperties: true
       description: RFC 9457 problem details (``application/problem+json``) with gmmgrasp extension members.
@@ -1751,6 +2139,31 @@ components:
 
         Angles are fixed-axis roll-pitch-yaw (``R = Rz(yaw) Ry(pitch) Rx(roll)``); an angle interval
         means every angle congruent mod 2 pi to a value in it, ``[-pi, pi]`` is a full turn.
+    TSRGoal:
+      properties:
+        type:
+          type: string
+          const: tsrs
+          title: Type
+        object_pose:
+          anyOf:
+          - $ref: '#/components/schemas/Pose'
+          - type: 'null'
+          description: 'frame of the TSRs in the base frame (default: the base frame itself)'
+        tsrs:
+          items:
+            $ref: '#/components/schemas/TSR'
+          type: array
+          minItems: 1
+          title: Tsrs
+          description: TSRs; a goal pose lies in at least one
+      additionalProperties: false
+      type: object
+      required:
+      - type
+      - tsrs
+      title: TSRGoal
+      description: Any TCP pose inside a TSR set (the TSR wire model of grasps and plan).
     TableInfo:
       properties:
         file:

@@ -28,7 +28,9 @@ from gmmgrasp.conversions import (
 )
 from gmmgrasp.errors import InvalidInputError, LimitExceededError, NoTableError
 from gmmgrasp.kinematics import IKOptions
+from gmmgrasp.planning import motion as motion_planning
 from gmmgrasp.planning import pipeline as planning
+from gmmgrasp.planning.trajectory import JointTrajectory as DomainTrajectory
 from gmmgrasp.registry import LoadedRobot, Registry
 from gmmgrasp.robots.spec import GripperSpec
 from gmmgrasp.schemas import (
@@ -43,15 +45,21 @@ from gmmgrasp.schemas import (
     GripperInfo,
     IKRequest,
     IKResponse,
+    JointGoal,
     JointInfo,
     JointTrajectory,
     JointTrajectoryPoint,
     MeshObstacle,
+    MotionOptionsWire,
+    MotionRequest,
+    MotionResponse,
+    MotionStatistics,
     PlannedGrasp,
     PlanOptionsWire,
     PlanRequest,
     PlanResponse,
     PlanStatistics,
+    PoseGoal,
     ReachabilityRequest,
     ReachabilityResponse,
     RobotInfo,
@@ -59,6 +67,7 @@ from gmmgrasp.schemas import (
     RobotSummary,
     SphereObstacle,
     TableInfo,
+    TSRGoal,
 )
 from gmmgrasp.settings import Limits
 from gmmgrasp.tables import ReachabilityTable
@@ -419,6 +428,24 @@ def _plan_options(request: PlanRequest, limits: Limits) -> planning.PlanOptions:
     return options.model_copy(update={"collision": collision_options})
 
 
+def trajectory_to_wire(traj: DomainTrajectory) -> JointTrajectory:
+    """The wire ``JointTrajectory`` of a domain one (accelerations 0 where a trajectory has none)."""
+    accelerations = np.zeros_like(traj.velocities) if traj.accelerations is None else traj.accelerations
+    return JointTrajectory(
+        joint_names=list(traj.joint_names),
+        points=[
+            JointTrajectoryPoint(positions=p, velocities=v, accelerations=a, time_from_start=t)
+            for p, v, a, t in zip(
+                traj.positions.tolist(),
+                traj.velocities.tolist(),
+                accelerations.tolist(),
+                traj.time_from_start.tolist(),
+                strict=True,
+            )
+        ],
+    )
+
+
 def plan(
     loaded: LoadedRobot, request: PlanRequest, limits: Limits, *, received_at: float | None = None
 ) -> PlanResponse:
@@ -476,19 +503,7 @@ def plan(
     approach_start = None
     if result.trajectory is not None:
         traj = result.trajectory
-        trajectory = JointTrajectory(
-            joint_names=list(traj.joint_names),
-            points=[
-                JointTrajectoryPoint(positions=p, velocities=v, accelerations=a, time_from_start=t)
-                for p, v, a, t in zip(
-                    traj.positions.tolist(),
-                    traj.velocities.tolist(),
-                    (traj.velocities * 0.0 if traj.accelerations is None else traj.accelerations).tolist(),
-                    traj.time_from_start.tolist(),
-                    strict=True,
-                )
-            ],
-        )
+        trajectory = trajectory_to_wire(traj)
         if result.approach_index is not None:
             approach_start = int(traj.waypoint_indices[result.approach_index])
     return PlanResponse(
@@ -501,4 +516,86 @@ def plan(
         approach_start=approach_start,
         trajectory=trajectory,
         statistics=PlanStatistics(**dataclasses.asdict(st)),
+    )
+
+
+# ----------------------------------------------------------------------------------- motion
+
+
+def _motion_options(
+    request: MotionRequest, limits: Limits, with_target: bool
+) -> motion_planning.MotionOptions:
+    wire = request.options or MotionOptionsWire()
+    check_limit("max_plan_time", limits.max_plan_time, wire.time_budget)
+    defaults = motion_planning.MotionOptions()
+    overrides: dict[str, Any] = {"time_budget": wire.time_budget, "seed": request.seed}
+    for name in ("max_goals", "goal_samples", "planning_time_per_goal"):
+        value = getattr(wire, name)
+        if value is not None:
+            overrides[name] = value
+    rrt: dict[str, Any] = {
+        k: getattr(wire, k) for k in ("resolution", "range") if getattr(wire, k) is not None
+    }
+    if rrt:
+        overrides["rrt"] = defaults.rrt.model_copy(update=rrt)
+    # the checker validates the scene with the target added: one more than the caller's obstacles
+    scene_limits = _scene_limits(limits, 1 if with_target else 0)
+    overrides["collision"] = defaults.collision.model_copy(update={"limits": scene_limits})
+    return defaults.model_copy(update=overrides)
+
+
+def motion_goal_from_wire(
+    goal: JointGoal | PoseGoal | TSRGoal, dof: int, limits: Limits
+) -> motion_planning.MotionGoal:
+    """The domain goal of a wire goal; bad vectors, poses or TSRs raise naming ``/goal/...``."""
+    if isinstance(goal, JointGoal):
+        q = joint_vector(goal.positions, dof, "/goal/positions")
+        assert q is not None
+        return motion_planning.JointGoal(q, goal.tolerance)
+    if isinstance(goal, PoseGoal):
+        return motion_planning.PoseGoal(
+            pose_to_matrix(goal.pose, "/goal/pose"), goal.position_tolerance, goal.orientation_tolerance
+        )
+    check_limit("max_tsrs", limits.max_tsrs, len(goal.tsrs))
+    tsr_set = grasp_domain.TSRSet.from_tsrs(
+        [tsr_from_wire(t, f"/goal/tsrs/{i}") for i, t in enumerate(goal.tsrs)]
+    )
+    T_base_object = (
+        np.eye(4) if goal.object_pose is None else pose_to_matrix(goal.object_pose, "/goal/object_pose")
+    )
+    return motion_planning.TSRGoal(tsr_set, T_base_object)
+
+
+def motion(
+    loaded: LoadedRobot, request: MotionRequest, limits: Limits, *, received_at: float | None = None
+) -> MotionResponse:
+    """Goal configurations (IK for pose and TSR goals), collision checks and RRT-Connect to any of them.
+
+    Failures are reason codes, not errors; ``received_at`` as for ``plan`` (the budget counts from it).
+    """
+    robot = loaded.robot
+    options = _motion_options(request, limits, request.target is not None)
+    start = joint_vector(request.start, robot.dof, "/start")
+    goal = motion_goal_from_wire(request.goal, robot.dof, limits)
+    scene = scene_from_wire(request.obstacles, limits, request.target)
+    target = None if request.target is None else _obstacle_from_wire(request.target, "/target")
+    result = motion_planning.plan_motion(
+        robot,
+        start if start is not None else robot.home,
+        goal,
+        scene,
+        options,
+        target=target,
+        received_at=received_at,
+    )
+    st = result.statistics
+    metrics.MOTION_OUTCOMES.labels(robot.name, request.goal.type, result.reason or "success").inc()
+    metrics.PLAN_IK_CALLS.labels(robot.name).inc(st.ik_calls)
+    return MotionResponse(
+        success=result.success,
+        reason=result.reason,
+        message=result.message,
+        goal=None if result.goal_q is None else result.goal_q.tolist(),
+        trajectory=None if result.trajectory is None else trajectory_to_wire(result.trajectory),
+        statistics=MotionStatistics(**dataclasses.asdict(st)),
     )

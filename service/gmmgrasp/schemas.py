@@ -496,6 +496,130 @@ class PlanResponse(WireModel):
     statistics: PlanStatistics
 
 
+# ----------------------------------------------------------------------------------- motion
+
+
+class JointGoal(WireModel):
+    """A goal configuration (MoveIt joint constraints): joint positions in ``joint_names`` order."""
+
+    type: Literal["joints"]
+    positions: list[Finite] = Field(description="goal joint positions, [rad] or [m]")
+    tolerance: Annotated[float, Field(ge=0.0, le=0.1, allow_inf_nan=False)] = Field(
+        default=0.0,
+        description="how far outside the joint limits a position may lie and be moved onto them, [rad]",
+    )
+
+
+class PoseGoal(WireModel):
+    """A TCP pose in the base frame (MoveIt position and orientation constraints on the TCP)."""
+
+    type: Literal["pose"]
+    pose: Pose = Field(description="TCP pose in the robot's base frame")
+    position_tolerance: Annotated[float, Field(gt=0.0, le=0.1, allow_inf_nan=False)] = Field(
+        default=1e-3, description="largest distance of the TCP from the goal position, [m]"
+    )
+    orientation_tolerance: Annotated[float, Field(gt=0.0, le=3.1416, allow_inf_nan=False)] = Field(
+        default=1e-2, description="largest rotation angle of the TCP from the goal orientation, [rad]"
+    )
+
+
+class TSRGoal(WireModel):
+    """Any TCP pose inside a TSR set (the TSR wire model of grasps and plan)."""
+
+    type: Literal["tsrs"]
+    object_pose: Pose | None = Field(
+        default=None, description="frame of the TSRs in the base frame (default: the base frame itself)"
+    )
+    tsrs: list[TSR] = Field(min_length=1, description="TSRs; a goal pose lies in at least one")
+
+
+MotionGoal = Annotated[JointGoal | PoseGoal | TSRGoal, Field(discriminator="type")]
+
+
+class MotionOptionsWire(WireModel):
+    """Motion planning tunables; omitted fields take the planner's defaults."""
+
+    time_budget: Positive = Field(default=2.0, description="bound on the whole call, in [s]")
+    resolution: Annotated[float, Field(ge=1e-3, le=0.5, allow_inf_nan=False)] | None = Field(
+        default=None, description="largest joint change between collision-checked states, [rad]"
+    )
+    range: Annotated[float, Field(ge=0.0, le=10.0, allow_inf_nan=False)] | None = Field(
+        default=None, description="RRT-Connect extension length, [rad] (L2); 0: OMPL's default"
+    )
+    max_goals: Annotated[int, Field(ge=1, le=64)] | None = Field(
+        default=None, description="pose and TSR goals: goal configurations searched for at once"
+    )
+    goal_samples: Annotated[int, Field(ge=1, le=256)] | None = Field(
+        default=None, description="pose and TSR goals: IK problems per goal-sampling round"
+    )
+    planning_time_per_goal: Positive | None = Field(
+        default=None, description="each goal configuration's RRT-Connect time in the first round, [s]"
+    )
+
+
+MotionReason = Literal[
+    "invalid_start",
+    "start_in_collision",
+    "goal_out_of_limits",
+    "ik_failed",
+    "goal_in_collision",
+    "planning_timeout",
+    "time_budget_exceeded",
+]
+
+
+class MotionRequest(WireModel):
+    """Plan from ``start`` to one goal (joints, TCP pose or TSR set), avoiding ``obstacles`` (base frame).
+
+    ``target``: an object the hand may touch all along the motion (held, or about to be grasped); every
+    other link treats it as an obstacle. It is not one of ``obstacles``.
+    """
+
+    start: list[Finite] | None = Field(default=None, description="start joint positions; default: home")
+    goal: MotionGoal
+    target: Obstacle | None = Field(
+        default=None, description="held object: the hand's geometries may touch it, no other link may"
+    )
+    obstacles: list[Obstacle] = Field(default_factory=list, description="the scene, without the target")
+    seed: Annotated[int, Field(ge=0, le=2**63 - 1)] | None = Field(
+        default=0, description="IK seeds and restarts, TSR samples; null: fresh entropy"
+    )
+    options: MotionOptionsWire | None = None
+
+
+class MotionStatistics(WireModel):
+    """What the motion call did; times in [s]. Field for field ``planning.MotionStatistics``."""
+
+    goal_rounds: int = Field(description="goal-sampling rounds (pose and TSR goals)")
+    ik_calls: int
+    ik_solutions: int
+    goal_candidates: int = Field(description="distinct goal configurations found")
+    goals_in_collision: int
+    goals: int = Field(description="free goal configurations the search went to")
+    collision_checks: int
+    time_to_first_goal: float | None = Field(
+        description="first free goal configuration, from the call's start"
+    )
+    ik_time: float
+    planning_time: float
+    total_time: float = Field(description="from the call's start, [s] (queue_time is before it)")
+    queue_time: float = Field(description="from the request's arrival to the call's start, [s]")
+    budget_exhausted: bool = Field(description="the time budget ended the search")
+    path_status: str | None = Field(description="direct (straight segment) or exact (RRT-Connect)")
+    padding: float = Field(description="collision margin the motion used, [m]")
+
+
+class MotionResponse(WireModel):
+    """A motion, or on failure the reason code (a result, not an error: the request was fine)."""
+
+    success: bool
+    reason: MotionReason | None = Field(description="null on success")
+    message: str
+    goal: list[float] | None = Field(description="goal joint positions reached (the trajectory's last point)")
+    trajectory: JointTrajectory | None
+    statistics: MotionStatistics
+
+
 # ----------------------------------------------------------------------------------- IK
 
 

@@ -10,8 +10,8 @@ elements would cost far more than its size. ``decode_request`` therefore
    ``,`` and ``:`` bytes, a C-speed scan), so floods never reach the parser;
 3. parses it once (pydantic-core's JSON parser, linear in the bytes);
 4. checks the lengths of the lists the limits bound (poses, TSRs, obstacles, mesh vertices and
-   triangles, joint vectors) on the parsed JSON, before any item is validated (413 naming the
-   bound; joint vectors longer than the robot's DOF are a 422);
+   triangles, joint vectors, a motion goal's TSRs and joint values) on the parsed JSON, before any
+   item is validated (413 naming the bound; joint vectors longer than the robot's DOF are a 422);
 5. bounds the object members: a valid request with those list lengths has at most a known number
    of ``"key":`` members, so a flood of unknown keys (one issue each) is refused in one 422;
 6. validates, and keeps only the first ``MAX_ISSUES`` issues (with the total count).
@@ -25,7 +25,7 @@ import pydantic_core
 from pydantic import BaseModel, ValidationError
 
 from gmmgrasp.errors import InvalidInputError, LimitExceededError, _RequestValidationFailedError
-from gmmgrasp.schemas import GraspsRequest, IKRequest, PlanRequest, ReachabilityRequest
+from gmmgrasp.schemas import GraspsRequest, IKRequest, MotionRequest, PlanRequest, ReachabilityRequest
 from gmmgrasp.settings import Limits
 
 M = TypeVar("M", bound=BaseModel)
@@ -97,6 +97,21 @@ def precheck(model: type[BaseModel], data: Any, limits: Limits, dof: int | None 
         target = data.get("target") if isinstance(data, dict) else None
         mesh_members = _check_meshes([*obstacles, target], limits)
         return _SLACK + _TSR * n_tsrs + _OBSTACLE * (len(obstacles) + 1) + mesh_members
+    if model is MotionRequest:
+        _check_joints(data, "start", dof)
+        goal = data.get("goal") if isinstance(data, dict) else None
+        n = _count(goal, "positions")
+        if dof is not None and n > dof:
+            raise InvalidInputError(
+                f"/goal/positions: expected {dof} joint values, got {n}", field="/goal/positions"
+            )
+        n_tsrs = _count(goal, "tsrs")
+        _check("max_tsrs", limits.max_tsrs, n_tsrs)
+        obstacles = _list(data, "obstacles") or []
+        _check("max_obstacles", limits.max_obstacles, len(obstacles))
+        target = data.get("target") if isinstance(data, dict) else None
+        mesh_members = _check_meshes([*obstacles, target], limits)
+        return _SLACK + _TSR * n_tsrs + _OBSTACLE * (len(obstacles) + 1) + mesh_members
     return -1  # a model without bounded lists: no member bound
 
 
@@ -115,11 +130,13 @@ def value_bound(model: type[BaseModel], limits: Limits, dof: int | None = None) 
         members, elements = _TSR * limits.max_tsrs, limits.max_tsrs + 6
     elif model is IKRequest:
         members, elements = 0, joints
-    elif model is PlanRequest:
+    elif model is PlanRequest or model is MotionRequest:
+        # a motion's goal holds at most the TSRs or joint values a plan's request can
         obstacles, vertices = limits.max_obstacles, limits.max_mesh_vertices
         triangles = limits.max_mesh_triangles
         members = _TSR * limits.max_tsrs + _OBSTACLE * (obstacles + 1) + 3 * vertices + triangles
-        elements = limits.max_tsrs + obstacles + vertices + 4 * triangles + joints + 6
+        vectors = 2 if model is MotionRequest else 1  # start, and a motion's joint goal
+        elements = limits.max_tsrs + obstacles + vertices + 4 * triangles + vectors * joints + 6
     else:
         return -1
     return 2 * (2 * (_SLACK + members) + _SLACK + elements)

@@ -18,11 +18,17 @@ from .ik_options_wire import IKOptionsWire
 from .ik_request import IKRequest
 from .ik_response import IKResponse
 from .interval import Interval
+from .joint_goal import JointGoal
 from .joint_info import JointInfo
 from .joint_trajectory import JointTrajectory
 from .joint_trajectory_point import JointTrajectoryPoint
 from .mesh_obstacle import MeshObstacle
 from .mesh_triangle import MeshTriangle
+from .motion_options_wire import MotionOptionsWire
+from .motion_request import MotionRequest
+from .motion_response import MotionResponse
+from .motion_response_reason_type_0 import MotionResponseReasonType0
+from .motion_statistics import MotionStatistics
 from .plan_options_wire import PlanOptionsWire
 from .plan_request import PlanRequest
 from .plan_request_sampler import PlanRequestSampler
@@ -32,6 +38,7 @@ from .plan_statistics import PlanStatistics
 from .planned_grasp import PlannedGrasp
 from .planned_grasp_approach import PlannedGraspApproach
 from .pose import Pose
+from .pose_goal import PoseGoal
 from .problem import Problem
 from .quaternion import Quaternion
 from .reachability_request import ReachabilityRequest
@@ -46,6 +53,7 @@ from .template_options_wire import TemplateOptionsWire
 from .template_options_wire_box_faces_type_0_item import TemplateOptionsWireBoxFacesType0Item
 from .tsr import TSR
 from .tsr_bounds import TSRBounds
+from .tsr_goal import TSRGoal
 from .validation_issue import ValidationIssue
 from .vector_3 import Vector3
 
@@ -69,11 +77,17 @@ __all__ = (
     "IKRequest",
     "IKResponse",
     "Interval",
+    "JointGoal",
     "JointInfo",
     "JointTrajectory",
     "JointTrajectoryPoint",
     "MeshObstacle",
     "MeshTriangle",
+    "MotionOptionsWire",
+    "MotionRequest",
+    "MotionResponse",
+    "MotionResponseReasonType0",
+    "MotionStatistics",
     "PlanOptionsWire",
     "PlanRequest",
     "PlanRequestSampler",
@@ -83,6 +97,7 @@ __all__ = (
     "PlannedGrasp",
     "PlannedGraspApproach",
     "Pose",
+    "PoseGoal",
     "Problem",
     "Quaternion",
     "ReachabilityRequest",
@@ -92,6 +107,7 @@ __all__ = (
     "RobotSummary",
     "SphereObstacle",
     "TSRBounds",
+    "TSRGoal",
     "TableInfo",
     "TableInfoMetadata",
     "TemplateOptionsWire",

@@ -16,7 +16,7 @@ from gmmgrasp.api.body import BODY_MODELS
 from gmmgrasp.api.deps import BusStatus, ServiceState
 from gmmgrasp.api.errors import install_error_handlers
 from gmmgrasp.api.middleware import BodyLimitMiddleware, MetricsMiddleware
-from gmmgrasp.api.routers import grasps, health, ik, plan, reachability, robots
+from gmmgrasp.api.routers import grasps, health, ik, motion, plan, reachability, robots
 from gmmgrasp.pools import WorkPools
 from gmmgrasp.registry import Registry
 from gmmgrasp.schemas import Problem
@@ -25,10 +25,11 @@ from gmmgrasp.settings import Settings
 API_PREFIX = "/v1"
 
 DESCRIPTION = """\
-Reachability probabilities, grasp sampling from Task Space Regions, IK and full grasp plans for
-robot arms. SI units (m, rad, s); poses are `geometry_msgs/Pose` in the robot's base frame with
-quaternions (x, y, z, w); joint vectors follow the robot's `joint_names`. Errors are RFC 9457
-`application/problem+json` with one problem type per error class (`urn:gmmgrasp:problem:<code>`).
+Reachability probabilities, grasp sampling from Task Space Regions, IK, full grasp plans and motions
+to joint, pose or TSR goals for robot arms. SI units (m, rad, s); poses are `geometry_msgs/Pose` in
+the robot's base frame with quaternions (x, y, z, w); joint vectors follow the robot's
+`joint_names`. Errors are RFC 9457 `application/problem+json` with one problem type per error class
+(`urn:gmmgrasp:problem:<code>`).
 The same operations are served over Zenoh (`gmmgrasp/v1/<robot>/<op>`) with the same JSON bodies.
 """
 
@@ -115,7 +116,7 @@ def create_app(
     app.state.service = state
     install_error_handlers(app)
     app.include_router(health.router)
-    v1 = [robots.router, reachability.router, grasps.router, ik.router, plan.router]
+    v1 = [robots.router, reachability.router, grasps.router, ik.router, plan.router, motion.router]
     for router in v1:
         app.include_router(router, prefix=API_PREFIX)
     app.add_middleware(

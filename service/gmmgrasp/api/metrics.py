@@ -54,6 +54,12 @@ PLAN_OUTCOMES = Counter(
     ["robot", "reason"],
     registry=REGISTRY,
 )
+MOTION_OUTCOMES = Counter(
+    "gmmgrasp_motion_outcomes",
+    "Motion results by robot, goal type and reason code (success or the failure reason)",
+    ["robot", "goal", "reason"],
+    registry=REGISTRY,
+)
 POSES_QUERIED = Counter(
     "gmmgrasp_reachability_poses",
     "Poses answered by the reachability operation, by robot",

@@ -2,9 +2,9 @@
 
 One ``ZenohBus`` owns the session and everything declared on it; ``close()`` undeclares it all.
 Handlers call the same ``operations`` as HTTP. Cheap operations (robots, info, reachability) run
-inside Zenoh's callback thread (lowest latency); IK and grasps go to the compute pool and plans to
-the bounded plan pool, which replies ``service-busy`` (the 503 problem) when full. Every failure
-goes back as ``reply_err`` (queries) or a result with encoding ``application/problem+json``
+inside Zenoh's callback thread (lowest latency); IK and grasps go to the compute pool, plans and
+motions to the bounded plan pool, which replies ``service-busy`` (the 503 problem) when full. Every
+failure goes back as ``reply_err`` (queries) or a result with encoding ``application/problem+json``
 (pub/sub) carrying the same RFC 9457 problem JSON as HTTP.
 """
 
@@ -28,7 +28,15 @@ from gmmgrasp.bus.config import config_from_settings
 from gmmgrasp.errors import GmmGraspError, InvalidInputError, LimitExceededError
 from gmmgrasp.pools import BoundedPool, WorkPools
 from gmmgrasp.registry import LoadedRobot, Registry
-from gmmgrasp.schemas import GraspsRequest, IKRequest, PlanRequest, Problem, ReachabilityRequest, TableStatus
+from gmmgrasp.schemas import (
+    GraspsRequest,
+    IKRequest,
+    MotionRequest,
+    PlanRequest,
+    Problem,
+    ReachabilityRequest,
+    TableStatus,
+)
 from gmmgrasp.settings import Limits, Settings
 from gmmgrasp.wire import decode_request
 
@@ -59,6 +67,7 @@ def default_operations() -> dict[str, BusOperation]:
         "grasps": BusOperation(GraspsRequest, operations.grasps, "compute"),
         "ik": BusOperation(IKRequest, operations.ik, "compute"),
         "plan": BusOperation(PlanRequest, operations.plan, "plan"),
+        "motion": BusOperation(MotionRequest, operations.motion, "plan"),
     }
 
 

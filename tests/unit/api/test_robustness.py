@@ -115,7 +115,7 @@ def _chunks(n: int) -> Iterator[bytes]:
 
 
 def test_an_oversized_chunked_body_is_413_on_every_route(small_limits_client: TestClient) -> None:
-    for op in ("reachability", "grasps", "ik", "plan"):
+    for op in ("reachability", "grasps", "ik", "plan", "motion"):
         r = small_limits_client.post(
             f"/v1/robots/panda/{op}", content=_chunks(4096), headers={"content-type": "application/json"}
         )

@@ -1,0 +1,241 @@
+from http import HTTPStatus
+from typing import Any
+from urllib.parse import quote
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.motion_request import MotionRequest
+from ...models.motion_response import MotionResponse
+from ...models.problem import Problem
+from ...types import Response
+
+
+def _get_kwargs(
+    robot: str,
+    *,
+    body: MotionRequest,
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+
+    _kwargs: dict[str, Any] = {
+        "method": "post",
+        "url": "/v1/robots/{robot}/motion".format(
+            robot=quote(str(robot), safe=""),
+        ),
+    }
+
+    _kwargs["json"] = body.to_dict()
+
+    headers["Content-Type"] = "application/json"
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> MotionResponse | Problem | None:
+    if response.status_code == 200:
+        response_200 = MotionResponse.from_dict(response.json())
+
+        return response_200
+
+    if response.status_code == 404:
+        response_404 = Problem.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 413:
+        response_413 = Problem.from_dict(response.json())
+
+        return response_413
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if response.status_code == 503:
+        response_503 = Problem.from_dict(response.json())
+
+        return response_503
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[MotionResponse | Problem]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    robot: str,
+    *,
+    client: AuthenticatedClient | Client,
+    body: MotionRequest,
+) -> Response[MotionResponse | Problem]:
+    """Plan a collision-free trajectory to a joint, pose or TSR goal
+
+     Exactly one goal (`type`: `joints`, `pose` or `tsrs`) -> goal configurations (IK for poses and TSRs)
+    -> collision checks -> RRT-Connect to any of them -> JointTrajectory. The optional `target` is a
+    held object only the hand may touch. A motion that fails is a 200 with `success: false` and a
+    `reason` code; bad input is a 422, a request over a bound a 413 and a full planning pool a 503 with
+    Retry-After.
+
+    Args:
+        robot (str): robot name, as listed by GET /v1/robots
+        body (MotionRequest): Plan from ``start`` to one goal (joints, TCP pose or TSR set),
+            avoiding ``obstacles`` (base frame).
+
+            ``target``: an object the hand may touch all along the motion (held, or about to be
+            grasped); every
+            other link treats it as an obstacle. It is not one of ``obstacles``.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[MotionResponse | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        robot=robot,
+        body=body,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    robot: str,
+    *,
+    client: AuthenticatedClient | Client,
+    body: MotionRequest,
+) -> MotionResponse | Problem | None:
+    """Plan a collision-free trajectory to a joint, pose or TSR goal
+
+     Exactly one goal (`type`: `joints`, `pose` or `tsrs`) -> goal configurations (IK for poses and TSRs)
+    -> collision checks -> RRT-Connect to any of them -> JointTrajectory. The optional `target` is a
+    held object only the hand may touch. A motion that fails is a 200 with `success: false` and a
+    `reason` code; bad input is a 422, a request over a bound a 413 and a full planning pool a 503 with
+    Retry-After.
+
+    Args:
+        robot (str): robot name, as listed by GET /v1/robots
+        body (MotionRequest): Plan from ``start`` to one goal (joints, TCP pose or TSR set),
+            avoiding ``obstacles`` (base frame).
+
+            ``target``: an object the hand may touch all along the motion (held, or about to be
+            grasped); every
+            other link treats it as an obstacle. It is not one of ``obstacles``.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        MotionResponse | Problem
+    """
+
+    return sync_detailed(
+        robot=robot,
+        client=client,
+        body=body,
+    ).parsed
+
+
+async def asyncio_detailed(
+    robot: str,
+    *,
+    client: AuthenticatedClient | Client,
+    body: MotionRequest,
+) -> Response[MotionResponse | Problem]:
+    """Plan a collision-free trajectory to a joint, pose or TSR goal
+
+     Exactly one goal (`type`: `joints`, `pose` or `tsrs`) -> goal configurations (IK for poses and TSRs)
+    -> collision checks -> RRT-Connect to any of them -> JointTrajectory. The optional `target` is a
+    held object only the hand may touch. A motion that fails is a 200 with `success: false` and a
+    `reason` code; bad input is a 422, a request over a bound a 413 and a full planning pool a 503 with
+    Retry-After.
+
+    Args:
+        robot (str): robot name, as listed by GET /v1/robots
+        body (MotionRequest): Plan from ``start`` to one goal (joints, TCP pose or TSR set),
+            avoiding ``obstacles`` (base frame).
+
+            ``target``: an object the hand may touch all along the motion (held, or about to be
+            grasped); every
+            other link treats it as an obstacle. It is not one of ``obstacles``.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[MotionResponse | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        robot=robot,
+        body=body,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    robot: str,
+    *,
+    client: AuthenticatedClient | Client,
+    body: MotionRequest,
+) -> MotionResponse | Problem | None:
+    """Plan a collision-free trajectory to a joint, pose or TSR goal
+
+     Exactly one goal (`type`: `joints`, `pose` or `tsrs`) -> goal configurations (IK for poses and TSRs)
+    -> collision checks -> RRT-Connect to any of them -> JointTrajectory. The optional `target` is a
+    held object only the hand may touch. A motion that fails is a 200 with `success: false` and a
+    `reason` code; bad input is a 422, a request over a bound a 413 and a full planning pool a 503 with
+    Retry-After.
+
+    Args:
+        robot (str): robot name, as listed by GET /v1/robots
+        body (MotionRequest): Plan from ``start`` to one goal (joints, TCP pose or TSR set),
+            avoiding ``obstacles`` (base frame).
+
+            ``target``: an object the hand may touch all along the motion (held, or about to be
+            grasped); every
+            other link treats it as an obstacle. It is not one of ``obstacles``.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        MotionResponse | Problem
+    """
+
+    return (
+        await asyncio_detailed(
+            robot=robot,
+            client=client,
+            body=body,
+        )
+    ).parsed

@@ -9,6 +9,7 @@ from gmmgrasp_client import Client
 from gmmgrasp_client.api.grasps import sample_grasps
 from gmmgrasp_client.api.health import livez, metrics, readyz
 from gmmgrasp_client.api.kinematics import solve_ik
+from gmmgrasp_client.api.planning import plan_motion
 from gmmgrasp_client.api.reachability import query_reachability
 from gmmgrasp_client.api.robots import get_robot, list_robots
 from gmmgrasp_client.models import (
@@ -17,19 +18,26 @@ from gmmgrasp_client.models import (
     GraspsResponse,
     IKRequest,
     IKResponse,
+    JointGoal,
+    MotionOptionsWire,
+    MotionRequest,
+    MotionResponse,
     Pose,
+    PoseGoal,
     Problem,
     Quaternion,
     ReachabilityRequest,
     ReachabilityResponse,
     RobotInfo,
     RobotList,
+    SphereObstacle,
     Vector3,
 )
 from scipy.spatial.transform import Rotation
 from service_harness import Deployment
 
 from gmmgrasp.kinematics import kinematics_for
+from gmmgrasp.planning import tcp_pose_pinocchio
 from gmmgrasp.robots import load_robot
 
 pytestmark = pytest.mark.integration
@@ -129,3 +137,55 @@ def test_metrics_count_requests(api: Client) -> None:
     r = metrics.sync_detailed(client=api)
     text = r.content.decode()
     assert 'route="livez"' in text and "gmmgrasp_tables_loaded" in text
+
+
+def test_motion_to_joint_and_pose_goals(api: Client) -> None:
+    robot = load_robot("panda")
+    q_goal = [0.3, 0.2, 0.0, -2.0, 0.0, 2.2, 1.1]
+    T_far = np.eye(4)
+    T_far[0, 3] = 1.5
+    far = SphereObstacle(pose=_pose(T_far), radius=0.05, name="far")
+    body = MotionRequest(goal=JointGoal(type_="joints", positions=q_goal), obstacles=[far])
+    result = plan_motion.sync(robot="panda", client=api, body=body)
+    assert isinstance(result, MotionResponse) and result.success, result
+    assert result.trajectory is not None
+    points = result.trajectory.points
+    np.testing.assert_allclose(points[0].positions, robot.home, atol=1e-12)
+    np.testing.assert_allclose(points[-1].positions, q_goal, atol=1e-12)
+    assert np.all(np.diff([p.time_from_start for p in points]) > 0.0)
+    T_goal = tcp_pose_pinocchio(robot, np.array(q_goal))
+    body = MotionRequest(
+        goal=PoseGoal(type_="pose", pose=_pose(T_goal), position_tolerance=0.002),
+        options=MotionOptionsWire(time_budget=1.0),
+    )
+    result = plan_motion.sync(robot="panda", client=api, body=body)
+    assert isinstance(result, MotionResponse) and result.success, result
+    assert result.trajectory is not None
+    T = tcp_pose_pinocchio(robot, np.array(result.trajectory.points[-1].positions))
+    assert np.linalg.norm(T[:3, 3] - T_goal[:3, 3]) <= 0.002
+    T_far[0, 3] = 2.0  # out of reach: a reason, not an error
+    body = MotionRequest(goal=PoseGoal(type_="pose", pose=_pose(T_far)))
+    result = plan_motion.sync(robot="panda", client=api, body=body)
+    assert isinstance(result, MotionResponse) and not result.success and result.reason == "ik_failed"
+
+
+def test_motion_bad_bodies_are_problems(http_url: str) -> None:
+    url = f"{http_url}/v1/robots/panda/motion"
+    joints = {"type": "joints", "positions": [0.0] * 7}
+    cases = [
+        ({"goal": {"positions": [0.0] * 7}}, 422, "/goal"),  # no goal type
+        ({"goal": joints | {"positions": [0.0] * 6}}, 422, "/goal/positions"),
+        ({"goal": {"type": "tsrs", "tsrs": []}}, 422, "/goal/tsrs/tsrs"),
+        ({"goal": joints, "options": {"time_budget": 1000.0}}, 413, "max_plan_time"),
+        (
+            {"goal": joints, "obstacles": [{"type": "sphere", "pose": {}, "radius": 1}] * 300},
+            413,
+            "max_obstacles",
+        ),
+    ]
+    for body, status, field in cases:
+        r = httpx.post(url, json=body, timeout=30.0)
+        assert r.status_code == status and r.headers["content-type"] == "application/problem+json", r.text
+        problem = r.json()
+        where = problem.get("field") or problem["errors"][0]["pointer"].removeprefix("/body")
+        assert where.startswith(field), problem

@@ -17,6 +17,7 @@ from gmmgrasp.robots import load_robot
 from gmmgrasp.schemas import (
     GraspsResponse,
     IKResponse,
+    MotionResponse,
     PlanResponse,
     ReachabilityResponse,
     RobotInfo,
@@ -146,3 +147,21 @@ def test_plan_over_zenoh(bus_session: zenoh.Session) -> None:
     plan = PlanResponse.model_validate_json(_ok(_get(bus_session, "gmmgrasp/v1/panda/plan", request)))
     assert plan.success, plan.message
     assert plan.trajectory is not None and len(plan.trajectory.points) >= 2
+
+
+def test_motion_over_zenoh(bus_session: zenoh.Session) -> None:
+    q_goal = [0.3, 0.2, 0.0, -2.0, 0.0, 2.2, 1.1]
+    request = {"goal": {"type": "joints", "positions": q_goal}, "seed": 0}
+    motion = MotionResponse.model_validate_json(_ok(_get(bus_session, "gmmgrasp/v1/panda/motion", request)))
+    assert motion.success, motion.message
+    assert motion.trajectory is not None and motion.trajectory.points[-1].positions == q_goal
+    pose = {"position": {"x": 0.5, "y": 0.1, "z": 0.3}, "orientation": DOWN}
+    request = {"goal": {"type": "pose", "pose": pose}, "options": {"time_budget": 1.0}}
+    motion = MotionResponse.model_validate_json(_ok(_get(bus_session, "gmmgrasp/v1/panda/motion", request)))
+    assert motion.success and motion.goal is not None, motion.message
+    T = kinematics_for(load_robot("panda")).fk(np.array(motion.goal))
+    assert np.linalg.norm(T[:3, 3] - [0.5, 0.1, 0.3]) <= 1e-3
+    reply = _get(bus_session, "gmmgrasp/v1/panda/motion", {"goal": {"type": "joints", "positions": [0.0]}})
+    assert reply.err is not None and str(reply.err.encoding) == "application/problem+json"
+    problem = json.loads(reply.err.payload.to_bytes())
+    assert problem["status"] == 422 and problem["field"] == "/goal/positions"

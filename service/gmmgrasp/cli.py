@@ -1,4 +1,4 @@
-"""Command line: ``gmmgrasp serve | build-table | verify-table | bench | report | robots``.
+"""Command line: ``gmmgrasp serve | build-table | verify-table | robots | motion | plan``.
 
 Each subcommand lives next to the code it drives and is registered here, so this file stays a list.
 """
@@ -89,6 +89,70 @@ def verify_table_command(
     from gmmgrasp.tables.verify import verify_command
 
     raise typer.Exit(code=verify_command(path, as_json))
+
+
+_SCENE_HELP = "MoveIt PlanningScene YAML (world.collision_objects)"
+_START_HELP = "start joints q1,...,qn in rad (default: the request's, else home)"
+_TABLES_HELP = "folder with <robot>.npz (default: the shipped tables)"
+
+
+@app.command("motion")
+def motion_command(
+    robot: Annotated[str, typer.Option("--robot", help="robot spec name or spec file")],
+    scene: Annotated[Path, typer.Option("--scene", help=_SCENE_HELP)],
+    request: Annotated[
+        Path | None, typer.Option("--request", help="MoveIt MotionPlanRequest YAML: start state, joint goal")
+    ] = None,
+    start: Annotated[str | None, typer.Option(help=_START_HELP)] = None,
+    goal_joints: Annotated[str | None, typer.Option(help="goal joints q1,...,qn in rad")] = None,
+    goal_pose: Annotated[
+        str | None,
+        typer.Option(help="goal TCP pose x,y,z,qx,qy,qz,qw in the base frame (m; quaternion x, y, z, w)"),
+    ] = None,
+    position_tolerance: Annotated[float, typer.Option(help="pose goal: position tolerance in m")] = 1e-3,
+    orientation_tolerance: Annotated[float, typer.Option(help="pose goal: angle tolerance in rad")] = 1e-2,
+    target: Annotated[
+        str | None, typer.Option(help="collision object id held by the hand (only the hand may touch it)")
+    ] = None,
+    time_budget: Annotated[float, typer.Option(help="bound on the whole call in s (after start-up)")] = 2.0,
+    seed: Annotated[int, typer.Option(help="IK and TSR sampling seed")] = 0,
+    out: Annotated[Path | None, typer.Option("--out", help="write the trajectory JSON here")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="print the whole response as JSON")] = False,
+) -> None:
+    """Plan a motion to a joint or TCP pose goal in a MoveIt scene; exit 1 when there is no plan."""
+    from gmmgrasp.plan_command import motion_command as run
+
+    run(
+        robot=robot, scene=scene, request=request, start=start, goal_joints=goal_joints, goal_pose=goal_pose,
+        position_tolerance=position_tolerance, orientation_tolerance=orientation_tolerance, target=target,
+        time_budget=time_budget, seed=seed, out=out, as_json=as_json,
+    )  # fmt: skip
+
+
+@app.command("plan")
+def plan_command(
+    robot: Annotated[str, typer.Option("--robot", help="robot spec name or spec file")],
+    scene: Annotated[Path, typer.Option("--scene", help=_SCENE_HELP)],
+    target: Annotated[str, typer.Option(help="collision object id to grasp (a cylinder or a box)")],
+    request: Annotated[Path | None, typer.Option("--request", help="MoveIt request YAML (start)")] = None,
+    start: Annotated[str | None, typer.Option(help=_START_HELP)] = None,
+    sampler: Annotated[str, typer.Option(help="grasp sampler: gmm, uniform or paper")] = "gmm",
+    tables_dir: Annotated[Path | None, typer.Option(help=_TABLES_HELP)] = None,
+    time_budget: Annotated[float, typer.Option(help="bound on the whole call in s (after start-up)")] = 2.0,
+    seed: Annotated[int, typer.Option(help="grasp sampling and IK seed")] = 0,
+    out: Annotated[Path | None, typer.Option("--out", help="write the trajectory JSON here")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="print the whole response as JSON")] = False,
+) -> None:
+    """Plan a grasp of a scene object (its shape gives the template); exit 1 when there is no plan."""
+    from gmmgrasp.plan_command import plan_command as run
+
+    if sampler not in ("gmm", "uniform", "paper"):
+        raise typer.BadParameter(f"{sampler!r} is not one of gmm, uniform, paper", param_hint="--sampler")
+    run(
+        robot=robot, scene=scene, request=request, start=start, target=target,
+        sampler=sampler,  # type: ignore[arg-type]  # checked above
+        tables_dir=tables_dir, time_budget=time_budget, seed=seed, out=out, as_json=as_json,
+    )  # fmt: skip
 
 
 @app.command("serve")

@@ -50,6 +50,7 @@ from gmmgrasp.schemas import (
     JointTrajectory,
     JointTrajectoryPoint,
     MeshObstacle,
+    MeshTriangle,
     MotionOptionsWire,
     MotionRequest,
     MotionResponse,
@@ -378,6 +379,25 @@ def _obstacle_from_wire(ob: AnyObstacle, pointer: str, T: np.ndarray | None = No
         if exc.field and exc.field.startswith(pointer):
             raise
         raise InvalidInputError(f"{pointer}: {exc}", field=pointer) from None
+
+
+def obstacle_to_wire(ob: collision.Obstacle) -> AnyObstacle:
+    """The wire form of a domain obstacle (what a client would send for it; the reverse of
+    ``_obstacle_from_wire``)."""
+    pose = matrix_to_wire_pose(ob.T_base_obj)
+    if isinstance(ob, collision.Box):
+        x, y, z = (float(v) for v in ob.size)
+        return BoxObstacle(name=ob.name, pose=pose, size={"x": x, "y": y, "z": z})
+    if isinstance(ob, collision.Sphere):
+        return SphereObstacle(name=ob.name, pose=pose, radius=ob.radius)
+    if isinstance(ob, collision.Cylinder):
+        return CylinderObstacle(name=ob.name, pose=pose, radius=ob.radius, length=ob.length)
+    return MeshObstacle(
+        name=ob.name,
+        pose=pose,
+        vertices=[{"x": x, "y": y, "z": z} for x, y, z in ob.vertices.tolist()],
+        triangles=[MeshTriangle(vertex_indices=f) for f in ob.faces.tolist()],
+    )
 
 
 def scene_from_wire(

@@ -17,13 +17,27 @@ and the Zenoh adapters call. Time is the server side ``statistics.total_time`` o
 first point is the start, the final TCP inside the object's TSR set by pinocchio FK); an invalid
 trajectory counts as a failure.
 
+**Motion mode** (``--mode motion``). The same problems as start -> goal configuration motions: a JSON
+``/motion`` body (``goal`` of type ``joints`` = the MBM goal), answered by ``operations.motion``. The
+held object is in the scene as the request's ``target``: an obstacle for every link except the hand's
+(palm and fingers), which may touch it, as they do at the goal (MBM goals grasp it); every other
+object is a plain obstacle. Every trajectory is re-validated by ``planning.validate_motion``
+(python-fcl at 0.005 rad without padding, the same hand-target rule, joint, velocity and acceleration
+limits sampled at 1 ms, the goal reached). A profile pass then runs the joint-space search alone on
+each problem, side by side: the compiled RRT-Connect (sphere checks, coal checks, coal re-check of the
+path, kernel time) and OMPL's RRT-Connect with Python callbacks, on the same checker and time limit;
+with ``--peer mplib`` also mplib's planner (``bench/peers/mplib_peer.py``), its paths validated by the
+same python-fcl rule.
+
     python bench/mbm.py [--quick] [--json PATH] [--scenarios box cage] [--problems 1-50]
+    python bench/mbm.py --mode motion [--peer mplib] [--quick] [--json PATH]
 """
 
 from __future__ import annotations
 
 import argparse
 import io
+import itertools
 import json
 import sys
 import tarfile
@@ -39,12 +53,25 @@ import yaml
 
 from common import default_json_path, machine_info, print_table, write_json
 from gmmgrasp import operations
-from gmmgrasp.collision import Box, Cylinder, Mesh, Obstacle, Sphere, obstacles_from_planning_scene
+from gmmgrasp.collision import (
+    Box,
+    CollisionChecker,
+    Cylinder,
+    Mesh,
+    Obstacle,
+    Scene,
+    Sphere,
+    interpolate,
+    obstacles_from_planning_scene,
+)
+from gmmgrasp.collision.fcl_checker import FclCollisionChecker
 from gmmgrasp.conversions import matrix_to_wire_pose
-from gmmgrasp.planning import PlanResult, validate_plan
+from gmmgrasp.planning import PlanResult, fast_rrt, validate_motion, validate_plan
+from gmmgrasp.planning.fast_rrt import CompiledRRTConnect
+from gmmgrasp.planning.rrt import RRTConnectSession
 from gmmgrasp.planning.trajectory import JointTrajectory
 from gmmgrasp.registry import LoadedRobot, load_registry
-from gmmgrasp.schemas import GraspsRequest, PlanRequest, PlanResponse
+from gmmgrasp.schemas import GraspsRequest, MotionRequest, PlanRequest, PlanResponse
 from gmmgrasp.settings import Limits
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -224,6 +251,143 @@ def run_problem(
     return rec
 
 
+def motion_body(loaded: LoadedRobot, problem: Problem, options: dict[str, Any] | None) -> dict[str, Any]:
+    """The ``/motion`` JSON body of a problem: start -> MBM goal, the held object the ``target``."""
+    k = held_object(loaded, problem)
+    body: dict[str, Any] = {
+        "start": problem.start.tolist(),
+        "goal": {"type": "joints", "positions": problem.goal.tolist()},
+        "target": obstacle_to_wire(problem.obstacles[k]),
+        "obstacles": [obstacle_to_wire(ob) for i, ob in enumerate(problem.obstacles) if i != k],
+    }
+    if options:
+        body["options"] = options
+    return body
+
+
+def run_motion(
+    loaded: LoadedRobot, limits: Limits, problem: Problem, options: dict[str, Any] | None
+) -> dict[str, Any]:
+    """One ``/motion`` call through ``operations.motion``, its trajectory re-validated independently."""
+    request = MotionRequest.model_validate_json(json.dumps(motion_body(loaded, problem, options)))
+    t = time.perf_counter()
+    response = operations.motion(loaded, request, limits)
+    wall = time.perf_counter() - t
+    st = response.statistics
+    rec: dict[str, Any] = {
+        "id": problem.id,
+        "success": response.success,
+        "reason": response.reason,
+        "plan_s": st.total_time,
+        "planning_s": st.planning_time,
+        "wall_s": wall,
+        "collision_checks": st.collision_checks,
+        "path_status": st.path_status,
+        "valid": None,
+        "path_length": None,
+        "duration": None,
+    }
+    if response.success and response.trajectory is not None:
+        traj = response.trajectory
+        domain = JointTrajectory(
+            joint_names=tuple(traj.joint_names),
+            positions=np.array([p.positions for p in traj.points]),
+            velocities=np.array([p.velocities for p in traj.points]),
+            time_from_start=np.array([p.time_from_start for p in traj.points]),
+            waypoint_indices=np.array([0, len(traj.points) - 1], dtype=np.int64),
+            accelerations=np.array([p.accelerations for p in traj.points]),
+        )
+        assert request.target is not None
+        scene = operations.scene_from_wire(request.obstacles, limits, request.target)
+        target = operations._obstacle_from_wire(request.target, "/target")
+        goal = operations.motion_goal_from_wire(request.goal, loaded.robot.dof, limits)
+        check = validate_motion(loaded.robot, scene, problem.start, domain, goal, target=target)
+        rec["valid"] = check.valid
+        if not check.valid:
+            rec["problems"] = list(check.problems)
+        P = domain.positions
+        rec["path_length"] = float(np.linalg.norm(np.diff(P, axis=0), axis=1).sum())
+        rec["duration"] = float(domain.time_from_start[-1])
+    return rec
+
+
+def profile_motion(loaded: LoadedRobot, problem: Problem, time_limit: float) -> dict[str, Any]:
+    """The joint-space search alone, compiled vs OMPL, on one checker (hand may touch the held object).
+
+    Where the time goes: sphere-kernel checks, coal checks (states the spheres could not clear), the
+    coal re-check of the returned path; and OMPL's total with its Python validity callbacks.
+    """
+    robot = loaded.robot
+    k = held_object(loaded, problem)
+    others = [ob for i, ob in enumerate(problem.obstacles) if i != k]
+    out: dict[str, Any] = {"id": problem.id}
+    for planner in ("compiled", "ompl"):
+        checker = CollisionChecker(
+            robot, Scene(tuple(others)), target=problem.obstacles[k], allow_hand_target_contact=True
+        )
+        t = time.perf_counter()
+        if planner == "compiled":
+            session = CompiledRRTConnect(
+                checker, problem.start, problem.goal[None], hand_target_contact=True, seed=problem.index
+            )
+            path = session.solve(time_limit)
+            out["compiled"] = {
+                "success": path.success,
+                "time_s": time.perf_counter() - t,
+                "checks": session.checks,
+                "coal_checks": session.coal_checks,
+                "verify_s": session.verify_time,
+                "simplify_s": path.simplify_time - session.verify_time,
+            }
+        else:
+            path = RRTConnectSession(
+                robot.lower, robot.upper, checker.is_free, problem.start, problem.goal
+            ).solve(time_limit)
+            out["ompl"] = {
+                "success": path.success,
+                "time_s": time.perf_counter() - t,
+                "checks": path.validity_checks,
+                "coal_checks": checker.n_coal_checks,
+                "simplify_s": path.simplify_time,
+            }
+    return out
+
+
+def summarise_profile(profiles: list[dict[str, Any]]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for planner in ("compiled", "ompl", "mplib"):
+        rows = [p[planner] for p in profiles if planner in p]
+        if not rows:
+            continue
+        t = np.array([r["time_s"] for r in rows]) * 1e3
+        checks = np.array([r.get("checks", 0) for r in rows], dtype=float)
+        coal = np.array([r.get("coal_checks", 0) for r in rows], dtype=float)
+        out[planner] = {
+            "problems": len(rows),
+            "success_rate": float(np.mean([r["success"] for r in rows])),
+            "invalid_paths": int(sum(1 for r in rows if r.get("valid") is False)),
+            "time_ms_p50": float(np.percentile(t, 50)),
+            "time_ms_p95": float(np.percentile(t, 95)),
+            "checks_p50": float(np.median(checks)),
+            "coal_share": float(coal.sum() / max(checks.sum(), 1.0)),
+        }
+        if planner == "compiled":  # shares of the total time: coal re-check, simplification
+            total = float(sum(r["time_s"] for r in rows))
+            out[planner]["verify_share"] = float(sum(r["verify_s"] for r in rows) / max(total, 1e-12))
+            out[planner]["simplify_share"] = float(sum(r["simplify_s"] for r in rows) / max(total, 1e-12))
+    if "compiled" in out and "ompl" in out:
+        out["ompl_over_compiled_p50"] = out["ompl"]["time_ms_p50"] / max(out["compiled"]["time_ms_p50"], 1e-9)
+    return out
+
+
+def summarise_motion(records: list[dict[str, Any]]) -> dict[str, Any]:
+    base = summarise(records)
+    ok = [r for r in records if r["success"] and r["valid"]]
+    durations = [r["duration"] for r in ok]
+    base["trajectory_s_p50"] = float(np.median(durations)) if durations else None
+    return base
+
+
 def summarise(records: list[dict[str, Any]]) -> dict[str, Any]:
     n = len(records)
     ok = [r for r in records if r["success"] and r["valid"]]
@@ -299,6 +463,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--tables-dir", type=Path, default=ROOT / "tables")
     ap.add_argument("--json", type=Path, default=default_json_path("mbm"))
     ap.add_argument("--verbose", action="store_true", help="one line per problem")
+    ap.add_argument("--mode", choices=("grasp", "motion"), default="grasp", help="/plan or /motion")
+    ap.add_argument("--peer", choices=("mplib",), default=None, help="motion mode: also run this planner")
+    ap.add_argument(
+        "--profile-time", type=float, default=5.0, help="motion mode: time limit of the profile pass [s]"
+    )
     ap.add_argument(
         "--budget-check",
         type=int,
@@ -316,6 +485,8 @@ def main(argv: list[str] | None = None) -> int:
     limits = Limits()
     problems = load_problems(args.problems_file, args.scenarios, indices)
     options = {"time_budget": args.time_budget} if args.time_budget else None
+    if args.mode == "motion":
+        return motion_main(args, loaded, limits, problems, options)
     for p in problems[:3]:  # warm-up: numba kernels, coal models, OMPL
         run_problem(loaded, limits, p, options)
     records: dict[str, list[dict[str, Any]]] = {s: [] for s in args.scenarios}
@@ -368,6 +539,132 @@ def main(argv: list[str] | None = None) -> int:
     path = write_json(args.json, out)
     print(f"wrote {path}")
     return 0
+
+
+def motion_main(
+    args: argparse.Namespace,
+    loaded: LoadedRobot,
+    limits: Limits,
+    problems: list[Problem],
+    options: dict[str, Any] | None,
+) -> int:
+    """``--mode motion``: every problem through ``operations.motion``, then the profile pass."""
+    fast_rrt.warm_up(loaded.robot)
+    for p in problems[:3]:  # warm-up: coal models, sphere covers, OMPL
+        run_motion(loaded, limits, p, options)
+    records: dict[str, list[dict[str, Any]]] = {s: [] for s in args.scenarios}
+    t0 = time.perf_counter()
+    for p in problems:
+        rec = run_motion(loaded, limits, p, options)
+        records[p.scenario].append(rec)
+        if args.verbose:
+            print(
+                f"{rec['id']}: {'ok' if rec['success'] else rec['reason']}"
+                f"{'' if rec['valid'] in (None, True) else ' INVALID ' + str(rec.get('problems'))}"
+                f" {rec['plan_s'] * 1e3:.1f} ms, {rec['collision_checks']} checks, {rec['path_status']}",
+                flush=True,
+            )
+    wall = time.perf_counter() - t0
+    motion = {s: summarise_motion(r) for s, r in records.items() if r}
+    motion["overall"] = summarise_motion([x for r in records.values() for x in r])
+    print_table(
+        ["scenario", "solved", "success", "p50 ms", "p95 ms", "invalid", "path rad", "traj s", "failures"],
+        [
+            [
+                s,
+                f"{g['solved']}/{g['problems']}",
+                f"{100 * g['success_rate']:.1f} %",
+                g["plan_ms_p50"],
+                g["plan_ms_p95"],
+                g["invalid_trajectories"],
+                g["path_length_p50"],
+                g["trajectory_s_p50"],
+                ", ".join(f"{k} {v}" for k, v in sorted(g["reasons"].items())),
+            ]
+            for s, g in motion.items()
+        ],
+        title="MBM motions (panda, start -> goal configuration, default /motion options"
+        + (f", time_budget {args.time_budget:g} s)" if options else ")"),
+    )
+    # the profile pass: the joint-space search alone, side by side
+    profiles = []
+    peer = None
+    if args.peer == "mplib":
+        from peers import mplib_peer
+
+        peer = mplib_peer
+    for p in problems:
+        prof = profile_motion(loaded, p, args.profile_time)
+        if peer is not None:
+            prof["mplib"] = run_peer(loaded, peer, p, args.profile_time)
+        profiles.append(prof)
+    summary = {
+        s: summarise_profile([x for x in profiles if x["id"].startswith(s + "/")]) for s in args.scenarios
+    }
+    summary["overall"] = summarise_profile(profiles)
+    rows = []
+    for s, by in summary.items():
+        for planner in ("compiled", "ompl", "mplib"):
+            if planner in by:
+                g = by[planner]
+                rows.append(
+                    [
+                        s,
+                        planner,
+                        f"{100 * g['success_rate']:.1f} %",
+                        g["time_ms_p50"],
+                        g["time_ms_p95"],
+                        g["invalid_paths"],
+                        g["checks_p50"],
+                        f"{100 * g['coal_share']:.1f} %",
+                        f"{100 * g.get('verify_share', float('nan')):.1f} %",
+                    ]
+                )
+    print_table(
+        ["scenario", "planner", "success", "p50 ms", "p95 ms", "invalid", "checks p50", "coal", "re-check"],
+        rows,
+        title=f"Joint-space search alone, {args.profile_time:g} s limit, same checker (coal: share of "
+        "checks that went to coal; re-check: share of time in the final coal pass)",
+    )
+    out = {
+        "benchmark": "mbm",
+        "mode": "motion",
+        "quick": bool(args.quick),
+        "problems_file": args.problems_file.name,
+        "options": options or {},
+        "wall_s": wall,
+        "machine": machine_info(),
+        "motion": motion,
+        "search": summary,
+        "records": records,
+        "profiles": profiles,
+    }
+    path = write_json(args.json, out)
+    print(f"wrote {path}")
+    return 0
+
+
+def run_peer(loaded: LoadedRobot, peer: Any, problem: Problem, time_limit: float) -> dict[str, Any]:
+    """The peer planner on one problem; its path re-checked by python-fcl under our rule."""
+    k = held_object(loaded, problem)
+    others = [ob for i, ob in enumerate(problem.obstacles) if i != k]
+    res = peer.solve(
+        peer.PeerProblem.panda(
+            problem.start, problem.goal, tuple(others), held=problem.obstacles[k], name=problem.id
+        ),
+        time_limit,
+        problem.index,
+    )
+    rec: dict[str, Any] = {"success": bool(res.success), "time_s": float(res.planning_time), "valid": None}
+    if res.success:
+        fresh = FclCollisionChecker(
+            loaded.robot, Scene(tuple(others)), target=problem.obstacles[k], allow_hand_target_contact=True
+        )
+        W = np.asarray(res.waypoints, dtype=np.float64)
+        hits = (fresh.in_collision_batch(interpolate(a, b, 0.005)).any() for a, b in itertools.pairwise(W))
+        rec["valid"] = not any(hits)
+        rec["success"] = rec["valid"]
+    return rec
 
 
 if __name__ == "__main__":

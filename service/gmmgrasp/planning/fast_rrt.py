@@ -37,17 +37,19 @@ problem solved in a few ms hold tens to a few thousand nodes; the scan costs ~1 
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 import time
 import weakref
 from collections.abc import Callable
+from typing import Literal
 
 import numpy as np
 import numpy.typing as npt
 from numba import njit, objmode
 
-from gmmgrasp.collision.checker import CollisionChecker
+from gmmgrasp.collision.checker import CollisionChecker, bisection_order, interpolate
 from gmmgrasp.collision.spheres import _certainly_free
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.planning.rrt import JointPath, PathStatus, RRTConnectOptions
@@ -59,6 +61,11 @@ FloatArray = npt.NDArray[np.float64]
 DEFAULT_CAPACITY = 50_000
 #: Random shortcut attempts after vertex reduction.
 SHORTCUT_ATTEMPTS = 64
+#: Without a margin of at least this [m] between robot and obstacles, a returned path is also checked
+#: at ``FINE_RESOLUTION`` [rad] (the independent validators' step): on MotionBenchMaker, 2 of 41 paths
+#: planned at 0.02 rad without padding hid a collision between checked states; none with 3 mm.
+FINE_CHECK_BELOW = 0.003
+FINE_RESOLUTION = 0.005
 #: The kernel reads the clock (an ``objmode`` call) once every this many iterations.
 CLOCK_EVERY = 16
 
@@ -439,6 +446,7 @@ class CompiledRRTConnect:
         options: RRTConnectOptions | None = None,
         seed: int = 1,
         capacity: int = DEFAULT_CAPACITY,
+        fine_resolution: float | Literal["auto"] | None = "auto",
     ) -> None:
         robot = checker.robot
         self.opts = options or RRTConnectOptions()
@@ -488,6 +496,12 @@ class CompiledRRTConnect:
         self.tries = 0
         #: Time spent in the final coal re-check, [s] (part of ``JointPath.simplify_time``).
         self.verify_time = 0.0
+        if fine_resolution == "auto":  # a margin below FINE_CHECK_BELOW cannot hide a thin collision
+            small = checker.options.padding < FINE_CHECK_BELOW
+            fine_resolution = FINE_RESOLUTION if small and self.opts.resolution > FINE_RESOLUTION else None
+        #: Resolution of the extra check of a returned path, [rad] (None: none), and its rejections.
+        self.fine_resolution: float | None = fine_resolution
+        self.fine_rejections = 0
         for g in G:
             self.add_goal(g)
 
@@ -583,32 +597,51 @@ class CompiledRRTConnect:
             q_goal = self.nodes[1, self.root_nodes[r]]
             if _motion_free(self.qs, q_goal, False, self.opts.resolution, *rule_args, np.empty(dof)):
                 W = np.stack([self.qs, q_goal])
-                return self._finish(W, self.goal_of_root[r], "direct", t0, checks0, deadline)
-        status = rrt_connect_kernel(
-            self.nodes,
-            self.parent,
-            self.counts,
-            self.lo,
-            self.hi,
-            self.rng,
-            self.range,
-            self.opts.resolution,
-            *rule_args,
-            deadline,
-            self.ends,
-        )
-        if status != _SOLVED:
-            return self._failed("timeout", t0, checks0)
-        W, root = _path_from_trees(self.nodes, self.parent, self.ends)
-        r = self.root_nodes.index(root)
-        return self._finish(W, self.goal_of_root[r], "exact", t0, checks0, deadline)
+                done = self._finish(W, self.goal_of_root[r], "direct", t0, checks0, deadline)
+                if done is not None:
+                    return done
+        while True:
+            status = rrt_connect_kernel(
+                self.nodes,
+                self.parent,
+                self.counts,
+                self.lo,
+                self.hi,
+                self.rng,
+                self.range,
+                self.opts.resolution,
+                *rule_args,
+                deadline,
+                self.ends,
+            )
+            if status != _SOLVED:
+                return self._failed("timeout", t0, checks0)
+            W, root = _path_from_trees(self.nodes, self.parent, self.ends)
+            r = self.root_nodes.index(root)
+            done = self._finish(W, self.goal_of_root[r], "exact", t0, checks0, deadline)
+            if done is not None:
+                return done
+            self._restart_trees()  # the fine check found a thin collision: search afresh
+
+    def _restart_trees(self) -> None:
+        """Drop every node but the start and the goal roots (an edge of the trees let a collision through
+        between its checked states)."""
+        roots = self.nodes[1, self.root_nodes].copy()
+        self.counts[0] = 1
+        self.nodes[1, : len(roots)] = roots
+        self.parent[1, : len(roots)] = -1
+        self.counts[1] = len(roots)
+        self.root_nodes = list(range(len(roots)))
 
     def _finish(
         self, W: FloatArray, goal: int, status: PathStatus, t0: float, checks0: int, deadline: float
-    ) -> JointPath:
+    ) -> JointPath | None:
+        """Simplify, verify and answer; ``None`` when the fine check rejects the path (search on)."""
         t_s = time.perf_counter()
         if self.opts.simplify and W.shape[0] > 2:
-            simplify_deadline = min(t_s + self.opts.simplify_time, deadline)
+            # bounded by SHORTCUT_ATTEMPTS (so a seed gives one path whatever the machine's load) and
+            # by the try's deadline, not by ``options.simplify_time``
+            simplify_deadline = deadline
             W = simplify_kernel(
                 np.ascontiguousarray(W),
                 self.opts.resolution,
@@ -624,20 +657,19 @@ class CompiledRRTConnect:
             )
         W = np.array(W)
         W[0] = self.qs
-        # the independent exact check: every state of every segment, coal only
         t_v = time.perf_counter()
         self.checker.set_hand_target_contact(self.rule)
+        # the independent exact check: every state of every segment, coal only
         bad = self.checker.coal_first_collision_on_path(W, self.opts.resolution)
+        # without a margin, a collision thinner than the resolution can hide between checked states:
+        # the same path at the fine resolution (the checker's own verdicts, spheres first)
+        thin = bad < 0 and self.fine_resolution is not None and not self._fine_free(W)
         self.verify_time += time.perf_counter() - t_v
+        if thin:
+            self.fine_rejections += 1
+            return None
         if bad >= 0:
-            self._result = JointPath(
-                False,
-                "verify_failed",
-                np.empty((0, W.shape[1])),
-                time.perf_counter() - t0,
-                0.0,
-                self.checks - checks0,
-            )
+            self._result = self._failed("verify_failed", t0, checks0)
             return self._result
         simplify = time.perf_counter() - t_s
         self.goal_index = goal
@@ -645,6 +677,153 @@ class CompiledRRTConnect:
             True, status, W, time.perf_counter() - t0 - simplify, simplify, self.checks - checks0
         )
         return self._result
+
+    def _fine_free(self, W: FloatArray) -> bool:
+        assert self.fine_resolution is not None
+        for a, b in itertools.pairwise(W):
+            Q = interpolate(a, b, self.fine_resolution)
+            if self.checker.first_collision(Q[bisection_order(Q.shape[0])]) >= 0:
+                return False
+        return True
+
+
+#: First slice of ``plan_with_margin_ladder``'s alternation, [s] (slices double).
+LADDER_FIRST_SLICE = 0.02
+#: Padded search time after which the unpadded search joins the alternation, [s].
+LADDER_BARE_AFTER = 0.1
+
+
+class MarginLadder:
+    """Compiled RRT-Connect that keeps ``checker``'s margin while it can, and drops it when it must.
+
+    The search first keeps the padded checker's margin; once it has had ``LADDER_BARE_AFTER`` [s]
+    without a path, a second search without the margin joins (a narrow passage, such as a cage's
+    opening, may be open only without it) and the two alternate within every ``solve``, each keeping
+    its trees, in slices of ``LADDER_FIRST_SLICE`` doubling each round, the padded one first. The
+    unpadded search's paths pass the fine check (``FINE_RESOLUTION``). Both follow ``checker``'s
+    target rule (``hand_target_contact``). Without padding it is one search. ``add_goal`` and
+    ``goal_index`` as on ``CompiledRRTConnect``; ``margin`` [m] is the margin the path kept.
+    """
+
+    def __init__(
+        self,
+        checker: CollisionChecker,
+        q_start: FloatArray,
+        goals: FloatArray,
+        *,
+        hand_target_contact: bool,
+        lower: FloatArray | None = None,
+        upper: FloatArray | None = None,
+        options: RRTConnectOptions | None = None,
+        seed: int = 1,
+    ) -> None:
+        self.rule, self.lower, self.upper, self.options = hand_target_contact, lower, upper, options
+        self.checker = checker
+        self.q_start = q_start
+        self.seed = seed
+        self.goals: list[FloatArray] = []
+        self.padded = self._session(checker, seed)
+        self.bare: CompiledRRTConnect | None = None
+        self.active: list[CompiledRRTConnect] = [self.padded]
+        self.padded_time = 0.0
+        self.slice = LADDER_FIRST_SLICE
+        self.margin = checker.options.padding
+        self.goal_index = -1
+        self._result: JointPath | None = None
+        for g in np.asarray(goals, dtype=np.float64).reshape(-1, checker.robot.dof):
+            self.add_goal(g)
+
+    def add_goal(self, q_goal: FloatArray) -> int:
+        """Root one more goal in every search's goal tree (a search skips a goal not free under its
+        margin, or out of bounds); its index, which ``goal_index`` answers when a path ends there."""
+        index = len(self.goals)
+        self.goals.append(np.array(q_goal, dtype=np.float64))
+        for session in (self.padded, self.bare):
+            if session is not None:
+                session.add_goal(q_goal)
+        return index
+
+    def _session(self, checker: CollisionChecker, seed: int) -> CompiledRRTConnect:
+        empty = np.empty((0, checker.robot.dof))
+        return CompiledRRTConnect(
+            checker, self.q_start, empty, hand_target_contact=self.rule, lower=self.lower, upper=self.upper,
+            options=self.options, seed=seed,
+        )  # fmt: skip
+
+    def _join_bare(self) -> None:
+        bare_options = self.checker.options.model_copy(update={"padding": 0.0, "self_padding": 0.0})
+        c = self.checker
+        self.bare = self._session(
+            CollisionChecker(c.robot, c.scene, target=c.target, options=bare_options), self.seed + 1
+        )
+        for g in self.goals:
+            self.bare.add_goal(g)
+        self.active.append(self.bare)
+
+    def solve(self, time_limit: float) -> JointPath:
+        """Search for at most ``time_limit`` [s] more, alternating as the class docstring says."""
+        if self._result is not None:
+            return self._result
+        t_end = time.perf_counter() + time_limit
+        checks, planning, simplify = 0, 0.0, 0.0
+        path = JointPath(False, "timeout", np.empty((0, self.checker.robot.dof)), 0.0, 0.0, 0)
+
+        def total(p: JointPath) -> JointPath:
+            return dataclasses.replace(
+                p, planning_time=planning, simplify_time=simplify, validity_checks=checks
+            )
+
+        padded_margin = self.checker.options.padding > 0.0
+        while True:
+            if self.bare is None and padded_margin and self.padded_time >= LADDER_BARE_AFTER:
+                self._join_bare()
+            if not self.active:
+                return total(path)
+            no_goal = 0
+            for session in list(self.active):
+                left = t_end - time.perf_counter()
+                if left <= 0.0:
+                    return total(path)
+                path = session.solve(min(self.slice, left))
+                checks += path.validity_checks
+                planning += path.planning_time
+                simplify += path.simplify_time
+                if path.success:
+                    self.margin = session.checker.options.padding
+                    self.goal_index = session.goal_index
+                    self._result = total(path)
+                    return self._result
+                if session is self.padded:
+                    self.padded_time += path.planning_time + path.simplify_time
+                if path.status == "invalid_goal":  # no goal free under this margin (yet)
+                    no_goal += 1
+                    if session is self.padded:
+                        self.padded_time = max(self.padded_time, LADDER_BARE_AFTER)
+                elif path.status != "timeout":  # the start is not free under it: final
+                    self.active.remove(session)
+            if no_goal == len(self.active) and (self.bare is not None or not padded_margin):
+                return total(path)  # not final: add_goal may bring a goal
+            self.slice *= 2.0
+
+
+def plan_with_margin_ladder(
+    checker: CollisionChecker,
+    q_start: FloatArray,
+    goals: FloatArray,
+    time_limit: float,
+    *,
+    lower: FloatArray | None = None,
+    upper: FloatArray | None = None,
+    options: RRTConnectOptions | None = None,
+    seed: int = 1,
+) -> tuple[JointPath, float]:
+    """One ``MarginLadder`` search to any of ``goals``: the path and the margin it kept [m]."""
+    ladder = MarginLadder(
+        checker, q_start, goals, hand_target_contact=checker.hand_target_contact, lower=lower, upper=upper,
+        options=options, seed=seed,
+    )  # fmt: skip
+    path = ladder.solve(time_limit)
+    return path, ladder.margin
 
 
 def warm_up(robot: Robot) -> None:

@@ -55,7 +55,7 @@ from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.grasps import TSRSet
 from gmmgrasp.kinematics import ArmKinematics, IKOptions, kinematics_for
 from gmmgrasp.kinematics.se3 import as_float_array, validate_transforms
-from gmmgrasp.planning.fast_rrt import CompiledRRTConnect
+from gmmgrasp.planning.fast_rrt import plan_with_margin_ladder
 from gmmgrasp.planning.rrt import JointPath, RRTConnectOptions, RRTConnectSession
 from gmmgrasp.planning.trajectory import JointTrajectory, TimingOptions, time_parameterize
 from gmmgrasp.robots.model import Robot
@@ -238,36 +238,38 @@ def _joint_path(
     goals: FloatArray,
     time_limit: float,
     options: MotionOptions,
-) -> JointPath:
-    """A collision-free joint-space path from ``q_start`` to **any** row of ``goals`` ``(k, dof)``.
+) -> tuple[JointPath, float]:
+    """A collision-free joint-space path from ``q_start`` to **any** row of ``goals`` ``(k, dof)``, and
+    the robot-obstacle margin it keeps [m].
 
     The seam of the joint-space search; its contract, for any implementation:
 
     * states are free iff ``not checker.in_collision(q)`` under the checker's current rule and padding
-      (the caller has set both); ``lower``/``upper`` ``(dof,)`` bound every state;
+      (the caller has set both), or, when the padding closes every path, free without padding (the
+      margin answered is then 0); ``lower``/``upper`` ``(dof,)`` bound every state;
     * ``q_start`` and every goal are free and within bounds (checked by the caller), goals nearest first;
     * motions are checked at most ``options.rrt.resolution`` [rad] apart in every joint;
     * returns within ``time_limit`` [s] (plus one simplification step); on success ``waypoints[0]`` is
       ``q_start`` and ``waypoints[-1]`` exactly one of the goals; ``status`` is ``direct`` / ``exact``,
       else ``timeout``.
 
-    ``options.planner = "compiled"`` (default): one ``fast_rrt.CompiledRRTConnect`` whose goal tree is
-    rooted at every goal, seeded from ``options.seed``. ``"ompl"``: ``_ompl_path``.
+    ``options.planner = "compiled"`` (default): ``fast_rrt.plan_with_margin_ladder``, compiled
+    RRT-Connect with one goal tree rooted at every goal, the padded and the unpadded search alternating
+    (seeded from ``options.seed``). ``"ompl"``: ``_ompl_path`` (padded only).
     """
     if options.planner == "compiled":
         seed = options.seed if options.seed is not None else int(np.random.default_rng().integers(1, 2**62))
-        session = CompiledRRTConnect(
+        return plan_with_margin_ladder(
             checker,
             q_start,
             goals,
-            hand_target_contact=checker.hand_target_contact,
+            time_limit,
             lower=lower,
             upper=upper,
             options=options.rrt,
             seed=seed + 1,
         )
-        return session.solve(time_limit)
-    return _ompl_path(checker, lower, upper, q_start, goals, time_limit, options)
+    return _ompl_path(checker, lower, upper, q_start, goals, time_limit, options), checker.options.padding
 
 
 def _ompl_path(
@@ -469,7 +471,7 @@ class _MotionSearch:
         if limit <= 0.0:
             st.budget_exhausted = True
             return self.result("time_budget_exceeded", "no time left for RRT-Connect", goals=goals)
-        path = _joint_path(checker, robot.lower, robot.upper, q0, goals, limit, opts)
+        path, st.padding = _joint_path(checker, robot.lower, robot.upper, q0, goals, limit, opts)
         st.planning_time += path.planning_time + path.simplify_time
         if not path.success:
             st.budget_exhausted = self.clock.left() <= opts.time_reserve

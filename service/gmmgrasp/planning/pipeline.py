@@ -34,9 +34,11 @@ order, and the first that passes them all returns the plan:
    after every round each pooled goal is tried again with twice its last limit (at most
    ``max_planning_time_per_goal``), its RRT-Connect trees growing on from where the last try stopped:
    narrow passages get time, easy goals are not starved, and no search is thrown away. With the
-   default ``planner="compiled"`` (``planning.fast_rrt``) every goal of one target rule is a root of
-   ONE goal tree, facing one start tree: each try grows both, and a path to any pooled goal ends the
-   search; ``planner="ompl"`` keeps one OMPL session per goal.
+   default ``planner="compiled"`` (``planning.fast_rrt.MarginLadder``) every goal of one target rule
+   is a root of ONE goal tree, facing one start tree: each try grows both, and a path to any pooled
+   goal ends the search; after 0.1 s without a path, a second search without the padding joins and
+   alternates with it (narrow openings), its paths checked again at 0.005 rad.
+   ``planner="ompl"`` keeps one OMPL session per goal.
 7. **Trajectory**: waypoints (planner path + approach) timed rest-to-rest per segment.
 
 **The target rule.** The grasped object is never in ``scene``; it is passed as ``target`` (or derived
@@ -94,7 +96,7 @@ from gmmgrasp.grasps import Cylinder as CylinderTemplate
 from gmmgrasp.grasps.queries import resolve_tsr_set
 from gmmgrasp.kinematics import ArmKinematics, IKOptions, kinematics_for
 from gmmgrasp.kinematics.se3 import as_float_array, validate_transforms
-from gmmgrasp.planning.fast_rrt import CompiledRRTConnect
+from gmmgrasp.planning.fast_rrt import MarginLadder
 from gmmgrasp.planning.rrt import JointPath, RRTConnectOptions, RRTConnectSession, straight_line_free
 from gmmgrasp.planning.trajectory import JointTrajectory, TimingOptions, time_parameterize
 from gmmgrasp.robots.model import Robot
@@ -381,7 +383,7 @@ class _Goal:
     q_goal: FloatArray
     approach_path: FloatArray  # (M, dof), pre-grasp first
     limit: float  # RRT-Connect time of the last try, [s]
-    session: RRTConnectSession | CompiledRRTConnect | None = None  # its trees, grown by every try
+    session: RRTConnectSession | MarginLadder | None = None  # its trees, grown by every try
 
 
 class _SearchDone(Exception):  # noqa: N818  # control flow, not an error
@@ -466,7 +468,7 @@ class _GraspSearch:
         self.gripper: GripperChecker | None = None
         # compiled planner: one session per target rule (hand may touch the target or not), whose
         # goal tree holds every goal tried so far (session goal index -> goal)
-        self.sessions: dict[bool, CompiledRRTConnect] = {}
+        self.sessions: dict[bool, MarginLadder] = {}
         self.session_goals: dict[tuple[bool, int], _Goal] = {}
 
     # ------------------------------------------------------------------------------ results
@@ -742,7 +744,7 @@ class _GraspSearch:
         if goal.session is None and opts.planner == "compiled":
             goal.session = self.sessions.get(contact)
             if goal.session is None:
-                goal.session = self.sessions[contact] = CompiledRRTConnect(
+                goal.session = self.sessions[contact] = MarginLadder(
                     self.path_checker,
                     self.q0,
                     np.empty((0, self.robot.dof)),
@@ -760,8 +762,10 @@ class _GraspSearch:
         self.st.planning_time += path.planning_time + path.simplify_time
         goal.limit = want
         if path.success:
-            if isinstance(goal.session, CompiledRRTConnect):  # the path may end at another goal
-                goal = self.session_goals[(contact, goal.session.goal_index)]
+            ladder = goal.session
+            if isinstance(ladder, MarginLadder):  # the path may end at another goal
+                goal = self.session_goals[(contact, ladder.goal_index)]
+                self.st.padding = min(self.st.padding, ladder.margin)
             raise _SearchDone(self.plan(goal, path))
         if path.status == "verify_failed":  # coal rejected a sphere-checked path (a kernel bug): OMPL
             self.sessions.pop(contact, None)

@@ -231,10 +231,10 @@ def test_joint_path_seam_reaches_any_goal_or_times_out(panda: Robot) -> None:
     scene, q0, q1 = wall_problem(panda)
     checker = CollisionChecker(panda, scene)
     goals = np.stack([q1, GOAL_Q])
-    path = _joint_path(checker, panda.lower, panda.upper, q0, goals, 1.0, MotionOptions())
-    assert path.success and path.status in ("direct", "exact")
+    path, margin = _joint_path(checker, panda.lower, panda.upper, q0, goals, 1.0, MotionOptions())
+    assert path.success and path.status in ("direct", "exact") and margin == checker.options.padding
     np.testing.assert_array_equal(path.waypoints[0], q0)
     assert any(np.array_equal(path.waypoints[-1], g) for g in goals)
     t = time.perf_counter()
-    path = _joint_path(checker, panda.lower, panda.upper, q0, q1[None], 1e-4, MotionOptions())
+    path, _ = _joint_path(checker, panda.lower, panda.upper, q0, q1[None], 1e-4, MotionOptions())
     assert not path.success and path.status == "timeout" and time.perf_counter() - t < 0.05

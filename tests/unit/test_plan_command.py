@@ -46,6 +46,9 @@ world:
 """
 
 runner = CliRunner()
+#: A budget the first plan of a fresh clone fits in (it compiles the grasp kernels); a plan found
+#: sooner returns sooner.
+SLOW = ["--time-budget", "10"]
 
 
 def _trajectory(path: Path) -> JointTrajectory:
@@ -70,7 +73,7 @@ def _mbm(panda: Robot) -> tuple[np.ndarray, np.ndarray]:
 
 def test_motion_from_a_moveit_request_with_the_held_can(panda: Robot, tmp_path: Path) -> None:
     out = tmp_path / "motion.json"
-    args = ["motion", "--robot", "panda", "--scene", str(SCENE), "--request", str(REQUEST)]
+    args = ["motion", "--robot", "panda", "--scene", str(SCENE), "--request", str(REQUEST), *SLOW]
     r = runner.invoke(app, [*args, "--target", "Can3", "--out", str(out)])
     assert r.exit_code == 0, r.output
     assert r.output.startswith("planned:") and f"wrote {out}" in r.output
@@ -100,7 +103,7 @@ def test_motion_to_a_pose_in_a_scene_of_every_kind(panda: Robot, tmp_path: Path)
         app,
         [
             "motion", "--robot", "panda", "--scene", str(scene_path), "--start", start,
-            "--goal-pose", "0.45,0.2,0.3,1,0,0,0", "--position-tolerance", "0.002", "--out", str(out),
+            "--goal-pose", "0.45,0.2,0.3,1,0,0,0", "--position-tolerance", "0.002", "--out", str(out), *SLOW,
         ],
     )  # fmt: skip
     assert r.exit_code == 0, r.output
@@ -120,7 +123,7 @@ def test_plan_a_grasp_of_a_scene_object(panda: Robot, tmp_path: Path) -> None:
     r = runner.invoke(
         app,
         ["plan", "--robot", "panda", "--scene", str(SCENE), "--request", str(REQUEST), "--target", "Can3",
-         "--out", str(out)],
+         "--out", str(out), *SLOW],
     )  # fmt: skip
     assert r.exit_code == 0, r.output
     assert "planned to grasp" in r.output

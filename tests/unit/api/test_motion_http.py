@@ -65,7 +65,8 @@ def _points(body: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
 
 def test_each_goal_type_gives_a_trajectory(motion_client: TestClient) -> None:
     robot = load_robot("panda")
-    r = motion_client.post(URL, json={"goal": JOINTS})
+    slow = {"time_budget": 3.0}  # the first calls may load compiled kernels (a fresh clone compiles them)
+    r = motion_client.post(URL, json={"goal": JOINTS, "options": slow})
     assert r.status_code == 200 and r.headers["content-type"] == "application/json", r.text
     body = r.json()
     assert body["success"] is True and body["reason"] is None, body["message"]
@@ -84,8 +85,9 @@ def test_each_goal_type_gives_a_trajectory(motion_client: TestClient) -> None:
     start = robot.home.tolist()
     start[0] = -0.5
     pose_goal = {"type": "pose", "pose": POSE, "position_tolerance": 0.002}
+    ball = SPHERE | {"radius": 0.1}
     r = motion_client.post(
-        URL, json={"start": start, "goal": pose_goal, "obstacles": [SPHERE | {"radius": 0.1}]}
+        URL, json={"start": start, "goal": pose_goal, "obstacles": [ball], "options": slow}
     )
     body = r.json()
     assert r.status_code == 200 and body["success"], r.text
@@ -98,7 +100,7 @@ def test_each_goal_type_gives_a_trajectory(motion_client: TestClient) -> None:
     assert st["ik_calls"] >= 1 and st["goals"] >= 1 and st["padding"] == 0.01
 
     tsr_goal = {"type": "tsrs", "object_pose": POSE | {"orientation": IDENTITY}, "tsrs": [TSR]}
-    r = motion_client.post(URL, json={"goal": tsr_goal, "seed": 4, "options": {"max_goals": 2}})
+    r = motion_client.post(URL, json={"goal": tsr_goal, "seed": 4, "options": slow | {"max_goals": 2}})
     body = r.json()
     assert r.status_code == 200 and body["success"], r.text
     T = tcp_pose_pinocchio(robot, _points(body)[0][-1])

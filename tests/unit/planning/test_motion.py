@@ -36,9 +36,14 @@ DOWN = np.diag([1.0, -1.0, -1.0])
 
 @pytest.fixture(scope="module", autouse=True)
 def _warm(panda: Robot) -> None:
-    """Compile the IK and collision kernels once, so the timed calls below measure planning."""
+    """Compile (or load) the IK, TSR sampling, collision and RRT kernels once, with a budget a fresh clone's
+    compilation fits in, so the timed calls below measure planning."""
     kinematics_for(panda).warmup()
-    plan_motion(panda, panda.home, JointGoal(GOAL_Q), Scene(), MotionOptions(time_budget=30.0))
+    slow = MotionOptions(time_budget=30.0)
+    T = tcp_pose_pinocchio(panda, GOAL_Q)
+    tsr_set = TSRSet.from_tsrs([TSR.from_arrays(np.eye(4), np.eye(4), np.zeros((6, 2)))])
+    for goal in (JointGoal(GOAL_Q), PoseGoal(T), TSRGoal(tsr_set, T)):
+        assert plan_motion(panda, panda.home, goal, Scene(), slow).success
 
 
 def _valid(

@@ -12,8 +12,10 @@ the colliding fraction of random states, so meshes are the default (``bench/plan
 
 Before coal, a compiled **sphere pre-filter** (``collision.spheres``, option ``sphere_prefilter``, on
 by default) tests spheres that enclose every robot geometry against the same pairs with the same
-margins and target rule; when they clear everything the answer is "free" without coal, otherwise
-coal answers as before, so verdicts are identical. On RRT-Connect's states in a MotionBenchMaker
+margins and target rule; when they clear everything the answer is "free" without coal; when a
+witness point on a robot geometry's surface lies inside a solid obstacle (or within its margin) it
+is "in collision" without coal (``spheres.surface_witnesses``); otherwise coal answers as before, so
+verdicts are identical. On RRT-Connect's states in a MotionBenchMaker
 bookshelf nearly every check ends there (``bench/collision.py``); ``n_coal_checks`` counts the rest.
 
 The grasp **target** is an obstacle like any other, except that while ``hand_target_contact`` is on
@@ -42,6 +44,10 @@ from gmmgrasp.robots.model import Robot
 
 FloatArray = npt.NDArray[np.float64]
 BoolArray = npt.NDArray[np.bool_]
+
+# SphereFilter.classify verdicts
+_COLLIDING = 1
+_ASK_COAL = 2
 
 #: Name given to the grasp target's geometry in the checker's geometry model.
 TARGET_NAME = "gmmgrasp_target"
@@ -230,8 +236,10 @@ class CollisionChecker(HandTargetSwitch):
     def in_collision(self, q: FloatArray) -> bool:
         """Whether configuration ``q`` ``(dof,)`` [rad] touches an obstacle or itself (no validation)."""
         self.n_checks += 1
-        if self._spheres is not None and self._spheres.certainly_free(q, self._contact_allowed):
-            return False
+        if self._spheres is not None:
+            verdict = self._spheres.classify(q, self._contact_allowed)
+            if verdict != _ASK_COAL:
+                return verdict == _COLLIDING
         return self._coal_in_collision(q)
 
     def _coal_in_collision(self, q: FloatArray) -> bool:
@@ -269,6 +277,12 @@ class CollisionChecker(HandTargetSwitch):
             return np.zeros(Q.shape[0], dtype=bool)
         return self._spheres.certainly_free_batch(Q, self._contact_allowed)
 
+    def _classify(self, Q: FloatArray) -> npt.NDArray[np.int8]:
+        """Per row of ``Q``: 0 certainly free, 1 certainly colliding, 2 ask coal (all 2 without filter)."""
+        if self._spheres is None:
+            return np.full(Q.shape[0], _ASK_COAL, dtype=np.int8)
+        return self._spheres.classify_batch(Q, self._contact_allowed)
+
     def is_free(self, q: object) -> bool:
         """Validated ``not in_collision(q)``: ``q`` must be a finite ``(dof,)`` vector."""
         return not self.in_collision(self._configuration(q))
@@ -276,19 +290,19 @@ class CollisionChecker(HandTargetSwitch):
     def in_collision_batch(self, Q: object) -> BoolArray:
         """Per row of ``Q`` ``(N, dof)``: in collision. One coal call per row."""
         arr = as_float_array(Q, (self.robot.dof,), "configurations")
-        free = self._certainly_free(arr)
+        verdict = self._classify(arr)
         self.n_checks += arr.shape[0]
-        out = np.zeros(arr.shape[0], dtype=bool)
-        for i in np.flatnonzero(~free):
+        out = verdict == _COLLIDING
+        for i in np.flatnonzero(verdict == _ASK_COAL):
             out[i] = self._coal_in_collision(arr[i])
         return out
 
     def first_collision(self, Q: FloatArray) -> int:
         """Index of the first row of ``Q`` in collision, or ``-1`` if every row is free."""
-        free = self._certainly_free(Q)  # the filter on every row at once: ~0.1-1 us a row
+        verdict = self._classify(Q)  # the filter on every row at once: ~0.1-1 us a row
         for i in range(Q.shape[0]):
             self.n_checks += 1
-            if not free[i] and self._coal_in_collision(Q[i]):
+            if verdict[i] == _COLLIDING or (verdict[i] == _ASK_COAL and self._coal_in_collision(Q[i])):
                 return i
         return -1
 

@@ -271,6 +271,10 @@ class RobotSpheres:
     #: Per self-collision pair of ``RobotGeometry.self_pairs``: a distance, in [m], the pair keeps at
     #: every configuration (``-inf`` where none is known; see ``pair_clearances``).
     pair_clearance: FloatArray = field(repr=False)
+    #: Witness points on each geometry's surface (parent joint frame): geometry ``g`` owns
+    #: ``witness[witness_first[g]:witness_first[g + 1]]`` (see ``surface_witnesses``).
+    witness: FloatArray = field(repr=False, default_factory=lambda: np.zeros((0, 3)))
+    witness_first: IntArray = field(repr=False, default_factory=lambda: np.zeros(1, dtype=np.int64))
 
     @property
     def n(self) -> int:
@@ -297,13 +301,55 @@ def _robot_spheres_cached(
     return build_robot_spheres(robot, robot_geometry(robot, representation))
 
 
+#: Largest number of witness points per geometry.
+MAX_WITNESSES = 32
+
+
+def surface_witnesses(geometry: object, n: int = MAX_WITNESSES) -> FloatArray:
+    """Points ``(K, 3)`` on the surface of ``geometry`` (its frame), spread out: a witness strictly
+    inside a solid obstacle (or within its margin) proves a collision without coal.
+
+    Why that holds: coal tests a BVH mesh against a box, sphere or cylinder triangle by triangle, the
+    primitive a solid; a triangle with a vertex inside the solid (or within the pair's security margin
+    of it) intersects it. So the witnesses of a mesh are its vertices (farthest-point sampling, the
+    first the one farthest from the mean); of a box its corners; of a cylinder or capsule points on
+    its end rims; of a sphere none (it is its own filter). A geometry of another kind gets none.
+    """
+    if isinstance(geometry, coal.BVHModelBase):
+        V = np.array(geometry.vertices(), dtype=np.float64).reshape(-1, 3)
+        if V.shape[0] == 0:
+            return np.zeros((0, 3))
+        chosen = [int(np.argmax(np.linalg.norm(V - V.mean(axis=0), axis=1)))]
+        d = np.linalg.norm(V - V[chosen[0]], axis=1)
+        for _ in range(min(n, V.shape[0]) - 1):
+            i = int(np.argmax(d))
+            chosen.append(i)
+            d = np.minimum(d, np.linalg.norm(V - V[i], axis=1))
+        return V[chosen]
+    if isinstance(geometry, coal.Box):
+        h = np.array(geometry.halfSide, dtype=np.float64).reshape(3)
+        signs = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=np.float64)
+        return signs * h
+    if isinstance(geometry, coal.Cylinder):
+        r, hl = float(geometry.radius), float(geometry.halfLength)
+        a = np.linspace(0.0, 2.0 * np.pi, 8, endpoint=False)
+        ring = np.column_stack([r * np.cos(a), r * np.sin(a), np.zeros(8)])
+        up = np.array([0.0, 0.0, hl])
+        return np.concatenate([ring + up, ring - up])
+    return np.zeros((0, 3))
+
+
 def build_robot_spheres(robot: Robot, geo: RobotGeometry, max_spheres: int = MAX_SPHERES) -> RobotSpheres:
     """Fit the spheres of every geometry of ``geo`` and move them into the parent joint frames."""
     centres, radii, first = [], [], [0]
     bound_c, bound_r = [], []
+    witness, witness_first = [], [0]
     for g, obj in enumerate(geo.geometry_model.geometryObjects):
         c, r = geometry_spheres(obj.geometry, max_spheres)
         T = geo.joint_placements[g]
+        w = surface_witnesses(obj.geometry)
+        witness.append(w @ T[:3, :3].T + T[:3, 3])
+        witness_first.append(witness_first[-1] + w.shape[0])
         c = c @ T[:3, :3].T + T[:3, 3]
         centres.append(c)
         radii.append(r)
@@ -321,6 +367,8 @@ def build_robot_spheres(robot: Robot, geo: RobotGeometry, max_spheres: int = MAX
         bound_centres=np.ascontiguousarray(np.array(bound_c)),
         bound_radii=np.array(bound_r),
         pair_clearance=pair_clearances(robot, geo, np.concatenate(centres), np.concatenate(radii), first),
+        witness=np.ascontiguousarray(np.concatenate(witness)),
+        witness_first=np.array(witness_first, dtype=np.int64),
     )
 
 
@@ -380,7 +428,8 @@ _HI_DOF, _HI_G, _HI_S, _HI_O, _HI_P = 0, 1, 2, 3, 4  # counts
 _HF_JOINT, _HF_TBW, _HF_FRAME, _HF_SPH, _HF_GEO, _HF_OBS, _HF_PRM = 5, 6, 7, 8, 9, 10, 11  # rows of frec
 _HI_JOINT, _HI_GEO, _HI_OBS, _HI_PAIR = 12, 13, 14, 15  # rows of irec
 _HI_B, _HF_BODY, _HI_BODY, _HI_MEMBER = 16, 17, 18, 19  # bodies: count, rows of frec and irec
-_N_HEADER_ROWS = 5
+_HF_WIT, _HI_WIT = 20, 21  # witness points: rows of frec, per-geometry ranges in irec
+_N_HEADER_ROWS = 6
 _FW = 16
 _IW = 4
 # frec records: joint j: M_parent_joint[:3, :4] row-major (0:12), axis (12:15); T_base_world and
@@ -389,8 +438,9 @@ _IW = 4
 # ball; body b (the geometries tested against obstacles on one joint): the same for a ball around
 # theirs; obstacle: see ``obstacle_record``; parameters: padding, self padding, tolerance.
 # irec records: joint (type, parent); geometry (frame slot, first sphere, end sphere, flags); obstacle
-# (kind, is target); self pair (geometry a, geometry b); body (frame slot, first member, end member);
-# member (geometry).
+# (kind, is target, solid: not a mesh's box); self pair (geometry a, geometry b); body (frame slot,
+# first member, end member); member (geometry); witness range of geometry g (first, end); witness
+# point: local point (0:3), placed point (scratch, 4:7).
 
 
 def obstacle_record(ob: Obstacle) -> tuple[int, FloatArray]:
@@ -436,6 +486,13 @@ class PackedFilter:
         first = int(self.irec[_HF_SPH // _IW, _HF_SPH % _IW])
         n = int(self.irec[_HI_S // _IW, _HI_S % _IW])
         return self.frec[first : first + n]
+
+    def witness_records(self) -> FloatArray:
+        """A view of the witness point records ``(W, 16)``: local point, placed point (scratch, 4:7)."""
+        first = int(self.irec[_HF_WIT // _IW, _HF_WIT % _IW])
+        n_geo = int(self.irec[_HI_G // _IW, _HI_G % _IW])
+        ranges = self.irec[int(self.irec[_HI_WIT // _IW, _HI_WIT % _IW]) :][:n_geo]
+        return self.frec[first : first + int(ranges[:, 1].max(initial=0))]
 
 
 @functools.lru_cache(maxsize=16)
@@ -515,13 +572,17 @@ def pack_filter(
     target = np.zeros(n_obs, dtype=np.int64)
     if target_index >= 0:
         target[target_index] = 1
-    add_i(_HI_OBS, np.column_stack([kinds, target]))
+    solid = np.array([0 if isinstance(ob, Mesh) else 1 for ob in obstacles], dtype=np.int64)
+    add_i(_HI_OBS, np.column_stack([kinds, target, solid]))
     add_i(_HI_PAIR, np.asarray(self_pairs, dtype=np.int64).reshape(P, 2))
     body_balls, body_rows, members = _bodies(spheres, geo)
     header[_HI_B] = body_rows.shape[0]
     add_f(_HF_BODY, body_balls)
     add_i(_HI_BODY, body_rows)
     add_i(_HI_MEMBER, members)
+    add_f(_HF_WIT, spheres.witness.reshape(-1, 3))
+    wf = spheres.witness_first
+    add_i(_HI_WIT, np.column_stack([wf[:-1], wf[1:]]).reshape(-1, 2))
     frec = np.ascontiguousarray(np.concatenate(f_blocks))
     irec = np.ascontiguousarray(np.concatenate([header.reshape(_N_HEADER_ROWS, _IW), *i_blocks]))
     return PackedFilter(frec, irec)
@@ -722,6 +783,89 @@ def _certainly_free(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def
     return True
 
 
+@_jit_inline
+def _inside_depth(x, y, z, frec, o, kind):  # type: ignore[no-untyped-def]
+    """How deep point (x, y, z) (base frame) lies inside the solid obstacle record ``o`` [m] (<= 0: not)."""
+    dx = x - frec[o, 9]
+    dy = y - frec[o, 10]
+    dz = z - frec[o, 11]
+    if kind == _SPHERE:
+        return frec[o, 12] - math.sqrt(dx * dx + dy * dy + dz * dz)
+    lx = frec[o, 0] * dx + frec[o, 3] * dy + frec[o, 6] * dz
+    ly = frec[o, 1] * dx + frec[o, 4] * dy + frec[o, 7] * dz
+    lz = frec[o, 2] * dx + frec[o, 5] * dy + frec[o, 8] * dz
+    if kind == _BOX:
+        return min(frec[o, 12] - abs(lx), frec[o, 13] - abs(ly), frec[o, 14] - abs(lz))
+    return min(frec[o, 12] - math.sqrt(lx * lx + ly * ly), frec[o, 13] - abs(lz))
+
+
+@_jit  # called, not inlined (compiled once)
+def _certainly_colliding(frec, irec, hand_contact):  # type: ignore[no-untyped-def]
+    """Whether a witness point of a robot geometry lies inside a solid obstacle, or within the margin of
+    one, at the configuration the last ``_certainly_free`` call placed (its frames and bounding balls):
+    coal would then report a collision (``surface_witnesses``). False: not known."""
+    G = _h(irec, _HI_G)
+    n_obs = _h(irec, _HI_O)
+    ofr = _h(irec, _HF_FRAME)
+    ogf = _h(irec, _HF_GEO)
+    oob = _h(irec, _HF_OBS)
+    oprm = _h(irec, _HF_PRM)
+    ogi = _h(irec, _HI_GEO)
+    ooi = _h(irec, _HI_OBS)
+    owf = _h(irec, _HF_WIT)
+    owi = _h(irec, _HI_WIT)
+    padding = frec[oprm, 0]
+    tol = frec[oprm, 2]
+    for g in range(G):
+        gi = ogi + g
+        if (irec[gi, 3] & _VS_OBSTACLES) == 0 or irec[owi + g, 1] == irec[owi + g, 0]:
+            continue
+        gr = ogf + g
+        fr = ofr + irec[gi, 0]
+        for k in range(n_obs):
+            if irec[ooi + k, 2] == 0:  # a mesh obstacle's box is not solid
+                continue
+            if hand_contact and irec[ooi + k, 1] != 0 and (irec[gi, 3] & _HAND) != 0:
+                continue
+            ob = oob + k
+            dx = frec[gr, 4] - frec[ob, 9]
+            dy = frec[gr, 5] - frec[ob, 10]
+            dz = frec[gr, 6] - frec[ob, 11]
+            reach = frec[gr, 3] + frec[ob, 15] + padding
+            if dx * dx + dy * dy + dz * dz > reach * reach:
+                continue
+            kind = irec[ooi + k, 0]
+            for w in range(irec[owi + g, 0], irec[owi + g, 1]):
+                wr = owf + w
+                _place(frec, fr, wr)
+                x = frec[wr, 4]
+                y = frec[wr, 5]
+                z = frec[wr, 6]
+                if _inside_depth(x, y, z, frec, ob, kind) > tol:
+                    return True
+                if padding > tol and _obstacle_distance(x, y, z, frec, ob, kind) < padding - tol:
+                    return True
+    return False
+
+
+@_jit
+def classify_kernel(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def]
+    """0: certainly free, 1: certainly in collision (a witness inside an obstacle), 2: ask coal."""
+    if _certainly_free(q, frec, irec, hand_contact):
+        return 0
+    for j in range(q.shape[0]):
+        if not math.isfinite(q[j]):
+            return 2
+    return 1 if _certainly_colliding(frec, irec, hand_contact) else 2
+
+
+@_jit
+def classify_batch_kernel(Q, frec, irec, hand_contact, out):  # type: ignore[no-untyped-def]
+    """``out[i] = classify(Q[i])`` for every row of ``Q`` ``(N, dof)``."""
+    for i in range(Q.shape[0]):
+        out[i] = classify_kernel(Q[i], frec, irec, hand_contact)
+
+
 @_jit
 def certainly_free_kernel(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def]
     """Whether the spheres at ``q`` ``(dof,)`` clear every tested pair (True: free; False: maybe)."""
@@ -782,6 +926,19 @@ class SphereFilter:
         Q = np.ascontiguousarray(Q, dtype=np.float64)
         out = np.empty(Q.shape[0], dtype=np.bool_)
         certainly_free_batch_kernel(Q, self.packed.frec, self.packed.irec, hand_contact, out)
+        return out
+
+    def classify(self, q: FloatArray, hand_contact: bool) -> int:
+        """0: ``q`` ``(dof,)`` certainly free; 1: certainly in collision; 2: ask coal."""
+        if q.dtype != _F64 or not q.flags.c_contiguous or q.shape != (self.dof,):
+            q = np.ascontiguousarray(q, dtype=np.float64).reshape(self.dof)
+        return int(classify_kernel(q, self.packed.frec, self.packed.irec, hand_contact))
+
+    def classify_batch(self, Q: FloatArray, hand_contact: bool) -> npt.NDArray[np.int8]:
+        """Per row of ``Q`` ``(N, dof)``: ``classify``."""
+        Q = np.ascontiguousarray(Q, dtype=np.float64)
+        out = np.empty(Q.shape[0], dtype=np.int8)
+        classify_batch_kernel(Q, self.packed.frec, self.packed.irec, hand_contact, out)
         return out
 
     def sphere_centres(self, q: FloatArray) -> FloatArray:

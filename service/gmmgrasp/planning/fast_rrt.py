@@ -4,11 +4,12 @@ OMPL's RRT-Connect (``planning.rrt``) calls back into Python for every state it 
 the NumPy conversion and coal cost ~19 us a state, and a hard MotionBenchMaker problem needs
 thousands. Here the sampling, the nearest-neighbour search, the extension and connection steps, the
 motion checks and the path simplification all run in one compiled kernel, and a state is checked by
-the checker's sphere kernel (``collision.spheres``, ~1 us) compiled into the same loop. Only a state
-the spheres cannot clear ("maybe": about one free state in ten, most of them close to an obstacle or
-to the arm itself) goes to coal, through a numba ``objmode`` block (~4 us of overhead on top of
-coal). Verdicts are the checker's: the spheres enclose the robot's collision geometry, so "free" from
-them is "free" from coal.
+the checker's sphere kernel (``collision.spheres``, ~1 us) compiled into the same loop. A state the
+spheres cannot clear is "in collision" when a witness point on a robot geometry's surface lies inside
+a solid obstacle (most colliding states in a cage); only the rest ("maybe": about one free state in
+ten, most of them close to an obstacle or to the arm itself) goes to coal, through a numba
+``objmode`` block (~4 us of overhead on top of coal). Verdicts are the checker's: the spheres
+enclose the robot's collision geometry and the witnesses lie on it, so both answers are coal's.
 
 The algorithm is OMPL's RRT-Connect (Kuffner and LaValle, 2000), as ``og.RRTConnect`` runs it:
 
@@ -50,7 +51,7 @@ import numpy.typing as npt
 from numba import njit, objmode
 
 from gmmgrasp.collision.checker import CollisionChecker, bisection_order, interpolate
-from gmmgrasp.collision.spheres import _certainly_free
+from gmmgrasp.collision.spheres import _certainly_colliding, _certainly_free
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.planning.rrt import JointPath, PathStatus, RRTConnectOptions
 from gmmgrasp.robots.model import Robot
@@ -113,8 +114,11 @@ def _next(rng):  # type: ignore[no-untyped-def]
 @_jit
 def _state_free(q, frec, irec, use_spheres, hand_contact, slot, stats):  # type: ignore[no-untyped-def]
     stats[_ST_CHECKS] += 1
-    if use_spheres and _certainly_free(q, frec, irec, hand_contact):
-        return True
+    if use_spheres:
+        if _certainly_free(q, frec, irec, hand_contact):
+            return True
+        if _certainly_colliding(frec, irec, hand_contact):  # a surface witness inside an obstacle
+            return False
     stats[_ST_COAL] += 1
     with objmode(free="boolean"):
         free = _coal_free(slot, q)
@@ -533,8 +537,9 @@ class CompiledRRTConnect:
     def _free(self, q: FloatArray) -> bool:
         self.stats[_ST_CHECKS] += 1
         spheres = self.checker.sphere_filter
-        if spheres is not None and spheres.certainly_free(q, self.rule):
-            return True
+        verdict = 2 if spheres is None else spheres.classify(q, self.rule)
+        if verdict != 2:
+            return verdict == 0
         self.stats[_ST_COAL] += 1
         return _COAL[self.slot](q)
 

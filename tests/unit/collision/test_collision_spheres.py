@@ -207,6 +207,9 @@ def test_prefilter_never_changes_a_verdict(panda: Robot, padding: float, hand: b
     assert answered > 0.3, answered  # the filter really answers (and so really could be wrong)
     assert exact.n_coal_checks == exact.n_checks
     assert np.array_equal(fast.in_collision_batch(Q), want)
+    # and both of its answers occur: "free" by the spheres, "in collision" by a surface witness
+    verdicts = fast.sphere_filter.classify_batch(Q, hand)  # type: ignore[union-attr]
+    assert (verdicts == 0).mean() > 0.1 and (verdicts == 1).mean() > 0.1, np.bincount(verdicts)
 
 
 def test_prefilter_honours_the_target_rule_switched_in_place(panda: Robot) -> None:
@@ -258,6 +261,18 @@ def test_a_wrong_filter_would_be_caught(panda: Robot) -> None:
     exact, fast = _checkers(panda, scene, target, False, 0.0)
     rec = fast._spheres.packed.sphere_records()  # type: ignore[union-attr]
     rec[:, 3] = np.maximum(rec[:, 3] - 0.02, 0.0)
+    Q = panda.random_configurations(2000, np.random.default_rng(9))
+    assert np.any(fast.in_collision_batch(Q) != exact.in_collision_batch(Q))
+
+
+def test_a_wrong_witness_would_be_caught(panda: Robot) -> None:
+    """Witnesses pushed 3 cm off the surface answer "in collision" where coal finds none."""
+    scene, target = _shelf_scene()
+    exact, fast = _checkers(panda, scene, target, False, 0.0)
+    rec = fast._spheres.packed.witness_records()  # type: ignore[union-attr]
+    assert rec.shape[0] > 100
+    norm = np.linalg.norm(rec[:, :3], axis=1, keepdims=True)
+    rec[:, :3] *= (norm + 0.03) / np.maximum(norm, 1e-9)
     Q = panda.random_configurations(2000, np.random.default_rng(9))
     assert np.any(fast.in_collision_batch(Q) != exact.in_collision_batch(Q))
 

@@ -16,7 +16,7 @@ The algorithm is OMPL's RRT-Connect (Kuffner and LaValle, 2000), as ``og.RRTConn
 * two trees, one rooted at the start, one rooted at **every goal** (a multi-root tree: a path to any
   goal solves the problem; ``add_goal`` plants one more root between tries);
 * each iteration samples a state uniformly in the joint box, extends the current tree towards it by
-  at most ``range`` (L2, OMPL's default ``0.2 x`` the box's diagonal), then grows the other tree
+  at most ``range`` (L2; ``DEFAULT_RANGE`` unless the options set one), then grows the other tree
   towards the new state step by step until it is reached (solved) or blocked; the trees swap roles;
 * a motion is valid when every state on it, at most ``resolution`` [rad] apart in every joint
   (``collision.checker.interpolate``'s states), is free; its far end is checked first, then the
@@ -60,6 +60,10 @@ FloatArray = npt.NDArray[np.float64]
 
 #: Nodes per tree before the session stops growing it (answers ``timeout`` from then on).
 DEFAULT_CAPACITY = 50_000
+#: Extension length when ``options.range`` is 0, [rad] (L2). OMPL's default, 0.2 x the joint box's
+#: diagonal (2.6 rad on the Panda), took twice the time in MotionBenchMaker cages and 1.5-2x the
+#: checks on shelves and tables; 0.35-0.7 were alike.
+DEFAULT_RANGE = 0.6
 #: Random shortcut attempts after vertex reduction.
 SHORTCUT_ATTEMPTS = 64
 #: Without a margin of at least this [m] between robot and obstacles, a returned path is also checked
@@ -467,8 +471,7 @@ class CompiledRRTConnect:
         )
         if self.lo.shape != (dof,) or self.hi.shape != (dof,) or self.qs.shape != (dof,):
             raise InvalidInputError(f"bounds and start must have {dof} joints")
-        extent = float(np.linalg.norm(self.hi - self.lo))
-        self.range = self.opts.range if self.opts.range > 0.0 else 0.2 * extent  # OMPL's default
+        self.range = self.opts.range if self.opts.range > 0.0 else DEFAULT_RANGE
         self.nodes = np.empty((2, capacity, dof))
         self.parent = np.full((2, capacity), -1, dtype=np.int64)
         self.counts = np.zeros(2, dtype=np.int64)

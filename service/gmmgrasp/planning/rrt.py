@@ -71,7 +71,10 @@ class RRTConnectOptions(BaseModel):
         default=0.02, gt=0.0, le=0.5, description="largest joint change between checked states, [rad]"
     )
     range: float = Field(
-        default=0.0, ge=0.0, description="RRT-Connect extension length, [rad] (L2); 0 = OMPL's default"
+        default=0.0,
+        ge=0.0,
+        description="RRT-Connect extension length, [rad] (L2); 0: the planner's default (OMPL's: 0.2 x the "
+        "joint box's diagonal; the compiled planner's: fast_rrt.DEFAULT_RANGE)",
     )
     try_direct: bool = Field(
         default=True, description="first check the straight joint-space segment; skip OMPL if free"

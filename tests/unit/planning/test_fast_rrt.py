@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 from wall_scene import wall_problem
 
-from gmmgrasp.collision import CollisionChecker, Scene, Sphere, interpolate
+from gmmgrasp.collision import Box, CollisionChecker, CollisionOptions, Scene, Sphere, interpolate
 from gmmgrasp.collision.fcl_checker import FclCollisionChecker
 from gmmgrasp.collision.scene import pose_matrix
 from gmmgrasp.errors import InvalidInputError
-from gmmgrasp.planning.fast_rrt import CompiledRRTConnect
+from gmmgrasp.planning.fast_rrt import CompiledRRTConnect, MarginLadder, plan_with_margin_ladder
 from gmmgrasp.planning.rrt import RRTConnectOptions
 from gmmgrasp.planning.validation import tcp_pose_pinocchio
 from gmmgrasp.robots import Robot
@@ -124,3 +124,24 @@ def test_hand_may_touch_the_target_only_under_that_rule(panda: Robot) -> None:
     assert path.success
     checker.set_hand_target_contact(False)
     assert not checker.is_free(path.waypoints[-1])  # the rule was the session's, not the checker's
+
+
+def test_margin_ladder_keeps_the_margin_when_it_can_and_drops_it_when_it_must(panda: Robot) -> None:
+    scene, q0, q1 = wall_problem(panda)
+    padded = CollisionChecker(panda, scene, options=CollisionOptions(padding=0.01))
+    path, margin = plan_with_margin_ladder(padded, q0, q1[None], 5.0)
+    assert path.success and margin == 0.01
+    _assert_free_finely(panda, scene, path.waypoints)
+    # a plate a few mm below the fingertips at the goal: free, but inside a 1 cm margin; only the
+    # unpadded search can reach it
+    T = tcp_pose_pinocchio(panda, q1)
+    plate = Box([0.2, 0.2, 0.01], pose_matrix(T[:3, 3] + 0.02 * T[:3, 2]))
+    near = Scene((*scene.obstacles, plate))
+    padded = CollisionChecker(panda, near, options=CollisionOptions(padding=0.01))
+    bare = CollisionChecker(panda, near)
+    assert bare.is_free(q1) and not padded.is_free(q1)
+    ladder = MarginLadder(padded, q0, q1[None], hand_target_contact=False)
+    path = ladder.solve(5.0)
+    assert path.success and ladder.margin == 0.0 and ladder.goal_index == 0
+    assert ladder.bare is not None and ladder.bare.fine_resolution == 0.005  # unpadded: checked finely
+    _assert_free_finely(panda, near, path.waypoints)

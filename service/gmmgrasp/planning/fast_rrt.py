@@ -22,12 +22,15 @@ The algorithm is OMPL's RRT-Connect (Kuffner and LaValle, 2000), as ``og.RRTConn
   (``collision.checker.interpolate``'s states), is free; its far end is checked first, then the
   interior coarse to fine.
 
-The path is then simplified in the kernel: greedy vertex reduction (from each vertex, the farthest
-later vertex in straight sight), then random shortcuts between points on the path (as OMPL's
-``shortcutPath``), each new segment checked the same way. Finally **coal re-checks every state of the
-returned path** (``CollisionChecker.coal_first_collision``, no sphere filter), an exact mesh verifier
+The path is then simplified in the kernel: vertex reduction (from each vertex, the first in straight
+sight of the last later vertex, the one half way there, a quarter, ...), then random shortcuts
+between points on the path (as OMPL's ``shortcutPath``), each new segment checked the same way.
+Finally **coal re-checks every state of the returned path**
+(``CollisionChecker.coal_first_collision_on_path``, no sphere filter), an exact mesh verifier
 independent of the kernel; a path that fails it is not returned (``verify_failed``; never seen, it
-would mean a bug in the spheres).
+would mean a bug in the spheres). Without a margin to obstacles (``FINE_CHECK_BELOW``), the path is
+also checked at ``FINE_RESOLUTION`` with the checker's own verdicts: a collision thinner than the
+resolution between two checked states restarts the trees (``fine_rejections``).
 
 Trees live in the session's arrays, so ``solve(t)`` continues where the last try stopped, like
 ``rrt.RRTConnectSession``, which this class can replace (same ``JointPath`` answers). Random numbers
@@ -65,7 +68,7 @@ DEFAULT_CAPACITY = 50_000
 #: checks on shelves and tables; 0.35-0.7 were alike.
 DEFAULT_RANGE = 0.6
 #: Random shortcut attempts after vertex reduction.
-SHORTCUT_ATTEMPTS = 64
+SHORTCUT_ATTEMPTS = 32
 #: Without a margin of at least this [m] between robot and obstacles, a returned path is also checked
 #: at ``FINE_RESOLUTION`` [rad] (the independent validators' step): on MotionBenchMaker, 2 of 41 paths
 #: planned at 0.02 rad without padding hid a collision between checked states; none with 3 mm.
@@ -323,24 +326,28 @@ def simplify_kernel(  # type: ignore[no-untyped-def]
 ):
     """Shorten the path ``W`` ``(K, dof)`` (ends fixed); returns the simplified ``(K', dof)`` copy.
 
-        Greedy vertex reduction, then ``attempts`` random shortcuts between points uniform in arc length
+        Vertex reduction, then ``attempts`` random shortcuts between points uniform in arc length
         (L2), a shortcut kept when it is shorter and free: its new segment and the two pieces it leaves of
     the segments it cuts (their states differ from the ones checked before). Stops at ``deadline``.
     """
     dof = W.shape[1]
     scratch = np.empty(dof)
-    # 1. from each kept vertex, the farthest later vertex in straight sight
+    # 1. from each kept vertex, a far later vertex in straight sight: the last one, else the one half
+    #    way there, a quarter, ... (O(log n) checks per vertex, not O(n): each failed check near an
+    #    obstacle costs coal calls)
     keep = [0]
     i = 0
     n = W.shape[0]
     while i < n - 1:
-        j = n - 1
-        while j > i + 1:
+        j = i + 1
+        span = n - 1 - i
+        while span >= 2:
             if _motion_free(
-                W[i], W[j], False, res, frec, irec, use_spheres, hand_contact, slot, stats, scratch
+                W[i], W[i + span], False, res, frec, irec, use_spheres, hand_contact, slot, stats, scratch
             ):
+                j = i + span
                 break
-            j -= 1
+            span //= 2
         keep.append(j)
         i = j
     P = np.empty((len(keep), dof))

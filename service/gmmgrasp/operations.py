@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import re
+import threading
 from typing import Any
 
 import numpy as np
@@ -437,6 +438,11 @@ def _scene_limits(limits: Limits, extra_obstacles: int) -> collision.SceneLimits
     )
 
 
+#: Longest RRT-Connect try of a cancellable plan, [s]. A try runs compiled code that reads only its
+#: deadline, so it cannot be interrupted: this bounds how long a plan runs on after its caller went.
+CANCELLABLE_TRY = 0.1
+
+
 def _plan_options(request: PlanRequest, limits: Limits) -> planning.PlanOptions:
     wire = request.options or PlanOptionsWire()
     check_limit("max_plan_time", limits.max_plan_time, wire.time_budget)
@@ -446,6 +452,14 @@ def _plan_options(request: PlanRequest, limits: Limits) -> planning.PlanOptions:
     # The checker validates the scene with the target added: one more than the caller's obstacles.
     collision_options = options.collision.model_copy(update={"limits": _scene_limits(limits, 1)})
     return options.model_copy(update={"collision": collision_options})
+
+
+def _outcome(reason: str | None, cancel: threading.Event | None) -> str:
+    """The metrics label of a plan or motion result: its reason, ``success``, or ``cancelled`` when the
+    caller went away before it succeeded (its reason then only says where the search was stopped)."""
+    if reason is not None and cancel is not None and cancel.is_set():
+        return "cancelled"
+    return reason or "success"
 
 
 def trajectory_to_wire(traj: DomainTrajectory) -> JointTrajectory:
@@ -467,15 +481,27 @@ def trajectory_to_wire(traj: DomainTrajectory) -> JointTrajectory:
 
 
 def plan(
-    loaded: LoadedRobot, request: PlanRequest, limits: Limits, *, received_at: float | None = None
+    loaded: LoadedRobot,
+    request: PlanRequest,
+    limits: Limits,
+    *,
+    received_at: float | None = None,
+    cancel: threading.Event | None = None,
 ) -> PlanResponse:
     """Grasp sampling, IK, collision checks and RRT-Connect; failures are reason codes, not errors.
 
     ``received_at``: ``time.perf_counter()`` when the request arrived; the time budget counts from there,
-    so time spent waiting for a plan worker is part of it.
+    so time spent waiting for a plan worker is part of it. ``cancel``: set when the caller has gone
+    (an HTTP client hung up); the plan then stops at its next clock check (counted as ``cancelled``).
     """
     robot = loaded.robot
     options = _plan_options(request, limits)
+    if cancel is not None:
+        tries = {
+            "planning_time_per_goal": min(options.planning_time_per_goal, CANCELLABLE_TRY),
+            "max_planning_time_per_goal": min(options.max_planning_time_per_goal, CANCELLABLE_TRY),
+        }
+        options = options.model_copy(update=tries)
     if loaded.table is None and options.sampler != "uniform":
         raise NoTableError(loaded.name)
     start = joint_vector(request.start, robot.dof, "/start")
@@ -505,9 +531,10 @@ def plan(
         options,
         target=target,
         received_at=received_at,
+        cancel=cancel,
     )
     st = result.statistics
-    metrics.PLAN_OUTCOMES.labels(robot.name, result.reason or "success").inc()
+    metrics.PLAN_OUTCOMES.labels(robot.name, _outcome(result.reason, cancel)).inc()
     metrics.PLAN_IK_CALLS.labels(robot.name).inc(st.ik_calls)
     grasp = None
     if result.grasp is not None:
@@ -587,11 +614,16 @@ def motion_goal_from_wire(
 
 
 def motion(
-    loaded: LoadedRobot, request: MotionRequest, limits: Limits, *, received_at: float | None = None
+    loaded: LoadedRobot,
+    request: MotionRequest,
+    limits: Limits,
+    *,
+    received_at: float | None = None,
+    cancel: threading.Event | None = None,
 ) -> MotionResponse:
     """Goal configurations (IK for pose and TSR goals), collision checks and RRT-Connect to any of them.
 
-    Failures are reason codes, not errors; ``received_at`` as for ``plan`` (the budget counts from it).
+    Failures are reason codes, not errors; ``received_at`` and ``cancel`` as for ``plan``.
     """
     robot = loaded.robot
     options = _motion_options(request, limits, request.target is not None)
@@ -607,9 +639,10 @@ def motion(
         options,
         target=target,
         received_at=received_at,
+        cancel=cancel,
     )
     st = result.statistics
-    metrics.MOTION_OUTCOMES.labels(robot.name, request.goal.type, result.reason or "success").inc()
+    metrics.MOTION_OUTCOMES.labels(robot.name, request.goal.type, _outcome(result.reason, cancel)).inc()
     metrics.PLAN_IK_CALLS.labels(robot.name).inc(st.ik_calls)
     return MotionResponse(
         success=result.success,

@@ -90,3 +90,11 @@ POOL_REJECTED = Counter(
     ["pool"],
     registry=REGISTRY,
 )
+CANCEL_LATENCY = Histogram(
+    "gmmgrasp_cancel_latency_seconds",
+    "Plans and motions whose HTTP client hung up: time from the disconnect to the job's end (its pool "
+    "slot free), by operation, in [s]",
+    ["op"],
+    buckets=(0.001, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0),
+    registry=REGISTRY,
+)

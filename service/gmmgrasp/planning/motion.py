@@ -41,6 +41,7 @@ scene, over a limit) raises ``InvalidInputError`` / ``LimitExceededError``.
 from __future__ import annotations
 
 import dataclasses
+import threading
 import time
 from dataclasses import dataclass, field
 from typing import Literal
@@ -207,18 +208,24 @@ class MotionResult:
 
 
 class _Clock:
-    """The call's deadline: ``budget`` [s] from ``received_at`` (a ``time.perf_counter()`` value)."""
+    """The call's deadline: ``budget`` [s] from ``received_at`` (a ``time.perf_counter()`` value); once
+    ``cancel`` is set no time is left (the caller has gone)."""
 
-    def __init__(self, budget: float, received_at: float | None = None) -> None:
+    def __init__(
+        self, budget: float, received_at: float | None = None, cancel: threading.Event | None = None
+    ) -> None:
         self.t0 = time.perf_counter()
         start = self.t0 if received_at is None else min(received_at, self.t0)
         self.queued = self.t0 - start
         self.deadline = start + budget
+        self.cancel = cancel
 
     def now(self) -> float:
         return time.perf_counter() - self.t0
 
     def left(self) -> float:
+        if self.cancel is not None and self.cancel.is_set():
+            return 0.0
         return self.deadline - time.perf_counter()
 
 
@@ -336,14 +343,16 @@ def plan_motion(
     *,
     target: Obstacle | None = None,
     received_at: float | None = None,
+    cancel: threading.Event | None = None,
 ) -> MotionResult:
     """Plan a collision-free joint trajectory from ``start`` ``(dof,)`` to ``goal`` (module docstring).
 
     ``target``: the held object, which the hand (only) may touch; not part of ``scene``.
     ``received_at``: ``time.perf_counter()`` when the request arrived; the budget counts from there.
+    ``cancel``: once set, the call ends at its next clock check as if the budget were spent.
     """
     opts = options or MotionOptions()
-    clock = _Clock(opts.time_budget, received_at)
+    clock = _Clock(opts.time_budget, received_at, cancel)
     q0 = _configuration(robot, start, "start")
     goal = _checked_goal(robot, goal)
     search = _MotionSearch(robot, scene, target, opts, clock)

@@ -68,6 +68,7 @@ from __future__ import annotations
 import dataclasses
 import enum
 import itertools
+import threading
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -351,18 +352,24 @@ _SHORT_ON_TIME = 0.005
 
 
 class _Clock:
-    """The call's deadline: ``budget`` [s] from ``received_at`` (a ``time.perf_counter()`` value)."""
+    """The call's deadline: ``budget`` [s] from ``received_at`` (a ``time.perf_counter()`` value); once
+    ``cancel`` is set no time is left (the caller has gone)."""
 
-    def __init__(self, budget: float, received_at: float | None = None) -> None:
+    def __init__(
+        self, budget: float, received_at: float | None = None, cancel: threading.Event | None = None
+    ) -> None:
         self.t0 = time.perf_counter()
         start = self.t0 if received_at is None else min(received_at, self.t0)
         self.queued = self.t0 - start
         self.deadline = start + budget
+        self.cancel = cancel
 
     def now(self) -> float:
         return time.perf_counter() - self.t0
 
     def left(self) -> float:
+        if self.cancel is not None and self.cancel.is_set():
+            return 0.0
         return self.deadline - time.perf_counter()
 
 
@@ -404,6 +411,7 @@ def plan_grasp(
     *,
     target: Obstacle | None = None,
     received_at: float | None = None,
+    cancel: threading.Event | None = None,
 ) -> PlanResult:
     """Plan a collision-free joint trajectory from ``start_q`` to a grasp of the object.
 
@@ -411,9 +419,10 @@ def plan_grasp(
     the object frame) or a template (``Cylinder``/``Box`` from ``gmmgrasp.grasps``), which also gives
     the target obstacle unless ``target`` is passed. ``scene`` must not contain the target.
     ``received_at``: ``time.perf_counter()`` when the request arrived; the budget counts from there.
+    ``cancel``: once set, the call ends at its next clock check as if the budget were spent.
     """
     opts = options or PlanOptions()
-    clock = _Clock(opts.time_budget, received_at)
+    clock = _Clock(opts.time_budget, received_at, cancel)
     q0 = _start(robot, start_q)
     T_obj = validate_transforms(T_base_object, "T_base_object")
     if T_obj.shape[0] != 1:

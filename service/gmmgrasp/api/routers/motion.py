@@ -10,7 +10,7 @@ from gmmgrasp import operations
 from gmmgrasp.api.body import json_body, read_body
 from gmmgrasp.api.deps import LimitsDep, PoolsDep, RobotDep
 from gmmgrasp.api.errors import problem_responses
-from gmmgrasp.api.offload import run_on
+from gmmgrasp.api.offload import run_cancellable
 from gmmgrasp.schemas import MotionRequest, MotionResponse
 
 router = APIRouter(prefix="/robots/{robot}", tags=["planning"])
@@ -34,4 +34,9 @@ async def plan_motion(
 ) -> MotionResponse:
     received_at = time.perf_counter()  # the time budget counts from here, queue wait included
     body = await read_body(request, MotionRequest, robot, limits)
-    return await run_on(pools.plan, operations.motion, robot, body, limits, received_at=received_at)
+    return await run_cancellable(
+        request,
+        pools.plan,
+        "motion",
+        lambda cancel: operations.motion(robot, body, limits, received_at=received_at, cancel=cancel),
+    )

@@ -10,7 +10,7 @@ from gmmgrasp import operations
 from gmmgrasp.api.body import json_body, read_body
 from gmmgrasp.api.deps import LimitsDep, PoolsDep, RobotDep
 from gmmgrasp.api.errors import problem_responses
-from gmmgrasp.api.offload import run_on
+from gmmgrasp.api.offload import run_cancellable
 from gmmgrasp.schemas import PlanRequest, PlanResponse
 
 router = APIRouter(prefix="/robots/{robot}", tags=["planning"])
@@ -27,9 +27,12 @@ router = APIRouter(prefix="/robots/{robot}", tags=["planning"])
     responses=problem_responses(404, 409, 413, 422, 503),
     openapi_extra=json_body(PlanRequest),
 )
-async def plan_grasp(
-    robot: RobotDep, request: Request, limits: LimitsDep, pools: PoolsDep
-) -> PlanResponse:
+async def plan_grasp(robot: RobotDep, request: Request, limits: LimitsDep, pools: PoolsDep) -> PlanResponse:
     received_at = time.perf_counter()  # the time budget counts from here, queue wait included
     body = await read_body(request, PlanRequest, robot, limits)
-    return await run_on(pools.plan, operations.plan, robot, body, limits, received_at=received_at)
+    return await run_cancellable(
+        request,
+        pools.plan,
+        "plan",
+        lambda cancel: operations.plan(robot, body, limits, received_at=received_at, cancel=cancel),
+    )

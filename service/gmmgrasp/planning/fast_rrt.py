@@ -704,18 +704,23 @@ class CompiledRRTConnect:
 
 #: First slice of ``plan_with_margin_ladder``'s alternation, [s] (slices double).
 LADDER_FIRST_SLICE = 0.02
-#: Padded search time after which the unpadded search joins the alternation, [s].
+#: Padded search time after which the low-margin search joins the alternation, [s].
 LADDER_BARE_AFTER = 0.1
+#: The low rung's margin, [m]: small enough for narrow openings, and with the fine check it keeps
+#: paths clear of contacts that fall between checked states (MotionBenchMaker: one cage path without
+#: any margin touched a bar between the fine check's states, found by the python-fcl validator).
+LADDER_LOW_PADDING = 0.001
 
 
 class MarginLadder:
     """Compiled RRT-Connect that keeps ``checker``'s margin while it can, and drops it when it must.
 
     The search first keeps the padded checker's margin; once it has had ``LADDER_BARE_AFTER`` [s]
-    without a path, a second search without the margin joins (a narrow passage, such as a cage's
-    opening, may be open only without it) and the two alternate within every ``solve``, each keeping
+    without a path, a second search with a margin of only ``LADDER_LOW_PADDING`` joins (a narrow
+    passage, such as a cage's opening, may be open only then; a goal closer than that to an obstacle
+    is skipped by it) and the two alternate within every ``solve``, each keeping
     its trees, in slices of ``LADDER_FIRST_SLICE`` doubling each round, the padded one first. The
-    unpadded search's paths pass the fine check (``FINE_RESOLUTION``). Both follow ``checker``'s
+    low rung's paths pass the fine check (``FINE_RESOLUTION``). Both follow ``checker``'s
     target rule (``hand_target_contact``). Without padding it is one search. ``add_goal`` and
     ``goal_index`` as on ``CompiledRRTConnect``; ``margin`` [m] is the margin the path kept.
     """
@@ -766,7 +771,10 @@ class MarginLadder:
         )  # fmt: skip
 
     def _join_bare(self) -> None:
-        bare_options = self.checker.options.model_copy(update={"padding": 0.0, "self_padding": 0.0})
+        low = min(LADDER_LOW_PADDING, self.checker.options.padding)
+        bare_options = self.checker.options.model_copy(
+            update={"padding": low, "self_padding": min(low, self.checker.options.self_padding)}
+        )
         c = self.checker
         self.bare = self._session(
             CollisionChecker(c.robot, c.scene, target=c.target, options=bare_options), self.seed + 1

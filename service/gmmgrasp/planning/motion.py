@@ -261,7 +261,7 @@ def _joint_path(
       else ``timeout``.
 
     ``options.planner = "compiled"`` (default): ``fast_rrt.plan_with_margin_ladder``, compiled
-    RRT-Connect with one goal tree rooted at every goal, the padded and the unpadded search alternating
+    RRT-Connect with one goal tree rooted at every goal, the padded and a 1 mm margin search alternating
     (seeded from ``options.seed``). ``"ompl"``: ``_ompl_path`` (padded only).
     """
     if options.planner == "compiled":

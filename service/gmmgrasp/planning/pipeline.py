@@ -36,7 +36,7 @@ order, and the first that passes them all returns the plan:
    narrow passages get time, easy goals are not starved, and no search is thrown away. With the
    default ``planner="compiled"`` (``planning.fast_rrt.MarginLadder``) every goal of one target rule
    is a root of ONE goal tree, facing one start tree: each try grows both, and a path to any pooled
-   goal ends the search; after 0.1 s without a path, a second search without the padding joins and
+   goal ends the search; after 0.1 s without a path, a second search with a 1 mm margin joins and
    alternates with it (narrow openings), its paths checked again at 0.005 rad.
    ``planner="ompl"`` keeps one OMPL session per goal.
 7. **Trajectory**: waypoints (planner path + approach) timed rest-to-rest per segment.

@@ -133,7 +133,7 @@ def test_margin_ladder_keeps_the_margin_when_it_can_and_drops_it_when_it_must(pa
     assert path.success and margin == 0.01
     _assert_free_finely(panda, scene, path.waypoints)
     # a plate a few mm below the fingertips at the goal: free, but inside a 1 cm margin; only the
-    # unpadded search can reach it
+    # low-margin (1 mm) search can reach it
     T = tcp_pose_pinocchio(panda, q1)
     plate = Box([0.2, 0.2, 0.01], pose_matrix(T[:3, 3] + 0.02 * T[:3, 2]))
     near = Scene((*scene.obstacles, plate))
@@ -142,6 +142,6 @@ def test_margin_ladder_keeps_the_margin_when_it_can_and_drops_it_when_it_must(pa
     assert bare.is_free(q1) and not padded.is_free(q1)
     ladder = MarginLadder(padded, q0, q1[None], hand_target_contact=False)
     path = ladder.solve(5.0)
-    assert path.success and ladder.margin == 0.0 and ladder.goal_index == 0
+    assert path.success and ladder.margin == 0.001 and ladder.goal_index == 0
     assert ladder.bare is not None and ladder.bare.fine_resolution == 0.005  # unpadded: checked finely
     _assert_free_finely(panda, near, path.waypoints)

@@ -381,10 +381,15 @@ def summarise_profile(profiles: list[dict[str, Any]]) -> dict[str, Any]:
 
 
 def summarise_motion(records: list[dict[str, Any]]) -> dict[str, Any]:
+    """``summarise`` plus trajectory durations, and success among the problems whose MBM goal lies in
+    our URDF's joint limits (MBM's panda model allows a little more: ``goal_out_of_limits``)."""
     base = summarise(records)
     ok = [r for r in records if r["success"] and r["valid"]]
     durations = [r["duration"] for r in ok]
     base["trajectory_s_p50"] = float(np.median(durations)) if durations else None
+    feasible = [r for r in records if r["reason"] != "goal_out_of_limits"]
+    base["goals_out_of_limits"] = len(records) - len(feasible)
+    base["success_rate_in_limits"] = len(ok) / len(feasible) if feasible else float("nan")
     return base
 
 
@@ -568,12 +573,24 @@ def motion_main(
     motion = {s: summarise_motion(r) for s, r in records.items() if r}
     motion["overall"] = summarise_motion([x for r in records.values() for x in r])
     print_table(
-        ["scenario", "solved", "success", "p50 ms", "p95 ms", "invalid", "path rad", "traj s", "failures"],
+        [
+            "scenario",
+            "solved",
+            "success",
+            "in limits",
+            "p50 ms",
+            "p95 ms",
+            "invalid",
+            "path rad",
+            "traj s",
+            "failures",
+        ],
         [
             [
                 s,
                 f"{g['solved']}/{g['problems']}",
                 f"{100 * g['success_rate']:.1f} %",
+                f"{100 * g['success_rate_in_limits']:.1f} %",
                 g["plan_ms_p50"],
                 g["plan_ms_p95"],
                 g["invalid_trajectories"],

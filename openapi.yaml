@@ -9,6 +9,10 @@ info:
     `joint_names`. Errors are RFC 9457 `application/problem+json` with one problem type per error class
     (`urn:gmmgrasp:problem:<code>`).
     The same operations are served over Zenoh (`gmmgrasp/v1/<robot>/<op>`) with the same JSON bodies.
+    Authentication: `Authorization: Bearer <API key>` (scheme `bearerAuth`), required unless the service
+    is bound to loopback (setting `auth.required`; on in the container image). Each operation names the
+    key scope it needs in `x-gmmgrasp-scope`: `query` (robots, reachability, grasps, ik), `plan` (plan,
+    motion) or `metrics`; `/livez` and `/readyz` are always open.
   version: 0.1.0
 paths:
   /livez:
@@ -25,6 +29,7 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/Health'
+      security: []
   /readyz:
     get:
       tags:
@@ -44,6 +49,7 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/Health'
+      security: []
   /metrics:
     get:
       tags:
@@ -57,6 +63,7 @@ paths:
             text/plain:
               schema:
                 type: string
+      x-gmmgrasp-scope: metrics
   /v1/robots:
     get:
       tags:
@@ -70,6 +77,22 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/RobotList'
+        '401':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request
+            carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`:
+            The request''s API key is not one the service holds (unknown, revoked or mistyped).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '403':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:forbidden`: The API key
+            is valid but lacks the scope this path needs (``query``, ``plan`` or ``metrics``).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+      x-gmmgrasp-scope: query
   /v1/robots/{robot}:
     get:
       tags:
@@ -112,6 +135,22 @@ paths:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
+        '401':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request
+            carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`:
+            The request''s API key is not one the service holds (unknown, revoked or mistyped).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '403':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:forbidden`: The API key
+            is valid but lacks the scope this path needs (``query``, ``plan`` or ``metrics``).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+      x-gmmgrasp-scope: query
   /v1/robots/{robot}/reachability:
     post:
       tags:
@@ -182,12 +221,28 @@ paths:
               description: seconds to wait before retrying
               schema:
                 type: integer
+        '401':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request
+            carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`:
+            The request''s API key is not one the service holds (unknown, revoked or mistyped).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '403':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:forbidden`: The API key
+            is valid but lacks the scope this path needs (``query``, ``plan`` or ``metrics``).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
       requestBody:
         required: true
         content:
           application/json:
             schema:
               $ref: '#/components/schemas/ReachabilityRequest'
+      x-gmmgrasp-scope: query
   /v1/robots/{robot}/grasps:
     post:
       tags:
@@ -259,12 +314,28 @@ paths:
               description: seconds to wait before retrying
               schema:
                 type: integer
+        '401':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request
+            carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`:
+            The request''s API key is not one the service holds (unknown, revoked or mistyped).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '403':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:forbidden`: The API key
+            is valid but lacks the scope this path needs (``query``, ``plan`` or ``metrics``).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
       requestBody:
         required: true
         content:
           application/json:
             schema:
               $ref: '#/components/schemas/GraspsRequest'
+      x-gmmgrasp-scope: query
   /v1/robots/{robot}/ik:
     post:
       tags:
@@ -328,12 +399,28 @@ paths:
               description: seconds to wait before retrying
               schema:
                 type: integer
+        '401':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request
+            carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`:
+            The request''s API key is not one the service holds (unknown, revoked or mistyped).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '403':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:forbidden`: The API key
+            is valid but lacks the scope this path needs (``query``, ``plan`` or ``metrics``).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
       requestBody:
         required: true
         content:
           application/json:
             schema:
               $ref: '#/components/schemas/IKRequest'
+      x-gmmgrasp-scope: query
   /v1/robots/{robot}/plan:
     post:
       tags:
@@ -341,7 +428,8 @@ paths:
       summary: Plan a collision-free trajectory to a grasp of the object
       description: 'Grasps (gmm by default) -> IK -> collision-free goal -> pre-grasp and straight approach
         -> RRT-Connect -> JointTrajectory. A plan that fails is a 200 with `success: false` and a `reason`
-        code; bad input is a 422 and a full planning pool a 503 with Retry-After.'
+        code; bad input is a 422 and a full planning pool a 503 with Retry-After. A client that hangs
+        up cancels its plan.'
       operationId: plan_grasp
       parameters:
       - name: robot
@@ -406,12 +494,28 @@ paths:
               description: seconds to wait before retrying
               schema:
                 type: integer
+        '401':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request
+            carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`:
+            The request''s API key is not one the service holds (unknown, revoked or mistyped).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '403':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:forbidden`: The API key
+            is valid but lacks the scope this path needs (``query``, ``plan`` or ``metrics``).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
       requestBody:
         required: true
         content:
           application/json:
             schema:
               $ref: '#/components/schemas/PlanRequest'
+      x-gmmgrasp-scope: plan
   /v1/robots/{robot}/motion:
     post:
       tags:
@@ -421,7 +525,7 @@ paths:
         poses and TSRs) -> collision checks -> RRT-Connect to any of them -> JointTrajectory. The optional
         `target` is a held object only the hand may touch. A motion that fails is a 200 with `success:
         false` and a `reason` code; bad input is a 422, a request over a bound a 413 and a full planning
-        pool a 503 with Retry-After.'
+        pool a 503 with Retry-After. A client that hangs up cancels its motion.'
       operationId: plan_motion
       parameters:
       - name: robot
@@ -479,12 +583,28 @@ paths:
               description: seconds to wait before retrying
               schema:
                 type: integer
+        '401':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request
+            carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`:
+            The request''s API key is not one the service holds (unknown, revoked or mistyped).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '403':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:forbidden`: The API key
+            is valid but lacks the scope this path needs (``query``, ``plan`` or ``metrics``).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
       requestBody:
         required: true
         content:
           application/json:
             schema:
               $ref: '#/components/schemas/MotionRequest'
+      x-gmmgrasp-scope: plan
 components:
   schemas:
     BoxObject:
@@ -2347,3 +2467,12 @@ components:
       - z
       title: Vector3
       description: A point or vector (``geometry_msgs/Point``), in [m] unless a field says otherwise.
+  securitySchemes:
+    bearerAuth:
+      type: http
+      scheme: bearer
+      description: 'An API key made by `gmmgrasp keys create` (the service stores only its sha256). Without
+        one: 401 `unauthorized`; an unknown key: 401 `invalid-api-key`; a key without the operation''s
+        scope (`x-gmmgrasp-scope`): 403 `forbidden`.'
+security:
+- bearerAuth: []

@@ -37,7 +37,11 @@ ENV PATH=/opt/venv/bin:$PATH \
     GMMGRASP_HOST=0.0.0.0 \
     GMMGRASP_PORT=8000 \
     GMMGRASP_ZENOH_LISTEN=tcp/0.0.0.0:7447 \
+    GMMGRASP_AUTH__REQUIRED=true \
     RAY_USAGE_STATS_ENABLED=0
+# HTTP needs API keys (GMMGRASP_AUTH__REQUIRED): give the key lines of `gmmgrasp keys create` in
+# GMMGRASP_AUTH__KEYS_FILE (compose mounts a secret) or GMMGRASP_AUTH__KEYS; without any the service
+# refuses to start. /livez and /readyz stay open for health checks.
 USER 10001:10001
 WORKDIR /home/gmmgrasp
 # Compile the kernels now (as the runtime user, into NUMBA_CACHE_DIR): a start takes seconds, not a minute.

@@ -54,6 +54,11 @@ services:
       GMMGRASP_HOST: 0.0.0.0
       GMMGRASP_PORT: "8000"
       GMMGRASP_TABLES_DIR: /opt/gmmgrasp/tables
+      # HTTP API keys are required (the image sets GMMGRASP_AUTH__REQUIRED=true); their key lines
+      # (sha256 hashes, from `gmmgrasp keys create`) come from the secret file docker/secrets/api_keys
+      GMMGRASP_AUTH__KEYS_FILE: /run/secrets/api_keys
+    secrets:
+      - api_keys
     volumes:
       - tables:/opt/gmmgrasp/tables
     depends_on:
@@ -190,3 +195,9 @@ services:
 
 volumes:
   tables:
+
+secrets:
+  api_keys:
+    # one key line per client; not in git. Create it before `up`:
+    #   gmmgrasp keys create --name ops --scopes '*' --keys-file docker/secrets/api_keys
+    file: ./secrets/api_keys

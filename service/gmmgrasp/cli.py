@@ -1,4 +1,4 @@
-"""Command line: ``gmmgrasp serve | build-table | verify-table | robots | motion | plan``.
+"""Command line: ``gmmgrasp serve | build-table | verify-table | robots | motion | plan | keys``.
 
 Each subcommand lives next to the code it drives and is registered here, so this file stays a list.
 """
@@ -188,6 +188,53 @@ def serve_command(
     except StartupError as exc:
         typer.echo(f"gmmgrasp serve: {exc}", err=True)
         raise typer.Exit(code=2) from None
+
+
+keys_app = typer.Typer(no_args_is_help=True, help="HTTP API keys (the service stores only their sha256).")
+app.add_typer(keys_app, name="keys")
+
+
+@keys_app.command("create")
+def keys_create_command(
+    name: Annotated[str, typer.Option(help="who holds the key (logs name it), [A-Za-z0-9_.@-]")],
+    scopes: Annotated[str, typer.Option(help="query, plan, metrics (comma-separated) or *")] = "query,plan",
+    keys_file: Annotated[
+        Path | None, typer.Option("--keys-file", help="also append the key line to this keys file")
+    ] = None,
+) -> None:
+    """Make a random API key: the key goes to the client (shown once, never stored), its key line to the
+    service (GMMGRASP_AUTH__KEYS_FILE or GMMGRASP_AUTH__KEYS)."""
+    from gmmgrasp.api.auth import KeyConfigError, key_line, new_token
+
+    token = new_token()
+    try:
+        line = key_line(name, scopes, token)
+    except KeyConfigError as exc:
+        raise typer.BadParameter(str(exc)) from None
+    if keys_file is None:
+        typer.echo(f"key:      {token}\nkey line: {line}")
+        return
+    with keys_file.open("a") as f:
+        f.write(line + "\n")  # hashes only: readable by the service's user is fine
+    typer.echo(f"key line for {name!r} appended to {keys_file}; the key (shown once):", err=True)
+    typer.echo(token)
+
+
+@keys_app.command("hash")
+def keys_hash_command(
+    name: Annotated[str, typer.Option(help="who holds the key")],
+    scopes: Annotated[str, typer.Option(help="query, plan, metrics (comma-separated) or *")] = "query,plan",
+) -> None:
+    """Print the key line of a key read from stdin (one line), e.g. one kept in a secret store."""
+    from gmmgrasp.api.auth import KeyConfigError, key_line
+
+    token = typer.get_text_stream("stdin").readline().strip()
+    if not token:
+        raise typer.BadParameter("no key on stdin")
+    try:
+        typer.echo(key_line(name, scopes, token))
+    except KeyConfigError as exc:
+        raise typer.BadParameter(str(exc)) from None
 
 
 def main() -> None:

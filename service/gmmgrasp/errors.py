@@ -143,3 +143,32 @@ class ServiceBusyError(GmmGraspError):
     def __init__(self, message: str, retry_after: float = 1.0) -> None:
         super().__init__(message)
         self.retry_after = retry_after
+
+
+class AuthenticationError(GmmGraspError):
+    """The request carries no API key (``Authorization: Bearer <key>``) and this path needs one."""
+
+    code = "unauthorized"
+
+    def __init__(self, message: str = "this request needs an API key: 'Authorization: Bearer <key>'") -> None:
+        super().__init__(message)
+
+
+class InvalidAPIKeyError(AuthenticationError):
+    """The request's API key is not one the service holds (unknown, revoked or mistyped)."""
+
+    code = "invalid-api-key"
+
+    def __init__(self) -> None:
+        super().__init__("the API key is not valid for this service")
+
+
+class PermissionDeniedError(GmmGraspError):
+    """The API key is valid but lacks the scope this path needs (``query``, ``plan`` or ``metrics``)."""
+
+    code = "forbidden"
+
+    def __init__(self, key_name: str, scope: str) -> None:
+        super().__init__(f"API key {key_name!r} does not have the {scope!r} scope this request needs")
+        self.key_name = key_name
+        self.scope = scope

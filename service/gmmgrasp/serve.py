@@ -10,6 +10,7 @@ from pathlib import Path
 import uvicorn
 
 from gmmgrasp.api.app import create_app
+from gmmgrasp.api.auth import KeyConfigError, is_loopback, key_ring
 from gmmgrasp.api.protocol import protocol_class
 from gmmgrasp.bus.service import ZenohBus
 from gmmgrasp.errors import GmmGraspError
@@ -97,6 +98,14 @@ def serve(settings: Settings) -> None:
         level=settings.log_level.upper(), format="%(asctime)s %(levelname)s %(name)s: %(message)s"
     )
     sys.setswitchinterval(settings.gil_switch_interval)
+    try:
+        keys = key_ring(settings) if settings.http_enabled else None  # before the tables: fail fast
+    except KeyConfigError as exc:
+        raise StartupError(f"refusing to start: {exc}") from exc
+    if keys is None and settings.http_enabled and not is_loopback(settings.host):
+        log.warning(
+            "HTTP on %s without API keys (GMMGRASP_AUTH__REQUIRED=false): anyone can call it", settings.host
+        )
     service = build_service(settings)
     try:
         if not settings.http_enabled:

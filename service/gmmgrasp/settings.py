@@ -43,6 +43,27 @@ class Pools(BaseModel):
     retry_after: float = Field(default=1.0, gt=0.0, description="Retry-After sent with 503, in [s]")
 
 
+class Auth(BaseModel):
+    """HTTP bearer API keys (``api/auth.py``). A key line: ``<name> <scopes> sha256:<hex>``, as printed by
+    ``gmmgrasp keys create``; scopes ``query``, ``plan``, ``metrics`` (comma-separated) or ``*``."""
+
+    required: bool | None = Field(
+        default=None,
+        description="require an API key on HTTP (not /livez, /readyz); default: required unless the HTTP "
+        "address is loopback. Required without any key configured: the service refuses to start",
+    )
+    keys: list[str] = Field(
+        default_factory=list, description="key lines (GMMGRASP_AUTH__KEYS as a JSON list of strings)"
+    )
+    keys_file: Path | None = Field(
+        default=None, description="a file of key lines (# comments), read at start-up; adds to `keys`"
+    )
+    open_metrics: bool = Field(default=False, description="/metrics without a key (else: the metrics scope)")
+    open_docs: bool = Field(
+        default=False, description="/docs, /redoc and /openapi.json without a key (else: any valid key)"
+    )
+
+
 class Settings(BaseSettings):
     """Everything ``gmmgrasp serve`` needs. Nested fields use ``__``: ``GMMGRASP_LIMITS__MAX_GRASPS``."""
 
@@ -112,6 +133,7 @@ class Settings(BaseSettings):
     )
     limits: Limits = Limits()
     pools: Pools = Pools()
+    auth: Auth = Auth()
     log_level: str = "info"
 
     @field_validator("robots", "zenoh_listen", "zenoh_connect", mode="before")

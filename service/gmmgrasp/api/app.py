@@ -12,9 +12,10 @@ from fastapi.routing import APIRoute
 
 from gmmgrasp import __version__
 from gmmgrasp.api import metrics
+from gmmgrasp.api.auth import SCHEME, AuthMiddleware, key_ring, required_scope
 from gmmgrasp.api.body import BODY_MODELS
 from gmmgrasp.api.deps import BusStatus, ServiceState
-from gmmgrasp.api.errors import install_error_handlers
+from gmmgrasp.api.errors import install_error_handlers, problem_responses
 from gmmgrasp.api.middleware import BodyLimitMiddleware, MetricsMiddleware
 from gmmgrasp.api.routers import grasps, health, ik, motion, plan, reachability, robots
 from gmmgrasp.pools import WorkPools
@@ -31,7 +32,19 @@ the robot's base frame with quaternions (x, y, z, w); joint vectors follow the r
 `joint_names`. Errors are RFC 9457 `application/problem+json` with one problem type per error class
 (`urn:gmmgrasp:problem:<code>`).
 The same operations are served over Zenoh (`gmmgrasp/v1/<robot>/<op>`) with the same JSON bodies.
+Authentication: `Authorization: Bearer <API key>` (scheme `bearerAuth`), required unless the service
+is bound to loopback (setting `auth.required`; on in the container image). Each operation names the
+key scope it needs in `x-gmmgrasp-scope`: `query` (robots, reachability, grasps, ik), `plan` (plan,
+motion) or `metrics`; `/livez` and `/readyz` are always open.
 """
+
+BEARER_SCHEME = {
+    "type": "http",
+    "scheme": "bearer",
+    "description": "An API key made by `gmmgrasp keys create` (the service stores only its sha256). "
+    "Without one: 401 `unauthorized`; an unknown key: 401 `invalid-api-key`; a key without the "
+    "operation's scope (`x-gmmgrasp-scope`): 403 `forbidden`.",
+}
 
 
 def operation_id(route: APIRoute) -> str:
@@ -74,8 +87,26 @@ def _openapi(app: FastAPI) -> dict[str, Any]:
     for name, sub in _body_schemas(app).items():
         components.setdefault(name, sub)
     schema["components"]["schemas"] = dict(sorted(components.items()))
+    _declare_security(schema)
     app.openapi_schema = schema
     return schema
+
+
+def _declare_security(schema: dict[str, Any]) -> None:
+    """The bearer scheme for the whole API (top-level ``security``, so generated clients accept a plain
+    or an authenticated client), open probes, and each operation's scope and 401/403 problems."""
+    schema["components"]["securitySchemes"] = {SCHEME: BEARER_SCHEME}
+    schema["security"] = [{SCHEME: []}]
+    refused = problem_responses(401, 403)
+    for path, item in schema["paths"].items():
+        for op in item.values():
+            need = required_scope(path)
+            if need is None:
+                op["security"] = []
+                continue
+            op["x-gmmgrasp-scope"] = need
+            if path.startswith(API_PREFIX + "/"):
+                op["responses"].update({str(k): v for k, v in refused.items()})
 
 
 def create_app(
@@ -85,7 +116,9 @@ def create_app(
     pools: WorkPools | None = None,
     bus: BusStatus | None = None,
 ) -> FastAPI:
-    """The HTTP app over a loaded ``registry``; ``pools`` default to fresh ones owned by the app."""
+    """The HTTP app over a loaded ``registry``; ``pools`` default to fresh ones owned by the app.
+
+    Raises ``KeyConfigError`` when API keys are required (``auth``) but missing or malformed."""
     state = ServiceState(
         settings=settings,
         registry=registry,
@@ -121,6 +154,16 @@ def create_app(
         app.include_router(router, prefix=API_PREFIX)
     app.add_middleware(
         BodyLimitMiddleware, max_bytes=settings.limits.max_body_bytes, timeout=settings.http_body_timeout
+    )
+    docs = [
+        u for u in (app.docs_url, app.redoc_url, app.openapi_url, app.swagger_ui_oauth2_redirect_url) if u
+    ]
+    app.add_middleware(
+        AuthMiddleware,
+        keys=key_ring(settings),  # before the body is read; raises KeyConfigError on bad key settings
+        open_metrics=settings.auth.open_metrics,
+        open_docs=settings.auth.open_docs,
+        docs_paths=docs,
     )
     app.add_middleware(MetricsMiddleware)
     app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]  # FastAPI's documented override

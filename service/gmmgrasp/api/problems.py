@@ -32,6 +32,8 @@ STATUS_BY_CLASS: dict[type[errors.GmmGraspError], int] = {
     errors.TableError: 500,
     errors.NoTableError: 409,
     errors.ServiceBusyError: 503,
+    errors.AuthenticationError: 401,
+    errors.PermissionDeniedError: 403,
 }
 
 #: Problem types that are not an error class: the request failed before reaching the domain.
@@ -77,6 +79,8 @@ def problem_from_error(exc: errors.GmmGraspError, instance: str | None = None) -
         )
     if isinstance(exc, errors.TableError):
         extra.update(path=exc.path, check=exc.check)
+    if isinstance(exc, errors.PermissionDeniedError):
+        extra["scope"] = exc.scope
     return Problem(
         type=problem_type(exc.code),
         title=_title(exc.code),

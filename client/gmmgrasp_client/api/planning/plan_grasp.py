@@ -42,6 +42,16 @@ def _parse_response(
 
         return response_200
 
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+        return response_403
+
     if response.status_code == 404:
         response_404 = Problem.from_dict(response.json())
 
@@ -94,7 +104,8 @@ def sync_detailed(
 
      Grasps (gmm by default) -> IK -> collision-free goal -> pre-grasp and straight approach -> RRT-
     Connect -> JointTrajectory. A plan that fails is a 200 with `success: false` and a `reason` code;
-    bad input is a 422 and a full planning pool a 503 with Retry-After.
+    bad input is a 422 and a full planning pool a 503 with Retry-After. A client that hangs up cancels
+    its plan.
 
     Args:
         robot (str): robot name, as listed by GET /v1/robots
@@ -131,7 +142,8 @@ def sync(
 
      Grasps (gmm by default) -> IK -> collision-free goal -> pre-grasp and straight approach -> RRT-
     Connect -> JointTrajectory. A plan that fails is a 200 with `success: false` and a `reason` code;
-    bad input is a 422 and a full planning pool a 503 with Retry-After.
+    bad input is a 422 and a full planning pool a 503 with Retry-After. A client that hangs up cancels
+    its plan.
 
     Args:
         robot (str): robot name, as listed by GET /v1/robots
@@ -163,7 +175,8 @@ async def asyncio_detailed(
 
      Grasps (gmm by default) -> IK -> collision-free goal -> pre-grasp and straight approach -> RRT-
     Connect -> JointTrajectory. A plan that fails is a 200 with `success: false` and a `reason` code;
-    bad input is a 422 and a full planning pool a 503 with Retry-After.
+    bad input is a 422 and a full planning pool a 503 with Retry-After. A client that hangs up cancels
+    its plan.
 
     Args:
         robot (str): robot name, as listed by GET /v1/robots
@@ -198,7 +211,8 @@ async def asyncio(
 
      Grasps (gmm by default) -> IK -> collision-free goal -> pre-grasp and straight approach -> RRT-
     Connect -> JointTrajectory. A plan that fails is a 200 with `success: false` and a `reason` code;
-    bad input is a 422 and a full planning pool a 503 with Retry-After.
+    bad input is a 422 and a full planning pool a 503 with Retry-After. A client that hangs up cancels
+    its plan.
 
     Args:
         robot (str): robot name, as listed by GET /v1/robots

@@ -42,6 +42,16 @@ def _parse_response(
 
         return response_200
 
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 403:
+        response_403 = Problem.from_dict(response.json())
+
+        return response_403
+
     if response.status_code == 404:
         response_404 = Problem.from_dict(response.json())
 
@@ -91,7 +101,7 @@ def sync_detailed(
     -> collision checks -> RRT-Connect to any of them -> JointTrajectory. The optional `target` is a
     held object only the hand may touch. A motion that fails is a 200 with `success: false` and a
     `reason` code; bad input is a 422, a request over a bound a 413 and a full planning pool a 503 with
-    Retry-After.
+    Retry-After. A client that hangs up cancels its motion.
 
     Args:
         robot (str): robot name, as listed by GET /v1/robots
@@ -134,7 +144,7 @@ def sync(
     -> collision checks -> RRT-Connect to any of them -> JointTrajectory. The optional `target` is a
     held object only the hand may touch. A motion that fails is a 200 with `success: false` and a
     `reason` code; bad input is a 422, a request over a bound a 413 and a full planning pool a 503 with
-    Retry-After.
+    Retry-After. A client that hangs up cancels its motion.
 
     Args:
         robot (str): robot name, as listed by GET /v1/robots
@@ -172,7 +182,7 @@ async def asyncio_detailed(
     -> collision checks -> RRT-Connect to any of them -> JointTrajectory. The optional `target` is a
     held object only the hand may touch. A motion that fails is a 200 with `success: false` and a
     `reason` code; bad input is a 422, a request over a bound a 413 and a full planning pool a 503 with
-    Retry-After.
+    Retry-After. A client that hangs up cancels its motion.
 
     Args:
         robot (str): robot name, as listed by GET /v1/robots
@@ -213,7 +223,7 @@ async def asyncio(
     -> collision checks -> RRT-Connect to any of them -> JointTrajectory. The optional `target` is a
     held object only the hand may touch. A motion that fails is a 200 with `success: false` and a
     `reason` code; bad input is a 422, a request over a bound a 413 and a full planning pool a 503 with
-    Retry-After.
+    Retry-After. A client that hangs up cancels its motion.
 
     Args:
         robot (str): robot name, as listed by GET /v1/robots

@@ -25,7 +25,7 @@ router = APIRouter(prefix="/robots/{robot}", tags=["planning"])
     "and TSRs) -> collision checks -> RRT-Connect to any of them -> JointTrajectory. The optional `target` "
     "is a held object only the hand may touch. A motion that fails is a 200 with `success: false` and a "
     "`reason` code; bad input is a 422, a request over a bound a 413 and a full planning pool a 503 with "
-    "Retry-After.",
+    "Retry-After. A client that hangs up cancels its motion.",
     responses=problem_responses(404, 413, 422, 503),
     openapi_extra=json_body(MotionRequest),
 )

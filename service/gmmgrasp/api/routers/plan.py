@@ -23,7 +23,8 @@ router = APIRouter(prefix="/robots/{robot}", tags=["planning"])
     summary="Plan a collision-free trajectory to a grasp of the object",
     description="Grasps (gmm by default) -> IK -> collision-free goal -> pre-grasp and straight approach "
     "-> RRT-Connect -> JointTrajectory. A plan that fails is a 200 with `success: false` and a `reason` "
-    "code; bad input is a 422 and a full planning pool a 503 with Retry-After.",
+    "code; bad input is a 422 and a full planning pool a 503 with Retry-After. A client that hangs up "
+    "cancels its plan.",
     responses=problem_responses(404, 409, 413, 422, 503),
     openapi_extra=json_body(PlanRequest),
 )

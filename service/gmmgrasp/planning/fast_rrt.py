@@ -748,6 +748,9 @@ class MarginLadder:
         self.padded_time = 0.0
         self.slice = LADDER_FIRST_SLICE
         self.margin = checker.options.padding
+        #: The checker (and so the margin) the returned path was found with: re-check what follows
+        #: from the path (its smoothing) with it.
+        self.path_checker = checker
         self.goal_index = -1
         self._result: JointPath | None = None
         for g in np.asarray(goals, dtype=np.float64).reshape(-1, checker.robot.dof):
@@ -813,6 +816,7 @@ class MarginLadder:
                 simplify += path.simplify_time
                 if path.success:
                     self.margin = session.checker.options.padding
+                    self.path_checker = session.checker
                     self.goal_index = session.goal_index
                     self._result = total(path)
                     return self._result

@@ -7,7 +7,7 @@ import os
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, Field, field_validator
+from pydantic import BaseModel, Field, SecretStr, field_validator, model_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
 #: The repository's ``tables/`` folder (the shipped tables) when running from a source tree.
@@ -123,6 +123,14 @@ class Settings(BaseSettings):
     )
     zenoh_multicast_scouting: bool = False
     zenoh_config_file: Path | None = Field(default=None, description="a zenoh JSON5 config to start from")
+    zenoh_username: str | None = Field(
+        default=None, description="user name for the router's usrpwd authentication (transport/auth/usrpwd)"
+    )
+    zenoh_password: SecretStr | None = Field(default=None, description="password for zenoh_username")
+    zenoh_tls_root_ca: Path | None = Field(
+        default=None,
+        description="CA certificate (PEM) that verifies the router's TLS certificate, for tls/ endpoints",
+    )
 
     gil_switch_interval: float = Field(
         default=0.001,
@@ -135,6 +143,12 @@ class Settings(BaseSettings):
     pools: Pools = Pools()
     auth: Auth = Auth()
     log_level: str = "info"
+
+    @model_validator(mode="after")
+    def _zenoh_credentials_in_pairs(self) -> Settings:
+        if (self.zenoh_username is None) != (self.zenoh_password is None):
+            raise ValueError("zenoh_username and zenoh_password are set together (usrpwd needs both)")
+        return self
 
     @field_validator("robots", "zenoh_listen", "zenoh_connect", mode="before")
     @classmethod

@@ -80,9 +80,15 @@ def _spawn(name: str, cmd: Sequence[str], log_dir: Path, env: dict[str, str] | N
     return Proc(name=name, popen=popen, log_path=log_path)
 
 
-def start_router(endpoint: str, log_dir: Path) -> Proc:
-    """A Zenoh router (zenoh-python, router mode) in its own process, listening on ``endpoint``."""
-    proc = _spawn("zenoh-router", [sys.executable, str(HERE / "zenoh_router.py"), endpoint], log_dir)
+def start_router(
+    endpoint: str, log_dir: Path, config: Path | None = None, overrides: dict[str, object] | None = None
+) -> Proc:
+    """A Zenoh router (zenoh-python, router mode) in its own process, listening on ``endpoint``; with
+    ``config``, that zenohd JSON5 file with ``overrides`` (config key -> JSON value) applied."""
+    cmd = [sys.executable, str(HERE / "zenoh_router.py"), endpoint]
+    if config is not None:
+        cmd += [str(config), *(f"{k}={json.dumps(v)}" for k, v in (overrides or {}).items())]
+    proc = _spawn("zenoh-router", cmd, log_dir)
     deadline = time.monotonic() + 30.0
     while time.monotonic() < deadline:
         if "ready" in proc.log():

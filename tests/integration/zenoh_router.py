@@ -1,7 +1,10 @@
 """A Zenoh router in its own process (zenoh-python in router mode), for the integration tests.
 
-Usage: python zenoh_router.py tcp/127.0.0.1:PORT. Prints "ready" once listening; exits on SIGTERM,
-SIGINT or when its stdin closes (so a crashed test run cannot leave it behind).
+Usage: python zenoh_router.py ENDPOINT [CONFIG.json5 [KEY=JSON5 ...]]: a plain router listening on
+ENDPOINT, or the router of a zenohd config file (``docker/zenoh-router.secure.json5``) listening on
+ENDPOINT, with ``KEY=JSON5`` values replaced (certificate and credential paths). Prints "ready" once
+listening; exits on SIGTERM, SIGINT or when its stdin closes (so a crashed test run cannot leave it
+behind).
 """
 
 from __future__ import annotations
@@ -16,7 +19,10 @@ import zenoh
 
 def main() -> None:
     endpoint = sys.argv[1]
-    conf = zenoh.Config()
+    conf = zenoh.Config.from_file(sys.argv[2]) if len(sys.argv) > 2 else zenoh.Config()
+    for override in sys.argv[3:]:
+        key, _, value = override.partition("=")
+        conf.insert_json5(key, value)
     conf.insert_json5("mode", '"router"')
     conf.insert_json5("listen/endpoints", json.dumps([endpoint]))
     conf.insert_json5("scouting/multicast/enabled", "false")

@@ -1,4 +1,4 @@
-"""Zenoh session configuration from ``Settings``: mode, listen/connect endpoints, scouting."""
+"""Zenoh session configuration from ``Settings``: mode, endpoints, scouting, TLS and credentials."""
 
 from __future__ import annotations
 
@@ -36,10 +36,20 @@ def zenoh_config(
 def config_from_settings(settings: Settings) -> zenoh.Config:
     """The service's session config (a config file, if set, is the base that settings refine)."""
     base = zenoh.Config.from_file(str(settings.zenoh_config_file)) if settings.zenoh_config_file else None
-    return zenoh_config(
+    conf = zenoh_config(
         settings.zenoh_mode,
         settings.zenoh_listen,
         settings.zenoh_connect,
         multicast_scouting=settings.zenoh_multicast_scouting,
         base=base,
     )
+    if settings.zenoh_tls_root_ca is not None:
+        conf.insert_json5(
+            "transport/link/tls/root_ca_certificate", json.dumps(str(settings.zenoh_tls_root_ca))
+        )
+    if settings.zenoh_username is not None and settings.zenoh_password is not None:
+        conf.insert_json5("transport/auth/usrpwd/user", json.dumps(settings.zenoh_username))
+        conf.insert_json5(
+            "transport/auth/usrpwd/password", json.dumps(settings.zenoh_password.get_secret_value())
+        )
+    return conf

@@ -111,12 +111,15 @@ services:
       - --head
       - --block
       - --port=6379
-      - --dashboard-host=0.0.0.0
+      - --dashboard-host=0.0.0.0  # inside the container: the ray network and the loopback-published port
       - --num-cpus=1
       - --disable-usage-stats
     command: []
     ports:
-      - "8265:8265"  # Ray dashboard and job API: ray job submit --address http://<host>:8265
+      # Ray's dashboard and job API run any code they are sent: published on the host's loopback only
+      # (ray job submit --address http://127.0.0.1:8265 on the Docker host, or an SSH tunnel to it)
+      - "127.0.0.1:8265:8265"
+    networks: [ray]
     shm_size: "1gb"  # Ray's object store lives in /dev/shm (Docker's default is 64 MB)
     volumes:
       - tables:/data/tables  # for `ray job submit` builds, which run on the head
@@ -136,6 +139,7 @@ services:
     entrypoint: ["ray", "start", "--block", "--address=ray-head:6379", "--disable-usage-stats"]
     command: []
     shm_size: "1gb"
+    networks: [ray]
     depends_on:
       ray-head:
         condition: service_healthy
@@ -158,6 +162,7 @@ services:
       - ray-build
     command: ["--robot", "panda", "--ray-address", "ray-head:6379", "--out", "/data/tables/panda.npz"]
     shm_size: "1gb"
+    networks: [ray]
     volumes:
       - tables:/data/tables
     depends_on:
@@ -181,6 +186,9 @@ services:
     environment:
       GMMGRASP_URL: http://proxy
       GMMGRASP_ZENOH_CONNECT: tcp/zenoh-router:7447
+      GMMGRASP_API_KEY_FILE: /run/secrets/tests_api_key  # the suite sends it as a bearer key
+    secrets:
+      - tests_api_key
     depends_on:
       proxy:
         condition: service_healthy
@@ -196,8 +204,17 @@ services:
 volumes:
   tables:
 
+networks:
+  # The Ray cluster's own network: its dashboard/job API and GCS port are not reachable from the
+  # replicas, the proxy or the router (the default network), and nothing of it is published but the
+  # dashboard on the host's loopback.
+  ray: {}
+
 secrets:
   api_keys:
-    # one key line per client; not in git. Create it before `up`:
-    #   gmmgrasp keys create --name ops --scopes '*' --keys-file docker/secrets/api_keys
+    # one key line per client (sha256 hashes); not in git. Create it before `up`:
+    #   mkdir -p docker/secrets
+    #   gmmgrasp keys create --name tests --scopes '*' --keys-file docker/secrets/api_keys > docker/secrets/tests_api_key
     file: ./secrets/api_keys
+  tests_api_key:
+    file: ./secrets/tests_api_key  # the plain key of the `tests` profile (made by the line above)

@@ -390,3 +390,82 @@ def test_tests_image_healthcheck_imports_the_client() -> None:
     assert test[:3] == ["CMD", "python", "-c"]
     env = {**os.environ, "PYTHONPATH": str(ROOT / "client")}
     assert subprocess.run([sys.executable, "-c", test[3]], env=env, timeout=60).returncode == 0
+
+
+# ------------------------------------------------------------------------- what compose exposes
+#: Host ports compose may publish on every interface; the README names each (issue #13).
+PUBLIC_PORTS = {"8080": "HTTP API through nginx", "7447": "Zenoh router (robots connect here)"}
+LOOPBACK = ("127.0.0.1", "::1", "[::1]", "localhost")
+RAY_SERVICES = ("ray-head", "ray-worker", "ray-build")
+
+
+def _published(svc: dict[str, Any]) -> list[tuple[str, str]]:
+    """``(host address, host port)`` of every port a service publishes (short and long syntax)."""
+    out = []
+    for entry in svc.get("ports", []):
+        if isinstance(entry, dict):
+            if "published" in entry:
+                out.append((str(entry.get("host_ip", "0.0.0.0")), str(entry["published"])))
+            continue
+        parts = str(entry).split("/")[0].rsplit(":", 2)
+        if len(parts) == 3:
+            out.append((parts[0], parts[1]))
+        elif len(parts) == 2:
+            out.append(("0.0.0.0", parts[0]))
+        # a bare container port publishes on a random host port: refused below
+        else:
+            out.append(("0.0.0.0", "random"))
+    return out
+
+
+def test_compose_publishes_only_what_the_readme_names() -> None:
+    readme = (ROOT / "README.md").read_text()
+    published = {name: _published(svc) for name, svc in SERVICES.items()}
+    assert published["proxy"] == [("0.0.0.0", "8080")] and published["zenoh-router"] == [("0.0.0.0", "7447")]
+    for name, ports in published.items():
+        for address, port in ports:
+            assert re.search(rf"\b{port}\b", readme), (
+                f"{name} publishes {port}, which the README does not name"
+            )
+            if address not in LOOPBACK:
+                assert port in PUBLIC_PORTS, (
+                    f"{name} publishes {port} on {address}: only {sorted(PUBLIC_PORTS)}"
+                )
+    for svc in SERVICES.values():
+        assert svc.get("network_mode") != "host" and not svc.get("privileged")
+        assert "expose" not in svc  # (compose-internal, but keep what is reachable explicit)
+
+
+def test_ray_is_reachable_from_the_host_loopback_and_its_own_network_only() -> None:
+    assert _published(SERVICES["ray-head"]) == [("127.0.0.1", "8265")]
+    for name in RAY_SERVICES:
+        assert SERVICES[name].get("networks") == ["ray"], name
+        if name != "ray-head":
+            assert not SERVICES[name].get("ports"), name
+    for name, svc in SERVICES.items():
+        if name not in RAY_SERVICES:
+            assert "ray" not in (svc.get("networks") or ["default"]), f"{name} can reach Ray's job API"
+    assert "ray" in COMPOSE["networks"] and not COMPOSE["networks"]["ray"].get("external")
+
+
+def test_the_replicas_require_api_keys_from_a_secret(monkeypatch: pytest.MonkeyPatch) -> None:
+    from gmmgrasp.api.auth import auth_required
+
+    assert "GMMGRASP_AUTH__REQUIRED=true" in DOCKERFILE.read_text()
+    replicas = SERVICES["gmmgrasp"]
+    keys_file = replicas["environment"]["GMMGRASP_AUTH__KEYS_FILE"]
+    assert keys_file.startswith("/run/secrets/") and keys_file.rsplit("/", 1)[1] in replicas["secrets"]
+    for key in list(os.environ):
+        if key.startswith("GMMGRASP_"):
+            monkeypatch.delenv(key)
+    for key, value in {**replicas["environment"], "GMMGRASP_AUTH__REQUIRED": "true"}.items():
+        monkeypatch.setenv(key, str(value))
+    assert auth_required(Settings())
+    # the secrets are files the operator makes; they are kept out of git and out of the build context
+    for secret in COMPOSE["secrets"].values():
+        source = (DOCKER / secret["file"]).resolve().relative_to(ROOT)
+        assert str(source).startswith("docker/secrets/")
+        assert dockerignored(read_dockerignore(ROOT), str(source))
+    assert "docker/secrets/" in (ROOT / ".gitignore").read_text().splitlines()
+    tests_env = SERVICES["tests"]["environment"]
+    assert tests_env["GMMGRASP_API_KEY_FILE"].rsplit("/", 1)[1] in SERVICES["tests"]["secrets"]

@@ -37,6 +37,17 @@ class Deployment:
     tables_dir: Path | None
 
 
+def api_headers() -> dict[str, str]:
+    """The bearer key of an external deployment that requires one: ``GMMGRASP_API_KEY``, or the file
+    ``GMMGRASP_API_KEY_FILE`` names (the compose ``tests`` profile); empty for the local services,
+    which bind loopback (no keys needed)."""
+    key = os.environ.get("GMMGRASP_API_KEY", "").strip()
+    path = os.environ.get("GMMGRASP_API_KEY_FILE")
+    if not key and path:
+        key = Path(path).read_text().strip()
+    return {"Authorization": f"Bearer {key}"} if key else {}
+
+
 def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))

@@ -5,7 +5,7 @@ from __future__ import annotations
 import httpx
 import numpy as np
 import pytest
-from gmmgrasp_client import Client
+from gmmgrasp_client import AuthenticatedClient, Client
 from gmmgrasp_client.api.grasps import sample_grasps
 from gmmgrasp_client.api.health import livez, metrics, readyz
 from gmmgrasp_client.api.kinematics import solve_ik
@@ -34,7 +34,7 @@ from gmmgrasp_client.models import (
     Vector3,
 )
 from scipy.spatial.transform import Rotation
-from service_harness import Deployment
+from service_harness import Deployment, api_headers
 
 from gmmgrasp.kinematics import kinematics_for
 from gmmgrasp.planning import tcp_pose_pinocchio
@@ -46,7 +46,12 @@ DOWN = Quaternion(x=1.0, y=0.0, z=0.0, w=0.0)
 
 
 @pytest.fixture(scope="module")
-def api(http_url: str) -> Client:
+def api(http_url: str) -> Client | AuthenticatedClient:
+    key = api_headers().get("Authorization", "").removeprefix("Bearer ")
+    if key:  # an external deployment that requires API keys
+        return AuthenticatedClient(
+            base_url=http_url, token=key, timeout=httpx.Timeout(30.0), raise_on_unexpected_status=True
+        )
     return Client(base_url=http_url, timeout=httpx.Timeout(30.0), raise_on_unexpected_status=True)
 
 
@@ -125,7 +130,7 @@ def test_grasps(api: Client) -> None:
 
 def test_every_replica_answers(deployment: Deployment) -> None:
     for url in deployment.http_urls:
-        r = httpx.get(f"{url}/v1/robots/panda", timeout=10.0)
+        r = httpx.get(f"{url}/v1/robots/panda", headers=api_headers(), timeout=10.0)
         assert r.status_code == 200 and r.json()["name"] == "panda"
 
 
@@ -184,7 +189,7 @@ def test_motion_bad_bodies_are_problems(http_url: str) -> None:
         ),
     ]
     for body, status, field in cases:
-        r = httpx.post(url, json=body, timeout=30.0)
+        r = httpx.post(url, json=body, headers=api_headers(), timeout=30.0)
         assert r.status_code == status and r.headers["content-type"] == "application/problem+json", r.text
         problem = r.json()
         where = problem.get("field") or problem["errors"][0]["pointer"].removeprefix("/body")

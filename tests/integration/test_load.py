@@ -9,6 +9,7 @@ import urllib.parse
 
 import numpy as np
 import pytest
+from service_harness import api_headers
 
 pytestmark = pytest.mark.integration
 
@@ -31,7 +32,10 @@ def test_livez_stays_responsive_under_four_plans(http_url: str) -> None:
         try:
             while not stop.is_set():
                 conn.request(
-                    "POST", "/v1/robots/panda/plan", body=PLAN, headers={"content-type": "application/json"}
+                    "POST",
+                    "/v1/robots/panda/plan",
+                    body=PLAN,
+                    headers={"content-type": "application/json", **api_headers()},
                 )
                 r = conn.getresponse()
                 r.read()

@@ -11,6 +11,7 @@ import httpx
 import numpy as np
 import pytest
 import zenoh
+from service_harness import api_headers
 
 from gmmgrasp.kinematics import kinematics_for
 from gmmgrasp.robots import load_robot
@@ -55,7 +56,8 @@ def test_reachability_matches_http(bus_session: zenoh.Session, http_url: str) ->
     over_zenoh = ReachabilityResponse.model_validate_json(
         _ok(_get(bus_session, "gmmgrasp/v1/panda/reachability", body))
     )
-    over_http = httpx.post(f"{http_url}/v1/robots/panda/reachability", json=body, timeout=TIMEOUT).json()
+    url = f"{http_url}/v1/robots/panda/reachability"
+    over_http = httpx.post(url, json=body, headers=api_headers(), timeout=TIMEOUT).json()
     assert over_zenoh.probability == over_http["probability"]
     assert over_zenoh.in_workspace == over_http["in_workspace"]
 

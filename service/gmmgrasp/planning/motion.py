@@ -56,6 +56,7 @@ from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.grasps import TSRSet
 from gmmgrasp.kinematics import ArmKinematics, IKOptions, kinematics_for
 from gmmgrasp.kinematics.se3 import as_float_array, validate_transforms
+from gmmgrasp.planning.clock import CallClock as _Clock
 from gmmgrasp.planning.fast_rrt import plan_with_margin_ladder
 from gmmgrasp.planning.rrt import JointPath, RRTConnectOptions, RRTConnectSession
 from gmmgrasp.planning.trajectory import JointTrajectory, TimingOptions, time_parameterize
@@ -205,28 +206,6 @@ class MotionResult:
     goals: FloatArray | None = field(default=None, repr=False)
     waypoints: FloatArray | None = field(default=None, repr=False)
     trajectory: JointTrajectory | None = field(default=None, repr=False)
-
-
-class _Clock:
-    """The call's deadline: ``budget`` [s] from ``received_at`` (a ``time.perf_counter()`` value); once
-    ``cancel`` is set no time is left (the caller has gone)."""
-
-    def __init__(
-        self, budget: float, received_at: float | None = None, cancel: threading.Event | None = None
-    ) -> None:
-        self.t0 = time.perf_counter()
-        start = self.t0 if received_at is None else min(received_at, self.t0)
-        self.queued = self.t0 - start
-        self.deadline = start + budget
-        self.cancel = cancel
-
-    def now(self) -> float:
-        return time.perf_counter() - self.t0
-
-    def left(self) -> float:
-        if self.cancel is not None and self.cancel.is_set():
-            return 0.0
-        return self.deadline - time.perf_counter()
 
 
 class _Done(Exception):  # noqa: N818  # control flow, not an error

@@ -44,6 +44,7 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import math
+import threading
 import time
 import weakref
 from collections.abc import Callable
@@ -704,6 +705,9 @@ class CompiledRRTConnect:
 
 #: First slice of ``plan_with_margin_ladder``'s alternation, [s] (slices double).
 LADDER_FIRST_SLICE = 0.02
+#: Longest uninterrupted try of a search that a ``cancel`` event may stop, [s] (the kernel reads only
+#: its deadline).
+CANCELLABLE_SLICE = 0.05
 #: Padded search time after which the low-margin search joins the alternation, [s].
 LADDER_BARE_AFTER = 0.1
 #: The low rung's margin, [m]: small enough for narrow openings, and with the fine check it keeps
@@ -786,8 +790,9 @@ class MarginLadder:
             self.bare.add_goal(g)
         self.active.append(self.bare)
 
-    def solve(self, time_limit: float) -> JointPath:
-        """Search for at most ``time_limit`` [s] more, alternating as the class docstring says."""
+    def solve(self, time_limit: float, cancel: threading.Event | None = None) -> JointPath:
+        """Search for at most ``time_limit`` [s] more, alternating as the class docstring says; with a
+        ``cancel`` event, in slices of at most ``CANCELLABLE_SLICE``, returning once it is set."""
         if self._result is not None:
             return self._result
         t_end = time.perf_counter() + time_limit
@@ -808,9 +813,9 @@ class MarginLadder:
             no_goal = 0
             for session in list(self.active):
                 left = t_end - time.perf_counter()
-                if left <= 0.0:
+                if left <= 0.0 or (cancel is not None and cancel.is_set()):
                     return total(path)
-                path = session.solve(min(self.slice, left))
+                path = session.solve(min(self.slice, left, CANCELLABLE_SLICE if cancel else left))
                 checks += path.validity_checks
                 planning += path.planning_time
                 simplify += path.simplify_time
@@ -843,13 +848,14 @@ def plan_with_margin_ladder(
     upper: FloatArray | None = None,
     options: RRTConnectOptions | None = None,
     seed: int = 1,
+    cancel: threading.Event | None = None,
 ) -> tuple[JointPath, float]:
     """One ``MarginLadder`` search to any of ``goals``: the path and the margin it kept [m]."""
     ladder = MarginLadder(
         checker, q_start, goals, hand_target_contact=checker.hand_target_contact, lower=lower, upper=upper,
         options=options, seed=seed,
     )  # fmt: skip
-    path = ladder.solve(time_limit)
+    path = ladder.solve(time_limit, cancel)
     return path, ladder.margin
 
 

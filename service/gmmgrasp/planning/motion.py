@@ -224,6 +224,7 @@ def _joint_path(
     goals: FloatArray,
     time_limit: float,
     options: MotionOptions,
+    cancel: threading.Event | None = None,
 ) -> tuple[JointPath, float]:
     """A collision-free joint-space path from ``q_start`` to **any** row of ``goals`` ``(k, dof)``, and
     the robot-obstacle margin it keeps [m].
@@ -254,6 +255,7 @@ def _joint_path(
             upper=upper,
             options=options.rrt,
             seed=seed + 1,
+            cancel=cancel,
         )
     return _ompl_path(checker, lower, upper, q_start, goals, time_limit, options), checker.options.padding
 
@@ -459,7 +461,9 @@ class _MotionSearch:
         if limit <= 0.0:
             st.budget_exhausted = True
             return self.result("time_budget_exceeded", "no time left for RRT-Connect", goals=goals)
-        path, st.padding = _joint_path(checker, robot.lower, robot.upper, q0, goals, limit, opts)
+        path, st.padding = _joint_path(
+            checker, robot.lower, robot.upper, q0, goals, limit, opts, self.clock.cancel
+        )
         st.planning_time += path.planning_time + path.simplify_time
         if not path.success:
             st.budget_exhausted = self.clock.left() <= opts.time_reserve

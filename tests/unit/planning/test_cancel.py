@@ -6,7 +6,7 @@ import threading
 
 import numpy as np
 
-from gmmgrasp.collision import Scene
+from gmmgrasp.collision import Box, Scene
 from gmmgrasp.collision.scene import pose_matrix
 from gmmgrasp.grasps import Cylinder
 from gmmgrasp.kinematics import kinematics_for
@@ -47,3 +47,26 @@ def test_an_unset_event_changes_nothing(panda: Robot) -> None:
     b = plan_motion(panda, panda.home, JointGoal(GOAL_Q), Scene(), options, cancel=threading.Event())
     assert a.success and b.success
     np.testing.assert_array_equal(a.waypoints, b.waypoints)
+
+
+def test_a_motion_cancelled_inside_rrt_connect_stops_within_a_slice(panda: Robot) -> None:
+    """Walls leave no path: without the event the search would run its whole 20 s budget."""
+    walls = Scene(
+        (
+            Box([1.9, 0.02, 3.0], pose_matrix([1.05, 0.0, 0.5])),
+            Box([1.83, 0.02, 3.0], pose_matrix([-1.085, 0.0, 0.5])),
+            Box([0.27, 0.02, 1.4], pose_matrix([-0.035, 0.0, 1.3])),
+        )
+    )
+    q0 = np.array([-2.5, 0.6, 0.0, -1.8, 0.0, 2.0, 0.8])
+    q1 = q0.copy()
+    q1[0] = 2.5
+    event = threading.Event()
+    timer = threading.Timer(0.3, event.set)
+    timer.start()
+    try:
+        res = plan_motion(panda, q0, JointGoal(q1), walls, MotionOptions(time_budget=20.0), cancel=event)
+    finally:
+        timer.cancel()
+    assert res.reason == "planning_timeout" and res.statistics.planning_time > 0.0
+    assert res.statistics.total_time < 5.0  # generous on a shared machine: slices are 50 ms

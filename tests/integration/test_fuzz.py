@@ -48,9 +48,12 @@ def fuzz_target(deployment: Deployment, tmp_path_factory: pytest.TempPathFactory
 
 
 def test_schemathesis_finds_nothing(fuzz_target: str, tmp_path: Path) -> None:
+    # One worker: with two (threads), hypothesis's lambda descriptions call ast.parse concurrently and
+    # CPython 3.11.7 fails with "SystemError: AST constructor recursion depth mismatch" (CPython
+    # gh-106905, fixed in 3.11.8): seen twice this session, after every generated case had passed.
     cmd = [
         sys.executable, "-m", "schemathesis.cli", "run", str(ROOT / "openapi.yaml"), "--url", fuzz_target,
-        "--checks", CHECKS, "--max-examples", str(MAX_EXAMPLES), "--seed", SEED, "--workers", "2",
+        "--checks", CHECKS, "--max-examples", str(MAX_EXAMPLES), "--seed", SEED, "--workers", "1",
         "--request-timeout", "30", "--no-shrink", "--phases", "examples,coverage,fuzzing",
         "--output-truncate", "false",
         "--report", "junit", "--report-dir", str(tmp_path),

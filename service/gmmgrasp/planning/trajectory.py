@@ -7,8 +7,9 @@ joint starts and stops together and the path stays exactly on the segment the pl
 profile's peak rate and acceleration are the largest that keep every joint within its velocity limit
 (``velocity_limits`` times ``velocity_scale``) and its acceleration limit (``acceleration_limits``
 when given, else ``TimingOptions.acceleration_limit``, times ``acceleration_scale``). Stopping at every
-waypoint is slower than a blended profile but trivially safe. ``planning.smoothing`` shortcuts the
-path and times it with TOPP-RA instead (``method = "toppra"``, the default there).
+waypoint is slower than a blended profile but trivially safe. ``planning.smoothing`` times a spline
+through the path with TOPP-RA instead (``method = "toppra"``, the default there), and falls back to
+this timing when its time is up: one compiled kernel samples every segment (~0.07 ms for a plan).
 
 **Points a controller can interpolate.** The result mirrors ``trajectory_msgs/JointTrajectory``:
 ``joint_names`` and points with ``positions``, ``velocities``, ``accelerations`` and
@@ -33,6 +34,7 @@ from typing import Literal
 
 import numpy as np
 import numpy.typing as npt
+from numba import njit
 from pydantic import BaseModel, ConfigDict, Field
 
 from gmmgrasp.errors import InvalidInputError
@@ -46,23 +48,33 @@ TimingMethod = Literal["toppra", "rest_to_rest"]
 
 
 class ShortcutOptions(BaseModel):
-    """Random shortcutting of the transit path before timing (``planning.smoothing``)."""
+    """Random shortcutting of the transit path before timing (``planning.smoothing``).
+
+    Off by default: the planners' paths come shortcut already (``fast_rrt``: vertex reduction and
+    random shortcuts; OMPL's ``simplifySolution``), and on 50 MotionBenchMaker RRT paths 1 ms more of
+    it shortened the trajectories by 0.7 % in total, 4 ms by 2.9 %, for 2-5 ms more smoothing time
+    (``bench/trajectory.py`` measures the smoother with the defaults).
+    """
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
-    enabled: bool = Field(default=True, description="shortcut the transit path before timing it")
+    enabled: bool = Field(default=False, description="shortcut the transit path before timing it")
     max_iterations: int = Field(default=100, ge=0, le=100_000, description="shortcut attempts at most")
     time_limit: float = Field(
-        default=0.02, gt=0.0, le=10.0, description="no shortcut attempt starts after this, [s]"
+        default=0.002, gt=0.0, le=10.0, description="no shortcut attempt starts after this, [s]"
     )
-    seed: int = Field(default=0, description="seed of the shortcut sampler (deterministic for a seed)")
+    seed: int = Field(
+        default=0,
+        description="seed of the shortcut sampler (deterministic for a seed while max_iterations, not "
+        "time_limit, ends it)",
+    )
 
 
 class TimingOptions(BaseModel):
     """Limits and sampling of the time parameterisation.
 
     ``time_parameterize`` (always rest to rest) reads the limits and ``sample_period``;
-    ``planning.smoothing.smooth_trajectory`` reads all of it.
+    ``planning.smoothing.finish_trajectory`` reads all of it.
     """
 
     model_config = ConfigDict(extra="forbid", frozen=True)
@@ -70,7 +82,7 @@ class TimingOptions(BaseModel):
     method: TimingMethod = Field(
         default="toppra",
         description=(
-            "smooth_trajectory: 'toppra' (shortcut, cubic spline through the waypoints, time-optimal "
+            "finish_trajectory: 'toppra' (shortcut, cubic spline through the waypoints, time-optimal "
             "TOPP-RA timing) or 'rest_to_rest' (trapezoids, stop at every waypoint; for comparison)"
         ),
     )
@@ -85,7 +97,7 @@ class TimingOptions(BaseModel):
         gt=0.0,
         description=(
             "time_parameterize without acceleration_limits: every joint's limit, [rad/s^2] (or [m/s^2]); "
-            "smooth_trajectory uses the robot's acceleration_limits instead"
+            "finish_trajectory uses the robot's acceleration_limits instead"
         ),
     )
     sample_period: float = Field(
@@ -97,6 +109,13 @@ class TimingOptions(BaseModel):
         le=0.1,
         description="toppra: time between trajectory points, [s] (a quintic between points must stay "
         "within the limits: coarser sampling costs speed, see planning.smoothing)",
+    )
+    time_limit: float = Field(
+        default=0.015,
+        gt=0.0,
+        le=10.0,
+        description="planning.smoothing.finish_trajectory: smoothing stops and times the path rest to rest "
+        "once this much has passed (or the caller's deadline is near), [s]",
     )
     shortcut: ShortcutOptions = ShortcutOptions()
 
@@ -140,58 +159,139 @@ class JointTrajectory:
         ]
 
 
-def _profile(rate: float, accel: float) -> tuple[float, float, float]:
-    """Unit-distance trapezoid: (accel time, cruise time, peak rate) for rate and accel bounds [1/s].
+_jit = njit(cache=True, nogil=True, error_model="numpy")
 
-    The cruise lasts at least ``SWITCH_DWELL`` (a would-be triangle gets a slightly lower peak).
-    """
-    ta = rate / accel
-    tc = (1.0 - rate * ta) / rate
-    if tc >= SWITCH_DWELL:
-        return ta, tc, rate
-    # r^2 / accel + r * dwell = 1: the peak rate with a cruise of exactly SWITCH_DWELL
+
+def kernel_input(x: object) -> FloatArray:
+    """``x`` as a float64, C-contiguous, writeable array: numba compiles one variant of a kernel per
+    layout and read-only flag (a robot's limits are read-only), and a variant first met during a plan
+    costs seconds of compiling; copying a small input costs ~1 us."""
+    a = np.asarray(x)
+    if a.dtype == np.float64 and a.flags.c_contiguous and a.flags.writeable:
+        return a
+    return np.array(a, dtype=np.float64, order="C")
+
+
+@_jit
+def _profiles(W: FloatArray, vmax: FloatArray, amax: FloatArray) -> FloatArray:
+    """Per segment of ``W`` ``(K, dof)``: its unit-distance trapezoid ``(accel time, cruise time, peak
+    rate)`` ``(K - 1, 3)`` from the largest rate and acceleration [1/s], [1/s^2] every joint allows,
+    zeros for a segment that does not move. The cruise lasts at least ``SWITCH_DWELL`` (a would-be
+    triangle gets a slightly lower peak)."""
+    out = np.zeros((W.shape[0] - 1, 3))
     d = SWITCH_DWELL
-    peak = 0.5 * (-d * accel + math.sqrt((d * accel) ** 2 + 4.0 * accel))
-    return peak / accel, d, peak
+    for k in range(W.shape[0] - 1):
+        rate = accel = np.inf
+        for j in range(W.shape[1]):
+            dist = abs(W[k + 1, j] - W[k, j])
+            if dist > 1e-12:
+                rate = min(rate, vmax[j] / dist)
+                accel = min(accel, amax[j] / dist)
+        if rate == np.inf:
+            continue
+        ta = rate / accel
+        tc = (1.0 - rate * ta) / rate
+        if tc < d:
+            # r^2 / accel + r * dwell = 1: the peak rate with a cruise of exactly SWITCH_DWELL
+            rate = 0.5 * (-d * accel + math.sqrt((d * accel) ** 2 + 4.0 * accel))
+            ta, tc = rate / accel, d
+        out[k, 0], out[k, 1], out[k, 2] = ta, tc, rate
+    return out
 
 
-def _phase_times(t0: float, t1: float, period: float, pad: float) -> FloatArray:
-    """Times in ``(t0, t1]`` at most ``period`` apart, with extra points ``pad`` after t0 and before t1."""
-    n = max(math.ceil((t1 - t0) / period - 1e-9), 1)
-    t = np.linspace(t0, t1, n + 1)[1:]
-    if pad > 0.0 and t1 - t0 > 2.0 * pad:
-        t = np.union1d(t, [t0 + pad, t1 - pad])
-    return t
+@_jit
+def _phase_count(t0: float, t1: float, period: float) -> int:
+    return max(math.ceil((t1 - t0) / period - 1e-9), 1)
 
 
-def _trapezoid_samples(
-    ta: float, tc: float, peak: float, period: float
-) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-    """Times, ``s``, ``s'`` and ``s''`` of one unit trapezoid: switch points included, t = 0 first.
+@_jit
+def _rest_to_rest_kernel(
+    W: FloatArray, prof: FloatArray, period: float, t_start: float
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, npt.NDArray[np.int64]]:
+    """The trapezoids through ``W`` (see ``add_rest_to_rest``), segment ``k`` starting ``t_start`` plus
+    the earlier segments' durations and a ``SWITCH_DWELL`` before each: times, positions, velocities,
+    accelerations, and per segment the index of its last point (-1: it does not move)."""
+    K, dof = W.shape
+    d = SWITCH_DWELL
+    count = 0
+    for k in range(K - 1):
+        ta, tc = prof[k, 0], prof[k, 1]
+        if ta > 0.0:
+            count += 1 + _phase_count(0.0, ta, period) + _phase_count(ta, ta + tc, period)
+            count += _phase_count(ta + tc, 2.0 * ta + tc, period) + (2 if tc > 2.0 * d else 0)
+    t = np.empty(count)
+    seg = np.empty(count, dtype=np.int64)
+    n = 0
+    for k in range(K - 1):  # every phase's times (each phase's end exact), the segment's t = 0 and the
+        ta, tc = prof[k, 0], prof[k, 1]  # cruise points SWITCH_DWELL after its start and before its end
+        if ta <= 0.0:
+            continue
+        T = 2.0 * ta + tc
+        t[n], seg[n] = 0.0, k
+        n += 1
+        for phase in range(3):  # accelerate, cruise (with its two pads), decelerate
+            t0 = 0.0 if phase == 0 else (ta if phase == 1 else ta + tc)
+            t1 = ta if phase == 0 else (ta + tc if phase == 1 else T)
+            pads = 2 if phase == 1 and tc > 2.0 * d else 0
+            m = _phase_count(t0, t1, period)
+            p = 0
+            for i in range(1, m + 1):
+                ti = t1 if i == m else t0 + (t1 - t0) * (i / m)
+                while p < pads:
+                    tp = t0 + d if p == 0 else t1 - d
+                    if tp > ti:
+                        break
+                    if tp < ti:  # a pad on a sample point is that point
+                        t[n], seg[n] = tp, k
+                        n += 1
+                    p += 1
+                t[n], seg[n] = ti, k
+                n += 1
+    t, seg = t[:n], seg[:n]
+    P, V, A = np.empty((n, dof)), np.empty((n, dof)), np.empty((n, dof))
+    last = np.full(K - 1, -1, dtype=np.int64)
+    offset = t_start
+    for i in range(n):
+        k = seg[i]
+        ta, tc, peak = prof[k, 0], prof[k, 1], prof[k, 2]
+        a = peak / ta
+        T = 2.0 * ta + tc
+        ti = t[i]
+        if ti <= ta:
+            s, ds, dds = 0.5 * a * ti * ti, a * ti, a
+        elif ti < ta + tc:
+            s, ds, dds = 0.5 * a * ta * ta + peak * (ti - ta), peak, 0.0
+        else:
+            s, ds, dds = 1.0 - 0.5 * a * (T - ti) ** 2, a * (T - ti), -a
+        if abs(ti - (ta + tc)) <= 1e-12:
+            dds = -a  # a switch point reports the non-zero side's acceleration (module docstring)
+        first, end = i == 0 or seg[i - 1] != k, i == n - 1 or seg[i + 1] != k
+        if first:
+            offset += d  # the dwell at rest before the segment (after the last point so far)
+            s, ds = 0.0, 0.0
+        if end:
+            s, ds = 1.0, 0.0
+            last[k] = i
+        s, ds = min(max(s, 0.0), 1.0), max(ds, 0.0)
+        for j in range(dof):
+            delta = W[k + 1, j] - W[k, j]
+            P[i, j] = W[k, j] if first else (W[k + 1, j] if end else W[k, j] + s * delta)
+            V[i, j] = ds * delta
+            A[i, j] = dds * delta
+        t[i] = offset + ti
+        if end:
+            offset += T
+    return t, P, V, A, last
 
-    ``s''`` at a switch point is the acceleration phase's (the non-zero side); the cruise has extra
-    points ``SWITCH_DWELL`` after its start and before its end (see the module docstring).
-    """
-    a = peak / ta
-    T = 2.0 * ta + tc
-    t = np.concatenate(
-        [
-            [0.0],
-            _phase_times(0.0, ta, period, 0.0),
-            _phase_times(ta, ta + tc, period, SWITCH_DWELL),
-            _phase_times(ta + tc, T, period, 0.0),
-        ]
-    )
-    s = np.where(
-        t <= ta,
-        0.5 * a * t**2,
-        np.where(t < ta + tc, 0.5 * a * ta**2 + peak * (t - ta), 1.0 - 0.5 * a * (T - t) ** 2),
-    )
-    ds = np.where(t <= ta, a * t, np.where(t < ta + tc, peak, a * (T - t)))
-    dds = np.where(t <= ta, a, np.where(t < ta + tc, 0.0, -a))
-    dds[np.isclose(t, ta + tc, rtol=0.0, atol=1e-12)] = -a  # the cruise -> decel switch: the non-zero side
-    s[-1], ds[-1] = 1.0, 0.0
-    return t, np.clip(s, 0.0, 1.0), np.maximum(ds, 0.0), dds
+
+def rest_to_rest_duration(W: FloatArray, vmax: FloatArray, amax: FloatArray) -> float:
+    """Duration of ``add_rest_to_rest`` through ``W`` ``(K, dof)`` after a start point, [s] (dwells
+    included), without sampling it."""
+    if W.shape[0] < 2:
+        return 0.0
+    prof = _profiles(kernel_input(W), kernel_input(vmax), kernel_input(amax))
+    moving = prof[:, 0] > 0.0
+    return float(np.sum(2.0 * prof[moving, 0] + prof[moving, 1]) + SWITCH_DWELL * np.count_nonzero(moving))
 
 
 def check_waypoints(
@@ -237,6 +337,15 @@ class TrajectoryBuilder:
         self.count += int(t[keep].shape[0])
         self.t_end = float(self.times[-1][-1])
 
+    def append(self, t: FloatArray, P: FloatArray, V: FloatArray, A: FloatArray) -> None:
+        """Append points at absolute times ``t`` (after ``t_end``), all kept."""
+        self.times.append(t)
+        self.positions.append(P)
+        self.velocities.append(V)
+        self.accelerations.append(A)
+        self.count += int(t.shape[0])
+        self.t_end = float(t[-1])
+
     def trajectory(self, joint_names: tuple[str, ...], reached: list[int]) -> JointTrajectory:
         return JointTrajectory(
             joint_names=tuple(joint_names),
@@ -251,24 +360,24 @@ class TrajectoryBuilder:
 def add_rest_to_rest(
     builder: TrajectoryBuilder, W: FloatArray, vmax: FloatArray, amax: FloatArray, period: float
 ) -> list[int]:
-    """Append the trapezoids through ``W[1:]`` (``W[0]`` is the builder's last point); the points at
-    which ``W[1:]`` are reached."""
-    reached = []
-    for k in range(W.shape[0] - 1):
-        delta = W[k + 1] - W[k]
-        dist = np.abs(delta)
-        moving = dist > 1e-12
-        if not np.any(moving):
-            reached.append(builder.count - 1)
-            continue
-        rate = float(np.min(vmax[moving] / dist[moving]))
-        accel = float(np.min(amax[moving] / dist[moving]))
-        t, s, ds, dds = _trapezoid_samples(*_profile(rate, accel), period)
-        P = W[k] + s[:, None] * delta
-        P[0], P[-1] = W[k], W[k + 1]  # exact waypoints (s = 1 up to rounding)
-        builder.add(t, P, ds[:, None] * delta, dds[:, None] * delta, dwell=True)
-        reached.append(builder.count - 1)
-    return reached
+    """Append the trapezoids through ``W[1:]`` (``W[0]`` is the builder's last point), each segment
+    starting ``SWITCH_DWELL`` after the last point; the points at which ``W[1:]`` are reached.
+
+    One compiled kernel samples every segment: this is also the fallback of ``planning.smoothing``
+    when its time is up, so it must stay cheap (~20 us for 10 segments).
+    """
+    if W.shape[0] < 2:
+        return []
+    W = kernel_input(W)
+    prof = _profiles(W, kernel_input(vmax), kernel_input(amax))
+    # the first segment's dwell follows the builder's last point (none before the very first point)
+    t_start = builder.t_end - (0.0 if builder.count else SWITCH_DWELL)
+    t, P, V, A, last = _rest_to_rest_kernel(W, prof, float(period), t_start)
+    before = builder.count
+    if t.shape[0]:
+        builder.append(t, P, V, A)
+    reached = np.where(last >= 0, before + last, before - 1)
+    return [int(r) for r in np.maximum.accumulate(reached)]
 
 
 def time_parameterize(
@@ -283,7 +392,7 @@ def time_parameterize(
 
     ``acceleration_limits`` ``(dof,)`` (e.g. ``robot.acceleration_limits``) overrides the scalar
     ``options.acceleration_limit``. Always rest to rest (``options.method`` is read by
-    ``planning.smoothing.smooth_trajectory``).
+    ``planning.smoothing.finish_trajectory``).
     """
     opts = options or TimingOptions()
     vmax = np.asarray(velocity_limits, dtype=np.float64) * opts.velocity_scale

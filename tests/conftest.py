@@ -21,8 +21,10 @@ def any_robot(request: pytest.FixtureRequest) -> Robot:
 
 @pytest.fixture(scope="session", autouse=True)
 def _compiled_planner_ready() -> None:
-    """The compiled RRT-Connect kernels loaded once (compiled on a fresh clone), as the service does at
-    start-up: a test's plan budget must not pay for numba's compiler."""
-    from gmmgrasp.planning import fast_rrt
+    """The compiled RRT-Connect and trajectory kernels loaded once (compiled on a fresh clone), as the
+    service does at start-up: a test's plan budget must not pay for numba's compiler."""
+    from gmmgrasp.planning import fast_rrt, smoothing
 
-    fast_rrt.warm_up(load_robot("panda"))
+    panda = load_robot("panda")
+    fast_rrt.warm_up(panda)
+    smoothing.warm_up(panda)

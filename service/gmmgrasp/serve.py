@@ -45,9 +45,10 @@ def load_for_serving(settings: Settings) -> Registry:
 def _warm_up_planning(loaded: LoadedRobot) -> None:
     """One small plan, so collision models and compiled kernels are ready before the first request."""
     from gmmgrasp import operations
-    from gmmgrasp.planning import fast_rrt
+    from gmmgrasp.planning import fast_rrt, smoothing
 
     fast_rrt.warm_up(loaded.robot)  # the warm-up plan below may never need the RRT kernels
+    smoothing.warm_up(loaded.robot)  # nor every trajectory kernel
     from gmmgrasp.schemas import CylinderObject, PlanOptionsWire, PlanRequest, make_pose
 
     reach = 0.5 * loaded.robot.reach_radius()

@@ -35,7 +35,7 @@ scene, over a limit) raises ``InvalidInputError`` / ``LimitExceededError``.
 
 **Seams** (one call site each, so faster implementations swap in without touching the rest):
 ``_joint_path`` is the joint-space search (the compiled multi-goal RRT-Connect; OMPL on request);
-``_timed`` turns the waypoints into a trajectory (today ``time_parameterize``, rest to rest).
+``_timed`` turns the waypoints into a trajectory (``smoothing.finish_trajectory``).
 """
 
 from __future__ import annotations
@@ -57,9 +57,10 @@ from gmmgrasp.grasps import TSRSet
 from gmmgrasp.kinematics import ArmKinematics, IKOptions, kinematics_for
 from gmmgrasp.kinematics.se3 import as_float_array, validate_transforms
 from gmmgrasp.planning.clock import CallClock as _Clock
-from gmmgrasp.planning.fast_rrt import plan_with_margin_ladder
+from gmmgrasp.planning.fast_rrt import FINE_CHECK_BELOW, FINE_RESOLUTION, plan_with_margin_ladder
 from gmmgrasp.planning.rrt import JointPath, RRTConnectOptions, RRTConnectSession
-from gmmgrasp.planning.trajectory import JointTrajectory, TimingOptions, time_parameterize
+from gmmgrasp.planning.smoothing import finish_trajectory
+from gmmgrasp.planning.trajectory import JointTrajectory, TimingOptions
 from gmmgrasp.robots.model import Robot
 
 FloatArray = npt.NDArray[np.float64]
@@ -300,16 +301,29 @@ def _ompl_path(
     return JointPath(False, "timeout", np.empty((0, q_start.shape[0])), planning, simplify, checks)
 
 
-def _timed(robot: Robot, waypoints: FloatArray, options: MotionOptions) -> JointTrajectory:
-    """The trajectory through ``waypoints`` ``(K, dof)``: rest to rest per straight segment, within the
-    robot's velocity and acceleration limits (the one call site of the timing)."""
-    return time_parameterize(
+def _timed(
+    robot: Robot,
+    waypoints: FloatArray,
+    checker: CollisionChecker,
+    deadline: float,
+    options: MotionOptions,
+) -> JointTrajectory:
+    """The trajectory through ``waypoints`` ``(K, dof)`` (the one call site of the timing):
+    ``smoothing.finish_trajectory``, a TOPP-RA-timed spline within the robot's velocity and
+    acceleration limits, re-checked with ``checker`` (the path's margin or less), rest to rest per
+    straight segment when ``deadline`` comes first. The held object's rule: the hand may touch it."""
+    fine = checker.options.padding < FINE_CHECK_BELOW
+    trajectory, _ = finish_trajectory(
         waypoints,
-        robot.velocity_limits,
-        robot.joint_names,
-        options.timing,
-        acceleration_limits=robot.acceleration_limits,
+        robot,
+        checker,
+        keep_from=None,
+        resolution=FINE_RESOLUTION if fine else options.rrt.resolution,
+        deadline=deadline,
+        options=options.timing,
+        hand_target_contact=True,
     )
+    return trajectory
 
 
 # ----------------------------------------------------------------------------------- plan_motion
@@ -479,7 +493,10 @@ class _MotionSearch:
             )
         st.path_status = path.status
         k = int(np.argmin(np.abs(goals - path.waypoints[-1]).max(axis=1)))
-        trajectory = _timed(robot, path.waypoints, opts)
+        smooth_checker = checker if st.padding >= checker.options.padding else self.exact_checker()
+        trajectory = _timed(
+            robot, path.waypoints, smooth_checker, time.perf_counter() + self.clock.left(), opts
+        )
         return self.result(
             None,
             f"planned to goal configuration {k + 1} of {goals.shape[0]}, {path.status} path, "

@@ -39,7 +39,9 @@ order, and the first that passes them all returns the plan:
    goal ends the search; after 0.1 s without a path, a second search with a 1 mm margin joins and
    alternates with it (narrow openings), its paths checked again at 0.005 rad.
    ``planner="ompl"`` keeps one OMPL session per goal.
-7. **Trajectory**: waypoints (planner path + approach) timed rest-to-rest per segment.
+7. **Trajectory** (``smoothing.finish_trajectory``): the transit smoothed and timed by TOPP-RA,
+   re-checked with the path's checker; the approach straight and rest to rest; rest to rest when
+   the budget is spent.
 
 **The target rule.** The grasped object is never in ``scene``; it is passed as ``target`` (or derived
 from the object template). From the start to the pre-grasp it is an ordinary obstacle; along the final
@@ -98,9 +100,10 @@ from gmmgrasp.grasps.queries import resolve_tsr_set
 from gmmgrasp.kinematics import ArmKinematics, IKOptions, kinematics_for
 from gmmgrasp.kinematics.se3 import as_float_array, validate_transforms
 from gmmgrasp.planning.clock import CallClock as _Clock
-from gmmgrasp.planning.fast_rrt import MarginLadder
+from gmmgrasp.planning.fast_rrt import FINE_CHECK_BELOW, FINE_RESOLUTION, MarginLadder
 from gmmgrasp.planning.rrt import JointPath, RRTConnectOptions, RRTConnectSession, straight_line_free
-from gmmgrasp.planning.trajectory import JointTrajectory, TimingOptions, time_parameterize
+from gmmgrasp.planning.smoothing import finish_trajectory
+from gmmgrasp.planning.trajectory import JointTrajectory, TimingOptions
 from gmmgrasp.robots.model import Robot
 from gmmgrasp.tables.table import ReachabilityTable
 
@@ -788,8 +791,20 @@ class _GraspSearch:
         self.st.planner_failures -= goal in self.pool
         self.st.path_status = path.status
         waypoints = np.concatenate([path.waypoints, goal.approach_path[1:]])
-        trajectory = time_parameterize(
-            waypoints, self.robot.velocity_limits, self.robot.joint_names, self.opts.timing
+        # the transit smoothed and timed (TOPP-RA), re-checked with the checker (margin) the path was
+        # found with; the approach stays straight and rest to rest; rest to rest when time runs out
+        ladder = goal.session
+        checker = ladder.path_checker if isinstance(ladder, MarginLadder) else self.path_checker
+        fine = checker.options.padding < FINE_CHECK_BELOW
+        trajectory, _ = finish_trajectory(
+            waypoints,
+            self.robot,
+            checker,
+            keep_from=int(path.waypoints.shape[0] - 1),
+            resolution=FINE_RESOLUTION if fine else self.opts.rrt.resolution,
+            deadline=time.perf_counter() + self.clock.left(),
+            options=self.opts.timing,
+            hand_target_contact=goal.grasp.pregrasp_offset <= 0.0,
         )
         g = goal.grasp
         return self.result(

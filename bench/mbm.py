@@ -448,6 +448,28 @@ def budget_check(
     return res
 
 
+def run_all(
+    run: Any, problems: list[Problem], args: argparse.Namespace, detail: Any
+) -> tuple[dict[str, list[dict[str, Any]]], float]:
+    """``run`` on a few problems to warm up (kernels, coal models, OMPL), then on every problem, one at
+    a time; records per scenario and the wall time. ``--verbose``: a line each, ``detail(rec)`` last."""
+    for p in problems[:3]:
+        run(p)
+    records: dict[str, list[dict[str, Any]]] = {s: [] for s in args.scenarios}
+    t0 = time.perf_counter()
+    for p in problems:
+        rec = run(p)
+        records[p.scenario].append(rec)
+        if args.verbose:
+            print(
+                f"{rec['id']}: {'ok' if rec['success'] else rec['reason']}"
+                f"{'' if rec['valid'] in (None, True) else ' INVALID ' + str(rec.get('problems'))}"
+                f" {rec['plan_s'] * 1e3:.1f} ms, {detail(rec)}",
+                flush=True,
+            )
+    return records, time.perf_counter() - t0
+
+
 def parse_range(text: str | None) -> set[int] | None:
     if not text:
         return None
@@ -492,21 +514,12 @@ def main(argv: list[str] | None = None) -> int:
     options = {"time_budget": args.time_budget} if args.time_budget else None
     if args.mode == "motion":
         return motion_main(args, loaded, limits, problems, options)
-    for p in problems[:3]:  # warm-up: numba kernels, coal models, OMPL
-        run_problem(loaded, limits, p, options)
-    records: dict[str, list[dict[str, Any]]] = {s: [] for s in args.scenarios}
-    t0 = time.perf_counter()
-    for p in problems:
-        rec = run_problem(loaded, limits, p, options)
-        records[p.scenario].append(rec)
-        if args.verbose:
-            print(
-                f"{rec['id']}: {'ok' if rec['success'] else rec['reason']}"
-                f"{'' if rec['valid'] in (None, True) else ' INVALID ' + str(rec.get('problems'))}"
-                f" {rec['plan_s'] * 1e3:.1f} ms, {rec['candidates_tried']} tried, {rec['planner_calls']} rrt",
-                flush=True,
-            )
-    wall = time.perf_counter() - t0
+    records, wall = run_all(
+        lambda p: run_problem(loaded, limits, p, options),
+        problems,
+        args,
+        lambda rec: f"{rec['candidates_tried']} tried, {rec['planner_calls']} rrt",
+    )
     grasp = {s: summarise(r) for s, r in records.items() if r}
     grasp["overall"] = summarise([x for r in records.values() for x in r])
     rows = [
@@ -555,21 +568,12 @@ def motion_main(
 ) -> int:
     """``--mode motion``: every problem through ``operations.motion``, then the profile pass."""
     fast_rrt.warm_up(loaded.robot)
-    for p in problems[:3]:  # warm-up: coal models, sphere covers, OMPL
-        run_motion(loaded, limits, p, options)
-    records: dict[str, list[dict[str, Any]]] = {s: [] for s in args.scenarios}
-    t0 = time.perf_counter()
-    for p in problems:
-        rec = run_motion(loaded, limits, p, options)
-        records[p.scenario].append(rec)
-        if args.verbose:
-            print(
-                f"{rec['id']}: {'ok' if rec['success'] else rec['reason']}"
-                f"{'' if rec['valid'] in (None, True) else ' INVALID ' + str(rec.get('problems'))}"
-                f" {rec['plan_s'] * 1e3:.1f} ms, {rec['collision_checks']} checks, {rec['path_status']}",
-                flush=True,
-            )
-    wall = time.perf_counter() - t0
+    records, wall = run_all(
+        lambda p: run_motion(loaded, limits, p, options),
+        problems,
+        args,
+        lambda rec: f"{rec['collision_checks']} checks, {rec['path_status']}",
+    )
     motion = {s: summarise_motion(r) for s, r in records.items() if r}
     motion["overall"] = summarise_motion([x for r in records.values() for x in r])
     print_table(

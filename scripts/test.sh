@@ -2,7 +2,7 @@
 # The whole test suite: lint, types, unit and integration tests. Quick start command #2.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+bash scripts/setup.sh dev
 . .venv/bin/activate
 echo "== ruff"; ruff check service tests bench scripts
 echo "== mypy"; mypy

@@ -10,18 +10,19 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 import numpy.typing as npt
 from pydantic import BaseModel, ConfigDict, Field
-from sklearn.exceptions import ConvergenceWarning
-from sklearn.mixture import GaussianMixture
 
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.reachability import _kernels as K  # noqa: N812  # K reads as the kernels' namespace
 from gmmgrasp.reachability.representations import Representation
 from gmmgrasp.reachability.sampling import haar_quaternions
+
+if TYPE_CHECKING:
+    from sklearn.mixture import GaussianMixture
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -158,6 +159,11 @@ def _seed(rng: np.random.Generator) -> int:
 
 
 def _fit_sklearn(X: FloatArray, m: int, options: GMMOptions, seed: int) -> GaussianMixture:
+    # imported here: only table builds fit mixtures, and the service installs without scikit-learn
+    # (the `build` extra, pyproject.toml)
+    from sklearn.exceptions import ConvergenceWarning
+    from sklearn.mixture import GaussianMixture
+
     gm = GaussianMixture(
         n_components=m,
         covariance_type="full",

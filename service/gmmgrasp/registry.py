@@ -80,6 +80,21 @@ def load_robot_table(robot: Robot, path: Path) -> ReachabilityTable:
     return load_table(path, robot=robot)
 
 
+def _load_stable(robot: Robot, path: Path, tries: int = 3) -> tuple[ReachabilityTable, str]:
+    """The table at ``path`` and the sha256 of the very file it was read from.
+
+    The file is hashed before and after loading: a file replaced in between (a deploy copying a new
+    table while the service starts) would otherwise report one file's sha256 for another's arrays.
+    A half-written file never loads (its trailer checksum fails); a replaced one is read again.
+    """
+    for _ in range(tries):
+        before = _file_sha256(path) if path.is_file() else None
+        table = load_robot_table(robot, path)
+        if before is not None and _file_sha256(path) == before:
+            return table, before
+    raise TableError(path, "stable", f"the file changed while it was being read, {tries} times")
+
+
 def served_robot_names(tables_dir: Path, robots: list[str] | None, specs_dir: Path | None) -> list[str]:
     """Robots to serve: the configured list, or every known robot that has a table file."""
     if robots is not None:
@@ -106,8 +121,7 @@ def load_registry(
         table: ReachabilityTable | None = None
         sha: str | None = None
         if path.exists() or require_tables:
-            table = load_robot_table(robot, path)
-            sha = _file_sha256(path)
+            table, sha = _load_stable(robot, path)
         loaded[name] = LoadedRobot(
             robot=robot,
             kinematics=kinematics_for(robot),

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import signal
 import socket
 import subprocess
@@ -143,9 +144,11 @@ def start_service(
     listen: Sequence[str] = (),
     connect: Sequence[str] = (),
     env: dict[str, str] | None = None,
+    port: int | None = None,
 ) -> Service:
-    """Start ``gmmgrasp serve`` and wait until ``/readyz`` says ready (tables loaded, bus up)."""
-    port = free_port()
+    """Start ``gmmgrasp serve`` and wait until ``/readyz`` says ready (tables loaded, bus up); on
+    ``port`` when given (a restart where the last process served), else on a free port."""
+    port = port or free_port()
     cmd = serve_command(port, tables_dir, zenoh_mode, listen, connect)
     proc = _spawn(name, cmd, log_dir, {"GMMGRASP_LOG_LEVEL": "warning", **(env or {})})
     url = f"http://127.0.0.1:{port}"
@@ -173,6 +176,30 @@ def wait_ready(url: str, proc: Proc | None = None, timeout: float = START_TIMEOU
             last = str(exc)
         time.sleep(0.1)
     raise RuntimeError(f"{url} not ready after {timeout} s ({last})\n{proc.log() if proc else ''}")
+
+
+_SAMPLE = re.compile(r"^(\w+)(?:\{(.*)\})? (\S+)$")
+_LABEL = re.compile(r'(\w+)="((?:[^"\\]|\\.)*)"')
+
+
+def metric_samples(text: str, name: str) -> list[tuple[dict[str, str], float]]:
+    """Every sample of metric ``name`` in the Prometheus text ``text``: (labels, value)."""
+    out = []
+    for line in text.splitlines():
+        m = _SAMPLE.match(line)
+        if m and m.group(1) == name:
+            out.append((dict(_LABEL.findall(m.group(2) or "")), float(m.group(3))))
+    return out
+
+
+def server_errors(metrics_text: str) -> dict[str, float]:
+    """HTTP answers >= 500 other than 503 counted in ``/metrics``: ``"METHOD route status" -> count``."""
+    return {
+        f"{labels['method']} {labels['route']} {labels['status']}": value
+        for labels, value in metric_samples(metrics_text, "gmmgrasp_http_requests_total")
+        if value > 0 and labels.get("status", "0").isdigit() and int(labels["status"]) >= 500
+        and labels["status"] != "503"
+    }  # fmt: skip
 
 
 def zenoh_session(mode: str, connect: Sequence[str]) -> zenoh.Session:

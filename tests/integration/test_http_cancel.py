@@ -16,60 +16,15 @@ from collections.abc import Iterator
 
 import httpx
 import pytest
+from scenes import PLAN, blocked_motion, blocked_plan
 from service_harness import Service, start_service
 
 from gmmgrasp.jobs.tiny import build_small_table
 
 pytestmark = pytest.mark.integration
 
-HOME = [0.0, -0.785398, 0.0, -2.356194, 0.0, 1.570796, 0.785398]
-START = [-1.2, *HOME[1:]]  # the arm swung to -y
-GOAL = [1.2, *HOME[1:]]  # ... and to +y
-
-
-def _box(name: str, x: float, z: float, size: tuple[float, float, float]) -> dict[str, object]:
-    return {
-        "type": "box",
-        "name": name,
-        "pose": {"position": {"x": x, "y": 0.0, "z": z}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}},
-        "size": {"x": size[0], "y": size[1], "z": size[2]},
-    }
-
-
-#: A wall through the base's y = 0 plane, open only at the base column, under a ceiling: the arm
-#: cannot get from y < 0 to y > 0 (a plan to an object at +y runs its whole budget in RRT-Connect).
-WALLS = [
-    _box("front", 1.065, 0.5, (1.87, 0.04, 3.0)),
-    _box("back", -1.065, 0.5, (1.87, 0.04, 3.0)),
-    _box("ceiling", 0.0, 0.87, (4.0, 4.0, 0.04)),
-]
-BLOCKED_PLAN = {
-    "start": START,
-    "object_pose": {
-        "position": {"x": 0.1, "y": 0.5, "z": 0.3},
-        "orientation": {"x": 0, "y": 0, "z": 0, "w": 1},
-    },
-    "object": {"type": "cylinder", "radius": 0.033, "height": 0.115},
-    "obstacles": WALLS,
-    "sampler": "uniform",
-    "seed": 0,
-    "options": {"time_budget": 10.0},
-}
-BLOCKED_MOTION = {
-    "start": START,
-    "goal": {"type": "joints", "positions": GOAL},
-    "obstacles": WALLS,
-    "seed": 0,
-    "options": {"time_budget": 10.0},
-}
-PLAN = {
-    "object_pose": {
-        "position": {"x": 0.45, "y": 0.0, "z": 0.25},
-        "orientation": {"x": 0, "y": 0, "z": 0, "w": 1},
-    },
-    "object": {"type": "cylinder", "radius": 0.033, "height": 0.115},
-    "seed": 0,
-}
+BLOCKED_PLAN = blocked_plan(10.0)
+BLOCKED_MOTION = blocked_motion(10.0)
 WORKERS, QUEUE = 2, 4
 #: Generous bound for a shared 2-core CI machine; the design bound is 100 ms (operations.CANCELLABLE_TRY).
 STOP_BOUND = 0.5

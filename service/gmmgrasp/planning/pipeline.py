@@ -1019,3 +1019,88 @@ def _ik_line(
         qs.append(np.asarray(r.q))
     qs.append(q_goal)
     return np.stack(qs)
+
+
+@dataclass(frozen=True, eq=False)
+class ReachedGrasp:
+    """A grasp that passed the wrist pre-check, IK, the goal check and the approach (stages 2-5).
+
+    ``index``: into the poses given; ``q_goal`` ``(dof,)``; ``approach_path`` ``(M, dof)`` from the
+    pre-grasp to ``q_goal`` (just ``q_goal`` without a pre-grasp).
+    """
+
+    index: int
+    q_goal: FloatArray
+    approach_path: FloatArray
+    approach: ApproachName
+    pregrasp_offset: float  # [m]
+
+
+def reach_grasp(
+    robot: Robot,
+    scene: Scene,
+    T_base_tcp: FloatArray,
+    seed_q: object,
+    options: PlanOptions | None = None,
+    *,
+    target: Obstacle | None = None,
+    clock: _Clock | None = None,
+) -> tuple[ReachedGrasp | None, PlanStatistics]:
+    """The first of the grasps ``T_base_tcp`` ``(N, 4, 4)`` (in order) that the arm reaches free of
+    collision with a free pre-grasp and approach: ``plan_grasp``'s stages 2-5 without the transit
+    path (a mobile base placement is verified before the robot drives there; there is no start).
+
+    IK is seeded from ``seed_q`` (then the solver's restarts), in chunks of ``options.ik_chunk``.
+    ``None`` when none passes or the clock runs out (``statistics.budget_exhausted``).
+    """
+    opts = options or PlanOptions()
+    clock = clock or _Clock(opts.time_budget)
+    q0 = _start(robot, seed_q)
+    T = validate_transforms(T_base_tcp, "T_base_tcp")
+    search = _GraspSearch(robot, None, scene, q0, np.eye(4), (), opts, clock, target)
+    checker = CollisionChecker(robot, scene, target=target, options=opts.collision)
+    search.checkers.append(checker)
+    search.path_checker = checker
+    search.transit = _free_fn(checker, hand_target_contact=False)
+    search.approach = _free_fn(checker, hand_target_contact=True)
+    if opts.gripper_precheck:
+        search.gripper = GripperChecker(robot, scene, target=target, options=opts.collision)
+    st = search.st
+    try:
+        for c0 in range(0, T.shape[0], opts.ik_chunk):
+            search.check_time()
+            chunk = T[c0 : c0 + opts.ik_chunk]
+            feasible = search.precheck(chunk)
+            keep = np.flatnonzero(feasible.any(axis=1))
+            st.gripper_rejections += chunk.shape[0] - keep.size
+            if keep.size == 0:
+                continue
+            t = time.perf_counter()
+            ik = search.kin.ik_batch(
+                chunk[keep], seeds=np.tile(q0, (keep.size, 1)), options=opts.ik, rng=search.rng
+            )
+            st.ik_time += time.perf_counter() - t
+            st.ik_calls += int(keep.size)
+            st.ik_solutions += int(ik.success.sum())
+            for j, k in enumerate(keep.tolist()):
+                search.check_time()
+                st.candidates_tried += 1
+                if not ik.success[j]:
+                    st.ik_failures += 1
+                    continue
+                q_goal = _free_goal(
+                    ik.q[j], chunk[k], search.approach, search.kin, opts, search.rng, st, robot
+                )
+                if q_goal is None:
+                    st.goals_in_collision += 1
+                    continue
+                found = search.find_approach(q_goal, chunk[k], feasible[k])
+                if found is None:
+                    st.approach_failures += 1
+                    continue
+                (approach, offset), path = found
+                reached = ReachedGrasp(c0 + k, q_goal, path, approach, offset)
+                return reached, search.result(None, "").statistics
+    except _SearchDone:
+        pass  # the clock ran out: budget_exhausted is set
+    return None, search.result("ik_failed", "").statistics

@@ -315,3 +315,85 @@ def query_kernel(
         for i in range(n):
             if in_workspace[i]:
                 probability[i] = interp_one(probability[i], calib_x, calib_y)
+
+
+
+@nb.njit(cache=True)
+def query_from_frames_kernel(
+    T_frame_base: FloatArray,
+    T_frame_tcp: FloatArray,
+    origin: FloatArray,
+    resolution: float,
+    shape: npt.NDArray[np.int64],
+    voxel_slot: npt.NDArray[np.int32],
+    code: int,
+    dim: int,
+    q_ref: FloatArray,
+    log_coef: FloatArray,
+    means: FloatArray,
+    prec: FloatArray,
+    log_scale: FloatArray,
+    uniform: npt.NDArray[np.bool_],
+    c_mode: npt.NDArray[np.int64],
+    c_log_coef: FloatArray,
+    c_means: FloatArray,
+    c_prec: FloatArray,
+    c_log_scale: FloatArray,
+    r_v: FloatArray,
+    calib_x: FloatArray,
+    calib_y: FloatArray,
+    probability: FloatArray,
+) -> None:
+    """``probability[n, k]`` of TCP pose ``k`` seen from base pose ``n`` (both ``T_frame_*`` in one frame).
+
+    The probability of ``query_kernel`` for ``T_base_tcp = T_frame_base[n]^-1 @ T_frame_tcp[k]``,
+    composed in registers (no ``(N, K, 4, 4)`` temporary) and without the raw density, which costs
+    a second mixture evaluation in complement-model slots and is not needed to rank bases.
+    ``probability`` must be zero-filled by the caller.
+    """
+    n_base = T_frame_base.shape[0]
+    n_tcp = T_frame_tcp.shape[0]
+    R = np.empty((3, 3))
+    x = np.empty(dim)
+    q_tmp = np.empty(4)
+    nx, ny, nz = shape[0], shape[1], shape[2]
+    inv_res = 1.0 / resolution
+    calibrated = calib_x.shape[0] > 0
+    for n in range(n_base):
+        Tb = T_frame_base[n]
+        for j in range(n_tcp):
+            Tt = T_frame_tcp[j]
+            d0 = Tt[0, 3] - Tb[0, 3]
+            d1 = Tt[1, 3] - Tb[1, 3]
+            d2 = Tt[2, 3] - Tb[2, 3]
+            # p_base_tcp = R_frame_base^T (p_frame_tcp - p_frame_base)
+            fx = ((Tb[0, 0] * d0 + Tb[1, 0] * d1 + Tb[2, 0] * d2) - origin[0]) * inv_res
+            fy = ((Tb[0, 1] * d0 + Tb[1, 1] * d1 + Tb[2, 1] * d2) - origin[1]) * inv_res
+            fz = ((Tb[0, 2] * d0 + Tb[1, 2] * d1 + Tb[2, 2] * d2) - origin[2]) * inv_res
+            if not (fx >= 0.0 and fy >= 0.0 and fz >= 0.0 and fx < nx and fy < ny and fz < nz):
+                continue
+            s = voxel_slot[(int(fx) * ny + int(fy)) * nz + int(fz)]
+            if s < 0:
+                continue
+            for r in range(3):
+                for c in range(3):
+                    R[r, c] = Tb[0, r] * Tt[0, c] + Tb[1, r] * Tt[1, c] + Tb[2, r] * Tt[2, c]
+            coords_one(R, code, q_ref[s], q_tmp, x)
+            lh = log_haar_one(x, code)
+            cm = c_mode[s]
+            p = 0.0
+            if lh == -math.inf:
+                p = 0.0
+            elif cm == 0 or (cm < 0 and uniform[s]):
+                p = r_v[s]
+            elif cm > 0:
+                z = mixture_logpdf_one(x, c_log_coef[s], c_means[s], c_prec[s]) - lh + c_log_scale[s]
+                p = 0.0 if z >= 0.0 else 1.0 - math.exp(z)
+            else:
+                lp = mixture_logpdf_one(x, log_coef[s], means[s], prec[s])
+                if lp == -math.inf:
+                    p = 0.0
+                else:
+                    z = lp - lh + log_scale[s]
+                    p = 1.0 if z >= 0.0 else math.exp(z)
+            probability[n, j] = interp_one(p, calib_x, calib_y) if calibrated else p

@@ -109,8 +109,9 @@ class Robot:
 def _model_hash(urdf_text: str, spec: RobotSpec, lower: FloatArray, upper: FloatArray) -> str:
     h = hashlib.sha256()
     h.update(urdf_text.encode())
-    # acceleration limits only time trajectories: a table does not depend on them
-    spec_json = spec.model_dump(mode="json", exclude={"acceleration_limits"})
+    # acceleration limits only time trajectories, the mobile base only places the arm: a table
+    # (reachability in the arm's base frame) depends on neither
+    spec_json = spec.model_dump(mode="json", exclude={"acceleration_limits", "mobile_base"})
     h.update(json.dumps(spec_json, sort_keys=True).encode())
     h.update(np.round(lower, 9).tobytes())
     h.update(np.round(upper, 9).tobytes())

@@ -5,8 +5,9 @@ from __future__ import annotations
 import math
 import tomllib
 from pathlib import Path
+from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from gmmgrasp.errors import RobotSpecError
 
@@ -53,6 +54,60 @@ class GripperSpec(BaseModel):
     finger_depth: float = Field(default=0.04, gt=0.0, description="finger length usable for a grasp, [m]")
 
 
+class FootprintSpec(BaseModel):
+    """The mobile base's outline on the floor, centred on the mobile base frame: a circle or a box."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    type: Literal["circle", "box"]
+    radius: float | None = Field(default=None, gt=0.0, le=10.0, description="circle radius, [m]")
+    size_x: float | None = Field(default=None, gt=0.0, le=20.0, description="box length along x, [m]")
+    size_y: float | None = Field(default=None, gt=0.0, le=20.0, description="box width along y, [m]")
+
+    @model_validator(mode="after")
+    def _dimensions(self) -> FootprintSpec:
+        if self.type == "circle" and (self.radius is None or self.size_x or self.size_y):
+            raise ValueError("a circle footprint takes radius only")
+        if self.type == "box" and (self.size_x is None or self.size_y is None or self.radius):
+            raise ValueError("a box footprint takes size_x and size_y only")
+        return self
+
+    @property
+    def bounding_radius(self) -> float:
+        """Radius of the smallest circle around the mobile base frame that holds the footprint, [m]."""
+        if self.type == "circle":
+            assert self.radius is not None
+            return self.radius
+        assert self.size_x is not None and self.size_y is not None
+        return math.hypot(self.size_x, self.size_y) / 2.0
+
+
+class MobileBaseSpec(BaseModel):
+    """The arm on a mobile base: where the arm's base frame sits over the floor (base placement).
+
+    The mobile base frame (``frame``) lies on the floor, z up; a base pose is its ``(x, y, yaw)`` in
+    the map. The arm's base frame (``RobotSpec.base_frame``) is ``mount_xy`` and ``mount_height``
+    from it, turned ``mount_yaw`` about z.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    frame: str = Field(min_length=1, description="name of the mobile base frame (on the floor, z up)")
+    mount_height: float = Field(gt=0.0, le=5.0, description="arm base frame over the floor, [m]")
+    mount_xy: list[float] = Field(
+        default=[0.0, 0.0], description="arm base frame in the mobile base frame, x and y, [m]"
+    )
+    mount_yaw: float = Field(default=0.0, ge=-math.pi, le=math.pi, description="arm base yaw, [rad]")
+    footprint: FootprintSpec
+
+    @field_validator("mount_xy")
+    @classmethod
+    def _two(cls, v: list[float]) -> list[float]:
+        if len(v) != 2 or not all(math.isfinite(x) and abs(x) <= 5.0 for x in v):
+            raise ValueError("mount_xy must be 2 finite numbers within 5 m [m]")
+        return v
+
+
 class RobotSpec(BaseModel):
     """One arm: URDF, chain frames, actuated joints, TCP. Paths may be ``example-robot-data:<rel>``."""
 
@@ -79,6 +134,10 @@ class RobotSpec(BaseModel):
     )
     tcp: TcpOffset = TcpOffset()
     gripper: GripperSpec = GripperSpec()
+    mobile_base: MobileBaseSpec | None = Field(
+        default=None,
+        description="the mobile base the arm stands on, for base placement; not part of the model hash",
+    )
 
     @field_validator("acceleration_limits")
     @classmethod

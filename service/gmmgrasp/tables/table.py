@@ -320,6 +320,31 @@ class ReachabilityTable:
         )
         return ReachabilityQuery(probability, np.exp(log_density), in_ws, voxel)
 
+    def query_from_frames(self, T_frame_base: FloatArray, T_frame_tcp: FloatArray) -> FloatArray:
+        """Calibrated probability ``(N, K)`` of each TCP pose ``T_frame_tcp`` ``(K, 4, 4)`` seen from each
+        base pose ``T_frame_base`` ``(N, 4, 4)``, both in one frame (a map), [m].
+
+        The same answer as ``query`` on ``T_frame_base[n]^-1 @ T_frame_tcp[k]`` for every pair, in one
+        compiled pass without the ``(N, K, 4, 4)`` temporary (base placement scores thousands of bases).
+        """
+        Tb = np.ascontiguousarray(np.asarray(T_frame_base, dtype=np.float64))
+        Tt = np.ascontiguousarray(np.asarray(T_frame_tcp, dtype=np.float64))
+        for name, T in (("T_frame_base", Tb), ("T_frame_tcp", Tt)):
+            if T.ndim != 3 or T.shape[1:] != (4, 4):
+                raise InvalidInputError(f"{name}: expected shape (N, 4, 4), got {T.shape}", field=name)
+            if not np.isfinite(T).all():
+                raise InvalidInputError(f"{name}: contains NaN or infinite values", field=name)
+        probability = np.zeros((Tb.shape[0], Tt.shape[0]))
+        if probability.size == 0:
+            return probability
+        K.query_from_frames_kernel(
+            Tb, Tt, self.grid.origin, self.grid.resolution, self._shape, self.voxel_slot, self.rep.code,
+            self.rep.dim, self.slot_ref_quat, self._log_coef, self._kmeans, self._prec, self._log_scale,
+            self._uniform, self.slot_c_n_components, self._c_log_coef, self._c_kmeans, self._c_prec,
+            self._c_log_scale, self._r_v, self.calib_x, self.calib_y, probability,
+        )  # fmt: skip
+        return probability
+
     def voxel_index(self, position: FloatArray) -> IntArray:
         """Flat voxel index of each position ``(N, 3)`` in [m] (base frame); ``-1`` outside the grid."""
         return self.grid.index_of(position)

@@ -1,0 +1,29 @@
+"""Base placement: where a mobile base should stand to grasp an object, from the reachability tables."""
+
+from gmmgrasp.placement.search import (
+    Placement,
+    PlacementOptions,
+    PlacementResult,
+    PlacementStatistics,
+    ScoreGrid,
+    Verification,
+    combine_scores,
+    mobile_poses,
+    mount_transform,
+    place_base,
+    verification_scene,
+)
+
+__all__ = [
+    "Placement",
+    "PlacementOptions",
+    "PlacementResult",
+    "PlacementStatistics",
+    "ScoreGrid",
+    "Verification",
+    "combine_scores",
+    "mobile_poses",
+    "mount_transform",
+    "place_base",
+    "verification_scene",
+]

@@ -13,7 +13,13 @@ info:
     is bound to loopback (setting `auth.required`; on in the container image). Each operation names the
     key scope it needs in `x-gmmgrasp-scope`: `query` (robots, reachability, grasps, ik), `plan` (plan,
     motion) or `metrics`; `/livez` and `/readyz` are always open.
+  license:
+    name: BSD-3-Clause
+    identifier: BSD-3-Clause
   version: 0.1.0
+servers:
+- url: http://127.0.0.1:8000
+  description: gmmgrasp serve, on this host
 paths:
   /livez:
     get:
@@ -221,6 +227,13 @@ paths:
               description: seconds to wait before retrying
               schema:
                 type: integer
+        '415':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unsupported-media-type`:
+            A request body that is not sent as JSON (``Content-Type: application/json``).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
         '401':
           description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request
             carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`:
@@ -314,6 +327,13 @@ paths:
               description: seconds to wait before retrying
               schema:
                 type: integer
+        '415':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unsupported-media-type`:
+            A request body that is not sent as JSON (``Content-Type: application/json``).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
         '401':
           description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request
             carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`:
@@ -399,6 +419,13 @@ paths:
               description: seconds to wait before retrying
               schema:
                 type: integer
+        '415':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unsupported-media-type`:
+            A request body that is not sent as JSON (``Content-Type: application/json``).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
         '401':
           description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request
             carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`:
@@ -494,6 +521,13 @@ paths:
               description: seconds to wait before retrying
               schema:
                 type: integer
+        '415':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unsupported-media-type`:
+            A request body that is not sent as JSON (``Content-Type: application/json``).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
         '401':
           description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request
             carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`:
@@ -583,6 +617,13 @@ paths:
               description: seconds to wait before retrying
               schema:
                 type: integer
+        '415':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unsupported-media-type`:
+            A request body that is not sent as JSON (``Content-Type: application/json``).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
         '401':
           description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request
             carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`:
@@ -608,150 +649,150 @@ paths:
 components:
   schemas:
     BoxObject:
+      additionalProperties: false
+      description: 'A box template: frame at the centroid, axes along the edges; face grasps.'
       properties:
         type:
-          type: string
           const: box
           title: Type
-          default: box
+          type: string
         size_x:
-          type: number
-          maximum: 1000.0
-          exclusiveMinimum: 0.0
-          title: Size X
           description: full edge length along x, in [m]
+          exclusiveMinimum: 0.0
+          maximum: 1000.0
+          title: Size X
+          type: number
         size_y:
-          type: number
-          maximum: 1000.0
-          exclusiveMinimum: 0.0
-          title: Size Y
           description: full edge length along y, in [m]
-        size_z:
-          type: number
-          maximum: 1000.0
           exclusiveMinimum: 0.0
-          title: Size Z
+          maximum: 1000.0
+          title: Size Y
+          type: number
+        size_z:
           description: full edge length along z, in [m]
-      additionalProperties: false
-      type: object
+          exclusiveMinimum: 0.0
+          maximum: 1000.0
+          title: Size Z
+          type: number
       required:
+      - type
       - size_x
       - size_y
       - size_z
       title: BoxObject
-      description: 'A box template: frame at the centroid, axes along the edges; face grasps.'
+      type: object
     BoxObstacle:
+      additionalProperties: false
+      description: A box centred on its pose; ``size`` holds the full edge lengths in [m].
       properties:
         type:
-          type: string
           const: box
           title: Type
-          default: box
-        name:
           type: string
+        name:
+          default: ''
           maxLength: 128
           title: Name
-          default: ''
+          type: string
         pose:
           $ref: '#/components/schemas/Pose'
           description: obstacle frame in the robot's base frame
         size:
           $ref: '#/components/schemas/Vector3'
-      additionalProperties: false
-      type: object
       required:
+      - type
       - pose
       - size
       title: BoxObstacle
-      description: A box centred on its pose; ``size`` holds the full edge lengths in [m].
+      type: object
     CylinderObject:
+      additionalProperties: false
+      description: 'A cylinder template: frame at the centroid, z along the axis; side and top grasps.'
       properties:
         type:
-          type: string
           const: cylinder
           title: Type
-          default: cylinder
+          type: string
         radius:
-          type: number
-          maximum: 1000.0
-          exclusiveMinimum: 0.0
-          title: Radius
           description: in [m]
           examples:
           - 0.033
-        height:
-          type: number
-          maximum: 1000.0
           exclusiveMinimum: 0.0
-          title: Height
+          maximum: 1000.0
+          title: Radius
+          type: number
+        height:
           description: in [m]
           examples:
           - 0.115
-      additionalProperties: false
-      type: object
+          exclusiveMinimum: 0.0
+          maximum: 1000.0
+          title: Height
+          type: number
       required:
+      - type
       - radius
       - height
       title: CylinderObject
-      description: 'A cylinder template: frame at the centroid, z along the axis; side and top grasps.'
+      type: object
     CylinderObstacle:
+      additionalProperties: false
+      description: A solid cylinder centred on its pose, axis along the pose's z.
       properties:
         type:
-          type: string
           const: cylinder
           title: Type
-          default: cylinder
-        name:
           type: string
+        name:
+          default: ''
           maxLength: 128
           title: Name
-          default: ''
+          type: string
         pose:
           $ref: '#/components/schemas/Pose'
         radius:
-          type: number
-          maximum: 1000.0
-          exclusiveMinimum: 0.0
-          title: Radius
           description: in [m]
-        length:
-          type: number
-          maximum: 1000.0
           exclusiveMinimum: 0.0
-          title: Length
+          maximum: 1000.0
+          title: Radius
+          type: number
+        length:
           description: full height, in [m]
-      additionalProperties: false
-      type: object
+          exclusiveMinimum: 0.0
+          maximum: 1000.0
+          title: Length
+          type: number
       required:
+      - type
       - pose
       - radius
       - length
       title: CylinderObstacle
-      description: A solid cylinder centred on its pose, axis along the pose's z.
+      type: object
     Grasp:
+      additionalProperties: false
+      description: 'One sampled grasp: the TCP pose in the base frame and how reachable it is.'
       properties:
         pose:
           $ref: '#/components/schemas/Pose'
         probability:
-          type: number
-          title: Probability
           description: calibrated P(reachable | pose), in [0, 1]
-        density:
+          title: Probability
           type: number
-          title: Density
+        density:
           description: raw GMM density (the paper's score)
+          title: Density
+          type: number
         in_workspace:
-          type: boolean
           title: In Workspace
+          type: boolean
         tsr_index:
-          type: integer
-          title: Tsr Index
           description: index of the TSR it came from
+          title: Tsr Index
+          type: integer
         tsr_name:
-          type: string
           title: Tsr Name
-      additionalProperties: false
-      type: object
+          type: string
       required:
       - pose
       - probability
@@ -760,57 +801,79 @@ components:
       - tsr_index
       - tsr_name
       title: Grasp
-      description: 'One sampled grasp: the TCP pose in the base frame and how reachable it is.'
+      type: object
     GraspsRequest:
+      additionalProperties: false
+      description: N grasps for an object at ``object_pose`` (base frame), from an object template or
+        explicit TSRs.
+      not:
+        anyOf:
+        - properties:
+            object:
+              type: object
+            tsrs:
+              type: array
+          required:
+          - object
+          - tsrs
+        - properties:
+            object:
+              type: 'null'
+            tsrs:
+              type: 'null'
       properties:
         object_pose:
           $ref: '#/components/schemas/Pose'
           description: object frame in the robot's base frame
         object:
           anyOf:
-          - oneOf:
-            - $ref: '#/components/schemas/CylinderObject'
-            - $ref: '#/components/schemas/BoxObject'
-            discriminator:
-              propertyName: type
+          - discriminator:
               mapping:
                 box: '#/components/schemas/BoxObject'
                 cylinder: '#/components/schemas/CylinderObject'
+              propertyName: type
+            oneOf:
+            - $ref: '#/components/schemas/CylinderObject'
+            - $ref: '#/components/schemas/BoxObject'
           - type: 'null'
-          title: Object
           description: a template (give this or tsrs)
+          title: Object
         tsrs:
           anyOf:
           - items:
               $ref: '#/components/schemas/TSR'
-            type: array
             minItems: 1
+            type: array
           - type: 'null'
+          description: TSRs in the object frame (give this or object) (at most the setting `limits.max_tsrs`;
+            beyond it a 413)
           title: Tsrs
-          description: TSRs in the object frame
+          x-gmmgrasp-limit: max_tsrs
+          maxItems: 64
         n:
-          type: integer
-          maximum: 1000000.0
-          minimum: 1.0
-          title: N
-          description: grasps to return
           default: 10
+          description: grasps to return (at most the setting `limits.max_grasps`; beyond it a 413)
+          minimum: 1
+          title: N
+          type: integer
+          x-gmmgrasp-limit: max_grasps
+          maximum: 1000
         sampler:
-          type: string
+          default: gmm
           enum:
           - gmm
           - uniform
           - paper
           title: Sampler
-          default: gmm
+          type: string
         seed:
           anyOf:
-          - type: integer
-            maximum: 9.223372036854776e+18
-            minimum: 0.0
+          - maximum: 9223372036854775807
+            minimum: 0
+            type: integer
           - type: 'null'
-          title: Seed
           description: makes the draw deterministic
+          title: Seed
         gripper:
           anyOf:
           - $ref: '#/components/schemas/GripperParams'
@@ -820,40 +883,37 @@ components:
           anyOf:
           - $ref: '#/components/schemas/TemplateOptionsWire'
           - type: 'null'
-      additionalProperties: false
-      type: object
       required:
       - object_pose
       title: GraspsRequest
-      description: N grasps for an object at ``object_pose`` (base frame), from an object template or
-        explicit TSRs.
+      type: object
     GraspsResponse:
+      additionalProperties: false
+      description: 'Grasps in the sampler''s order (``gmm``: most probable first).'
       properties:
         robot:
-          type: string
           title: Robot
-        sampler:
           type: string
+        sampler:
           enum:
           - gmm
           - uniform
           - paper
           title: Sampler
+          type: string
         grasps:
           items:
             $ref: '#/components/schemas/Grasp'
-          type: array
           title: Grasps
+          type: array
         candidates:
-          type: integer
-          title: Candidates
           description: candidate poses scored (gmm) or orientations drawn (paper)
-        fallback:
+          title: Candidates
           type: integer
-          title: Fallback
+        fallback:
           description: grasps the paper sampler filled with uniform samples
-      additionalProperties: false
-      type: object
+          title: Fallback
+          type: integer
       required:
       - robot
       - sampler
@@ -861,97 +921,100 @@ components:
       - candidates
       - fallback
       title: GraspsResponse
-      description: 'Grasps in the sampler''s order (``gmm``: most probable first).'
+      type: object
     GripperInfo:
+      additionalProperties: false
+      description: Parallel-jaw gripper parameters used by the object templates, in [m].
       properties:
         max_opening:
-          type: number
           title: Max Opening
-        finger_depth:
           type: number
+        finger_depth:
           title: Finger Depth
-      additionalProperties: false
-      type: object
+          type: number
       required:
       - max_opening
       - finger_depth
       title: GripperInfo
-      description: Parallel-jaw gripper parameters used by the object templates, in [m].
+      type: object
     GripperParams:
+      additionalProperties: false
+      description: Parallel-jaw gripper overriding the robot's own, in [m].
       properties:
         max_opening:
-          type: number
-          maximum: 1000.0
           exclusiveMinimum: 0.0
+          maximum: 1000.0
           title: Max Opening
-        finger_depth:
           type: number
-          maximum: 1000.0
+        finger_depth:
           exclusiveMinimum: 0.0
+          maximum: 1000.0
           title: Finger Depth
-      additionalProperties: false
-      type: object
+          type: number
       required:
       - max_opening
       - finger_depth
       title: GripperParams
-      description: Parallel-jaw gripper overriding the robot's own, in [m].
+      type: object
     Health:
+      additionalProperties: false
+      description: '``/livez`` and ``/readyz`` body.'
       properties:
         status:
-          type: string
           enum:
           - ok
           - unavailable
           title: Status
+          type: string
         checks:
           additionalProperties:
             type: boolean
-          type: object
           title: Checks
-      additionalProperties: false
-      type: object
+          type: object
       required:
       - status
       title: Health
-      description: '``/livez`` and ``/readyz`` body.'
+      type: object
     IKOptionsWire:
+      additionalProperties: false
+      description: IK tolerances and budget; omitted fields take the solver's defaults.
       properties:
         position_tolerance:
           anyOf:
-          - type: number
-            exclusiveMinimum: 0.0
+          - exclusiveMinimum: 0.0
+            type: number
           - type: 'null'
-          title: Position Tolerance
           description: in [m]
+          title: Position Tolerance
         orientation_tolerance:
           anyOf:
-          - type: number
-            exclusiveMinimum: 0.0
+          - exclusiveMinimum: 0.0
+            type: number
           - type: 'null'
-          title: Orientation Tolerance
           description: in [rad]
+          title: Orientation Tolerance
         max_restarts:
           anyOf:
-          - type: integer
-            maximum: 1000.0
-            minimum: 0.0
+          - maximum: 1000
+            minimum: 0
+            type: integer
           - type: 'null'
-          title: Max Restarts
           description: random restarts after the seed
+          title: Max Restarts
         max_iterations:
           anyOf:
-          - type: integer
-            maximum: 100000.0
-            minimum: 1.0
+          - maximum: 100000
+            minimum: 1
+            type: integer
           - type: 'null'
-          title: Max Iterations
           description: iterations per attempt
-      additionalProperties: false
-      type: object
+          title: Max Iterations
       title: IKOptionsWire
-      description: IK tolerances and budget; omitted fields take the solver's defaults.
+      type: object
     IKRequest:
+      additionalProperties: false
+      description: 'IK for one TCP pose in the base frame, seeded from ``seed`` (default: the robot''s
+        home).'
       properties:
         pose:
           $ref: '#/components/schemas/Pose'
@@ -959,61 +1022,61 @@ components:
           anyOf:
           - items:
               type: number
+            maxItems: 64
             type: array
           - type: 'null'
+          description: 'IK seed joint positions; default: home; exactly `dof` values of the robot, in
+            its `joint_names` order'
           title: Seed
-          description: joint positions, joint_names order
         options:
           anyOf:
           - $ref: '#/components/schemas/IKOptionsWire'
           - type: 'null'
         random_seed:
           anyOf:
-          - type: integer
-            maximum: 9.223372036854776e+18
-            minimum: 0.0
+          - maximum: 9223372036854775807
+            minimum: 0
+            type: integer
           - type: 'null'
-          title: Random Seed
           description: seed of the restart generator, for reproducible answers
-      additionalProperties: false
-      type: object
+          title: Random Seed
       required:
       - pose
       title: IKRequest
-      description: 'IK for one TCP pose in the base frame, seeded from ``seed`` (default: the robot''s
-        home).'
+      type: object
     IKResponse:
+      additionalProperties: false
+      description: IK outcome; on failure ``positions`` is the best configuration found and errors its
+        residual.
       properties:
         success:
-          type: boolean
           title: Success
+          type: boolean
         joint_names:
           items:
             type: string
-          type: array
           title: Joint Names
+          type: array
         positions:
+          description: joint positions, [rad] or [m]
           items:
             type: number
-          type: array
           title: Positions
-          description: joint positions, [rad] or [m]
+          type: array
         position_error:
-          type: number
-          title: Position Error
           description: in [m]
-        orientation_error:
+          title: Position Error
           type: number
-          title: Orientation Error
+        orientation_error:
           description: in [rad]
+          title: Orientation Error
+          type: number
         iterations:
-          type: integer
           title: Iterations
-        restarts:
           type: integer
+        restarts:
           title: Restarts
-      additionalProperties: false
-      type: object
+          type: integer
       required:
       - success
       - joint_names
@@ -1023,73 +1086,76 @@ components:
       - iterations
       - restarts
       title: IKResponse
-      description: IK outcome; on failure ``positions`` is the best configuration found and errors its
-        residual.
+      type: object
     Interval:
+      additionalProperties: false
+      description: A closed interval ``[lower, upper]``; ``lower <= upper`` is checked by the server.
       properties:
         lower:
-          type: number
           maximum: 1000000.0
           minimum: -1000000.0
           title: Lower
-        upper:
           type: number
+        upper:
           maximum: 1000000.0
           minimum: -1000000.0
           title: Upper
-      additionalProperties: false
-      type: object
+          type: number
       required:
       - lower
       - upper
       title: Interval
-      description: A closed interval ``[lower, upper]``; ``lower <= upper`` is checked by the server.
+      type: object
     JointGoal:
+      additionalProperties: false
+      description: 'A goal configuration (MoveIt joint constraints): joint positions in ``joint_names``
+        order.'
       properties:
         type:
-          type: string
           const: joints
           title: Type
+          type: string
         positions:
+          description: goal joint positions, [rad] or [m]; exactly `dof` values of the robot, in its `joint_names`
+            order
           items:
             type: number
-          type: array
+          maxItems: 64
+          minItems: 1
           title: Positions
-          description: goal joint positions, [rad] or [m]
+          type: array
         tolerance:
-          type: number
+          default: 0.0
+          description: how far outside the joint limits a position may lie and be moved onto them, [rad]
           maximum: 0.1
           minimum: 0.0
           title: Tolerance
-          description: how far outside the joint limits a position may lie and be moved onto them, [rad]
-          default: 0.0
-      additionalProperties: false
-      type: object
+          type: number
       required:
       - type
       - positions
       title: JointGoal
-      description: 'A goal configuration (MoveIt joint constraints): joint positions in ``joint_names``
-        order.'
+      type: object
     JointInfo:
+      additionalProperties: false
+      description: 'One arm joint: limits in [rad] (revolute) or [m] (prismatic), velocity in [rad/s]
+        or [m/s].'
       properties:
         name:
-          type: string
           title: Name
+          type: string
         lower:
-          type: number
           title: Lower
+          type: number
         upper:
-          type: number
           title: Upper
+          type: number
         velocity_limit:
-          type: number
           title: Velocity Limit
-        home:
           type: number
+        home:
           title: Home
-      additionalProperties: false
-      type: object
+          type: number
       required:
       - name
       - lower
@@ -1097,248 +1163,264 @@ components:
       - velocity_limit
       - home
       title: JointInfo
-      description: 'One arm joint: limits in [rad] (revolute) or [m] (prismatic), velocity in [rad/s]
-        or [m/s].'
+      type: object
     JointTrajectory:
+      additionalProperties: false
+      description: '``trajectory_msgs/JointTrajectory``; the first point is the start configuration.'
       properties:
         joint_names:
           items:
             type: string
-          type: array
           title: Joint Names
+          type: array
         points:
           items:
             $ref: '#/components/schemas/JointTrajectoryPoint'
-          type: array
           title: Points
-      additionalProperties: false
-      type: object
+          type: array
       required:
       - joint_names
       - points
       title: JointTrajectory
-      description: '``trajectory_msgs/JointTrajectory``; the first point is the start configuration.'
+      type: object
     JointTrajectoryPoint:
+      additionalProperties: false
+      description: |-
+        ``trajectory_msgs/JointTrajectoryPoint``: positions [rad], velocities [rad/s], accelerations
+        [rad/s^2], time [s]. A controller interpolates between points with the quintic matching all three.
       properties:
         positions:
           items:
             type: number
-          type: array
           title: Positions
+          type: array
         velocities:
           items:
             type: number
-          type: array
           title: Velocities
+          type: array
         accelerations:
           items:
             type: number
-          type: array
           title: Accelerations
+          type: array
         time_from_start:
-          type: number
-          title: Time From Start
           description: in [s]
-      additionalProperties: false
-      type: object
+          title: Time From Start
+          type: number
       required:
       - positions
       - velocities
       - accelerations
       - time_from_start
       title: JointTrajectoryPoint
-      description: |-
-        ``trajectory_msgs/JointTrajectoryPoint``: positions [rad], velocities [rad/s], accelerations
-        [rad/s^2], time [s]. A controller interpolates between points with the quintic matching all three.
+      type: object
     MeshObstacle:
+      additionalProperties: false
+      description: '``shape_msgs/Mesh`` posed in the base frame: vertices in [m] in the obstacle frame.'
       properties:
         type:
-          type: string
           const: mesh
           title: Type
-          default: mesh
-        name:
           type: string
+        name:
+          default: ''
           maxLength: 128
           title: Name
-          default: ''
+          type: string
         pose:
           $ref: '#/components/schemas/Pose'
         vertices:
+          description: vertices; the bound holds for all meshes of a request together (at most the setting
+            `limits.max_mesh_vertices`; beyond it a 413)
           items:
             $ref: '#/components/schemas/Vector3'
-          type: array
           minItems: 3
           title: Vertices
+          type: array
+          x-gmmgrasp-limit: max_mesh_vertices
+          maxItems: 60000
         triangles:
+          description: triangles, each index below the number of vertices; the bound holds for all meshes
+            together (at most the setting `limits.max_mesh_triangles`; beyond it a 413)
           items:
             $ref: '#/components/schemas/MeshTriangle'
-          type: array
           minItems: 1
           title: Triangles
-      additionalProperties: false
-      type: object
+          type: array
+          x-gmmgrasp-limit: max_mesh_triangles
+          maxItems: 20000
       required:
+      - type
       - pose
       - vertices
       - triangles
       title: MeshObstacle
-      description: '``shape_msgs/Mesh`` posed in the base frame: vertices in [m] in the obstacle frame.'
+      type: object
     MeshTriangle:
+      additionalProperties: false
+      description: '``shape_msgs/MeshTriangle``: three indices into the mesh''s vertices.'
       properties:
         vertex_indices:
           items:
+            minimum: 0
             type: integer
-            minimum: 0.0
-          type: array
           maxItems: 3
           minItems: 3
           title: Vertex Indices
-      additionalProperties: false
-      type: object
+          type: array
       required:
       - vertex_indices
       title: MeshTriangle
-      description: '``shape_msgs/MeshTriangle``: three indices into the mesh''s vertices.'
+      type: object
     MotionOptionsWire:
+      additionalProperties: false
+      description: Motion planning tunables; omitted fields take the planner's defaults.
       properties:
         time_budget:
-          type: number
+          default: 2.0
+          description: bound on the whole call, in [s] (at most the setting `limits.max_plan_time`; beyond
+            it a 413)
           exclusiveMinimum: 0.0
           title: Time Budget
-          description: bound on the whole call, in [s]
-          default: 2.0
+          type: number
+          x-gmmgrasp-limit: max_plan_time
+          maximum: 10.0
         resolution:
           anyOf:
-          - type: number
-            maximum: 0.5
+          - maximum: 0.5
             minimum: 0.001
+            type: number
           - type: 'null'
-          title: Resolution
           description: largest joint change between collision-checked states, [rad]
+          title: Resolution
         range:
           anyOf:
-          - type: number
-            maximum: 10.0
+          - maximum: 10.0
             minimum: 0.0
+            type: number
           - type: 'null'
-          title: Range
           description: 'RRT-Connect extension length, [rad] (L2); 0: OMPL''s default'
+          title: Range
         max_goals:
           anyOf:
-          - type: integer
-            maximum: 64.0
-            minimum: 1.0
+          - maximum: 64
+            minimum: 1
+            type: integer
           - type: 'null'
-          title: Max Goals
           description: 'pose and TSR goals: goal configurations searched for at once'
+          title: Max Goals
         goal_samples:
           anyOf:
-          - type: integer
-            maximum: 256.0
-            minimum: 1.0
+          - maximum: 256
+            minimum: 1
+            type: integer
           - type: 'null'
-          title: Goal Samples
           description: 'pose and TSR goals: IK problems per goal-sampling round'
+          title: Goal Samples
         planning_time_per_goal:
           anyOf:
-          - type: number
-            exclusiveMinimum: 0.0
+          - exclusiveMinimum: 0.0
+            type: number
           - type: 'null'
-          title: Planning Time Per Goal
           description: each goal configuration's RRT-Connect time in the first round, [s]
-      additionalProperties: false
-      type: object
+          title: Planning Time Per Goal
       title: MotionOptionsWire
-      description: Motion planning tunables; omitted fields take the planner's defaults.
-    MotionRequest:
-      properties:
-        start:
-          anyOf:
-          - items:
-              type: number
-            type: array
-          - type: 'null'
-          title: Start
-          description: 'start joint positions; default: home'
-        goal:
-          oneOf:
-          - $ref: '#/components/schemas/JointGoal'
-          - $ref: '#/components/schemas/PoseGoal'
-          - $ref: '#/components/schemas/TSRGoal'
-          title: Goal
-          discriminator:
-            propertyName: type
-            mapping:
-              joints: '#/components/schemas/JointGoal'
-              pose: '#/components/schemas/PoseGoal'
-              tsrs: '#/components/schemas/TSRGoal'
-        target:
-          anyOf:
-          - oneOf:
-            - $ref: '#/components/schemas/BoxObstacle'
-            - $ref: '#/components/schemas/SphereObstacle'
-            - $ref: '#/components/schemas/CylinderObstacle'
-            - $ref: '#/components/schemas/MeshObstacle'
-            discriminator:
-              propertyName: type
-              mapping:
-                box: '#/components/schemas/BoxObstacle'
-                cylinder: '#/components/schemas/CylinderObstacle'
-                mesh: '#/components/schemas/MeshObstacle'
-                sphere: '#/components/schemas/SphereObstacle'
-          - type: 'null'
-          title: Target
-          description: 'held object: the hand''s geometries may touch it, no other link may'
-        obstacles:
-          items:
-            oneOf:
-            - $ref: '#/components/schemas/BoxObstacle'
-            - $ref: '#/components/schemas/SphereObstacle'
-            - $ref: '#/components/schemas/CylinderObstacle'
-            - $ref: '#/components/schemas/MeshObstacle'
-            discriminator:
-              propertyName: type
-              mapping:
-                box: '#/components/schemas/BoxObstacle'
-                cylinder: '#/components/schemas/CylinderObstacle'
-                mesh: '#/components/schemas/MeshObstacle'
-                sphere: '#/components/schemas/SphereObstacle'
-          type: array
-          title: Obstacles
-          description: the scene, without the target
-        seed:
-          anyOf:
-          - type: integer
-            maximum: 9.223372036854776e+18
-            minimum: 0.0
-          - type: 'null'
-          title: Seed
-          description: 'IK seeds and restarts, TSR samples; null: fresh entropy'
-          default: 0
-        options:
-          anyOf:
-          - $ref: '#/components/schemas/MotionOptionsWire'
-          - type: 'null'
-      additionalProperties: false
       type: object
-      required:
-      - goal
-      title: MotionRequest
+    MotionRequest:
+      additionalProperties: false
       description: |-
         Plan from ``start`` to one goal (joints, TCP pose or TSR set), avoiding ``obstacles`` (base frame).
 
         ``target``: an object the hand may touch all along the motion (held, or about to be grasped); every
         other link treats it as an obstacle. It is not one of ``obstacles``.
+      properties:
+        start:
+          anyOf:
+          - items:
+              type: number
+            maxItems: 64
+            type: array
+          - type: 'null'
+          description: 'start joint positions; default: home; exactly `dof` values of the robot, in its
+            `joint_names` order'
+          title: Start
+        goal:
+          discriminator:
+            mapping:
+              joints: '#/components/schemas/JointGoal'
+              pose: '#/components/schemas/PoseGoal'
+              tsrs: '#/components/schemas/TSRGoal'
+            propertyName: type
+          oneOf:
+          - $ref: '#/components/schemas/JointGoal'
+          - $ref: '#/components/schemas/PoseGoal'
+          - $ref: '#/components/schemas/TSRGoal'
+          title: Goal
+        target:
+          anyOf:
+          - discriminator:
+              mapping:
+                box: '#/components/schemas/BoxObstacle'
+                cylinder: '#/components/schemas/CylinderObstacle'
+                mesh: '#/components/schemas/MeshObstacle'
+                sphere: '#/components/schemas/SphereObstacle'
+              propertyName: type
+            oneOf:
+            - $ref: '#/components/schemas/BoxObstacle'
+            - $ref: '#/components/schemas/SphereObstacle'
+            - $ref: '#/components/schemas/CylinderObstacle'
+            - $ref: '#/components/schemas/MeshObstacle'
+          - type: 'null'
+          description: 'held object: the hand''s geometries may touch it, no other link may'
+          title: Target
+        obstacles:
+          description: the scene, without the target (at most the setting `limits.max_obstacles`; beyond
+            it a 413)
+          items:
+            discriminator:
+              mapping:
+                box: '#/components/schemas/BoxObstacle'
+                cylinder: '#/components/schemas/CylinderObstacle'
+                mesh: '#/components/schemas/MeshObstacle'
+                sphere: '#/components/schemas/SphereObstacle'
+              propertyName: type
+            oneOf:
+            - $ref: '#/components/schemas/BoxObstacle'
+            - $ref: '#/components/schemas/SphereObstacle'
+            - $ref: '#/components/schemas/CylinderObstacle'
+            - $ref: '#/components/schemas/MeshObstacle'
+          title: Obstacles
+          type: array
+          x-gmmgrasp-limit: max_obstacles
+          maxItems: 256
+        seed:
+          anyOf:
+          - maximum: 9223372036854775807
+            minimum: 0
+            type: integer
+          - type: 'null'
+          default: 0
+          description: 'IK seeds and restarts, TSR samples; null: fresh entropy'
+          title: Seed
+        options:
+          anyOf:
+          - $ref: '#/components/schemas/MotionOptionsWire'
+          - type: 'null'
+      required:
+      - goal
+      title: MotionRequest
+      type: object
     MotionResponse:
+      additionalProperties: false
+      description: 'A motion, or on failure the reason code (a result, not an error: the request was fine).'
       properties:
         success:
-          type: boolean
           title: Success
+          type: boolean
         reason:
           anyOf:
-          - type: string
-            enum:
+          - enum:
             - invalid_start
             - start_in_collision
             - goal_out_of_limits
@@ -1346,28 +1428,27 @@ components:
             - goal_in_collision
             - planning_timeout
             - time_budget_exceeded
+            type: string
           - type: 'null'
-          title: Reason
           description: null on success
+          title: Reason
         message:
-          type: string
           title: Message
+          type: string
         goal:
           anyOf:
           - items:
               type: number
             type: array
           - type: 'null'
-          title: Goal
           description: goal joint positions reached (the trajectory's last point)
+          title: Goal
         trajectory:
           anyOf:
           - $ref: '#/components/schemas/JointTrajectory'
           - type: 'null'
         statistics:
           $ref: '#/components/schemas/MotionStatistics'
-      additionalProperties: false
-      type: object
       required:
       - success
       - reason
@@ -1376,69 +1457,69 @@ components:
       - trajectory
       - statistics
       title: MotionResponse
-      description: 'A motion, or on failure the reason code (a result, not an error: the request was fine).'
+      type: object
     MotionStatistics:
+      additionalProperties: false
+      description: What the motion call did; times in [s]. Field for field ``planning.MotionStatistics``.
       properties:
         goal_rounds:
-          type: integer
-          title: Goal Rounds
           description: goal-sampling rounds (pose and TSR goals)
+          title: Goal Rounds
+          type: integer
         ik_calls:
-          type: integer
           title: Ik Calls
+          type: integer
         ik_solutions:
-          type: integer
           title: Ik Solutions
+          type: integer
         goal_candidates:
-          type: integer
-          title: Goal Candidates
           description: distinct goal configurations found
+          title: Goal Candidates
+          type: integer
         goals_in_collision:
-          type: integer
           title: Goals In Collision
+          type: integer
         goals:
-          type: integer
-          title: Goals
           description: free goal configurations the search went to
-        collision_checks:
+          title: Goals
           type: integer
+        collision_checks:
           title: Collision Checks
+          type: integer
         time_to_first_goal:
           anyOf:
           - type: number
           - type: 'null'
-          title: Time To First Goal
           description: first free goal configuration, from the call's start
+          title: Time To First Goal
         ik_time:
-          type: number
           title: Ik Time
+          type: number
         planning_time:
-          type: number
           title: Planning Time
+          type: number
         total_time:
-          type: number
-          title: Total Time
           description: from the call's start, [s] (queue_time is before it)
-        queue_time:
+          title: Total Time
           type: number
-          title: Queue Time
+        queue_time:
           description: from the request's arrival to the call's start, [s]
+          title: Queue Time
+          type: number
         budget_exhausted:
-          type: boolean
-          title: Budget Exhausted
           description: the time budget ended the search
+          title: Budget Exhausted
+          type: boolean
         path_status:
           anyOf:
           - type: string
           - type: 'null'
-          title: Path Status
           description: direct (straight segment) or exact (RRT-Connect)
+          title: Path Status
         padding:
-          type: number
-          title: Padding
           description: collision margin the motion used, [m]
-      additionalProperties: false
-      type: object
+          title: Padding
+          type: number
       required:
       - goal_rounds
       - ik_calls
@@ -1456,136 +1537,165 @@ components:
       - path_status
       - padding
       title: MotionStatistics
-      description: What the motion call did; times in [s]. Field for field ``planning.MotionStatistics``.
+      type: object
     PlanOptionsWire:
+      additionalProperties: false
+      description: Planning tunables; omitted fields take the planner's defaults.
       properties:
         time_budget:
-          type: number
+          default: 2.0
+          description: bound on the whole call, in [s] (at most the setting `limits.max_plan_time`; beyond
+            it a 413)
           exclusiveMinimum: 0.0
           title: Time Budget
-          description: bound on the whole call, in [s]
-          default: 2.0
+          type: number
+          x-gmmgrasp-limit: max_plan_time
+          maximum: 10.0
         n_grasps:
           anyOf:
-          - type: integer
-            maximum: 1000.0
-            minimum: 1.0
+          - maximum: 1000
+            minimum: 1
+            type: integer
           - type: 'null'
-          title: N Grasps
           description: grasp candidates
+          title: N Grasps
         pregrasp_offset:
           anyOf:
-          - type: number
-            maximum: 0.5
+          - maximum: 0.5
             minimum: 0.0
+            type: number
           - type: 'null'
-          title: Pregrasp Offset
           description: 'pre-grasp distance back along the TCP -z axis, [m]; 0: no pre-grasp'
+          title: Pregrasp Offset
         planning_time_per_goal:
           anyOf:
-          - type: number
-            exclusiveMinimum: 0.0
+          - exclusiveMinimum: 0.0
+            type: number
           - type: 'null'
-          title: Planning Time Per Goal
           description: RRT-Connect limit of a goal's first try, [s] (later tries double it)
+          title: Planning Time Per Goal
         goal_retries:
           anyOf:
-          - type: integer
-            maximum: 50.0
-            minimum: 0.0
+          - maximum: 50
+            minimum: 0
+            type: integer
           - type: 'null'
-          title: Goal Retries
           description: IK re-solves from random seeds when a goal collides
+          title: Goal Retries
         min_pregrasp_offset:
           anyOf:
-          - type: number
-            maximum: 0.5
+          - maximum: 0.5
             minimum: 0.0
+            type: number
           - type: 'null'
-          title: Min Pregrasp Offset
           description: shortest pre-grasp distance tried when longer ones are blocked, [m]
+          title: Min Pregrasp Offset
         uniform_share:
           anyOf:
-          - type: number
-            maximum: 1.0
+          - maximum: 1.0
             minimum: 0.0
+            type: number
           - type: 'null'
-          title: Uniform Share
           description: 'gmm: share of each round drawn uniformly, tried whatever the table says'
-      additionalProperties: false
-      type: object
+          title: Uniform Share
       title: PlanOptionsWire
-      description: Planning tunables; omitted fields take the planner's defaults.
+      type: object
     PlanRequest:
+      additionalProperties: false
+      description: Plan from ``start`` to a grasp of the object, avoiding ``obstacles`` (all in the base
+        frame).
+      not:
+        anyOf:
+        - properties:
+            object:
+              type: object
+            tsrs:
+              type: array
+          required:
+          - object
+          - tsrs
+        - properties:
+            object:
+              type: 'null'
+            tsrs:
+              type: 'null'
       properties:
         start:
           anyOf:
           - items:
               type: number
+            maxItems: 64
             type: array
           - type: 'null'
+          description: 'start joint positions; default: home; exactly `dof` values of the robot, in its
+            `joint_names` order'
           title: Start
-          description: 'start joint positions; default: home'
         object_pose:
           $ref: '#/components/schemas/Pose'
           description: object frame in the robot's base frame
         object:
           anyOf:
-          - oneOf:
-            - $ref: '#/components/schemas/CylinderObject'
-            - $ref: '#/components/schemas/BoxObject'
-            discriminator:
-              propertyName: type
+          - discriminator:
               mapping:
                 box: '#/components/schemas/BoxObject'
                 cylinder: '#/components/schemas/CylinderObject'
+              propertyName: type
+            oneOf:
+            - $ref: '#/components/schemas/CylinderObject'
+            - $ref: '#/components/schemas/BoxObject'
           - type: 'null'
-          title: Object
           description: a template (give this or tsrs)
+          title: Object
         tsrs:
           anyOf:
           - items:
               $ref: '#/components/schemas/TSR'
-            type: array
             minItems: 1
+            type: array
           - type: 'null'
+          description: TSRs in the object frame (give this or object) (at most the setting `limits.max_tsrs`;
+            beyond it a 413)
           title: Tsrs
-          description: TSRs in the object frame
+          x-gmmgrasp-limit: max_tsrs
+          maxItems: 64
         target:
           anyOf:
-          - oneOf:
-            - $ref: '#/components/schemas/BoxObstacle'
-            - $ref: '#/components/schemas/SphereObstacle'
-            - $ref: '#/components/schemas/CylinderObstacle'
-            - $ref: '#/components/schemas/MeshObstacle'
-            discriminator:
-              propertyName: type
+          - discriminator:
               mapping:
                 box: '#/components/schemas/BoxObstacle'
                 cylinder: '#/components/schemas/CylinderObstacle'
                 mesh: '#/components/schemas/MeshObstacle'
                 sphere: '#/components/schemas/SphereObstacle'
-          - type: 'null'
-          title: Target
-          description: 'collision shape of the grasped object (default: the template''s shape; none for
-            tsrs)'
-        obstacles:
-          items:
+              propertyName: type
             oneOf:
             - $ref: '#/components/schemas/BoxObstacle'
             - $ref: '#/components/schemas/SphereObstacle'
             - $ref: '#/components/schemas/CylinderObstacle'
             - $ref: '#/components/schemas/MeshObstacle'
+          - type: 'null'
+          description: 'collision shape of the grasped object (default: the template''s shape; none for
+            tsrs)'
+          title: Target
+        obstacles:
+          description: the scene, without the target (at most the setting `limits.max_obstacles`; beyond
+            it a 413)
+          items:
             discriminator:
-              propertyName: type
               mapping:
                 box: '#/components/schemas/BoxObstacle'
                 cylinder: '#/components/schemas/CylinderObstacle'
                 mesh: '#/components/schemas/MeshObstacle'
                 sphere: '#/components/schemas/SphereObstacle'
-          type: array
+              propertyName: type
+            oneOf:
+            - $ref: '#/components/schemas/BoxObstacle'
+            - $ref: '#/components/schemas/SphereObstacle'
+            - $ref: '#/components/schemas/CylinderObstacle'
+            - $ref: '#/components/schemas/MeshObstacle'
           title: Obstacles
-          description: the scene, without the target
+          type: array
+          x-gmmgrasp-limit: max_obstacles
+          maxItems: 256
         gripper:
           anyOf:
           - $ref: '#/components/schemas/GripperParams'
@@ -1595,42 +1705,40 @@ components:
           - $ref: '#/components/schemas/TemplateOptionsWire'
           - type: 'null'
         sampler:
-          type: string
+          default: gmm
           enum:
           - gmm
           - uniform
           - paper
           title: Sampler
-          default: gmm
+          type: string
         seed:
           anyOf:
-          - type: integer
-            maximum: 9.223372036854776e+18
-            minimum: 0.0
+          - maximum: 9223372036854775807
+            minimum: 0
+            type: integer
           - type: 'null'
-          title: Seed
-          description: 'grasp sampling and IK restarts; null: fresh entropy'
           default: 0
+          description: 'grasp sampling and IK restarts; null: fresh entropy'
+          title: Seed
         options:
           anyOf:
           - $ref: '#/components/schemas/PlanOptionsWire'
           - type: 'null'
-      additionalProperties: false
-      type: object
       required:
       - object_pose
       title: PlanRequest
-      description: Plan from ``start`` to a grasp of the object, avoiding ``obstacles`` (all in the base
-        frame).
+      type: object
     PlanResponse:
+      additionalProperties: false
+      description: 'A plan, or on failure the reason code (a result, not an error: the request was fine).'
       properties:
         success:
-          type: boolean
           title: Success
+          type: boolean
         reason:
           anyOf:
-          - type: string
-            enum:
+          - enum:
             - invalid_start
             - start_in_collision
             - no_reachable_grasp
@@ -1640,12 +1748,13 @@ components:
             - approach_in_collision
             - planning_timeout
             - time_budget_exceeded
+            type: string
           - type: 'null'
-          title: Reason
           description: null on success
+          title: Reason
         message:
-          type: string
           title: Message
+          type: string
         grasp:
           anyOf:
           - $ref: '#/components/schemas/PlannedGrasp'
@@ -1656,30 +1765,28 @@ components:
               type: number
             type: array
           - type: 'null'
-          title: Goal
           description: goal joint positions
+          title: Goal
         pregrasp:
           anyOf:
           - items:
               type: number
             type: array
           - type: 'null'
-          title: Pregrasp
           description: pre-grasp joint positions
+          title: Pregrasp
         approach_start:
           anyOf:
           - type: integer
           - type: 'null'
-          title: Approach Start
           description: trajectory point where the final approach begins
+          title: Approach Start
         trajectory:
           anyOf:
           - $ref: '#/components/schemas/JointTrajectory'
           - type: 'null'
         statistics:
           $ref: '#/components/schemas/PlanStatistics'
-      additionalProperties: false
-      type: object
       required:
       - success
       - reason
@@ -1691,90 +1798,95 @@ components:
       - trajectory
       - statistics
       title: PlanResponse
-      description: 'A plan, or on failure the reason code (a result, not an error: the request was fine).'
+      type: object
     PlanStatistics:
+      additionalProperties: false
+      description: |-
+        What the plan call did; times in [s]. Field for field ``planning.PlanStatistics``.
+
+        Per stage, how many candidate grasps stopped there: ``gripper_rejections`` (the hand alone collides
+        at the grasp or at every pre-grasp), ``ik_failures``, ``goals_in_collision``, ``approach_failures``,
+        ``planner_failures`` (goals that passed every check but RRT-Connect found no path in time).
       properties:
         rounds:
-          type: integer
-          title: Rounds
           description: sampling rounds (fresh draws of candidates)
+          title: Rounds
+          type: integer
         candidates_sampled:
-          type: integer
           title: Candidates Sampled
+          type: integer
         uniform_candidates:
-          type: integer
-          title: Uniform Candidates
           description: of those, drawn uniformly whatever the table says
+          title: Uniform Candidates
+          type: integer
         gripper_rejections:
-          type: integer
           title: Gripper Rejections
+          type: integer
         candidates_tried:
-          type: integer
-          title: Candidates Tried
           description: candidates that reached IK
+          title: Candidates Tried
+          type: integer
         ik_calls:
-          type: integer
           title: Ik Calls
+          type: integer
         ik_solutions:
-          type: integer
           title: Ik Solutions
+          type: integer
         ik_failures:
-          type: integer
           title: Ik Failures
+          type: integer
         goals_in_collision:
-          type: integer
           title: Goals In Collision
+          type: integer
         approach_failures:
-          type: integer
           title: Approach Failures
+          type: integer
         planner_calls:
-          type: integer
           title: Planner Calls
+          type: integer
         planner_failures:
-          type: integer
           title: Planner Failures
-        collision_checks:
           type: integer
+        collision_checks:
           title: Collision Checks
+          type: integer
         time_to_first_ik:
           anyOf:
           - type: number
           - type: 'null'
-          title: Time To First Ik
           description: from the call's start, [s]
+          title: Time To First Ik
         sampling_time:
-          type: number
           title: Sampling Time
+          type: number
         ik_time:
-          type: number
           title: Ik Time
+          type: number
         planning_time:
-          type: number
           title: Planning Time
+          type: number
         total_time:
-          type: number
-          title: Total Time
           description: from the call's start, [s] (queue_time is before it)
-        queue_time:
+          title: Total Time
           type: number
-          title: Queue Time
+        queue_time:
           description: from the request's arrival to the call's start, [s]
+          title: Queue Time
+          type: number
         budget_exhausted:
-          type: boolean
-          title: Budget Exhausted
           description: the time budget ended the search
+          title: Budget Exhausted
+          type: boolean
         path_status:
           anyOf:
           - type: string
           - type: 'null'
-          title: Path Status
           description: direct (straight segment) or exact (RRT-Connect)
+          title: Path Status
         padding:
-          type: number
-          title: Padding
           description: collision margin the plan used, [m]
-      additionalProperties: false
-      type: object
+          title: Padding
+          type: number
       required:
       - rounds
       - candidates_sampled
@@ -1799,42 +1911,37 @@ components:
       - path_status
       - padding
       title: PlanStatistics
-      description: |-
-        What the plan call did; times in [s]. Field for field ``planning.PlanStatistics``.
-
-        Per stage, how many candidate grasps stopped there: ``gripper_rejections`` (the hand alone collides
-        at the grasp or at every pre-grasp), ``ik_failures``, ``goals_in_collision``, ``approach_failures``,
-        ``planner_failures`` (goals that passed every check but RRT-Connect found no path in time).
+      type: object
     PlannedGrasp:
+      additionalProperties: false
+      description: The grasp a plan ends at.
       properties:
         pose:
           $ref: '#/components/schemas/Pose'
           description: TCP pose in the base frame
         probability:
-          type: number
-          title: Probability
           description: calibrated P(reachable | pose)
+          title: Probability
+          type: number
         candidate_index:
-          type: integer
-          title: Candidate Index
           description: index in the sampler's order
-        tsr_index:
+          title: Candidate Index
           type: integer
+        tsr_index:
           title: Tsr Index
+          type: integer
         approach:
-          type: string
+          description: 'how the hand moves onto the grasp from the pre-grasp: back along the TCP z axis,
+            or down the base frame''s z axis'
           enum:
           - tcp
           - vertical
           title: Approach
-          description: 'how the hand moves onto the grasp from the pre-grasp: back along the TCP z axis,
-            or down the base frame''s z axis'
+          type: string
         pregrasp_offset:
-          type: number
-          title: Pregrasp Offset
           description: 'pre-grasp distance from the grasp, [m] (0: no pre-grasp)'
-      additionalProperties: false
-      type: object
+          title: Pregrasp Offset
+          type: number
       required:
       - pose
       - probability
@@ -1843,50 +1950,50 @@ components:
       - approach
       - pregrasp_offset
       title: PlannedGrasp
-      description: The grasp a plan ends at.
+      type: object
     Pose:
+      additionalProperties: false
+      description: '``geometry_msgs/Pose``: position in [m] and orientation (x, y, z, w) of a frame.'
       properties:
         position:
           $ref: '#/components/schemas/Vector3'
         orientation:
           $ref: '#/components/schemas/Quaternion'
-      additionalProperties: false
-      type: object
       required:
       - position
       - orientation
       title: Pose
-      description: '``geometry_msgs/Pose``: position in [m] and orientation (x, y, z, w) of a frame.'
+      type: object
     PoseGoal:
+      additionalProperties: false
+      description: A TCP pose in the base frame (MoveIt position and orientation constraints on the TCP).
       properties:
         type:
-          type: string
           const: pose
           title: Type
+          type: string
         pose:
           $ref: '#/components/schemas/Pose'
           description: TCP pose in the robot's base frame
         position_tolerance:
-          type: number
-          maximum: 0.1
-          exclusiveMinimum: 0.0
-          title: Position Tolerance
-          description: largest distance of the TCP from the goal position, [m]
           default: 0.001
-        orientation_tolerance:
-          type: number
-          maximum: 3.1416
+          description: largest distance of the TCP from the goal position, [m]
           exclusiveMinimum: 0.0
-          title: Orientation Tolerance
-          description: largest rotation angle of the TCP from the goal orientation, [rad]
+          maximum: 0.1
+          title: Position Tolerance
+          type: number
+        orientation_tolerance:
           default: 0.01
-      additionalProperties: false
-      type: object
+          description: largest rotation angle of the TCP from the goal orientation, [rad]
+          exclusiveMinimum: 0.0
+          maximum: 3.1416
+          title: Orientation Tolerance
+          type: number
       required:
       - type
       - pose
       title: PoseGoal
-      description: A TCP pose in the base frame (MoveIt position and orientation constraints on the TCP).
+      type: object
     Problem:
       additionalProperties: true
       description: RFC 9457 problem details (``application/problem+json``) with gmmgrasp extension members.
@@ -1908,7 +2015,6 @@ components:
           anyOf:
           - type: string
           - type: 'null'
-          default: null
           title: Instance
         code:
           description: machine-readable slug of the error class
@@ -1920,41 +2026,35 @@ components:
               $ref: '#/components/schemas/ValidationIssue'
             type: array
           - type: 'null'
-          default: null
           description: request validation issues (the first 20; errors_total counts all)
           title: Errors
         errors_total:
           anyOf:
           - type: integer
           - type: 'null'
-          default: null
           description: how many validation issues there were
           title: Errors Total
         field:
           anyOf:
           - type: string
           - type: 'null'
-          default: null
           description: the offending field or bound, if known
           title: Field
         bound:
           anyOf:
           - type: string
           - type: 'null'
-          default: null
           description: the bound exceeded (limit-exceeded)
           title: Bound
         limit:
           anyOf:
           - type: number
           - type: 'null'
-          default: null
           title: Limit
         got:
           anyOf:
           - type: number
           - type: 'null'
-          default: null
           title: Got
         valid:
           anyOf:
@@ -1962,14 +2062,12 @@ components:
               type: string
             type: array
           - type: 'null'
-          default: null
           description: valid names (unknown-robot, ...)
           title: Valid
         retry_after:
           anyOf:
           - type: number
           - type: 'null'
-          default: null
           description: in [s] (service-busy)
           title: Retry After
       required:
@@ -1981,83 +2079,102 @@ components:
       title: Problem
       type: object
     Quaternion:
+      additionalProperties: false
+      description: |-
+        A rotation as a quaternion (x, y, z, w), scalar last. Normalised by the server; any non-zero
+        quaternion is valid, the zero one is a 422.
+      not:
+        properties:
+          x:
+            const: 0
+          y:
+            const: 0
+          z:
+            const: 0
+          w:
+            const: 0
+        required:
+        - x
+        - y
+        - z
+        - w
       properties:
         x:
-          type: number
           maximum: 1000000.0
           minimum: -1000000.0
           title: X
-        y:
           type: number
+        y:
           maximum: 1000000.0
           minimum: -1000000.0
           title: Y
-        z:
           type: number
+        z:
           maximum: 1000000.0
           minimum: -1000000.0
           title: Z
-        w:
           type: number
+        w:
           maximum: 1000000.0
           minimum: -1000000.0
           title: W
-      additionalProperties: false
-      type: object
+          type: number
       required:
       - x
       - y
       - z
       - w
       title: Quaternion
-      description: A rotation as a quaternion (x, y, z, w), scalar last. Normalised by the server; not
-        zero.
+      type: object
     ReachabilityRequest:
+      additionalProperties: false
+      description: A batch of TCP poses in the robot's base frame.
       properties:
         poses:
+          description: TCP poses, base frame (at most the setting `limits.max_poses_per_request`; beyond
+            it a 413)
           items:
             $ref: '#/components/schemas/Pose'
-          type: array
           minItems: 1
           title: Poses
-          description: TCP poses, base frame
-      additionalProperties: false
-      type: object
+          type: array
+          x-gmmgrasp-limit: max_poses_per_request
+          maxItems: 10000
       required:
       - poses
       title: ReachabilityRequest
-      description: A batch of TCP poses in the robot's base frame.
+      type: object
     ReachabilityResponse:
+      additionalProperties: false
+      description: 'Columnar answers: index ``i`` of every list belongs to ``poses[i]``.'
       properties:
         robot:
-          type: string
           title: Robot
+          type: string
         probability:
-          items:
-            type: number
-          type: array
-          title: Probability
           description: calibrated P(reachable | pose), in [0, 1]
-        density:
           items:
             type: number
+          title: Probability
           type: array
-          title: Density
+        density:
           description: raw GMM density at the pose (the paper's score)
+          items:
+            type: number
+          title: Density
+          type: array
         in_workspace:
+          description: the pose's position lies in a non-empty voxel
           items:
             type: boolean
-          type: array
           title: In Workspace
-          description: the pose's position lies in a non-empty voxel
+          type: array
         voxel:
+          description: flat voxel index of the pose's position, -1 outside the grid
           items:
             type: integer
-          type: array
           title: Voxel
-          description: flat voxel index of the pose's position, -1 outside the grid
-      additionalProperties: false
-      type: object
+          type: array
       required:
       - robot
       - probability
@@ -2065,48 +2182,48 @@ components:
       - in_workspace
       - voxel
       title: ReachabilityResponse
-      description: 'Columnar answers: index ``i`` of every list belongs to ``poses[i]``.'
+      type: object
     RobotInfo:
+      additionalProperties: false
+      description: 'One robot: joints, limits, frames, TCP, gripper and table (with its accuracy report).'
       properties:
         name:
-          type: string
           title: Name
-        description:
           type: string
+        description:
           title: Description
+          type: string
         dof:
-          type: integer
           title: Dof
+          type: integer
         joint_names:
           items:
             type: string
-          type: array
           title: Joint Names
+          type: array
         joints:
           items:
             $ref: '#/components/schemas/JointInfo'
-          type: array
           title: Joints
+          type: array
         base_frame:
-          type: string
           title: Base Frame
-        tip_frame:
           type: string
+        tip_frame:
           title: Tip Frame
+          type: string
         tcp_in_tip:
           $ref: '#/components/schemas/Pose'
           description: pose of the TCP in the tip frame
         gripper:
           $ref: '#/components/schemas/GripperInfo'
         model_hash:
-          type: string
           title: Model Hash
+          type: string
         table:
           anyOf:
           - $ref: '#/components/schemas/TableInfo'
           - type: 'null'
-      additionalProperties: false
-      type: object
       required:
       - name
       - description
@@ -2120,44 +2237,44 @@ components:
       - model_hash
       - table
       title: RobotInfo
-      description: 'One robot: joints, limits, frames, TCP, gripper and table (with its accuracy report).'
+      type: object
     RobotList:
+      additionalProperties: false
+      description: Every robot this service serves.
       properties:
         robots:
           items:
             $ref: '#/components/schemas/RobotSummary'
-          type: array
           title: Robots
-      additionalProperties: false
-      type: object
+          type: array
       required:
       - robots
       title: RobotList
-      description: Every robot this service serves.
+      type: object
     RobotSummary:
+      additionalProperties: false
+      description: One served robot in the robot list.
       properties:
         name:
-          type: string
           title: Name
+          type: string
         dof:
-          type: integer
           title: Dof
+          type: integer
         base_frame:
-          type: string
           title: Base Frame
+          type: string
         tip_frame:
-          type: string
           title: Tip Frame
-        model_hash:
           type: string
+        model_hash:
           title: Model Hash
+          type: string
         table:
           anyOf:
           - $ref: '#/components/schemas/TableInfo'
           - type: 'null'
           description: null when the robot is served without a table
-      additionalProperties: false
-      type: object
       required:
       - name
       - dof
@@ -2166,42 +2283,45 @@ components:
       - model_hash
       - table
       title: RobotSummary
-      description: One served robot in the robot list.
+      type: object
     SphereObstacle:
+      additionalProperties: false
+      description: A sphere centred on its pose.
       properties:
         type:
-          type: string
           const: sphere
           title: Type
-          default: sphere
-        name:
           type: string
+        name:
+          default: ''
           maxLength: 128
           title: Name
-          default: ''
+          type: string
         pose:
           $ref: '#/components/schemas/Pose'
         radius:
-          type: number
-          maximum: 1000.0
-          exclusiveMinimum: 0.0
-          title: Radius
           description: in [m]
-      additionalProperties: false
-      type: object
+          exclusiveMinimum: 0.0
+          maximum: 1000.0
+          title: Radius
+          type: number
       required:
+      - type
       - pose
       - radius
       title: SphereObstacle
-      description: A sphere centred on its pose.
+      type: object
     TSR:
+      additionalProperties: false
+      description: 'A Task Space Region: grasp pose ``T_object_tcp = T0_w @ Tw(d) @ Tw_e`` for ``d`` within
+        ``Bw``.'
       properties:
         name:
-          type: string
+          default: ''
+          description: a free label
           maxLength: 128
           title: Name
-          description: a free label
-          default: ''
+          type: string
         T0_w:
           $ref: '#/components/schemas/Pose'
           description: TSR frame w in the object frame
@@ -2210,16 +2330,19 @@ components:
           description: TCP frame in w at zero displacement
         Bw:
           $ref: '#/components/schemas/TSRBounds'
-      additionalProperties: false
-      type: object
       required:
       - T0_w
       - Tw_e
       - Bw
       title: TSR
-      description: 'A Task Space Region: grasp pose ``T_object_tcp = T0_w @ Tw(d) @ Tw_e`` for ``d`` within
-        ``Bw``.'
+      type: object
     TSRBounds:
+      additionalProperties: false
+      description: |-
+        Berenson's ``Bw``: displacement bounds of the TSR frame, x/y/z in [m], roll/pitch/yaw in [rad].
+
+        Angles are fixed-axis roll-pitch-yaw (``R = Rz(yaw) Ry(pitch) Rx(roll)``); an angle interval
+        means every angle congruent mod 2 pi to a value in it, ``[-pi, pi]`` is a full turn.
       properties:
         x:
           $ref: '#/components/schemas/Interval'
@@ -2251,45 +2374,44 @@ components:
           default:
             lower: 0.0
             upper: 0.0
-      additionalProperties: false
-      type: object
       title: TSRBounds
-      description: |-
-        Berenson's ``Bw``: displacement bounds of the TSR frame, x/y/z in [m], roll/pitch/yaw in [rad].
-
-        Angles are fixed-axis roll-pitch-yaw (``R = Rz(yaw) Ry(pitch) Rx(roll)``); an angle interval
-        means every angle congruent mod 2 pi to a value in it, ``[-pi, pi]`` is a full turn.
+      type: object
     TSRGoal:
+      additionalProperties: false
+      description: Any TCP pose inside a TSR set (the TSR wire model of grasps and plan).
       properties:
         type:
-          type: string
           const: tsrs
           title: Type
+          type: string
         object_pose:
           anyOf:
           - $ref: '#/components/schemas/Pose'
           - type: 'null'
           description: 'frame of the TSRs in the base frame (default: the base frame itself)'
         tsrs:
+          description: TSRs; a goal pose lies in at least one (at most the setting `limits.max_tsrs`;
+            beyond it a 413)
           items:
             $ref: '#/components/schemas/TSR'
-          type: array
           minItems: 1
           title: Tsrs
-          description: TSRs; a goal pose lies in at least one
-      additionalProperties: false
-      type: object
+          type: array
+          x-gmmgrasp-limit: max_tsrs
+          maxItems: 64
       required:
       - type
       - tsrs
       title: TSRGoal
-      description: Any TCP pose inside a TSR set (the TSR wire model of grasps and plan).
+      type: object
     TableInfo:
+      additionalProperties: false
+      description: The reachability table loaded for a robot, with the accuracy report of its build.
       properties:
         file:
-          type: string
-          title: File
           description: file name of the table in the tables directory
+          title: File
+          type: string
         sha256:
           anyOf:
           - type: string
@@ -2309,20 +2431,20 @@ components:
           anyOf:
           - type: number
           - type: 'null'
-          title: Resolution
           description: voxel edge length, in [m]
+          title: Resolution
         voxels:
           anyOf:
           - type: integer
           - type: 'null'
-          title: Voxels
           description: voxels in the grid
+          title: Voxels
         nonempty_voxels:
           anyOf:
           - type: integer
           - type: 'null'
-          title: Nonempty Voxels
           description: voxels with a fitted GMM
+          title: Nonempty Voxels
         model_hash:
           anyOf:
           - type: string
@@ -2330,81 +2452,80 @@ components:
           title: Model Hash
         metadata:
           additionalProperties: true
-          type: object
-          title: Metadata
           description: the table's metadata JSON (build parameters, accuracy report)
-      additionalProperties: false
-      type: object
+          title: Metadata
+          type: object
       required:
       - file
       title: TableInfo
-      description: The reachability table loaded for a robot, with the accuracy report of its build.
+      type: object
     TemplateOptionsWire:
+      additionalProperties: false
+      description: Which template grasps to generate; omitted fields take the template defaults.
       properties:
         clearance:
           anyOf:
-          - type: number
-            minimum: 0.0
+          - minimum: 0.0
+            type: number
           - type: 'null'
-          title: Clearance
           description: free space between the object and the palm at the deepest grasp, [m]
+          title: Clearance
         jaw_clearance:
           anyOf:
-          - type: number
-            minimum: 0.0
+          - minimum: 0.0
+            type: number
           - type: 'null'
-          title: Jaw Clearance
           description: free space between the object and each open jaw, [m]
+          title: Jaw Clearance
         min_grasp_depth:
           anyOf:
-          - type: number
-            minimum: 0.0
+          - minimum: 0.0
+            type: number
           - type: 'null'
-          title: Min Grasp Depth
           description: 'shallowest grasp: fingertips this far past a rim or face edge, [m]'
+          title: Min Grasp Depth
         max_short_of_axis:
           anyOf:
-          - type: number
-            maximum: 1.0
+          - maximum: 1.0
             minimum: -1.0
+            type: number
           - type: 'null'
-          title: Max Short Of Axis
           description: 'cylinder side grasps: farthest the fingertips may stop short of the axis, in radii'
+          title: Max Short Of Axis
         edge_margin:
           anyOf:
-          - type: number
-            minimum: 0.0
+          - minimum: 0.0
+            type: number
           - type: 'null'
-          title: Edge Margin
           description: fingers stay this far from an object's edges when sliding, [m]
+          title: Edge Margin
         side:
           anyOf:
           - type: boolean
           - type: 'null'
-          title: Side
           description: 'cylinder: side grasps'
+          title: Side
         top:
           anyOf:
           - type: boolean
           - type: 'null'
-          title: Top
           description: 'cylinder: top-cap grasps'
+          title: Top
         bottom:
           anyOf:
           - type: boolean
           - type: 'null'
-          title: Bottom
           description: 'cylinder: bottom-cap grasps'
+          title: Bottom
         include_flipped:
           anyOf:
           - type: boolean
           - type: 'null'
-          title: Include Flipped
           description: also the gripper turned half a turn
+          title: Include Flipped
         box_faces:
           anyOf:
           - items:
-              type: string
               enum:
               - +x
               - -x
@@ -2412,22 +2533,22 @@ components:
               - -y
               - +z
               - -z
-            type: array
+              type: string
             maxItems: 6
+            type: array
           - type: 'null'
-          title: Box Faces
           description: box faces to approach
-      additionalProperties: false
-      type: object
+          title: Box Faces
       title: TemplateOptionsWire
-      description: Which template grasps to generate; omitted fields take the template defaults.
+      type: object
     ValidationIssue:
       additionalProperties: false
       description: 'One failed validation: where (a JSON pointer into the request), what and why.'
       properties:
         pointer:
+          description: JSON pointer (RFC 6901) into the request body; empty for the whole body
           examples:
-          - /body/poses/0/orientation/w
+          - /poses/0/orientation/w
           title: Pointer
           type: string
         message:
@@ -2443,30 +2564,30 @@ components:
       title: ValidationIssue
       type: object
     Vector3:
+      additionalProperties: false
+      description: A point or vector (``geometry_msgs/Point``), in [m] unless a field says otherwise.
       properties:
         x:
-          type: number
           maximum: 1000000.0
           minimum: -1000000.0
           title: X
-        y:
           type: number
+        y:
           maximum: 1000000.0
           minimum: -1000000.0
           title: Y
-        z:
           type: number
+        z:
           maximum: 1000000.0
           minimum: -1000000.0
           title: Z
-      additionalProperties: false
-      type: object
+          type: number
       required:
       - x
       - y
       - z
       title: Vector3
-      description: A point or vector (``geometry_msgs/Point``), in [m] unless a field says otherwise.
+      type: object
   securitySchemes:
     bearerAuth:
       type: http
@@ -2474,5 +2595,18 @@ components:
       description: 'An API key made by `gmmgrasp keys create` (the service stores only its sha256). Without
         one: 401 `unauthorized`; an unknown key: 401 `invalid-api-key`; a key without the operation''s
         scope (`x-gmmgrasp-scope`): 403 `forbidden`.'
+tags:
+- name: robots
+  description: 'The served robots: joints, limits, frames, TCP, tables'
+- name: reachability
+  description: Calibrated reachability of TCP poses from the GMM table
+- name: grasps
+  description: Grasps sampled from TSRs or object templates
+- name: kinematics
+  description: Inverse kinematics
+- name: planning
+  description: Collision-free trajectories to grasps, to joint, pose or TSR goals
+- name: health
+  description: Liveness, readiness and Prometheus metrics (unversioned)
 security:
 - bearerAuth: []

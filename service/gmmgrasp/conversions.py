@@ -22,8 +22,6 @@ from gmmgrasp.schemas import Interval, Pose
 
 FloatArray = npt.NDArray[np.float64]
 
-_MIN_QUAT_NORM = 1e-9
-
 
 def pose_rows(poses: Sequence[Pose]) -> FloatArray:
     """``(N, 7)`` rows ``x, y, z, qx, qy, qz, qw`` (the one Python loop of a batch: attribute reads)."""
@@ -42,14 +40,17 @@ def rows_to_matrices(rows: FloatArray, pointer: str) -> FloatArray:
     if not np.all(np.isfinite(rows)):
         bad = int(np.flatnonzero(~np.all(np.isfinite(rows), axis=1))[0])
         raise InvalidInputError(f"{pointer}/{bad}: non-finite number", field=f"{pointer}/{bad}")
-    norms = np.linalg.norm(rows[:, 3:], axis=1)
-    zero = np.flatnonzero(norms < _MIN_QUAT_NORM)
+    # Any non-zero quaternion is a rotation (the contract's rule, which JSON Schema states exactly):
+    # scaling by the largest component first keeps the norm of tiny ones (1e-300) from underflowing.
+    scale = np.abs(rows[:, 3:]).max(axis=1) if rows.size else np.zeros(0)
+    zero = np.flatnonzero(scale == 0.0)
     if zero.size:
         where = f"{pointer}/{int(zero[0])}/orientation"
         raise InvalidInputError(
             f"{where}: zero quaternion (x, y, z, w); it must have a non-zero norm", field=where
         )
-    R = quaternions_xyzw_to_matrices(rows[:, 3:] / norms[:, None])
+    q = rows[:, 3:] / scale[:, None]
+    R = quaternions_xyzw_to_matrices(q / np.linalg.norm(q, axis=1)[:, None])
     return make_transforms(R, rows[:, :3])
 
 

@@ -172,3 +172,14 @@ class PermissionDeniedError(GmmGraspError):
         super().__init__(f"API key {key_name!r} does not have the {scope!r} scope this request needs")
         self.key_name = key_name
         self.scope = scope
+
+
+class UnsupportedMediaTypeError(GmmGraspError):
+    """A request body that is not sent as JSON (``Content-Type: application/json``)."""
+
+    code = "unsupported-media-type"
+
+    def __init__(self, media_type: str | None) -> None:
+        got = f"got {media_type!r}" if media_type else "got no Content-Type"
+        super().__init__(f"request bodies are JSON: send Content-Type: application/json ({got})")
+        self.media_type = media_type

@@ -388,12 +388,13 @@ def obstacle_to_wire(ob: collision.Obstacle) -> AnyObstacle:
     pose = matrix_to_wire_pose(ob.T_base_obj)
     if isinstance(ob, collision.Box):
         x, y, z = (float(v) for v in ob.size)
-        return BoxObstacle(name=ob.name, pose=pose, size={"x": x, "y": y, "z": z})
+        return BoxObstacle(type="box", name=ob.name, pose=pose, size={"x": x, "y": y, "z": z})
     if isinstance(ob, collision.Sphere):
-        return SphereObstacle(name=ob.name, pose=pose, radius=ob.radius)
+        return SphereObstacle(type="sphere", name=ob.name, pose=pose, radius=ob.radius)
     if isinstance(ob, collision.Cylinder):
-        return CylinderObstacle(name=ob.name, pose=pose, radius=ob.radius, length=ob.length)
+        return CylinderObstacle(type="cylinder", name=ob.name, pose=pose, radius=ob.radius, length=ob.length)
     return MeshObstacle(
+        type="mesh",
         name=ob.name,
         pose=pose,
         vertices=[{"x": x, "y": y, "z": z} for x, y, z in ob.vertices.tolist()],

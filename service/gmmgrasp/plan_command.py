@@ -312,9 +312,10 @@ def plan_command(
         assert obj is not None
         template: CylinderObject | BoxObject
         if isinstance(obj, collision.Cylinder):
-            template = CylinderObject(radius=obj.radius, height=obj.length)
+            template = CylinderObject(type="cylinder", radius=obj.radius, height=obj.length)
         elif isinstance(obj, collision.Box):
             template = BoxObject(
+                type="box",
                 size_x=float(obj.size[0]), size_y=float(obj.size[1]), size_z=float(obj.size[2])
             )
         else:

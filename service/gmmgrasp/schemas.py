@@ -15,6 +15,11 @@ from typing import Annotated, Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, with_config
 from typing_extensions import TypedDict
 
+#: Every wire model and TypedDict validates strictly: no coercion, so a controller's bug is a 422
+#: instead of a plan for the wrong pose. Booleans and strings are not numbers, strings are not
+#: booleans, a float is not an integer (JSON integers are accepted for floats).
+STRICT = ConfigDict(extra="forbid", strict=True)
+
 #: A float that must be finite (NaN and +-inf are a 422).
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 NonNegative = Annotated[float, Field(allow_inf_nan=False, ge=0.0)]
@@ -25,12 +30,43 @@ Coordinate = Annotated[float, Field(allow_inf_nan=False, ge=-1e6, le=1e6)]
 #: A size (radius, edge, height): positive and at most 1 km.
 Length = Annotated[float, Field(allow_inf_nan=False, gt=0.0, le=1e3)]
 RobotName = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]{0,63}$", examples=["panda"])]
+#: A random seed: a non-negative int64.
+Seed = Annotated[int, Field(ge=0, le=2**63 - 1)]
+#: A free label of an object, obstacle or TSR.
+Label = Annotated[str, Field(max_length=128)]
+
+#: JSON Schema extension naming the ``Limits`` setting that bounds a field: ``api.app`` writes the
+#: served value as the field's ``maxItems`` (arrays) or ``maximum`` (numbers) into the OpenAPI
+#: document, so the contract states the bound the service enforces (413 beyond it).
+LIMIT_KEY = "x-gmmgrasp-limit"
+
+
+def limited(setting: str, description: str) -> dict[str, Any]:
+    """``Field`` keywords of a field bounded by the ``Limits`` setting ``setting`` (a 413 beyond it)."""
+    return {
+        "description": f"{description} (at most the setting `limits.{setting}`; beyond it a 413)",
+        "json_schema_extra": {LIMIT_KEY: setting},
+    }
+
+
+def joints_field(description: str, **kwargs: Any) -> Any:
+    """A joint vector field: exactly the robot's DOF values, in ``joint_names`` order (not expressible
+    in a schema shared by every robot: the length is in ``GET /v1/robots/{robot}``)."""
+    return Field(
+        description=f"{description}; exactly `dof` values of the robot, in its `joint_names` order",
+        max_length=MAX_DOF,
+        **kwargs,
+    )
+
+
+#: The longest joint vector any robot may have (a bound for the schema; a robot's own DOF is exact).
+MAX_DOF = 64
 
 
 class WireModel(BaseModel):
-    """Base of every wire model: unknown fields are rejected so typos do not pass silently."""
+    """Base of every wire model: strict types, and unknown fields are rejected so typos do not pass."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = STRICT
 
 
 # ----------------------------------------------------------------------------------- geometry
@@ -41,7 +77,7 @@ class WireModel(BaseModel):
 # vs 6.6 ms for 1000 poses). The JSON schema is the same: named objects, no extra keys.
 
 
-@with_config(ConfigDict(extra="forbid"))
+@with_config(STRICT)
 class Vector3(TypedDict):
     """A point or vector (``geometry_msgs/Point``), in [m] unless a field says otherwise."""
 
@@ -50,9 +86,16 @@ class Vector3(TypedDict):
     z: Coordinate
 
 
-@with_config(ConfigDict(extra="forbid"))
+#: JSON Schema of "not the zero quaternion" (JSON numbers compare by value: 0, 0.0 and -0.0 alike).
+_NOT_ZERO: dict[str, Any] = {
+    "not": {"properties": {k: {"const": 0} for k in "xyzw"}, "required": ["x", "y", "z", "w"]}
+}
+
+
+@with_config(ConfigDict(extra="forbid", strict=True, json_schema_extra=_NOT_ZERO))
 class Quaternion(TypedDict):
-    """A rotation as a quaternion (x, y, z, w), scalar last. Normalised by the server; not zero."""
+    """A rotation as a quaternion (x, y, z, w), scalar last. Normalised by the server; any non-zero
+    quaternion is valid, the zero one is a 422."""
 
     x: Coordinate
     y: Coordinate
@@ -60,7 +103,7 @@ class Quaternion(TypedDict):
     w: Coordinate
 
 
-@with_config(ConfigDict(extra="forbid"))
+@with_config(STRICT)
 class Pose(TypedDict):
     """``geometry_msgs/Pose``: position in [m] and orientation (x, y, z, w) of a frame."""
 
@@ -173,7 +216,7 @@ class RobotInfo(WireModel):
 class ReachabilityRequest(WireModel):
     """A batch of TCP poses in the robot's base frame."""
 
-    poses: list[Pose] = Field(min_length=1, description="TCP poses, base frame")
+    poses: list[Pose] = Field(min_length=1, **limited("max_poses_per_request", "TCP poses, base frame"))
 
 
 class ReachabilityResponse(WireModel):
@@ -207,7 +250,7 @@ class TSRBounds(WireModel):
 class TSR(WireModel):
     """A Task Space Region: grasp pose ``T_object_tcp = T0_w @ Tw(d) @ Tw_e`` for ``d`` within ``Bw``."""
 
-    name: str = Field(default="", max_length=128, description="a free label")
+    name: Label = Field(default="", description="a free label")
     T0_w: Pose = Field(description="TSR frame w in the object frame")
     Tw_e: Pose = Field(description="TCP frame in w at zero displacement")
     Bw: TSRBounds
@@ -216,7 +259,7 @@ class TSR(WireModel):
 class CylinderObject(WireModel):
     """A cylinder template: frame at the centroid, z along the axis; side and top grasps."""
 
-    type: Literal["cylinder"] = "cylinder"
+    type: Literal["cylinder"]
     radius: Length = Field(description="in [m]", examples=[0.033])
     height: Length = Field(description="in [m]", examples=[0.115])
 
@@ -224,7 +267,7 @@ class CylinderObject(WireModel):
 class BoxObject(WireModel):
     """A box template: frame at the centroid, axes along the edges; face grasps."""
 
-    type: Literal["box"] = "box"
+    type: Literal["box"]
     size_x: Length = Field(description="full edge length along x, in [m]")
     size_y: Length = Field(description="full edge length along y, in [m]")
     size_z: Length = Field(description="full edge length along z, in [m]")
@@ -269,18 +312,35 @@ class TemplateOptionsWire(WireModel):
 
 Sampler = Literal["gmm", "uniform", "paper"]
 
+#: "Give ``object`` or ``tsrs``, never both" as JSON Schema (absent and null are alike): neither both
+#: nor none. Stated with ``not`` rather than an object-level ``oneOf``, which client generators read as
+#: a union of models (openapi-python-client refuses it).
+OBJECT_XOR_TSRS: dict[str, Any] = {
+    "not": {
+        "anyOf": [
+            {
+                "required": ["object", "tsrs"],
+                "properties": {"object": {"type": "object"}, "tsrs": {"type": "array"}},
+            },
+            {"properties": {"object": {"type": "null"}, "tsrs": {"type": "null"}}},
+        ]
+    }
+}
+
 
 class GraspsRequest(WireModel):
     """N grasps for an object at ``object_pose`` (base frame), from an object template or explicit TSRs."""
 
+    model_config = ConfigDict(json_schema_extra=OBJECT_XOR_TSRS)
+
     object_pose: Pose = Field(description="object frame in the robot's base frame")
     object: ObjectTemplate | None = Field(default=None, description="a template (give this or tsrs)")
-    tsrs: list[TSR] | None = Field(default=None, min_length=1, description="TSRs in the object frame")
-    n: Annotated[int, Field(ge=1, le=1_000_000)] = Field(default=10, description="grasps to return")
-    sampler: Sampler = "gmm"
-    seed: Annotated[int, Field(ge=0, le=2**63 - 1)] | None = Field(
-        default=None, description="makes the draw deterministic"
+    tsrs: list[TSR] | None = Field(
+        default=None, min_length=1, **limited("max_tsrs", "TSRs in the object frame (give this or object)")
     )
+    n: Annotated[int, Field(ge=1)] = Field(default=10, **limited("max_grasps", "grasps to return"))
+    sampler: Sampler = "gmm"
+    seed: Seed | None = Field(default=None, description="makes the draw deterministic")
     gripper: GripperParams | None = Field(default=None, description="override the robot's gripper")
     template_options: TemplateOptionsWire | None = None
 
@@ -312,8 +372,8 @@ class GraspsResponse(WireModel):
 class BoxObstacle(WireModel):
     """A box centred on its pose; ``size`` holds the full edge lengths in [m]."""
 
-    type: Literal["box"] = "box"
-    name: str = Field(default="", max_length=128)
+    type: Literal["box"]
+    name: Label = ""
     pose: Pose = Field(description="obstacle frame in the robot's base frame")
     size: Vector3
 
@@ -321,8 +381,8 @@ class BoxObstacle(WireModel):
 class SphereObstacle(WireModel):
     """A sphere centred on its pose."""
 
-    type: Literal["sphere"] = "sphere"
-    name: str = Field(default="", max_length=128)
+    type: Literal["sphere"]
+    name: Label = ""
     pose: Pose
     radius: Length = Field(description="in [m]")
 
@@ -330,8 +390,8 @@ class SphereObstacle(WireModel):
 class CylinderObstacle(WireModel):
     """A solid cylinder centred on its pose, axis along the pose's z."""
 
-    type: Literal["cylinder"] = "cylinder"
-    name: str = Field(default="", max_length=128)
+    type: Literal["cylinder"]
+    name: Label = ""
     pose: Pose
     radius: Length = Field(description="in [m]")
     length: Length = Field(description="full height, in [m]")
@@ -346,11 +406,20 @@ class MeshTriangle(WireModel):
 class MeshObstacle(WireModel):
     """``shape_msgs/Mesh`` posed in the base frame: vertices in [m] in the obstacle frame."""
 
-    type: Literal["mesh"] = "mesh"
-    name: str = Field(default="", max_length=128)
+    type: Literal["mesh"]
+    name: Label = ""
     pose: Pose
-    vertices: list[Vector3] = Field(min_length=3)
-    triangles: list[MeshTriangle] = Field(min_length=1)
+    vertices: list[Vector3] = Field(
+        min_length=3,
+        **limited("max_mesh_vertices", "vertices; the bound holds for all meshes of a request together"),
+    )
+    triangles: list[MeshTriangle] = Field(
+        min_length=1,
+        **limited(
+            "max_mesh_triangles",
+            "triangles, each index below the number of vertices; the bound holds for all meshes together",
+        ),
+    )
 
 
 Obstacle = Annotated[
@@ -364,7 +433,7 @@ Obstacle = Annotated[
 class PlanOptionsWire(WireModel):
     """Planning tunables; omitted fields take the planner's defaults."""
 
-    time_budget: Positive = Field(default=2.0, description="bound on the whole call, in [s]")
+    time_budget: Positive = Field(default=2.0, **limited("max_plan_time", "bound on the whole call, in [s]"))
     n_grasps: Annotated[int, Field(ge=1, le=1000)] | None = Field(
         default=None, description="grasp candidates"
     )
@@ -401,21 +470,25 @@ PlanReason = Literal[
 class PlanRequest(WireModel):
     """Plan from ``start`` to a grasp of the object, avoiding ``obstacles`` (all in the base frame)."""
 
-    start: list[Finite] | None = Field(default=None, description="start joint positions; default: home")
+    model_config = ConfigDict(json_schema_extra=OBJECT_XOR_TSRS)
+
+    start: list[Finite] | None = joints_field("start joint positions; default: home", default=None)
     object_pose: Pose = Field(description="object frame in the robot's base frame")
     object: ObjectTemplate | None = Field(default=None, description="a template (give this or tsrs)")
-    tsrs: list[TSR] | None = Field(default=None, min_length=1, description="TSRs in the object frame")
+    tsrs: list[TSR] | None = Field(
+        default=None, min_length=1, **limited("max_tsrs", "TSRs in the object frame (give this or object)")
+    )
     target: Obstacle | None = Field(
         default=None,
         description="collision shape of the grasped object (default: the template's shape; none for tsrs)",
     )
-    obstacles: list[Obstacle] = Field(default_factory=list, description="the scene, without the target")
+    obstacles: list[Obstacle] = Field(
+        default_factory=list, **limited("max_obstacles", "the scene, without the target")
+    )
     gripper: GripperParams | None = None
     template_options: TemplateOptionsWire | None = None
     sampler: Sampler = "gmm"
-    seed: Annotated[int, Field(ge=0, le=2**63 - 1)] | None = Field(
-        default=0, description="grasp sampling and IK restarts; null: fresh entropy"
-    )
+    seed: Seed | None = Field(default=0, description="grasp sampling and IK restarts; null: fresh entropy")
     options: PlanOptionsWire | None = None
 
 
@@ -503,7 +576,7 @@ class JointGoal(WireModel):
     """A goal configuration (MoveIt joint constraints): joint positions in ``joint_names`` order."""
 
     type: Literal["joints"]
-    positions: list[Finite] = Field(description="goal joint positions, [rad] or [m]")
+    positions: list[Finite] = joints_field("goal joint positions, [rad] or [m]", min_length=1)
     tolerance: Annotated[float, Field(ge=0.0, le=0.1, allow_inf_nan=False)] = Field(
         default=0.0,
         description="how far outside the joint limits a position may lie and be moved onto them, [rad]",
@@ -530,7 +603,7 @@ class TSRGoal(WireModel):
     object_pose: Pose | None = Field(
         default=None, description="frame of the TSRs in the base frame (default: the base frame itself)"
     )
-    tsrs: list[TSR] = Field(min_length=1, description="TSRs; a goal pose lies in at least one")
+    tsrs: list[TSR] = Field(min_length=1, **limited("max_tsrs", "TSRs; a goal pose lies in at least one"))
 
 
 MotionGoal = Annotated[JointGoal | PoseGoal | TSRGoal, Field(discriminator="type")]
@@ -539,7 +612,7 @@ MotionGoal = Annotated[JointGoal | PoseGoal | TSRGoal, Field(discriminator="type
 class MotionOptionsWire(WireModel):
     """Motion planning tunables; omitted fields take the planner's defaults."""
 
-    time_budget: Positive = Field(default=2.0, description="bound on the whole call, in [s]")
+    time_budget: Positive = Field(default=2.0, **limited("max_plan_time", "bound on the whole call, in [s]"))
     resolution: Annotated[float, Field(ge=1e-3, le=0.5, allow_inf_nan=False)] | None = Field(
         default=None, description="largest joint change between collision-checked states, [rad]"
     )
@@ -575,13 +648,15 @@ class MotionRequest(WireModel):
     other link treats it as an obstacle. It is not one of ``obstacles``.
     """
 
-    start: list[Finite] | None = Field(default=None, description="start joint positions; default: home")
+    start: list[Finite] | None = joints_field("start joint positions; default: home", default=None)
     goal: MotionGoal
     target: Obstacle | None = Field(
         default=None, description="held object: the hand's geometries may touch it, no other link may"
     )
-    obstacles: list[Obstacle] = Field(default_factory=list, description="the scene, without the target")
-    seed: Annotated[int, Field(ge=0, le=2**63 - 1)] | None = Field(
+    obstacles: list[Obstacle] = Field(
+        default_factory=list, **limited("max_obstacles", "the scene, without the target")
+    )
+    seed: Seed | None = Field(
         default=0, description="IK seeds and restarts, TSR samples; null: fresh entropy"
     )
     options: MotionOptionsWire | None = None
@@ -640,9 +715,9 @@ class IKRequest(WireModel):
     """IK for one TCP pose in the base frame, seeded from ``seed`` (default: the robot's home)."""
 
     pose: Pose
-    seed: list[Finite] | None = Field(default=None, description="joint positions, joint_names order")
+    seed: list[Finite] | None = joints_field("IK seed joint positions; default: home", default=None)
     options: IKOptionsWire | None = None
-    random_seed: Annotated[int, Field(ge=0, le=2**63 - 1)] | None = Field(
+    random_seed: Seed | None = Field(
         default=None, description="seed of the restart generator, for reproducible answers"
     )
 
@@ -687,7 +762,10 @@ class Health(WireModel):
 class ValidationIssue(WireModel):
     """One failed validation: where (a JSON pointer into the request), what and why."""
 
-    pointer: str = Field(examples=["/body/poses/0/orientation/w"])
+    pointer: str = Field(
+        description="JSON pointer (RFC 6901) into the request body; empty for the whole body",
+        examples=["/poses/0/orientation/w"],
+    )
     message: str
     type: str
 

@@ -54,7 +54,7 @@ def _warm_up_planning(loaded: LoadedRobot) -> None:
     reach = 0.5 * loaded.robot.reach_radius()
     request = PlanRequest(
         object_pose=make_pose(reach, 0.0, 0.3),
-        object=CylinderObject(radius=0.03, height=0.1),
+        object=CylinderObject(type="cylinder", radius=0.03, height=0.1),
         sampler="gmm" if loaded.table is not None else "uniform",
         options=PlanOptionsWire(time_budget=0.5),
     )

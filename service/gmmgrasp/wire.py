@@ -189,7 +189,7 @@ def decode_request(model: type[M], raw: bytes, limits: Limits, *, dof: int | Non
             raise InvalidInputError(
                 f"the body has {members} object members (or colons in strings); a valid request with "
                 f"these list lengths has at most {budget}",
-                field="/",
+                field="",  # the whole body (RFC 6901)
             )
     try:
         return model.model_validate(data)

@@ -93,7 +93,7 @@ def test_the_authenticated_client_is_served(secured: Secured) -> None:
         assert isinstance(robots, RobotList) and [r.name for r in robots.robots] == ["panda"]
         body = PlanRequest(
             object_pose=POSE,
-            object_=CylinderObject(radius=0.033, height=0.115),
+            object_=CylinderObject(type_="cylinder", radius=0.033, height=0.115),
             seed=0,
             options=PlanOptionsWire(time_budget=2.0),
         )
@@ -122,7 +122,8 @@ def test_a_key_without_the_plan_scope_is_a_403_problem(secured: Secured) -> None
     with _client(secured, secured.query_key) as api:
         ik = solve_ik.sync(robot="panda", client=api, body=IKRequest(pose=POSE))
         assert isinstance(ik, IKResponse)
-        body = PlanRequest(object_pose=POSE, object_=CylinderObject(radius=0.033, height=0.115))
+        can = CylinderObject(type_="cylinder", radius=0.033, height=0.115)
+        body = PlanRequest(object_pose=POSE, object_=can)
         r = plan_grasp.sync_detailed(robot="panda", client=api, body=body)
         assert r.status_code == 403 and isinstance(r.parsed, Problem)
         assert r.parsed.code == "forbidden" and "insufficient_scope" in r.headers["www-authenticate"]

@@ -117,7 +117,7 @@ def test_reachability(api: Client) -> None:
 def test_grasps(api: Client) -> None:
     body = GraspsRequest(
         object_pose=Pose(position=Vector3(x=0.45, y=0.0, z=0.3), orientation=Quaternion(0.0, 0.0, 0.0, 1.0)),
-        object_=CylinderObject(radius=0.033, height=0.115),
+        object_=CylinderObject(type_="cylinder", radius=0.033, height=0.115),
         n=25,
         seed=1,
     )
@@ -149,7 +149,7 @@ def test_motion_to_joint_and_pose_goals(api: Client) -> None:
     q_goal = [0.3, 0.2, 0.0, -2.0, 0.0, 2.2, 1.1]
     T_far = np.eye(4)
     T_far[0, 3] = 1.5
-    far = SphereObstacle(pose=_pose(T_far), radius=0.05, name="far")
+    far = SphereObstacle(type_="sphere", pose=_pose(T_far), radius=0.05, name="far")
     body = MotionRequest(goal=JointGoal(type_="joints", positions=q_goal), obstacles=[far])
     result = plan_motion.sync(robot="panda", client=api, body=body)
     assert isinstance(result, MotionResponse) and result.success, result

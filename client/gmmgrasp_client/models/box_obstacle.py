@@ -20,23 +20,23 @@ class BoxObstacle:
     """A box centred on its pose; ``size`` holds the full edge lengths in [m].
 
     Attributes:
+        type_ (Literal['box']):
         pose (Pose): ``geometry_msgs/Pose``: position in [m] and orientation (x, y, z, w) of a frame.
         size (Vector3): A point or vector (``geometry_msgs/Point``), in [m] unless a field says otherwise.
-        type_ (Literal['box'] | Unset):  Default: 'box'.
         name (str | Unset):  Default: ''.
     """
 
+    type_: Literal["box"]
     pose: Pose
     size: Vector3
-    type_: Literal["box"] | Unset = "box"
     name: str | Unset = ""
 
     def to_dict(self) -> dict[str, Any]:
+        type_ = self.type_
+
         pose = self.pose.to_dict()
 
         size = self.size.to_dict()
-
-        type_ = self.type_
 
         name = self.name
 
@@ -44,12 +44,11 @@ class BoxObstacle:
 
         field_dict.update(
             {
+                "type": type_,
                 "pose": pose,
                 "size": size,
             }
         )
-        if type_ is not UNSET:
-            field_dict["type"] = type_
         if name is not UNSET:
             field_dict["name"] = name
 
@@ -61,20 +60,20 @@ class BoxObstacle:
         from ..models.vector_3 import Vector3
 
         d = dict(src_dict)
+        type_ = cast(Literal["box"], d.pop("type"))
+        if type_ != "box":
+            raise ValueError(f"type must match const 'box', got '{type_}'")
+
         pose = Pose.from_dict(d.pop("pose"))
 
         size = Vector3.from_dict(d.pop("size"))
 
-        type_ = cast(Literal["box"] | Unset, d.pop("type", UNSET))
-        if type_ != "box" and not isinstance(type_, Unset):
-            raise ValueError(f"type must match const 'box', got '{type_}'")
-
         name = d.pop("name", UNSET)
 
         box_obstacle = cls(
+            type_=type_,
             pose=pose,
             size=size,
-            type_=type_,
             name=name,
         )
 

@@ -19,27 +19,27 @@ class CylinderObstacle:
     """A solid cylinder centred on its pose, axis along the pose's z.
 
     Attributes:
+        type_ (Literal['cylinder']):
         pose (Pose): ``geometry_msgs/Pose``: position in [m] and orientation (x, y, z, w) of a frame.
         radius (float): in [m]
         length (float): full height, in [m]
-        type_ (Literal['cylinder'] | Unset):  Default: 'cylinder'.
         name (str | Unset):  Default: ''.
     """
 
+    type_: Literal["cylinder"]
     pose: Pose
     radius: float
     length: float
-    type_: Literal["cylinder"] | Unset = "cylinder"
     name: str | Unset = ""
 
     def to_dict(self) -> dict[str, Any]:
+        type_ = self.type_
+
         pose = self.pose.to_dict()
 
         radius = self.radius
 
         length = self.length
-
-        type_ = self.type_
 
         name = self.name
 
@@ -47,13 +47,12 @@ class CylinderObstacle:
 
         field_dict.update(
             {
+                "type": type_,
                 "pose": pose,
                 "radius": radius,
                 "length": length,
             }
         )
-        if type_ is not UNSET:
-            field_dict["type"] = type_
         if name is not UNSET:
             field_dict["name"] = name
 
@@ -64,23 +63,23 @@ class CylinderObstacle:
         from ..models.pose import Pose
 
         d = dict(src_dict)
+        type_ = cast(Literal["cylinder"], d.pop("type"))
+        if type_ != "cylinder":
+            raise ValueError(f"type must match const 'cylinder', got '{type_}'")
+
         pose = Pose.from_dict(d.pop("pose"))
 
         radius = d.pop("radius")
 
         length = d.pop("length")
 
-        type_ = cast(Literal["cylinder"] | Unset, d.pop("type", UNSET))
-        if type_ != "cylinder" and not isinstance(type_, Unset):
-            raise ValueError(f"type must match const 'cylinder', got '{type_}'")
-
         name = d.pop("name", UNSET)
 
         cylinder_obstacle = cls(
+            type_=type_,
             pose=pose,
             radius=radius,
             length=length,
-            type_=type_,
             name=name,
         )
 

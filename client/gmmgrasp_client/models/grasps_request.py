@@ -27,8 +27,9 @@ class GraspsRequest:
     Attributes:
         object_pose (Pose): ``geometry_msgs/Pose``: position in [m] and orientation (x, y, z, w) of a frame.
         object_ (BoxObject | CylinderObject | None | Unset): a template (give this or tsrs)
-        tsrs (list[TSR] | None | Unset): TSRs in the object frame
-        n (int | Unset): grasps to return Default: 10.
+        tsrs (list[TSR] | None | Unset): TSRs in the object frame (give this or object) (at most the setting
+            `limits.max_tsrs`; beyond it a 413)
+        n (int | Unset): grasps to return (at most the setting `limits.max_grasps`; beyond it a 413) Default: 10.
         sampler (GraspsRequestSampler | Unset):  Default: GraspsRequestSampler.GMM.
         seed (int | None | Unset): makes the draw deterministic
         gripper (GripperParams | None | Unset): override the robot's gripper

@@ -21,7 +21,8 @@ class IKRequest:
 
     Attributes:
         pose (Pose): ``geometry_msgs/Pose``: position in [m] and orientation (x, y, z, w) of a frame.
-        seed (list[float] | None | Unset): joint positions, joint_names order
+        seed (list[float] | None | Unset): IK seed joint positions; default: home; exactly `dof` values of the robot, in
+            its `joint_names` order
         options (IKOptionsWire | None | Unset):
         random_seed (int | None | Unset): seed of the restart generator, for reproducible answers
     """

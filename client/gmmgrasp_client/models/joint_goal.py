@@ -16,7 +16,8 @@ class JointGoal:
 
     Attributes:
         type_ (Literal['joints']):
-        positions (list[float]): goal joint positions, [rad] or [m]
+        positions (list[float]): goal joint positions, [rad] or [m]; exactly `dof` values of the robot, in its
+            `joint_names` order
         tolerance (float | Unset): how far outside the joint limits a position may lie and be moved onto them, [rad]
             Default: 0.0.
     """

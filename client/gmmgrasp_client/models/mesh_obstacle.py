@@ -21,20 +21,24 @@ class MeshObstacle:
     """``shape_msgs/Mesh`` posed in the base frame: vertices in [m] in the obstacle frame.
 
     Attributes:
+        type_ (Literal['mesh']):
         pose (Pose): ``geometry_msgs/Pose``: position in [m] and orientation (x, y, z, w) of a frame.
-        vertices (list[Vector3]):
-        triangles (list[MeshTriangle]):
-        type_ (Literal['mesh'] | Unset):  Default: 'mesh'.
+        vertices (list[Vector3]): vertices; the bound holds for all meshes of a request together (at most the setting
+            `limits.max_mesh_vertices`; beyond it a 413)
+        triangles (list[MeshTriangle]): triangles, each index below the number of vertices; the bound holds for all
+            meshes together (at most the setting `limits.max_mesh_triangles`; beyond it a 413)
         name (str | Unset):  Default: ''.
     """
 
+    type_: Literal["mesh"]
     pose: Pose
     vertices: list[Vector3]
     triangles: list[MeshTriangle]
-    type_: Literal["mesh"] | Unset = "mesh"
     name: str | Unset = ""
 
     def to_dict(self) -> dict[str, Any]:
+        type_ = self.type_
+
         pose = self.pose.to_dict()
 
         vertices = []
@@ -47,21 +51,18 @@ class MeshObstacle:
             triangles_item = triangles_item_data.to_dict()
             triangles.append(triangles_item)
 
-        type_ = self.type_
-
         name = self.name
 
         field_dict: dict[str, Any] = {}
 
         field_dict.update(
             {
+                "type": type_,
                 "pose": pose,
                 "vertices": vertices,
                 "triangles": triangles,
             }
         )
-        if type_ is not UNSET:
-            field_dict["type"] = type_
         if name is not UNSET:
             field_dict["name"] = name
 
@@ -74,6 +75,10 @@ class MeshObstacle:
         from ..models.vector_3 import Vector3
 
         d = dict(src_dict)
+        type_ = cast(Literal["mesh"], d.pop("type"))
+        if type_ != "mesh":
+            raise ValueError(f"type must match const 'mesh', got '{type_}'")
+
         pose = Pose.from_dict(d.pop("pose"))
 
         vertices = []
@@ -90,17 +95,13 @@ class MeshObstacle:
 
             triangles.append(triangles_item)
 
-        type_ = cast(Literal["mesh"] | Unset, d.pop("type", UNSET))
-        if type_ != "mesh" and not isinstance(type_, Unset):
-            raise ValueError(f"type must match const 'mesh', got '{type_}'")
-
         name = d.pop("name", UNSET)
 
         mesh_obstacle = cls(
+            type_=type_,
             pose=pose,
             vertices=vertices,
             triangles=triangles,
-            type_=type_,
             name=name,
         )
 

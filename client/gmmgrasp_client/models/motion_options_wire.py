@@ -15,7 +15,8 @@ class MotionOptionsWire:
     """Motion planning tunables; omitted fields take the planner's defaults.
 
     Attributes:
-        time_budget (float | Unset): bound on the whole call, in [s] Default: 2.0.
+        time_budget (float | Unset): bound on the whole call, in [s] (at most the setting `limits.max_plan_time`; beyond
+            it a 413) Default: 2.0.
         resolution (float | None | Unset): largest joint change between collision-checked states, [rad]
         range_ (float | None | Unset): RRT-Connect extension length, [rad] (L2); 0: OMPL's default
         max_goals (int | None | Unset): pose and TSR goals: goal configurations searched for at once

@@ -30,11 +30,12 @@ class MotionRequest:
 
         Attributes:
             goal (JointGoal | PoseGoal | TSRGoal):
-            start (list[float] | None | Unset): start joint positions; default: home
+            start (list[float] | None | Unset): start joint positions; default: home; exactly `dof` values of the robot, in
+                its `joint_names` order
             target (BoxObstacle | CylinderObstacle | MeshObstacle | None | SphereObstacle | Unset): held object: the hand's
                 geometries may touch it, no other link may
             obstacles (list[BoxObstacle | CylinderObstacle | MeshObstacle | SphereObstacle] | Unset): the scene, without the
-                target
+                target (at most the setting `limits.max_obstacles`; beyond it a 413)
             seed (int | None | Unset): IK seeds and restarts, TSR samples; null: fresh entropy Default: 0.
             options (MotionOptionsWire | None | Unset):
     """

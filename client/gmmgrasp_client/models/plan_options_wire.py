@@ -15,7 +15,8 @@ class PlanOptionsWire:
     """Planning tunables; omitted fields take the planner's defaults.
 
     Attributes:
-        time_budget (float | Unset): bound on the whole call, in [s] Default: 2.0.
+        time_budget (float | Unset): bound on the whole call, in [s] (at most the setting `limits.max_plan_time`; beyond
+            it a 413) Default: 2.0.
         n_grasps (int | None | Unset): grasp candidates
         pregrasp_offset (float | None | Unset): pre-grasp distance back along the TCP -z axis, [m]; 0: no pre-grasp
         planning_time_per_goal (float | None | Unset): RRT-Connect limit of a goal's first try, [s] (later tries double

@@ -31,13 +31,15 @@ class PlanRequest:
 
     Attributes:
         object_pose (Pose): ``geometry_msgs/Pose``: position in [m] and orientation (x, y, z, w) of a frame.
-        start (list[float] | None | Unset): start joint positions; default: home
+        start (list[float] | None | Unset): start joint positions; default: home; exactly `dof` values of the robot, in
+            its `joint_names` order
         object_ (BoxObject | CylinderObject | None | Unset): a template (give this or tsrs)
-        tsrs (list[TSR] | None | Unset): TSRs in the object frame
+        tsrs (list[TSR] | None | Unset): TSRs in the object frame (give this or object) (at most the setting
+            `limits.max_tsrs`; beyond it a 413)
         target (BoxObstacle | CylinderObstacle | MeshObstacle | None | SphereObstacle | Unset): collision shape of the
             grasped object (default: the template's shape; none for tsrs)
         obstacles (list[BoxObstacle | CylinderObstacle | MeshObstacle | SphereObstacle] | Unset): the scene, without the
-            target
+            target (at most the setting `limits.max_obstacles`; beyond it a 413)
         gripper (GripperParams | None | Unset):
         template_options (None | TemplateOptionsWire | Unset):
         sampler (PlanRequestSampler | Unset):  Default: PlanRequestSampler.GMM.

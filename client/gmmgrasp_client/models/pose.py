@@ -19,8 +19,9 @@ class Pose:
 
     Attributes:
         position (Vector3): A point or vector (``geometry_msgs/Point``), in [m] unless a field says otherwise.
-        orientation (Quaternion): A rotation as a quaternion (x, y, z, w), scalar last. Normalised by the server; not
-            zero.
+        orientation (Quaternion): A rotation as a quaternion (x, y, z, w), scalar last. Normalised by the server; any
+            non-zero
+            quaternion is valid, the zero one is a 422.
     """
 
     position: Vector3

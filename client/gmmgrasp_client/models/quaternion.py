@@ -10,13 +10,14 @@ T = TypeVar("T", bound="Quaternion")
 
 @_attrs_define
 class Quaternion:
-    """A rotation as a quaternion (x, y, z, w), scalar last. Normalised by the server; not zero.
+    """A rotation as a quaternion (x, y, z, w), scalar last. Normalised by the server; any non-zero
+    quaternion is valid, the zero one is a 422.
 
-    Attributes:
-        x (float):
-        y (float):
-        z (float):
-        w (float):
+        Attributes:
+            x (float):
+            y (float):
+            z (float):
+            w (float):
     """
 
     x: float

@@ -17,7 +17,7 @@ class ReachabilityRequest:
     """A batch of TCP poses in the robot's base frame.
 
     Attributes:
-        poses (list[Pose]): TCP poses, base frame
+        poses (list[Pose]): TCP poses, base frame (at most the setting `limits.max_poses_per_request`; beyond it a 413)
     """
 
     poses: list[Pose]

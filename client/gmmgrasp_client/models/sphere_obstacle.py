@@ -19,23 +19,23 @@ class SphereObstacle:
     """A sphere centred on its pose.
 
     Attributes:
+        type_ (Literal['sphere']):
         pose (Pose): ``geometry_msgs/Pose``: position in [m] and orientation (x, y, z, w) of a frame.
         radius (float): in [m]
-        type_ (Literal['sphere'] | Unset):  Default: 'sphere'.
         name (str | Unset):  Default: ''.
     """
 
+    type_: Literal["sphere"]
     pose: Pose
     radius: float
-    type_: Literal["sphere"] | Unset = "sphere"
     name: str | Unset = ""
 
     def to_dict(self) -> dict[str, Any]:
+        type_ = self.type_
+
         pose = self.pose.to_dict()
 
         radius = self.radius
-
-        type_ = self.type_
 
         name = self.name
 
@@ -43,12 +43,11 @@ class SphereObstacle:
 
         field_dict.update(
             {
+                "type": type_,
                 "pose": pose,
                 "radius": radius,
             }
         )
-        if type_ is not UNSET:
-            field_dict["type"] = type_
         if name is not UNSET:
             field_dict["name"] = name
 
@@ -59,20 +58,20 @@ class SphereObstacle:
         from ..models.pose import Pose
 
         d = dict(src_dict)
+        type_ = cast(Literal["sphere"], d.pop("type"))
+        if type_ != "sphere":
+            raise ValueError(f"type must match const 'sphere', got '{type_}'")
+
         pose = Pose.from_dict(d.pop("pose"))
 
         radius = d.pop("radius")
 
-        type_ = cast(Literal["sphere"] | Unset, d.pop("type", UNSET))
-        if type_ != "sphere" and not isinstance(type_, Unset):
-            raise ValueError(f"type must match const 'sphere', got '{type_}'")
-
         name = d.pop("name", UNSET)
 
         sphere_obstacle = cls(
+            type_=type_,
             pose=pose,
             radius=radius,
-            type_=type_,
             name=name,
         )
 

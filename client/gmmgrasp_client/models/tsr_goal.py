@@ -21,7 +21,8 @@ class TSRGoal:
 
     Attributes:
         type_ (Literal['tsrs']):
-        tsrs (list[TSR]): TSRs; a goal pose lies in at least one
+        tsrs (list[TSR]): TSRs; a goal pose lies in at least one (at most the setting `limits.max_tsrs`; beyond it a
+            413)
         object_pose (None | Pose | Unset): frame of the TSRs in the base frame (default: the base frame itself)
     """
 

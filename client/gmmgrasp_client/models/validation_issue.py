@@ -13,7 +13,7 @@ class ValidationIssue:
     """One failed validation: where (a JSON pointer into the request), what and why.
 
     Attributes:
-        pointer (str):
+        pointer (str): JSON pointer (RFC 6901) into the request body; empty for the whole body
         message (str):
         type_ (str):
     """

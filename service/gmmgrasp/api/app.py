@@ -2,15 +2,18 @@
 
 from __future__ import annotations
 
-from collections.abc import AsyncIterator
+from collections.abc import AsyncIterator, Iterator
 from contextlib import asynccontextmanager
 from typing import Any
 
 from fastapi import FastAPI
 from fastapi.openapi.utils import get_openapi
 from fastapi.routing import APIRoute
+from pydantic import BaseModel
+from pydantic.json_schema import models_json_schema
 
 from gmmgrasp import __version__
+from gmmgrasp import schemas as wire_schemas
 from gmmgrasp.api import metrics
 from gmmgrasp.api.auth import SCHEME, AuthMiddleware, key_ring, required_scope
 from gmmgrasp.api.body import BODY_MODELS
@@ -20,8 +23,8 @@ from gmmgrasp.api.middleware import BodyLimitMiddleware, MetricsMiddleware
 from gmmgrasp.api.routers import grasps, health, ik, motion, plan, reachability, robots
 from gmmgrasp.pools import WorkPools
 from gmmgrasp.registry import Registry
-from gmmgrasp.schemas import Problem
-from gmmgrasp.settings import Settings
+from gmmgrasp.schemas import LIMIT_KEY, Problem
+from gmmgrasp.settings import Limits, Settings
 
 API_PREFIX = "/v1"
 
@@ -37,6 +40,19 @@ is bound to loopback (setting `auth.required`; on in the container image). Each 
 key scope it needs in `x-gmmgrasp-scope`: `query` (robots, reachability, grasps, ik), `plan` (plan,
 motion) or `metrics`; `/livez` and `/readyz` are always open.
 """
+
+#: The routers' tags, declared in the document in this order.
+TAGS = [
+    {"name": "robots", "description": "The served robots: joints, limits, frames, TCP, tables"},
+    {"name": "reachability", "description": "Calibrated reachability of TCP poses from the GMM table"},
+    {"name": "grasps", "description": "Grasps sampled from TSRs or object templates"},
+    {"name": "kinematics", "description": "Inverse kinematics"},
+    {"name": "planning", "description": "Collision-free trajectories to grasps, to joint, pose or TSR goals"},
+    {"name": "health", "description": "Liveness, readiness and Prometheus metrics (unversioned)"},
+]
+
+#: Port of ``gmmgrasp serve`` by default (the document's ``servers`` entry).
+DEFAULT_PORT = Settings.model_fields["port"].default
 
 BEARER_SCHEME = {
     "type": "http",
@@ -67,6 +83,61 @@ def _body_schemas(app: FastAPI) -> dict[str, Any]:
     return {k: v for k, v in schemas.items() if k not in ("HTTPValidationError", "ValidationError")}
 
 
+def _exact_schemas(components: dict[str, Any]) -> None:
+    """Replace FastAPI's renderings of the wire models' schemas by pydantic's own.
+
+    FastAPI passes schemas through its OpenAPI models, whose ``minimum``/``maximum`` are floats: an
+    integer bound such as a seed's 2^63 - 1 would be written as 9.223372036854776e+18 (2^63)."""
+    models = [
+        m
+        for m in vars(wire_schemas).values()
+        if isinstance(m, type) and issubclass(m, BaseModel) and m.__name__ in components
+    ]
+    _, top = models_json_schema(
+        [(m, "validation") for m in models], ref_template="#/components/schemas/{model}"
+    )
+    for name, sub in top.get("$defs", {}).items():
+        if name in components:
+            for node in _walk(sub):  # as FastAPI renders them: no `default: null`
+                if "default" in node and node["default"] is None:
+                    del node["default"]
+            components[name] = sub
+
+
+def _walk(node: Any) -> Iterator[dict[str, Any]]:
+    if isinstance(node, dict):
+        yield node
+        for v in node.values():
+            yield from _walk(v)
+    elif isinstance(node, list):
+        for v in node:
+            yield from _walk(v)
+
+
+def _schema_types(prop: dict[str, Any]) -> set[str]:
+    """The JSON types a property schema (or its ``anyOf`` branches) admits, ``null`` aside."""
+    kinds = {prop["type"]} if isinstance(prop.get("type"), str) else set()
+    for branch in prop.get("anyOf", []):
+        kinds |= _schema_types(branch)
+    return kinds - {"null"}
+
+
+def _write_limits(schemas: dict[str, Any], limits: Limits) -> None:
+    """Each property marked with ``LIMIT_KEY`` gets the served bound: ``maxItems`` or ``maximum``."""
+    for node in _walk(schemas):
+        setting = node.get(LIMIT_KEY)
+        if not isinstance(setting, str):
+            continue
+        value = getattr(limits, setting)
+        kinds = _schema_types(node)
+        if kinds == {"array"}:
+            node["maxItems"] = value
+        elif kinds <= {"number", "integer"} and kinds:
+            node["maximum"] = value
+        else:
+            raise TypeError(f"{LIMIT_KEY} on a property of types {kinds}: not an array or number")
+
+
 def _openapi(app: FastAPI) -> dict[str, Any]:
     if app.openapi_schema is not None:
         return app.openapi_schema
@@ -76,6 +147,9 @@ def _openapi(app: FastAPI) -> dict[str, Any]:
         description=app.description,
         routes=app.routes,
         separate_input_output_schemas=app.separate_input_output_schemas,
+        servers=app.servers,
+        license_info=app.license_info,
+        tags=app.openapi_tags,
     )
     components = schema.setdefault("components", {}).setdefault("schemas", {})
     problem_schema = Problem.model_json_schema(ref_template="#/components/schemas/{model}")
@@ -86,6 +160,8 @@ def _openapi(app: FastAPI) -> dict[str, Any]:
     # rendered by FastAPI as for a body parameter, so the document reads as if FastAPI parsed them.
     for name, sub in _body_schemas(app).items():
         components.setdefault(name, sub)
+    _exact_schemas(components)
+    _write_limits(components, app.state.service.settings.limits)
     schema["components"]["schemas"] = dict(sorted(components.items()))
     _declare_security(schema)
     app.openapi_schema = schema
@@ -145,6 +221,9 @@ def create_app(
         # No 307 to the path without its slash: Starlette builds that Location from the Host header
         # the client sent. An unknown path with a trailing slash is a 404 naming the right path.
         redirect_slashes=False,
+        servers=[{"url": f"http://127.0.0.1:{DEFAULT_PORT}", "description": "gmmgrasp serve, on this host"}],
+        license_info={"name": "BSD-3-Clause", "identifier": "BSD-3-Clause"},
+        openapi_tags=TAGS,
     )
     app.state.service = state
     install_error_handlers(app)

@@ -13,6 +13,8 @@ from typing import Any, TypeVar
 from fastapi import Request
 from pydantic import BaseModel
 
+from gmmgrasp.api.errors import problem_responses
+from gmmgrasp.errors import UnsupportedMediaTypeError
 from gmmgrasp.registry import LoadedRobot
 from gmmgrasp.settings import Limits
 from gmmgrasp.wire import decode_request
@@ -24,13 +26,28 @@ BODY_MODELS: list[type[BaseModel]] = []
 
 
 def json_body(model: type[BaseModel]) -> dict[str, Any]:
-    """``openapi_extra`` declaring a required JSON body of ``model`` (registered in ``BODY_MODELS``)."""
+    """``openapi_extra`` declaring a required JSON body of ``model`` (registered in ``BODY_MODELS``) and
+    the 415 of a body sent as anything but JSON."""
     if model not in BODY_MODELS:
         BODY_MODELS.append(model)
     ref = {"$ref": f"#/components/schemas/{model.__name__}"}
-    return {"requestBody": {"required": True, "content": {"application/json": {"schema": ref}}}}
+    return {
+        "requestBody": {"required": True, "content": {"application/json": {"schema": ref}}},
+        "responses": {str(k): v for k, v in problem_responses(415).items()},
+    }
+
+
+def is_json(content_type: str | None) -> bool:
+    """``application/json`` or a ``+json`` media type (parameters such as ``charset`` aside)."""
+    media = (content_type or "").split(";", 1)[0].strip().lower()
+    return media == "application/json" or (media.startswith("application/") and media.endswith("+json"))
 
 
 async def read_body(request: Request, model: type[M], robot: LoadedRobot, limits: Limits) -> M:
-    """The request's body as ``model`` (joint vectors checked against ``robot``'s DOF first)."""
+    """The request's body as ``model`` (joint vectors checked against ``robot``'s DOF first).
+
+    A body not sent as JSON is a 415 on every route, whatever its bytes hold, before it is read."""
+    content_type = request.headers.get("content-type")
+    if not is_json(content_type):
+        raise UnsupportedMediaTypeError(content_type.split(";", 1)[0].strip() if content_type else None)
     return decode_request(model, await request.body(), limits, dof=robot.robot.dof)

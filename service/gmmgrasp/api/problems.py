@@ -34,6 +34,7 @@ STATUS_BY_CLASS: dict[type[errors.GmmGraspError], int] = {
     errors.ServiceBusyError: 503,
     errors.AuthenticationError: 401,
     errors.PermissionDeniedError: 403,
+    errors.UnsupportedMediaTypeError: 415,
 }
 
 #: Problem types that are not an error class: the request failed before reaching the domain.
@@ -93,6 +94,9 @@ def problem_from_error(exc: errors.GmmGraspError, instance: str | None = None) -
 
 
 def _pointer(loc: Sequence[Any]) -> str:
+    """The RFC 6901 pointer of a pydantic ``loc``: ``""`` is the whole body."""
+    if not loc:
+        return ""
     return "/" + "/".join(str(p).replace("~", "~0").replace("/", "~1") for p in loc)
 
 
@@ -114,7 +118,7 @@ def problem_from_validation(
         total = len(items) + sum(1 for _ in issues) if not isinstance(issues, Sized) else len(issues)
     total = max(total, len(items))
     first = items[0] if items else None
-    detail = f"{first.pointer}: {first.message}" if first else "request validation failed"
+    detail = f"{first.pointer or 'the body'}: {first.message}" if first else "request validation failed"
     if total > 1:
         detail += f" (and {total - 1} more)"
     code = errors.InvalidInputError.code

@@ -65,7 +65,7 @@ def test_a_flood_of_unknown_keys_is_one_issue(client: TestClient) -> None:
     few = ",".join(f'"k{i}":1' for i in range(20_000))  # within it, over the member check: 422
     poses = ",".join([json.dumps(POSE)] * 100)
     elapsed, r = _post(client, "reachability", ('{"poses": [' + poses + ", {" + few + "}]}").encode())
-    assert r.status_code == 422 and elapsed < FAST and r.json()["field"] == "/", r.text[:300]
+    assert r.status_code == 422 and elapsed < FAST and r.json()["field"] == "", r.text[:300]
     for op, body in [
         ("reachability", '{"poses": [{' + keys + "}]}"),
         ("ik", '{"pose": {"position": {' + keys + '}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}}'),

@@ -62,7 +62,7 @@ def test_ik_query_matches_fk(peer: zenoh.Session, bus: ZenohBus) -> None:
 
 def test_bad_payloads_reply_err_with_the_problem_json(peer: zenoh.Session) -> None:
     for payload, pointer in [
-        (b"{not json", "/"),
+        (b"{not json", ""),  # RFC 6901: the whole payload
         (
             json.dumps(
                 {
@@ -74,7 +74,7 @@ def test_bad_payloads_reply_err_with_the_problem_json(peer: zenoh.Session) -> No
             ),
             "/pose/orientation",
         ),
-        (None, "/"),
+        (None, ""),
     ]:
         reply = _one(peer, keys.operation("panda", "ik"), payload)
         assert reply.err is not None

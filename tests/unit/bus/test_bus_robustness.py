@@ -47,7 +47,7 @@ def test_floods_are_refused_fast_with_a_capped_error_list(peer: zenoh.Session) -
     assert elapsed < FAST and problem["status"] == 413 and problem["bound"] == "max_json_values"
     few = ",".join(f'"k{i}":1' for i in range(1_000))
     elapsed, problem = _problem(peer, "ik", ('{"pose": {' + few + "}}").encode())
-    assert elapsed < FAST and problem["status"] == 422 and problem["field"] == "/"
+    assert elapsed < FAST and problem["status"] == 422 and problem["field"] == ""
 
 
 def test_a_vertex_index_past_int64_is_422(peer: zenoh.Session) -> None:

@@ -57,6 +57,9 @@ TEMPLATE = {"object_pose": POSE, "object": {"type": "cylinder", "radius": 0.03, 
 #: [s] bounds for a shared 2-core CI machine; bench/abuse.py measures the design targets (100 ms, 50 ms)
 FAST = 2.0
 LIVEZ_BOUND = 1.0
+#: One client for the timed requests: a new ``httpx.Client`` per call spends ~0.1 s setting up SSL on a
+#: loaded machine, which would be timed as the service's.
+HTTP = httpx.Client(limits=httpx.Limits(max_connections=32))
 #: [s] a router back -> queries through it answered; measured 0.7-3.4 s when the issue was filed
 ROUTER_RECOVERY_BOUND = 10.0
 
@@ -131,7 +134,7 @@ def _no_server_errors(url: str) -> None:
 
 def _post(url: str, op: str, body: bytes, **headers: str) -> tuple[float, httpx.Response]:
     t0 = time.perf_counter()
-    r = httpx.post(
+    r = HTTP.post(
         f"{url}/v1/robots/panda/{op}",
         content=body,
         headers={"content-type": "application/json", **headers},

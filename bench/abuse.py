@@ -1,0 +1,741 @@
+"""Issue #13's abuse table, measured: rows 1-12 against a live ``gmmgrasp serve`` with its default settings.
+
+Starts a Zenoh router and the service as its client (loopback, free ports, a small panda table built
+in a temporary folder) and, per row, does what the issue did as an attacker, a buggy client or an
+operator would: floods of tiny invalid elements (HTTP and Zenoh, ``/livez`` and other queries polled
+meanwhile, RSS before and after), mesh indices past int64, plans whose clients hang up, many plans at
+once, wildcard pub/sub ids, oversized chunked bodies, clients gone mid-body, ``/readyz`` with the
+router down (and how soon queries work after it returns), idle and trickling connections and the
+connection limit, malformed requests and 404/405, trailing slashes with a foreign ``Host``; and a
+SIGKILL of the service with the time to ready again. Prints the table ("seen" when filed, "now"
+measured) and writes every number to JSON. Takes about 2-3 minutes (the slow-client rows wait for the
+service's default 10 s header and 30 s body deadlines).
+
+    python bench/abuse.py [--plan-budget 10] [--json bench/results/abuse.json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import queue
+import socket
+import sys
+import tempfile
+import threading
+import time
+import uuid
+from collections.abc import Callable, Iterator
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+from typing import Any
+
+import httpx
+import zenoh
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(HERE.parent / "tests" / "integration"))  # the live-process harness of the tests
+from scenes import PLAN, blocked_plan  # noqa: E402
+from service_harness import (  # noqa: E402
+    Proc,
+    Service,
+    free_port,
+    metric_samples,
+    server_errors,
+    start_router,
+    start_service,
+    wait_for_queryable,
+    zenoh_session,
+)
+
+from common import default_json_path, machine_info, percentiles_ms, print_table, write_json  # noqa: E402
+from gmmgrasp.jobs.tiny import build_small_table  # noqa: E402
+
+PROBLEM = "application/problem+json"
+JSON = {"content-type": "application/json"}
+RESULTS = "gmmgrasp/v1/panda/results"
+POSE = {"position": {"x": 0.4, "y": 0.0, "z": 0.3}, "orientation": {"x": 1, "y": 0, "z": 0, "w": 0}}
+TEMPLATE = {"object_pose": POSE, "object": {"type": "cylinder", "radius": 0.03, "height": 0.1}}
+REPEATS = 5  # each flood is sent this many times
+#: One client for every timed request (thread-safe, keep-alive): a new ``httpx.Client`` per call costs
+#: ~0.1 s of SSL context set-up on a loaded machine, which would be counted as the service's time.
+HTTP = httpx.Client(limits=httpx.Limits(max_connections=64))
+
+
+def compact(body: object) -> bytes:
+    return json.dumps(body, separators=(",", ":")).encode()
+
+
+class Target:
+    """The router and the service under test, with ways to kill and restart either."""
+
+    def __init__(self, work: Path) -> None:
+        self.tables = work / "tables"
+        self.logs = work / "logs"
+        self.tables.mkdir()
+        self.logs.mkdir()
+        build_small_table(self.tables, "panda")
+        self.endpoint = f"tcp/127.0.0.1:{free_port()}"
+        self.port = free_port()
+        self.router: Proc = start_router(self.endpoint, self.logs)
+        self.service: Service = self.start()
+
+    def start(self) -> Service:
+        return start_service(
+            "service-abuse",
+            self.tables,
+            self.logs,
+            zenoh_mode="client",
+            connect=[self.endpoint],
+            port=self.port,
+            env={"GMMGRASP_LOG_LEVEL": "info"},
+        )
+
+    @property
+    def url(self) -> str:
+        return self.service.url
+
+    def metrics(self) -> str:
+        return HTTP.get(f"{self.url}/metrics", timeout=10.0).text
+
+    def rss_mb(self) -> float:
+        for line in Path(f"/proc/{self.service.proc.popen.pid}/status").read_text().splitlines():
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024
+        return float("nan")
+
+    def close(self) -> None:
+        self.service.proc.stop()
+        self.router.stop()
+
+
+class Poller:
+    """Call ``probe()`` every 10 ms in a thread; latencies in [s] (inf for a failed probe)."""
+
+    def __init__(self, probe: Callable[[], bool]) -> None:
+        self.probe = probe
+        self.latencies: list[float] = []
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    def _run(self) -> None:
+        while not self._stop.is_set():
+            t0 = time.perf_counter()
+            ok = self.probe()
+            self.latencies.append(time.perf_counter() - t0 if ok else float("inf"))
+            self._stop.wait(0.01)
+
+    def __enter__(self) -> Poller:
+        self._thread.start()
+        time.sleep(0.05)
+        return self
+
+    def __exit__(self, *_exc: object) -> None:
+        time.sleep(0.05)
+        self._stop.set()
+        self._thread.join(timeout=60.0)
+
+    def summary(self) -> dict[str, float]:
+        return {
+            "n": len(self.latencies),
+            **percentiles_ms(self.latencies),
+            "max_ms": max(self.latencies) * 1e3,
+        }
+
+
+def livez_poller(url: str) -> Poller:
+    client = httpx.Client(base_url=url, timeout=60.0)
+    return Poller(lambda: client.get("/livez").status_code == 200)
+
+
+def post(
+    url: str, op: str, body: bytes | Iterator[bytes], timeout: float = 120.0
+) -> tuple[float, httpx.Response]:
+    t0 = time.perf_counter()
+    r = HTTP.post(f"{url}/v1/robots/panda/{op}", content=body, headers=JSON, timeout=timeout)
+    return time.perf_counter() - t0, r
+
+
+def zenoh_get(session: zenoh.Session, key: str, payload: bytes | None) -> tuple[float, str, int]:
+    """(seconds, status: "ok" or the problem's status, answer bytes) of one query."""
+    t0 = time.perf_counter()
+    replies = list(session.get(key, payload=payload, timeout=120.0))
+    dt = time.perf_counter() - t0
+    if not replies:
+        return dt, "none", 0
+    if replies[0].err is not None:
+        data = replies[0].err.payload.to_bytes()
+        return dt, str(json.loads(data).get("status")), len(data)
+    return dt, "ok", len(replies[0].ok.payload.to_bytes())
+
+
+# ------------------------------------------------------------------------------------------ rows
+
+
+def row1_floods(t: Target, agent: zenoh.Session) -> dict[str, Any]:
+    cases = [
+        ("reachability", "poses [1] x 3.9M (7.8 MB, near max_body_bytes)", {"poses": [1] * 3_900_000}),
+        ("reachability", "poses [1] x 1M (2 MB)", {"poses": [1] * 1_000_000}),
+        ("reachability", "poses [1] x 100k (200 kB)", {"poses": [1] * 100_000}),
+        ("reachability", "poses [1] x 10k (within every bound)", {"poses": [1] * 10_000}),
+        ("reachability", "one pose, 200k unknown keys", None),
+        ("plan", "obstacles [1] x 1M", {**TEMPLATE, "obstacles": [1] * 1_000_000}),
+        ("plan", "start ['a'] x 500k", {**TEMPLATE, "start": ["a"] * 500_000}),
+        ("grasps", "tsrs [1] x 1M", {"object_pose": POSE, "tsrs": [1] * 1_000_000}),
+        ("ik", "seed ['a'] x 500k", {"pose": POSE, "seed": ["a"] * 500_000}),
+    ]
+    keys = ",".join(f'"k{i}":1' for i in range(200_000))
+    bodies = [
+        (op, name, ("{" + '"poses":[{' + keys + "}]}").encode() if b is None else compact(b))
+        for op, name, b in cases
+    ]
+    rss_before = t.rss_mb()
+    http_rows = []
+    with livez_poller(t.url) as livez:
+        for op, name, body in bodies:
+            times, statuses, sizes = [], set(), 0
+            for _ in range(REPEATS):
+                dt, r = post(t.url, op, body)
+                times.append(dt)
+                statuses.add(r.status_code)
+                sizes = max(sizes, len(r.content))
+            http_rows.append(
+                {
+                    "op": op,
+                    "flood": name,
+                    "bytes": len(body),
+                    "statuses": sorted(statuses),
+                    "max_ms": max(times) * 1e3,
+                    **percentiles_ms(times, (50,)),
+                    "answer_bytes": sizes,
+                }
+            )
+    rss_after = t.rss_mb()
+    with zenoh_session("client", [t.endpoint]) as other:
+        wait_for_queryable(other, "gmmgrasp/v1/panda/info")
+
+        def other_query() -> bool:
+            return any(r.ok is not None for r in other.get("gmmgrasp/v1/panda/info", timeout=30.0))
+
+        zenoh_rows = []
+        with Poller(other_query) as others:
+            for op, name, body in bodies:
+                times, statuses = [], set()
+                for _ in range(REPEATS):
+                    dt, status, _ = zenoh_get(agent, f"gmmgrasp/v1/panda/{op}", body)
+                    times.append(dt)
+                    statuses.add(status)
+                zenoh_rows.append(
+                    {
+                        "op": op,
+                        "flood": name,
+                        "statuses": sorted(statuses),
+                        "max_ms": max(times) * 1e3,
+                        **percentiles_ms(times, (50,)),
+                    }
+                )
+    worst = max(r["max_ms"] for r in http_rows + zenoh_rows)
+    lv, ot = livez.summary(), others.summary()
+    return {
+        "http": http_rows,
+        "zenoh": zenoh_rows,
+        "livez_during_http_floods": lv,
+        "other_zenoh_queries_during_floods": ot,
+        "rss_mb_before_after": [rss_before, rss_after],
+        "now": f"slowest answer {worst:.0f} ms (HTTP {max(r['max_ms'] for r in http_rows):.0f}, Zenoh "
+        f"{max(r['max_ms'] for r in zenoh_rows):.0f}); error body <= "
+        f"{max(r['answer_bytes'] for r in http_rows)} B; /livez p99 {lv['p99_ms']:.0f} ms (max "
+        f"{lv['max_ms']:.0f}); other Zenoh queries max {ot['max_ms']:.0f} ms; RSS {rss_before:.0f} -> "
+        f"{rss_after:.0f} MB",
+        "met": worst <= 100.0 and lv["p99_ms"] <= 50.0,
+    }
+
+
+def _mesh() -> dict[str, Any]:
+    return {
+        "type": "mesh",
+        "pose": POSE,
+        "vertices": [
+            {"x": 0.0, "y": 0.0, "z": 0.0},
+            {"x": 0.1, "y": 0.0, "z": 0.0},
+            {"x": 0.0, "y": 0.1, "z": 0.0},
+        ],
+        "triangles": [{"vertex_indices": [0, 1, 2**63]}],
+    }
+
+
+def row2_vertex_index(t: Target, agent: zenoh.Session) -> dict[str, Any]:
+    got = {}
+    for where, body in (
+        ("obstacle", {**TEMPLATE, "obstacles": [_mesh()]}),
+        ("target", {**TEMPLATE, "target": _mesh()}),
+    ):
+        got[f"http {where}"] = str(post(t.url, "plan", compact(body))[1].status_code)
+        got[f"zenoh {where}"] = zenoh_get(agent, "gmmgrasp/v1/panda/plan", compact(body))[1]
+    return {
+        "statuses": got,
+        "now": " ".join(f"{k}: {v}" for k, v in got.items()),
+        "met": set(got.values()) == {"422"},
+    }
+
+
+def _send_and_hold(t: Target, body: dict[str, Any]) -> socket.socket:
+    data = json.dumps(body).encode()
+    s = socket.create_connection(("127.0.0.1", t.port), timeout=10.0)
+    s.sendall(
+        b"POST /v1/robots/panda/plan HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+        + f"Content-Length: {len(data)}\r\n\r\n".encode()
+        + data
+    )
+    return s
+
+
+def _in_flight(t: Target) -> float:
+    return next(
+        (v for lb, v in metric_samples(t.metrics(), "gmmgrasp_pool_in_flight") if lb.get("pool") == "plan"),
+        0.0,
+    )
+
+
+def row3_hangups(t: Target, budget: float) -> dict[str, Any]:
+    def cancel_stats() -> tuple[float, float]:
+        samples = metric_samples(t.metrics(), "gmmgrasp_cancel_latency_seconds_count")
+        sums = metric_samples(t.metrics(), "gmmgrasp_cancel_latency_seconds_sum")
+        return sum(v for _, v in samples), sum(v for _, v in sums)
+
+    n0, s0 = cancel_stats()
+    socks = [_send_and_hold(t, blocked_plan(budget)) for _ in range(6)]
+    deadline = time.monotonic() + 10.0
+    while _in_flight(t) < 6 and time.monotonic() < deadline:
+        time.sleep(0.02)
+    time.sleep(1.0)  # the running plans are in RRT-Connect
+    for s in socks:
+        s.close()
+    closed = time.monotonic()
+    while _in_flight(t) > 0 and time.monotonic() - closed < budget + 5.0:
+        time.sleep(0.005)
+    freed = time.monotonic() - closed
+    dt, r = post(t.url, "plan", compact(PLAN))
+    n1, s1 = cancel_stats()
+    mean = (s1 - s0) / max(1.0, n1 - n0) * 1e3
+    return {
+        "abandoned": 6,
+        "cancelled": n1 - n0,
+        "mean_cancel_ms": mean,
+        "pool_empty_after_ms": freed * 1e3,
+        "next_plan_status": r.status_code,
+        "next_plan_ms": dt * 1e3,
+        "now": f"{n1 - n0:.0f}/6 cancelled, mean {mean:.0f} ms after the hang-up (pool empty after "
+        f"{freed * 1e3:.0f} ms); the next plan: {r.status_code}",
+        "met": n1 - n0 == 6 and mean <= 100.0 and r.status_code == 200,
+    }
+
+
+def row4_many_plans(t: Target, budget: float) -> dict[str, Any]:
+    body = compact(blocked_plan(budget))
+    with ThreadPoolExecutor(20) as pool:
+        answers = list(pool.map(lambda _: post(t.url, "plan", body), range(20)))
+    done = sorted(dt for dt, r in answers if r.status_code == 200)
+    busy = sum(1 for _, r in answers if r.status_code == 503)
+    other = sorted({r.status_code for _, r in answers} - {200, 503})
+    return {
+        "budget_s": budget,
+        "accepted": len(done),
+        "busy_503": busy,
+        "other_statuses": other,
+        "accepted_done_s": done,
+        "now": f"{len(done)} accepted, finishing at "
+        + ", ".join(f"{x:.1f}" for x in done)
+        + f" s; {busy} x 503 at once",
+        "met": bool(done) and max(done) <= budget + 0.5 and not other,
+    }
+
+
+def row5_wildcard_ids(t: Target, agent: zenoh.Session) -> dict[str, Any]:
+    mine: queue.Queue[str] = queue.Queue()
+    theirs: queue.Queue[str] = queue.Queue()
+    their_id, my_id = uuid.uuid4().hex, uuid.uuid4().hex
+    body = compact({"poses": [POSE]})
+    with (
+        zenoh_session("client", [t.endpoint]) as bystander,
+        bystander.declare_subscriber(f"{RESULTS}/{their_id}", lambda s: theirs.put(str(s.key_expr))),
+        agent.declare_subscriber(f"{RESULTS}/{my_id}", lambda s: mine.put(str(s.key_expr))),
+    ):
+        time.sleep(0.5)  # subscriptions reach the router
+        for bad in ("*", "**"):
+            agent.put(f"gmmgrasp/v1/panda/requests/reachability/{bad}", body)
+        deadline = time.monotonic() + 5.0
+        while mine.empty() and time.monotonic() < deadline:  # a good request, to know the bus works
+            agent.put(f"gmmgrasp/v1/panda/requests/reachability/{my_id}", body)
+            time.sleep(0.3)
+        time.sleep(1.0)
+    leaked = theirs.qsize()
+    return {
+        "bystander_received": leaked,
+        "own_result_received": not mine.empty(),
+        "now": f"bystander received {leaked} results; the well-formed id got its result: {not mine.empty()}",
+        "met": leaked == 0 and not mine.empty(),
+    }
+
+
+def _chunks(total: int, size: int = 64 * 1024) -> Iterator[bytes]:
+    yield b'{"poses": ['
+    for _ in range(total // size + 1):
+        yield b" " * size
+
+
+def row6_chunked(t: Target) -> dict[str, Any]:
+    got = {
+        op: post(t.url, op, _chunks(9 * 1024 * 1024))[1].status_code
+        for op in ("reachability", "grasps", "ik", "plan", "motion")
+    }
+    return {
+        "statuses": got,
+        "now": " ".join(f"{k} {v}" for k, v in got.items()),
+        "met": set(got.values()) == {413},
+    }
+
+
+def row7_gone_mid_body(t: Target) -> dict[str, Any]:
+    log_errors = t.service.proc.log().count("ERROR")
+    for op in ("reachability", "ik", "plan"):
+        s = socket.create_connection(("127.0.0.1", t.port), timeout=10.0)
+        s.sendall(
+            f"POST /v1/robots/panda/{op} HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n".encode()
+            + b'Content-Length: 1000\r\n\r\n{"pose": {'
+        )
+        time.sleep(0.2)
+        s.close()
+    time.sleep(0.5)
+    statuses = sorted(
+        {
+            lb["status"]
+            for lb, v in metric_samples(t.metrics(), "gmmgrasp_http_requests_total")
+            if v > 0 and lb["route"] in {"query_reachability", "solve_ik", "plan_grasp"}
+        }
+    )
+    new_errors = t.service.proc.log().count("ERROR") - log_errors
+    return {
+        "statuses_of_those_routes": statuses,
+        "log_errors": new_errors,
+        "now": f"counted as {', '.join(statuses)} on those routes; {new_errors} ERROR lines",
+        "met": "500" not in statuses and new_errors == 0,
+    }
+
+
+def row8_obstacle_count(t: Target) -> dict[str, Any]:
+    far = {"position": {"x": 3.0, "y": 3.0, "z": 0.0}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}
+    sphere = {"type": "sphere", "pose": far, "radius": 0.01}
+    got = {}
+    for n in (256, 257):
+        body = {**TEMPLATE, "sampler": "uniform", "obstacles": [sphere] * n, "options": {"time_budget": 1.0}}
+        got[n] = post(t.url, "plan", compact(body))[1].status_code
+    return {
+        "statuses": got,
+        "now": f"256 + template: {got[256]}; 257 + template: {got[257]}",
+        "met": got[256] == 200 and got[257] == 413,
+    }
+
+
+def _readyz(t: Target) -> tuple[int, bool | None]:
+    try:
+        r = HTTP.get(f"{t.url}/readyz", timeout=2.0)
+        return r.status_code, r.json().get("checks", {}).get("bus_up")
+    except (httpx.TransportError, ValueError):
+        return 0, None
+
+
+def _until(predicate: Callable[[], bool], timeout: float) -> float | None:
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout:
+        if predicate():
+            return time.monotonic() - t0
+        time.sleep(0.02)
+    return None
+
+
+def _s(seconds: float | None) -> str:
+    return "never" if seconds is None else f"{seconds:.2f} s"
+
+
+def row9_router_down(t: Target, agent: zenoh.Session) -> dict[str, Any]:
+    t.router.popen.kill()
+    t.router.popen.wait(timeout=10.0)
+    noticed = _until(lambda: _readyz(t)[0] == 503, 20.0)
+    status, bus_up = _readyz(t)
+    t.router = start_router(t.endpoint, t.logs)
+
+    def answered() -> bool:
+        return any(r.ok is not None for r in agent.get("gmmgrasp/v1/panda/info", timeout=0.5))
+
+    back = _until(answered, 30.0)
+    ready = _until(lambda: _readyz(t)[0] == 200, 30.0)
+    return {
+        "readyz_router_down": status,
+        "bus_up": bus_up,
+        "noticed_s": noticed,
+        "queries_again_after_s": back,
+        "ready_again_after_s": ready,
+        "now": f"{status}, bus_up: {str(bus_up).lower()} ({_s(noticed)} after the router died); router "
+        f"back: queries answered after {_s(back)}, ready after {_s(ready)}",
+        "met": status == 503 and bus_up is False and back is not None,
+    }
+
+
+def _closed_after(s: socket.socket, limit: float, trickle: bytes = b"") -> tuple[float, bytes]:
+    t0, got, i = time.monotonic(), b"", 0
+    s.settimeout(0.2)
+    while time.monotonic() - t0 < limit:
+        if i < len(trickle):
+            try:
+                s.sendall(trickle[i : i + 1])
+            except OSError:
+                break
+            i += 1
+        try:
+            chunk = s.recv(65536)
+        except TimeoutError:
+            time.sleep(0.8 if trickle else 0.0)  # about a byte a second
+            continue
+        except OSError:
+            break
+        if not chunk:
+            break
+        got += chunk
+    return time.monotonic() - t0, got
+
+
+def row10_slow_clients(t: Target) -> dict[str, Any]:
+    def conn() -> socket.socket:
+        return socket.create_connection(("127.0.0.1", t.port), timeout=10.0)
+
+    def idle() -> tuple[float, bytes]:
+        return _closed_after(conn(), 60.0)
+
+    def headers() -> tuple[float, bytes]:
+        return _closed_after(conn(), 60.0, b"GET /livez HTTP/1.1\r\nHost: x\r\nX-Slow: " + b"a" * 100)
+
+    def body() -> tuple[float, bytes]:
+        s = conn()
+        s.sendall(
+            b"POST /v1/robots/panda/ik HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+            b"Content-Length: 100\r\n\r\n"
+        )
+        return _closed_after(s, 60.0, b'{"pose": ' + b" " * 90)
+
+    with ThreadPoolExecutor(3) as pool:
+        f_idle, f_head, f_body = pool.submit(idle), pool.submit(headers), pool.submit(body)
+        (t_idle, _), (t_head, _), (t_body, got) = f_idle.result(), f_head.result(), f_body.result()
+    body_status = got.split(b" ", 2)[1].decode() if got.startswith(b"HTTP/1.1") else "none"
+    limit = 256  # the default http_max_connections
+    held = [conn() for _ in range(limit)]
+    try:
+        time.sleep(0.2)
+        over = httpx.get(f"{t.url}/livez", timeout=10.0).status_code
+    finally:
+        for s in held:
+            s.close()
+    again = _until(lambda: httpx.get(f"{t.url}/livez", timeout=10.0).status_code == 200, 10.0)
+    return {
+        "idle_closed_after_s": t_idle,
+        "trickled_headers_closed_after_s": t_head,
+        "trickled_body_status": body_status,
+        "trickled_body_after_s": t_body,
+        "request_beyond_connection_limit": over,
+        "served_again_after_s": again,
+        "now": f"idle closed after {t_idle:.1f} s, trickled headers after {t_head:.1f} s, trickled body "
+        f"{body_status} after {t_body:.1f} s; connection {limit + 1}: {over}",
+        "met": t_idle < 15 and t_head < 15 and body_status == "408" and over == 503,
+    }
+
+
+def _raw(t: Target, request: bytes) -> tuple[str, dict[str, str], bytes]:
+    with socket.create_connection(("127.0.0.1", t.port), timeout=10.0) as s:
+        s.sendall(request)
+        _, got = _closed_after(s, 5.0)
+    head, _, body = got.partition(b"\r\n\r\n")
+    lines = head.decode(errors="replace").split("\r\n")
+    headers = {k.strip().lower(): v.strip() for k, _, v in (ln.partition(":") for ln in lines[1:])}
+    return (lines[0].split(" ")[1] if " " in lines[0] else "none"), headers, body
+
+
+def row11_malformed(t: Target) -> dict[str, Any]:
+    cases = {
+        "malformed": b"NOT HTTP AT ALL\r\n\r\n",
+        "bad header": b"GET /livez HTTP/1.1\r\nHost x\r\n\r\n",
+        "404": b"GET /nope HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n",
+        "405": b"GET /v1/robots/panda/ik HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n",
+    }
+    got = {}
+    for name, request in cases.items():
+        status, headers, body = _raw(t, request)
+        try:
+            problem = json.loads(body)
+            useful = bool(problem.get("detail")) and problem.get("detail") != problem.get("title")
+        except ValueError:
+            useful = False
+        got[name] = {
+            "status": status,
+            "content_type": headers.get("content-type", ""),
+            "useful_detail": useful,
+        }
+    ok = all(g["content_type"] == PROBLEM and g["useful_detail"] for g in got.values())
+    return {
+        "cases": got,
+        "met": ok,
+        "now": "; ".join(
+            f"{k}: {g['status']} {g['content_type'] or 'no body'}"
+            f"{'' if g['useful_detail'] else ' (detail = title)'}"
+            for k, g in got.items()
+        ),
+    }
+
+
+def row12_trailing_slash(t: Target) -> dict[str, Any]:
+    status, headers, _ = _raw(
+        t, b"GET /v1/robots/ HTTP/1.1\r\nHost: attacker.example\r\nConnection: close\r\n\r\n"
+    )
+    location = headers.get("location")
+    return {
+        "status": status,
+        "location": location,
+        "now": f"{status}, " + (f"Location: {location}" if location else "no Location"),
+        "met": location is None and not status.startswith("3"),
+    }
+
+
+def fault_sigkill(t: Target) -> dict[str, Any]:
+    stop = threading.Event()
+    statuses: list[int] = []
+
+    def load() -> None:
+        body = compact({"poses": [POSE] * 20})
+        while not stop.is_set():
+            try:
+                statuses.append(
+                    HTTP.post(
+                        f"{t.url}/v1/robots/panda/reachability", content=body, headers=JSON, timeout=30.0
+                    ).status_code
+                )
+            except httpx.TransportError:
+                statuses.append(0)
+                stop.wait(0.05)
+
+    threads = [threading.Thread(target=load, daemon=True) for _ in range(4)]
+    for th in threads:
+        th.start()
+    time.sleep(1.0)
+    t.service.proc.popen.kill()
+    t0 = time.monotonic()
+    t.service.proc.popen.wait(timeout=10.0)
+    t.service = t.start()
+    to_ready = time.monotonic() - t0
+    time.sleep(1.0)
+    stop.set()
+    for th in threads:
+        th.join(timeout=60.0)
+    counts = {str(k): statuses.count(k) for k in sorted(set(statuses))}
+    return {
+        "restart_to_ready_s": to_ready,
+        "client_statuses": counts,
+        "now": f"SIGKILL under 4 clients: ready again {to_ready:.1f} s after the kill (start-up incl. "
+        f"warm-up); clients saw {counts} (0: refused/reset)",
+        "met": set(counts) <= {"0", "200", "503"},
+    }
+
+
+# ------------------------------------------------------------------------------------------ main
+
+ROWS: list[tuple[str, str, str, str]] = [
+    (
+        "1",
+        "body of many tiny invalid elements",
+        "422 after 22-49 s, /livez blocked 48 s, 85 MB error body",
+        "<= 100 ms, capped list, /livez unaffected",
+    ),
+    ("2", "mesh vertex_indices >= 2^63", "500 internal-error", "422"),
+    ("3", "plan clients that hang up", "full budget; 503 for 10-30 s after 6", "cancelled within 100 ms"),
+    (
+        "4",
+        "20 concurrent plans",
+        "6 accepted, finishing at 10, 10, 20, 20, 30, 30 s",
+        "budget bounds the call",
+    ),
+    ("5", "pub/sub request id * or **", "bystander got another client's result", "literal ids, validated"),
+    ("6", "oversized chunked body", "422 not valid JSON", "413"),
+    ("7", "client gone mid-body", "ERROR + 2 tracebacks, status 500", "quiet, not a 500"),
+    ("8", "256 obstacles + object template", "413 got 257", "bound counts what was sent"),
+    ("9", "/readyz, client mode, router down", "200, bus_up: true", "not ready"),
+    ("10", "idle and trickling connections", "never closed", "timeouts, connection limit"),
+    ("11", "malformed HTTP, 404/405", "text/plain, detail = title", "problem+json, useful detail"),
+    ("12", "trailing slash", "307 Location from Host", "no redirect"),
+    ("F1", "SIGKILL under load, restart", "-", "ready again, no 5xx"),
+]
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--plan-budget", type=float, default=10.0, help="time budget of rows 3 and 4's plans [s]")
+    ap.add_argument("--json", type=Path, default=default_json_path("abuse"))
+    args = ap.parse_args(argv)
+    info = machine_info()
+    results: dict[str, Any] = {}
+    with tempfile.TemporaryDirectory(prefix="gmmgrasp-abuse-") as tmp:
+        t = Target(Path(tmp))
+        try:
+            with zenoh_session("client", [t.endpoint]) as agent:
+                wait_for_queryable(agent, "gmmgrasp/v1/panda/info")
+                steps: list[tuple[str, Callable[[], dict[str, Any]]]] = [
+                    ("1", lambda: row1_floods(t, agent)),
+                    ("2", lambda: row2_vertex_index(t, agent)),
+                    ("3", lambda: row3_hangups(t, args.plan_budget)),
+                    ("4", lambda: row4_many_plans(t, args.plan_budget)),
+                    ("5", lambda: row5_wildcard_ids(t, agent)),
+                    ("6", lambda: row6_chunked(t)),
+                    ("7", lambda: row7_gone_mid_body(t)),
+                    ("8", lambda: row8_obstacle_count(t)),
+                    ("10", lambda: row10_slow_clients(t)),
+                    ("11", lambda: row11_malformed(t)),
+                    ("12", lambda: row12_trailing_slash(t)),
+                    ("9", lambda: row9_router_down(t, agent)),
+                ]
+                for key, step in steps:
+                    t0 = time.monotonic()
+                    results[key] = step()
+                    print(f"row {key:>2} ({time.monotonic() - t0:5.1f} s): {results[key]['now']}", flush=True)
+                errors_before_kill = server_errors(t.metrics())
+                results["F1"] = fault_sigkill(t)
+                print(f"row F1: {results['F1']['now']}", flush=True)
+                errors_after = server_errors(t.metrics())
+            tracebacks = t.service.proc.log().count("Traceback")
+        finally:
+            t.close()
+    table = [
+        [key, what, seen, must, "yes" if results[key]["met"] else "NO", results[key]["now"]]
+        for key, what, seen, must in ROWS
+    ]
+    print_table(["#", "what", "seen (issue)", "must be", "met", "now"], table, "issue #13, measured now")
+    server = {**errors_before_kill, **{f"after restart: {k}": v for k, v in errors_after.items()}}
+    print(
+        f"\nHTTP answers >= 500 other than 503 (service metrics): {server or 'none'}; tracebacks in the "
+        f"log of the last process: {tracebacks}"
+    )
+    out = {
+        "benchmark": "abuse",
+        "plan_budget_s": args.plan_budget,
+        "machine": info,
+        "loadavg_end": [round(x, 2) for x in os.getloadavg()],
+        "rows": {
+            key: {"what": what, "seen": seen, "must_be": must, **results[key]}
+            for key, what, seen, must in ROWS
+        },
+        "server_errors": server,
+    }
+    print(f"wrote {write_json(args.json, out)}")
+    return 0 if all(results[k]["met"] for k, *_ in ROWS) and not server else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

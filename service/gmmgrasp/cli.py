@@ -1,4 +1,5 @@
-"""Command line: ``gmmgrasp serve | build-table | verify-table | robots | motion | plan | keys``.
+"""Command line: ``gmmgrasp robots | new-robot | check | build-table | verify-table | serve | plan | motion
+| keys``.
 
 Each subcommand lives next to the code it drives and is registered here, so this file stays a list.
 """
@@ -11,43 +12,70 @@ from typing import Annotated, Any
 
 import typer
 
-app = typer.Typer(add_completion=False, no_args_is_help=True, help=__doc__)
+_HELP = """gmmgrasp: reachability tables, grasp sampling and grasp planning for robot arms.
+
+A ROBOT is a shipped spec name (see `gmmgrasp robots`), a spec in $GMMGRASP_ROBOT_SPECS_DIR, or a
+spec file path (my_arm.toml). New arm: `gmmgrasp new-robot URDF --out my_arm.toml`, then
+`gmmgrasp check my_arm.toml`."""
+
+app = typer.Typer(add_completion=False, no_args_is_help=True, help=_HELP, rich_markup_mode=None)
+_ROBOT_HELP = "robot: spec name or spec file (.toml)"
+
+
+def _version(value: bool) -> None:
+    if value:
+        from importlib.metadata import version
+
+        typer.echo(f"gmmgrasp {version('gmmgrasp')}")
+        raise typer.Exit()
 
 
 @app.callback()
-def _root() -> None:
-    """gmmgrasp: reachability tables, grasp sampling and grasp planning for robot arms."""
+def _root(
+    version: Annotated[
+        bool, typer.Option("--version", callback=_version, is_eager=True, help="print the version and exit")
+    ] = False,
+) -> None:
+    pass
 
 
 @app.command("robots")
 def robots_command(as_json: bool = typer.Option(False, "--json", help="print JSON")) -> None:
-    """List the robot specs this install knows, with DOF and model hash."""
+    """List the robots: the shipped specs and those in $GMMGRASP_ROBOT_SPECS_DIR (which shadow them)."""
+    from gmmgrasp.errors import GmmGraspError
     from gmmgrasp.robots import available_robots, load_robot
 
     rows: list[dict[str, Any]] = []
-    for name in available_robots():
-        robot = load_robot(name)
-        rows.append(
-            {
-                "name": name,
-                "dof": robot.dof,
-                "joints": list(robot.joint_names),
-                "base_frame": robot.spec.base_frame,
-                "model_hash": robot.model_hash,
-            }
-        )
+    for name, path in available_robots().items():
+        row: dict[str, Any] = {"name": name, "spec": str(path)}
+        try:
+            robot = load_robot(name)
+        except GmmGraspError as exc:  # one broken spec of yours must not hide the others
+            row["error"] = str(exc)
+        else:
+            row.update(
+                dof=robot.dof,
+                joints=list(robot.joint_names),
+                base_frame=robot.spec.base_frame,
+                model_hash=robot.model_hash,
+            )
+        rows.append(row)
     if as_json:
         typer.echo(json.dumps(rows, indent=2))
         return
     for row in rows:
+        if "error" in row:
+            typer.echo(f"{row['name']:<14} error: {row['error']}")
+            continue
         typer.echo(
-            f"{row['name']:<14} {row['dof']} DOF  base={row['base_frame']:<12} hash={row['model_hash'][:12]}"
+            f"{row['name']:<14} {row['dof']} DOF  base={row['base_frame']:<12} "
+            f"hash={row['model_hash'][:12]}  {row['spec']}"
         )
 
 
 @app.command("build-table")
 def build_table_command(
-    robot: Annotated[str, typer.Option("--robot", help="robot spec name or spec file")],
+    robot: Annotated[str, typer.Option("--robot", help=_ROBOT_HELP)],
     out: Annotated[Path, typer.Option("--out", help="table file to write (.npz)")],
     resolution: Annotated[float, typer.Option(help="voxel edge [m]")] = 0.05,
     samples: Annotated[int, typer.Option(help="target reachable orientations per voxel")] = 1000,
@@ -83,12 +111,15 @@ def build_table_command(
 @app.command("verify-table")
 def verify_table_command(
     path: Annotated[Path, typer.Argument(help="table file (.npz)")],
+    robot: Annotated[
+        str | None, typer.Option("--robot", help=_ROBOT_HELP + "; default: the robot named in the table")
+    ] = None,
     as_json: Annotated[bool, typer.Option("--json", help="print the metadata as JSON")] = False,
 ) -> None:
     """Check a table file (checksums, model hash, format version, consistency); print its accuracy."""
     from gmmgrasp.tables.verify import verify_command
 
-    raise typer.Exit(code=verify_command(path, as_json))
+    raise typer.Exit(code=verify_command(path, as_json, robot))
 
 
 _SCENE_HELP = "MoveIt PlanningScene YAML (world.collision_objects)"
@@ -159,8 +190,15 @@ def plan_command(
 def serve_command(
     host: Annotated[str | None, typer.Option(help="HTTP bind address [GMMGRASP_HOST]")] = None,
     port: Annotated[int | None, typer.Option(help="HTTP port [GMMGRASP_PORT]")] = None,
-    tables_dir: Annotated[Path | None, typer.Option(help="folder with <robot>.npz")] = None,
-    robot: Annotated[list[str] | None, typer.Option("--robot", help="robot to serve (repeat)")] = None,
+    tables_dir: Annotated[
+        Path | None, typer.Option(help="your folder of <robot>.npz, served with the shipped tables")
+    ] = None,
+    no_shipped_tables: Annotated[
+        bool, typer.Option("--no-shipped-tables", help="serve only the tables in --tables-dir")
+    ] = False,
+    robot: Annotated[
+        list[str] | None, typer.Option("--robot", help="robot to serve, name or spec file (repeat)")
+    ] = None,
     zenoh_mode: Annotated[str | None, typer.Option(help="peer, client or router")] = None,
     zenoh_listen: Annotated[list[str] | None, typer.Option(help="Zenoh listen endpoint (repeat)")] = None,
     zenoh_connect: Annotated[list[str] | None, typer.Option(help="Zenoh endpoint to dial (repeat)")] = None,
@@ -169,7 +207,9 @@ def serve_command(
         bool, typer.Option("--allow-missing-tables", help="serve robots without a table (IK and info only)")
     ] = False,
 ) -> None:
-    """Run the service: HTTP and Zenoh on the shipped tables; refuses to start on a bad table."""
+    """Run the service: HTTP and Zenoh on the shipped tables and yours; refuses to start on a bad table.
+
+    Ready when GET /readyz answers 200; stop it with Ctrl-C (or SIGTERM)."""
     from gmmgrasp.serve import StartupError, serve, settings_with_overrides
 
     settings = settings_with_overrides(
@@ -182,6 +222,7 @@ def serve_command(
         zenoh_connect=zenoh_connect,
         no_zenoh=no_zenoh,
         allow_missing_tables=allow_missing_tables,
+        no_shipped_tables=no_shipped_tables,
     )
     try:
         serve(settings)
@@ -238,7 +279,14 @@ def keys_hash_command(
 
 
 def main() -> None:
-    app()
+    """The ``gmmgrasp`` entry point: a bad spec, table or input is one line on stderr and exit 2."""
+    from gmmgrasp.errors import GmmGraspError
+
+    try:
+        app()
+    except GmmGraspError as exc:
+        typer.echo(f"gmmgrasp: {exc}", err=True)
+        raise SystemExit(2) from None
 
 
 if __name__ == "__main__":

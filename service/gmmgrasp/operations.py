@@ -94,29 +94,22 @@ def _opt_int(meta: dict[str, Any], *keys: str) -> int | None:
     return None
 
 
-def _opt_float(meta: dict[str, Any], *keys: str) -> float | None:
-    for k in keys:
-        v = meta.get(k)
-        if isinstance(v, int | float) and not isinstance(v, bool):
-            return float(v)
-    return None
-
-
 def table_info(loaded: LoadedRobot) -> TableInfo | None:
     """The wire description of a robot's loaded table (None without one)."""
     if loaded.table is None or loaded.table_path is None:
         return None
     meta: dict[str, Any] = dict(loaded.table.metadata)
-    build = meta.get("build") if isinstance(meta.get("build"), dict) else {}
     rep = meta.get("representation")
     return TableInfo(
         file=loaded.table_path.name,
         sha256=loaded.table_sha256,
         format_version=_opt_int(meta, "format_version"),
         representation=str(rep) if rep is not None else None,
-        resolution=_opt_float(meta, "resolution") or _opt_float(build or {}, "resolution"),
-        voxels=_opt_int(meta, "voxels", "n_voxels"),
-        nonempty_voxels=_opt_int(meta, "nonempty_voxels", "n_slots"),
+        # from the loaded arrays, not the metadata (which never carried the counts); the grid keeps
+        # its resolution as float32, so 0.05 reads 0.05000000074505806 unless rounded (to 0.1 um)
+        resolution=round(float(loaded.table.resolution), 7),
+        voxels=int(np.prod(loaded.table.grid.shape)),
+        nonempty_voxels=loaded.table.n_slots,
         model_hash=str(meta["model_hash"]) if "model_hash" in meta else None,
         metadata=meta,
     )

@@ -8,7 +8,7 @@ naming the file and the failed check.
 from __future__ import annotations
 
 import hashlib
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -95,34 +95,54 @@ def _load_stable(robot: Robot, path: Path, tries: int = 3) -> tuple[Reachability
     raise TableError(path, "stable", f"the file changed while it was being read, {tries} times")
 
 
-def served_robot_names(tables_dir: Path, robots: list[str] | None, specs_dir: Path | None) -> list[str]:
-    """Robots to serve: the configured list, or every known robot that has a table file."""
+def _as_dirs(tables_dir: Path | Sequence[Path]) -> list[Path]:
+    return [tables_dir] if isinstance(tables_dir, Path) else list(dict.fromkeys(tables_dir))
+
+
+def find_table(tables_dirs: Sequence[Path], name: str) -> Path | None:
+    """``<name>.npz`` in the first folder that has it (None when none has)."""
+    for d in tables_dirs:
+        if (d / f"{name}{TABLE_SUFFIX}").is_file():
+            return d / f"{name}{TABLE_SUFFIX}"
+    return None
+
+
+def served_robot_names(
+    tables_dir: Path | Sequence[Path], robots: list[str] | None, specs_dir: Path | None
+) -> list[str]:
+    """Robots to serve: the configured list (names or spec files), or every known robot with a table
+    in one of the folders."""
     if robots is not None:
         return list(dict.fromkeys(robots))
-    known = available_robots(specs_dir)
-    return [name for name in known if (tables_dir / f"{name}{TABLE_SUFFIX}").is_file()]
+    dirs = _as_dirs(tables_dir)
+    return [name for name in available_robots(specs_dir) if find_table(dirs, name) is not None]
 
 
 def load_registry(
-    tables_dir: Path,
+    tables_dir: Path | Sequence[Path],
     robots: list[str] | None = None,
     *,
     require_tables: bool = True,
     specs_dir: Path | None = None,
 ) -> Registry:
-    """Load every served robot with its kinematics and table (see the module docstring)."""
-    names = served_robot_names(tables_dir, robots, specs_dir)
+    """Load every served robot with its kinematics and table (see the module docstring).
+
+    ``tables_dir`` may be several folders: a robot's table is the first ``<robot>.npz`` found, so a
+    user's folder listed before the shipped one adds robots and shadows a shipped table."""
+    dirs = _as_dirs(tables_dir)
+    names = served_robot_names(dirs, robots, specs_dir)
     if not names:
-        raise TableError(tables_dir, "exists", f"no robot table (<robot>{TABLE_SUFFIX}) in this folder")
+        where = ", ".join(str(d) for d in dirs)
+        raise TableError(where, "exists", f"no robot table (<robot>{TABLE_SUFFIX}) in this folder")
     loaded: dict[str, LoadedRobot] = {}
     for name in names:
-        robot = load_robot(name, specs_dir)
-        path = tables_dir / f"{name}{TABLE_SUFFIX}"
+        robot = load_robot(name, specs_dir)  # a name or a spec file
+        path = find_table(dirs, robot.name) or dirs[0] / f"{robot.name}{TABLE_SUFFIX}"
         table: ReachabilityTable | None = None
         sha: str | None = None
         if path.exists() or require_tables:
             table, sha = _load_stable(robot, path)
-        loaded[name] = LoadedRobot(
+        loaded[robot.name] = LoadedRobot(
             robot=robot,
             kinematics=kinematics_for(robot),
             table=table,

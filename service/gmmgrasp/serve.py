@@ -16,7 +16,7 @@ from gmmgrasp.bus.service import ZenohBus
 from gmmgrasp.errors import GmmGraspError
 from gmmgrasp.pools import WorkPools
 from gmmgrasp.registry import LoadedRobot, Registry, load_registry
-from gmmgrasp.settings import Limits, Settings
+from gmmgrasp.settings import DEFAULT_TABLES_DIR, Limits, Settings
 
 log = logging.getLogger("gmmgrasp.serve")
 
@@ -29,7 +29,7 @@ def load_for_serving(settings: Settings) -> Registry:
     """Load robots, kinematics and tables; warm every IK kernel so the first request is fast."""
     try:
         registry = load_registry(
-            settings.tables_dir,
+            served_tables_dirs(settings),
             settings.robots,
             require_tables=settings.require_tables,
             specs_dir=settings.robot_specs_dir,
@@ -40,6 +40,15 @@ def load_for_serving(settings: Settings) -> Registry:
         loaded.kinematics.warmup()
         _warm_up_planning(loaded)
     return registry
+
+
+def served_tables_dirs(settings: Settings) -> list[Path]:
+    """Where tables are looked up: ``tables_dir`` first, then the shipped ``tables/`` (unless
+    ``shipped_tables`` is off), so a folder of your own tables adds robots to the shipped ones."""
+    dirs = [settings.tables_dir]
+    if settings.shipped_tables and settings.tables_dir.resolve() != DEFAULT_TABLES_DIR.resolve():
+        dirs.append(DEFAULT_TABLES_DIR)
+    return dirs
 
 
 def _warm_up_planning(loaded: LoadedRobot) -> None:
@@ -161,6 +170,7 @@ def settings_with_overrides(
     zenoh_connect: list[str] | None = None,
     no_zenoh: bool = False,
     allow_missing_tables: bool = False,
+    no_shipped_tables: bool = False,
 ) -> Settings:
     """``Settings`` from the environment, with command-line values taking precedence."""
     overrides: dict[str, object] = {
@@ -180,4 +190,6 @@ def settings_with_overrides(
         overrides["zenoh_enabled"] = False
     if allow_missing_tables:
         overrides["require_tables"] = False
+    if no_shipped_tables:
+        overrides["shipped_tables"] = False
     return Settings(**overrides)  # type: ignore[arg-type]  # validated by pydantic at run time

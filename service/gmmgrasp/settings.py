@@ -72,15 +72,24 @@ class Settings(BaseSettings):
     )
 
     tables_dir: Path = Field(default=DEFAULT_TABLES_DIR, description="folder with <robot>.npz tables")
+    shipped_tables: bool = Field(
+        default=True,
+        description=(
+            "also serve the shipped tables (tables/) beside a tables_dir of your own; a table there "
+            "shadows the shipped one of the same robot"
+        ),
+    )
     robots: Annotated[list[str] | None, NoDecode] = Field(
         default=None,
-        description="robots to serve; default: every robot with a table in tables_dir",
+        description="robots to serve (names or spec files); default: every robot with a table",
     )
     require_tables: bool = Field(
         default=True,
         description="refuse to start when a served robot has no table (False: IK/info only for it)",
     )
-    robot_specs_dir: Path | None = Field(default=None, description="extra robot spec folder")
+    robot_specs_dir: Path | None = Field(
+        default=None, description="your robot spec folder, searched before the shipped specs"
+    )
 
     host: str = Field(default="127.0.0.1", description="HTTP bind address")
     port: int = Field(default=8000, ge=0, le=65535, description="HTTP port (0: any free port)")

@@ -117,7 +117,7 @@ def serve_command(
 ) -> list[str]:
     cmd = [
         sys.executable, "-m", "gmmgrasp.cli", "serve", "--host", "127.0.0.1", "--port", str(port),
-        "--tables-dir", str(tables_dir), "--zenoh-mode", zenoh_mode,
+        "--tables-dir", str(tables_dir), "--no-shipped-tables", "--zenoh-mode", zenoh_mode,
     ]  # fmt: skip
     for e in listen:
         cmd += ["--zenoh-listen", e]

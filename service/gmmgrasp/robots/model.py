@@ -16,7 +16,13 @@ import pinocchio as pin
 
 from gmmgrasp.errors import RobotSpecError, UnknownFrameError, UnknownJointError, UnknownRobotError
 from gmmgrasp.kinematics.se3 import quaternions_xyzw_to_matrices
-from gmmgrasp.robots.spec import DEFAULT_ACCELERATION_LIMIT, RobotSpec, available_robots, load_spec_file
+from gmmgrasp.robots.spec import (
+    DEFAULT_ACCELERATION_LIMIT,
+    RobotSpec,
+    available_robots,
+    load_spec_file,
+    user_specs_dir,
+)
 
 ERD_PREFIX = "example-robot-data:"
 TCP_FRAME = "gmmgrasp_tcp"
@@ -106,16 +112,43 @@ class Robot:
         return _reach_radius(self)
 
 
+#: Spec fields a reachability table does not depend on, left out of the model hash. A table holds
+#: which TCP poses in the base frame the arm reaches: the gripper's opening and finger depth shape the
+#: grasp templates at query time; acceleration limits only time trajectories; the mobile base only
+#: places the arm; the table build checks no collisions (srdf) and seeds IK at random (home); the
+#: description is text. Changing any of them needs no rebuild.
+MODEL_HASH_EXCLUDES = frozenset(
+    {"description", "gripper", "acceleration_limits", "mobile_base", "srdf", "home"}
+)
+
+
 def _model_hash(urdf_text: str, spec: RobotSpec, lower: FloatArray, upper: FloatArray) -> str:
+    """sha256 over what a table depends on: the URDF text, the spec's name, urdf, frames, joints,
+    locked joints and TCP, and the joint limits."""
     h = hashlib.sha256()
     h.update(urdf_text.encode())
-    # acceleration limits only time trajectories, the mobile base only places the arm: a table
-    # (reachability in the arm's base frame) depends on neither
-    spec_json = spec.model_dump(mode="json", exclude={"acceleration_limits", "mobile_base"})
+    spec_json = spec.model_dump(mode="json", exclude=set(MODEL_HASH_EXCLUDES))
     h.update(json.dumps(spec_json, sort_keys=True).encode())
     h.update(np.round(lower, 9).tobytes())
     h.update(np.round(upper, 9).tobytes())
     return h.hexdigest()
+
+
+def _require_unique_frame(model: pin.Model, field_name: str, frame: str, where: Path | str) -> None:
+    """Refuse a frame name that the URDF gives to several frames (a fixed joint and its child link
+    often share one): pinocchio cannot tell which is meant."""
+    matches = [f for f in model.frames if f.name == frame]
+    if len(matches) > 1:
+        kinds = " and ".join(str(f.type).rsplit(".", 1)[-1].lower().replace("_", " ") for f in matches)
+        up = matches[0]
+        while up.name == frame and up.parentFrame != 0 and up.parentFrame < len(model.frames):
+            up = model.frames[up.parentFrame]
+        hint = f", e.g. {up.name!r} with a [tcp] offset" if up.name != frame else ""
+        raise RobotSpecError(
+            where,
+            f"{field_name} {frame!r} names {len(matches)} frames in the URDF ({kinds}); "
+            f"use a frame whose name is unique{hint}",
+        )
 
 
 def build_robot(spec: RobotSpec, spec_path: Path | None = None) -> Robot:
@@ -158,9 +191,10 @@ def build_robot(spec: RobotSpec, spec_path: Path | None = None) -> Robot:
     if model.nq != len(joint_names):
         raise RobotSpecError(where, "only 1-DOF (revolute or prismatic) arm joints are supported")
 
-    for frame in (spec.base_frame, spec.tip_frame):
+    for field_name, frame in (("base_frame", spec.base_frame), ("tip_frame", spec.tip_frame)):
         if not model.existFrame(frame):
-            raise UnknownFrameError(frame, [f.name for f in model.frames])
+            raise UnknownFrameError(frame, sorted({f.name for f in model.frames}))
+        _require_unique_frame(model, field_name, frame, where)
     tip_id = model.getFrameId(spec.tip_frame)
     tip = model.frames[tip_id]
     T_tip_tcp = np.eye(4)
@@ -230,11 +264,12 @@ def build_robot(spec: RobotSpec, spec_path: Path | None = None) -> Robot:
 
 
 def load_robot(name_or_path: str | Path, specs_dir: Path | None = None) -> Robot:
-    """Load a robot by shipped/user spec name (``"panda"``) or by spec file path."""
+    """Load a robot by spec name (``"panda"``: ``specs_dir``, else ``$GMMGRASP_ROBOT_SPECS_DIR``, then
+    the shipped specs) or by spec file path (``"my_arm.toml"``)."""
     p = Path(name_or_path)
     if p.suffix == ".toml":
         return build_robot(load_spec_file(p), p.resolve())
-    return _load_named(str(name_or_path), specs_dir)
+    return _load_named(str(name_or_path), user_specs_dir(specs_dir))
 
 
 @functools.lru_cache(maxsize=32)

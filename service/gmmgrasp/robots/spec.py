@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 import tomllib
 from pathlib import Path
 from typing import Literal
@@ -13,6 +14,9 @@ from gmmgrasp.errors import RobotSpecError
 
 #: Specs shipped with the package; a user adds more with ``GMMGRASP_ROBOT_SPECS_DIR`` or a path.
 BUILTIN_SPECS_DIR = Path(__file__).resolve().parent / "specs"
+
+#: The environment variable naming the user's spec folder; every command and the service read it.
+SPECS_DIR_ENV = "GMMGRASP_ROBOT_SPECS_DIR"
 
 #: Acceleration limit of every joint of a spec without ``acceleration_limits``, [rad/s^2] or [m/s^2]
 #: (a cautious value below every shipped arm's datasheet; the old trajectory default).
@@ -46,12 +50,19 @@ class TcpOffset(BaseModel):
 
 
 class GripperSpec(BaseModel):
-    """Parallel-jaw gripper parameters used by the object templates."""
+    """Parallel-jaw gripper parameters used by the object templates (at query time: not in the model
+    hash, so changing them needs no table rebuild)."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
-    max_opening: float = Field(default=0.08, gt=0.0, description="largest jaw opening, [m]")
-    finger_depth: float = Field(default=0.04, gt=0.0, description="finger length usable for a grasp, [m]")
+    max_opening: float = Field(
+        default=0.08, gt=0.0, description="largest jaw opening, fingertip to fingertip along TCP y, [m]"
+    )
+    finger_depth: float = Field(
+        default=0.04,
+        gt=0.0,
+        description="how far an object may enter between the fingers, from the TCP towards the palm, [m]",
+    )
 
 
 class FootprintSpec(BaseModel):
@@ -109,17 +120,23 @@ class MobileBaseSpec(BaseModel):
 
 
 class RobotSpec(BaseModel):
-    """One arm: URDF, chain frames, actuated joints, TCP. Paths may be ``example-robot-data:<rel>``."""
+    """One arm: URDF, chain frames, actuated joints, TCP. Paths may be ``example-robot-data:<rel>``.
+
+    The TCP convention (what the grasp templates assume): the tool centre point sits between the
+    fingertips, its z axis is the approach direction (palm towards the object), its y axis the
+    closing direction of the jaws. ``gmmgrasp new-robot`` infers it from the hand's collision
+    geometry; ``gmmgrasp check`` verifies it.
+    """
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
-    name: str = Field(pattern=r"^[a-z][a-z0-9_]{0,63}$")
+    name: str = Field(pattern=r"^[a-z][a-z0-9_]{0,63}$", description="robot name: lowercase, [a-z0-9_]")
     description: str = ""
-    urdf: str
-    srdf: str | None = None
-    base_frame: str
-    tip_frame: str
-    joints: list[str] = Field(min_length=1, description="actuated arm joints, in order")
+    urdf: str = Field(description="URDF: relative to the spec file, absolute, or example-robot-data:<rel>")
+    srdf: str | None = Field(default=None, description="optional SRDF (disabled self-collision pairs)")
+    base_frame: str = Field(description="URDF frame poses are expressed in; unique in the URDF")
+    tip_frame: str = Field(description="URDF frame the TCP offset is given in; unique in the URDF")
+    joints: list[str] = Field(min_length=1, description="actuated arm joints, in chain order")
     locked_joints: dict[str, float] = Field(
         default_factory=dict, description="other joints and the value they are locked at; unlisted: 0"
     )
@@ -132,7 +149,7 @@ class RobotSpec(BaseModel):
             "limits). Not part of the model hash: tables do not depend on it"
         ),
     )
-    tcp: TcpOffset = TcpOffset()
+    tcp: TcpOffset = Field(default=TcpOffset(), description="the TCP in the tip frame (see the convention)")
     gripper: GripperSpec = GripperSpec()
     mobile_base: MobileBaseSpec | None = Field(
         default=None,
@@ -161,13 +178,26 @@ def load_spec_file(path: Path) -> RobotSpec:
         raise RobotSpecError(path, str(exc)) from exc
 
 
+def user_specs_dir(extra: Path | None = None) -> Path | None:
+    """The user's spec folder: ``extra`` when given, else ``$GMMGRASP_ROBOT_SPECS_DIR`` (or None)."""
+    if extra is not None:
+        return extra
+    env = os.environ.get(SPECS_DIR_ENV)
+    return Path(env) if env else None
+
+
 def spec_dirs(extra: Path | None = None) -> list[Path]:
     """Directories searched for ``<name>.toml``: the user's first, then the shipped ones."""
-    return ([extra] if extra is not None else []) + [BUILTIN_SPECS_DIR]
+    user = user_specs_dir(extra)
+    return ([user] if user is not None else []) + [BUILTIN_SPECS_DIR]
 
 
 def available_robots(extra: Path | None = None) -> dict[str, Path]:
-    """Map robot name -> spec path over all spec directories (a user spec shadows a shipped one)."""
+    """Map robot name -> spec path over all spec directories (a user spec shadows a shipped one).
+
+    The one robot lookup of every command and the service: ``extra``, else
+    ``$GMMGRASP_ROBOT_SPECS_DIR``, then the shipped specs; a spec file path works wherever a name does
+    (``load_robot``)."""
     found: dict[str, Path] = {}
     for d in reversed(spec_dirs(extra)):
         if d.is_dir():

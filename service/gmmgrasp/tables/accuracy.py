@@ -10,6 +10,57 @@ import numpy.typing as npt
 FloatArray = npt.NDArray[np.float64]
 BoolArray = npt.NDArray[np.bool_]
 
+#: Below this many IK-reachable test poses the report warns: a precision near 0.9 measured on 200
+#: reachable poses is uncertain by about +-0.04 (95 % Wilson interval), on 30 by about +-0.12.
+MIN_REACHABLE_POSES = 200
+
+#: Confidence level of every interval in the report.
+CONFIDENCE = 0.95
+
+
+def wilson_interval(successes: int, trials: int) -> list[float] | None:
+    """The 95 % Wilson score interval of a proportion ``successes / trials`` (None without trials).
+
+    Wilson's interval keeps its coverage near 0 and 1 and on small samples, where the normal
+    approximation fails; scipy computes it."""
+    if trials <= 0:
+        return None
+    from scipy.stats import binomtest  # build and verify time only; scipy.stats takes ~0.3 s to import
+
+    ci = binomtest(int(successes), int(trials)).proportion_ci(confidence_level=CONFIDENCE, method="wilson")
+    return [float(ci.low), float(ci.high)]
+
+
+def _counts_at(score: FloatArray, label: BoolArray, threshold: float) -> tuple[int, int, int]:
+    """(true positives, predicted positives, positives) of ``score >= threshold``."""
+    pred = score >= threshold
+    return int(np.count_nonzero(pred & label)), int(np.count_nonzero(pred)), int(np.count_nonzero(label))
+
+
+def report_intervals(acc: dict[str, Any]) -> dict[str, Any]:
+    """95 % intervals for a stored report's precision and recall figures, and the small-sample warning.
+
+    Works from the report's own numbers (recall x reachable = true positives, true positives /
+    precision = predicted positives), so tables built before the intervals were stored get them too.
+    """
+    n_pos = int(acc.get("n_reachable") or 0)
+    out: dict[str, Any] = {"confidence": CONFIDENCE}
+    for suffix in ("", "_at_recall_90"):
+        precision, recall = acc.get(f"precision{suffix}"), acc.get(f"recall{suffix}")
+        if not isinstance(precision, float | int) or not isinstance(recall, float | int):
+            continue
+        tp = round(recall * n_pos)
+        pp = round(tp / precision) if precision > 0 else 0
+        out[f"precision{suffix}_ci95"] = wilson_interval(tp, pp)
+        out[f"recall{suffix}_ci95"] = wilson_interval(tp, n_pos)
+    out["warning"] = (
+        f"only {n_pos} IK-reachable test poses (< {MIN_REACHABLE_POSES}): precision and recall are "
+        "uncertain (see the intervals); build with more --accuracy-poses for a firmer report"
+        if n_pos < MIN_REACHABLE_POSES
+        else None
+    )
+    return out
+
 
 def _pr_at(score: FloatArray, label: BoolArray, threshold: float) -> tuple[float, float]:
     pred = score >= threshold
@@ -110,6 +161,7 @@ def accuracy_report(
         "auc": roc_auc(p, y),
         "calibration": calibration_table(p, y),
     }
+    report.update(report_intervals(report))
     return _json_clean(report)
 
 

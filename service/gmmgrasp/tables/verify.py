@@ -11,6 +11,7 @@ import numpy as np
 from gmmgrasp.errors import GmmGraspError, TableError
 from gmmgrasp.reachability.sampling import haar_rotations
 from gmmgrasp.robots import Robot, load_robot
+from gmmgrasp.tables.accuracy import report_intervals
 from gmmgrasp.tables.format import read_table_file
 from gmmgrasp.tables.table import ReachabilityTable, load_table
 
@@ -64,6 +65,10 @@ def _fmt(v: Any) -> str:
     return f"{v:.4f}" if isinstance(v, float) else str(v)
 
 
+def _ci(interval: list[float] | None) -> str:
+    return f"[{interval[0]:.3f}, {interval[1]:.3f}]" if interval else "[-]"
+
+
 def render_report(table: ReachabilityTable, checks: list[str]) -> str:
     """Human-readable metadata and accuracy summary."""
     m = table.metadata
@@ -93,17 +98,22 @@ def render_report(table: ReachabilityTable, checks: list[str]) -> str:
         )
     acc = table.accuracy
     if acc:
+        ci = report_intervals(acc)
         lines.append(
             f"accuracy    {acc['n_poses']} fresh poses, {acc['n_reachable']} reachable by the IK oracle "
-            f"(base rate {_fmt(acc['base_rate'])})"
+            f"(base rate {_fmt(acc['base_rate'])}); [95 % Wilson intervals]"
         )
         lines.append(
-            f"  P >= {acc['threshold']}: precision {_fmt(acc['precision'])}, recall {_fmt(acc['recall'])}"
+            f"  P >= {acc['threshold']}: precision {_fmt(acc['precision'])} {_ci(ci.get('precision_ci95'))}, "
+            f"recall {_fmt(acc['recall'])} {_ci(ci.get('recall_ci95'))}"
         )
         lines.append(
             f"  P >= {_fmt(acc['threshold_at_recall_90'])}: precision {_fmt(acc['precision_at_recall_90'])} "
-            f"at recall {_fmt(acc['recall_at_recall_90'])}"
+            f"{_ci(ci.get('precision_at_recall_90_ci95'))} at recall {_fmt(acc['recall_at_recall_90'])} "
+            f"{_ci(ci.get('recall_at_recall_90_ci95'))}"
         )
+        if ci["warning"]:
+            lines.append(f"  WARNING: {ci['warning']}")
         lines.append(
             f"  raw density: precision {_fmt(acc['density_precision_at_recall_90'])} at recall "
             f"{_fmt(acc['density_recall_at_recall_90'])}"
@@ -131,10 +141,14 @@ def render_report(table: ReachabilityTable, checks: list[str]) -> str:
     return "\n".join(lines)
 
 
-def verify_command(path: Path, as_json: bool) -> int:
-    """CLI body: print the report (or JSON: the metadata plus a ``verify`` block); returns the exit code."""
+def verify_command(path: Path, as_json: bool, robot_ref: str | None = None) -> int:
+    """CLI body: print the report (or JSON: the metadata plus a ``verify`` block); returns the exit code.
+
+    ``robot_ref`` is a spec name or file (the one robot lookup); default: the robot the table names,
+    looked up in ``$GMMGRASP_ROBOT_SPECS_DIR`` and the shipped specs."""
     try:
-        table, checks = verify_table(path)
+        robot = load_robot(robot_ref) if robot_ref is not None else None
+        table, checks = verify_table(path, robot)
     except TableError as exc:
         if as_json:
             print(

@@ -100,3 +100,40 @@ def test_invalid_toml(tmp_path: Path) -> None:
     path.write_text("name = \n")
     with pytest.raises(RobotSpecError, match=r"broken\.toml"):
         load_robot(path)
+
+
+def test_model_hash_leaves_out_what_tables_do_not_depend_on(tmp_path: Path) -> None:
+    base = load_robot(_write_spec(tmp_path))
+    query_time = load_robot(
+        _write_spec(
+            tmp_path,
+            gripper="{ max_opening = 0.05, finger_depth = 0.02 }",
+            home="[0.0, -0.5, 0.0, -2.0, 0.0, 1.5, 0.7]",
+            description='"another text"',
+            srdf='"example-robot-data:panda_description/srdf/panda.srdf"',
+        )
+    )
+    assert query_time.model_hash == base.model_hash
+    moved_tcp = load_robot(_write_spec(tmp_path, tcp="{ position = [0.0, 0.0, 0.1] }"))
+    assert moved_tcp.model_hash != base.model_hash
+
+
+def test_duplicate_frame_name_is_a_one_line_error(tmp_path: Path) -> None:
+    # z1's fixed joint and its child link are both called gripperStator
+    path = tmp_path / "z1.toml"
+    path.write_text(
+        'name = "z1"\nurdf = "example-robot-data:z1_description/urdf/z1.urdf"\nbase_frame = "link00"\n'
+        'tip_frame = "gripperStator"\njoints = ["joint1", "joint2", "joint3", "joint4", "joint5", "joint6"]\n'
+    )
+    with pytest.raises(RobotSpecError) as err:
+        load_robot(path)
+    message = str(err.value)
+    assert "\n" not in message
+    assert "tip_frame 'gripperStator' names 2 frames" in message and "'link06'" in message
+
+
+def test_specs_dir_from_the_environment(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    _write_spec(tmp_path)
+    monkeypatch.setenv("GMMGRASP_ROBOT_SPECS_DIR", str(tmp_path))
+    assert "mini_panda" in available_robots() and "panda" in available_robots()
+    assert load_robot("mini_panda").name == "mini_panda"

@@ -54,9 +54,10 @@ JSON = {"content-type": "application/json"}
 DOWN = {"x": 1.0, "y": 0.0, "z": 0.0, "w": 0.0}
 POSE = {"position": {"x": 0.4, "y": 0.0, "z": 0.3}, "orientation": DOWN}
 TEMPLATE = {"object_pose": POSE, "object": {"type": "cylinder", "radius": 0.03, "height": 0.1}}
-#: [s] bounds for a shared 2-core CI machine; bench/abuse.py measures the design targets (100 ms, 50 ms)
+#: [s] regression bounds for a shared 2-core CI machine (before the fixes: 22-49 s per flood, /livez
+#: blocked 48 s); bench/abuse.py measures against the design targets (100 ms, /livez p99 50 ms)
 FAST = 2.0
-LIVEZ_BOUND = 1.0
+LIVEZ_BOUND = 2.0
 #: One client for the timed requests: a new ``httpx.Client`` per call spends ~0.1 s setting up SSL on a
 #: loaded machine, which would be timed as the service's.
 HTTP = httpx.Client(limits=httpx.Limits(max_connections=32))
@@ -375,8 +376,9 @@ def test_queries_through_a_restarted_router_work_again_within_seconds(
     stack.router = start_router(stack.router_endpoint, stack.logs)
     back = _until(lambda: _query_ok(client, "gmmgrasp/v1/panda/info", timeout=0.5), ROUTER_RECOVERY_BOUND)
     ready = _until(lambda: _readyz(stack.url) == 200, ROUTER_RECOVERY_BOUND)
-    print(f"router restart: service not ready after {gone:.2f} s; queries answered {back} s, ready {ready} s "
-          "after the router was back")  # fmt: skip
+    rounded = [None if x is None else round(x, 2) for x in (back, ready)]
+    print(f"router restart: not ready {gone:.2f} s after the kill; router back: queries answered after "
+          f"{rounded[0]} s, ready after {rounded[1]} s")  # fmt: skip
     assert back is not None, f"no answer through the restarted router within {ROUTER_RECOVERY_BOUND} s"
     assert ready is not None
     replies = list(client.get("gmmgrasp/v1/panda/reachability", payload=json.dumps({"poses": [POSE]}),

@@ -58,6 +58,10 @@ def _warm_up_planning(loaded: LoadedRobot) -> None:
 
     fast_rrt.warm_up(loaded.robot)  # the warm-up plan below may never need the RRT kernels
     smoothing.warm_up(loaded.robot)  # nor every trajectory kernel
+    if loaded.table is not None:
+        from gmmgrasp.placement import warm_up as warm_up_placement
+
+        warm_up_placement(loaded.table)  # the base-placement scoring kernel
     from gmmgrasp.schemas import CylinderObject, PlanOptionsWire, PlanRequest, make_pose
 
     reach = 0.5 * loaded.robot.reach_radius()

@@ -24,6 +24,11 @@ class Limits(BaseModel):
     max_mesh_triangles: int = Field(default=20_000, ge=1, description="triangles over all meshes of a scene")
     max_mesh_vertices: int = Field(default=60_000, ge=3, description="vertices over all meshes of a scene")
     max_plan_time: float = Field(default=10.0, gt=0.0, description="largest plan time budget, in [s]")
+    max_placement_bases: int = Field(
+        default=20_000, ge=1, description="coarse base poses (cells x yaws) per base-placement call"
+    )
+    max_placement_grasps: int = Field(default=256, ge=1, description="grasps per base-placement call")
+    max_region_vertices: int = Field(default=64, ge=3, description="vertices of a base-placement region")
     max_body_bytes: int = Field(default=8 * 1024 * 1024, ge=1024, description="HTTP body / Zenoh payload")
 
 

@@ -25,7 +25,14 @@ import pydantic_core
 from pydantic import BaseModel, ValidationError
 
 from gmmgrasp.errors import InvalidInputError, LimitExceededError, _RequestValidationFailedError
-from gmmgrasp.schemas import GraspsRequest, IKRequest, MotionRequest, PlanRequest, ReachabilityRequest
+from gmmgrasp.schemas import (
+    BasePlacementRequest,
+    GraspsRequest,
+    IKRequest,
+    MotionRequest,
+    PlanRequest,
+    ReachabilityRequest,
+)
 from gmmgrasp.settings import Limits
 
 M = TypeVar("M", bound=BaseModel)
@@ -39,6 +46,7 @@ _NAME = 128
 _POSE = 9  # position, orientation, x, y, z, x, y, z, w
 _TSR = 4 + 2 * (1 + _POSE) + 6 * 3 + _NAME  # name, T0_w, Tw_e, Bw + six intervals, the name's text
 _OBSTACLE = 8 + _POSE + 3 + _NAME  # type, name, pose, size/radius/length, vertices, triangles, ...
+_POINT2 = 2  # x, y of a region vertex
 _SLACK = 512  # top-level fields, object, gripper, template and plan options (room for new fields)
 
 
@@ -112,6 +120,19 @@ def precheck(model: type[BaseModel], data: Any, limits: Limits, dof: int | None 
         target = data.get("target") if isinstance(data, dict) else None
         mesh_members = _check_meshes([*obstacles, target], limits)
         return _SLACK + _TSR * n_tsrs + _OBSTACLE * (len(obstacles) + 1) + mesh_members
+    if model is BasePlacementRequest:
+        n_tsrs = _count(data, "tsrs")
+        _check("max_tsrs", limits.max_tsrs, n_tsrs)
+        obstacles = _list(data, "obstacles") or []
+        floor = _list(data, "floor_obstacles") or []
+        _check("max_obstacles", limits.max_obstacles, len(obstacles) + len(floor))
+        region = data.get("region") if isinstance(data, dict) else None
+        n_vertices = _count(region, "vertices")
+        _check("max_region_vertices", limits.max_region_vertices, n_vertices)
+        target = data.get("target") if isinstance(data, dict) else None
+        mesh_members = _check_meshes([*obstacles, target], limits)
+        members = _OBSTACLE * (len(obstacles) + len(floor) + 1) + _POINT2 * n_vertices
+        return _SLACK + _TSR * n_tsrs + members + mesh_members
     return -1  # a model without bounded lists: no member bound
 
 
@@ -137,6 +158,12 @@ def value_bound(model: type[BaseModel], limits: Limits, dof: int | None = None) 
         members = _TSR * limits.max_tsrs + _OBSTACLE * (obstacles + 1) + 3 * vertices + triangles
         vectors = 2 if model is MotionRequest else 1  # start, and a motion's joint goal
         elements = limits.max_tsrs + obstacles + vertices + 4 * triangles + vectors * joints + 6
+    elif model is BasePlacementRequest:
+        obstacles, vertices = limits.max_obstacles, limits.max_mesh_vertices
+        triangles, corners = limits.max_mesh_triangles, limits.max_region_vertices
+        members = _TSR * limits.max_tsrs + _OBSTACLE * (obstacles + 1) + 3 * vertices + triangles
+        members += _POINT2 * corners
+        elements = limits.max_tsrs + obstacles + vertices + 4 * triangles + corners + 6
     else:
         return -1
     return 2 * (2 * (_SLACK + members) + _SLACK + elements)

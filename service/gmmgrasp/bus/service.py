@@ -2,8 +2,9 @@
 
 One ``ZenohBus`` owns the session and everything declared on it; ``close()`` undeclares it all.
 Handlers call the same ``operations`` as HTTP. Cheap operations (robots, info, reachability) run
-inside Zenoh's callback thread (lowest latency); IK and grasps go to the compute pool, plans and
-motions to the bounded plan pool, which replies ``service-busy`` (the 503 problem) when full. Every
+inside Zenoh's callback thread (lowest latency); IK and grasps go to the compute pool, plans,
+motions and base placements to the bounded plan pool, which
+replies ``service-busy`` (the 503 problem) when full. Every
 failure goes back as ``reply_err`` (queries) or a result with encoding ``application/problem+json``
 (pub/sub) carrying the same RFC 9457 problem JSON as HTTP.
 """
@@ -29,6 +30,7 @@ from gmmgrasp.errors import GmmGraspError, InvalidInputError, LimitExceededError
 from gmmgrasp.pools import BoundedPool, WorkPools
 from gmmgrasp.registry import LoadedRobot, Registry
 from gmmgrasp.schemas import (
+    BasePlacementRequest,
     GraspsRequest,
     IKRequest,
     MotionRequest,
@@ -68,6 +70,7 @@ def default_operations() -> dict[str, BusOperation]:
         "ik": BusOperation(IKRequest, operations.ik, "compute"),
         "plan": BusOperation(PlanRequest, operations.plan, "plan"),
         "motion": BusOperation(MotionRequest, operations.motion, "plan"),
+        "base-placement": BusOperation(BasePlacementRequest, operations.base_placement, "plan"),
     }
 
 

@@ -12,6 +12,7 @@ from gmmgrasp.placement.search import (
     mount_transform,
     place_base,
     verification_scene,
+    warm_up,
 )
 
 __all__ = [
@@ -26,4 +27,5 @@ __all__ = [
     "mount_transform",
     "place_base",
     "verification_scene",
+    "warm_up",
 ]

@@ -85,7 +85,7 @@ class PlacementOptions(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     n_results: int = Field(default=5, ge=1, le=100, description="placements returned")
-    n_grasps: int = Field(default=64, ge=1, le=1024, description="candidate grasps scored at every base")
+    n_grasps: int = Field(default=64, ge=1, le=65_536, description="candidate grasps scored at every base")
     combine: Combine = Field(default="max", description="grasp scores -> base score: max or 1 - prod(1 - p)")
     coarse_resolution: float = Field(default=0.15, ge=0.01, le=5.0, description="coarse grid step, [m]")
     yaw_steps: int = Field(default=12, ge=1, le=360, description="coarse yaws over a full turn")
@@ -271,6 +271,11 @@ class _Problem:
         st.pairs_scored += P.size
         st.scoring_time += time.perf_counter() - t
         return P
+
+
+def warm_up(table: ReachabilityTable) -> None:
+    """Load (or compile, on a fresh clone) the scoring kernel, so a first request does not wait for it."""
+    table.query_from_frames(np.eye(4)[None], np.eye(4)[None])
 
 
 def combine_scores(P: FloatArray, how: Combine) -> FloatArray:

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 from placement_scene import CAN, TABLE_HEIGHT
 
+from gmmgrasp import placement
 from gmmgrasp.collision import Box, CollisionChecker, Scene
 from gmmgrasp.collision.gripper import GripperChecker
 from gmmgrasp.collision.scene import pose_matrix
@@ -17,7 +18,10 @@ from gmmgrasp.tables import ReachabilityTable, load_table
 
 @pytest.fixture(scope="session")
 def panda_table(panda: Robot) -> ReachabilityTable:
-    return load_table(DEFAULT_TABLES_DIR / "panda.npz", panda)
+    """The shipped table, its scoring kernel loaded (compiled on a fresh clone) as at service start-up."""
+    table = load_table(DEFAULT_TABLES_DIR / "panda.npz", panda)
+    placement.warm_up(table)
+    return table
 
 
 @pytest.fixture(scope="session")

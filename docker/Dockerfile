@@ -1,34 +1,84 @@
-# syntax=docker/dockerfile:1.7
 # gmmgrasp images. Targets:
-#   service (default): `gmmgrasp serve` on the shipped tables, HTTP :8000, Zenoh client/peer
-#   worker:            `gmmgrasp build-table` (tables written to /data/tables); also the Ray nodes' image
+#   service (default): `gmmgrasp serve` on the shipped tables, HTTP :8000, Zenoh client/peer; no Ray,
+#                      no table-build or test tools (pyproject's base dependencies only)
+#   worker:            `gmmgrasp build-table` (tables written to /data/tables); the service image plus
+#                      the `ray` extra (Ray, scikit-learn); also the Ray nodes' image
 #   tests:             the integration suite, run against a deployment via GMMGRASP_URL / GMMGRASP_ZENOH_CONNECT
+#   zenohd, nginx:     stand-ins for the eclipse/zenoh and nginx images, for machines that cannot pull
+#                      them (scripts/container_test.sh): zenoh-python's router, Debian's nginx
 # Build from the repository root (the root .dockerignore keeps .venv, .git and caches out):
 #   docker build -f docker/Dockerfile -t gmmgrasp .
+# Build arguments:
+#   PYTHON_IMAGE   the base: any Debian bookworm image with python 3.11 as `python` (default: the
+#                  official slim image; scripts/container_test.sh makes one with debootstrap)
+#   PIP_NO_INDEX=1 install only from the wheels in docker/wheelhouse/ (made on the host with
+#                  `pip wheel`, see docs/DEPLOYING.md): air-gapped builds, or an index whose
+#                  certificate the image cannot verify
+# There is no `# syntax=` line and no BuildKit-only instruction: the legacy builder and an offline
+# BuildKit (which would try to pull the syntax image) both build this file. The legacy builder builds
+# every stage above its target, so the stages run in the order service, worker, tests, stand-ins.
 
 ARG PYTHON_IMAGE=python:3.11-slim-bookworm
 
-FROM ${PYTHON_IMAGE} AS build
-ENV PIP_NO_CACHE_DIR=1 PIP_DISABLE_PIP_VERSION_CHECK=1
+FROM ${PYTHON_IMAGE} AS base
+SHELL ["/bin/bash", "-o", "pipefail", "-eu", "-c"]
+# libgomp1: pinocchio's OpenMP runtime. Neither the slim image nor a minbase debootstrap is known to
+# carry it, so it is installed unless the base already has it (then the build needs no apt at all).
+# hadolint ignore=DL3008
+RUN if ! ldconfig -p | grep -q 'libgomp\.so\.1'; then \
+      apt-get update && apt-get install -y --no-install-recommends libgomp1 && rm -rf /var/lib/apt/lists/*; \
+    fi \
+ && groupadd --gid 10001 gmmgrasp && useradd --uid 10001 --gid gmmgrasp --create-home gmmgrasp
+
+# The wheelhouse (docker/wheelhouse/: wheels made on the host, or only its README) and the constraints.
+FROM base AS wheels
+COPY constraints.txt docker/wheelhouse/ /wheels/
+ENV PIP_NO_CACHE_DIR=1 PIP_DISABLE_PIP_VERSION_CHECK=1 PIP_FIND_LINKS=/wheels PIP_CONSTRAINT=/wheels/constraints.txt
+# PIP_NO_INDEX (pip reads it from the environment) is declared again in every stage that installs:
+# a build argument is scoped to its stage, and unset it leaves pip on the index.
+
+# pyproject.toml's requirement lists, per extra. Only these lists reach the install layers below, so an
+# edit elsewhere in pyproject.toml (tool settings, the version) keeps the dependency layers cached.
+FROM base AS requirements
+COPY pyproject.toml docker/requirements.py /src/
+RUN mkdir /reqs \
+ && python /src/requirements.py /src/pyproject.toml > /reqs/service.txt \
+ && python /src/requirements.py /src/pyproject.toml --extras-only ray > /reqs/ray.txt \
+ && python /src/requirements.py /src/pyproject.toml --extras-only build > /reqs/build.txt
+
+FROM wheels AS build
+ARG PIP_NO_INDEX
+# binutils: `strip` for slim_venv.py, in this stage only.
+# hadolint ignore=DL3008
+RUN if ! command -v strip >/dev/null; then \
+      apt-get update && apt-get install -y --no-install-recommends binutils && rm -rf /var/lib/apt/lists/*; \
+    fi
 WORKDIR /src
 RUN python -m venv /opt/venv
 ENV PATH=/opt/venv/bin:$PATH
-# Dependencies first (a cached layer), pinned by the constraints file CI uses. The list is
-# pyproject.toml's [project.dependencies] plus the ray extra; tests/deploy checks they agree.
-COPY constraints.txt ./
-RUN pip install -c constraints.txt numpy scipy scikit-learn numba pin example-robot-data python-fcl ompl toppra \
-      eclipse-zenoh fastapi uvicorn pydantic pydantic-settings prometheus-client typer tqdm rich pyyaml "ray[default]"
+COPY --from=requirements /reqs/ /reqs/
+RUN pip install -r /reqs/service.txt
+# The dependencies' headers, static libraries, test suites, unused robots, duplicate and unlinked
+# libraries and symbols out (1.4 GB -> about 0.6 GB); the robot specs say which robot data stays.
+COPY docker/slim_venv.py /src/docker/
+COPY service/gmmgrasp/robots/specs /src/specs
+RUN python /src/docker/slim_venv.py /opt/venv /src/specs \
+ && python -c "import pinocchio, coal, ompl, fcl, zenoh, numba, llvmlite.binding, scipy.spatial, uvloop"
 COPY pyproject.toml README.md ./
 COPY service ./service
-RUN pip install -c constraints.txt --no-deps . && python -c "import gmmgrasp.cli"
+RUN pip install --no-deps . && python -c "import gmmgrasp.serve"
 
-FROM ${PYTHON_IMAGE} AS service
+# The service's venv without what only installing needs: pip, setuptools, and Cython (python-fcl
+# declares it; its compiled module does not import it). The worker and tests stages keep pip.
+FROM build AS service-venv
+RUN python -m pip uninstall -q -y Cython setuptools pip
+
+FROM base AS service
 LABEL org.opencontainers.image.title="gmmgrasp" \
       org.opencontainers.image.description="GMM reachability, TSR grasp sampling and grasp planning over HTTP and Zenoh"
-RUN groupadd --gid 10001 gmmgrasp && useradd --uid 10001 --gid gmmgrasp --create-home gmmgrasp \
- && mkdir -p /opt/gmmgrasp/tables /opt/gmmgrasp/numba-cache /data/tables \
+RUN mkdir -p /opt/gmmgrasp/tables /opt/gmmgrasp/numba-cache /data/tables \
  && chown gmmgrasp:gmmgrasp /opt/gmmgrasp/tables /opt/gmmgrasp/numba-cache /data/tables
-COPY --from=build /opt/venv /opt/venv
+COPY --from=service-venv /opt/venv /opt/venv
 COPY --chown=gmmgrasp:gmmgrasp tables /opt/gmmgrasp/tables
 COPY docker/service_health.py docker/worker_health.py docker/warm_cache.py /opt/gmmgrasp/docker/
 ENV PATH=/opt/venv/bin:$PATH \
@@ -53,18 +103,33 @@ HEALTHCHECK --interval=10s --timeout=3s --start-period=120s --retries=3 \
 ENTRYPOINT ["gmmgrasp"]
 CMD ["serve"]
 
+# Ray and the table-build extra over the service's venv. Only the files this install adds are kept
+# (/opt/overlay), so the worker image is the service image plus one layer: the legacy builder has no
+# RUN --mount to install from the wheelhouse without copying it into the worker's layers.
+FROM build AS build-ray
+SHELL ["/bin/bash", "-o", "pipefail", "-eu", "-c"]
+ARG PIP_NO_INDEX
+WORKDIR /opt/venv
+RUN touch /tmp/before \
+ && pip install -r /reqs/build.txt -r /reqs/ray.txt \
+ && python -c "import ray, sklearn" \
+ && mkdir /opt/overlay \
+ && find . -newer /tmp/before ! -type d -print0 | tar --null -T - -cf - | tar -C /opt/overlay -xf -
+
 FROM service AS worker
 # Tables go to a volume; mount one at /data/tables and pass build-table arguments as the command.
 # The Ray head and workers run this image too (compose overrides the entry point with `ray start`).
+COPY --from=build-ray /opt/overlay/ /opt/venv/
 VOLUME ["/data/tables"]
 HEALTHCHECK NONE
 ENTRYPOINT ["gmmgrasp", "build-table"]
 CMD ["--robot", "panda", "--out", "/data/tables/panda.npz"]
 
 FROM build AS tests
+ARG PIP_NO_INDEX
 # The integration suite, pointed at a running deployment through GMMGRASP_URL / GMMGRASP_ZENOH_CONNECT.
 # The client's declared python-dateutil is unused by the generated code, hence --no-deps.
-RUN pip install -c constraints.txt pytest pytest-timeout hypothesis httpx schemathesis
+RUN pip install -r /reqs/build.txt pytest pytest-timeout hypothesis httpx schemathesis
 COPY tests ./tests
 COPY client ./client
 COPY openapi.yaml ./
@@ -72,3 +137,28 @@ RUN pip install --no-deps ./client
 HEALTHCHECK NONE
 # scripts/local_deploy.py runs exactly this command (it reads it from here) against a local deployment.
 ENTRYPOINT ["python", "-m", "pytest", "-q", "tests/integration", "-m", "integration"]
+
+# ---------------------------------------------------------------------------------------- stand-ins
+# For machines that cannot pull the images compose names (scripts/container_test.sh builds these).
+# zenohd: a Zenoh router with zenohd's `-c CONFIG` interface, run by zenoh-python (the same Rust
+# zenoh core and version as the eclipse/zenoh image); Debian's netcat for compose's `nc -z` check.
+FROM wheels AS zenoh-venv
+ARG PIP_NO_INDEX
+RUN python -m venv /opt/zenoh && /opt/zenoh/bin/pip install eclipse-zenoh
+
+FROM base AS zenohd
+# hadolint ignore=DL3008
+RUN apt-get update && apt-get install -y --no-install-recommends netcat-openbsd && rm -rf /var/lib/apt/lists/*
+COPY --from=zenoh-venv /opt/zenoh /opt/zenoh
+COPY docker/zenohd.py /opt/zenoh/zenohd.py
+EXPOSE 7447
+ENTRYPOINT ["/opt/zenoh/bin/python", "/opt/zenoh/zenohd.py"]
+CMD ["-c", "/zenoh/router.json5"]
+
+# nginx: Debian's nginx (1.22: no `server ... resolve`), and wget for compose's check.
+FROM base AS nginx
+# hadolint ignore=DL3008
+RUN apt-get update && apt-get install -y --no-install-recommends nginx-light wget && rm -rf /var/lib/apt/lists/* \
+ && ln -sf /dev/stdout /var/log/nginx/access.log && ln -sf /dev/stderr /var/log/nginx/error.log
+EXPOSE 80
+ENTRYPOINT ["nginx", "-g", "daemon off;"]

@@ -12,6 +12,11 @@
 # Tables: the replicas read GMMGRASP_TABLES_DIR=/opt/gmmgrasp/tables from the named volume `tables`,
 # which Docker seeds with the image's shipped tables the first time it is mounted there. The worker
 # and the Ray build write into the same volume (at /data/tables); restart the replicas to load them.
+#
+# Secured by default: HTTP needs API keys, and the Zenoh router (docker/zenoh-router.secure.json5)
+# speaks TLS only, with user/password authentication and access control. The secret files it all
+# reads are made once, before the first `up`:  python scripts/make_secrets.py  (docker/secrets/).
+# scripts/container_test.sh runs this topology with `docker run` where no compose can (host network).
 name: gmmgrasp
 
 x-service-build: &service-build
@@ -31,9 +36,14 @@ services:
     image: eclipse/zenoh:1.10.2
     command: ["-c", "/zenoh/router.json5"]
     volumes:
-      - ./zenoh-router.json5:/zenoh/router.json5:ro
+      # TLS + usrpwd + ACL; docker/zenoh-router.json5 is the open alternative (plain TCP, no auth)
+      - ./zenoh-router.secure.json5:/zenoh/router.json5:ro
+    secrets:
+      - zenoh_router_cert
+      - zenoh_router_key
+      - zenoh_credentials
     ports:
-      - "7447:7447"  # robots connect here: tcp/<host>:7447
+      - "7447:7447"  # robots connect here: tls/<host>:7447, with the CA certificate and a user/password
     restart: unless-stopped
     healthcheck:
       # the image is alpine: busybox nc checks that the router accepts TCP connections
@@ -49,16 +59,20 @@ services:
       replicas: 2
     environment:
       GMMGRASP_ZENOH_MODE: client
-      GMMGRASP_ZENOH_CONNECT: tcp/zenoh-router:7447
+      GMMGRASP_ZENOH_CONNECT: tls/zenoh-router:7447
       GMMGRASP_ZENOH_LISTEN: "[]"  # clients do not listen; the router is the only way in
+      GMMGRASP_ZENOH_TLS_ROOT_CA: /run/secrets/zenoh_ca
+      GMMGRASP_ZENOH_USERNAME: gmmgrasp  # its password, GMMGRASP_ZENOH_PASSWORD, from the env file
       GMMGRASP_HOST: 0.0.0.0
       GMMGRASP_PORT: "8000"
       GMMGRASP_TABLES_DIR: /opt/gmmgrasp/tables
       # HTTP API keys are required (the image sets GMMGRASP_AUTH__REQUIRED=true); their key lines
       # (sha256 hashes, from `gmmgrasp keys create`) come from the secret file docker/secrets/api_keys
       GMMGRASP_AUTH__KEYS_FILE: /run/secrets/api_keys
+    env_file: ./secrets/zenoh.env
     secrets:
       - api_keys
+      - zenoh_ca
     volumes:
       - tables:/opt/gmmgrasp/tables
     depends_on:
@@ -185,10 +199,14 @@ services:
     # no command/entrypoint here: the image's ENTRYPOINT is the command scripts/local_deploy.py runs
     environment:
       GMMGRASP_URL: http://proxy
-      GMMGRASP_ZENOH_CONNECT: tcp/zenoh-router:7447
+      GMMGRASP_ZENOH_CONNECT: tls/zenoh-router:7447
+      GMMGRASP_ZENOH_TLS_ROOT_CA: /run/secrets/zenoh_ca
+      GMMGRASP_ZENOH_USERNAME: gmmgrasp-tests  # the router's `tests` subject; password from the env file
       GMMGRASP_API_KEY_FILE: /run/secrets/tests_api_key  # the suite sends it as a bearer key
+    env_file: ./secrets/zenoh_tests.env
     secrets:
       - tests_api_key
+      - zenoh_ca
     depends_on:
       proxy:
         condition: service_healthy
@@ -211,10 +229,16 @@ networks:
   ray: {}
 
 secrets:
+  # Made by `python scripts/make_secrets.py` (kept out of git and of the build context):
   api_keys:
-    # one key line per client (sha256 hashes); not in git. Create it before `up`:
-    #   mkdir -p docker/secrets
-    #   gmmgrasp keys create --name tests --scopes '*' --keys-file docker/secrets/api_keys > docker/secrets/tests_api_key
-    file: ./secrets/api_keys
+    file: ./secrets/api_keys  # HTTP key lines (sha256 hashes), one per client; add with `gmmgrasp keys create`
   tests_api_key:
-    file: ./secrets/tests_api_key  # the plain key of the `tests` profile (made by the line above)
+    file: ./secrets/tests_api_key  # the plain key of the `tests` profile
+  zenoh_ca:
+    file: ./secrets/zenoh_ca.pem  # the CA that signed the router's certificate (public)
+  zenoh_router_cert:
+    file: ./secrets/zenoh_router.pem
+  zenoh_router_key:
+    file: ./secrets/zenoh_router.key
+  zenoh_credentials:
+    file: ./secrets/zenoh_credentials  # user:password lines: gmmgrasp, gmmgrasp-tests, panda-agent

@@ -44,7 +44,7 @@ if str(HARNESS_DIR) not in sys.path:
     sys.path.insert(0, str(HARNESS_DIR))
 from service_harness import START_TIMEOUT, Proc, free_port, wait_ready  # noqa: E402
 
-ROUTER_CONFIG = ROOT / "docker" / "zenoh-router.json5"  # what the compose router runs
+ROUTER_CONFIG = ROOT / "docker" / "zenoh-router.json5"  # the open router (compose runs the secure one)
 STOP_TIMEOUT = 10.0  # [s] per process group, after SIGTERM, before SIGKILL
 ROUTER_START_TIMEOUT = 30.0  # [s]
 TEST_RUN_TIMEOUT = 1800.0  # [s] one run of the integration suite

@@ -176,18 +176,62 @@ def _requirement_name(spec: str) -> str:
     return re.split(r"[\[<>=!~; ]", spec.strip().strip('"'), maxsplit=1)[0].lower().replace("_", "-")
 
 
-def test_dockerfile_installs_what_pyproject_declares() -> None:
-    """The cached dependency layer lists the packages by hand: it must match pyproject.toml (+ ray)."""
-    text = DOCKERFILE.read_text().replace("\\\n", " ")
-    first_install = next(
-        line for line in text.splitlines() if line.startswith("RUN pip install -c constraints.txt")
+def _requirements(*args: str) -> list[str]:
+    proc = subprocess.run(
+        [sys.executable, str(DOCKER / "requirements.py"), str(ROOT / "pyproject.toml"), *args],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=True,
     )
-    words = shlex.split(first_install)[len(["RUN", "pip", "install", "-c", "constraints.txt"]) :]
-    installed = {_requirement_name(w) for w in words}
+    return proc.stdout.split()
+
+
+def test_dockerfile_installs_what_pyproject_declares() -> None:
+    """The images install pyproject's own lists: the service its base dependencies (no Ray, no dev
+    tools), the worker those plus the `ray` extra, the tests image the `build` extra and dev's test tools."""
     project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
-    declared = {_requirement_name(d) for d in project["dependencies"]}
-    declared |= {_requirement_name(d) for d in project["optional-dependencies"]["ray"]}
-    assert installed == declared
+    optional = project["optional-dependencies"]
+    assert _requirements() == project["dependencies"]
+    names = {_requirement_name(r) for r in _requirements("--extras-only", "ray")}
+    assert "ray" in names and names >= {_requirement_name(r) for r in optional["build"]}  # ray = build + Ray
+    assert "gmmgrasp" not in names  # the self-reference `gmmgrasp[build]` is expanded, not installed
+    service = {_requirement_name(r) for r in project["dependencies"]}
+    assert not service & {"ray", "pytest", "ruff", "mypy", "hypothesis", "scikit-learn"}
+    text = DOCKERFILE.read_text().replace("\\\n", " ")
+    stages = {m.group(1): m.start() for m in re.finditer(r"^FROM \S+ AS (\S+)$", text, re.MULTILINE)}
+
+    def stage(name: str) -> str:
+        start = stages[name]
+        ends = [s for s in stages.values() if s > start]
+        return text[start : min(ends) if ends else len(text)]
+
+    assert "/src/requirements.py /src/pyproject.toml > /reqs/service.txt" in stage("requirements")
+    assert "--extras-only ray > /reqs/ray.txt" in stage("requirements")
+    assert "pip install -r /reqs/service.txt" in stage("build")
+    assert "pip install -r /reqs/build.txt -r /reqs/ray.txt" in stage("build-ray")
+    assert "COPY --from=service-venv /opt/venv /opt/venv" in stage("service")
+    assert "build-ray" not in stage("service") and "slim_venv.py" in stage("build")
+    assert "COPY --from=build-ray /opt/overlay/ /opt/venv/" in stage("worker")
+    tools = re.search(r"pip install -r /reqs/build.txt ([^\n]+)", stage("tests"))
+    assert tools, "the tests stage installs no test tools"
+    dev = {_requirement_name(r) for r in optional["dev"]}
+    assert {_requirement_name(w) for w in tools.group(1).split()} <= dev
+
+
+def test_requirements_expands_self_references(tmp_path: Path) -> None:
+    pyproject = tmp_path / "pyproject.toml"
+    pyproject.write_text(
+        '[project]\nname = "Demo_Pkg"\ndependencies = ["a>=1"]\n[project.optional-dependencies]\n'
+        'x = ["b"]\ny = ["demo-pkg[x]", "c<2"]\nz = ["demo_pkg[y,x]", "b"]\n'
+    )
+    run = [sys.executable, str(DOCKER / "requirements.py"), str(pyproject)]
+    out = subprocess.run([*run, "z"], capture_output=True, text=True, check=True, timeout=60).stdout.split()
+    assert out == ["a>=1", "b", "c<2"]
+    only = subprocess.run([*run, "--extras-only", "y"], capture_output=True, text=True, timeout=60)
+    assert only.stdout.split() == ["b", "c<2"]
+    bad = subprocess.run([*run, "nope"], capture_output=True, text=True, timeout=60)
+    assert bad.returncode != 0 and "no extra 'nope'" in bad.stderr
 
 
 def test_dockerignore_keeps_the_context_small_and_the_sources_in() -> None:
@@ -240,17 +284,24 @@ def test_replica_environment_reaches_the_settings(monkeypatch: pytest.MonkeyPatc
     env = {k: str(v) for k, v in SERVICES["gmmgrasp"]["environment"].items()}
     for key, value in env.items():
         monkeypatch.setenv(key, value)
+    # the env_file (docker/secrets/zenoh.env, made by scripts/make_secrets.py) adds the password
+    assert SERVICES["gmmgrasp"]["env_file"] == "./secrets/zenoh.env"
+    monkeypatch.setenv("GMMGRASP_ZENOH_PASSWORD", "from-the-env-file")
     settings = Settings()
     assert settings.zenoh_mode == "client"
     assert settings.zenoh_listen == []
-    assert settings.zenoh_connect == ["tcp/zenoh-router:7447"]
+    assert settings.zenoh_connect == ["tls/zenoh-router:7447"]
+    assert settings.zenoh_username == "gmmgrasp"
+    assert str(settings.zenoh_tls_root_ca) == "/run/secrets/zenoh_ca"
+    assert "zenoh_ca" in SERVICES["gmmgrasp"]["secrets"]
     assert settings.host == "0.0.0.0" and settings.port == 8000
     mount = next(v for v in SERVICES["gmmgrasp"]["volumes"] if v.startswith("tables:"))
     assert str(settings.tables_dir) == mount.split(":")[1] == "/opt/gmmgrasp/tables"
     assert "GMMGRASP_TABLES_DIR=/opt/gmmgrasp/tables" in DOCKERFILE.read_text()
     conf = config_from_settings(settings)
     assert json.loads(conf.get_json("mode")) == "client"
-    assert json.loads(conf.get_json("connect/endpoints")) == ["tcp/zenoh-router:7447"]
+    assert json.loads(conf.get_json("connect/endpoints")) == ["tls/zenoh-router:7447"]
+    assert json.loads(conf.get_json("transport/auth/usrpwd/user")) == "gmmgrasp"
     assert json.loads(conf.get_json("scouting/multicast/enabled")) is False
     # the local deployment configures its replicas the same way
     local = load_local_deploy().replica_env(1234, "tcp/127.0.0.1:7447", ROOT / "tables")
@@ -303,16 +354,36 @@ def test_ray_start_flags_are_valid() -> None:
 
 
 def test_router_config_is_a_router_on_the_published_port() -> None:
-    conf = zenoh.Config.from_file(str(DOCKER / "zenoh-router.json5"))
+    """compose runs the secure router (TLS, usrpwd, ACL) by default; its files are the router's secrets."""
+    assert "./zenoh-router.secure.json5:/zenoh/router.json5:ro" in SERVICES["zenoh-router"]["volumes"]
+    assert SERVICES["zenoh-router"]["command"] == ["-c", "/zenoh/router.json5"]
+    conf = zenoh.Config.from_file(str(DOCKER / "zenoh-router.secure.json5"))
     assert json.loads(conf.get_json("mode")) == "router"
     assert json.loads(conf.get_json("scouting/multicast/enabled")) is False
-    endpoints = json.loads(conf.get_json("listen/endpoints"))
-    assert endpoints == ["tcp/0.0.0.0:7447"]
+    assert json.loads(conf.get_json("listen/endpoints")) == ["tls/0.0.0.0:7447"]
+    assert json.loads(conf.get_json("access_control/enabled")) is True
+    assert json.loads(conf.get_json("access_control/default_permission")) == "deny"
     assert "7447:7447" in SERVICES["zenoh-router"]["ports"]
-    assert SERVICES["gmmgrasp"]["environment"]["GMMGRASP_ZENOH_CONNECT"] == "tcp/zenoh-router:7447"
-    assert SERVICES["tests"]["environment"]["GMMGRASP_ZENOH_CONNECT"] == "tcp/zenoh-router:7447"
-    assert SERVICES["zenoh-router"]["command"] == ["-c", "/zenoh/router.json5"]
-    assert "./zenoh-router.json5:/zenoh/router.json5:ro" in SERVICES["zenoh-router"]["volumes"]
+    files = [
+        json.loads(conf.get_json("transport/link/tls/listen_certificate")),
+        json.loads(conf.get_json("transport/link/tls/listen_private_key")),
+        json.loads(conf.get_json("transport/auth/usrpwd/dictionary_file")),
+    ]
+    for path in files:
+        assert path.startswith("/run/secrets/")
+        assert path.rsplit("/", 1)[1] in SERVICES["zenoh-router"]["secrets"]
+    for client, user in (("gmmgrasp", "gmmgrasp"), ("tests", "gmmgrasp-tests")):
+        env = SERVICES[client]["environment"]
+        assert env["GMMGRASP_ZENOH_CONNECT"] == "tls/zenoh-router:7447"
+        assert env["GMMGRASP_ZENOH_USERNAME"] == user
+        ca = env["GMMGRASP_ZENOH_TLS_ROOT_CA"]
+        assert ca.startswith("/run/secrets/") and ca.rsplit("/", 1)[1] in SERVICES[client]["secrets"]
+    # each client's user is a subject of the router's access control
+    subjects = json.loads(conf.get_json("access_control/subjects"))
+    users = {u for s in subjects for u in s.get("usernames", [])}
+    assert {"gmmgrasp", "gmmgrasp-tests"} <= users
+    open_conf = zenoh.Config.from_file(str(DOCKER / "zenoh-router.json5"))  # the documented open alternative
+    assert json.loads(open_conf.get_json("listen/endpoints")) == ["tcp/0.0.0.0:7447"]
 
 
 def test_proxy_config_matches_the_service() -> None:
@@ -460,6 +531,7 @@ def test_the_replicas_require_api_keys_from_a_secret(monkeypatch: pytest.MonkeyP
             monkeypatch.delenv(key)
     for key, value in {**replicas["environment"], "GMMGRASP_AUTH__REQUIRED": "true"}.items():
         monkeypatch.setenv(key, str(value))
+    monkeypatch.setenv("GMMGRASP_ZENOH_PASSWORD", "from-the-env-file")
     assert auth_required(Settings())
     # the secrets are files the operator makes; they are kept out of git and out of the build context
     for secret in COMPOSE["secrets"].values():

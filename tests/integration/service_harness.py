@@ -203,11 +203,22 @@ def server_errors(metrics_text: str) -> dict[str, float]:
 
 
 def zenoh_session(mode: str, connect: Sequence[str]) -> zenoh.Session:
-    """A test-side session: ``client`` of a router or ``peer`` dialling the service; no multicast."""
+    """A test-side session: ``client`` of a router or ``peer`` dialling the service; no multicast.
+
+    A router that wants TLS and a user (compose's default, ``docker/zenoh-router.secure.json5``) gets
+    them from the service's own variables: ``GMMGRASP_ZENOH_TLS_ROOT_CA`` (the CA certificate),
+    ``GMMGRASP_ZENOH_USERNAME`` and ``GMMGRASP_ZENOH_PASSWORD`` (the compose ``tests`` profile sets them).
+    """
     conf = zenoh.Config()
     conf.insert_json5("mode", json.dumps(mode))
     conf.insert_json5("connect/endpoints", json.dumps(list(connect)))
     conf.insert_json5("scouting/multicast/enabled", "false")
+    if ca := os.environ.get("GMMGRASP_ZENOH_TLS_ROOT_CA"):
+        conf.insert_json5("transport/link/tls/root_ca_certificate", json.dumps(ca))
+    if user := os.environ.get("GMMGRASP_ZENOH_USERNAME"):
+        conf.insert_json5("transport/auth/usrpwd/user", json.dumps(user))
+        password = os.environ.get("GMMGRASP_ZENOH_PASSWORD", "")
+        conf.insert_json5("transport/auth/usrpwd/password", json.dumps(password))
     if mode == "peer":
         conf.insert_json5("listen/endpoints", json.dumps([f"tcp/127.0.0.1:{free_port()}"]))
     return zenoh.open(conf)

@@ -1,0 +1,173 @@
+"""Image build step: drop from the service's venv what ``gmmgrasp serve`` never loads (issue 20: <= 800 MB).
+
+    python slim_venv.py VENV SPECS_DIR
+
+The wheels the service depends on carry their build and test material: C++ headers, CMake and
+pkg-config files and static libraries (cmeel's packages: pinocchio, coal, boost, assimp), test
+suites, every robot of example-robot-data, and each shared library up to three times (a wheel cannot
+hold symlinks, so ``libX.so``, ``libX.so.6`` and ``libX.so.6.0.5`` are three copies). No tool does
+this for a venv, hence this script. It removes, in this order, and prints what each step saved:
+
+1. ``cmeel.prefix/{include,share/cmake,share/doc,lib/cmake,lib/pkgconfig}`` and ``*.a``;
+2. directories named ``tests`` in installed packages;
+3. example-robot-data files that no robot spec in SPECS_DIR refers to (its URDF, SRDF and the
+   ``package://`` meshes the URDF names);
+4. duplicate copies of a shared library (replaced by a relative symlink to the longest name);
+5. cmeel libraries that no extension module links (``ldd`` of every extension module gives the set);
+6. symbols not needed for dynamic linking (``strip --strip-unneeded``, where binutils is installed).
+
+The Dockerfile imports the service's compiled dependencies right after, and the numba warm-up of the
+service stage exercises IK, collision, reachability and grasps on every robot.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import re
+import shutil
+import subprocess
+import sys
+import tomllib
+from collections import defaultdict
+from pathlib import Path
+
+_PACKAGE_URI = re.compile(r"package://([^\"'\s]+)")
+_LDD_PATH = re.compile(r"=>\s+(/\S+)")
+
+
+def _size(path: Path) -> int:
+    if path.is_symlink() or not path.exists():
+        return 0
+    if path.is_file():
+        return path.stat().st_size
+    return sum(p.stat().st_size for p in path.rglob("*") if p.is_file() and not p.is_symlink())
+
+
+def _remove(path: Path) -> int:
+    saved = _size(path)
+    if path.is_dir() and not path.is_symlink():
+        shutil.rmtree(path)
+    elif path.exists() or path.is_symlink():
+        path.unlink()
+    return saved
+
+
+def _is_elf(path: Path) -> bool:
+    with path.open("rb") as f:
+        return f.read(4) == b"\x7fELF"
+
+
+def _shared_objects(root: Path) -> list[Path]:
+    return [p for p in root.rglob("*.so*") if p.is_file() and not p.is_symlink() and _is_elf(p)]
+
+
+def build_material(site: Path) -> int:
+    prefix = site / "cmeel.prefix"
+    saved = sum(
+        _remove(prefix / sub) for sub in ("include", "share/cmake", "share/doc", "lib/cmake", "lib/pkgconfig")
+    )
+    return saved + sum(_remove(p) for p in site.rglob("*.a") if p.is_file())
+
+
+def test_suites(site: Path) -> int:
+    return sum(_remove(d) for d in sorted(site.glob("*/**/tests"), reverse=True) if d.is_dir())
+
+
+def robot_data(site: Path, specs_dir: Path) -> int:
+    robots = site / "cmeel.prefix" / "share" / "example-robot-data" / "robots"
+    if not robots.is_dir():
+        return 0
+    keep: set[Path] = set()
+    for spec in specs_dir.glob("*.toml"):
+        for value in _strings(tomllib.loads(spec.read_text())):
+            if value.startswith("example-robot-data:"):
+                path = robots / value.split(":", 1)[1]
+                keep.add(path)
+                if path.suffix == ".urdf" and path.is_file():  # package://example-robot-data/robots/...
+                    keep |= {robots.parents[1] / m for m in _PACKAGE_URI.findall(path.read_text())}
+    missing = [p for p in keep if not p.is_file()]
+    if missing:
+        raise SystemExit(f"robot files named by the specs are missing: {missing}")
+    saved = sum(_remove(p) for p in robots.rglob("*") if p.is_file() and p not in keep)
+    for d in sorted((d for d in robots.rglob("*") if d.is_dir()), reverse=True):
+        if not any(d.iterdir()):
+            d.rmdir()
+    return saved
+
+
+def _strings(value: object) -> list[str]:
+    if isinstance(value, str):
+        return [value]
+    if isinstance(value, dict):
+        return [s for v in value.values() for s in _strings(v)]
+    if isinstance(value, list):
+        return [s for v in value for s in _strings(v)]
+    return []
+
+
+def duplicate_libraries(site: Path) -> int:
+    groups: dict[tuple[Path, int, str], list[Path]] = defaultdict(list)
+    for lib in _shared_objects(site):
+        digest = hashlib.sha256(lib.read_bytes()).hexdigest()
+        groups[(lib.parent, lib.stat().st_size, digest)].append(lib)
+    saved = 0
+    for (_, size, _), paths in groups.items():
+        if len(paths) < 2:
+            continue
+        real = max(paths, key=lambda p: (len(p.name), p.name))  # libX.so.6.0.5 over libX.so.6, libX.so
+        for p in paths:
+            if p != real:
+                p.unlink()
+                p.symlink_to(real.name)
+                saved += size
+    return saved
+
+
+def unlinked_libraries(site: Path) -> int:
+    lib_dir = site / "cmeel.prefix" / "lib"
+    if not lib_dir.is_dir():
+        return 0
+    candidates = [p for p in lib_dir.glob("lib*.so*") if p.is_file() or p.is_symlink()]
+    extensions = [p for p in _shared_objects(site) if p.parent != lib_dir]
+    needed: set[Path] = set()
+    for ext in extensions:
+        out = subprocess.run(["ldd", str(ext)], capture_output=True, text=True, timeout=60).stdout
+        needed |= {Path(m).resolve() for m in _LDD_PATH.findall(out)}
+    saved = 0
+    for lib in candidates:
+        if lib.resolve() not in needed:
+            saved += _remove(lib)
+    return saved
+
+
+def strip_symbols(site: Path) -> int:
+    if shutil.which("strip") is None:
+        return 0
+    saved = 0
+    for lib in _shared_objects(site):
+        before = lib.stat().st_size
+        subprocess.run(["strip", "--strip-unneeded", str(lib)], check=True, timeout=300)
+        saved += before - lib.stat().st_size
+    return saved
+
+
+def main(argv: list[str]) -> int:
+    venv, specs_dir = Path(argv[0]), Path(argv[1])
+    (site,) = venv.glob("lib/python3*/site-packages")
+    total = _size(site)
+    steps = (
+        ("build material", lambda: build_material(site)),
+        ("test suites", lambda: test_suites(site)),
+        ("unused robot data", lambda: robot_data(site, specs_dir)),
+        ("duplicate libraries", lambda: duplicate_libraries(site)),
+        ("unlinked libraries", lambda: unlinked_libraries(site)),
+        ("symbols", lambda: strip_symbols(site)),
+    )
+    for name, step in steps:
+        print(f"slim_venv: {name}: -{step() / 1e6:.0f} MB", flush=True)
+    print(f"slim_venv: site-packages {total / 1e6:.0f} -> {_size(site) / 1e6:.0f} MB", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

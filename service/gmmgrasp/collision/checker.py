@@ -271,6 +271,17 @@ class CollisionChecker(HandTargetSwitch):
                     return k
         return -1
 
+    def first_collision_on_path(self, waypoints: FloatArray, max_step: float) -> int:
+        """Index of the first segment of ``waypoints`` ``(K, dof)`` with a state in collision (every
+        state ``interpolate`` gives at ``max_step``, ends included, the checker's verdicts), or ``-1``."""
+        W = np.ascontiguousarray(waypoints, dtype=np.float64)
+        for k in range(W.shape[0] - 1):
+            Q = interpolate(W[k], W[k + 1], max_step)
+            order = bisection_order(Q.shape[0])
+            if self.first_collision(Q[order[order != 0] if k > 0 else order]) >= 0:
+                return k
+        return -1
+
     def _certainly_free(self, Q: FloatArray) -> BoolArray:
         """Per row of ``Q``: the sphere pre-filter's "certainly free" (all False without the filter)."""
         if self._spheres is None:

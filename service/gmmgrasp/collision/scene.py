@@ -17,6 +17,7 @@ triangles, how large a coordinate) live in ``SceneLimits`` and are checked by ``
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -24,7 +25,7 @@ import numpy.typing as npt
 from pydantic import BaseModel, ConfigDict, Field
 
 from gmmgrasp.errors import InvalidInputError, LimitExceededError
-from gmmgrasp.kinematics.se3 import as_float_array, validate_transforms
+from gmmgrasp.kinematics.se3 import ORTHONORMAL_TOLERANCE, as_float_array, validate_transforms
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
@@ -38,12 +39,37 @@ def _identity() -> FloatArray:
 
 
 def _pose(value: object, name: str) -> FloatArray:
-    T = validate_transforms(value, name)
-    if T.shape[0] != 1:
-        raise InvalidInputError(f"{name}: expected one (4, 4) transform, got {T.shape[0]}", field=name)
-    out = T[0].copy()
+    if isinstance(value, np.ndarray) and value.shape == (4, 4) and _rigid(value):
+        out = np.array(value, dtype=np.float64)  # a pose already converted (scenes convert in one batch)
+    else:  # anything else: the general check, with its messages
+        T = validate_transforms(value, name)
+        if T.shape[0] != 1:
+            raise InvalidInputError(f"{name}: expected one (4, 4) transform, got {T.shape[0]}", field=name)
+        out = T[0].copy()
     out.setflags(write=False)
     return out
+
+
+def _rigid(T: FloatArray) -> bool:
+    """``validate_transforms``' test of one ``(4, 4)`` matrix (finite, orthonormal with det > 0, last row
+    0 0 0 1) on plain floats: ~3 us instead of ~60 us of small-array NumPy calls, which made a shelf's
+    obstacles cost more than its collision checker."""
+    (a, b, c, x), (d, e, f, y), (g, h, i, z), last = T.tolist()
+    if not all(math.isfinite(v) for v in (a, b, c, d, e, f, g, h, i, x, y, z)):
+        return False
+    if last != [0.0, 0.0, 0.0, 1.0]:
+        return False
+    tol = ORTHONORMAL_TOLERANCE
+    gram = (
+        a * a + d * d + g * g - 1.0,
+        b * b + e * e + h * h - 1.0,
+        c * c + f * f + i * i - 1.0,
+        a * b + d * e + g * h,
+        a * c + d * f + g * i,
+        b * c + e * f + h * i,
+    )
+    det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
+    return all(abs(v) <= tol for v in gram) and det > 0.0
 
 
 def _positive(value: object, name: str) -> float:

@@ -47,7 +47,7 @@ from gmmgrasp.collision.robot_geometry import (
     robot_geometry,
 )
 from gmmgrasp.collision.scene import Box, Cylinder, Mesh, Obstacle, Sphere
-from gmmgrasp.kinematics.chain import Chain, extract_chain
+from gmmgrasp.kinematics.chain import Chain, extract_chain, robot_chain
 from gmmgrasp.robots.model import Robot
 
 FloatArray = npt.NDArray[np.float64]
@@ -912,7 +912,7 @@ class SphereFilter:
         pairs = [pq for pq in self_pairs if not clearance.get(pq, -np.inf) > self_padding + TOLERANCE]
         self.n_skipped_pairs = len(self_pairs) - len(pairs)
         self.packed = pack_filter(
-            extract_chain(robot), self.spheres, geo, obstacles, target_index, pairs, padding, self_padding
+            robot_chain(robot), self.spheres, geo, obstacles, target_index, pairs, padding, self_padding
         )
 
     def certainly_free(self, q: FloatArray, hand_contact: bool) -> bool:

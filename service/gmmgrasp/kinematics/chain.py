@@ -14,6 +14,7 @@ Layout (``dof`` joints, in configuration order, which pinocchio keeps topologica
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -60,6 +61,17 @@ class Chain:
     @property
     def dof(self) -> int:
         return int(self.axis.shape[0])
+
+
+def robot_chain(robot: Robot) -> Chain:
+    """``extract_chain(robot)``, once per robot (every collision checker packs it; ~0.2 ms a time).
+    Shared: callers read it, never write it."""
+    return _robot_chain_cached(robot.model_hash, robot)
+
+
+@functools.lru_cache(maxsize=16)
+def _robot_chain_cached(model_hash: str, robot: Robot) -> Chain:
+    return extract_chain(robot)
 
 
 def extract_chain(robot: Robot) -> Chain:

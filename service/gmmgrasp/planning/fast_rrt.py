@@ -25,10 +25,13 @@ The algorithm is OMPL's RRT-Connect (Kuffner and LaValle, 2000), as ``og.RRTConn
 The path is then simplified in the kernel: vertex reduction (from each vertex, the first in straight
 sight of the last later vertex, the one half way there, a quarter, ...), then random shortcuts
 between points on the path (as OMPL's ``shortcutPath``), each new segment checked the same way.
-Finally **coal re-checks every state of the returned path**
-(``CollisionChecker.coal_first_collision_on_path``, no sphere filter), an exact mesh verifier
-independent of the kernel; a path that fails it is not returned (``verify_failed``; never seen, it
-would mean a bug in the spheres). Without a margin to obstacles (``FINE_CHECK_BELOW``), the path is
+Finally **the checker re-checks every state of the returned path** outside the kernel
+(``CollisionChecker.first_collision_on_path``: the sphere filter clears a state only when the spheres,
+which provably enclose every collision mesh, keep the margin plus ``spheres.TOLERANCE``; every other
+state goes to coal, the exact mesh check); a path that fails it is not returned (``verify_failed``;
+never seen, it would mean a bug in the kernel). A coal-only re-check of every state was tried: it cost
+~8 ms of a ~30 ms median plan and never disagreed (``coal_first_collision_on_path`` remains for tests
+and the benches). Without a margin to obstacles (``FINE_CHECK_BELOW``), the path is
 also checked at ``FINE_RESOLUTION`` with the checker's own verdicts: a collision thinner than the
 resolution between two checked states restarts the trees (``fine_rejections``).
 
@@ -86,6 +89,12 @@ _FULL = 2
 # stats slots
 _ST_CHECKS, _ST_COAL, _ST_ITER, _ST_SIMPLIFY_CHECKS = 0, 1, 2, 3
 
+#: Whether a shortcut through a state the spheres cannot clear is checked by coal (True) or given up
+#: (False: shortcuts keep the spheres' margin, and simplification, which tries dozens of them near
+#: obstacles, costs no coal call; measured on MotionBenchMaker: simplification fell from ~5 to ~1 ms
+#: of a median plan, path length within noise, see bench/mbm.py --mode motion).
+SIMPLIFY_ASKS_COAL = False
+
 # -- the coal callback, reached from the kernel through objmode -------------------------------------
 
 #: Per live session: ``q -> free`` by coal under the session's target rule. numba cannot take a Python
@@ -127,6 +136,8 @@ def _state_free(q, frec, irec, use_spheres, hand_contact, slot, stats):  # type:
             return True
         if _certainly_colliding(frec, irec, hand_contact):  # a surface witness inside an obstacle
             return False
+    if slot <= 0:  # no coal behind this check: a state the spheres cannot clear counts as blocked
+        return False
     stats[_ST_COAL] += 1
     with objmode(free="boolean"):
         free = _coal_free(slot, q)
@@ -509,7 +520,7 @@ class CompiledRRTConnect:
         self._result: JointPath | None = None
         self.goal_index = -1
         self.tries = 0
-        #: Time spent in the final coal re-check, [s] (part of ``JointPath.simplify_time``).
+        #: Time spent in the final re-check of the path, [s] (part of ``JointPath.simplify_time``).
         self.verify_time = 0.0
         if fine_resolution == "auto":  # a margin below FINE_CHECK_BELOW cannot hide a thin collision
             small = checker.options.padding < FINE_CHECK_BELOW
@@ -567,7 +578,7 @@ class CompiledRRTConnect:
     # -- solving -----------------------------------------------------------------------------------
 
     def solve(self, time_limit: float) -> JointPath:
-        """Search for at most ``time_limit`` [s] more (simplification and the coal re-check included).
+        """Search for at most ``time_limit`` [s] more (simplification and the final re-check included).
 
         With no valid goal yet it answers ``invalid_goal`` (not final: ``add_goal`` may bring one).
         """
@@ -665,7 +676,7 @@ class CompiledRRTConnect:
                 self._irec,
                 self._use_spheres,
                 self.rule,
-                self.slot,
+                -self.slot if self._use_spheres and not SIMPLIFY_ASKS_COAL else self.slot,
                 self.stats,
                 self.rng,
                 SHORTCUT_ATTEMPTS,
@@ -675,8 +686,10 @@ class CompiledRRTConnect:
         W[0] = self.qs
         t_v = time.perf_counter()
         self.checker.set_hand_target_contact(self.rule)
-        # the independent exact check: every state of every segment, coal only
-        bad = self.checker.coal_first_collision_on_path(W, self.opts.resolution)
+        # the re-check of the path as returned, outside the kernel: every state of every segment at
+        # the resolution, by the checker (spheres that enclose the meshes clear a state only with
+        # TOLERANCE to spare, coal decides the rest; a coal-only pass cost 3/4 of a typical plan)
+        bad = self.checker.first_collision_on_path(W, self.opts.resolution)
         # without a margin, a collision thinner than the resolution can hide between checked states:
         # the same path at the fine resolution (the checker's own verdicts, spheres first)
         thin = bad < 0 and self.fine_resolution is not None and not self._fine_free(W)

@@ -26,6 +26,28 @@ CUBE_F = np.array(
 )  # fmt: skip
 
 
+def _with(i: int, j: int, value: float) -> np.ndarray:
+    T = np.eye(4)
+    T[i, j] = value
+    return T
+
+
+def _sheared() -> np.ndarray:
+    T = np.eye(4)
+    T[0, 1] = 1e-3  # columns no longer orthonormal, far beyond the tolerance
+    return T
+
+
+def test_the_fast_pose_check_accepts_what_the_full_one_does() -> None:
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(3)
+    for R in Rotation.random(50, random_state=rng).as_matrix():
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = R, rng.uniform(-2, 2, 3)
+        assert np.array_equal(Box([0.1, 0.1, 0.1], T).T_base_obj, T)
+
+
 def test_valid_obstacles_are_frozen_arrays() -> None:
     b = Box([0.1, 0.2, 0.3], pose_matrix([1.0, 0.0, 0.0]))
     assert b.size.tolist() == [0.1, 0.2, 0.3]
@@ -51,6 +73,11 @@ def test_valid_obstacles_are_frozen_arrays() -> None:
         (lambda: Cylinder(float("nan"), 0.1), "cylinder.radius"),
         (lambda: Box([0.1, 0.1, 0.1], np.diag([1.0, 1.0, 2.0, 1.0])), "not a rotation"),
         (lambda: Box([0.1, 0.1, 0.1], np.full((4, 4), np.nan)), "NaN"),
+        # (4, 4) arrays take the fast check first (scene._rigid); what it refuses, the full one explains
+        (lambda: Box([0.1, 0.1, 0.1], np.diag([1.0, 1.0, -1.0, 1.0])), "not a rotation"),  # reflection
+        (lambda: Box([0.1, 0.1, 0.1], _sheared()), "not a rotation"),
+        (lambda: Sphere(0.1, _with(3, 0, 0.5)), "last row"),
+        (lambda: Cylinder(0.1, 0.2, _with(0, 3, np.inf)), "NaN"),
         (lambda: Mesh(CUBE_V, CUBE_F + 1), "outside [0, 8)"),
         (lambda: Mesh(CUBE_V, -CUBE_F), "outside"),
         (lambda: Mesh(CUBE_V, np.array([[0, 0, 1]])), "degenerate"),

@@ -255,6 +255,21 @@ def test_motion_checks_agree(panda: Robot) -> None:
     assert fast.n_coal_checks < exact.n_coal_checks
 
 
+def test_path_rechecks_agree(panda: Robot) -> None:
+    """The planner's re-check of a returned path (spheres first) finds the segment coal alone finds."""
+    scene, target = _shelf_scene()
+    _, fast = _checkers(panda, scene, target, False, 0.01)
+    rng = np.random.default_rng(5)
+    hits = 0
+    for _ in range(40):
+        steps = rng.uniform(-0.4, 0.4, (3, panda.dof))
+        W = np.clip(panda.home + np.cumsum(steps, axis=0), panda.lower, panda.upper)
+        expected = fast.coal_first_collision_on_path(W, 0.05)
+        hits += expected >= 0
+        assert fast.first_collision_on_path(W, 0.05) == expected
+    assert 0 < hits < 40  # free and blocked paths both occur
+
+
 def test_a_wrong_filter_would_be_caught(panda: Robot) -> None:
     """Spheres shrunk by 2 cm answer "free" where coal finds contact: the equality tests would fail."""
     scene, target = _shelf_scene()

@@ -53,9 +53,33 @@ install_set serve -e .
 for extra in "${extras[@]}"; do
   install_set "$extra" -e ".[$extra]"
 done
+# npm ci in a folder with a committed package-lock.json, once per lock change (Node 18+ and npm: here,
+# or from Debian's packages when running as root, as CI does).
+npm_ci() {  # $1: the folder
+  local dir=$1 stamp=$1/node_modules/.gmmgrasp-installed
+  if [[ -f $stamp && $stamp -nt $dir/package-lock.json ]]; then
+    return
+  fi
+  if ! command -v npm >/dev/null 2>&1; then
+    if [[ $(id -u) == 0 ]] && command -v apt-get >/dev/null 2>&1; then
+      step "apt-get install nodejs npm (for $dir)"
+      apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq nodejs npm >/dev/null
+    else
+      echo "scripts/setup.sh: $dir needs Node.js 18+ and npm (apt-get install nodejs npm)" >&2
+      exit 1
+    fi
+  fi
+  step "npm ci in $dir"
+  (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+  touch "$stamp"
+  installed=1
+}
+
 if [[ " ${extras[*]} " == *" dev "* ]]; then
   # the generated client (client/): the README's client example and the client tests use it
   install_set client -e client/
+  # the TypeScript client (client-ts/): its tests, the drift test and the OpenAPI lint use its tools
+  npm_ci client-ts
 fi
 if ((installed)); then
   step "ready: .venv is $(du -sh .venv 2>/dev/null | cut -f1)"

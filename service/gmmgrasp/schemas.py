@@ -1002,9 +1002,7 @@ class BasePlacementStatistics(WireModel):
     budget_exhausted: bool
 
 
-PlacementReason = Literal[
-    "empty_region", "region_blocked", "out_of_reach", "not_verified", "time_budget_exceeded"
-]
+PlacementReason = Literal["empty_region", "region_blocked", "out_of_reach", "not_verified"]
 
 
 class BasePlacementResponse(WireModel):

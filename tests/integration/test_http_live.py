@@ -1,4 +1,8 @@
-"""HTTP against live ``gmmgrasp serve`` processes, through the generated client (client/)."""
+"""HTTP against live ``gmmgrasp serve`` processes, through the generated client (client/).
+
+Every answer the client gets is checked against openapi.yaml (``openapi_check.AnswerCheck``, an httpx
+response hook), and the last test requires that every operation of the document answered 2xx here.
+"""
 
 from __future__ import annotations
 
@@ -9,19 +13,26 @@ from gmmgrasp_client import AuthenticatedClient, Client
 from gmmgrasp_client.api.grasps import sample_grasps
 from gmmgrasp_client.api.health import livez, metrics, readyz
 from gmmgrasp_client.api.kinematics import solve_ik
-from gmmgrasp_client.api.planning import plan_motion
+from gmmgrasp_client.api.planning import place_base, plan_grasp, plan_motion
 from gmmgrasp_client.api.reachability import query_reachability
 from gmmgrasp_client.api.robots import get_robot, list_robots
 from gmmgrasp_client.models import (
+    BasePlacementRequest,
+    BasePlacementResponse,
+    BoxObstacle,
+    BoxRegion,
     CylinderObject,
     GraspsRequest,
     GraspsResponse,
     IKRequest,
     IKResponse,
+    Interval,
     JointGoal,
     MotionOptionsWire,
     MotionRequest,
     MotionResponse,
+    PlanRequest,
+    PlanResponse,
     Pose,
     PoseGoal,
     Problem,
@@ -33,6 +44,7 @@ from gmmgrasp_client.models import (
     SphereObstacle,
     Vector3,
 )
+from openapi_check import AnswerCheck
 from scipy.spatial.transform import Rotation
 from service_harness import Deployment, api_headers
 
@@ -43,16 +55,25 @@ from gmmgrasp.robots import load_robot
 pytestmark = pytest.mark.integration
 
 DOWN = Quaternion(x=1.0, y=0.0, z=0.0, w=0.0)
+IDENTITY = Quaternion(x=0.0, y=0.0, z=0.0, w=1.0)
+CHECK = AnswerCheck()
 
 
 @pytest.fixture(scope="module")
 def api(http_url: str) -> Client | AuthenticatedClient:
     key = api_headers().get("Authorization", "").removeprefix("Bearer ")
+    hooks = {"event_hooks": {"response": [CHECK]}}
     if key:  # an external deployment that requires API keys
         return AuthenticatedClient(
-            base_url=http_url, token=key, timeout=httpx.Timeout(30.0), raise_on_unexpected_status=True
+            base_url=http_url,
+            token=key,
+            timeout=httpx.Timeout(30.0),
+            raise_on_unexpected_status=True,
+            httpx_args=hooks,
         )
-    return Client(base_url=http_url, timeout=httpx.Timeout(30.0), raise_on_unexpected_status=True)
+    return Client(
+        base_url=http_url, timeout=httpx.Timeout(30.0), raise_on_unexpected_status=True, httpx_args=hooks
+    )
 
 
 def _pose(T: np.ndarray) -> Pose:
@@ -194,3 +215,48 @@ def test_motion_bad_bodies_are_problems(http_url: str) -> None:
         problem = r.json()
         where = problem.get("field") or problem["errors"][0]["pointer"].removeprefix("/body")
         assert where.startswith(field), problem
+
+
+def test_plan_the_readme_grasp(api: Client) -> None:
+    table = BoxObstacle(
+        type_="box",
+        name="table",
+        pose=Pose(position=Vector3(x=0.5, y=0.0, z=0.1), orientation=IDENTITY),
+        size=Vector3(x=0.6, y=1.0, z=0.085),
+    )
+    body = PlanRequest(
+        object_pose=Pose(position=Vector3(x=0.5, y=0.0, z=0.2), orientation=IDENTITY),
+        object_=CylinderObject(type_="cylinder", radius=0.033, height=0.115),
+        obstacles=[table],
+    )
+    result = plan_grasp.sync(robot="panda", client=api, body=body)
+    assert isinstance(result, PlanResponse) and result.success, result
+    assert result.trajectory is not None and len(result.trajectory.points) >= 2
+
+
+def test_base_placement(api: Client) -> None:
+    table = BoxObstacle(
+        type_="box",
+        name="table",
+        pose=Pose(position=Vector3(x=0.2, y=0.0, z=0.375), orientation=IDENTITY),
+        size=Vector3(x=0.6, y=1.0, z=0.75),
+    )
+    body = BasePlacementRequest(
+        object_pose=Pose(position=Vector3(x=0.0, y=0.0, z=0.8085), orientation=IDENTITY),
+        object_=CylinderObject(type_="cylinder", radius=0.033, height=0.115),
+        region=BoxRegion(type_="box", x=Interval(lower=-1.5, upper=1.5), y=Interval(lower=-1.5, upper=1.5)),
+        floor_obstacles=[table],
+    )
+    result = place_base.sync(robot="panda", client=api, body=body)
+    assert isinstance(result, BasePlacementResponse) and result.success, result
+    assert result.placements
+
+
+def test_every_operation_answered_as_documented(request: pytest.FixtureRequest) -> None:
+    """Last in the module: every answer above was checked by CHECK; every operation must have been one."""
+    here = [item for item in request.session.items if item.module is request.module]
+    if len(here) < len([n for n in dir(request.module) if n.startswith("test_")]):
+        pytest.skip("needs the whole module (the other tests make the calls)")
+    missing = sorted(set(CHECK.operations()) - CHECK.answered())
+    assert not missing, f"operations never answered 2xx through the Python client: {missing}"
+    assert len(CHECK.seen) >= len(CHECK.operations())

@@ -1117,6 +1117,7 @@ components:
             - region_blocked
             - out_of_reach
             - not_verified
+            - time_budget_exceeded
             type: string
           - type: 'null'
           description: null on success

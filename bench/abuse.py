@@ -8,10 +8,10 @@ once, wildcard pub/sub ids, oversized chunked bodies, clients gone mid-body, ``/
 router down (and how soon queries work after it returns), idle and trickling connections and the
 connection limit, malformed requests and 404/405, trailing slashes with a foreign ``Host``; and a
 SIGKILL of the service with the time to ready again. Prints the table ("seen" when filed, "now"
-measured) and writes every number to JSON. Takes about 2-3 minutes (the slow-client rows wait for the
-service's default 10 s header and 30 s body deadlines).
+measured) and writes every number to JSON. Takes about 3 minutes (the slow-client rows wait for the
+service's default 10 s header and 30 s body deadlines); ``--quick`` 1-2 minutes.
 
-    python bench/abuse.py [--plan-budget 10] [--json bench/results/abuse.json]
+    python bench/abuse.py [--quick] [--plan-budget 10] [--json bench/results/abuse.json]
 """
 
 from __future__ import annotations
@@ -58,10 +58,17 @@ JSON = {"content-type": "application/json"}
 RESULTS = "gmmgrasp/v1/panda/results"
 POSE = {"position": {"x": 0.4, "y": 0.0, "z": 0.3}, "orientation": {"x": 1, "y": 0, "z": 0, "w": 0}}
 TEMPLATE = {"object_pose": POSE, "object": {"type": "cylinder", "radius": 0.03, "height": 0.1}}
-REPEATS = 5  # each flood is sent this many times
-#: One client for every timed request (thread-safe, keep-alive): a new ``httpx.Client`` per call costs
-#: ~0.1 s of SSL context set-up on a loaded machine, which would be counted as the service's time.
-HTTP = httpx.Client(limits=httpx.Limits(max_connections=64))
+#: Settings of a ``--quick`` run: short slow-client deadlines and a small connection limit, so row 10
+#: measures the same mechanisms in seconds (a full run measures the defaults: 10 s, 30 s, 256).
+QUICK_ENV = {
+    "GMMGRASP_HTTP_HEADER_TIMEOUT": "1",
+    "GMMGRASP_HTTP_BODY_TIMEOUT": "2",
+    "GMMGRASP_HTTP_MAX_CONNECTIONS": "32",
+}
+#: One client for every timed request (thread-safe): a new ``httpx.Client`` per call costs ~0.1 s of SSL
+#: context set-up on a loaded machine, which would be counted as the service's time. A new connection
+#: per request (no keep-alive): one the service closed while idle would be reset under a reuse.
+HTTP = httpx.Client(limits=httpx.Limits(max_connections=64, max_keepalive_connections=0))
 
 
 def compact(body: object) -> bytes:
@@ -71,7 +78,8 @@ def compact(body: object) -> bytes:
 class Target:
     """The router and the service under test, with ways to kill and restart either."""
 
-    def __init__(self, work: Path) -> None:
+    def __init__(self, work: Path, env: dict[str, str]) -> None:
+        self.env = {"GMMGRASP_LOG_LEVEL": "info", **env}
         self.tables = work / "tables"
         self.logs = work / "logs"
         self.tables.mkdir()
@@ -90,7 +98,7 @@ class Target:
             zenoh_mode="client",
             connect=[self.endpoint],
             port=self.port,
-            env={"GMMGRASP_LOG_LEVEL": "info"},
+            env=self.env,
         )
 
     @property
@@ -174,7 +182,9 @@ def zenoh_get(session: zenoh.Session, key: str, payload: bytes | None) -> tuple[
 # ------------------------------------------------------------------------------------------ rows
 
 
-def row1_floods(t: Target, agent: zenoh.Session) -> dict[str, Any]:
+def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]:
+    """Each flood ``repeats`` times over HTTP (``/livez`` polled meanwhile), then over Zenoh (another
+    agent's queries meanwhile)."""
     cases = [
         ("reachability", "poses [1] x 3.9M (7.8 MB, near max_body_bytes)", {"poses": [1] * 3_900_000}),
         ("reachability", "poses [1] x 1M (2 MB)", {"poses": [1] * 1_000_000}),
@@ -196,7 +206,7 @@ def row1_floods(t: Target, agent: zenoh.Session) -> dict[str, Any]:
     with livez_poller(t.url) as livez:
         for op, name, body in bodies:
             times, statuses, sizes = [], set(), 0
-            for _ in range(REPEATS):
+            for _ in range(repeats):
                 dt, r = post(t.url, op, body)
                 times.append(dt)
                 statuses.add(r.status_code)
@@ -223,7 +233,7 @@ def row1_floods(t: Target, agent: zenoh.Session) -> dict[str, Any]:
         with Poller(other_query) as others:
             for op, name, body in bodies:
                 times, statuses = [], set()
-                for _ in range(REPEATS):
+                for _ in range(repeats):
                     dt, status, _ = zenoh_get(agent, f"gmmgrasp/v1/panda/{op}", body)
                     times.append(dt)
                     statuses.add(status)
@@ -508,6 +518,8 @@ def _closed_after(s: socket.socket, limit: float, trickle: bytes = b"") -> tuple
 
 
 def row10_slow_clients(t: Target) -> dict[str, Any]:
+    header_deadline = float(t.env.get("GMMGRASP_HTTP_HEADER_TIMEOUT", 10.0))
+
     def conn() -> socket.socket:
         return socket.create_connection(("127.0.0.1", t.port), timeout=10.0)
 
@@ -529,7 +541,7 @@ def row10_slow_clients(t: Target) -> dict[str, Any]:
         f_idle, f_head, f_body = pool.submit(idle), pool.submit(headers), pool.submit(body)
         (t_idle, _), (t_head, _), (t_body, got) = f_idle.result(), f_head.result(), f_body.result()
     body_status = got.split(b" ", 2)[1].decode() if got.startswith(b"HTTP/1.1") else "none"
-    limit = 256  # the default http_max_connections
+    limit = int(t.env.get("GMMGRASP_HTTP_MAX_CONNECTIONS", 256))
     held = [conn() for _ in range(limit)]
     try:
         time.sleep(0.2)
@@ -547,7 +559,7 @@ def row10_slow_clients(t: Target) -> dict[str, Any]:
         "served_again_after_s": again,
         "now": f"idle closed after {t_idle:.1f} s, trickled headers after {t_head:.1f} s, trickled body "
         f"{body_status} after {t_body:.1f} s; connection {limit + 1}: {over}",
-        "met": t_idle < 15 and t_head < 15 and body_status == "408" and over == 503,
+        "met": max(t_idle, t_head) < header_deadline + 5.0 and body_status == "408" and over == 503,
     }
 
 
@@ -677,21 +689,32 @@ ROWS: list[tuple[str, str, str, str]] = [
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--plan-budget", type=float, default=10.0, help="time budget of rows 3 and 4's plans [s]")
+    ap.add_argument(
+        "--plan-budget",
+        type=float,
+        default=None,
+        help="time budget of rows 3 and 4's plans [s] (10; --quick: 2)",
+    )
+    ap.add_argument(
+        "--quick",
+        action="store_true",
+        help="about a minute: floods twice, 2 s plans, 1 s / 2 s slow-client deadlines, no SIGKILL row",
+    )
     ap.add_argument("--json", type=Path, default=default_json_path("abuse"))
     args = ap.parse_args(argv)
+    budget = args.plan_budget or (2.0 if args.quick else 10.0)
     info = machine_info()
     results: dict[str, Any] = {}
     with tempfile.TemporaryDirectory(prefix="gmmgrasp-abuse-") as tmp:
-        t = Target(Path(tmp))
+        t = Target(Path(tmp), QUICK_ENV if args.quick else {})
         try:
             with zenoh_session("client", [t.endpoint]) as agent:
                 wait_for_queryable(agent, "gmmgrasp/v1/panda/info")
                 steps: list[tuple[str, Callable[[], dict[str, Any]]]] = [
-                    ("1", lambda: row1_floods(t, agent)),
+                    ("1", lambda: row1_floods(t, agent, 2 if args.quick else 5)),
                     ("2", lambda: row2_vertex_index(t, agent)),
-                    ("3", lambda: row3_hangups(t, args.plan_budget)),
-                    ("4", lambda: row4_many_plans(t, args.plan_budget)),
+                    ("3", lambda: row3_hangups(t, budget)),
+                    ("4", lambda: row4_many_plans(t, budget)),
                     ("5", lambda: row5_wildcard_ids(t, agent)),
                     ("6", lambda: row6_chunked(t)),
                     ("7", lambda: row7_gone_mid_body(t)),
@@ -706,14 +729,24 @@ def main(argv: list[str] | None = None) -> int:
                     results[key] = step()
                     print(f"row {key:>2} ({time.monotonic() - t0:5.1f} s): {results[key]['now']}", flush=True)
                 errors_before_kill = server_errors(t.metrics())
-                results["F1"] = fault_sigkill(t)
+                if args.quick:
+                    results["F1"] = {"now": "not run (--quick)", "met": None}
+                else:
+                    results["F1"] = fault_sigkill(t)
                 print(f"row F1: {results['F1']['now']}", flush=True)
                 errors_after = server_errors(t.metrics())
             tracebacks = t.service.proc.log().count("Traceback")
         finally:
             t.close()
     table = [
-        [key, what, seen, must, "yes" if results[key]["met"] else "NO", results[key]["now"]]
+        [
+            key,
+            what,
+            seen,
+            must,
+            {True: "yes", False: "NO", None: "-"}[results[key]["met"]],
+            results[key]["now"],
+        ]
         for key, what, seen, must in ROWS
     ]
     print_table(["#", "what", "seen (issue)", "must be", "met", "now"], table, "issue #13, measured now")
@@ -724,7 +757,9 @@ def main(argv: list[str] | None = None) -> int:
     )
     out = {
         "benchmark": "abuse",
-        "plan_budget_s": args.plan_budget,
+        "plan_budget_s": budget,
+        "quick": args.quick,
+        "settings": t.env,
         "machine": info,
         "loadavg_end": [round(x, 2) for x in os.getloadavg()],
         "rows": {
@@ -734,7 +769,7 @@ def main(argv: list[str] | None = None) -> int:
         "server_errors": server,
     }
     print(f"wrote {write_json(args.json, out)}")
-    return 0 if all(results[k]["met"] for k, *_ in ROWS) and not server else 1
+    return 0 if all(results[k]["met"] is not False for k, *_ in ROWS) and not server else 1
 
 
 if __name__ == "__main__":

@@ -73,6 +73,50 @@ def robots_command(as_json: bool = typer.Option(False, "--json", help="print JSO
         )
 
 
+@app.command("new-robot")
+def new_robot_command(
+    urdf: Annotated[Path, typer.Argument(help="the arm's URDF")],
+    out: Annotated[Path | None, typer.Option("--out", help="spec file to write; default: print it")] = None,
+    name: Annotated[str | None, typer.Option(help="robot name, [a-z0-9_]; default: the file name")] = None,
+    base: Annotated[str | None, typer.Option(help="base frame; default: where the first joint hangs")] = None,
+    tip: Annotated[str | None, typer.Option(help="tip link; default: where the gripper starts")] = None,
+    opening: Annotated[float, typer.Option(help="jaw opening wanted at the TCP (revolute jaw), [m]")] = 0.08,
+) -> None:
+    """Draft a robot spec from a URDF: base, tip, arm and locked joints, home, TCP and gripper from the
+    hand's collision geometry; prints why it chose each. Then run `gmmgrasp check` on it."""
+    from gmmgrasp.robots.onboard import draft_spec, write_draft
+
+    out_dir = out.parent if out else None
+    draft = draft_spec(urdf, name=name, base=base, tip=tip, opening=opening, out_dir=out_dir)
+    if out is None:
+        typer.echo(draft.toml())
+        return
+    write_draft(draft, out)
+    for line in draft.reasons:
+        typer.echo(f"  {line}")
+    typer.echo(f"wrote {out}; next: gmmgrasp check {out}")
+
+
+@app.command("check")
+def check_command(robot: Annotated[str, typer.Argument(help=_ROBOT_HELP)]) -> None:
+    """Check a robot spec: unique frames, joints and limits, home free of self-collision, IK at home, the
+    TCP between the jaws with z along the approach (by the hand's collision geometry), the gripper's
+    opening and depth. One line per problem; exit 1 on an error."""
+    from gmmgrasp.robots.onboard import check_spec
+
+    loaded, problems = check_spec(robot)
+    for p in problems:
+        typer.echo(str(p))
+    errors = sum(p.level == "error" for p in problems)
+    if loaded is not None:
+        typer.echo(
+            f"{loaded.name}: {loaded.dof} joints, base {loaded.spec.base_frame}, tip "
+            f"{loaded.spec.tip_frame}, model {loaded.model_hash[:12]}: {errors} error(s), "
+            f"{len(problems) - errors} warning(s)"
+        )
+    raise typer.Exit(code=1 if errors else 0)
+
+
 @app.command("build-table")
 def build_table_command(
     robot: Annotated[str, typer.Option("--robot", help=_ROBOT_HELP)],

@@ -1002,7 +1002,9 @@ class BasePlacementStatistics(WireModel):
     budget_exhausted: bool
 
 
-PlacementReason = Literal["empty_region", "region_blocked", "out_of_reach", "not_verified"]
+PlacementReason = Literal[
+    "empty_region", "region_blocked", "out_of_reach", "not_verified", "time_budget_exceeded"
+]
 
 
 class BasePlacementResponse(WireModel):

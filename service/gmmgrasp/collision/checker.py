@@ -182,6 +182,11 @@ class CollisionChecker(HandTargetSwitch):
         mask[np.ix_(np.flatnonzero(geo.moving), np.arange(n_robot, gm.ngeoms))] = True
         mask = mask | mask.T
         gm.setCollisionPairs(mask, True)  # upper triangle of a symmetric mask
+        # pair ids by geometry indices: pinocchio adds the upper triangle's pairs in row-major order
+        # (``test_pair_ids_match_pinocchio`` holds it to that)
+        self._pair_id = np.full((gm.ngeoms, gm.ngeoms), -1, dtype=np.int64)
+        ij = np.argwhere(np.triu(mask, 1))
+        self._pair_id[ij[:, 0], ij[:, 1]] = np.arange(ij.shape[0])
         self._gm = gm
         self._gd = pin.GeometryData(gm)
         if self.options.padding > 0.0 or self.options.self_padding > 0.0:
@@ -217,6 +222,16 @@ class CollisionChecker(HandTargetSwitch):
                 )
             except UnsupportedGeometryError:  # a geometry type without a sphere cover: coal alone
                 self._spheres = None
+        # the coal pair of each code of ``SphereFilter.uncertain_pairs``
+        self._code_pair = np.zeros(0, dtype=np.int64)
+        if self._spheres is not None:
+            n_obs = len(obstacles)
+            g_k = np.arange(n_robot * n_obs)
+            ids = self._pair_id[g_k // max(n_obs, 1), n_robot + g_k % max(n_obs, 1)] if n_obs else g_k
+            a_b = np.asarray(self._spheres.pairs, dtype=np.int64).reshape(-1, 2)
+            self_ids = self._pair_id[np.minimum(a_b[:, 0], a_b[:, 1]), np.maximum(a_b[:, 0], a_b[:, 1])]
+            # codes >= 0 index the first part, -(m + 1) the second from the end: self pair m
+            self._code_pair = np.concatenate([ids, self_ids[::-1]])
         self.n_checks = 0
         #: How many of the ``n_checks`` went to coal (the rest the sphere pre-filter answered "free").
         self.n_coal_checks = 0
@@ -240,11 +255,34 @@ class CollisionChecker(HandTargetSwitch):
             verdict = self._spheres.classify(q, self._contact_allowed)
             if verdict != _ASK_COAL:
                 return verdict == _COLLIDING
+            return self._coal_pairs_collide(q)
         return self._coal_in_collision(q)
 
     def _coal_in_collision(self, q: FloatArray) -> bool:
         self.n_coal_checks += 1
         return bool(pin.computeCollisions(self.robot.model, self._data, self._manager, q, True))
+
+    def _coal_pairs_collide(self, q: FloatArray) -> bool:
+        """Coal on the pairs the spheres cannot clear at ``q`` (a state they did not clear; with the
+        filter only). Exact like ``_coal_in_collision``: every other pair is certainly free."""
+        assert self._spheres is not None
+        if not np.all(np.isfinite(q)):
+            return self._coal_in_collision(q)
+        return not self.coal_pairs_free(q, self._spheres.uncertain_pairs(q, self._contact_allowed))
+
+    def coal_pairs_free(self, q: FloatArray, codes: npt.NDArray[np.int64]) -> bool:
+        """Coal's verdict on the pairs ``codes`` (``SphereFilter.uncertain_pairs`` of a finite float64
+        ``q``, under the current target rule) and nothing else; counted as one coal check.
+
+        One narrow-phase call per pair (~2 us each) after the placements (~2 us), instead of the broad
+        phase over every geometry (~20 us): a state the spheres could not clear has one or two such
+        pairs in a typical scene."""
+        self.n_coal_checks += 1
+        model, data, gm, gd = self.robot.model, self._data, self._gm, self._gd
+        pin.forwardKinematics(model, data, q)
+        pin.updateGeometryPlacements(model, data, gm, gd)
+        pair = self._code_pair
+        return not any(pin.computeCollision(gm, gd, int(pair[c])) for c in codes.tolist())
 
     @property
     def sphere_filter(self) -> SphereFilter | None:
@@ -305,7 +343,7 @@ class CollisionChecker(HandTargetSwitch):
         self.n_checks += arr.shape[0]
         out = verdict == _COLLIDING
         for i in np.flatnonzero(verdict == _ASK_COAL):
-            out[i] = self._coal_in_collision(arr[i])
+            out[i] = self._coal_ask(arr[i])
         return out
 
     def first_collision(self, Q: FloatArray) -> int:
@@ -313,9 +351,13 @@ class CollisionChecker(HandTargetSwitch):
         verdict = self._classify(Q)  # the filter on every row at once: ~0.1-1 us a row
         for i in range(Q.shape[0]):
             self.n_checks += 1
-            if verdict[i] == _COLLIDING or (verdict[i] == _ASK_COAL and self._coal_in_collision(Q[i])):
+            if verdict[i] == _COLLIDING or (verdict[i] == _ASK_COAL and self._coal_ask(Q[i])):
                 return i
         return -1
+
+    def _coal_ask(self, q: FloatArray) -> bool:
+        """Coal's verdict on a state the filter could not decide (or, without a filter, any state)."""
+        return self._coal_in_collision(q) if self._spheres is None else self._coal_pairs_collide(q)
 
     # -- motions -----------------------------------------------------------------------------------
 

@@ -848,6 +848,96 @@ def _certainly_colliding(frec, irec, hand_contact):  # type: ignore[no-untyped-d
     return False
 
 
+@_jit  # called, not inlined (compiled once)
+def _uncertain_pairs(frec, irec, hand_contact, out):  # type: ignore[no-untyped-def]
+    """The pairs the spheres cannot clear at the configuration the last ``_certainly_free`` call placed
+    (every geometry's frame, bounding ball and spheres); their number. Codes in ``out``: ``g * n_obs +
+    k`` for robot geometry ``g`` vs obstacle ``k``, ``-(m + 1)`` for the filter's self pair ``m``. Every
+    other pair is certainly free (the same tests as ``_certainly_free``, without its early exit), so
+    coal need test only these (``CollisionChecker``'s narrow phase on a sphere broad phase)."""
+    G = _h(irec, _HI_G)
+    n_obs = _h(irec, _HI_O)
+    P = _h(irec, _HI_P)
+    osp = _h(irec, _HF_SPH)
+    ogf = _h(irec, _HF_GEO)
+    oob = _h(irec, _HF_OBS)
+    oprm = _h(irec, _HF_PRM)
+    ogi = _h(irec, _HI_GEO)
+    ooi = _h(irec, _HI_OBS)
+    opi = _h(irec, _HI_PAIR)
+    n = 0
+    margin = frec[oprm, 0] + frec[oprm, 2]
+    for g in range(G):
+        gi = ogi + g
+        if (irec[gi, 3] & _VS_OBSTACLES) == 0:
+            continue
+        gr = ogf + g
+        gx = frec[gr, 4]
+        gy = frec[gr, 5]
+        gz = frec[gr, 6]
+        grad = frec[gr, 3]
+        for k in range(n_obs):
+            if hand_contact and irec[ooi + k, 1] != 0 and (irec[gi, 3] & _HAND) != 0:
+                continue
+            ob = oob + k
+            dx = gx - frec[ob, 9]
+            dy = gy - frec[ob, 10]
+            dz = gz - frec[ob, 11]
+            reach = grad + frec[ob, 15] + margin
+            if dx * dx + dy * dy + dz * dz > reach * reach:
+                continue
+            kind = irec[ooi + k, 0]
+            if _obstacle_distance(gx, gy, gz, frec, ob, kind) > grad + margin:
+                continue
+            for sph in range(irec[gi, 1], irec[gi, 2]):
+                sr = osp + sph
+                if (
+                    _obstacle_distance(frec[sr, 4], frec[sr, 5], frec[sr, 6], frec, ob, kind)
+                    <= frec[sr, 3] + margin
+                ):
+                    out[n] = g * n_obs + k
+                    n += 1
+                    break
+    margin = frec[oprm, 1] + frec[oprm, 2]
+    for m in range(P):
+        a = irec[opi + m, 0]
+        b = irec[opi + m, 1]
+        ra = ogf + a
+        rb = ogf + b
+        dx = frec[ra, 4] - frec[rb, 4]
+        dy = frec[ra, 5] - frec[rb, 5]
+        dz = frec[ra, 6] - frec[rb, 6]
+        reach = frec[ra, 3] + frec[rb, 3] + margin
+        if dx * dx + dy * dy + dz * dz > reach * reach:
+            continue
+        near = False
+        for sph in range(irec[ogi + a, 1], irec[ogi + a, 2]):
+            sr = osp + sph
+            for t in range(irec[ogi + b, 1], irec[ogi + b, 2]):
+                tr = osp + t
+                dx = frec[sr, 4] - frec[tr, 4]
+                dy = frec[sr, 5] - frec[tr, 5]
+                dz = frec[sr, 6] - frec[tr, 6]
+                reach = frec[sr, 3] + frec[tr, 3] + margin
+                if dx * dx + dy * dy + dz * dz <= reach * reach:
+                    near = True
+                    break
+            if near:
+                break
+        if near:
+            out[n] = -(m + 1)
+            n += 1
+    return n
+
+
+@_jit
+def uncertain_pairs_kernel(q, frec, irec, hand_contact, out):  # type: ignore[no-untyped-def]
+    """``_uncertain_pairs`` at ``q`` (finite); 0 when the spheres clear every pair."""
+    if _certainly_free(q, frec, irec, hand_contact):
+        return 0
+    return _uncertain_pairs(frec, irec, hand_contact, out)
+
+
 @_jit
 def classify_kernel(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def]
     """0: certainly free, 1: certainly in collision (a witness inside an obstacle), 2: ask coal."""
@@ -911,6 +1001,10 @@ class SphereFilter:
         # pairs that can never come within the margin need no test (``pair_clearances``)
         pairs = [pq for pq in self_pairs if not clearance.get(pq, -np.inf) > self_padding + TOLERANCE]
         self.n_skipped_pairs = len(self_pairs) - len(pairs)
+        #: The self pairs the filter tests (``-(m + 1)`` codes of ``uncertain_pairs`` index them).
+        self.pairs: tuple[tuple[int, int], ...] = tuple(pairs)
+        self.n_obstacles = len(obstacles)
+        self._codes = np.empty(geo.n * len(obstacles) + len(pairs), dtype=np.int64)
         self.packed = pack_filter(
             robot_chain(robot), self.spheres, geo, obstacles, target_index, pairs, padding, self_padding
         )
@@ -940,6 +1034,14 @@ class SphereFilter:
         out = np.empty(Q.shape[0], dtype=np.int8)
         classify_batch_kernel(Q, self.packed.frec, self.packed.irec, hand_contact, out)
         return out
+
+    def uncertain_pairs(self, q: FloatArray, hand_contact: bool) -> npt.NDArray[np.int64]:
+        """The pair codes (``_uncertain_pairs``) the spheres cannot clear at ``q`` ``(dof,)``, finite;
+        empty when ``q`` is certainly free. A view of a scratch buffer: one filter per thread."""
+        if q.dtype != _F64 or not q.flags.c_contiguous or q.shape != (self.dof,):
+            q = np.ascontiguousarray(q, dtype=np.float64).reshape(self.dof)
+        n = uncertain_pairs_kernel(q, self.packed.frec, self.packed.irec, hand_contact, self._codes)
+        return self._codes[:n]
 
     def sphere_centres(self, q: FloatArray) -> FloatArray:
         """Every sphere's centre ``(S, 3)`` at ``q`` in the base frame, [m]."""

@@ -13,6 +13,7 @@ from gmmgrasp.jobs.build import build_table
 from gmmgrasp.jobs.options import BuildOptions, RunOptions
 from gmmgrasp.kinematics import IKOptions
 from gmmgrasp.reachability.gmm import GMMOptions
+from gmmgrasp.tables.accuracy import report_intervals
 
 
 def parse_region(text: str | None) -> tuple[float, float, float, float, float, float] | None:
@@ -88,8 +89,17 @@ def build_command(
         f"{summary.chunks_resumed} resumed, {summary.wall_seconds:.1f} s"
     )
     if acc:
+        ci = report_intervals(acc)
+        p_ci, r_ci = ci.get("precision_at_recall_90_ci95"), ci.get("recall_at_recall_90_ci95")
         print(
-            f"accuracy on {acc['n_poses']} fresh poses: precision {acc['precision_at_recall_90']:.3f} "
-            f"at recall {acc['recall_at_recall_90']:.3f}, Brier {acc['brier']:.4f}"
+            f"accuracy on {acc['n_poses']} fresh poses ({acc['n_reachable']} reachable): precision "
+            f"{acc['precision_at_recall_90']:.3f} {_interval(p_ci)} at recall "
+            f"{acc['recall_at_recall_90']:.3f} {_interval(r_ci)} (95 % intervals), Brier {acc['brier']:.4f}"
         )
+        if ci["warning"]:
+            print(f"warning: {ci['warning']}")
     return 0
+
+
+def _interval(ci: list[float] | None) -> str:
+    return f"[{ci[0]:.3f}, {ci[1]:.3f}]" if ci else "[-]"

@@ -31,7 +31,8 @@ the arm's base frame sits on it as the robot spec's ``mobile_base`` says (``moun
    that passes becomes the first answer, so the top answer is a placement that works.
 
 Failures are results with a reason (``empty_region``, ``region_blocked``, ``out_of_reach``,
-``not_verified``); bad input raises ``InvalidInputError`` / ``LimitExceededError``.
+``not_verified``, ``time_budget_exceeded`` when the budget ends during the scoring, which checks the
+clock every ``SCORE_BLOCK`` bases); bad input raises ``InvalidInputError`` / ``LimitExceededError``.
 """
 
 from __future__ import annotations
@@ -40,6 +41,7 @@ import dataclasses
 import math
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -66,13 +68,21 @@ from gmmgrasp.tables.table import ReachabilityTable
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
 
-PlacementFailure = Literal["empty_region", "region_blocked", "out_of_reach", "not_verified"]
+PlacementFailure = Literal[
+    "empty_region", "region_blocked", "out_of_reach", "not_verified", "time_budget_exceeded"
+]
 Combine = Literal["max", "any"]
 
 #: A region with less area than this is empty, [m^2] (a polygon of collinear vertices).
 MIN_REGION_AREA = 1e-6
 #: Height of the robot's own mobile base body below the arm mount, as an obstacle for the arm, [m].
 BODY_GAP = 0.03
+#: Bases scored per table query between clock checks (64 grasps: ~20-40 ms a block on this machine).
+SCORE_BLOCK = 1024
+
+
+class _OutOfTime(Exception):  # noqa: N818  # control flow, not an error
+    """The time budget ran out while scoring."""
 
 
 def _verify_plan_options() -> PlanOptions:
@@ -256,6 +266,7 @@ class _Problem:
     blockers: list[FloatArray]  # floor outlines that block the base
     T_map_tcp: FloatArray  # (K, 4, 4)
     options: PlacementOptions
+    clock: CallClock
 
     def free(self, xy: FloatArray, yaw: FloatArray) -> npt.NDArray[np.bool_]:
         ok = np.ones(xy.shape[0], dtype=bool)
@@ -264,12 +275,21 @@ class _Problem:
         return ok
 
     def score(self, xy: FloatArray, yaw: FloatArray, st: PlacementStatistics) -> FloatArray:
-        """Per-grasp probabilities ``(N, K)`` of bases at ``xy``, ``yaw``."""
+        """Per-grasp probabilities ``(N, K)`` of bases at ``xy``, ``yaw``, in blocks of ``SCORE_BLOCK``
+        bases with a clock check before each (``_OutOfTime`` once the budget is spent)."""
         t = time.perf_counter()
         T_map_base = mobile_poses(xy, yaw) @ self.T_mobile_base
-        P = self.table.query_from_frames(T_map_base, self.T_map_tcp)
-        st.pairs_scored += P.size
-        st.scoring_time += time.perf_counter() - t
+        P = np.empty((xy.shape[0], self.T_map_tcp.shape[0]))
+        try:
+            for b0 in range(0, xy.shape[0], SCORE_BLOCK):
+                if self.clock.left() <= 0.0:
+                    st.budget_exhausted = True
+                    raise _OutOfTime
+                block = slice(b0, b0 + SCORE_BLOCK)
+                P[block] = self.table.query_from_frames(T_map_base[block], self.T_map_tcp)
+                st.pairs_scored += P[block].size
+        finally:
+            st.scoring_time += time.perf_counter() - t
         return P
 
 
@@ -373,7 +393,35 @@ def place_base(
     st.coarse_bases = xy.shape[0]
 
     blockers = [box_outline(b) for b in floor_obstacles if box_bottom(b) < mount]
-    problem = _Problem(robot, table, base, T_mobile_base, region, (lo, hi), blockers, T_map_tcp, opts)
+    problem = _Problem(robot, table, base, T_mobile_base, region, (lo, hi), blockers, T_map_tcp, opts, clock)
+    try:
+        return _search(problem, xy, yaw, cell_of, (xs, ys, yaw_step), T_map_object, floor_obstacles,
+                       obstacles, target, mount, st, result)  # fmt: skip
+    except _OutOfTime:
+        return result(
+            "time_budget_exceeded",
+            f"time budget of {opts.time_budget:g} s spent scoring {st.pairs_scored} base x grasp pairs"
+            + (f" ({st.queue_time:.3f} s queued)" if st.queue_time > 0.001 else ""),
+        )
+
+
+def _search(
+    problem: _Problem,
+    xy: FloatArray,
+    yaw: FloatArray,
+    cell_of: IntArray,
+    axes: tuple[FloatArray, FloatArray, float],
+    T_map_object: FloatArray,
+    floor_obstacles: tuple[Box, ...],
+    obstacles: tuple[Obstacle, ...],
+    target: Obstacle | None,
+    mount: float,
+    st: PlacementStatistics,
+    result: Callable[..., PlacementResult],
+) -> PlacementResult:
+    """Steps 2-6 of the module docstring from the coarse bases on (see ``place_base``)."""
+    opts, clock, base, region = problem.options, problem.clock, problem.base, problem.region
+    (xs, ys, yaw_step), (lo, hi) = axes, problem.yaw_range
     free = problem.free(xy, yaw)
     st.free_bases = int(free.sum())
     if not free.any():

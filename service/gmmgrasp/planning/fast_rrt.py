@@ -58,7 +58,15 @@ import numpy.typing as npt
 from numba import njit, objmode
 
 from gmmgrasp.collision.checker import CollisionChecker, bisection_order, interpolate
-from gmmgrasp.collision.spheres import _certainly_colliding, _certainly_free
+from gmmgrasp.collision.spheres import (
+    _HI_G,
+    _HI_O,
+    _HI_P,
+    _certainly_colliding,
+    _certainly_free,
+    _h,
+    _uncertain_pairs,
+)
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.planning.rrt import JointPath, PathStatus, RRTConnectOptions
 from gmmgrasp.robots.model import Robot
@@ -100,12 +108,12 @@ SIMPLIFY_ASKS_COAL = False
 #: Per live session: ``q -> free`` by coal under the session's target rule. numba cannot take a Python
 #: callable as an argument of a nopython function, so the kernel passes the session's slot number
 #: into an ``objmode`` block that looks the callable up here.
-_COAL: dict[int, Callable[[FloatArray], bool]] = {}
+_COAL: dict[int, Callable[[FloatArray, npt.NDArray[np.int64] | None], bool]] = {}
 _slots = itertools.count(1)
 
 
-def _coal_free(slot: int, q: FloatArray) -> bool:
-    return _COAL[slot](q)
+def _coal_free(slot: int, q: FloatArray, codes: npt.NDArray[np.int64], n: int) -> bool:
+    return _COAL[slot](q, codes[:n] if n >= 0 else None)
 
 
 def _clock() -> float:
@@ -139,8 +147,14 @@ def _state_free(q, frec, irec, use_spheres, hand_contact, slot, stats):  # type:
     if slot <= 0:  # no coal behind this check: a state the spheres cannot clear counts as blocked
         return False
     stats[_ST_COAL] += 1
+    if use_spheres:  # coal on the pairs the spheres could not clear, and only those
+        codes = np.empty(_h(irec, _HI_G) * _h(irec, _HI_O) + _h(irec, _HI_P), dtype=np.int64)
+        n = _uncertain_pairs(frec, irec, hand_contact, codes)
+    else:  # every pair
+        codes = np.empty(0, dtype=np.int64)
+        n = -1
     with objmode(free="boolean"):
-        free = _coal_free(slot, q)
+        free = _coal_free(slot, q, codes, n)
     return free
 
 
@@ -510,9 +524,9 @@ class CompiledRRTConnect:
         self.slot = next(_slots)
         rule = self.rule
 
-        def coal_free(q: FloatArray) -> bool:
+        def coal_free(q: FloatArray, codes: npt.NDArray[np.int64] | None) -> bool:
             checker.set_hand_target_contact(rule)
-            return checker.coal_free(q)
+            return checker.coal_free(q) if codes is None else checker.coal_pairs_free(q, codes)
 
         _COAL[self.slot] = coal_free
         weakref.finalize(self, _COAL.pop, self.slot, None)
@@ -563,7 +577,10 @@ class CompiledRRTConnect:
         if verdict != 2:
             return verdict == 0
         self.stats[_ST_COAL] += 1
-        return _COAL[self.slot](q)
+        q = np.ascontiguousarray(q, dtype=np.float64)
+        if spheres is None or not np.all(np.isfinite(q)):
+            return _COAL[self.slot](q, None)
+        return _COAL[self.slot](q, spheres.uncertain_pairs(q, self.rule))
 
     @property
     def checks(self) -> int:

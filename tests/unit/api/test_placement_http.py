@@ -99,6 +99,12 @@ def test_reasons_are_200s(placement_client: TestClient) -> None:
         assert out["message"]
 
 
+def test_a_tiny_budget_is_a_reason_too(placement_client: TestClient) -> None:
+    r = placement_client.post(URL, json=_with(options={"time_budget": 1e-6}))
+    assert r.status_code == 200, r.text
+    assert (r.json()["success"], r.json()["reason"]) == (False, "time_budget_exceeded")
+
+
 def test_a_robot_without_a_mobile_base_needs_footprint_and_mount_height(placement_client: TestClient) -> None:
     url = "/v1/robots/ur5/base-placement"
     r = placement_client.post(url, json=_with(options={"verify": False}))

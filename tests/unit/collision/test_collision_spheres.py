@@ -309,3 +309,28 @@ def test_capsule_robots_and_odd_inputs(panda: Robot) -> None:
     strided = np.repeat(panda.home, 2)[::2]
     assert fast.in_collision(strided) == exact.in_collision(strided)
     assert fast.in_collision(np.zeros(7, dtype=np.int64)) == exact.in_collision(np.zeros(7))
+
+
+def test_pair_ids_match_pinocchio(panda: Robot) -> None:
+    """The checker's pair ids (by geometry indices) are pinocchio's, so coal tests the pair the spheres
+    named; and every code ``uncertain_pairs`` can give maps to a real pair."""
+    scene, target = _shelf_scene()
+    _, fast = _checkers(panda, scene, target, False, 0.01)
+    for k, cp in enumerate(fast._gm.collisionPairs):
+        assert fast._pair_id[cp.first, cp.second] == k
+    n_obs = fast.sphere_filter.n_obstacles  # type: ignore[union-attr]
+    moving = np.repeat(fast.geometry.moving, n_obs)  # only moving geometries are tested vs obstacles
+    assert np.all(fast._code_pair[: moving.shape[0]][moving] >= 0)
+    assert np.all(fast._code_pair[moving.shape[0] :] >= 0)
+    rng = np.random.default_rng(11)
+    named = 0
+    for q in panda.random_configurations(200, rng):
+        codes = fast.sphere_filter.uncertain_pairs(q, False)  # type: ignore[union-attr]
+        named += codes.shape[0]
+        for c in codes.tolist():
+            cp = fast._gm.collisionPairs[int(fast._code_pair[c])]
+            if c >= 0:  # robot geometry g vs obstacle k
+                assert (cp.first, cp.second) == (c // n_obs, fast.geometry.n + c % n_obs)
+            else:
+                assert (cp.first, cp.second) == fast.sphere_filter.pairs[-c - 1]  # type: ignore[union-attr]
+    assert named > 0

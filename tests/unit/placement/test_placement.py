@@ -202,3 +202,21 @@ def test_bad_input_and_bounds(panda: Robot, panda_table: ReachabilityTable, can_
     r = place_base(panda, panda_table, can_on_table, tsrs, square, mobile_base=other,
                    options=PlacementOptions(verify=False))  # fmt: skip
     assert r.mount_height == pytest.approx(0.2)
+
+
+def test_a_spent_budget_or_a_cancel_ends_the_scoring(
+    panda: Robot, panda_table: ReachabilityTable, can_on_table: np.ndarray, room: np.ndarray
+) -> None:
+    import threading
+    import time
+
+    tsrs = _can_tsrs(panda)
+    queued = time.perf_counter() - 3.0  # the request waited 3 s for a worker: a 2 s budget is gone
+    r = place_base(panda, panda_table, can_on_table, tsrs, room, received_at=queued)
+    assert (r.success, r.reason) == (False, "time_budget_exceeded")
+    assert r.statistics.budget_exhausted and r.statistics.pairs_scored == 0
+    assert r.statistics.queue_time >= 3.0 and "queued" in r.message
+    cancel = threading.Event()
+    cancel.set()
+    r = place_base(panda, panda_table, can_on_table, tsrs, room, cancel=cancel)
+    assert r.reason == "time_budget_exceeded"

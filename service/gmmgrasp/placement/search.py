@@ -637,7 +637,8 @@ def _score_grid(
     best_yaw = np.zeros(n)
     free = np.zeros(n, dtype=bool)
     in_grid = cell_of < n  # the centroid stand-in of a thin region is not a grid cell
-    order = np.argsort(scores[in_grid], kind="stable")  # ascending: the best yaw is written last
-    cells, sc, yw = cell_of[in_grid][order], scores[in_grid][order], yaw[in_grid][order]
-    best[cells], best_yaw[cells], free[cells] = sc, yw, True
+    cells, sc, yw = cell_of[in_grid], scores[in_grid], yaw[in_grid]
+    order = np.lexsort((sc, cells))  # by cell, then by score: each cell's best is its last entry
+    last = order[np.r_[cells[order][1:] != cells[order][:-1], True]] if order.size else order
+    best[cells[last]], best_yaw[cells[last]], free[cells[last]] = sc[last], yw[last], True
     return ScoreGrid(float(xs[0]), float(ys[0]), res, xs.size, ys.size, best, _wrap(best_yaw), free)

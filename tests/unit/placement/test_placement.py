@@ -220,3 +220,16 @@ def test_a_spent_budget_or_a_cancel_ends_the_scoring(
     cancel.set()
     r = place_base(panda, panda_table, can_on_table, tsrs, room, cancel=cancel)
     assert r.reason == "time_budget_exceeded"
+
+
+def test_the_score_grid_keeps_each_cells_best_yaw() -> None:
+    from gmmgrasp.placement.search import _score_grid
+
+    axis = np.array([0.0, 1.0])
+    cells = np.array([0, 0, 0, 3, 3, 4])  # 4: the centroid stand-in of a thin region, not a cell
+    scores = np.array([0.2, 0.9, 0.5, 0.1, 0.3, 0.7])
+    yaws = np.array([1.0, 2.0, 3.0, 0.5, 0.6, 0.0])
+    grid = _score_grid(axis, axis, 1.0, cells, scores, yaws)
+    assert grid.score.tolist() == [0.9, 0.0, 0.0, 0.3]
+    np.testing.assert_allclose(grid.yaw, [2.0, 0.0, 0.0, 0.6])  # wrapped to [-pi, pi)
+    assert grid.free.tolist() == [True, False, False, True]

@@ -46,6 +46,7 @@ FloatArray = npt.NDArray[np.float64]
 BoolArray = npt.NDArray[np.bool_]
 
 # SphereFilter.classify verdicts
+_CERTAINLY_FREE = 0
 _COLLIDING = 1
 _ASK_COAL = 2
 
@@ -349,10 +350,11 @@ class CollisionChecker(HandTargetSwitch):
     def first_collision(self, Q: FloatArray) -> int:
         """Index of the first row of ``Q`` in collision, or ``-1`` if every row is free."""
         verdict = self._classify(Q)  # the filter on every row at once: ~0.1-1 us a row
-        for i in range(Q.shape[0]):
-            self.n_checks += 1
-            if verdict[i] == _COLLIDING or (verdict[i] == _ASK_COAL and self._coal_ask(Q[i])):
+        for i in np.flatnonzero(verdict != _CERTAINLY_FREE).tolist():  # rows the filter did not clear
+            if verdict[i] == _COLLIDING or self._coal_ask(Q[i]):
+                self.n_checks += i + 1
                 return i
+        self.n_checks += Q.shape[0]
         return -1
 
     def _coal_ask(self, q: FloatArray) -> bool:

@@ -462,7 +462,10 @@ def _path_from_trees(
 
     a = branch(0, int(ends[0]))[::-1]
     b = branch(1, int(ends[1]))
-    W = np.concatenate([nodes[0, a], nodes[1, b]])
+    # the trees met at one state, a node of each: keep it once (a zero-length segment left NaN in
+    # the trajectory spline through the waypoints)
+    junction = 1 if np.array_equal(nodes[0, a[-1]], nodes[1, b[0]]) else 0
+    W = np.concatenate([nodes[0, a], nodes[1, b[junction:]]])
     return W, b[-1]
 
 

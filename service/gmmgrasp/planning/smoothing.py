@@ -225,6 +225,13 @@ def finish_trajectory(
     return result.trajectory, result.report
 
 
+def _without_repeats(W: FloatArray) -> FloatArray:
+    """``W`` ``(K, dof)`` without the waypoints equal to the one before (the ends keep their values)."""
+    if W.shape[0] < 2:
+        return W
+    return W[np.concatenate([[True], np.any(W[1:] != W[:-1], axis=1)])]
+
+
 def path_length(W: FloatArray) -> float:
     """Sum of the L2 lengths of the segments of ``W`` ``(K, dof)``."""
     return float(np.linalg.norm(np.diff(W, axis=0), axis=1).sum()) if W.shape[0] > 1 else 0.0
@@ -980,6 +987,8 @@ def smooth_path(
         raise InvalidInputError(f"resolution must be > 0, got {resolution}", field="resolution")
     clock = _Clock(min(t_start + opts.time_limit, math.inf if deadline is None else deadline))
     transit, approach = W[: kf + 1], W[kf:]
+    every_transit_waypoint = transit  # repeats included: the trajectory reaches each of them
+    transit = _without_repeats(transit)  # a zero-length segment makes the spline NaN
     builder = TrajectoryBuilder(W.shape[1])
     builder.start(W[0])
 
@@ -1042,7 +1051,7 @@ def smooth_path(
     transit_points = np.concatenate(builder.positions)
     reached = [
         0,
-        *_nearest_indices(transit_points, transit[1:-1]),
+        *_nearest_indices(transit_points, every_transit_waypoint[1:-1]),
         transit_end,
         *add_rest_to_rest(builder, approach, vmax, amax, opts.sample_period),
     ]

@@ -41,6 +41,11 @@ def test_path_around_a_wall_revalidated(panda: Robot) -> None:
     assert checker.n_checks >= path.validity_checks > 0
     assert 0 < session.coal_checks < session.checks
     assert session.verify_time > 0.0
+    # no zero-length segment (where the trees met), simplified or not
+    assert np.all(np.linalg.norm(np.diff(W, axis=0), axis=1) > 0.0)
+    raw = CompiledRRTConnect(checker, q0, q1[None], seed=3, options=RRTConnectOptions(simplify=False))
+    W = raw.solve(5.0).waypoints
+    assert W.shape[0] > 2 and np.all(np.linalg.norm(np.diff(W, axis=0), axis=1) > 0.0)
 
 
 def test_same_seed_same_path_other_seed_other_path(panda: Robot) -> None:

@@ -152,6 +152,24 @@ def test_toppra_trajectory_within_limits_and_collision_free(panda: Robot, wall_p
     assert np.all(np.diff(traj.waypoint_indices) >= 0)
 
 
+def test_a_repeated_waypoint_is_smoothed_like_the_path_without_it(panda: Robot, wall_path) -> None:  # type: ignore[no-untyped-def]
+    """RRT-Connect's trees meet at one state, once a node of each: a zero-length segment made the
+    spline NaN, every re-check collide and the trajectory fall back to rest to rest."""
+    _, W, checker = wall_path
+    k = W.shape[0] // 2
+    repeated = np.insert(W, k, W[k], axis=0)
+    traj, report = finish_trajectory(
+        repeated, panda, checker, keep_from=None, resolution=0.02, deadline=None, options=NO_SHORTCUT
+    )
+    plain, _ = finish_trajectory(
+        W, panda, checker, keep_from=None, resolution=0.02, deadline=None, options=NO_SHORTCUT
+    )
+    assert report.fallback == "none", report
+    assert np.all(np.isfinite(traj.positions))
+    assert traj.duration == pytest.approx(plain.duration)
+    assert len(traj.waypoint_indices) == repeated.shape[0]  # every waypoint, the repeat too, reached
+
+
 def test_rest_to_rest_option_is_the_old_timing(panda: Robot, wall_path) -> None:  # type: ignore[no-untyped-def]
     _, W, checker = wall_path
     opts = TimingOptions(method="rest_to_rest")

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 import numpy.typing as npt
-from scipy.spatial import ConvexHull
+from scipy.spatial import ConvexHull, QhullError
 
 from gmmgrasp.collision.scene import Box
 from gmmgrasp.robots.spec import FootprintSpec
@@ -53,7 +53,11 @@ def box_outline(box: Box) -> FloatArray:
     signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], dtype=np.float64)
     corners = (signs * (box.size / 2.0)) @ box.T_base_obj[:3, :3].T + box.T_base_obj[:3, 3]
     xy = corners[:, :2]
-    hull = ConvexHull(xy)  # vertices come counter-clockwise for 2D hulls
+    try:
+        hull = ConvexHull(xy)  # vertices come counter-clockwise for 2D hulls
+    except QhullError:  # a shadow too thin for qhull (sub-micrometre edges): its bounding rectangle
+        (x0, y0), (x1, y1) = xy.min(axis=0), xy.max(axis=0)
+        return np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], dtype=np.float64)
     out: FloatArray = xy[hull.vertices]
     return out
 

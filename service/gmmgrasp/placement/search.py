@@ -230,9 +230,14 @@ def mount_transform(base: MobileBaseSpec, mount_height: float) -> FloatArray:
     return T
 
 
+def _cells(lo: float, hi: float, step: float) -> int:
+    """How many cells of ``step`` [m] cover ``[lo, hi]`` (at least one)."""
+    return max(1, math.ceil((hi - lo) / step - 1e-9))
+
+
 def _axis_centres(lo: float, hi: float, step: float) -> FloatArray:
     """Cell centres ``step`` [m] apart covering ``[lo, hi]``, centred on it."""
-    n = max(1, math.ceil((hi - lo) / step - 1e-9))
+    n = _cells(lo, hi, step)
     out = np.asarray((lo + hi) / 2.0 + (np.arange(n) - (n - 1) / 2.0) * step, dtype=np.float64)
     return out
 
@@ -374,12 +379,18 @@ def place_base(
 
     # ------------------------------------------------------------------ coarse grid
     (x0, y0), (x1, y1) = region.min(axis=0), region.max(axis=0)
-    xs = _axis_centres(float(x0), float(x1), opts.coarse_resolution)
-    ys = _axis_centres(float(y0), float(y1), opts.coarse_resolution)
+    # counted before anything is allocated: a large region at a fine step is a 413, not a MemoryError
     yaws, yaw_step = _yaws(lo, hi, opts.yaw_steps)
-    n_coarse = xs.size * ys.size * yaws.size
+    n_coarse = _cells(float(x0), float(x1), opts.coarse_resolution)
+    n_coarse *= _cells(float(y0), float(y1), opts.coarse_resolution) * yaws.size
     if n_coarse > opts.max_bases:
         raise LimitExceededError("max_placement_bases", opts.max_bases, n_coarse)
+    per_cell = _cells(0.0, opts.coarse_resolution, opts.fine_resolution) ** 2 * opts.fine_yaw_steps
+    n_fine = per_cell * opts.refine
+    if n_fine > opts.max_bases:  # the fine search: refine x (coarse / fine step)^2 x fine yaws
+        raise LimitExceededError("max_placement_bases", opts.max_bases, n_fine)
+    xs = _axis_centres(float(x0), float(x1), opts.coarse_resolution)
+    ys = _axis_centres(float(y0), float(y1), opts.coarse_resolution)
     gx, gy = np.meshgrid(xs, ys)  # (ny, nx): index iy * nx + ix
     cells = np.stack([gx.ravel(), gy.ravel()], axis=1)
     inside = points_in_polygon(cells, region)
@@ -451,8 +462,7 @@ def _search(
     top = np.argsort(-scores, kind="stable")[: opts.refine]
     top = top[scores[top] > 0.0]
     if top.size:
-        fx = np.arange(-opts.coarse_resolution / 2, opts.coarse_resolution / 2 + 1e-9, opts.fine_resolution)
-        fx = fx - fx.mean()
+        fx = _axis_centres(-opts.coarse_resolution / 2, opts.coarse_resolution / 2, opts.fine_resolution)
         fyaw = (np.arange(opts.fine_yaw_steps) + 0.5) / opts.fine_yaw_steps * yaw_step - yaw_step / 2
         ox, oy, oa = (g.ravel() for g in np.meshgrid(fx, fx, fyaw, indexing="ij"))
         fine_xy = (xy[top][:, None, :] + np.stack([ox, oy], axis=1)[None]).reshape(-1, 2)

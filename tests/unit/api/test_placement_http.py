@@ -123,6 +123,8 @@ def test_a_robot_without_a_mobile_base_needs_footprint_and_mount_height(placemen
          "max_region_vertices"),
         ({"floor_obstacles": [TABLE, TABLE], "obstacles": [TABLE | {"type": "box"}] * 2}, "max_obstacles"),
         ({"options": {"n_grasps": 101}}, "max_placement_grasps"),
+        ({"options": {"coarse_resolution": 5.0, "fine_resolution": 0.005, "refine": 100}},
+         "max_placement_bases"),
         ({"options": {"time_budget": 6.0}}, "max_plan_time"),
         ({"region": {"type": "box", "x": {"lower": -20.0, "upper": 20.0}, "y": {"lower": -9, "upper": 9}}},
          "max_placement_bases"),

@@ -16,7 +16,7 @@ from gmmgrasp.collision.scene import pose_matrix
 from gmmgrasp.errors import InvalidInputError, LimitExceededError
 from gmmgrasp.kinematics import kinematics_for
 from gmmgrasp.placement import PlacementOptions, combine_scores, place_base, verification_scene
-from gmmgrasp.placement.floor import footprint_collides, points_in_polygon
+from gmmgrasp.placement.floor import box_outline, footprint_collides, points_in_polygon
 from gmmgrasp.planning.pipeline import target_from_template
 from gmmgrasp.robots import Robot
 from gmmgrasp.robots.spec import FootprintSpec, MobileBaseSpec
@@ -70,6 +70,12 @@ def test_floor_geometry() -> None:
     # a corner-on diamond against the square: separating axes of both shapes are needed
     diamond_at = np.array([[1.0 + 0.5 * math.sqrt(2) * 0.2 + 0.01 + 0.5, 1.6]])
     assert footprint_collides(box, diamond_at, np.array([math.pi / 4]), square, 0.0).tolist() == [False]
+
+
+def test_a_box_too_thin_for_qhull_still_has_a_shadow() -> None:
+    outline = box_outline(Box(np.full(3, 1e-300), pose_matrix([1.0, 2.0, 0.0])))
+    np.testing.assert_allclose(outline.mean(axis=0), [1.0, 2.0])
+    assert outline.shape == (4, 2)
 
 
 def test_shipped_specs_have_a_mobile_base(panda: Robot, baxter: Robot) -> None:
@@ -193,6 +199,10 @@ def test_bad_input_and_bounds(panda: Robot, panda_table: ReachabilityTable, can_
         place_base(panda, panda_table, can_on_table, tsrs, big)
     assert exc.value.bound == "max_placement_bases"
     square = big / 50.0
+    fine = PlacementOptions(coarse_resolution=5.0, fine_resolution=0.005, refine=100)
+    with pytest.raises(LimitExceededError) as exc:  # counted before the fine grid is allocated
+        place_base(panda, panda_table, can_on_table, tsrs, square, options=fine)
+    assert exc.value.bound == "max_placement_bases" and exc.value.got == 1000**2 * 3 * 100
     with pytest.raises(InvalidInputError, match="yaw"):
         place_base(panda, panda_table, can_on_table, tsrs, square, (1.0, 0.0))
     fixed = dataclasses.replace(panda, spec=panda.spec.model_copy(update={"mobile_base": None}))

@@ -3,6 +3,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh dev
+bash scripts/setup_viewer.sh  # node, npm ci in viewer/, chromium: the viewer's tests
 . .venv/bin/activate
 echo "== ruff"; ruff check service tests bench scripts
 echo "== mypy"; mypy

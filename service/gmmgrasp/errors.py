@@ -89,6 +89,13 @@ class UnknownJointError(_UnknownNameError):
     kind = "joint"
 
 
+class UnknownModelFileError(_UnknownNameError):
+    """A robot model file (URDF mesh) that the robot's URDF does not reference."""
+
+    code = "unknown-model-file"
+    kind = "model file"
+
+
 class RobotSpecError(GmmGraspError):
     """A robot spec file that cannot be read or does not describe a usable arm."""
 

@@ -7,8 +7,9 @@ of that entropy needs no slow password hash: sha256 is preimage-resistant, and a
 gives away no key. ``gmmgrasp keys create`` makes a key and prints its line.
 
 Scopes: ``query`` (robots, reachability, grasps, IK), ``plan`` (plan, motion: the expensive ones) and
-``metrics``; ``*`` is all three. ``/livez`` and ``/readyz`` are always open; ``/metrics`` needs the
-``metrics`` scope and the API docs any valid key, unless ``auth.open_metrics`` / ``auth.open_docs``.
+``metrics``; ``*`` is all three. ``/livez``, ``/readyz`` and the static ``/viewer`` page (no data) are
+always open; ``/metrics`` needs the ``metrics`` scope and the API docs any valid key, unless
+``auth.open_metrics`` / ``auth.open_docs``.
 No key: 401 ``unauthorized``; a key the service does not hold: 401 ``invalid-api-key``; a key without
 the scope: 403 ``forbidden``, each a problem+json with ``WWW-Authenticate: Bearer`` (RFC 6750).
 """
@@ -39,6 +40,8 @@ REALM = "gmmgrasp"
 TOKEN_PREFIX = "gmg_"
 #: Paths that never need a key (liveness and readiness probes carry no credentials).
 OPEN_PATHS = frozenset({"/livez", "/readyz"})
+#: The browser viewer: a static page and its bundle, no data (it asks the API for that, with a key).
+VIEWER_PATH = "/viewer"
 #: Scope key under which the middleware leaves the caller's key name (for logs).
 KEY_NAME = "gmmgrasp.api_key"
 
@@ -190,13 +193,12 @@ def key_ring(settings: Settings) -> KeyRing | None:
 def required_scope(path: str) -> ScopeName | Literal["any"] | None:
     """The scope a request to ``path`` needs when keys are required: ``None`` (open), ``"any"`` (any valid
     key) or a scope name. ``/metrics`` and the docs are decided by the middleware's settings."""
-    if path in OPEN_PATHS:
+    if path in OPEN_PATHS or path == VIEWER_PATH or path.startswith(VIEWER_PATH + "/"):
         return None
     if path == "/metrics":
         return "metrics"
     if path.startswith("/v1/"):
-        # base placement verifies with the planning pipeline: as expensive as a plan
-        return "plan" if path.rstrip("/").endswith(("/plan", "/motion", "/base-placement")) else "query"
+        return "plan" if path.rstrip("/").endswith(("/plan", "/motion")) else "query"
     return "any"
 
 

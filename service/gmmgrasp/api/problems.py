@@ -25,6 +25,7 @@ STATUS_BY_CLASS: dict[type[errors.GmmGraspError], int] = {
     errors.InvalidInputError: 422,
     errors.LimitExceededError: 413,
     errors.UnknownRobotError: 404,
+    errors.UnknownModelFileError: 404,
     errors.UnknownFrameError: 422,
     errors.UnknownJointError: 422,
     errors.RobotSpecError: 500,
@@ -68,7 +69,7 @@ def problem_from_error(exc: errors.GmmGraspError, instance: str | None = None) -
         extra["field"] = exc.field
     if isinstance(exc, errors.LimitExceededError):
         extra.update(bound=exc.bound, limit=exc.limit, got=exc.got)
-    if isinstance(exc, errors.UnknownRobotError | errors.UnknownFrameError | errors.UnknownJointError):
+    if isinstance(exc, errors._UnknownNameError):
         extra["valid"] = list(exc.valid)
     if isinstance(exc, errors.ServiceBusyError):
         extra["retry_after"] = exc.retry_after

@@ -3,8 +3,9 @@ openapi: 3.1.0
 info:
   title: gmmgrasp
   description: |
-    Reachability probabilities, grasp sampling from Task Space Regions, IK, full grasp plans and motions
-    to joint, pose or TSR goals for robot arms. SI units (m, rad, s); poses are `geometry_msgs/Pose` in
+    Reachability probabilities, grasp sampling from Task Space Regions, IK, full grasp plans, motions
+    to joint, pose or TSR goals and mobile-base placements for robot arms.
+    SI units (m, rad, s); poses are `geometry_msgs/Pose` in
     the robot's base frame with quaternions (x, y, z, w); joint vectors follow the robot's
     `joint_names`. Errors are RFC 9457 `application/problem+json` with one problem type per error class
     (`urn:gmmgrasp:problem:<code>`).
@@ -12,7 +13,7 @@ info:
     Authentication: `Authorization: Bearer <API key>` (scheme `bearerAuth`), required unless the service
     is bound to loopback (setting `auth.required`; on in the container image). Each operation names the
     key scope it needs in `x-gmmgrasp-scope`: `query` (robots, reachability, grasps, ik), `plan` (plan,
-    motion) or `metrics`; `/livez` and `/readyz` are always open.
+    motion, base-placement) or `metrics`; `/livez` and `/readyz` are always open.
   license:
     name: BSD-3-Clause
     identifier: BSD-3-Clause
@@ -852,8 +853,602 @@ paths:
             schema:
               $ref: '#/components/schemas/MotionRequest'
       x-gmmgrasp-scope: plan
+  /v1/robots/{robot}/base-placement:
+    post:
+      tags:
+      - planning
+      summary: Rank mobile-base poses in a floor region from which the arm can grasp the object
+      description: 'Every pose is in one map frame (floor z = 0). Candidate bases (a coarse grid over
+        the `region` x yaws, refined around the best) clear of the `floor_obstacles` are scored against
+        candidate grasps of the object in one batched table query, no IK; the best are then verified with
+        IK, goal collision and approach checks, and the first placement is one that passed. No placement
+        is a 200 with `success: false` and a `reason` (`empty_region`, `region_blocked`, `out_of_reach`,
+        `not_verified`); bad input is a 422, a request over a bound a 413, a full planning pool a 503
+        with Retry-After. A robot whose spec has no `mobile_base` needs `footprint` and `mount_height`.'
+      operationId: place_base
+      parameters:
+      - name: robot
+        in: path
+        required: true
+        schema:
+          type: string
+          description: robot name, as listed by GET /v1/robots
+          examples:
+          - panda
+          title: Robot
+        description: robot name, as listed by GET /v1/robots
+      responses:
+        '200':
+          description: Successful Response
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/BasePlacementResponse'
+        '404':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot
+            spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot
+            model file (URDF mesh) that the robot''s URDF does not reference.'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '409':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:no-table`: The robot
+            exists but the service has no table loaded for it.'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:limit-exceeded`: A request
+            exceeds a configured bound (poses per call, grasps, obstacles, triangles, ...).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:invalid-input`: Input
+            that is malformed: wrong shape, non-finite numbers, lower > upper, zero quaternion.; `urn:gmmgrasp:problem:unknown-frame`:
+            A frame name that the robot model does not have.; `urn:gmmgrasp:problem:unknown-joint`: A
+            joint name that the robot model does not have.; `urn:gmmgrasp:problem:ik-failed`: IK did not
+            converge within tolerance; keeps the best residual found.; (request validation errors carry
+            `errors`: pointer, message, type)'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:service-busy`: A bounded
+            worker pool is full; the caller should retry after ``retry_after`` seconds.; (sent with a
+            `Retry-After` header, in [s])'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+          headers:
+            Retry-After:
+              description: seconds to wait before retrying
+              schema:
+                type: integer
+        '415':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unsupported-media-type`:
+            A request body that is not sent as JSON (``Content-Type: application/json``).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '401':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request
+            carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`:
+            The request''s API key is not one the service holds (unknown, revoked or mistyped).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '403':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:forbidden`: The API key
+            is valid but lacks the scope this path needs (``query``, ``plan`` or ``metrics``).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/BasePlacementRequest'
+      x-gmmgrasp-scope: plan
 components:
   schemas:
+    BasePlacement:
+      additionalProperties: false
+      description: 'A base pose: the mobile base frame at ``(x, y)`` [m] turned ``yaw`` [rad] on the map''s
+        floor.'
+      properties:
+        x:
+          title: X
+          type: number
+        y:
+          title: Y
+          type: number
+        yaw:
+          title: Yaw
+          type: number
+        score:
+          description: the combined probability that a grasp is reachable from here
+          title: Score
+          type: number
+        pose:
+          $ref: '#/components/schemas/Pose'
+          description: mobile base frame in the map frame
+        arm_base_pose:
+          $ref: '#/components/schemas/Pose'
+          description: the arm's base frame in the map frame
+        grasps:
+          description: 'up to five candidate grasps here: the verified one first, then the most probable'
+          items:
+            $ref: '#/components/schemas/PlacementGrasp'
+          title: Grasps
+          type: array
+        verified:
+          anyOf:
+          - type: boolean
+          - type: 'null'
+          description: 'null: not checked; else whether IK and collision checks pass'
+          title: Verified
+        verification:
+          anyOf:
+          - $ref: '#/components/schemas/PlacementVerification'
+          - type: 'null'
+      required:
+      - x
+      - y
+      - yaw
+      - score
+      - pose
+      - arm_base_pose
+      - grasps
+      - verified
+      - verification
+      title: BasePlacement
+      type: object
+    BasePlacementOptionsWire:
+      additionalProperties: false
+      description: Base placement tunables; omitted fields take the search's defaults (``placement.PlacementOptions``).
+      properties:
+        time_budget:
+          default: 2.0
+          description: bound on the whole call, in [s] (at most the setting `limits.max_plan_time`; beyond
+            it a 413)
+          exclusiveMinimum: 0.0
+          title: Time Budget
+          type: number
+          x-gmmgrasp-limit: max_plan_time
+          maximum: 10.0
+        n_grasps:
+          anyOf:
+          - minimum: 1
+            type: integer
+          - type: 'null'
+          description: candidate grasps scored at every base (default 64) (at most the setting `limits.max_placement_grasps`;
+            beyond it a 413)
+          title: N Grasps
+          x-gmmgrasp-limit: max_placement_grasps
+          maximum: 256
+        combine:
+          anyOf:
+          - enum:
+            - max
+            - any
+            type: string
+          - type: 'null'
+          description: 'a base''s score from its grasps'' probabilities: max (default; the grasps of one
+            object are far from independent) or any = 1 - prod(1 - p)'
+          title: Combine
+        coarse_resolution:
+          anyOf:
+          - maximum: 5.0
+            minimum: 0.01
+            type: number
+          - type: 'null'
+          description: coarse grid step, [m] (default 0.15)
+          title: Coarse Resolution
+        yaw_steps:
+          anyOf:
+          - maximum: 360
+            minimum: 1
+            type: integer
+          - type: 'null'
+          description: coarse yaws over a full turn (default 12)
+          title: Yaw Steps
+        refine:
+          anyOf:
+          - maximum: 100
+            minimum: 0
+            type: integer
+          - type: 'null'
+          description: best coarse bases searched again on the fine grid (default 8)
+          title: Refine
+        fine_resolution:
+          anyOf:
+          - maximum: 5.0
+            minimum: 0.005
+            type: number
+          - type: 'null'
+          description: fine grid step, [m] (default 0.05)
+          title: Fine Resolution
+        fine_yaw_steps:
+          anyOf:
+          - maximum: 36
+            minimum: 1
+            type: integer
+          - type: 'null'
+          description: fine yaws over one coarse yaw step (default 3)
+          title: Fine Yaw Steps
+        min_separation:
+          anyOf:
+          - maximum: 10.0
+            minimum: 0.0
+            type: number
+          - type: 'null'
+          description: ranked bases at least this far apart, [m] (default 0.25) ...
+          title: Min Separation
+        min_yaw_separation:
+          anyOf:
+          - maximum: 3.141592653589793
+            minimum: 0.0
+            type: number
+          - type: 'null'
+          description: '... or turned at least this much, [rad] (default pi/4)'
+          title: Min Yaw Separation
+        footprint_padding:
+          anyOf:
+          - maximum: 1.0
+            minimum: 0.0
+            type: number
+          - type: 'null'
+          description: clearance between the footprint and floor obstacles, [m] (default 0.05)
+          title: Footprint Padding
+        verify:
+          default: true
+          description: check the best bases with IK and collision checks
+          title: Verify
+          type: boolean
+        verify_candidates:
+          anyOf:
+          - maximum: 100
+            minimum: 1
+            type: integer
+          - type: 'null'
+          description: bases verified at most, best first, until one passes (default 5)
+          title: Verify Candidates
+        verify_grasps:
+          anyOf:
+          - maximum: 256
+            minimum: 1
+            type: integer
+          - type: 'null'
+          description: grasps tried per verified base, most probable first (default 16)
+          title: Verify Grasps
+        grid:
+          default: false
+          description: return the coarse score map
+          title: Grid
+          type: boolean
+      title: BasePlacementOptionsWire
+      type: object
+    BasePlacementRequest:
+      additionalProperties: false
+      description: |-
+        Where should the mobile base stand to grasp the object? Every pose and obstacle is in one map
+        frame whose floor is z = 0 (not the robot's base frame).
+      not:
+        anyOf:
+        - properties:
+            object:
+              type: object
+            tsrs:
+              type: array
+          required:
+          - object
+          - tsrs
+        - properties:
+            object:
+              type: 'null'
+            tsrs:
+              type: 'null'
+      properties:
+        object_pose:
+          $ref: '#/components/schemas/Pose'
+          description: object frame in the map frame
+        object:
+          anyOf:
+          - discriminator:
+              mapping:
+                box: '#/components/schemas/BoxObject'
+                cylinder: '#/components/schemas/CylinderObject'
+              propertyName: type
+            oneOf:
+            - $ref: '#/components/schemas/CylinderObject'
+            - $ref: '#/components/schemas/BoxObject'
+          - type: 'null'
+          description: a template (give this or tsrs)
+          title: Object
+        tsrs:
+          anyOf:
+          - items:
+              $ref: '#/components/schemas/TSR'
+            minItems: 1
+            type: array
+          - type: 'null'
+          description: TSRs in the object frame (give this or object) (at most the setting `limits.max_tsrs`;
+            beyond it a 413)
+          title: Tsrs
+          x-gmmgrasp-limit: max_tsrs
+          maxItems: 64
+        target:
+          anyOf:
+          - discriminator:
+              mapping:
+                box: '#/components/schemas/BoxObstacle'
+                cylinder: '#/components/schemas/CylinderObstacle'
+                mesh: '#/components/schemas/MeshObstacle'
+                sphere: '#/components/schemas/SphereObstacle'
+              propertyName: type
+            oneOf:
+            - $ref: '#/components/schemas/BoxObstacle'
+            - $ref: '#/components/schemas/SphereObstacle'
+            - $ref: '#/components/schemas/CylinderObstacle'
+            - $ref: '#/components/schemas/MeshObstacle'
+          - type: 'null'
+          description: 'collision shape of the object, map frame (default: the template''s shape; none
+            for tsrs)'
+          title: Target
+        gripper:
+          anyOf:
+          - $ref: '#/components/schemas/GripperParams'
+          - type: 'null'
+        template_options:
+          anyOf:
+          - $ref: '#/components/schemas/TemplateOptionsWire'
+          - type: 'null'
+        region:
+          description: where the mobile base frame's origin may stand
+          discriminator:
+            mapping:
+              box: '#/components/schemas/BoxRegion'
+              polygon: '#/components/schemas/PolygonRegion'
+            propertyName: type
+          oneOf:
+          - $ref: '#/components/schemas/BoxRegion'
+          - $ref: '#/components/schemas/PolygonRegion'
+          title: Region
+        yaw:
+          $ref: '#/components/schemas/Interval'
+          default:
+            lower: -3.141592653589793
+            upper: 3.141592653589793
+          description: yaws the mobile base may take, [rad] about the map's z
+        mount_height:
+          anyOf:
+          - exclusiveMinimum: 0.0
+            maximum: 5.0
+            type: number
+          - type: 'null'
+          description: 'the arm''s base frame over the floor, [m]; default: the robot spec''s'
+          title: Mount Height
+        footprint:
+          anyOf:
+          - discriminator:
+              mapping:
+                box: '#/components/schemas/BoxFootprint'
+                circle: '#/components/schemas/CircleFootprint'
+              propertyName: type
+            oneOf:
+            - $ref: '#/components/schemas/CircleFootprint'
+            - $ref: '#/components/schemas/BoxFootprint'
+          - type: 'null'
+          description: 'the mobile base''s outline; default: the robot spec''s'
+          title: Footprint
+        floor_obstacles:
+          description: 'boxes standing on the floor, map frame: they block the base (where their bottom
+            is below the mount) and the arm; the bound holds for floor_obstacles and obstacles together
+            (at most the setting `limits.max_obstacles`; beyond it a 413)'
+          items:
+            $ref: '#/components/schemas/BoxObstacle'
+          title: Floor Obstacles
+          type: array
+          x-gmmgrasp-limit: max_obstacles
+          maxItems: 256
+        obstacles:
+          description: obstacles for the arm only, map frame, without the target (at most the setting
+            `limits.max_obstacles`; beyond it a 413)
+          items:
+            discriminator:
+              mapping:
+                box: '#/components/schemas/BoxObstacle'
+                cylinder: '#/components/schemas/CylinderObstacle'
+                mesh: '#/components/schemas/MeshObstacle'
+                sphere: '#/components/schemas/SphereObstacle'
+              propertyName: type
+            oneOf:
+            - $ref: '#/components/schemas/BoxObstacle'
+            - $ref: '#/components/schemas/SphereObstacle'
+            - $ref: '#/components/schemas/CylinderObstacle'
+            - $ref: '#/components/schemas/MeshObstacle'
+          title: Obstacles
+          type: array
+          x-gmmgrasp-limit: max_obstacles
+          maxItems: 256
+        n:
+          default: 5
+          description: placements to return
+          maximum: 100
+          minimum: 1
+          title: N
+          type: integer
+        seed:
+          anyOf:
+          - maximum: 9223372036854775807
+            minimum: 0
+            type: integer
+          - type: 'null'
+          default: 0
+          description: 'grasp candidates and IK restarts; null: fresh entropy'
+          title: Seed
+        options:
+          anyOf:
+          - $ref: '#/components/schemas/BasePlacementOptionsWire'
+          - type: 'null'
+      required:
+      - object_pose
+      - region
+      title: BasePlacementRequest
+      type: object
+    BasePlacementResponse:
+      additionalProperties: false
+      description: |-
+        Ranked base poses, or on failure a reason code (a result, not an error: the request was fine).
+
+        With verification the first placement is the best that passed it; ``not_verified`` still ranks the
+        placements by the table's estimate.
+      properties:
+        success:
+          title: Success
+          type: boolean
+        reason:
+          anyOf:
+          - enum:
+            - empty_region
+            - region_blocked
+            - out_of_reach
+            - not_verified
+            - time_budget_exceeded
+            type: string
+          - type: 'null'
+          description: null on success
+          title: Reason
+        message:
+          title: Message
+          type: string
+        mobile_base_frame:
+          title: Mobile Base Frame
+          type: string
+        mount_height:
+          description: the arm's base frame over the floor used, [m]
+          title: Mount Height
+          type: number
+        placements:
+          items:
+            $ref: '#/components/schemas/BasePlacement'
+          title: Placements
+          type: array
+        grid:
+          anyOf:
+          - $ref: '#/components/schemas/ScoreGridWire'
+          - type: 'null'
+        statistics:
+          $ref: '#/components/schemas/BasePlacementStatistics'
+      required:
+      - success
+      - reason
+      - message
+      - mobile_base_frame
+      - mount_height
+      - placements
+      - grid
+      - statistics
+      title: BasePlacementResponse
+      type: object
+    BasePlacementStatistics:
+      additionalProperties: false
+      description: What the call did; times in [s]. Field for field ``placement.PlacementStatistics``.
+      properties:
+        grasps:
+          description: candidate grasps scored at every base
+          title: Grasps
+          type: integer
+        coarse_bases:
+          description: base poses of the coarse grid inside the region
+          title: Coarse Bases
+          type: integer
+        free_bases:
+          description: of those, clear of floor obstacles (scored)
+          title: Free Bases
+          type: integer
+        fine_bases:
+          description: base poses scored in the fine search
+          title: Fine Bases
+          type: integer
+        pairs_scored:
+          description: base x grasp pairs looked up in the table
+          title: Pairs Scored
+          type: integer
+        verified_bases:
+          title: Verified Bases
+          type: integer
+        ik_calls:
+          title: Ik Calls
+          type: integer
+        scoring_time:
+          title: Scoring Time
+          type: number
+        verification_time:
+          title: Verification Time
+          type: number
+        total_time:
+          description: from the call's start, [s] (queue_time is before it)
+          title: Total Time
+          type: number
+        queue_time:
+          title: Queue Time
+          type: number
+        budget_exhausted:
+          title: Budget Exhausted
+          type: boolean
+      required:
+      - grasps
+      - coarse_bases
+      - free_bases
+      - fine_bases
+      - pairs_scored
+      - verified_bases
+      - ik_calls
+      - scoring_time
+      - verification_time
+      - total_time
+      - queue_time
+      - budget_exhausted
+      title: BasePlacementStatistics
+      type: object
+    BoxFootprint:
+      additionalProperties: false
+      description: A rectangular mobile base, centred on the mobile base frame, sides along its x and
+        y axes.
+      properties:
+        type:
+          const: box
+          title: Type
+          type: string
+        size_x:
+          description: in [m]
+          exclusiveMinimum: 0.0
+          maximum: 20.0
+          title: Size X
+          type: number
+        size_y:
+          description: in [m]
+          exclusiveMinimum: 0.0
+          maximum: 20.0
+          title: Size Y
+          type: number
+      required:
+      - type
+      - size_x
+      - size_y
+      title: BoxFootprint
+      type: object
     BoxObject:
       additionalProperties: false
       description: 'A box template: frame at the centroid, axes along the edges; face grasps.'
@@ -910,6 +1505,46 @@ components:
       - pose
       - size
       title: BoxObstacle
+      type: object
+    BoxRegion:
+      additionalProperties: false
+      description: An axis-aligned rectangle of the floor (map frame) where the mobile base frame's origin
+        may stand.
+      properties:
+        type:
+          const: box
+          title: Type
+          type: string
+        x:
+          $ref: '#/components/schemas/Interval'
+          description: x range, [m]
+        y:
+          $ref: '#/components/schemas/Interval'
+          description: y range, [m]
+      required:
+      - type
+      - x
+      - y
+      title: BoxRegion
+      type: object
+    CircleFootprint:
+      additionalProperties: false
+      description: A round mobile base, centred on the mobile base frame.
+      properties:
+        type:
+          const: circle
+          title: Type
+          type: string
+        radius:
+          description: in [m]
+          exclusiveMinimum: 0.0
+          maximum: 10.0
+          title: Radius
+          type: number
+      required:
+      - type
+      - radius
+      title: CircleFootprint
       type: object
     CylinderObject:
       additionalProperties: false
@@ -1744,6 +2379,71 @@ components:
       - padding
       title: MotionStatistics
       type: object
+    PlacementGrasp:
+      additionalProperties: false
+      description: One candidate grasp as seen from a base.
+      properties:
+        candidate_index:
+          description: index in the request's candidate set (same at every base)
+          title: Candidate Index
+          type: integer
+        pose:
+          $ref: '#/components/schemas/Pose'
+          description: TCP pose in the map frame
+        probability:
+          description: calibrated P(reachable | pose) from this base
+          title: Probability
+          type: number
+        tsr_index:
+          title: Tsr Index
+          type: integer
+      required:
+      - candidate_index
+      - pose
+      - probability
+      - tsr_index
+      title: PlacementGrasp
+      type: object
+    PlacementVerification:
+      additionalProperties: false
+      description: 'What the planning pipeline found at a base: a grasp, its goal configuration and approach.'
+      properties:
+        candidate_index:
+          description: the grasp verified (index in the candidate set)
+          title: Candidate Index
+          type: integer
+        goal:
+          description: goal joint positions, in joint_names order
+          items:
+            type: number
+          title: Goal
+          type: array
+        pregrasp:
+          anyOf:
+          - items:
+              type: number
+            type: array
+          - type: 'null'
+          description: 'pre-grasp joint positions (null: no pre-grasp)'
+          title: Pregrasp
+        approach:
+          enum:
+          - tcp
+          - vertical
+          title: Approach
+          type: string
+        pregrasp_offset:
+          description: pre-grasp distance from the grasp, [m]
+          title: Pregrasp Offset
+          type: number
+      required:
+      - candidate_index
+      - goal
+      - pregrasp
+      - approach
+      - pregrasp_offset
+      title: PlacementVerification
+      type: object
     PlanOptionsWire:
       additionalProperties: false
       description: Planning tunables; omitted fields take the planner's defaults.
@@ -2157,6 +2857,49 @@ components:
       - pregrasp_offset
       title: PlannedGrasp
       type: object
+    Point2:
+      additionalProperties: false
+      description: 'A point on the floor: x and y in the map frame, in [m].'
+      properties:
+        x:
+          maximum: 1000000.0
+          minimum: -1000000.0
+          title: X
+          type: number
+        y:
+          maximum: 1000000.0
+          minimum: -1000000.0
+          title: Y
+          type: number
+      required:
+      - x
+      - y
+      title: Point2
+      type: object
+    PolygonRegion:
+      additionalProperties: false
+      description: A simple polygon on the floor (map frame) where the mobile base frame's origin may
+        stand.
+      properties:
+        type:
+          const: polygon
+          title: Type
+          type: string
+        vertices:
+          description: vertices in order, either winding, [m] (at most the setting `limits.max_region_vertices`;
+            beyond it a 413)
+          items:
+            $ref: '#/components/schemas/Point2'
+          minItems: 3
+          title: Vertices
+          type: array
+          x-gmmgrasp-limit: max_region_vertices
+          maxItems: 64
+      required:
+      - type
+      - vertices
+      title: PolygonRegion
+      type: object
     Pose:
       additionalProperties: false
       description: '``geometry_msgs/Pose``: position in [m] and orientation (x, y, z, w) of a frame.'
@@ -2489,6 +3232,57 @@ components:
       - model_hash
       - table
       title: RobotSummary
+      type: object
+    ScoreGridWire:
+      additionalProperties: false
+      description: |-
+        The coarse score map: cell ``(ix, iy)`` centred at ``(origin_x + ix * resolution, origin_y + iy *
+        resolution)`` [m]; lists are row-major in y (``index = iy * nx + ix``).
+      properties:
+        origin_x:
+          title: Origin X
+          type: number
+        origin_y:
+          title: Origin Y
+          type: number
+        resolution:
+          description: cell size, [m]
+          title: Resolution
+          type: number
+        nx:
+          title: Nx
+          type: integer
+        ny:
+          title: Ny
+          type: integer
+        score:
+          description: 'best score over the yaws of the free bases in the cell (0: none)'
+          items:
+            type: number
+          title: Score
+          type: array
+        yaw:
+          description: the yaw of that best score, [rad]
+          items:
+            type: number
+          title: Yaw
+          type: array
+        free:
+          description: the cell is in the region and some yaw there is clear of obstacles
+          items:
+            type: boolean
+          title: Free
+          type: array
+      required:
+      - origin_x
+      - origin_y
+      - resolution
+      - nx
+      - ny
+      - score
+      - yaw
+      - free
+      title: ScoreGridWire
       type: object
     SphereObstacle:
       additionalProperties: false

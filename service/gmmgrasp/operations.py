@@ -14,8 +14,9 @@ from typing import Any
 
 import numpy as np
 
-from gmmgrasp import collision
+from gmmgrasp import collision, schemas
 from gmmgrasp import grasps as grasp_domain
+from gmmgrasp import placement as placement_domain
 from gmmgrasp.api import metrics
 from gmmgrasp.conversions import (
     check_interval,
@@ -33,7 +34,7 @@ from gmmgrasp.planning import motion as motion_planning
 from gmmgrasp.planning import pipeline as planning
 from gmmgrasp.planning.trajectory import JointTrajectory as DomainTrajectory
 from gmmgrasp.registry import LoadedRobot, Registry
-from gmmgrasp.robots.spec import GripperSpec
+from gmmgrasp.robots.spec import FootprintSpec, GripperSpec, MobileBaseSpec, RobotSpec
 from gmmgrasp.schemas import (
     TSR,
     BoxObject,
@@ -680,4 +681,189 @@ def motion(
         goal=None if result.goal_q is None else result.goal_q.tolist(),
         trajectory=None if result.trajectory is None else trajectory_to_wire(result.trajectory),
         statistics=MotionStatistics(**dataclasses.asdict(st)),
+    )
+
+
+# ----------------------------------------------------------------------------------- base placement
+
+
+def _region_from_wire(region: schemas.BoxRegion | schemas.PolygonRegion, limits: Limits) -> np.ndarray:
+    """The region's vertices ``(V, 2)`` [m] in the map frame; bad intervals raise naming ``/region``."""
+    if isinstance(region, schemas.BoxRegion):
+        check_interval(region.x, "/region/x")
+        check_interval(region.y, "/region/y")
+        x, y = region.x, region.y
+        return np.array([[x.lower, y.lower], [x.upper, y.lower], [x.upper, y.upper], [x.lower, y.upper]])
+    check_limit("max_region_vertices", limits.max_region_vertices, len(region.vertices))
+    return np.array([[v.x, v.y] for v in region.vertices], dtype=np.float64)
+
+
+def _mobile_base(robot_spec: RobotSpec, request: schemas.BasePlacementRequest) -> MobileBaseSpec:
+    """The robot spec's mobile base with the request's footprint and mount height, or the request's alone."""
+    spec: MobileBaseSpec | None = robot_spec.mobile_base
+    footprint = None
+    if request.footprint is not None:
+        footprint = FootprintSpec.model_validate(request.footprint.model_dump())
+    if spec is None:
+        if footprint is None or request.mount_height is None:
+            raise InvalidInputError(
+                f"robot {robot_spec.name!r} has no mobile_base in its spec: give footprint and mount_height",
+                field="/footprint",
+            )
+        return MobileBaseSpec(frame="mobile_base", mount_height=request.mount_height, footprint=footprint)
+    update: dict[str, Any] = {}
+    if footprint is not None:
+        update["footprint"] = footprint
+    if request.mount_height is not None:
+        update["mount_height"] = request.mount_height
+    return spec.model_copy(update=update)
+
+
+def _placement_options(
+    request: schemas.BasePlacementRequest, limits: Limits
+) -> placement_domain.PlacementOptions:
+    wire = request.options or schemas.BasePlacementOptionsWire()
+    check_limit("max_plan_time", limits.max_plan_time, wire.time_budget)
+    if wire.n_grasps is not None:
+        check_limit("max_placement_grasps", limits.max_placement_grasps, wire.n_grasps)
+    default_grasps = placement_domain.PlacementOptions.model_fields["n_grasps"].default
+    overrides: dict[str, Any] = wire.model_dump(exclude_none=True)
+    overrides.update(
+        n_results=request.n,
+        seed=request.seed,
+        mount_height=request.mount_height,
+        max_bases=limits.max_placement_bases,
+    )
+    overrides.setdefault("n_grasps", min(default_grasps, limits.max_placement_grasps))
+    return placement_domain.PlacementOptions(**overrides)
+
+
+#: Candidate grasps listed per placement.
+_PLACEMENT_GRASPS = 5
+
+
+def _placement_to_wire(
+    p: placement_domain.Placement, result: placement_domain.PlacementResult
+) -> schemas.BasePlacement:
+    v = p.verification
+    # the verified grasp first, then the most probable others: five in all
+    order = np.arange(p.grasps.size)
+    if v is not None:
+        first = np.flatnonzero(p.grasps == v.grasp_index)
+        order = np.concatenate([first, order[order != first[0]]]) if first.size else order
+    order = order[:_PLACEMENT_GRASPS]
+    best = p.grasps[order]
+    poses = matrices_to_wire_poses(result.grasps_in_map[best]) if best.size else []
+    grasps = [
+        schemas.PlacementGrasp(
+            candidate_index=int(i),
+            pose=pose,
+            probability=float(prob),
+            tsr_index=int(result.grasp_tsr_index[i]),
+        )
+        for i, pose, prob in zip(best.tolist(), poses, p.probabilities[order].tolist(), strict=True)
+    ]
+    verification = None
+    if v is not None:
+        verification = schemas.PlacementVerification(
+            candidate_index=v.grasp_index,
+            goal=v.q_goal.tolist(),
+            pregrasp=None if v.q_pregrasp is None else v.q_pregrasp.tolist(),
+            approach=v.approach,
+            pregrasp_offset=v.pregrasp_offset,
+        )
+    return schemas.BasePlacement(
+        x=p.x,
+        y=p.y,
+        yaw=p.yaw,
+        score=p.score,
+        pose=matrix_to_wire_pose(p.T_map_mobile),
+        arm_base_pose=matrix_to_wire_pose(p.T_map_base),
+        grasps=grasps,
+        verified=p.verified,
+        verification=verification,
+    )
+
+
+def base_placement(
+    loaded: LoadedRobot,
+    request: schemas.BasePlacementRequest,
+    limits: Limits,
+    *,
+    received_at: float | None = None,
+    cancel: threading.Event | None = None,
+) -> schemas.BasePlacementResponse:
+    """Ranked mobile-base poses in a floor region from which the arm reaches a grasp of the object.
+
+    Scores candidate bases x grasps with the table, verifies the best with IK and collision checks;
+    failures are reason codes, not errors. ``received_at`` and ``cancel`` as for ``plan``.
+    """
+    robot = loaded.robot
+    table = require_table(loaded)
+    options = _placement_options(request, limits)
+    check_limit("max_obstacles", limits.max_obstacles, len(request.obstacles) + len(request.floor_obstacles))
+    meshes = [ob for ob in (*request.obstacles, request.target) if isinstance(ob, MeshObstacle)]
+    check_limit("max_mesh_triangles", limits.max_mesh_triangles, sum(len(m.triangles) for m in meshes))
+    check_limit("max_mesh_vertices", limits.max_mesh_vertices, sum(len(m.vertices) for m in meshes))
+    region = _region_from_wire(request.region, limits)
+    check_interval(request.yaw, "/yaw")
+    mobile = _mobile_base(robot.spec, request)
+    T_map_object = pose_to_matrix(request.object_pose, "/object_pose")
+    grasp_request = GraspsRequest(
+        object_pose=request.object_pose,
+        object=request.object,
+        tsrs=request.tsrs,
+        gripper=request.gripper,
+        template_options=request.template_options,
+    )
+    tsr_set = grasp_tsr_set(loaded, grasp_request, limits)
+    # map-frame obstacles are not validated as a scene here: a map may lie far from its origin; each
+    # verification validates the obstacles within the arm's reach, in the arm's base frame
+    floor = tuple(
+        _obstacle_from_wire(ob, f"/floor_obstacles/{i}") for i, ob in enumerate(request.floor_obstacles)
+    )
+    obstacles = tuple(_obstacle_from_wire(ob, f"/obstacles/{i}") for i, ob in enumerate(request.obstacles))
+    if request.target is not None:
+        target: collision.Obstacle | None = _obstacle_from_wire(request.target, "/target")
+    elif request.object is not None:
+        target = planning.target_from_template(_template(request.object), T_map_object)
+    else:
+        target = None
+    result = placement_domain.place_base(
+        robot,
+        table,
+        T_map_object,
+        tsr_set,
+        region,
+        (request.yaw.lower, request.yaw.upper),
+        mobile_base=mobile,
+        floor_obstacles=tuple(ob for ob in floor if isinstance(ob, collision.Box)),
+        obstacles=obstacles,
+        target=target,
+        options=options,
+        received_at=received_at,
+        cancel=cancel,
+    )
+    grid = None
+    if result.grid is not None:
+        g = result.grid
+        grid = schemas.ScoreGridWire(
+            origin_x=g.origin_x,
+            origin_y=g.origin_y,
+            resolution=g.resolution,
+            nx=g.nx,
+            ny=g.ny,
+            score=g.score.tolist(),
+            yaw=g.yaw.tolist(),
+            free=g.free.tolist(),
+        )
+    return schemas.BasePlacementResponse(
+        success=result.success,
+        reason=result.reason,
+        message=result.message,
+        mobile_base_frame=mobile.frame,
+        mount_height=result.mount_height,
+        placements=[_placement_to_wire(p, result) for p in result.placements],
+        grid=grid,
+        statistics=schemas.BasePlacementStatistics(**dataclasses.asdict(result.statistics)),
     )

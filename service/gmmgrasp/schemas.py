@@ -814,3 +814,233 @@ class Problem(BaseModel):
     got: float | None = None
     valid: list[str] | None = Field(default=None, description="valid names (unknown-robot, ...)")
     retry_after: float | None = Field(default=None, description="in [s] (service-busy)")
+
+
+# ----------------------------------------------------------------------------------- base placement
+
+
+class Point2(WireModel):
+    """A point on the floor: x and y in the map frame, in [m]."""
+
+    x: Coordinate
+    y: Coordinate
+
+
+class BoxRegion(WireModel):
+    """An axis-aligned rectangle of the floor (map frame) where the mobile base frame's origin may stand."""
+
+    type: Literal["box"]
+    x: Interval = Field(description="x range, [m]")
+    y: Interval = Field(description="y range, [m]")
+
+
+class PolygonRegion(WireModel):
+    """A simple polygon on the floor (map frame) where the mobile base frame's origin may stand."""
+
+    type: Literal["polygon"]
+    vertices: list[Point2] = Field(
+        min_length=3, **limited("max_region_vertices", "vertices in order, either winding, [m]")
+    )
+
+
+PlacementRegion = Annotated[BoxRegion | PolygonRegion, Field(discriminator="type")]
+
+
+class CircleFootprint(WireModel):
+    """A round mobile base, centred on the mobile base frame."""
+
+    type: Literal["circle"]
+    radius: Annotated[float, Field(allow_inf_nan=False, gt=0.0, le=10.0)] = Field(description="in [m]")
+
+
+class BoxFootprint(WireModel):
+    """A rectangular mobile base, centred on the mobile base frame, sides along its x and y axes."""
+
+    type: Literal["box"]
+    size_x: Annotated[float, Field(allow_inf_nan=False, gt=0.0, le=20.0)] = Field(description="in [m]")
+    size_y: Annotated[float, Field(allow_inf_nan=False, gt=0.0, le=20.0)] = Field(description="in [m]")
+
+
+Footprint = Annotated[CircleFootprint | BoxFootprint, Field(discriminator="type")]
+
+
+#: A turn between two ranked bases, [rad].
+YawSeparation = Annotated[float, Field(ge=0.0, le=3.141592653589793, allow_inf_nan=False)]
+
+
+class BasePlacementOptionsWire(WireModel):
+    """Base placement tunables; omitted fields take the search's defaults (``placement.PlacementOptions``)."""
+
+    time_budget: Positive = Field(default=2.0, **limited("max_plan_time", "bound on the whole call, in [s]"))
+    n_grasps: Annotated[int, Field(ge=1)] | None = Field(
+        default=None, **limited("max_placement_grasps", "candidate grasps scored at every base (default 64)")
+    )
+    combine: Literal["max", "any"] | None = Field(
+        default=None,
+        description="a base's score from its grasps' probabilities: max (default; the grasps of one object "
+        "are far from independent) or any = 1 - prod(1 - p)",
+    )
+    coarse_resolution: Annotated[float, Field(ge=0.01, le=5.0, allow_inf_nan=False)] | None = Field(
+        default=None, description="coarse grid step, [m] (default 0.15)"
+    )
+    yaw_steps: Annotated[int, Field(ge=1, le=360)] | None = Field(
+        default=None, description="coarse yaws over a full turn (default 12)"
+    )
+    refine: Annotated[int, Field(ge=0, le=100)] | None = Field(
+        default=None, description="best coarse bases searched again on the fine grid (default 8)"
+    )
+    fine_resolution: Annotated[float, Field(ge=0.005, le=5.0, allow_inf_nan=False)] | None = Field(
+        default=None, description="fine grid step, [m] (default 0.05)"
+    )
+    fine_yaw_steps: Annotated[int, Field(ge=1, le=36)] | None = Field(
+        default=None, description="fine yaws over one coarse yaw step (default 3)"
+    )
+    min_separation: Annotated[float, Field(ge=0.0, le=10.0, allow_inf_nan=False)] | None = Field(
+        default=None, description="ranked bases at least this far apart, [m] (default 0.25) ..."
+    )
+    min_yaw_separation: YawSeparation | None = Field(
+        default=None, description="... or turned at least this much, [rad] (default pi/4)"
+    )
+    footprint_padding: Annotated[float, Field(ge=0.0, le=1.0, allow_inf_nan=False)] | None = Field(
+        default=None, description="clearance between the footprint and floor obstacles, [m] (default 0.05)"
+    )
+    verify: bool = Field(default=True, description="check the best bases with IK and collision checks")
+    verify_candidates: Annotated[int, Field(ge=1, le=100)] | None = Field(
+        default=None, description="bases verified at most, best first, until one passes (default 5)"
+    )
+    verify_grasps: Annotated[int, Field(ge=1, le=256)] | None = Field(
+        default=None, description="grasps tried per verified base, most probable first (default 16)"
+    )
+    grid: bool = Field(default=False, description="return the coarse score map")
+
+
+class BasePlacementRequest(WireModel):
+    """Where should the mobile base stand to grasp the object? Every pose and obstacle is in one map
+    frame whose floor is z = 0 (not the robot's base frame)."""
+
+    model_config = ConfigDict(json_schema_extra=OBJECT_XOR_TSRS)
+
+    object_pose: Pose = Field(description="object frame in the map frame")
+    object: ObjectTemplate | None = Field(default=None, description="a template (give this or tsrs)")
+    tsrs: list[TSR] | None = Field(
+        default=None, min_length=1, **limited("max_tsrs", "TSRs in the object frame (give this or object)")
+    )
+    target: Obstacle | None = Field(
+        default=None,
+        description="collision shape of the object, map frame (default: the template's shape; none for tsrs)",
+    )
+    gripper: GripperParams | None = None
+    template_options: TemplateOptionsWire | None = None
+    region: PlacementRegion = Field(description="where the mobile base frame's origin may stand")
+    yaw: Interval = Field(
+        default=Interval(lower=-3.141592653589793, upper=3.141592653589793),
+        description="yaws the mobile base may take, [rad] about the map's z",
+    )
+    mount_height: Annotated[float, Field(gt=0.0, le=5.0, allow_inf_nan=False)] | None = Field(
+        default=None, description="the arm's base frame over the floor, [m]; default: the robot spec's"
+    )
+    footprint: Footprint | None = Field(
+        default=None, description="the mobile base's outline; default: the robot spec's"
+    )
+    floor_obstacles: list[BoxObstacle] = Field(
+        default_factory=list,
+        **limited(
+            "max_obstacles",
+            "boxes standing on the floor, map frame: they block the base (where their bottom is below the "
+            "mount) and the arm; the bound holds for floor_obstacles and obstacles together",
+        ),
+    )
+    obstacles: list[Obstacle] = Field(
+        default_factory=list,
+        **limited("max_obstacles", "obstacles for the arm only, map frame, without the target"),
+    )
+    n: Annotated[int, Field(ge=1, le=100)] = Field(default=5, description="placements to return")
+    seed: Seed | None = Field(default=0, description="grasp candidates and IK restarts; null: fresh entropy")
+    options: BasePlacementOptionsWire | None = None
+
+
+class PlacementGrasp(WireModel):
+    """One candidate grasp as seen from a base."""
+
+    candidate_index: int = Field(description="index in the request's candidate set (same at every base)")
+    pose: Pose = Field(description="TCP pose in the map frame")
+    probability: float = Field(description="calibrated P(reachable | pose) from this base")
+    tsr_index: int
+
+
+class PlacementVerification(WireModel):
+    """What the planning pipeline found at a base: a grasp, its goal configuration and approach."""
+
+    candidate_index: int = Field(description="the grasp verified (index in the candidate set)")
+    goal: list[float] = Field(description="goal joint positions, in joint_names order")
+    pregrasp: list[float] | None = Field(description="pre-grasp joint positions (null: no pre-grasp)")
+    approach: Literal["tcp", "vertical"]
+    pregrasp_offset: float = Field(description="pre-grasp distance from the grasp, [m]")
+
+
+class BasePlacement(WireModel):
+    """A base pose: the mobile base frame at ``(x, y)`` [m] turned ``yaw`` [rad] on the map's floor."""
+
+    x: float
+    y: float
+    yaw: float
+    score: float = Field(description="the combined probability that a grasp is reachable from here")
+    pose: Pose = Field(description="mobile base frame in the map frame")
+    arm_base_pose: Pose = Field(description="the arm's base frame in the map frame")
+    grasps: list[PlacementGrasp] = Field(
+        description="up to five candidate grasps here: the verified one first, then the most probable"
+    )
+    verified: bool | None = Field(description="null: not checked; else whether IK and collision checks pass")
+    verification: PlacementVerification | None
+
+
+class ScoreGridWire(WireModel):
+    """The coarse score map: cell ``(ix, iy)`` centred at ``(origin_x + ix * resolution, origin_y + iy *
+    resolution)`` [m]; lists are row-major in y (``index = iy * nx + ix``)."""
+
+    origin_x: float
+    origin_y: float
+    resolution: float = Field(description="cell size, [m]")
+    nx: int
+    ny: int
+    score: list[float] = Field(description="best score over the yaws of the free bases in the cell (0: none)")
+    yaw: list[float] = Field(description="the yaw of that best score, [rad]")
+    free: list[bool] = Field(description="the cell is in the region and some yaw there is clear of obstacles")
+
+
+class BasePlacementStatistics(WireModel):
+    """What the call did; times in [s]. Field for field ``placement.PlacementStatistics``."""
+
+    grasps: int = Field(description="candidate grasps scored at every base")
+    coarse_bases: int = Field(description="base poses of the coarse grid inside the region")
+    free_bases: int = Field(description="of those, clear of floor obstacles (scored)")
+    fine_bases: int = Field(description="base poses scored in the fine search")
+    pairs_scored: int = Field(description="base x grasp pairs looked up in the table")
+    verified_bases: int
+    ik_calls: int
+    scoring_time: float
+    verification_time: float
+    total_time: float = Field(description="from the call's start, [s] (queue_time is before it)")
+    queue_time: float
+    budget_exhausted: bool
+
+
+PlacementReason = Literal[
+    "empty_region", "region_blocked", "out_of_reach", "not_verified", "time_budget_exceeded"
+]
+
+
+class BasePlacementResponse(WireModel):
+    """Ranked base poses, or on failure a reason code (a result, not an error: the request was fine).
+
+    With verification the first placement is the best that passed it; ``not_verified`` still ranks the
+    placements by the table's estimate."""
+
+    success: bool
+    reason: PlacementReason | None = Field(description="null on success")
+    message: str
+    mobile_base_frame: str
+    mount_height: float = Field(description="the arm's base frame over the floor used, [m]")
+    placements: list[BasePlacement]
+    grid: ScoreGridWire | None
+    statistics: BasePlacementStatistics

@@ -1,7 +1,17 @@
 """Contains all the data models used in inputs/outputs"""
 
+from .base_placement import BasePlacement
+from .base_placement_options_wire import BasePlacementOptionsWire
+from .base_placement_options_wire_combine_type_0 import BasePlacementOptionsWireCombineType0
+from .base_placement_request import BasePlacementRequest
+from .base_placement_response import BasePlacementResponse
+from .base_placement_response_reason_type_0 import BasePlacementResponseReasonType0
+from .base_placement_statistics import BasePlacementStatistics
+from .box_footprint import BoxFootprint
 from .box_object import BoxObject
 from .box_obstacle import BoxObstacle
+from .box_region import BoxRegion
+from .circle_footprint import CircleFootprint
 from .cylinder_object import CylinderObject
 from .cylinder_obstacle import CylinderObstacle
 from .grasp import Grasp
@@ -29,6 +39,9 @@ from .motion_request import MotionRequest
 from .motion_response import MotionResponse
 from .motion_response_reason_type_0 import MotionResponseReasonType0
 from .motion_statistics import MotionStatistics
+from .placement_grasp import PlacementGrasp
+from .placement_verification import PlacementVerification
+from .placement_verification_approach import PlacementVerificationApproach
 from .plan_options_wire import PlanOptionsWire
 from .plan_request import PlanRequest
 from .plan_request_sampler import PlanRequestSampler
@@ -37,6 +50,8 @@ from .plan_response_reason_type_0 import PlanResponseReasonType0
 from .plan_statistics import PlanStatistics
 from .planned_grasp import PlannedGrasp
 from .planned_grasp_approach import PlannedGraspApproach
+from .point_2 import Point2
+from .polygon_region import PolygonRegion
 from .pose import Pose
 from .pose_goal import PoseGoal
 from .problem import Problem
@@ -46,6 +61,7 @@ from .reachability_response import ReachabilityResponse
 from .robot_info import RobotInfo
 from .robot_list import RobotList
 from .robot_summary import RobotSummary
+from .score_grid_wire import ScoreGridWire
 from .sphere_obstacle import SphereObstacle
 from .table_info import TableInfo
 from .table_info_metadata import TableInfoMetadata
@@ -60,8 +76,18 @@ from .voxel_table import VoxelTable
 
 __all__ = (
     "TSR",
+    "BasePlacement",
+    "BasePlacementOptionsWire",
+    "BasePlacementOptionsWireCombineType0",
+    "BasePlacementRequest",
+    "BasePlacementResponse",
+    "BasePlacementResponseReasonType0",
+    "BasePlacementStatistics",
+    "BoxFootprint",
     "BoxObject",
     "BoxObstacle",
+    "BoxRegion",
+    "CircleFootprint",
     "CylinderObject",
     "CylinderObstacle",
     "Grasp",
@@ -89,6 +115,9 @@ __all__ = (
     "MotionResponse",
     "MotionResponseReasonType0",
     "MotionStatistics",
+    "PlacementGrasp",
+    "PlacementVerification",
+    "PlacementVerificationApproach",
     "PlanOptionsWire",
     "PlanRequest",
     "PlanRequestSampler",
@@ -97,6 +126,8 @@ __all__ = (
     "PlanStatistics",
     "PlannedGrasp",
     "PlannedGraspApproach",
+    "Point2",
+    "PolygonRegion",
     "Pose",
     "PoseGoal",
     "Problem",
@@ -106,6 +137,7 @@ __all__ = (
     "RobotInfo",
     "RobotList",
     "RobotSummary",
+    "ScoreGridWire",
     "SphereObstacle",
     "TSRBounds",
     "TSRGoal",

@@ -21,7 +21,7 @@ from gmmgrasp.api.body import BODY_MODELS
 from gmmgrasp.api.deps import BusStatus, ServiceState
 from gmmgrasp.api.errors import install_error_handlers, problem_responses
 from gmmgrasp.api.middleware import BodyLimitMiddleware, MetricsMiddleware
-from gmmgrasp.api.routers import grasps, health, ik, motion, plan, reachability, robots, viewer
+from gmmgrasp.api.routers import grasps, health, ik, motion, placement, plan, reachability, robots, viewer
 from gmmgrasp.api.routers import model as robot_model
 from gmmgrasp.pools import WorkPools
 from gmmgrasp.registry import Registry
@@ -32,8 +32,9 @@ from gmmgrasp.viewer import STATIC_DIR
 API_PREFIX = "/v1"
 
 DESCRIPTION = """\
-Reachability probabilities, grasp sampling from Task Space Regions, IK, full grasp plans and motions
-to joint, pose or TSR goals for robot arms. SI units (m, rad, s); poses are `geometry_msgs/Pose` in
+Reachability probabilities, grasp sampling from Task Space Regions, IK, full grasp plans, motions
+to joint, pose or TSR goals and mobile-base placements for robot arms.
+SI units (m, rad, s); poses are `geometry_msgs/Pose` in
 the robot's base frame with quaternions (x, y, z, w); joint vectors follow the robot's
 `joint_names`. Errors are RFC 9457 `application/problem+json` with one problem type per error class
 (`urn:gmmgrasp:problem:<code>`).
@@ -41,7 +42,7 @@ The same operations are served over Zenoh (`gmmgrasp/v1/<robot>/<op>`) with the 
 Authentication: `Authorization: Bearer <API key>` (scheme `bearerAuth`), required unless the service
 is bound to loopback (setting `auth.required`; on in the container image). Each operation names the
 key scope it needs in `x-gmmgrasp-scope`: `query` (robots, reachability, grasps, ik), `plan` (plan,
-motion) or `metrics`; `/livez` and `/readyz` are always open.
+motion, base-placement) or `metrics`; `/livez` and `/readyz` are always open.
 """
 
 #: The routers' tags, declared in the document in this order.
@@ -240,6 +241,7 @@ def create_app(
         plan.router,
         motion.router,
     ]
+    v1.append(placement.router)
     for router in v1:
         app.include_router(router, prefix=API_PREFIX)
     app.include_router(viewer.router)

@@ -198,7 +198,8 @@ def required_scope(path: str) -> ScopeName | Literal["any"] | None:
     if path == "/metrics":
         return "metrics"
     if path.startswith("/v1/"):
-        return "plan" if path.rstrip("/").endswith(("/plan", "/motion")) else "query"
+        # base placement verifies with the planning pipeline: as expensive as a plan
+        return "plan" if path.rstrip("/").endswith(("/plan", "/motion", "/base-placement")) else "query"
     return "any"
 
 

@@ -92,6 +92,66 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/v1/robots/{robot}/model/urdf": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * The robot's URDF, as the service loads it
+         * @description Mesh URIs are kept as written (`package://<package>/<path>`); each is served at `model/files/<package>/<path>`.
+         */
+        get: operations["get_robot_urdf"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/robots/{robot}/model/files/{path}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * One mesh file the robot's URDF references
+         * @description Only files named by a `<mesh filename>` of the URDF are served; any other path is a 404 listing the valid ones.
+         */
+        get: operations["get_robot_model_file"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/robots/{robot}/voxels": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * The table's per-voxel data: r_v, IK attempts, GMM components
+         * @description Every voxel the build sampled, columnar. The ETag is the table file's sha256; send it back in `If-None-Match` for a 304.
+         */
+        get: operations["get_table_voxels"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/v1/robots/{robot}/reachability": {
         parameters: {
             query?: never;
@@ -418,7 +478,7 @@ export interface components {
              * Reason
              * @description null on success
              */
-            reason: ("empty_region" | "region_blocked" | "out_of_reach" | "not_verified") | null;
+            reason: ("empty_region" | "region_blocked" | "out_of_reach" | "not_verified" | "time_budget_exceeded") | null;
             /** Message */
             message: string;
             /** Mobile Base Frame */
@@ -1870,6 +1930,71 @@ export interface components {
             /** Z */
             z: number;
         };
+        /**
+         * VoxelTable
+         * @description The table's per-voxel data, columnar, for pictures of it: index ``i`` of every list belongs to
+         *     voxel ``voxels[i]``. Lists every voxel the build sampled (``attempts > 0``), reachable or not.
+         *
+         *     Voxel ``(ix, iy, iz)`` covers ``origin + resolution * [i, i + 1)`` per axis (base frame); its flat
+         *     index is ``(ix * ny + iy) * nz + iz``.
+         */
+        VoxelTable: {
+            /** Robot */
+            robot: string;
+            /**
+             * Table Sha256
+             * @description sha256 of the table file (also the response's ETag)
+             */
+            table_sha256: string | null;
+            /** @description lower corner of voxel (0, 0, 0), base frame, in [m] */
+            origin: components["schemas"]["Vector3"];
+            /**
+             * Resolution
+             * @description voxel edge length, in [m]
+             */
+            resolution: number;
+            /** Nx */
+            nx: number;
+            /** Ny */
+            ny: number;
+            /** Nz */
+            nz: number;
+            /**
+             * Voxels
+             * @description flat voxel indices
+             */
+            voxels: number[];
+            /**
+             * R V
+             * @description reachable fraction of the voxel's IK attempts, in [0, 1]
+             */
+            r_v: number[];
+            /**
+             * Attempts
+             * @description IK attempts the build made in the voxel
+             */
+            attempts: number[];
+            /**
+             * Reachable
+             * @description attempts that IK solved
+             */
+            reachable: number[];
+            /**
+             * Components
+             * @description GMM components (0: uniform model, -1: no reachable pose)
+             */
+            components: number[];
+            /**
+             * Max Attempts
+             * @description the build's cap on IK attempts per voxel
+             */
+            max_attempts: number | null;
+            /**
+             * Target Samples
+             * @description the build's target reachable orientations per voxel
+             */
+            target_samples: number | null;
+        };
     };
     responses: never;
     parameters: never;
@@ -2025,8 +2150,203 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot spec (or no loaded table) with that name. */
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot model file (URDF mesh) that the robot's URDF does not reference. */
             404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:invalid-input`: Input that is malformed: wrong shape, non-finite numbers, lower > upper, zero quaternion.; `urn:gmmgrasp:problem:unknown-frame`: A frame name that the robot model does not have.; `urn:gmmgrasp:problem:unknown-joint`: A joint name that the robot model does not have.; `urn:gmmgrasp:problem:ik-failed`: IK did not converge within tolerance; keeps the best residual found.; (request validation errors carry `errors`: pointer, message, type) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    get_robot_urdf: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description robot name, as listed by GET /v1/robots */
+                robot: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "text/xml": string;
+                };
+            };
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`: The request's API key is not one the service holds (unknown, revoked or mistyped). */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:forbidden`: The API key is valid but lacks the scope this path needs (``query``, ``plan`` or ``metrics``). */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot model file (URDF mesh) that the robot's URDF does not reference. */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:invalid-input`: Input that is malformed: wrong shape, non-finite numbers, lower > upper, zero quaternion.; `urn:gmmgrasp:problem:unknown-frame`: A frame name that the robot model does not have.; `urn:gmmgrasp:problem:unknown-joint`: A joint name that the robot model does not have.; `urn:gmmgrasp:problem:ik-failed`: IK did not converge within tolerance; keeps the best residual found.; (request validation errors carry `errors`: pointer, message, type) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    get_robot_model_file: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description package-relative path, as in the URDF's package:// URI */
+                path: string;
+                /** @description robot name, as listed by GET /v1/robots */
+                robot: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/octet-stream": string;
+                };
+            };
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`: The request's API key is not one the service holds (unknown, revoked or mistyped). */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:forbidden`: The API key is valid but lacks the scope this path needs (``query``, ``plan`` or ``metrics``). */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot model file (URDF mesh) that the robot's URDF does not reference. */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:invalid-input`: Input that is malformed: wrong shape, non-finite numbers, lower > upper, zero quaternion.; `urn:gmmgrasp:problem:unknown-frame`: A frame name that the robot model does not have.; `urn:gmmgrasp:problem:unknown-joint`: A joint name that the robot model does not have.; `urn:gmmgrasp:problem:ik-failed`: IK did not converge within tolerance; keeps the best residual found.; (request validation errors carry `errors`: pointer, message, type) */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    get_table_voxels: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                /** @description robot name, as listed by GET /v1/robots */
+                robot: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["VoxelTable"];
+                };
+            };
+            /** @description not modified (the ETag matched) */
+            304: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`: The request's API key is not one the service holds (unknown, revoked or mistyped). */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:forbidden`: The API key is valid but lacks the scope this path needs (``query``, ``plan`` or ``metrics``). */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot model file (URDF mesh) that the robot's URDF does not reference. */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:no-table`: The robot exists but the service has no table loaded for it. */
+            409: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -2088,7 +2408,7 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot spec (or no loaded table) with that name. */
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot model file (URDF mesh) that the robot's URDF does not reference. */
             404: {
                 headers: {
                     [name: string]: unknown;
@@ -2189,7 +2509,7 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot spec (or no loaded table) with that name. */
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot model file (URDF mesh) that the robot's URDF does not reference. */
             404: {
                 headers: {
                     [name: string]: unknown;
@@ -2290,7 +2610,7 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot spec (or no loaded table) with that name. */
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot model file (URDF mesh) that the robot's URDF does not reference. */
             404: {
                 headers: {
                     [name: string]: unknown;
@@ -2382,7 +2702,7 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot spec (or no loaded table) with that name. */
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot model file (URDF mesh) that the robot's URDF does not reference. */
             404: {
                 headers: {
                     [name: string]: unknown;
@@ -2483,7 +2803,7 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot spec (or no loaded table) with that name. */
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot model file (URDF mesh) that the robot's URDF does not reference. */
             404: {
                 headers: {
                     [name: string]: unknown;
@@ -2575,7 +2895,7 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot spec (or no loaded table) with that name. */
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot model file (URDF mesh) that the robot's URDF does not reference. */
             404: {
                 headers: {
                     [name: string]: unknown;

@@ -1,5 +1,5 @@
 """Command line: ``gmmgrasp robots | new-robot | check | build-table | verify-table | serve | plan | motion
-| keys``.
+| report | keys``.
 
 Each subcommand lives next to the code it drives and is registered here, so this file stays a list.
 """
@@ -169,6 +169,29 @@ def verify_table_command(
 _SCENE_HELP = "MoveIt PlanningScene YAML (world.collision_objects)"
 _START_HELP = "start joints q1,...,qn in rad (default: the request's, else home)"
 _TABLES_HELP = "folder with <robot>.npz (default: the shipped tables)"
+
+
+@app.command("report")
+def report_command(
+    robot: Annotated[str, typer.Argument(help="robot name (a shipped spec)")],
+    out: Annotated[Path, typer.Option("--out", help="folder to write index.html and the PNG figures to")],
+    tables_dir: Annotated[Path | None, typer.Option(help=_TABLES_HELP)] = None,
+    poses: Annotated[int, typer.Option(help="fresh uniform poses labelled by the IK oracle")] = 3000,
+    grasps: Annotated[int, typer.Option(help="uniform can grasps per named position for the curves")] = 200,
+    seed: Annotated[int, typer.Option(help="seed of the fresh poses and grasps")] = 0,
+) -> None:
+    """Pictures of a robot's table: static HTML + PNGs (slices, accuracy curves, sample counts, grasps)."""
+    try:
+        from gmmgrasp.report import write_report
+    except ImportError as exc:  # matplotlib is the report extra
+        typer.echo(f"gmmgrasp report needs matplotlib: pip install 'gmmgrasp[report]' ({exc})", err=True)
+        raise typer.Exit(code=2) from None
+    from gmmgrasp.settings import Settings
+
+    summary = write_report(
+        robot, out, tables_dir or Settings().tables_dir, poses=poses, grasps_per_position=grasps, seed=seed
+    )
+    typer.echo(f"wrote {summary.index} and {len(summary.figures)} figures in {summary.numbers['seconds']} s")
 
 
 @app.command("motion")

@@ -36,6 +36,11 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/Health'
+              examples:
+                panda:
+                  value:
+                    checks: {}
+                    status: ok
       security: []
   /readyz:
     get:
@@ -50,6 +55,13 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/Health'
+              examples:
+                panda:
+                  value:
+                    checks:
+                      robots_loaded: true
+                      tables_loaded: true
+                    status: ok
         '503':
           description: not ready; `checks` says what is missing
           content:
@@ -70,6 +82,21 @@ paths:
             text/plain:
               schema:
                 type: string
+        '401':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request
+            carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`:
+            The request''s API key is not one the service holds (unknown, revoked or mistyped).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '403':
+          description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:forbidden`: The API key
+            is valid but lacks the scope this path needs (``query``, ``plan`` or ``metrics``).'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
       x-gmmgrasp-scope: metrics
   /v1/robots:
     get:
@@ -84,6 +111,34 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/RobotList'
+              examples:
+                panda:
+                  value:
+                    robots:
+                    - base_frame: panda_link0
+                      dof: 7
+                      model_hash: 45c317b32110b3c0c9f6e09aec71e03ce612100146e64237d8b0a6e6d7059e4d
+                      name: panda
+                      table:
+                        file: panda.npz
+                        format_version: 1
+                        metadata:
+                          arrays_sha256: e3639001042840957a32569021ca5415dbeb4a44796506edff74b879478819c4
+                          code_version: 0.1.0+e5ad0a9
+                          created_utc: '2026-12-12T21:48:43+00:00'
+                          format_version: 1
+                          grid: null
+                          model_hash: 45c317b32110b3c0c9f6e09aec71e03ce612100146e64237d8b0a6e6d7059e4d
+                          representation: tangent
+                          resolution: 0.05
+                          robot_name: panda
+                        model_hash: 45c317b32110b3c0c9f6e09aec71e03ce612100146e64237d8b0a6e6d7059e4d
+                        nonempty_voxels: 28526
+                        representation: tangent
+                        resolution: 0.05
+                        sha256: 90a0e55fcf32e6c37cd7b0a6e9754154350ce274f58d9d90f0acb9be60dd8697
+                        voxels: 87120
+                      tip_frame: panda_hand
         '401':
           description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request
             carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`:
@@ -124,6 +179,91 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/RobotInfo'
+              examples:
+                panda:
+                  value:
+                    base_frame: panda_link0
+                    description: Franka Emika Panda, tip panda_hand + TCP offset
+                    dof: 7
+                    gripper:
+                      finger_depth: 0.04
+                      max_opening: 0.08
+                    joint_names:
+                    - panda_joint1
+                    - panda_joint2
+                    - panda_joint3
+                    - panda_joint4
+                    - panda_joint5
+                    - panda_joint6
+                    - panda_joint7
+                    joints:
+                    - home: 0.0
+                      lower: -2.8973
+                      name: panda_joint1
+                      upper: 2.8973
+                      velocity_limit: 2.175
+                    - home: -0.785
+                      lower: -1.7628
+                      name: panda_joint2
+                      upper: 1.7628
+                      velocity_limit: 2.175
+                    - home: 0.0
+                      lower: -2.8973
+                      name: panda_joint3
+                      upper: 2.8973
+                      velocity_limit: 2.175
+                    - home: -2.356
+                      lower: -3.0718
+                      name: panda_joint4
+                      upper: -0.0698
+                      velocity_limit: 2.175
+                    - home: 0.0
+                      lower: -2.8973
+                      name: panda_joint5
+                      upper: 2.8973
+                      velocity_limit: 2.61
+                    - home: 1.571
+                      lower: -0.0175
+                      name: panda_joint6
+                      upper: 3.7525
+                      velocity_limit: 2.61
+                    - home: 0.785
+                      lower: -2.8973
+                      name: panda_joint7
+                      upper: 2.8973
+                      velocity_limit: 2.61
+                    model_hash: 45c317b32110b3c0c9f6e09aec71e03ce612100146e64237d8b0a6e6d7059e4d
+                    name: panda
+                    table:
+                      file: panda.npz
+                      format_version: 1
+                      metadata:
+                        arrays_sha256: e3639001042840957a32569021ca5415dbeb4a44796506edff74b879478819c4
+                        code_version: 0.1.0+e5ad0a9
+                        created_utc: '2026-12-12T21:48:43+00:00'
+                        format_version: 1
+                        grid: null
+                        model_hash: 45c317b32110b3c0c9f6e09aec71e03ce612100146e64237d8b0a6e6d7059e4d
+                        representation: tangent
+                        resolution: 0.05
+                        robot_name: panda
+                      model_hash: 45c317b32110b3c0c9f6e09aec71e03ce612100146e64237d8b0a6e6d7059e4d
+                      nonempty_voxels: 28526
+                      representation: tangent
+                      resolution: 0.05
+                      sha256: 90a0e55fcf32e6c37cd7b0a6e9754154350ce274f58d9d90f0acb9be60dd8697
+                      voxels: 87120
+                    tcp_in_tip:
+                      orientation:
+                        w: 1.0
+                        x: 0.0
+                        y: 0.0
+                        z: 0.0
+                      position:
+                        x: 0.0
+                        y: 0.0
+                        z: 0.1034
+                    tip_frame: panda_hand
         '404':
           description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot
             spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot
@@ -250,6 +390,18 @@ paths:
         '200':
           description: Successful Response
           content:
+            model/vnd.collada+xml:
+              schema:
+                type: string
+                format: binary
+            model/stl:
+              schema:
+                type: string
+                format: binary
+            model/obj:
+              schema:
+                type: string
+                format: binary
             application/octet-stream:
               schema:
                 type: string
@@ -315,6 +467,51 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/VoxelTable'
+              examples:
+                panda:
+                  value:
+                    attempts:
+                    - 64
+                    - 64
+                    - 64
+                    - 64
+                    - 64
+                    components:
+                    - -1
+                    - -1
+                    - -1
+                    - -1
+                    - -1
+                    max_attempts: 10000
+                    nx: 44
+                    ny: 44
+                    nz: 45
+                    origin:
+                      x: -1.1
+                      y: -1.1
+                      z: -0.8
+                    r_v:
+                    - 0.0
+                    - 0.0
+                    - 0.0
+                    - 0.0
+                    - 0.0
+                    reachable:
+                    - 0
+                    - 0
+                    - 0
+                    - 0
+                    - 0
+                    resolution: 0.05
+                    robot: panda
+                    table_sha256: 90a0e55fcf32e6c37cd7b0a6e9754154350ce274f58d9d90f0acb9be60dd8697
+                    target_samples: 1000
+                    voxels:
+                    - 4655
+                    - 4656
+                    - 4657
+                    - 4658
+                    - 4659
         '304':
           description: not modified (the ETag matched)
         '404':
@@ -384,6 +581,22 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/ReachabilityResponse'
+              examples:
+                two_poses:
+                  value:
+                    density:
+                    - 0.015055
+                    - 0.0
+                    in_workspace:
+                    - true
+                    - false
+                    probability:
+                    - 0.992543
+                    - 0.0
+                    robot: panda
+                    voxel:
+                    - 64371
+                    - -1
         '404':
           description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot
             spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot
@@ -458,6 +671,29 @@ paths:
           application/json:
             schema:
               $ref: '#/components/schemas/ReachabilityRequest'
+            examples:
+              two_poses:
+                summary: Two TCP poses facing down, one in front of the robot and one beyond its reach
+                value:
+                  poses:
+                  - position:
+                      x: 0.5
+                      y: 0.0
+                      z: 0.3
+                    orientation:
+                      x: 1.0
+                      y: 0.0
+                      z: 0.0
+                      w: 0.0
+                  - position:
+                      x: 1.5
+                      y: 0.0
+                      z: 0.3
+                    orientation:
+                      x: 1.0
+                      y: 0.0
+                      z: 0.0
+                      w: 0.0
       x-gmmgrasp-scope: query
   /v1/robots/{robot}/grasps:
     post:
@@ -485,6 +721,164 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/GraspsResponse'
+              examples:
+                can:
+                  value:
+                    candidates: 200
+                    fallback: 0
+                    grasps:
+                    - density: 0.003332
+                      in_workspace: true
+                      pose:
+                        orientation:
+                          w: 0.576283
+                          x: -0.409753
+                          y: 0.576283
+                          z: 0.409753
+                        position:
+                          x: 0.494691
+                          y: -0.01527
+                          z: 0.234781
+                      probability: 0.992545
+                      tsr_index: 11
+                      tsr_name: side-flipped@+16.2mm
+                    - density: 0.005802
+                      in_workspace: true
+                      pose:
+                        orientation:
+                          w: 0.0
+                          x: 0.990143
+                          y: 0.140058
+                          z: 0.0
+                        position:
+                          x: 0.5
+                          y: 0.0
+                          z: 0.232012
+                      probability: 0.992544
+                      tsr_index: 14
+                      tsr_name: top
+                    - density: 0.001963
+                      in_workspace: true
+                      pose:
+                        orientation:
+                          w: 0.662413
+                          x: 0.247404
+                          y: -0.662413
+                          z: 0.247404
+                        position:
+                          x: 0.503977
+                          y: 0.003452
+                          z: 0.184358
+                      probability: 0.992543
+                      tsr_index: 4
+                      tsr_name: side@+5.3mm
+                    - density: 0.00448
+                      in_workspace: true
+                      pose:
+                        orientation:
+                          w: 0.523492
+                          x: 0.475349
+                          y: -0.523492
+                          z: 0.475349
+                        position:
+                          x: 0.501904
+                          y: 0.019708
+                          z: 0.189894
+                      probability: 0.992539
+                      tsr_index: 12
+                      tsr_name: side@+19.8mm
+                    - density: 0.008227
+                      in_workspace: true
+                      pose:
+                        orientation:
+                          w: 0.622036
+                          x: -0.33626
+                          y: -0.622036
+                          z: -0.33626
+                        position:
+                          x: 0.498905
+                          y: 0.001673
+                          z: 0.171435
+                      probability: 0.992522
+                      tsr_index: 0
+                      tsr_name: side@-2.0mm
+                    - density: 0.01544
+                      in_workspace: true
+                      pose:
+                        orientation:
+                          w: 0.0
+                          x: -0.008672
+                          y: 0.999962
+                          z: 0.0
+                        position:
+                          x: 0.5
+                          y: 0.0
+                          z: 0.239058
+                      probability: 0.992495
+                      tsr_index: 14
+                      tsr_name: top
+                    - density: 0.003162
+                      in_workspace: true
+                      pose:
+                        orientation:
+                          w: 0.281651
+                          x: -0.648593
+                          y: -0.281651
+                          z: -0.648593
+                        position:
+                          x: 0.501365
+                          y: 0.001461
+                          z: 0.211116
+                      probability: 0.982996
+                      tsr_index: 0
+                      tsr_name: side@-2.0mm
+                    - density: 0.012853
+                      in_workspace: true
+                      pose:
+                        orientation:
+                          w: 0.568134
+                          x: -0.42098
+                          y: -0.568134
+                          z: -0.42098
+                        position:
+                          x: 0.502591
+                          y: -0.008515
+                          z: 0.150671
+                      probability: 0.942497
+                      tsr_index: 6
+                      tsr_name: side@+8.9mm
+                    - density: 0.001715
+                      in_workspace: true
+                      pose:
+                        orientation:
+                          w: 0.70583
+                          x: 0.042478
+                          y: -0.70583
+                          z: 0.042478
+                        position:
+                          x: 0.519657
+                          y: 0.002375
+                          z: 0.194899
+                      probability: 0.799767
+                      tsr_index: 12
+                      tsr_name: side@+19.8mm
+                    - density: 0.003381
+                      in_workspace: true
+                      pose:
+                        orientation:
+                          w: 0.090619
+                          x: -0.701276
+                          y: -0.090619
+                          z: -0.701276
+                        position:
+                          x: 0.491392
+                          y: -0.002262
+                          z: 0.195931
+                      probability: 0.742639
+                      tsr_index: 6
+                      tsr_name: side@+8.9mm
+                    robot: panda
+                    sampler: gmm
         '404':
           description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot
             spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot
@@ -559,6 +953,26 @@ paths:
           application/json:
             schema:
               $ref: '#/components/schemas/GraspsRequest'
+            examples:
+              can:
+                summary: Ten grasps of the paper's can standing 0.5 m in front of the robot
+                value:
+                  object_pose:
+                    position:
+                      x: 0.5
+                      y: 0.0
+                      z: 0.2
+                    orientation:
+                      x: 0.0
+                      y: 0.0
+                      z: 0.0
+                      w: 1.0
+                  object:
+                    type: cylinder
+                    radius: 0.033
+                    height: 0.115
+                  n: 10
+                  seed: 1
       x-gmmgrasp-scope: query
   /v1/robots/{robot}/ik:
     post:
@@ -585,6 +999,30 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/IKResponse'
+              examples:
+                down:
+                  value:
+                    iterations: 4
+                    joint_names:
+                    - panda_joint1
+                    - panda_joint2
+                    - panda_joint3
+                    - panda_joint4
+                    - panda_joint5
+                    - panda_joint6
+                    - panda_joint7
+                    orientation_error: 0.000131
+                    position_error: 3.5e-05
+                    positions:
+                    - -8.1e-05
+                    - -0.110228
+                    - 7.9e-05
+                    - -2.272931
+                    - 1.1e-05
+                    - 2.162835
+                    - 0.78539
+                    restarts: 0
+                    success: true
         '404':
           description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot
             spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot
@@ -652,6 +1090,21 @@ paths:
           application/json:
             schema:
               $ref: '#/components/schemas/IKRequest'
+            examples:
+              down:
+                summary: The TCP 0.3 m above the floor, 0.5 m in front, facing down
+                value:
+                  pose:
+                    position:
+                      x: 0.5
+                      y: 0.0
+                      z: 0.3
+                    orientation:
+                      x: 1.0
+                      y: 0.0
+                      z: 0.0
+                      w: 0.0
+                  random_seed: 0
       x-gmmgrasp-scope: query
   /v1/robots/{robot}/plan:
     post:
@@ -681,6 +1134,154 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/PlanResponse'
+              examples:
+                can_on_table:
+                  value:
+                    approach_start: 22
+                    goal:
+                    - 0.15656
+                    - 0.448573
+                    - 0.339235
+                    - -2.174307
+                    - -1.379632
+                    - 1.29678
+                    - 0.292667
+                    grasp:
+                      approach: tcp
+                      candidate_index: 0
+                      pose:
+                        orientation:
+                          w: 0.539174
+                          x: 0.457484
+                          y: 0.539174
+                          z: -0.457484
+                        position:
+                          x: 0.497368
+                          y: 0.015951
+                          z: 0.22281
+                      pregrasp_offset: 0.08
+                      probability: 0.992545
+                      tsr_index: 11
+                    message: planned to grasp 0 of round 0 (p = 0.993), direct path, tcp approach from
+                      0.08 m
+                    pregrasp:
+                    - 0.262429
+                    - 0.523999
+                    - 0.399419
+                    - -2.060978
+                    - -1.282715
+                    - 1.174764
+                    - 0.297043
+                    reason: null
+                    statistics:
+                      approach_failures: 0
+                      budget_exhausted: false
+                      candidates_sampled: 32
+                      candidates_tried: 1
+                      collision_checks: 189
+                      goals_in_collision: 0
+                      gripper_rejections: 2
+                      ik_calls: 7
+                      ik_failures: 0
+                      ik_solutions: 7
+                      ik_time: 0.000469
+                      padding: 0.01
+                      path_status: direct
+                      planner_calls: 1
+                      planner_failures: 0
+                      planning_time: 4.446228
+                      queue_time: 0.001939
+                      rounds: 1
+                      sampling_time: 0.000714
+                      time_to_first_ik: 0.006729
+                      total_time: 4.45888
+                      uniform_candidates: 8
+                    success: true
+                    trajectory:
+                      joint_names:
+                      - panda_joint1
+                      - panda_joint2
+                      - panda_joint3
+                      - panda_joint4
+                      - panda_joint5
+                      - panda_joint6
+                      - panda_joint7
+                      points:
+                      - accelerations:
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        positions:
+                        - 0.0
+                        - -0.785
+                        - 0.0
+                        - -2.356
+                        - 0.0
+                        - 1.571
+                        - 0.785
+                        time_from_start: 0.0
+                        velocities:
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                      - accelerations:
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - -0.0
+                        - -0.0
+                        - -0.0
+                        positions:
+                        - 0.179777
+                        - 0.111732
+                        - 0.273622
+                        - -2.153895
+                        - -0.878726
+                        - 1.299558
+                        - 0.450725
+                        time_from_start: 0.55829
+                        velocities:
+                        - 0.436045
+                        - 2.175
+                        - 0.663664
+                        - 0.490201
+                        - -2.131327
+                        - -0.658376
+                        - -0.810776
+                      - accelerations:
+                        - 10.527069
+                        - 7.5
+                        - 5.984323
+                        - 11.268839
+                        - 9.636914
+                        - -12.132653
+                        - 0.43518
+                        positions:
+                        - 0.15656
+                        - 0.448573
+                        - 0.339235
+                        - -2.174307
+                        - -1.379632
+                        - 1.29678
+                        - 0.292667
+                        time_from_start: 1.094409
+                        velocities:
+                        - -0.0
+                        - -0.0
+                        - -0.0
+                        - -0.0
+                        - -0.0
+                        - 0.0
+                        - -0.0
         '404':
           description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot
             spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot
@@ -755,6 +1356,41 @@ paths:
           application/json:
             schema:
               $ref: '#/components/schemas/PlanRequest'
+            examples:
+              can_on_table:
+                summary: Grasp the can standing on a table
+                value:
+                  object_pose:
+                    position:
+                      x: 0.5
+                      y: 0.0
+                      z: 0.2
+                    orientation:
+                      x: 0.0
+                      y: 0.0
+                      z: 0.0
+                      w: 1.0
+                  object:
+                    type: cylinder
+                    radius: 0.033
+                    height: 0.115
+                  obstacles:
+                  - type: box
+                    name: table
+                    pose:
+                      position:
+                        x: 0.5
+                        y: 0.0
+                        z: 0.1
+                      orientation:
+                        x: 0.0
+                        y: 0.0
+                        z: 0.0
+                        w: 1.0
+                    size:
+                      x: 0.6
+                      y: 1.0
+                      z: 0.085
       x-gmmgrasp-scope: plan
   /v1/robots/{robot}/motion:
     post:
@@ -785,6 +1421,235 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/MotionResponse'
+              examples:
+                joints:
+                  value:
+                    goal:
+                    - 0.3
+                    - 0.2
+                    - 0.0
+                    - -2.0
+                    - 0.0
+                    - 2.2
+                    - 1.1
+                    message: planned to goal configuration 1 of 1, direct path, 0.74 s long
+                    reason: null
+                    statistics:
+                      budget_exhausted: false
+                      collision_checks: 104
+                      goal_candidates: 1
+                      goal_rounds: 0
+                      goals: 1
+                      goals_in_collision: 0
+                      ik_calls: 0
+                      ik_solutions: 0
+                      ik_time: 0.0
+                      padding: 0.01
+                      path_status: direct
+                      planning_time: 0.00031
+                      queue_time: 0.001166
+                      time_to_first_goal: 0.005661
+                      total_time: 0.006497
+                    success: true
+                    trajectory:
+                      joint_names:
+                      - panda_joint1
+                      - panda_joint2
+                      - panda_joint3
+                      - panda_joint4
+                      - panda_joint5
+                      - panda_joint6
+                      - panda_joint7
+                      points:
+                      - accelerations:
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        positions:
+                        - 0.0
+                        - -0.785
+                        - 0.0
+                        - -2.356
+                        - 0.0
+                        - 1.571
+                        - 0.785
+                        time_from_start: 0.0
+                        velocities:
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                      - accelerations:
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        positions:
+                        - 0.15
+                        - -0.2925
+                        - 0.0
+                        - -2.178
+                        - 0.0
+                        - 1.8855
+                        - 0.9425
+                        time_from_start: 0.372437
+                        velocities:
+                        - 0.662437
+                        - 2.175
+                        - 0.0
+                        - 0.786091
+                        - 0.0
+                        - 1.388909
+                        - 0.695558
+                      - accelerations:
+                        - -2.284264
+                        - -7.5
+                        - -0.0
+                        - -2.71066
+                        - -0.0
+                        - -4.78934
+                        - -2.398477
+                        positions:
+                        - 0.3
+                        - 0.2
+                        - 0.0
+                        - -2.0
+                        - 0.0
+                        - 2.2
+                        - 1.1
+                        time_from_start: 0.743874
+                        velocities:
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                pose:
+                  value:
+                    goal:
+                    - 0.039933
+                    - -0.088106
+                    - 0.153434
+                    - -2.249426
+                    - 0.019604
+                    - 2.167129
+                    - 0.966732
+                    message: planned to goal configuration 1 of 4, direct path, 0.61 s long
+                    reason: null
+                    statistics:
+                      budget_exhausted: false
+                      collision_checks: 86
+                      goal_candidates: 13
+                      goal_rounds: 1
+                      goals: 4
+                      goals_in_collision: 0
+                      ik_calls: 16
+                      ik_solutions: 13
+                      ik_time: 0.000963
+                      padding: 0.01
+                      path_status: direct
+                      planning_time: 0.000244
+                      queue_time: 0.0017
+                      time_to_first_goal: 0.007674
+                      total_time: 0.008538
+                    success: true
+                    trajectory:
+                      joint_names:
+                      - panda_joint1
+                      - panda_joint2
+                      - panda_joint3
+                      - panda_joint4
+                      - panda_joint5
+                      - panda_joint6
+                      - panda_joint7
+                      points:
+                      - accelerations:
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        positions:
+                        - 0.0
+                        - -0.785
+                        - 0.0
+                        - -2.356
+                        - 0.0
+                        - 1.571
+                        - 0.785
+                        time_from_start: 0.0
+                        velocities:
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                      - accelerations:
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        positions:
+                        - 0.018196
+                        - -0.46745
+                        - 0.069914
+                        - -2.307438
+                        - 0.008933
+                        - 1.842635
+                        - 0.867809
+                        time_from_start: 0.292
+                        velocities:
+                        - 0.12463
+                        - 2.175
+                        - 0.478866
+                        - 0.332618
+                        - 0.061185
+                        - 1.860515
+                        - 0.567183
+                      - accelerations:
+                        - -0.429758
+                        - -7.5
+                        - -1.651261
+                        - -1.146958
+                        - -0.210982
+                        - -6.41557
+                        - -1.955803
+                        positions:
+                        - 0.039933
+                        - -0.088106
+                        - 0.153434
+                        - -2.249426
+                        - 0.019604
+                        - 2.167129
+                        - 0.966732
+                        time_from_start: 0.611411
+                        velocities:
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
+                        - 0.0
         '404':
           description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot
             spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot
@@ -852,6 +1717,61 @@ paths:
           application/json:
             schema:
               $ref: '#/components/schemas/MotionRequest'
+            examples:
+              joints:
+                summary: From home to a joint goal past a ball
+                value:
+                  start:
+                  - 0.0
+                  - -0.785
+                  - 0.0
+                  - -2.356
+                  - 0.0
+                  - 1.571
+                  - 0.785
+                  goal:
+                    type: joints
+                    positions:
+                    - 0.3
+                    - 0.2
+                    - 0.0
+                    - -2.0
+                    - 0.0
+                    - 2.2
+                    - 1.1
+                  obstacles:
+                  - type: sphere
+                    name: ball
+                    pose:
+                      position:
+                        x: 0.3
+                        y: 0.4
+                        z: 0.4
+                      orientation:
+                        x: 0.0
+                        y: 0.0
+                        z: 0.0
+                        w: 1.0
+                    radius: 0.05
+              pose:
+                summary: From home to a TCP pose facing down
+                value:
+                  goal:
+                    type: pose
+                    pose:
+                      position:
+                        x: 0.5
+                        y: 0.1
+                        z: 0.3
+                      orientation:
+                        x: 1.0
+                        y: 0.0
+                        z: 0.0
+                        w: 0.0
+                    position_tolerance: 0.002
+                    orientation_tolerance: 0.02
+                  options:
+                    time_budget: 1.0
       x-gmmgrasp-scope: plan
   /v1/robots/{robot}/base-placement:
     post:
@@ -884,6 +1804,508 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/BasePlacementResponse'
+              examples:
+                can_on_table:
+                  value:
+                    grid: null
+                    message: the best placement passed IK, goal collision and approach checks
+                    mobile_base_frame: mobile_base
+                    mount_height: 0.45
+                    placements:
+                    - arm_base_pose:
+                        orientation:
+                          w: 0.866025
+                          x: 0.0
+                          y: 0.0
+                          z: 0.5
+                        position:
+                          x: -0.45
+                          y: -0.845096
+                          z: 0.45
+                      grasps:
+                      - candidate_index: 49
+                        pose:
+                          orientation:
+                            w: 0.509567
+                            x: -0.490247
+                            y: -0.509567
+                            z: -0.490247
+                          position:
+                            x: 0.000765
+                            y: -0.019785
+                            z: 0.842288
+                        probability: 0.580387
+                        tsr_index: 12
+                      - candidate_index: 0
+                        pose:
+                          orientation:
+                            w: 0.668626
+                            x: -0.230085
+                            y: 0.668626
+                            z: 0.230085
+                          position:
+                            x: -0.009879
+                            y: -0.007713
+                            z: 0.776949
+                        probability: 0.992545
+                        tsr_index: 9
+                      - candidate_index: 47
+                        pose:
+                          orientation:
+                            w: 0.627999
+                            x: -0.324988
+                            y: 0.627999
+                            z: 0.324988
+                          position:
+                            x: -0.007238
+                            y: -0.010232
+                            z: 0.79739
+                        probability: 0.992545
+                        tsr_index: 9
+                      - candidate_index: 52
+                        pose:
+                          orientation:
+                            w: 0.579759
+                            x: -0.404821
+                            y: 0.579759
+                            z: 0.404821
+                          position:
+                            x: -0.006821
+                            y: -0.018588
+                            z: 0.810582
+                        probability: 0.992545
+                        tsr_index: 13
+                      - candidate_index: 50
+                        pose:
+                          orientation:
+                            w: 0.667181
+                            x: -0.234244
+                            y: 0.667181
+                            z: 0.234244
+                          position:
+                            x: -0.012618
+                            y: -0.010106
+                            z: 0.816897
+                        probability: 0.851239
+                        tsr_index: 11
+                      pose:
+                        orientation:
+                          w: 0.866025
+                          x: 0.0
+                          y: 0.0
+                          z: 0.5
+                        position:
+                          x: -0.525
+                          y: -0.975
+                          z: 0.0
+                      score: 0.992545
+                      verification:
+                        approach: tcp
+                        candidate_index: 49
+                        goal:
+                        - -2.825898
+                        - -1.423302
+                        - 1.749209
+                        - -0.62536
+                        - 2.8973
+                        - 2.280863
+                        - -0.763281
+                        pregrasp:
+                        - -2.507519
+                        - -1.295446
+                        - 1.727549
+                        - -1.331818
+                        - 2.86548
+                        - 1.914746
+                        - -0.872188
+                        pregrasp_offset: 0.08
+                      verified: true
+                      x: -0.525
+                      y: -0.975
+                      yaw: 1.047198
+                    - arm_base_pose:
+                        orientation:
+                          w: 0.5
+                          x: 0.0
+                          y: 0.0
+                          z: 0.866025
+                        position:
+                          x: -0.45
+                          y: -0.845096
+                          z: 0.45
+                      grasps:
+                      - candidate_index: 52
+                        pose:
+                          orientation:
+                            w: 0.579759
+                            x: -0.404821
+                            y: 0.579759
+                            z: 0.404821
+                          position:
+                            x: -0.006821
+                            y: -0.018588
+                            z: 0.810582
+                        probability: 0.992545
+                        tsr_index: 13
+                      - candidate_index: 22
+                        pose:
+                          orientation:
+                            w: 0.392862
+                            x: -0.587928
+                            y: -0.392862
+                            z: -0.587928
+                          position:
+                            x: -0.006186
+                            y: -0.014936
+                            z: 0.858718
+                        probability: 0.940615
+                        tsr_index: 10
+                      - candidate_index: 33
+                        pose:
+                          orientation:
+                            w: 0.244979
+                            x: -0.663314
+                            y: -0.244979
+                            z: -0.663314
+                          position:
+                            x: -0.012286
+                            y: -0.010508
+                            z: 0.794042
+                        probability: 0.833158
+                        tsr_index: 10
+                      - candidate_index: 0
+                        pose:
+                          orientation:
+                            w: 0.668626
+                            x: -0.230085
+                            y: 0.668626
+                            z: 0.230085
+                          position:
+                            x: -0.009879
+                            y: -0.007713
+                            z: 0.776949
+                        probability: 0.724525
+                        tsr_index: 9
+                      - candidate_index: 50
+                        pose:
+                          orientation:
+                            w: 0.667181
+                            x: -0.234244
+                            y: 0.667181
+                            z: 0.234244
+                          position:
+                            x: -0.012618
+                            y: -0.010106
+                            z: 0.816897
+                        probability: 0.634671
+                        tsr_index: 11
+                      pose:
+                        orientation:
+                          w: 0.5
+                          x: 0.0
+                          y: 0.0
+                          z: 0.866025
+                        position:
+                          x: -0.375
+                          y: -0.975
+                          z: 0.0
+                      score: 0.992545
+                      verification: null
+                      verified: null
+                      x: -0.375
+                      y: -0.975
+                      yaw: 2.094395
+                    - arm_base_pose:
+                        orientation:
+                          w: 0.866025
+                          x: 0.0
+                          y: 0.0
+                          z: 0.5
+                        position:
+                          x: -0.15
+                          y: -0.845096
+                          z: 0.45
+                      grasps:
+                      - candidate_index: 0
+                        pose:
+                          orientation:
+                            w: 0.668626
+                            x: -0.230085
+                            y: 0.668626
+                            z: 0.230085
+                          position:
+                            x: -0.009879
+                            y: -0.007713
+                            z: 0.776949
+                        probability: 0.992545
+                        tsr_index: 9
+                      - candidate_index: 10
+                        pose:
+                          orientation:
+                            w: 0.556444
+                            x: -0.436315
+                            y: -0.556444
+                            z: -0.436315
+                          position:
+                            x: 0.004723
+                            y: -0.019229
+                            z: 0.849252
+                        probability: 0.992545
+                        tsr_index: 12
+                      - candidate_index: 16
+                        pose:
+                          orientation:
+                            w: 0.39955
+                            x: -0.583404
+                            y: 0.39955
+                            z: 0.583404
+                          position:
+                            x: 0.007157
+                            y: -0.018461
+                            z: 0.807329
+                        probability: 0.992545
+                        tsr_index: 13
+                      - candidate_index: 32
+                        pose:
+                          orientation:
+                            w: 0.599736
+                            x: -0.374588
+                            y: -0.599736
+                            z: -0.374588
+                          position:
+                            x: 0.000717
+                            y: -0.001468
+                            z: 0.830384
+                        probability: 0.992545
+                        tsr_index: 2
+                      - candidate_index: 41
+                        pose:
+                          orientation:
+                            w: 0.275431
+                            x: -0.651259
+                            y: -0.275431
+                            z: -0.651259
+                          position:
+                            x: -0.003669
+                            y: -0.003779
+                            z: 0.83507
+                        probability: 0.992545
+                        tsr_index: 4
+                      pose:
+                        orientation:
+                          w: 0.866025
+                          x: 0.0
+                          y: 0.0
+                          z: 0.5
+                        position:
+                          x: -0.225
+                          y: -0.975
+                          z: 0.0
+                      score: 0.992545
+                      verification: null
+                      verified: null
+                      x: -0.225
+                      y: -0.975
+                      yaw: 1.047198
+                    - arm_base_pose:
+                        orientation:
+                          w: 0.258819
+                          x: 0.0
+                          y: 0.0
+                          z: 0.965926
+                        position:
+                          x: -0.204904
+                          y: -0.9
+                          z: 0.45
+                      grasps:
+                      - candidate_index: 22
+                        pose:
+                          orientation:
+                            w: 0.392862
+                            x: -0.587928
+                            y: -0.392862
+                            z: -0.587928
+                          position:
+                            x: -0.006186
+                            y: -0.014936
+                            z: 0.858718
+                        probability: 0.992545
+                        tsr_index: 10
+                      - candidate_index: 47
+                        pose:
+                          orientation:
+                            w: 0.627999
+                            x: -0.324988
+                            y: 0.627999
+                            z: 0.324988
+                          position:
+                            x: -0.007238
+                            y: -0.010232
+                            z: 0.79739
+                        probability: 0.992545
+                        tsr_index: 9
+                      - candidate_index: 49
+                        pose:
+                          orientation:
+                            w: 0.509567
+                            x: -0.490247
+                            y: -0.509567
+                            z: -0.490247
+                          position:
+                            x: 0.000765
+                            y: -0.019785
+                            z: 0.842288
+                        probability: 0.992545
+                        tsr_index: 12
+                      - candidate_index: 52
+                        pose:
+                          orientation:
+                            w: 0.579759
+                            x: -0.404821
+                            y: 0.579759
+                            z: 0.404821
+                          position:
+                            x: -0.006821
+                            y: -0.018588
+                            z: 0.810582
+                        probability: 0.992545
+                        tsr_index: 13
+                      - candidate_index: 62
+                        pose:
+                          orientation:
+                            w: 0.577902
+                            x: -0.407467
+                            y: 0.577902
+                            z: 0.407467
+                          position:
+                            x: 0.000672
+                            y: 0.001884
+                            z: 0.780061
+                        probability: 0.992545
+                        tsr_index: 1
+                      pose:
+                        orientation:
+                          w: 0.258819
+                          x: 0.0
+                          y: 0.0
+                          z: 0.965926
+                        position:
+                          x: -0.075
+                          y: -0.975
+                          z: 0.0
+                      score: 0.992545
+                      verification: null
+                      verified: null
+                      x: -0.075
+                      y: -0.975
+                      yaw: 2.617994
+                    - arm_base_pose:
+                        orientation:
+                          w: 0.707107
+                          x: 0.0
+                          y: 0.0
+                          z: 0.707107
+                        position:
+                          x: 0.075
+                          y: -0.825
+                          z: 0.45
+                      grasps:
+                      - candidate_index: 10
+                        pose:
+                          orientation:
+                            w: 0.556444
+                            x: -0.436315
+                            y: -0.556444
+                            z: -0.436315
+                          position:
+                            x: 0.004723
+                            y: -0.019229
+                            z: 0.849252
+                        probability: 0.992545
+                        tsr_index: 12
+                      - candidate_index: 16
+                        pose:
+                          orientation:
+                            w: 0.39955
+                            x: -0.583404
+                            y: 0.39955
+                            z: 0.583404
+                          position:
+                            x: 0.007157
+                            y: -0.018461
+                            z: 0.807329
+                        probability: 0.992545
+                        tsr_index: 13
+                      - candidate_index: 32
+                        pose:
+                          orientation:
+                            w: 0.599736
+                            x: -0.374588
+                            y: -0.599736
+                            z: -0.374588
+                          position:
+                            x: 0.000717
+                            y: -0.001468
+                            z: 0.830384
+                        probability: 0.992545
+                        tsr_index: 2
+                      - candidate_index: 40
+                        pose:
+                          orientation:
+                            w: 0.630595
+                            x: -0.319921
+                            y: -0.630595
+                            z: -0.319921
+                          position:
+                            x: 0.007402
+                            y: -0.010114
+                            z: 0.811877
+                        probability: 0.992545
+                        tsr_index: 8
+                      - candidate_index: 47
+                        pose:
+                          orientation:
+                            w: 0.627999
+                            x: -0.324988
+                            y: 0.627999
+                            z: 0.324988
+                          position:
+                            x: -0.007238
+                            y: -0.010232
+                            z: 0.79739
+                        probability: 0.992545
+                        tsr_index: 9
+                      pose:
+                        orientation:
+                          w: 0.707107
+                          x: 0.0
+                          y: 0.0
+                          z: 0.707107
+                        position:
+                          x: 0.075
+                          y: -0.975
+                          z: 0.0
+                      score: 0.992545
+                      verification: null
+                      verified: null
+                      x: 0.075
+                      y: -0.975
+                      yaw: 1.570796
+                    reason: null
+                    statistics:
+                      budget_exhausted: false
+                      coarse_bases: 4800
+                      fine_bases: 181
+                      free_bases: 3292
+                      grasps: 64
+                      ik_calls: 17
+                      pairs_scored: 222272
+                      queue_time: 0.003879
+                      scoring_time: 0.05791
+                      total_time: 0.673723
+                      verification_time: 0.02434
+                      verified_bases: 1
+                    success: true
         '404':
           description: 'Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unknown-robot`: No robot
             spec (or no loaded table) with that name.; `urn:gmmgrasp:problem:unknown-model-file`: A robot
@@ -958,6 +2380,49 @@ paths:
           application/json:
             schema:
               $ref: '#/components/schemas/BasePlacementRequest'
+            examples:
+              can_on_table:
+                summary: Where to stand to grasp a can on a 0.75 m table
+                value:
+                  object_pose:
+                    position:
+                      x: 0.0
+                      y: 0.0
+                      z: 0.8085
+                    orientation:
+                      x: 0.0
+                      y: 0.0
+                      z: 0.0
+                      w: 1.0
+                  object:
+                    type: cylinder
+                    radius: 0.033
+                    height: 0.115
+                  region:
+                    type: box
+                    x:
+                      lower: -1.5
+                      upper: 1.5
+                    y:
+                      lower: -1.5
+                      upper: 1.5
+                  floor_obstacles:
+                  - type: box
+                    name: table
+                    pose:
+                      position:
+                        x: 0.2
+                        y: 0.0
+                        z: 0.375
+                      orientation:
+                        x: 0.0
+                        y: 0.0
+                        z: 0.0
+                        w: 1.0
+                    size:
+                      x: 0.6
+                      y: 1.0
+                      z: 0.75
       x-gmmgrasp-scope: plan
 components:
   schemas:
@@ -2946,6 +4411,14 @@ components:
     Problem:
       additionalProperties: true
       description: RFC 9457 problem details (``application/problem+json``) with gmmgrasp extension members.
+      examples:
+      - code: invalid-input
+        detail: '/poses/0/orientation: zero quaternion (x, y, z, w); it must have a non-zero norm'
+        field: /poses/0/orientation
+        instance: /v1/robots/panda/reachability
+        status: 422
+        title: Invalid input
+        type: urn:gmmgrasp:problem:invalid-input
       properties:
         type:
           description: URI of the problem type, one per error class

@@ -1499,6 +1499,15 @@ export interface components {
         /**
          * Problem
          * @description RFC 9457 problem details (``application/problem+json``) with gmmgrasp extension members.
+         * @example {
+         *       "code": "invalid-input",
+         *       "detail": "/poses/0/orientation: zero quaternion (x, y, z, w); it must have a non-zero norm",
+         *       "field": "/poses/0/orientation",
+         *       "instance": "/v1/robots/panda/reachability",
+         *       "status": 422,
+         *       "title": "Invalid input",
+         *       "type": "urn:gmmgrasp:problem:invalid-input"
+         *     }
          */
         Problem: {
             /**
@@ -2071,6 +2080,24 @@ export interface operations {
                     "text/plain": string;
                 };
             };
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:unauthorized`: The request carries no API key (``Authorization: Bearer <key>``) and this path needs one.; `urn:gmmgrasp:problem:invalid-api-key`: The request's API key is not one the service holds (unknown, revoked or mistyped). */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Problem details (RFC 9457). Types: `urn:gmmgrasp:problem:forbidden`: The API key is valid but lacks the scope this path needs (``query``, ``plan`` or ``metrics``). */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
         };
     };
     list_robots: {
@@ -2249,6 +2276,9 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
+                    "model/vnd.collada+xml": string;
+                    "model/stl": string;
+                    "model/obj": string;
                     "application/octet-stream": string;
                 };
             };

@@ -72,6 +72,23 @@ describe("robots", () => {
   });
 });
 
+describe("robot model and table (the viewer's data)", () => {
+  test("the URDF, one mesh it references, and the table's voxels", async () => {
+    const urdf = await client.GET("/v1/robots/{robot}/model/urdf", { ...robot, parseAs: "text" });
+    assert.ok(urdf.data?.includes("<robot"), String(urdf.error));
+    const mesh = /filename="package:\/\/([^"]+)"/.exec(urdf.data ?? "")?.[1];
+    assert.ok(mesh, "the panda URDF references meshes");
+    const file = await client.GET("/v1/robots/{robot}/model/files/{path}", {
+      params: { path: { robot: "panda", path: mesh } },
+      parseAs: "arrayBuffer",
+    });
+    assert.ok(file.data && file.data.byteLength > 100, `${mesh}: ${JSON.stringify(file.error)}`);
+    const voxels = await client.GET("/v1/robots/{robot}/voxels", robot);
+    assert.ok(voxels.data, JSON.stringify(voxels.error));
+    assert.equal(voxels.data.voxels.length, voxels.data.r_v.length);
+  });
+});
+
 describe("queries", () => {
   test("reachability of a batch", async () => {
     const poses = [makePose(0.5, 0.0, 0.3, DOWN), makePose(3.0, 0.0, 0.3, DOWN)];

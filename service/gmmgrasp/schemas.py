@@ -793,10 +793,22 @@ class ValidationIssue(WireModel):
     type: str
 
 
+#: A real 422 (a zero quaternion in a reachability batch), the example of the Problem schema.
+_PROBLEM_EXAMPLE = {
+    "type": "urn:gmmgrasp:problem:invalid-input",
+    "title": "Invalid input",
+    "status": 422,
+    "detail": "/poses/0/orientation: zero quaternion (x, y, z, w); it must have a non-zero norm",
+    "instance": "/v1/robots/panda/reachability",
+    "code": "invalid-input",
+    "field": "/poses/0/orientation",
+}
+
+
 class Problem(BaseModel):
     """RFC 9457 problem details (``application/problem+json``) with gmmgrasp extension members."""
 
-    model_config = ConfigDict(extra="allow")
+    model_config = ConfigDict(extra="allow", json_schema_extra={"examples": [_PROBLEM_EXAMPLE]})
 
     type: str = Field(description="URI of the problem type, one per error class")
     title: str

@@ -6,6 +6,8 @@ response hook), and the last test requires that every operation of the document 
 
 from __future__ import annotations
 
+import re
+
 import httpx
 import numpy as np
 import pytest
@@ -15,7 +17,13 @@ from gmmgrasp_client.api.health import livez, metrics, readyz
 from gmmgrasp_client.api.kinematics import solve_ik
 from gmmgrasp_client.api.planning import place_base, plan_grasp, plan_motion
 from gmmgrasp_client.api.reachability import query_reachability
-from gmmgrasp_client.api.robots import get_robot, list_robots
+from gmmgrasp_client.api.robots import (
+    get_robot,
+    get_robot_model_file,
+    get_robot_urdf,
+    get_table_voxels,
+    list_robots,
+)
 from gmmgrasp_client.models import (
     BasePlacementRequest,
     BasePlacementResponse,
@@ -43,6 +51,7 @@ from gmmgrasp_client.models import (
     RobotList,
     SphereObstacle,
     Vector3,
+    VoxelTable,
 )
 from openapi_check import AnswerCheck
 from scipy.spatial.transform import Rotation
@@ -103,6 +112,18 @@ def test_robots(api: Client) -> None:
     missing = get_robot.sync(robot="no_such_robot", client=api)
     assert isinstance(missing, Problem)
     assert missing.status == 404 and missing.type_ == "urn:gmmgrasp:problem:unknown-robot"
+
+
+def test_robot_model_and_voxels(api: Client) -> None:
+    urdf = get_robot_urdf.sync_detailed(robot="panda", client=api)
+    assert urdf.status_code == 200 and b"<robot" in urdf.content
+    mesh = re.search(rb'filename="package://([^"]+)"', urdf.content)
+    assert mesh, "the panda URDF references meshes"
+    path = mesh.group(1).decode()
+    file = get_robot_model_file.sync_detailed(robot="panda", path=path, client=api)
+    assert file.status_code == 200 and len(file.content) > 100, path
+    voxels = get_table_voxels.sync(robot="panda", client=api)
+    assert isinstance(voxels, VoxelTable) and len(voxels.voxels) == len(voxels.r_v) > 0
 
 
 def test_ik_against_fk(api: Client) -> None:

@@ -20,6 +20,7 @@ from gmmgrasp.api.auth import SCHEME, AuthMiddleware, key_ring, required_scope
 from gmmgrasp.api.body import BODY_MODELS
 from gmmgrasp.api.deps import BusStatus, ServiceState
 from gmmgrasp.api.errors import install_error_handlers, problem_responses
+from gmmgrasp.api.examples import add_examples
 from gmmgrasp.api.middleware import BodyLimitMiddleware, MetricsMiddleware
 from gmmgrasp.api.routers import grasps, health, ik, motion, placement, plan, reachability, robots, viewer
 from gmmgrasp.api.routers import model as robot_model
@@ -168,6 +169,7 @@ def _openapi(app: FastAPI) -> dict[str, Any]:
     _write_limits(components, app.state.service.settings.limits)
     schema["components"]["schemas"] = dict(sorted(components.items()))
     _declare_security(schema)
+    add_examples(schema)
     app.openapi_schema = schema
     return schema
 
@@ -185,8 +187,8 @@ def _declare_security(schema: dict[str, Any]) -> None:
                 op["security"] = []
                 continue
             op["x-gmmgrasp-scope"] = need
-            if path.startswith(API_PREFIX + "/"):
-                op["responses"].update({str(k): v for k, v in refused.items()})
+            # /metrics too: it needs the `metrics` scope unless the setting auth.open_metrics opens it
+            op["responses"].update({str(k): v for k, v in refused.items()})
 
 
 def create_app(

@@ -10,6 +10,7 @@ TypeScript tests run against a live service.
 from __future__ import annotations
 
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -102,3 +103,24 @@ def test_readme_typescript_example_is_the_tested_one() -> None:
     assert blocks[0] == (TS / "examples" / "readme.ts").read_text(), (
         "README's TypeScript example differs from client-ts/examples/readme.ts (the one the tests run)"
     )
+
+
+#: Redocly's recommended rules warn here, and each warning is right to stay:
+JUSTIFIED_WARNINGS = {
+    # the probes take no parameters or body and are open without a key: no request to them is a 4xx
+    ("operation-4xx-response", "#/paths/~1livez/get/responses"),
+    ("operation-4xx-response", "#/paths/~1readyz/get/responses"),
+}
+
+
+def test_redocly_lint_recommended_has_no_errors_and_only_justified_warnings() -> None:
+    _need_node_modules()
+    env = {**os.environ, "REDOCLY_TELEMETRY": "off", "REDOCLY_SUPPRESS_UPDATE_NOTICE": "true"}
+    proc = subprocess.run(
+        [str(NODE_BIN / "redocly"), "lint", "openapi.yaml", "--format", "json"],
+        cwd=ROOT, env=env, capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    report = json.loads(proc.stdout)
+    problems = {(p["ruleId"], p["severity"], p["location"][0]["pointer"]) for p in report["problems"]}
+    assert report["totals"]["errors"] == 0, problems
+    assert {(rule, where) for rule, _, where in problems} == JUSTIFIED_WARNINGS, problems

@@ -23,6 +23,7 @@ router = APIRouter(prefix="/robots/{robot}", tags=["robots"])
 #: may be needed to read them: caches of the browser only, for an hour, revalidated by ETag.
 CACHE_CONTROL = "private, max-age=3600"
 MEDIA_TYPES = {".dae": "model/vnd.collada+xml", ".stl": "model/stl", ".obj": "model/obj"}
+FILE_MEDIA = [*dict.fromkeys(MEDIA_TYPES.values()), "application/octet-stream"]
 
 
 @router.get(
@@ -50,7 +51,8 @@ async def get_robot_urdf(robot: RobotDep) -> Response:
     "404 listing the valid ones.",
     response_class=FileResponse,
     responses={
-        200: {"content": {"application/octet-stream": {"schema": {"type": "string", "format": "binary"}}}},
+        # the media type is the file's (FileResponse sends what MEDIA_TYPES names): declare each one
+        200: {"content": {media: {"schema": {"type": "string", "format": "binary"}} for media in FILE_MEDIA}},
         **problem_responses(404, 422),
     },
 )

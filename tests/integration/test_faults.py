@@ -15,7 +15,6 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import queue
 import socket
 import subprocess
 import threading
@@ -59,8 +58,9 @@ TEMPLATE = {"object_pose": POSE, "object": {"type": "cylinder", "radius": 0.03, 
 FAST = 2.0
 LIVEZ_BOUND = 2.0
 #: One client for the timed requests: a new ``httpx.Client`` per call spends ~0.1 s setting up SSL on a
-#: loaded machine, which would be timed as the service's.
-HTTP = httpx.Client(limits=httpx.Limits(max_connections=32))
+#: loaded machine, which would be timed as the service's. A new connection per request (no keep-alive):
+#: one the service closed while idle would be reset when reused.
+HTTP = httpx.Client(limits=httpx.Limits(max_connections=32, max_keepalive_connections=0))
 #: [s] a router back -> queries through it answered; measured 0.7-3.4 s when the issue was filed
 ROUTER_RECOVERY_BOUND = 10.0
 
@@ -418,37 +418,44 @@ def test_a_table_replaced_on_disk_is_ignored_until_restart_and_never_half_read(
     assert hashlib.sha256(old).hexdigest() == _table_sha(stack.url) != hashlib.sha256(new).hexdigest()
     body = _reachability_body()
     expected = _post(stack.url, "reachability", body)[1].json()
-    seen: queue.Queue[str] = queue.Queue()
+    answers: list[str] = []  # appended by the asker thread
     stop = threading.Event()
 
     def keep_asking() -> None:
         with httpx.Client(base_url=stack.url, timeout=10.0, headers=JSON) as c:
             while not stop.is_set():
                 r = c.post("/v1/robots/panda/reachability", content=body)
-                seen.put("same" if r.status_code == 200 and r.json() == expected else f"{r.status_code}")
-                seen.put("ready" if c.get("/readyz").status_code == 200 else "not ready")
+                answers.append(
+                    "same" if r.status_code == 200 and r.json() == expected else f"{r.status_code}"
+                )
+                answers.append("ready" if c.get("/readyz").status_code == 200 else "not ready")
                 stop.wait(0.01)
+
+    def two_more_rounds() -> None:
+        """Wait (at most 10 s) until the asker has been answered twice more since this call."""
+        want = len(answers) + 4
+        _until(lambda: len(answers) >= want, timeout=10.0, period=0.01)
 
     asker = threading.Thread(target=keep_asking, daemon=True)
     asker.start()
     try:
+        two_more_rounds()
         with path.open("r+b") as f:  # in place: the first half of the new table over the old one
             f.write(new[: len(new) // 2])
             f.flush()
-            time.sleep(0.3)
+            two_more_rounds()
             f.truncate()  # ... cut there, as a copy interrupted half way leaves it
-        time.sleep(0.3)
+        two_more_rounds()
         path.write_bytes(b"\0" * 4096)  # junk
-        time.sleep(0.3)
+        two_more_rounds()
         staged = stack.tables / ".panda.npz.tmp"
         staged.write_bytes(new)
         os.replace(staged, path)  # the atomic way a deploy should do it
-        time.sleep(0.3)
+        two_more_rounds()
     finally:
         stop.set()
         asker.join(timeout=30.0)
-    answers = [seen.get_nowait() for _ in range(seen.qsize())]
-    assert len(answers) >= 10 and set(answers) == {"same", "ready"}, sorted(set(answers))
+    assert len(answers) >= 20 and set(answers) == {"same", "ready"}, sorted(set(answers))
     assert _table_sha(stack.url) == hashlib.sha256(old).hexdigest()
     _no_server_errors(stack.url)
 
@@ -519,7 +526,7 @@ def test_sigkill_under_load_then_restart_to_ready(stack: Stack, client: zenoh.Se
         old.popen.wait(timeout=10.0)
         to_ready = stack.start_service()
         ready_at = time.monotonic()
-        time.sleep(2.0)
+        time.sleep(3.0)
     finally:
         stop.set()
         for t in threads:

@@ -146,7 +146,7 @@ def test_readme_blocks_run_verbatim(tmp_path: Path) -> None:
                 ran.append(block.line)
                 continue
             cmd = (
-                ["bash", "-euo", "pipefail", "-c", block.text]
+                ["bash", "-eu", "-c", block.text]  # no pipefail, as in a shell: `curl | head` is fine
                 if block.lang == "bash"
                 else [sys.executable, "-"]
             )

@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 import pytest
 from PIL import Image
-from service_harness import ROOT, free_port, start_service
+from service_harness import ROOT, Proc, free_port, serve_command, wait_ready
 
 pytestmark = [pytest.mark.integration, pytest.mark.slow]
 
@@ -27,6 +27,7 @@ VIEWER = ROOT / "viewer"
 CHROMIUM = os.environ.get("CHROMIUM") or shutil.which("chromium")
 N_GRASPS = 30  # what viewer_check.mjs asks for
 PANDA_VOXELS = 28_526  # non-empty voxels of tables/panda.npz
+START_TIMEOUT = 400.0  # [s]
 
 
 def _need_browser() -> str:
@@ -55,17 +56,19 @@ def viewer_run(tmp_path_factory: pytest.TempPathFactory) -> tuple[dict[str, Any]
     chromium = _need_browser()
     logs = tmp_path_factory.mktemp("viewer-logs")
     out = tmp_path_factory.mktemp("viewer-shots")
-    service = start_service(
-        "viewer-service",
-        ROOT / "tables",
-        logs,
-        zenoh_mode="peer",
-        listen=[f"tcp/127.0.0.1:{free_port()}"],
-        env={"GMMGRASP_ROBOTS": '["panda"]'},
-    )
+    port = free_port()
+    cmd = serve_command(port, ROOT / "tables", "peer", listen=[f"tcp/127.0.0.1:{free_port()}"])
+    log_path = logs / "viewer-service.log"
+    env = {**os.environ, "GMMGRASP_ROBOTS": '["panda"]', "GMMGRASP_LOG_LEVEL": "warning"}
+    with log_path.open("wb") as log:
+        popen = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, cwd=ROOT)
+    service = Proc("viewer-service", popen, log_path)
+    url = f"http://127.0.0.1:{port}"
     try:
+        # a first start in a fresh clone compiles the numba kernels: minutes on a busy machine
+        wait_ready(url, service, timeout=START_TIMEOUT)
         run = subprocess.run(
-            ["node", str(VIEWER / "test" / "viewer_check.mjs"), service.url, str(out), "panda"],
+            ["node", str(VIEWER / "test" / "viewer_check.mjs"), url, str(out), "panda"],
             cwd=VIEWER,
             env={**os.environ, "CHROMIUM": chromium},
             capture_output=True,
@@ -73,7 +76,7 @@ def viewer_run(tmp_path_factory: pytest.TempPathFactory) -> tuple[dict[str, Any]
             timeout=540,
         )
     finally:
-        service.proc.stop()
+        service.stop()
     assert run.returncode == 0, f"viewer_check.mjs failed:\n{run.stdout}\n{run.stderr}"
     result = json.loads((out / "result.json").read_text())
     return result, out

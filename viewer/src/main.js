@@ -277,7 +277,7 @@ async function loadRobot(name) {
   const base = `/v1/robots/${name}/model`;
   const manager = new THREE.LoadingManager();
   const loader = new URDFLoader(manager);
-  const collision = $('collision-meshes').checked;
+  const collision = !$('visual-meshes').checked;
   loader.parseVisual = !collision;
   loader.parseCollision = collision;
   loader.packages = (pkg) => `${base}/files/${pkg}`;
@@ -699,7 +699,9 @@ function animate(now) {
 
 async function main() {
   const params = new URLSearchParams(window.location.search);
-  if (params.get('meshes') === 'collision') $('collision-meshes').checked = true;
+  // The collision meshes (STL, ~0.1 MB for the panda) by default: the visual ones (COLLADA, ~10 MB)
+  // take seconds to parse, and the page should show the robot at once.
+  if (params.get('meshes') === 'visual') $('visual-meshes').checked = true;
   drawObject();
   let list;
   try {
@@ -728,7 +730,7 @@ async function main() {
     await loadVoxels();
   };
   sel.addEventListener('change', reload);
-  $('collision-meshes').addEventListener('change', reload);
+  $('visual-meshes').addEventListener('change', reload);
   $('home').addEventListener('click', () => setConfiguration(robotInfo.joints.map((j) => j.home)));
   for (const id of ['heat-mode', 'slice-axis', 'slice', 'slice-layer']) {
     $(id).addEventListener('input', () => drawHeat().catch((err) => showProblem(err, '/reachability')));

@@ -92,7 +92,15 @@ try {
     await page.click('#grasps');
     await page.waitForFunction(() => window.gmmgraspViewer.busy === 0 && window.gmmgraspViewer.graspGlyphs > 0, null, { timeout: 60_000 });
     await page.screenshot({ path: join(out, 'viewer-grasps.png') });
-    return { state: await state(page), status: await page.textContent('#grasp-status') };
+    const grasped = { state: await state(page), status: await page.textContent('#grasp-status') };
+    // the README's picture: the grasps over one layer of the table through the object
+    await page.selectOption('#heat-mode', 'r_v');
+    await page.check('#slice-layer');
+    await page.locator('#slice').fill('420');
+    await page.waitForFunction(() => window.gmmgraspViewer.voxelsShown > 0, null, { timeout: 60_000 });
+    await page.screenshot({ path: join(out, 'viewer-overview.png') });
+    await page.selectOption('#heat-mode', 'none');
+    return grasped;
   });
   await step('plan', async () => {
     await page.setInputFiles('#scene-file', {

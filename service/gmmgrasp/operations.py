@@ -10,7 +10,7 @@ from __future__ import annotations
 import dataclasses
 import re
 import threading
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 
@@ -77,12 +77,23 @@ from gmmgrasp.settings import Limits
 from gmmgrasp.tables import ReachabilityTable
 
 AnyObstacle = BoxObstacle | SphereObstacle | CylinderObstacle | MeshObstacle
+WireOptions = TypeVar("WireOptions", PlanOptionsWire, MotionOptionsWire, schemas.BasePlacementOptionsWire)
 
 
 def check_limit(bound: str, limit: float, got: float) -> None:
     """Raise ``LimitExceededError`` (413, naming ``bound``) when ``got > limit``."""
     if got > limit:
         raise LimitExceededError(bound, limit, got)
+
+
+def with_time_budget(wire: WireOptions, limits: Limits) -> WireOptions:
+    """``wire`` with its call's time budget: the request's (413 over ``max_plan_time``), or when the
+    request leaves it out the default capped at ``max_plan_time`` (a default the service would refuse
+    is no default; the served OpenAPI document shows the capped one)."""
+    if "time_budget" in wire.model_fields_set:
+        check_limit("max_plan_time", limits.max_plan_time, wire.time_budget)
+        return wire
+    return wire.model_copy(update={"time_budget": min(wire.time_budget, limits.max_plan_time)})
 
 
 # ----------------------------------------------------------------------------------- robots
@@ -474,8 +485,7 @@ CANCELLABLE_TRY = 0.1
 
 
 def _plan_options(request: PlanRequest, limits: Limits) -> planning.PlanOptions:
-    wire = request.options or PlanOptionsWire()
-    check_limit("max_plan_time", limits.max_plan_time, wire.time_budget)
+    wire = with_time_budget(request.options or PlanOptionsWire(), limits)
     overrides: dict[str, Any] = wire.model_dump(exclude_none=True)
     overrides.update(sampler=request.sampler, seed=request.seed)
     options = planning.PlanOptions(**overrides)
@@ -602,8 +612,7 @@ def plan(
 def _motion_options(
     request: MotionRequest, limits: Limits, with_target: bool
 ) -> motion_planning.MotionOptions:
-    wire = request.options or MotionOptionsWire()
-    check_limit("max_plan_time", limits.max_plan_time, wire.time_budget)
+    wire = with_time_budget(request.options or MotionOptionsWire(), limits)
     defaults = motion_planning.MotionOptions()
     overrides: dict[str, Any] = {"time_budget": wire.time_budget, "seed": request.seed}
     for name in ("max_goals", "goal_samples", "planning_time_per_goal"):
@@ -722,8 +731,7 @@ def _mobile_base(robot_spec: RobotSpec, request: schemas.BasePlacementRequest) -
 def _placement_options(
     request: schemas.BasePlacementRequest, limits: Limits
 ) -> placement_domain.PlacementOptions:
-    wire = request.options or schemas.BasePlacementOptionsWire()
-    check_limit("max_plan_time", limits.max_plan_time, wire.time_budget)
+    wire = with_time_budget(request.options or schemas.BasePlacementOptionsWire(), limits)
     if wire.n_grasps is not None:
         check_limit("max_placement_grasps", limits.max_placement_grasps, wire.n_grasps)
     default_grasps = placement_domain.PlacementOptions.model_fields["n_grasps"].default

@@ -794,7 +794,7 @@ class ValidationIssue(WireModel):
 
 
 #: A real 422 (a zero quaternion in a reachability batch), the example of the Problem schema.
-_PROBLEM_EXAMPLE = {
+_PROBLEM_EXAMPLE: dict[str, Any] = {
     "type": "urn:gmmgrasp:problem:invalid-input",
     "title": "Invalid input",
     "status": 422,

@@ -139,6 +139,8 @@ def _write_limits(schemas: dict[str, Any], limits: Limits) -> None:
             node["maxItems"] = value
         elif kinds <= {"number", "integer"} and kinds:
             node["maximum"] = value
+            if isinstance(node.get("default"), int | float) and node["default"] > value:
+                node["default"] = value  # the service caps a default over the bound (operations)
         else:
             raise TypeError(f"{LIMIT_KEY} on a property of types {kinds}: not an array or number")
 

@@ -1,0 +1,179 @@
+"""A new user's first minutes, timed: a fresh clone to a ready service, then a new robot to a plan.
+
+1. ``git clone`` of this repository's HEAD into a scratch folder, ``scripts/serve.sh`` there (its
+   setup installs the serving dependencies from pip's cache), the time until ``/readyz`` answers 200,
+   and the size of the new ``.venv``.
+2. The README's walk-through in that clone ("A new robot in ten minutes"): ``scripts/setup.sh build``,
+   ``gmmgrasp new-robot`` (Unitree Z1), ``check``, the small ``build-table``, ``verify-table``,
+   ``serve`` beside the shipped robots until ready, one ``/plan``.
+
+Each step's wall time and CPU time (its processes') are printed and written to
+``bench/results/onboard.json`` with the machine's load average. Ports are free loopback ports.
+
+    .venv/bin/python bench/onboard.py            # both parts (several minutes)
+    .venv/bin/python bench/onboard.py --quick    # part 2 only, in this checkout's venv
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import resource
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.request
+from pathlib import Path
+from typing import Any
+
+from common import default_json_path, machine_info, print_table, write_json
+
+ROOT = Path(__file__).resolve().parents[1]
+REGION = "0.15,0.45,-0.15,0.15,0.0,0.3"
+PLAN = {
+    "object_pose": {
+        "position": {"x": 0.3, "y": 0.0, "z": 0.1},
+        "orientation": {"x": 0, "y": 0, "z": 0, "w": 1},
+    },
+    "object": {"type": "cylinder", "radius": 0.025, "height": 0.1},
+    "options": {"time_budget": 5.0},
+}
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def _children_cpu() -> float:
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+class Steps:
+    def __init__(self) -> None:
+        self.rows: list[dict[str, Any]] = []
+
+    def run(self, name: str, cmd: list[str], cwd: Path, env: dict[str, str]) -> None:
+        t0, c0 = time.monotonic(), _children_cpu()
+        proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=1800)
+        if proc.returncode != 0:
+            raise SystemExit(f"{name} failed ({proc.returncode}):\n{proc.stdout}\n{proc.stderr}")
+        self.rows.append({"step": name, "wall_s": time.monotonic() - t0, "cpu_s": _children_cpu() - c0})
+
+    def serve(
+        self, name: str, cmd: list[str], cwd: Path, env: dict[str, str], port: int
+    ) -> subprocess.Popen[bytes]:
+        t0 = time.monotonic()
+        log = (cwd / f"{re.sub(r'[^A-Za-z0-9]+', '_', name)}.log").open("wb")
+        proc = subprocess.Popen(
+            cmd, cwd=cwd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True
+        )
+        while True:
+            if proc.poll() is not None:
+                raise SystemExit(f"{name} exited: see {log.name}")
+            try:
+                with urllib.request.urlopen(f"http://127.0.0.1:{port}/readyz", timeout=2) as r:
+                    if r.status == 200:
+                        break
+            except OSError:
+                pass
+            if time.monotonic() - t0 > 900:
+                raise SystemExit(f"{name}: not ready in 900 s")
+            time.sleep(0.25)
+        self.rows.append({"step": name, "wall_s": time.monotonic() - t0, "cpu_s": None})
+        return proc
+
+
+def _stop(proc: subprocess.Popen[bytes]) -> None:
+    os.killpg(proc.pid, 15)
+    proc.wait(timeout=60)
+
+
+def _du_mb(path: Path) -> float:
+    out = subprocess.run(["du", "-sm", str(path)], capture_output=True, text=True, check=True).stdout
+    return float(out.split()[0])
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="only the walk-through, in this checkout")
+    ap.add_argument("--json", type=Path, default=default_json_path("onboard"))
+    args = ap.parse_args()
+    steps = Steps()
+    result: dict[str, Any] = {"machine": machine_info(), "load_average_start": os.getloadavg()}
+    scratch = Path(tempfile.mkdtemp(prefix="gmmgrasp-onboard-"))
+    try:
+        port, zport = _free_port(), _free_port()
+        env = {**os.environ, "GMMGRASP_PORT": str(port), "GMMGRASP_ZENOH_LISTEN": f"tcp/127.0.0.1:{zport}"}
+        env.pop("GMMGRASP_ROBOT_SPECS_DIR", None)
+        env.pop("VIRTUAL_ENV", None)
+        if args.quick:
+            repo = ROOT
+            work = scratch
+        else:
+            repo = scratch / "gmmgrasp"
+            steps.run("git clone", ["git", "clone", "-q", str(ROOT), str(repo)], scratch, env)
+            name = "fresh clone: scripts/serve.sh until /readyz 200"
+            proc = steps.serve(name, ["bash", "scripts/serve.sh"], repo, env, port)
+            _stop(proc)
+            result["venv_mb_serve"] = _du_mb(repo / ".venv")
+            steps.run("scripts/setup.sh build", ["bash", "scripts/setup.sh", "build"], repo, env)
+            result["venv_mb_build"] = _du_mb(repo / ".venv")
+            work = repo
+        gm = str(repo / ".venv" / "bin" / "gmmgrasp")
+        erd = subprocess.run(
+            [str(repo / ".venv/bin/python"), "-c",
+             "from gmmgrasp.robots import example_robot_data_dir; print(example_robot_data_dir())"],
+            capture_output=True, text=True, check=True, env=env,
+        ).stdout.strip()  # fmt: skip
+        urdf = f"{erd}/z1_description/urdf/z1.urdf"
+        steps.run("gmmgrasp new-robot (z1)", [gm, "new-robot", urdf, "--out", "my_robots/z1.toml"], work, env)
+        steps.run("gmmgrasp check", [gm, "check", "my_robots/z1.toml"], work, env)
+        steps.run("gmmgrasp build-table (27 voxels)",
+                  [gm, "build-table", "--robot", "my_robots/z1.toml", "--out", "my_tables/z1.npz",
+                   "--resolution", "0.1", "--samples", "60", "--region", REGION, "--max-attempts", "600",
+                   "--accuracy-poses", "300", "--selection", "bic", "--max-components", "2", "--no-progress"],
+                  work, env)  # fmt: skip
+        verify = [gm, "verify-table", "my_tables/z1.npz", "--robot", "my_robots/z1.toml"]
+        steps.run("gmmgrasp verify-table", verify, work, env)
+        serve_env = {**env, "GMMGRASP_ROBOT_SPECS_DIR": "my_robots"}
+        proc = steps.serve("gmmgrasp serve (4 robots) until /readyz 200",
+                           [gm, "serve", "--tables-dir", "my_tables"], work, serve_env, port)  # fmt: skip
+        try:
+            t0 = time.monotonic()
+            url = f"http://127.0.0.1:{port}/v1/robots/z1/plan"
+            req = urllib.request.Request(url, json.dumps(PLAN).encode(), {"content-type": "application/json"})
+            with urllib.request.urlopen(req, timeout=60) as r:
+                plan = json.loads(r.read())
+            steps.rows.append(
+                {"step": "POST /v1/robots/z1/plan", "wall_s": time.monotonic() - t0, "cpu_s": None}
+            )
+            result["plan_success"] = bool(plan["success"])
+        finally:
+            _stop(proc)
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+    result["steps"] = steps.rows
+    walk = [r for r in steps.rows if not r["step"].startswith(("git clone", "fresh clone"))]
+    result["walkthrough_wall_s"] = sum(r["wall_s"] for r in walk)
+    result["load_average_end"] = os.getloadavg()
+    rows = [
+        [r["step"], f"{r['wall_s']:.1f}", "-" if r["cpu_s"] is None else f"{r['cpu_s']:.1f}"]
+        for r in steps.rows
+    ]
+    print_table(["step", "wall [s]", "CPU [s]"], rows, title="onboarding, timed")
+    for key in ("venv_mb_serve", "venv_mb_build", "plan_success", "walkthrough_wall_s", "load_average_start"):
+        if key in result:
+            print(f"{key}: {result[key]}")
+    write_json(args.json, result)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

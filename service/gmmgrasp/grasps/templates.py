@@ -89,6 +89,14 @@ class TemplateOptions(BaseModel):
         "fraction of the radius (0.6: the jaws touch the can 37 deg off their closing line; 0: the tips "
         "must reach the axis; negative: they must pass it)",
     )
+    cap_off_axis: float = Field(
+        default=0.2,
+        ge=0.0,
+        le=0.9,
+        description="cylinder cap grasps: farthest the TCP may sit off the axis (in the cap plane), as a "
+        "fraction of the radius (0.2: the jaws close on a chord 98 % of the diameter; an arm at the edge "
+        "of its reach often gets to the rim only a few mm off the axis)",
+    )
     side: bool = Field(default=True, description="cylinder: grasps from the side (radial approach)")
     top: bool = Field(default=True, description="cylinder: grasps from the top cap (approach -z)")
     bottom: bool = Field(default=False, description="cylinder: grasps from the bottom cap (approach +z)")
@@ -196,7 +204,9 @@ def cylinder_tsrs(
       ``2 radius <= max_opening - 2 jaw_clearance``.
     * top (bottom): approach along -z (+z) onto the cap, full turn about the axis (which covers the
       flipped grasp), fingertips from ``min_grasp_depth`` to ``min(finger_depth, height) - clearance``
-      below the cap; same width rule.
+      below the cap, the TCP up to ``cap_off_axis`` radii off the axis in x and y (the jaws then close
+      on a chord; MotionBenchMaker's bin goals hold the rim 2-5 mm off the axis, where an arm at the
+      edge of its reach gets to and the centred pose is out of reach); same width rule.
     """
     return _cylinder_tsrs_weighted(cylinder, gripper or GripperSpec(), options or TemplateOptions())[0]
 
@@ -242,16 +252,21 @@ def _cylinder_tsrs_weighted(
     if depths is not None:
         shallow, deep = depths
         # TSR frame z is the cap's outward normal: +Bw z moves the TCP out, from the deepest grasp up.
-        Bw_cap = np.array([[0.0, 0.0], [0.0, 0.0], [0.0, deep - shallow], [0.0, 0.0], [0.0, 0.0], full_turn])
+        off = o.cap_off_axis * r
+        Bw_cap = np.array([[-off, off], [-off, off], [0.0, deep - shallow], [0.0, 0.0], [0.0, 0.0], full_turn])
         T_w_tcp = _transform(_R_W_TCP_DOWN, [0.0, 0.0, h / 2.0 - deep])
         caps = [("top", np.eye(4))] if o.top else []
         if o.bottom:
             # TSR frame turned half a turn about x so that its +z is the outward normal of the bottom cap.
             caps.append(("bottom", _transform(np.diag([1.0, -1.0, -1.0]), [0.0, 0.0, 0.0])))
+        centred = Bw_cap.copy()
+        centred[:2] = 0.0
         for name, T0_w in caps:
             tsr = TSR.from_arrays(T0_w, T_w_tcp, Bw_cap, name=name)
             out.append(tsr)
-            weights.append(tsr.volume(o.volume))
+            # weighted as the centred cap: the off-axis margin widens what is accepted, not how often
+            # cap grasps are drawn against side grasps
+            weights.append(TSR.from_arrays(T0_w, T_w_tcp, centred, name=name).volume(o.volume))
     return out, weights
 
 

@@ -453,6 +453,7 @@ class _GraspSearch:
         )
         self.strict: Callable[[FloatArray], bool] | None = None  # vertical approaches, made when needed
         self.furthest: Stage | None = None
+        self.empty_rounds = 0  # rounds in a row that offered nothing worth an IK call
         self.any_positive = False  # a candidate with probability > 0 (or no table) was seen
         self.pool: list[_Goal] = []
         self.checkers: list[CollisionChecker] = []
@@ -543,13 +544,12 @@ class _GraspSearch:
         self.approach = _free_fn(checker, hand_target_contact=True)
         if opts.gripper_precheck:
             self.gripper = GripperChecker(robot, self.scene, target=self.target, options=coll)
-        empty_rounds = 0
         for rnd in range(opts.max_rounds):
             self.check_time()
             cands = self.draw(rnd)
             # rounds draw from one distribution: two in a row with nothing worth trying end the search
-            empty_rounds = 0 if cands.order.size else empty_rounds + 1
-            if empty_rounds >= 2 and not self.pool:
+            self.empty_rounds = 0 if cands.order.size else self.empty_rounds + 1
+            if self.empty_rounds >= 2 and not self.pool:
                 break
             c0 = 0
             while c0 < cands.order.size and not self.pool_full():
@@ -603,8 +603,17 @@ class _GraspSearch:
             samples = _concat(main, extra)
             uniform = np.concatenate([uniform, np.ones(len(extra), dtype=bool)])
             # outside every voxel with a model the build found no reachable pose at all (of up to its
-            # attempt cap): not worth an IK call; a false zero sits in a modelled voxel
-            tryable = np.flatnonzero(extra.in_workspace)
+            # attempt cap): not worth an IK call while the table offers anything else. After a round
+            # with nothing to try, the uniform grasps within the arm's reach ball are tried anyway: at
+            # the edge of the reach the build's random attempts miss the few reachable orientations
+            # (MotionBenchMaker: cans deep in a bin below the base), and a false zero must cost time,
+            # not the grasp
+            tryable_mask = extra.in_workspace
+            if self.empty_rounds:
+                chain = self.kin.chain
+                d = np.linalg.norm(extra.T_base_tcp[:, :3, 3] - chain.reach_center, axis=1)
+                tryable_mask = tryable_mask | (d <= chain.reach_radius)
+            tryable = np.flatnonzero(tryable_mask)
             order = _interleave(order, len(main) + tryable, opts.ik_chunk)
         self.st.sampling_time += time.perf_counter() - t
         self.st.rounds += 1

@@ -26,7 +26,7 @@ def test_paper_can_gives_side_levels_flipped_and_top() -> None:
     np.testing.assert_allclose(levels[0], -0.002, atol=1e-12)
     np.testing.assert_allclose(levels[-1], 0.6 * 0.033, atol=1e-12)
     assert np.all(np.diff(levels) <= SIDE_LEVEL_STEP + 1e-12) and len(levels) == 7
-    assert tsrs[0].free_dims == ("z", "yaw") and tsrs[-1].free_dims == ("z", "yaw")
+    assert tsrs[0].free_dims == ("z", "yaw") and tsrs[-1].free_dims == ("x", "y", "z", "yaw")  # cap: off axis too
     s = PAPER_CAN.tsr_set(PANDA_HAND)
     # the levels share the volume of the continuous radial range they stand for: side (0.105 m height x
     # 0.0218 m radial x 2 pi, twice with the flip) against the top (0.035 m depth x 2 pi), at 0.01 m and
@@ -56,10 +56,14 @@ def test_can_grasp_geometry_follows_the_gripper_convention() -> None:
     # the flipped TSR is the same grasp turned half a turn about the approach axis
     flipped = np.char.startswith(names, "side-flipped")
     assert np.all(x_axis[side & ~flipped, 2] > 0) and np.all(x_axis[flipped, 2] < 0)
-    # top grasps: approach straight down on the axis, fingertips from the rim to 35 mm below the cap
+    # top grasps: approach straight down, the TCP within 0.2 r of the axis in x and y (both ends of the
+    # range drawn), fingertips from the rim to 35 mm below the cap
     top = names == "top"
     np.testing.assert_allclose(approach[top], np.tile([0, 0, -1.0], (top.sum(), 1)), atol=1e-12)
-    np.testing.assert_allclose(p[top, :2], 0.0, atol=1e-12)
+    assert np.abs(p[top, :2]).max() <= 0.2 * 0.033 + 1e-12
+    assert np.abs(p[top, :2]).max() > 0.9 * 0.2 * 0.033 and np.abs(p[top, :2]).min() < 0.1 * 0.2 * 0.033
+    centred = cylinder_tsrs(PAPER_CAN, PANDA_HAND, TemplateOptions(cap_off_axis=0.0))[-1]
+    assert centred.free_dims == ("z", "yaw")
     depth = 0.0575 - p[top, 2]
     assert depth.min() >= -1e-12 and depth.max() <= 0.035 + 1e-12 and np.ptp(depth) > 0.03
 

@@ -505,10 +505,14 @@ def _outcome(reason: str | None, cancel: threading.Event | None) -> str:
 def trajectory_to_wire(traj: DomainTrajectory) -> JointTrajectory:
     """The wire ``JointTrajectory`` of a domain one (accelerations 0 where a trajectory has none)."""
     accelerations = np.zeros_like(traj.velocities) if traj.accelerations is None else traj.accelerations
-    return JointTrajectory(
+    # model_construct: the planner's own finite floats need no validation, which cost ~1.3 ms of a
+    # 250-point trajectory (a tenth of a typical /motion call)
+    return JointTrajectory.model_construct(
         joint_names=list(traj.joint_names),
         points=[
-            JointTrajectoryPoint(positions=p, velocities=v, accelerations=a, time_from_start=t)
+            JointTrajectoryPoint.model_construct(
+                positions=p, velocities=v, accelerations=a, time_from_start=t
+            )
             for p, v, a, t in zip(
                 traj.positions.tolist(),
                 traj.velocities.tolist(),

@@ -270,9 +270,9 @@ def run_motion(
 ) -> dict[str, Any]:
     """One ``/motion`` call through ``operations.motion``, its trajectory re-validated independently."""
     request = MotionRequest.model_validate_json(json.dumps(motion_body(loaded, problem, options)))
-    t = time.perf_counter()
+    t, cpu = time.perf_counter(), time.thread_time()
     response = operations.motion(loaded, request, limits)
-    wall = time.perf_counter() - t
+    wall, cpu = time.perf_counter() - t, time.thread_time() - cpu
     st = response.statistics
     rec: dict[str, Any] = {
         "id": problem.id,
@@ -281,6 +281,8 @@ def run_motion(
         "plan_s": st.total_time,
         "planning_s": st.planning_time,
         "wall_s": wall,
+        # the call runs on this thread: its CPU time is about what it takes on an idle core
+        "cpu_s": cpu,
         "collision_checks": st.collision_checks,
         "path_status": st.path_status,
         "valid": None,
@@ -387,6 +389,10 @@ def summarise_motion(records: list[dict[str, Any]]) -> dict[str, Any]:
     ok = [r for r in records if r["success"] and r["valid"]]
     durations = [r["duration"] for r in ok]
     base["trajectory_s_p50"] = float(np.median(durations)) if durations else None
+    for key, field in (("search", "planning_s"), ("cpu", "cpu_s")):
+        ms = np.array([r[field] for r in records]) * 1e3
+        base[f"{key}_ms_p50"] = float(np.percentile(ms, 50)) if ms.size else float("nan")
+        base[f"{key}_ms_p95"] = float(np.percentile(ms, 95)) if ms.size else float("nan")
     feasible = [r for r in records if r["reason"] != "goal_out_of_limits"]
     base["goals_out_of_limits"] = len(records) - len(feasible)
     base["success_rate_in_limits"] = len(ok) / len(feasible) if feasible else float("nan")
@@ -584,6 +590,8 @@ def motion_main(
             "in limits",
             "p50 ms",
             "p95 ms",
+            "search p50/p95",
+            "cpu p50/p95",
             "invalid",
             "path rad",
             "traj s",
@@ -597,6 +605,8 @@ def motion_main(
                 f"{100 * g['success_rate_in_limits']:.1f} %",
                 g["plan_ms_p50"],
                 g["plan_ms_p95"],
+                f"{g['search_ms_p50']:.1f} / {g['search_ms_p95']:.0f}",
+                f"{g['cpu_ms_p50']:.1f} / {g['cpu_ms_p95']:.0f}",
                 g["invalid_trajectories"],
                 g["path_length_p50"],
                 g["trajectory_s_p50"],
@@ -605,7 +615,9 @@ def motion_main(
             for s, g in motion.items()
         ],
         title="MBM motions (panda, start -> goal configuration, default /motion options"
-        + (f", time_budget {args.time_budget:g} s)" if options else ")"),
+        + (f", time_budget {args.time_budget:g} s" if options else "")
+        + "; p50/p95: whole call server-side, search: joint-space search with its re-check, cpu: the "
+        "call's CPU time)",
     )
     # the profile pass: the joint-space search alone, side by side
     profiles = []

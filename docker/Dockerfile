@@ -125,15 +125,21 @@ HEALTHCHECK NONE
 ENTRYPOINT ["gmmgrasp", "build-table"]
 CMD ["--robot", "panda", "--out", "/data/tables/panda.npz"]
 
+# The dev extra's list, for the tests image (a stage of its own, so the service's layers stay cached).
+FROM base AS requirements-dev
+COPY pyproject.toml docker/requirements.py /src/
+RUN mkdir /reqs && python /src/requirements.py /src/pyproject.toml --extras-only dev > /reqs/dev.txt
+
 FROM build AS tests
 ARG PIP_NO_INDEX
-# The integration suite, pointed at a running deployment through GMMGRASP_URL / GMMGRASP_ZENOH_CONNECT.
-# The client's declared python-dateutil is unused by the generated code, hence --no-deps.
-RUN pip install -r /reqs/build.txt pytest pytest-timeout hypothesis httpx schemathesis
+# The integration suite, pointed at a running deployment through GMMGRASP_URL / GMMGRASP_ZENOH_CONNECT,
+# in the environment scripts/test.sh gives it: the dev extra (test tools, Ray, the build extra).
+COPY --from=requirements-dev /reqs/dev.txt /reqs/dev.txt
+RUN pip install -r /reqs/dev.txt
 COPY tests ./tests
 COPY client ./client
 COPY openapi.yaml ./
-RUN pip install --no-deps ./client
+RUN pip install ./client
 HEALTHCHECK NONE
 # scripts/local_deploy.py runs exactly this command (it reads it from here) against a local deployment.
 ENTRYPOINT ["python", "-m", "pytest", "-q", "tests/integration", "-m", "integration"]

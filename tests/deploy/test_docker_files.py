@@ -213,10 +213,9 @@ def test_dockerfile_installs_what_pyproject_declares() -> None:
     assert "COPY --from=service-venv /opt/venv /opt/venv" in stage("service")
     assert "build-ray" not in stage("service") and "slim_venv.py" in stage("build")
     assert "COPY --from=build-ray /opt/overlay/ /opt/venv/" in stage("worker")
-    tools = re.search(r"pip install -r /reqs/build.txt ([^\n]+)", stage("tests"))
-    assert tools, "the tests stage installs no test tools"
-    dev = {_requirement_name(r) for r in optional["dev"]}
-    assert {_requirement_name(w) for w in tools.group(1).split()} <= dev
+    assert "--extras-only dev > /reqs/dev.txt" in stage("requirements-dev")
+    assert "pip install -r /reqs/dev.txt" in stage("tests")  # the suite's environment is scripts/test.sh's
+    assert {"pytest", "pytest-timeout", "httpx"} <= {_requirement_name(r) for r in optional["dev"]}
 
 
 def test_requirements_expands_self_references(tmp_path: Path) -> None:

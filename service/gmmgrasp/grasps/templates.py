@@ -253,7 +253,9 @@ def _cylinder_tsrs_weighted(
         shallow, deep = depths
         # TSR frame z is the cap's outward normal: +Bw z moves the TCP out, from the deepest grasp up.
         off = o.cap_off_axis * r
-        Bw_cap = np.array([[-off, off], [-off, off], [0.0, deep - shallow], [0.0, 0.0], [0.0, 0.0], full_turn])
+        Bw_cap = np.array(
+            [[-off, off], [-off, off], [0.0, deep - shallow], [0.0, 0.0], [0.0, 0.0], full_turn]
+        )
         T_w_tcp = _transform(_R_W_TCP_DOWN, [0.0, 0.0, h / 2.0 - deep])
         caps = [("top", np.eye(4))] if o.top else []
         if o.bottom:

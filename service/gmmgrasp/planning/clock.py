@@ -5,7 +5,6 @@ from __future__ import annotations
 import threading
 import time
 
-
 #: Time kept back from a call's budget for what follows the search's last step: the step that
 #: overruns the deadline (an IK chunk, a planner slice: ~1 ms) and building the answer (~1 ms). A 10 ms
 #: budget ran 2.2 ms over at p50 without it (MotionBenchMaker plans, bench/mbm.py --budget-check).

@@ -26,7 +26,8 @@ def test_paper_can_gives_side_levels_flipped_and_top() -> None:
     np.testing.assert_allclose(levels[0], -0.002, atol=1e-12)
     np.testing.assert_allclose(levels[-1], 0.6 * 0.033, atol=1e-12)
     assert np.all(np.diff(levels) <= SIDE_LEVEL_STEP + 1e-12) and len(levels) == 7
-    assert tsrs[0].free_dims == ("z", "yaw") and tsrs[-1].free_dims == ("x", "y", "z", "yaw")  # cap: off axis too
+    # the cap also off the axis
+    assert tsrs[0].free_dims == ("z", "yaw") and tsrs[-1].free_dims == ("x", "y", "z", "yaw")
     s = PAPER_CAN.tsr_set(PANDA_HAND)
     # the levels share the volume of the continuous radial range they stand for: side (0.105 m height x
     # 0.0218 m radial x 2 pi, twice with the flip) against the top (0.035 m depth x 2 pi), at 0.01 m and

@@ -138,8 +138,14 @@ def build_table_command(
     checkpoint_dir: Annotated[Path | None, typer.Option(help="default: <out>.chunks/")] = None,
     fresh: Annotated[bool, typer.Option("--fresh", help="discard checkpoints instead of resuming")] = False,
     progress: Annotated[bool, typer.Option("--progress/--no-progress", help="progress bar")] = True,
+    report: Annotated[
+        bool, typer.Option("--report/--no-report", help="draw the table's report into <out stem>.report/")
+    ] = True,
+    report_poses: Annotated[int, typer.Option(help="report: fresh uniform poses for the curves")] = 3000,
+    report_grasps: Annotated[int, typer.Option(help="report: uniform can grasps per named position")] = 200,
 ) -> None:
-    """Build a reachability table (chunked, checkpointed, resumable; local pool or Ray)."""
+    """Build a reachability table (chunked, checkpointed, resumable; local pool or Ray), then draw its
+    report (``gmmgrasp report``'s figures) next to it; a report that fails only warns."""
     from gmmgrasp.jobs.command import build_command
 
     code = build_command(
@@ -147,7 +153,8 @@ def build_table_command(
         workers=workers, ray_address=ray_address, region=region, seed=seed, max_attempts=max_attempts,
         chunk_size=chunk_size, selection=selection, max_components=max_components,
         accuracy_poses=accuracy_poses, checkpoint_dir=checkpoint_dir, fresh=fresh, progress=progress,
-        ik_restarts=ik_restarts, ik_iterations=ik_iterations,
+        ik_restarts=ik_restarts, ik_iterations=ik_iterations, report=report, report_poses=report_poses,
+        report_grasps=report_grasps,
     )  # fmt: skip
     raise typer.Exit(code=code)
 

@@ -79,13 +79,14 @@ def _verify(path: Path) -> dict:  # type: ignore[type-arg]
 def reference(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """The uninterrupted in-process build every other build must equal."""
     out = tmp_path_factory.mktemp("reference") / "panda.npz"
-    _build(out, "--workers", "1", "--no-progress")
+    _build(out, "--workers", "1", "--no-progress", "--no-report")
     return out
 
 
 def test_local_pool_build_verifies_and_matches(reference: Path, tmp_path: Path) -> None:
     out = tmp_path / "pool.npz"
-    res = _build(out, "--workers", "2", "--chunk-size", "3")  # progress bar on: exercise it
+    # progress bar on: exercise it; the report drawn next to the table, small (its figures, not its curves)
+    res = _build(out, "--workers", "2", "--chunk-size", "3", "--report-poses", "100", "--report-grasps", "10")
     assert "voxel/s" in res.stderr and "IK/s" in res.stderr
     meta = _verify(out)
     assert meta["verify"]["ok"] and meta["robot_name"] == "panda"
@@ -97,6 +98,9 @@ def test_local_pool_build_verifies_and_matches(reference: Path, tmp_path: Path) 
     manifest = json.loads((tmp_path / "pool.manifest.json").read_text())
     assert manifest["seed"] == 3 and "build-table" in manifest["command"]
     assert manifest["machine"]["cpu_count"] >= 1 and manifest["wall_seconds_this_run"] > 0
+    assert manifest["report"] == "pool.report/index.html"
+    assert 'src="reachability_slices.png"' in (tmp_path / manifest["report"]).read_text()
+    assert f"report: {tmp_path / 'pool.report' / 'index.html'}" in res.stdout
     _assert_same_arrays(out, reference)
 
 
@@ -154,7 +158,9 @@ def ray_head(tmp_path: Path) -> Iterator[str]:
 
 def test_ray_head_build_matches_local(reference: Path, ray_head: str, tmp_path: Path) -> None:
     out = tmp_path / "ray.npz"
-    res = _build(out, "--ray-address", ray_head, "--chunk-size", "4", "--no-progress", timeout=300)
+    res = _build(
+        out, "--ray-address", ray_head, "--chunk-size", "4", "--no-progress", "--no-report", timeout=300
+    )
     assert "wrote" in res.stdout
     manifest = json.loads((tmp_path / "ray.manifest.json").read_text())
     assert manifest["backend"]["ray_address"] == ray_head
@@ -175,6 +181,7 @@ def test_sigkill_then_resume_redoes_nothing(reference: Path, tmp_path: Path) -> 
         "--checkpoint-dir",
         str(ckpt),
         "--no-progress",
+        "--no-report",
     ]
     proc = subprocess.Popen(
         _cli("build-table", *TINY_ARGS, *args),

@@ -3,8 +3,9 @@
 Flow: grid over the arm's reach ball (∩ region) -> FK pre-pass drops voxels no random configuration
 comes near -> chunks of ``chunk_size`` voxels -> each finished chunk is checkpointed atomically
 under ``checkpoint_dir`` -> assembly in voxel order -> accuracy report on fresh poses against the
-IK oracle -> atomic write -> reload with every check. A rerun with the same options skips every
-checkpointed chunk, so a build killed at any point resumes and yields the same arrays.
+IK oracle -> atomic write -> reload with every check -> the report's figures (``<out stem>.report/``,
+when asked; a report that cannot be drawn is a warning, never a failed build). A rerun with the same
+options skips every checkpointed chunk, so a build killed at any point resumes and yields the same arrays.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import math
 import os
 import platform
 import shlex
+import shutil
 import subprocess
 import sys
 import time
@@ -30,7 +32,7 @@ import pinocchio as pin
 import gmmgrasp
 from gmmgrasp.errors import GmmGraspError, InvalidInputError
 from gmmgrasp.jobs.chunk import ACCURACY_STREAM, CALIBRATION_STREAM, PREPASS_STREAM, ChunkTask, run_chunk
-from gmmgrasp.jobs.options import BuildOptions, RunOptions
+from gmmgrasp.jobs.options import BuildOptions, ReportOptions, RunOptions
 from gmmgrasp.kinematics import ArmKinematics, kinematics_for
 from gmmgrasp.reachability.sampling import random_poses_in_boxes
 from gmmgrasp.robots import Robot, load_robot
@@ -269,6 +271,7 @@ class BuildSummary:
     chunks_computed: int = 0
     wall_seconds: float = 0.0
     metadata: dict[str, Any] = field(default_factory=dict)
+    report: Path | None = None  # the report's index.html, when one was drawn
 
 
 def code_version() -> str:
@@ -312,11 +315,13 @@ def build_table(
     run: RunOptions | None = None,
     checkpoint_dir: Path | None = None,
     command: str | None = None,
+    report: ReportOptions | None = None,
 ) -> BuildSummary:
     """Build (or resume) the table ``out`` for ``options``; returns the summary.
 
     Checkpoints default to ``<out>.chunks/``; a manifest ``<out stem>.manifest.json`` is written next
-    to ``out``.
+    to ``out``. With ``report``, the table's report (``gmmgrasp report``) is drawn into
+    ``<out stem>.report/`` and the manifest links it; a report that fails is a warning on stderr.
     """
     run = run or RunOptions()
     started = time.perf_counter()
@@ -423,8 +428,46 @@ def build_table(
     write_table_file(out, arrays, metadata)
     loaded = load_table(out, robot)  # the written file must pass every check
     summary.metadata = loaded.metadata
+    if report is not None:
+        summary.report = draw_report(robot, loaded, out, report)
     _write_manifest(out, summary, cmd, started_utc, run, runs)
     return summary
+
+
+def draw_report(robot: Robot, table: ReachabilityTable, out: Path, options: ReportOptions) -> Path | None:
+    """The report of the table just written to ``out``, in ``<out stem>.report/``; its index.html, or
+    None (with a warning on stderr) when it could not be drawn."""
+    folder = out.with_name(out.stem + ".report")
+    # an earlier build's report describes another table: never leave it next to this one
+    shutil.rmtree(folder, ignore_errors=True)
+    t0 = time.perf_counter()
+    try:
+        from gmmgrasp.report import write_table_report  # needs matplotlib (the report extra)
+
+        drawn = write_table_report(
+            robot,
+            table,
+            out,
+            folder,
+            poses=options.poses,
+            grasps_per_position=options.grasps_per_position,
+            seed=options.seed,
+        )
+    except Exception as exc:  # any: the table is built and checked, a figure must not fail it
+        shutil.rmtree(folder, ignore_errors=True)
+        print(
+            f"warning: build-table: the table is built but its report was not drawn "
+            f"({type(exc).__name__}: {exc})",
+            file=sys.stderr,
+            flush=True,
+        )
+        return None
+    print(
+        f"build-table {robot.name}: report {drawn.index} ({time.perf_counter() - t0:.1f} s)",
+        file=sys.stderr,
+        flush=True,
+    )
+    return drawn.index
 
 
 def assemble(
@@ -668,6 +711,8 @@ def _write_manifest(
             )
         },
         "code_version": meta["code_version"],
+        # relative to the manifest's folder; null when the build drew none (or it failed: see stderr)
+        "report": summary.report.relative_to(out.parent).as_posix() if summary.report else None,
     }
     path = out.with_name(out.stem + ".manifest.json")
     _atomic_write_text(path, json.dumps(manifest, indent=2, sort_keys=True) + "\n")

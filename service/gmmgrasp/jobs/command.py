@@ -10,7 +10,7 @@ from pydantic import ValidationError
 
 from gmmgrasp.errors import GmmGraspError
 from gmmgrasp.jobs.build import build_table
-from gmmgrasp.jobs.options import BuildOptions, RunOptions
+from gmmgrasp.jobs.options import BuildOptions, ReportOptions, RunOptions
 from gmmgrasp.kinematics import IKOptions
 from gmmgrasp.reachability.gmm import GMMOptions
 from gmmgrasp.tables.accuracy import report_intervals
@@ -48,6 +48,9 @@ def build_command(
     progress: bool,
     ik_restarts: int = 4,
     ik_iterations: int = 250,
+    report: bool = True,
+    report_poses: int = 3000,
+    report_grasps: int = 200,
 ) -> int:
     """Run a build; returns the process exit code (0 ok, 2 bad options, 1 build failure)."""
     try:
@@ -70,12 +73,19 @@ def build_command(
             ),
         )
         run = RunOptions(workers=workers, ray_address=ray_address, progress=progress, fresh=fresh)
+        wanted = ReportOptions(poses=report_poses, grasps_per_position=report_grasps, seed=seed)
+        drawn = wanted if report else None
     except (ValidationError, ValueError) as exc:
         print(f"error: bad build options: {exc}", file=sys.stderr)
         return 2
     try:
         summary = build_table(
-            options, out, run, checkpoint_dir, command=shlex.join(["gmmgrasp", *sys.argv[1:]])
+            options,
+            out,
+            run,
+            checkpoint_dir,
+            command=shlex.join(["gmmgrasp", *sys.argv[1:]]),
+            report=drawn,
         )
     except GmmGraspError as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -98,6 +108,8 @@ def build_command(
         )
         if ci["warning"]:
             print(f"warning: {ci['warning']}")
+    if summary.report is not None:
+        print(f"report: {summary.report}")
     return 0
 
 

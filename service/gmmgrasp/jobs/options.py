@@ -108,3 +108,13 @@ class RunOptions(BaseModel):
     )
     progress: bool = Field(True, description="show a progress bar")
     fresh: bool = Field(False, description="discard existing checkpoints instead of resuming")
+
+
+class ReportOptions(BaseModel):
+    """The report ``build-table`` draws next to the table it built (``gmmgrasp report``'s settings)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    poses: int = Field(3000, ge=1, description="fresh uniform poses labelled by the IK oracle for the curves")
+    grasps_per_position: int = Field(200, ge=1, description="uniform can grasps per named position")
+    seed: int = Field(0, ge=0, description="seed of the fresh poses and grasps")

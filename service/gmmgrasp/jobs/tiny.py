@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from gmmgrasp.jobs.build import build_table
-from gmmgrasp.jobs.options import BuildOptions, RunOptions
+from gmmgrasp.jobs.options import BuildOptions, ReportOptions, RunOptions
 from gmmgrasp.reachability.gmm import GMMOptions
 
 #: Regions (base frame, [m]) in front of each shipped arm where the tiny tables have data.
@@ -61,11 +61,12 @@ def build_small_table(
     out_dir: Path | str,
     robot: str = "panda",
     region: tuple[float, float, float, float, float, float] = SMALL_REGION,
+    report: ReportOptions | None = None,
 ) -> Path:
     """A real table at ``<out_dir>/<robot>.npz`` (the name a tables folder needs), ~3 s on one core.
 
     0.1 m voxels over ``region`` ((xmin, xmax, ymin, ymax, zmin, zmax), base frame), 60 samples
-    per voxel, a 100-pose accuracy report.
+    per voxel, a 100-pose accuracy report; with ``report``, its figures in ``<robot>.report/``.
     """
     out = Path(out_dir) / f"{robot}.npz"
     options = BuildOptions(
@@ -78,5 +79,5 @@ def build_small_table(
         fk_prepass_samples=0,
         seed=3,
     )
-    build_table(options, out, RunOptions(workers=1, progress=False))
+    build_table(options, out, RunOptions(workers=1, progress=False), report=report)
     return out

@@ -3,6 +3,6 @@
 Needs matplotlib (the ``report`` extra: ``pip install 'gmmgrasp[report]'``).
 """
 
-from gmmgrasp.report.page import ReportSummary, write_report
+from gmmgrasp.report.page import ReportSummary, write_report, write_table_report
 
-__all__ = ["ReportSummary", "write_report"]
+__all__ = ["ReportSummary", "write_report", "write_table_report"]

@@ -108,10 +108,26 @@ def write_report(
     """Write ``out/index.html``, its PNG figures and ``out/report.json`` for the table
     ``tables_dir/<robot_name>.npz``; ``poses`` fresh uniform poses and ``grasps_per_position`` uniform
     grasps per can position are labelled by the IK oracle for the curves (a few seconds each)."""
-    t0 = time.perf_counter()
     robot = load_robot(robot_name)
     table_path = tables_dir / f"{robot.name}.npz"
     table = load_robot_table(robot, table_path)
+    return write_table_report(
+        robot, table, table_path, out, poses=poses, grasps_per_position=grasps_per_position, seed=seed
+    )
+
+
+def write_table_report(
+    robot: Robot,
+    table: ReachabilityTable,
+    table_path: Path,
+    out: Path,
+    *,
+    poses: int = 3000,
+    grasps_per_position: int = 200,
+    seed: int = 0,
+) -> ReportSummary:
+    """``write_report`` of a table already loaded (``build-table`` draws the one it just wrote)."""
+    t0 = time.perf_counter()
     kin = kinematics_for(robot)
     rng = np.random.default_rng(seed)
     out.mkdir(parents=True, exist_ok=True)

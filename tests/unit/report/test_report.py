@@ -1,8 +1,10 @@
-"""``gmmgrasp report``: the figures and page of a real (small) table, through the command line."""
+"""``gmmgrasp report``: the figures and page of a real (small) table, through the command line, and the
+report ``build-table`` draws next to the table it builds."""
 
 from __future__ import annotations
 
 import json
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -10,18 +12,50 @@ import pytest
 from PIL import Image
 from typer.testing import CliRunner
 
+import gmmgrasp.report
 from gmmgrasp.cli import app
+from gmmgrasp.jobs.options import ReportOptions
 from gmmgrasp.jobs.tiny import build_small_table
 from gmmgrasp.report.figures import precision_recall, reliability
 
 FIGURES = ("reachability_slices", "probability_slices", "accuracy", "voxel_samples", "grasps")
+#: The build's own report, small: its figures, not its curves, are what is checked here.
+SMALL_REPORT = ReportOptions(poses=100, grasps_per_position=10)
 
 
 @pytest.fixture(scope="module")
 def tables_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
     d = tmp_path_factory.mktemp("tables")
-    build_small_table(d, "panda")
+    build_small_table(d, "panda", report=SMALL_REPORT)
     return d
+
+
+def test_build_draws_the_report_next_to_the_table_and_links_it(tables_dir: Path) -> None:
+    manifest = json.loads((tables_dir / "panda.manifest.json").read_text())
+    assert manifest["report"] == "panda.report/index.html"
+    page = (tables_dir / manifest["report"]).read_text()
+    for name in FIGURES:
+        assert f'src="{name}.png"' in page and (tables_dir / "panda.report" / f"{name}.png").stat().st_size
+    numbers = json.loads((tables_dir / "panda.report" / "report.json").read_text())
+    assert numbers["fresh"]["uniform"]["poses"] == 100
+
+
+def test_a_report_that_fails_warns_and_the_build_still_succeeds(
+    tables_dir: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # the same build resumed from the fixture's checkpoints (no chunk is recomputed), over a stale report
+    shutil.copytree(tables_dir / "panda.npz.chunks", tmp_path / "panda.npz.chunks")
+    shutil.copytree(tables_dir / "panda.report", tmp_path / "panda.report")
+
+    def broken(*args: object, **kwargs: object) -> None:
+        raise RuntimeError("no figures today")
+
+    monkeypatch.setattr(gmmgrasp.report, "write_table_report", broken)
+    out = build_small_table(tmp_path, "panda", report=SMALL_REPORT)
+    assert out.is_file()
+    assert "report was not drawn (RuntimeError: no figures today)" in capsys.readouterr().err
+    assert json.loads((tmp_path / "panda.manifest.json").read_text())["report"] is None
+    assert not (tmp_path / "panda.report").exists()  # the stale report described another build
 
 
 def test_report_writes_the_page_and_every_figure(tables_dir: Path, tmp_path: Path) -> None:

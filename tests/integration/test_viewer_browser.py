@@ -3,8 +3,9 @@
 
 ``viewer/test/viewer_check.mjs`` drives the page and writes screenshots and ``result.json``; this test
 asserts on them: robot loaded, the full table drawn, N grasp glyphs, a plan and a motion whose
-trajectories play, the service's problem detail for a malformed scene and an unreachable object, no
-console errors, and screenshots that are pictures (not blank).
+trajectories play, a MoveIt PlanningScene YAML drawn as obstacles, the service's problem detail for a
+malformed scene and an unreachable object, the page's for a malformed YAML, no console errors, and
+screenshots that are pictures (not blank).
 """
 
 from __future__ import annotations
@@ -132,6 +133,18 @@ def test_plan_and_motion_trajectories_play(viewer_run: tuple[dict[str, Any], Pat
     assert motion["state"]["trajectoryFramesDrawn"] > 1
 
 
+def test_a_moveit_scene_yaml_is_drawn(viewer_run: tuple[dict[str, Any], Path]) -> None:
+    result, out = viewer_run
+    moveit = _step(result, "moveit_scene")
+    obstacles = moveit["state"]["obstacles"]
+    assert [o["name"] for o in obstacles] == ["table", "bin/0", "bin/1", "bin/2"]
+    assert [o["type"] for o in obstacles] == ["box", "cylinder", "sphere", "mesh"]
+    assert obstacles[1]["radius"] == 0.05 and obstacles[1]["length"] == 0.2  # MoveIt: [height, radius]
+    assert obstacles[2]["pose"]["position"] == {"x": 0.4, "y": -0.4, "z": pytest.approx(0.35)}
+    assert moveit["state"]["obstaclesDrawn"] == 4 and "scene.yaml: 4 obstacles" in moveit["status"]
+    _assert_picture(out / "viewer-moveit-scene.png")
+
+
 def test_bad_input_shows_the_problem_detail(viewer_run: tuple[dict[str, Any], Path]) -> None:
     result, out = viewer_run
     bad = _step(result, "bad_scene")
@@ -142,6 +155,10 @@ def test_bad_input_shows_the_problem_detail(viewer_run: tuple[dict[str, Any], Pa
     _assert_picture(out / "viewer-bad-scene.png")
     not_json = _step(result, "not_json")
     assert "is not JSON" in not_json["problemText"]
+    not_yaml = _step(result, "not_yaml")
+    assert not_yaml["problemVisible"] is True
+    assert "scene.yaml is not YAML" in not_yaml["problemText"] and "(3:1)" in not_yaml["problemText"]
+    assert not_yaml["state"]["obstacles"] == [] and not_yaml["state"]["obstaclesDrawn"] == 0
     unreachable = _step(result, "unreachable")
     assert unreachable["state"]["lastPlan"]["success"] is False
     assert "no_reachable_grasp" in unreachable["problemText"]

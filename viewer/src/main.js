@@ -21,6 +21,7 @@ const state = {
   voxelsShown: 0,
   graspGlyphs: 0,
   obstacles: [],
+  obstaclesDrawn: 0,
   trajectoryPoints: 0,
   trajectoryPlaying: false,
   trajectoryFramesDrawn: 0,
@@ -596,8 +597,9 @@ async function loadSceneFile(file) {
   clearProblem();
   const text = await file.text();
   obstacleGroup.clear();
+  state.obstaclesDrawn = 0;
   try {
-    state.obstacles = parseSceneText(text, file.name);
+    state.obstacles = parseSceneText(text, file.name, robotInfo ? [robotInfo.base_frame] : []);
   } catch (err) {
     state.obstacles = [];
     $('scene-status').textContent = `${file.name}: not loaded`;
@@ -608,6 +610,7 @@ async function loadSceneFile(file) {
     const obj = obstacleObject(o);
     if (obj) obstacleGroup.add(obj);
   }
+  state.obstaclesDrawn = obstacleGroup.children.length;
   $('scene-status').textContent = `${file.name}: ${state.obstacles.length} obstacles`;
   requestRender();
 }

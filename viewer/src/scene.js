@@ -1,7 +1,11 @@
 // Scene files dropped on the page: a JSON list of obstacles in the service's wire format (or an object
-// with an "obstacles" list, as in a /plan body). The service validates them when they are sent with a
-// /plan or /motion; here they are only parsed and drawn.
+// with an "obstacles" list, as in a /plan body), or a MoveIt PlanningScene (YAML, as MoveIt and
+// MotionBenchMaker write it, or JSON), whose collision objects become wire obstacles (moveit.js). The
+// service validates the obstacles when they are sent with a /plan or /motion; here they are only
+// parsed and drawn.
 import * as THREE from 'three';
+import { load as loadYaml } from 'js-yaml';
+import { PlanningSceneError, planningSceneObstacles } from './moveit.js';
 
 export class SceneFileError extends Error {
   constructor(detail) {
@@ -10,18 +14,47 @@ export class SceneFileError extends Error {
   }
 }
 
-export function parseSceneText(text, name) {
-  let data;
+const isYamlName = (name) => /\.ya?ml$/i.test(name);
+
+function parseText(text, name) {
+  if (isYamlName(name)) {
+    try {
+      return loadYaml(text, { filename: name });
+    } catch (err) {
+      throw new SceneFileError(`${name} is not YAML: ${err.message}`);
+    }
+  }
   try {
-    data = JSON.parse(text);
+    return JSON.parse(text);
   } catch (err) {
-    throw new SceneFileError(`${name} is not JSON: ${err.message}`);
+    if (/\.json$/i.test(name)) throw new SceneFileError(`${name} is not JSON: ${err.message}`);
+    try {
+      return loadYaml(text, { filename: name }); // any other name: JSON, else YAML (JSON is YAML too)
+    } catch (yamlErr) {
+      throw new SceneFileError(`${name} is neither JSON (${err.message}) nor YAML: ${yamlErr.message}`);
+    }
   }
-  const obstacles = Array.isArray(data) ? data : data && data.obstacles;
-  if (!Array.isArray(obstacles)) {
-    throw new SceneFileError(`${name}: expected a list of obstacles or an object with an "obstacles" list`);
+}
+
+// The wire obstacles of a scene file's text; ``baseFrames``: the frames a PlanningScene's objects may
+// name as their header.frame_id besides "world" and "" (the robot's base frame).
+export function parseSceneText(text, name, baseFrames = []) {
+  const data = parseText(text, name);
+  if (Array.isArray(data)) return data;
+  const mapping = data !== null && typeof data === 'object';
+  if (mapping && Array.isArray(data.obstacles)) return data.obstacles;
+  // a PlanningScene: any other mapping of a YAML file (as the Python reader takes it), a JSON one with a world
+  if (mapping && !('obstacles' in data) && ('world' in data || isYamlName(name))) {
+    try {
+      return planningSceneObstacles(data, baseFrames);
+    } catch (err) {
+      if (err instanceof PlanningSceneError) throw new SceneFileError(`${name}: ${err.message}`);
+      throw err;
+    }
   }
-  return obstacles;
+  throw new SceneFileError(
+    `${name}: expected a list of obstacles, an object with an "obstacles" list, or a MoveIt PlanningScene`,
+  );
 }
 
 const material = new THREE.MeshPhongMaterial({ color: 0x7f8ea3, transparent: true, opacity: 0.6 });

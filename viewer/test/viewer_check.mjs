@@ -1,7 +1,7 @@
 // Drive the viewer in headless Chromium (the system's, through playwright-core) against a live service:
 //   node viewer/test/viewer_check.mjs <service URL> <output folder> [robot]
 // Loads /viewer, waits for the robot and the heat map, samples grasps, runs /plan and /motion, plays the
-// trajectory, drops bad scene files, and writes screenshots plus result.json (page state, console
+// trajectory, drops a MoveIt PlanningScene YAML and bad scene files, and writes screenshots plus result.json (page state, console
 // errors, timings) into the output folder. The pytest test (tests/viewer/) asserts on them.
 import { chromium } from 'playwright-core';
 import { mkdirSync, writeFileSync } from 'node:fs';
@@ -13,6 +13,23 @@ if (!base || !out) {
   process.exit(2);
 }
 mkdirSync(out, { recursive: true });
+// MoveIt's frames: a table in front of the arm, turned 45 degrees about z, and a bin with three shapes
+const MOVEIT_SCENE = `world:
+  collision_objects:
+    - id: table
+      header: {frame_id: world}
+      pose: {position: {x: 0.5, y: 0.0, z: 0.05}, orientation: {x: 0, y: 0, z: 0.3826834, w: 0.9238795}}
+      primitives: [{type: 1, dimensions: [0.4, 0.6, 0.05]}]
+      primitive_poses: [{position: [0, 0, 0], orientation: [0, 0, 0, 1]}]
+    - id: bin
+      pose: {position: [0.4, -0.4, 0.2], orientation: [0, 0, 0, 1]}
+      primitives: [{type: 3, dimensions: [0.2, 0.05]}, {type: 2, dimensions: [0.04]}]
+      primitive_poses: [{position: [0, 0, 0]}, {position: [0, 0, 0.15]}]
+      meshes:
+        - vertices: [[0, 0, 0], [0.1, 0, 0], [0, 0.1, 0], [0, 0, 0.1]]
+          triangles: [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]]
+      mesh_poses: [{position: [0.1, 0.1, 0]}]
+`;
 const executablePath = process.env.CHROMIUM || '/usr/bin/chromium';
 const result = { console: [], pageErrors: [], failedRequests: [], steps: {} };
 const browser = await chromium.launch({
@@ -138,6 +155,13 @@ try {
     if (s.lastPlan.success) await page.waitForFunction(() => window.gmmgraspViewer.trajectoryFramesDrawn > 1 && !window.gmmgraspViewer.trajectoryPlaying, null, { timeout: 30_000 });
     return { state: await state(page), status: await page.textContent('#plan-status') };
   });
+  await step('moveit_scene', async () => {
+    // A MoveIt PlanningScene YAML (box, cylinder, sphere, mesh; an object pose and shape poses)
+    await page.setInputFiles('#scene-file', { name: 'scene.yaml', mimeType: 'application/yaml', buffer: Buffer.from(MOVEIT_SCENE) });
+    await page.waitForFunction(() => window.gmmgraspViewer.obstacles.length === 4, null, { timeout: 10_000 });
+    await page.screenshot({ path: join(out, 'viewer-moveit-scene.png') });
+    return { state: await state(page), status: await page.textContent('#scene-status') };
+  });
   phase = 'bad-input';
   await step('bad_scene', async () => {
     // A box with a negative edge: the service's 422 problem detail must be shown.
@@ -156,6 +180,14 @@ try {
     await page.setInputFiles('#scene-file', { name: 'scene.json', mimeType: 'application/json', buffer: Buffer.from('{"obstacles": [') });
     await page.waitForFunction(() => window.gmmgraspViewer.lastProblem !== null, null, { timeout: 10_000 });
     return { state: await state(page), problemText: await page.textContent('#problem') };
+  });
+  await step('not_yaml', async () => {
+    await page.evaluate(() => {
+      window.gmmgraspViewer.lastProblem = null;
+    });
+    await page.setInputFiles('#scene-file', { name: 'scene.yaml', mimeType: 'application/yaml', buffer: Buffer.from('world:\n  collision_objects: [{id: a,\n') });
+    await page.waitForFunction(() => window.gmmgraspViewer.lastProblem !== null, null, { timeout: 10_000 });
+    return { state: await state(page), problemText: await page.textContent('#problem'), problemVisible: await page.isVisible('#problem') };
   });
   await step('unreachable', async () => {
     await page.setInputFiles('#scene-file', { name: 'empty.json', mimeType: 'application/json', buffer: Buffer.from('[]') });

@@ -20,7 +20,9 @@ from pathlib import Path
 import pytest
 from service_harness import ROOT, Deployment, Service, api_headers, free_port, start_service
 
-pytestmark = [pytest.mark.integration, pytest.mark.slow]
+# 100 examples of 14 operations with every check: several minutes on a loaded 2-core machine, over the
+# suite's 600 s per-test default (the schemathesis run itself is bounded by its subprocess timeout)
+pytestmark = [pytest.mark.integration, pytest.mark.slow, pytest.mark.timeout(1800)]
 
 HERE = Path(__file__).resolve().parent
 MAX_EXAMPLES = int(os.environ.get("GMMGRASP_FUZZ_EXAMPLES", "100"))

@@ -134,11 +134,15 @@ FROM build AS tests
 ARG PIP_NO_INDEX
 # The integration suite, pointed at a running deployment through GMMGRASP_URL / GMMGRASP_ZENOH_CONNECT,
 # in the environment scripts/test.sh gives it: the dev extra (test tools, Ray, the build extra).
+# example-robot-data again whole: slim_venv.py kept only the shipped specs' robots, and tests build others.
 COPY --from=requirements-dev /reqs/dev.txt /reqs/dev.txt
-RUN pip install -r /reqs/dev.txt
+# hadolint ignore=DL3013
+RUN pip install -r /reqs/dev.txt && pip install --force-reinstall --no-deps example-robot-data  # pinned: PIP_CONSTRAINT
 COPY tests ./tests
 COPY client ./client
 COPY openapi.yaml ./
+# the router configs the Zenoh tests run (test_zenoh_secure.py reads docker/zenoh-router.secure.json5)
+COPY docker/zenoh-router.json5 docker/zenoh-router.secure.json5 ./docker/
 RUN pip install ./client
 HEALTHCHECK NONE
 # scripts/local_deploy.py runs exactly this command (it reads it from here) against a local deployment.

@@ -583,8 +583,9 @@ def print_table(results: dict[str, Any]) -> None:
         )
     for name, mib in results["memory_mib"].items():
         rows.append((f"{name} memory", f"{mib:.0f} MiB"))
-    t = results["tests_image"]
-    rows.append(("tests image vs proxy + router", f"{t['summary']} ({t['seconds']} s)"))
+    if "tests_image" in results:
+        t = results["tests_image"]
+        rows.append(("tests image vs proxy + router", f"{t['summary']} ({t['seconds']} s)"))
     if "worker" in results:
         rows.append(("worker tiny table build + verify", f"{results['worker']['build_s']} s, verified"))
     if "sigkill" in results:
@@ -618,6 +619,7 @@ def main(argv: list[str]) -> int:
     parser.add_argument("--work", type=Path, default=Path("/var/tmp/gmmgrasp-container"))
     parser.add_argument("--out", type=Path, default=ROOT / "bench" / "results" / "containers.json")
     parser.add_argument("--no-kill", action="store_true", help="skip the SIGKILL check")
+    parser.add_argument("--no-tests-image", action="store_true", help="skip the tests image run")
     args = parser.parse_args(argv)
     compose = yaml.safe_load(COMPOSE_FILE.read_text())
     images = dict(item.split("=", 1) for item in args.image)
@@ -657,7 +659,8 @@ def main(argv: list[str]) -> int:
         run.results["memory_mib_at_ready"] = {c: round(memory_mib(c), 1) for c in replicas_c}
         log(f"up: {run.results['replicas']}; memory {run.results['memory_mib_at_ready']}")
         watch.containers.append(f"{topo.project}-tests-run")
-        run_tests_image(run, watch)
+        if not args.no_tests_image:
+            run_tests_image(run, watch)
         run.results["memory_mib"] = {c: round(memory_mib(c), 1) for c in replicas_c}
         worker_build(run)
         if not args.no_kill:

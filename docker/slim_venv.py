@@ -14,7 +14,8 @@ this for a venv, hence this script. It removes, in this order, and prints what e
    ``package://`` meshes the URDF names);
 4. duplicate copies of a shared library (replaced by a relative symlink to the longest name);
 5. cmeel libraries that no extension module links (``ldd`` of every extension module gives the set);
-6. symbols not needed for dynamic linking (``strip --strip-unneeded``, where binutils is installed).
+6. symbols not needed for dynamic linking (``strip --strip-unneeded``, where binutils is installed),
+   kept for any library that no longer loads once stripped.
 
 The Dockerfile imports the service's compiled dependencies right after, and the numba warm-up of the
 service stage exercises IK, collision, reachability and grasps on every robot.
@@ -140,14 +141,36 @@ def unlinked_libraries(site: Path) -> int:
     return saved
 
 
+def _loads(lib: Path) -> bool:
+    """Whether ``lib`` still loads (dlopen in a fresh interpreter, which exports libpython's symbols)."""
+    probe = subprocess.run(
+        [sys.executable, "-c", "import ctypes, sys; ctypes.CDLL(sys.argv[1])", str(lib)],
+        capture_output=True,
+        timeout=120,
+    )
+    return probe.returncode == 0
+
+
 def strip_symbols(site: Path) -> int:
+    """``strip --strip-unneeded`` each library that loads before and after; any other is restored.
+
+    Libraries that auditwheel rewrote with patchelf (numpy's OpenBLAS, for one) are corrupted by
+    strip ("ELF load command address/offset not page-aligned"): the load check catches those.
+    """
     if shutil.which("strip") is None:
         return 0
     saved = 0
     for lib in _shared_objects(site):
-        before = lib.stat().st_size
+        if not _loads(lib):  # needs something loaded first: left as it is
+            continue
+        backup = lib.with_name(lib.name + ".unstripped")
+        shutil.copy2(lib, backup)
         subprocess.run(["strip", "--strip-unneeded", str(lib)], check=True, timeout=300)
-        saved += before - lib.stat().st_size
+        if _loads(lib):
+            saved += backup.stat().st_size - lib.stat().st_size
+            backup.unlink()
+        else:
+            backup.replace(lib)
     return saved
 
 

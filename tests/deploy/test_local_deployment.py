@@ -192,8 +192,9 @@ def test_the_documented_robot_snippet_works(local: Any) -> None:
     parsed = zenoh.Config.from_json5(conf.replace("<docker host>", "127.0.0.1"))
     assert json.loads(parsed.get_json("mode")) == "client"
     snippet = re.findall(r"```python\n(.*?)```", doc, re.DOTALL)[0]
-    assert snippet.count("tcp/<docker host>:7447") == 1
-    code = snippet.replace("tcp/<docker host>:7447", local.router_endpoint)
+    # compose's router is TLS with users; this local one is the open router (the snippet's tcp/ branch)
+    assert snippet.count('"tls/<docker host>:7447"') == 1
+    code = snippet.replace('"tls/<docker host>:7447"', json.dumps(local.router_endpoint))
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     probabilities = json.loads(proc.stdout.strip())

@@ -15,7 +15,9 @@ near an edge. The table is a floor obstacle (it blocks the base's footprint and 
 Reported per robot: brute force's feasible problems (the reference); among them the share where the
 service's top-1 is feasible (its verification, re-checked on python-fcl) and where one of its top-5
 is (the others checked like brute force's bases); p50/p95 of the service call; brute force time;
-the speed-up; and the scoring kernel alone on 10,000 bases x 64 grasps.
+the speed-up; and the scoring alone on 10,000 bases x 64 grasps: the fast scoring (the table's
+orientation lookup, built before the problems), the exact re-scoring of the ``RESCORE_BASES`` best, the
+exact query of all pairs for reference, and the lookup's error against it.
 
     python bench/base_placement.py [--quick] [--robots panda baxter_left] [--problems 12] [--merge]
 """
@@ -157,14 +159,16 @@ def recheck_top1(robot: Robot, prob: dict[str, Any], result: placement.Placement
 
 def warm(robot: Robot, table: ReachabilityTable) -> None:
     kinematics_for(robot).warmup()
-    placement.warm_up(table)
+    placement.warm_up(table, build_lookup=False)
+    table.orientation_lookup().build()  # what a served table has ~30-50 s after start-up
     CollisionChecker(robot, Scene((Box(np.ones(3), pose_matrix([3.0, 0.0, 0.0])),)))
     GripperChecker(robot, Scene())
     run_service(robot, table, make_problem(robot, np.random.default_rng(12345)))
 
 
-def scoring_kernel(table: ReachabilityTable, robot: Robot, repeats: int = 5) -> dict[str, float]:
-    """10,000 base poses x 64 grasps in one ``query_from_frames`` call, bases over a 2.5 m square."""
+def scoring_kernel(table: ReachabilityTable, robot: Robot, repeats: int = 5) -> dict[str, Any]:
+    """10,000 base poses x 64 grasps, bases over a 2.5 m square: the fast scoring (the orientation
+    lookup), the exact re-scoring of ``RESCORE_BASES`` of them, and the exact query of all (reference)."""
     prob = make_problem(robot, np.random.default_rng(7))
     tsrs = grasps.template_tsr_set(CAN, robot.spec.gripper)
     idx, d = tsrs.sample_displacements(64, np.random.default_rng(0))
@@ -177,16 +181,38 @@ def scoring_kernel(table: ReachabilityTable, robot: Robot, repeats: int = 5) -> 
     T = placement.mobile_poses(np.stack([gx.ravel(), gy.ravel()], axis=1), yaw) @ placement.mount_transform(
         base, base.mount_height
     )
-    times = []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        P = table.query_from_frames(T, T_map_tcp)
-        times.append(time.perf_counter() - t)
+    lookup = table.orientation_lookup()
+
+    def timed(fn: Any) -> tuple[list[float], Any]:
+        times, out = [], None
+        for _ in range(repeats):
+            t = time.perf_counter()
+            out = fn()
+            times.append(time.perf_counter() - t)
+        return times, out
+
+    fast_t, (F, exact_pairs) = timed(lambda: lookup.query_from_frames(T, T_map_tcp))
+    top = np.argsort(-F.max(axis=1), kind="stable")[: placement.RESCORE_BASES]
+    rescore_t, _ = timed(lambda: table.query_from_frames(T[top], T_map_tcp))
+    exact_t, P = timed(lambda: table.query_from_frames(T, T_map_tcp))
+    err = np.abs(F - P)
+    ms = lambda ts: {"min_ms": 1e3 * min(ts), "median_ms": 1e3 * float(np.median(ts))}  # noqa: E731
     return {
         "bases": 10_000,
         "grasps": 64,
-        "min_ms": 1e3 * min(times),
-        "median_ms": 1e3 * float(np.median(times)),
+        "fast": ms(fast_t),
+        "rescore": {"bases": int(top.size), **ms(rescore_t)},
+        "exact_all": ms(exact_t),
+        "fast_plus_rescore_median_ms": 1e3 * float(np.median(fast_t) + np.median(rescore_t)),
+        "lookup_exact_pairs": exact_pairs,
+        "lookup_mb": lookup.nbytes / 1e6,
+        "lookup_build_s": lookup.build_time,
+        "pair_abs_error": {
+            "mean": float(err.mean()),
+            "p95": float(np.percentile(err, 95)),
+            "p99": float(np.percentile(err, 99)),
+        },
+        "base_score_abs_error_mean": float(np.abs(F.max(axis=1) - P.max(axis=1)).mean()),
         "nonzero_share": float((P > 0).mean()),
     }
 
@@ -269,7 +295,7 @@ def main() -> None:
     args = ap.parse_args()
     if args.quick:
         args.robots, args.problems, args.grid, args.yaws = ["panda"], 3, 0.2, 4
-    out = {
+    out: dict[str, Any] = {
         "benchmark": "base_placement",
         "machine": machine_info(),
         "settings": {
@@ -295,11 +321,12 @@ def main() -> None:
             "-" if r["top5_feasible_share"] is None else f"{100 * r['top5_feasible_share']:.0f} %",
             f"{r['service_ms']['p50_ms']:.0f}", f"{r['service_ms']['p95_ms']:.0f}",
             f"{r['brute_force_s_mean']:.1f}", f"{r['speedup_mean_time']:.0f}x",
-            f"{k['median_ms']:.0f}",
+            f"{k['fast']['median_ms']:.0f} + {k['rescore']['median_ms']:.0f}",
+            f"{k['exact_all']['median_ms']:.0f}",
         ])  # fmt: skip
     print_table(
         ["robot", "problems", "brute feasible", "top-1 ok", "top-5 ok", "call p50 ms", "call p95 ms",
-         "brute s", "speed-up", "10k x 64 ms"],
+         "brute s", "speed-up", "10k x 64: fast + re-score ms", "exact ms"],
         rows,
         title="Base placement: service (table scoring + verification) vs brute force (IK + collision grid)",
     )  # fmt: skip

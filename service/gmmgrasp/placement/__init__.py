@@ -1,6 +1,7 @@
 """Base placement: where a mobile base should stand to grasp an object, from the reachability tables."""
 
 from gmmgrasp.placement.search import (
+    RESCORE_BASES,
     Placement,
     PlacementOptions,
     PlacementResult,
@@ -16,6 +17,7 @@ from gmmgrasp.placement.search import (
 )
 
 __all__ = [
+    "RESCORE_BASES",
     "Placement",
     "PlacementOptions",
     "PlacementResult",

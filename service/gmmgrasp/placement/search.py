@@ -11,19 +11,28 @@ the arm's base frame sits on it as the robot spec's ``mobile_base`` says (``moun
    inside the region) times ``yaw_steps`` yaws over the yaw range. A base whose footprint (grown by
    ``footprint_padding``) overlaps a floor obstacle's shadow is dropped; obstacles whose bottom lies
    above the mount height (a table top the base fits under) do not block the base.
-3. **Scores.** Every free base x every grasp in ONE table query (``ReachabilityTable.query_from_frames``:
-   each grasp moved into each base's arm frame, no IK). A base's score combines its grasps' calibrated
-   probabilities: ``max`` (default) or ``any`` = ``1 - prod(1 - p)``. ``max`` because the candidates are
-   neighbouring poses of one object and far from independent: ``any`` would treat 64 grasps of
-   probability 0.1 as a near-certain base (0.999) and rank it over a base with one grasp of 0.9, while
-   what a placement needs is one grasp that works; ``max`` is exact when the grasps are perfectly
-   correlated and a lower bound of P(some grasp reachable) otherwise.
-4. **Coarse to fine.** The ``refine`` best coarse bases are searched again on a grid of
-   ``fine_resolution`` [m] and ``fine_yaw_steps`` yaws over their coarse cell.
-5. **Ranking.** Bases by score, each at least ``min_separation`` [m] away from, or turned at least
-   ``min_yaw_separation`` [rad] from, every better one (the next answer is another place, not the
-   same one shifted by a centimetre: if the first is blocked in a way the table cannot see, its
-   neighbours likely are too).
+3. **Scores.** Every free base x every grasp in ONE batched lookup
+   (``OrientationLookup.query_from_frames``: each grasp moved into each base's arm frame, no IK; the
+   voxel exact, the orientation interpolated between the table's precomputed 30 deg ZYZ grid nodes,
+   ~0.01 mean absolute error per pair, see ``tables.lookup``), then the ``RESCORE_BASES`` best bases
+   again with the exact table query (``ReachabilityTable.query_from_frames``, a mixture evaluation per
+   pair); every later step (the refinement's seeds, the fine bases, the ranking, the verification
+   order) uses exact probabilities only, so the approximation can only change which coarse bases are
+   looked at, never an answer's score. Where the lookup says no grasp is reachable from any base, or
+   none of the re-scored bases is, the exact query scores every base (the lookup rounds probabilities
+   under 1/510 to 0). The score map (``grid``) shows exact scores for the re-scored bases, the
+   lookup's elsewhere. A base's score combines its grasps' calibrated probabilities: ``max``
+   (default) or ``any`` = ``1 - prod(1 - p)``. ``max`` because the candidates are neighbouring poses
+   of one object and far from independent: ``any`` would treat 64 grasps of probability 0.1 as a
+   near-certain base (0.999) and rank it over a base with one grasp of 0.9, while what a placement
+   needs is one grasp that works; ``max`` is exact when the grasps are perfectly correlated and a
+   lower bound of P(some grasp reachable) otherwise.
+4. **Coarse to fine.** The ``refine`` best (exactly re-scored) coarse bases are searched again on a
+   grid of ``fine_resolution`` [m] and ``fine_yaw_steps`` yaws over their coarse cell.
+5. **Ranking.** The exactly scored bases (re-scored coarse and fine) by score, each at least
+   ``min_separation`` [m] away from, or turned at least ``min_yaw_separation`` [rad] from, every
+   better one (the next answer is another place, not the same one shifted by a centimetre: if the
+   first is blocked in a way the table cannot see, its neighbours likely are too).
 6. **Verification** (``verify``): in rank order, at most ``verify_candidates`` bases, the best grasps
    at that base (by probability) go through the planning pipeline's IK, goal collision and approach
    checks (``planning.pipeline.reach_grasp``) against the floor obstacles, the arm's scene obstacles,
@@ -77,8 +86,12 @@ Combine = Literal["max", "any"]
 MIN_REGION_AREA = 1e-6
 #: Height of the robot's own mobile base body below the arm mount, as an obstacle for the arm, [m].
 BODY_GAP = 0.03
-#: Bases scored per table query between clock checks (64 grasps: ~20-40 ms a block on this machine).
+#: Bases scored per table query between clock checks (64 grasps: ~20-40 ms a block on this machine
+#: exact, ~4 ms with the lookup).
 SCORE_BLOCK = 1024
+#: Coarse bases re-scored with the exact query after the lookup (64 grasps: ~5-10 ms); enough that the
+#: refinement seeds, ``n_results`` separated answers and the verification candidates come from them.
+RESCORE_BASES = 256
 
 
 class _OutOfTime(Exception):  # noqa: N818  # control flow, not an error
@@ -279,28 +292,41 @@ class _Problem:
             ok &= ~footprint_collides(self.base.footprint, xy, yaw, outline, self.options.footprint_padding)
         return ok
 
-    def score(self, xy: FloatArray, yaw: FloatArray, st: PlacementStatistics) -> FloatArray:
+    def score(
+        self, xy: FloatArray, yaw: FloatArray, st: PlacementStatistics, fast: bool = False
+    ) -> FloatArray:
         """Per-grasp probabilities ``(N, K)`` of bases at ``xy``, ``yaw``, in blocks of ``SCORE_BLOCK``
-        bases with a clock check before each (``_OutOfTime`` once the budget is spent)."""
+        bases with a clock check before each (``_OutOfTime`` once the budget is spent); ``fast``: from
+        the table's orientation lookup (exact where its rows are not built yet), else exact."""
         t = time.perf_counter()
         T_map_base = mobile_poses(xy, yaw) @ self.T_mobile_base
         P = np.empty((xy.shape[0], self.T_map_tcp.shape[0]))
+        lookup = self.table.orientation_lookup() if fast else None
         try:
             for b0 in range(0, xy.shape[0], SCORE_BLOCK):
                 if self.clock.left() <= 0.0:
                     st.budget_exhausted = True
                     raise _OutOfTime
                 block = slice(b0, b0 + SCORE_BLOCK)
-                P[block] = self.table.query_from_frames(T_map_base[block], self.T_map_tcp)
+                if lookup is not None:
+                    P[block] = lookup.query_from_frames(T_map_base[block], self.T_map_tcp)[0]
+                else:
+                    P[block] = self.table.query_from_frames(T_map_base[block], self.T_map_tcp)
                 st.pairs_scored += P[block].size
         finally:
             st.scoring_time += time.perf_counter() - t
         return P
 
 
-def warm_up(table: ReachabilityTable) -> None:
-    """Load (or compile, on a fresh clone) the scoring kernel, so a first request does not wait for it."""
+def warm_up(table: ReachabilityTable, build_lookup: bool = True) -> None:
+    """Load (or compile, on a fresh clone) the scoring kernels, so a first request does not wait for
+    them, and with ``build_lookup`` start building the table's orientation lookup in a background
+    thread (~30-50 s of one core; until it is done, scoring evaluates the missing voxels exactly)."""
     table.query_from_frames(np.eye(4)[None], np.eye(4)[None])
+    lookup = table.orientation_lookup()
+    lookup.query_from_frames(np.eye(4)[None], np.eye(4)[None])
+    if build_lookup:
+        lookup.start_build()
 
 
 def combine_scores(P: FloatArray, how: Combine) -> FloatArray:
@@ -442,13 +468,23 @@ def _search(
             f"footprint ({base.footprint.type}, {opts.footprint_padding:g} m clearance)",
         )
     xy, yaw, cell_of = xy[free], yaw[free], cell_of[free]
-    P = problem.score(xy, yaw, st)
+    P = problem.score(xy, yaw, st, fast=True)
     scores = combine_scores(P, opts.combine)
+    if (scores > 0.0).any():
+        exact = np.argsort(-scores, kind="stable")[:RESCORE_BASES]
+    else:  # nothing above the lookup's rounding: the exact query says whether it is out of reach
+        exact = np.arange(xy.shape[0])
+    P_exact = problem.score(xy[exact], yaw[exact], st)
+    scores[exact] = combine_scores(P_exact, opts.combine)
+    if not (scores[exact] > 0.0).any() and exact.size < xy.shape[0]:
+        exact = np.arange(xy.shape[0])  # the lookup's best are all unreachable: ask about every base
+        P_exact = problem.score(xy, yaw, st)
+        scores = combine_scores(P_exact, opts.combine)
 
     grid = None
     if opts.grid:
         grid = _score_grid(xs, ys, opts.coarse_resolution, cell_of, scores, yaw)
-    if not (scores > 0.0).any():
+    if not (scores[exact] > 0.0).any():
         distance = float(np.min(np.linalg.norm(xy - np.asarray(T_map_object)[:2, 3], axis=1)))
         return result(
             "out_of_reach",
@@ -458,7 +494,9 @@ def _search(
         )
 
     # ------------------------------------------------------------------ coarse to fine
-    cand_xy, cand_yaw, cand_P = [xy], [yaw], [P]
+    # from here on only exactly scored bases: the re-scored coarse ones and the fine ones
+    xy, yaw, scores = xy[exact], yaw[exact], scores[exact]
+    cand_xy, cand_yaw, cand_P = [xy], [yaw], [P_exact]
     top = np.argsort(-scores, kind="stable")[: opts.refine]
     top = top[scores[top] > 0.0]
     if top.size:

@@ -317,6 +317,51 @@ def query_kernel(
                 probability[i] = interp_one(probability[i], calib_x, calib_y)
 
 
+@nb.njit(cache=True, inline="always")
+def slot_probability(
+    R: FloatArray,
+    s: int,
+    code: int,
+    q_ref: FloatArray,
+    log_coef: FloatArray,
+    means: FloatArray,
+    prec: FloatArray,
+    log_scale: FloatArray,
+    uniform: npt.NDArray[np.bool_],
+    c_mode: npt.NDArray[np.int64],
+    c_log_coef: FloatArray,
+    c_means: FloatArray,
+    c_prec: FloatArray,
+    c_log_scale: FloatArray,
+    r_v: FloatArray,
+    calib_x: FloatArray,
+    calib_y: FloatArray,
+    x: FloatArray,
+    q_tmp: FloatArray,
+) -> float:
+    """Calibrated probability of orientation ``R`` (3, 3) in slot ``s >= 0`` (``query_kernel``'s, without
+    the raw density); ``x`` ``(dim,)`` and ``q_tmp`` ``(4,)`` are scratch buffers."""
+    coords_one(R, code, q_ref[s], q_tmp, x)
+    lh = log_haar_one(x, code)
+    cm = c_mode[s]
+    p = 0.0
+    if lh == -math.inf:
+        p = 0.0
+    elif cm == 0 or (cm < 0 and uniform[s]):
+        p = r_v[s]
+    elif cm > 0:
+        z = mixture_logpdf_one(x, c_log_coef[s], c_means[s], c_prec[s]) - lh + c_log_scale[s]
+        p = 0.0 if z >= 0.0 else 1.0 - math.exp(z)
+    else:
+        lp = mixture_logpdf_one(x, log_coef[s], means[s], prec[s])
+        if lp == -math.inf:
+            p = 0.0
+        else:
+            z = lp - lh + log_scale[s]
+            p = 1.0 if z >= 0.0 else math.exp(z)
+    return interp_one(p, calib_x, calib_y) if calib_x.shape[0] > 0 else p
+
+
 
 @nb.njit(cache=True)
 def query_from_frames_kernel(
@@ -358,7 +403,6 @@ def query_from_frames_kernel(
     q_tmp = np.empty(4)
     nx, ny, nz = shape[0], shape[1], shape[2]
     inv_res = 1.0 / resolution
-    calibrated = calib_x.shape[0] > 0
     for n in range(n_base):
         Tb = T_frame_base[n]
         for j in range(n_tcp):
@@ -378,22 +422,206 @@ def query_from_frames_kernel(
             for r in range(3):
                 for c in range(3):
                     R[r, c] = Tb[0, r] * Tt[0, c] + Tb[1, r] * Tt[1, c] + Tb[2, r] * Tt[2, c]
-            coords_one(R, code, q_ref[s], q_tmp, x)
-            lh = log_haar_one(x, code)
-            cm = c_mode[s]
-            p = 0.0
-            if lh == -math.inf:
-                p = 0.0
-            elif cm == 0 or (cm < 0 and uniform[s]):
-                p = r_v[s]
-            elif cm > 0:
-                z = mixture_logpdf_one(x, c_log_coef[s], c_means[s], c_prec[s]) - lh + c_log_scale[s]
-                p = 0.0 if z >= 0.0 else 1.0 - math.exp(z)
-            else:
-                lp = mixture_logpdf_one(x, log_coef[s], means[s], prec[s])
-                if lp == -math.inf:
-                    p = 0.0
-                else:
-                    z = lp - lh + log_scale[s]
-                    p = 1.0 if z >= 0.0 else math.exp(z)
-            probability[n, j] = interp_one(p, calib_x, calib_y) if calibrated else p
+            probability[n, j] = slot_probability(
+                R, s, code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef,
+                c_means, c_prec, c_log_scale, r_v, calib_x, calib_y, x, q_tmp,
+            )  # fmt: skip
+
+
+@nb.njit(cache=True, inline="always")
+def zyz_one(R: FloatArray) -> tuple[float, float, float]:
+    """Angles ``(alpha, beta, gamma)`` of ``R = Rz(alpha) Ry(beta) Rz(gamma)``; ``gamma = 0`` at the poles
+    (``beta`` 0 or pi), where only ``alpha +- gamma`` is defined."""
+    c = R[2, 2]
+    if R[0, 2] * R[0, 2] + R[1, 2] * R[1, 2] > 1e-18:
+        beta = math.acos(min(1.0, max(-1.0, c)))
+        return math.atan2(R[1, 2], R[0, 2]), beta, math.atan2(R[2, 1], -R[2, 0])
+    if c > 0.0:
+        return math.atan2(R[1, 0], R[0, 0]), 0.0, 0.0
+    return math.atan2(-R[1, 0], -R[0, 0]), math.pi, 0.0
+
+
+@nb.njit(cache=True, inline="always")
+def lookup_one(
+    row: npt.NDArray[np.uint8], alpha: float, beta: float, gamma: float, na: int, nb_: int, ng: int
+) -> float:
+    """Trilinear interpolation of one slot's ``row`` (``(na, nb_, ng)`` nodes, flattened, in 1/255) at
+    ZYZ angles in ``[-pi, pi]`` / ``[0, pi]`` (``zyz_one``'s): ``alpha`` / ``gamma`` nodes
+    ``-pi + i 2 pi / n`` (periodic), ``beta`` nodes ``j pi / (nb_ - 1)``."""
+    fa = (alpha + math.pi) * (na / (2.0 * math.pi))
+    fb = beta * ((nb_ - 1) / math.pi)
+    fg = (gamma + math.pi) * (ng / (2.0 * math.pi))
+    a0 = int(fa)
+    g0 = int(fg)
+    b0 = min(max(int(fb), 0), nb_ - 2)
+    wa = fa - a0
+    wb = min(max(fb - b0, 0.0), 1.0)
+    wg = fg - g0
+    a0 %= na
+    g0 %= ng
+    a1 = (a0 + 1) % na
+    g1 = (g0 + 1) % ng
+    r00 = (a0 * nb_ + b0) * ng
+    r01 = (a0 * nb_ + b0 + 1) * ng
+    r10 = (a1 * nb_ + b0) * ng
+    r11 = (a1 * nb_ + b0 + 1) * ng
+    v0 = (1.0 - wb) * ((1.0 - wg) * row[r00 + g0] + wg * row[r00 + g1]) + wb * (
+        (1.0 - wg) * row[r01 + g0] + wg * row[r01 + g1]
+    )
+    v1 = (1.0 - wb) * ((1.0 - wg) * row[r10 + g0] + wg * row[r10 + g1]) + wb * (
+        (1.0 - wg) * row[r11 + g0] + wg * row[r11 + g1]
+    )
+    return ((1.0 - wa) * v0 + wa * v1) * (1.0 / 255.0)
+
+
+@nb.njit(cache=True, nogil=True)
+def build_lookup_rows(
+    slots: npt.NDArray[np.int64],
+    node_R: FloatArray,
+    code: int,
+    dim: int,
+    q_ref: FloatArray,
+    log_coef: FloatArray,
+    means: FloatArray,
+    prec: FloatArray,
+    log_scale: FloatArray,
+    uniform: npt.NDArray[np.bool_],
+    c_mode: npt.NDArray[np.int64],
+    c_log_coef: FloatArray,
+    c_means: FloatArray,
+    c_prec: FloatArray,
+    c_log_scale: FloatArray,
+    r_v: FloatArray,
+    calib_x: FloatArray,
+    calib_y: FloatArray,
+    values: npt.NDArray[np.uint8],
+    built: npt.NDArray[np.bool_],
+) -> None:
+    """Fill ``values[s]`` with slot ``s``'s exact probability at every node rotation ``node_R`` ``(M, 3, 3)``
+    (rounded to 1/255), then set ``built[s]``; releases the GIL (a background thread builds tables)."""
+    x = np.empty(dim)
+    q_tmp = np.empty(4)
+    for i in range(slots.shape[0]):
+        s = slots[i]
+        for m in range(node_R.shape[0]):
+            p = slot_probability(
+                node_R[m], s, code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef,
+                c_means, c_prec, c_log_scale, r_v, calib_x, calib_y, x, q_tmp,
+            )  # fmt: skip
+            values[s, m] = np.uint8(min(255.0, max(0.0, p * 255.0 + 0.5)))
+        built[s] = True
+
+
+@nb.njit(cache=True)
+def lookup_from_frames_kernel(
+    T_frame_base: FloatArray,
+    T_frame_tcp: FloatArray,
+    origin: FloatArray,
+    resolution: float,
+    shape: npt.NDArray[np.int64],
+    voxel_slot: npt.NDArray[np.int32],
+    n_alpha: int,
+    n_beta: int,
+    n_gamma: int,
+    values: npt.NDArray[np.uint8],
+    built: npt.NDArray[np.bool_],
+    code: int,
+    dim: int,
+    q_ref: FloatArray,
+    log_coef: FloatArray,
+    means: FloatArray,
+    prec: FloatArray,
+    log_scale: FloatArray,
+    uniform: npt.NDArray[np.bool_],
+    c_mode: npt.NDArray[np.int64],
+    c_log_coef: FloatArray,
+    c_means: FloatArray,
+    c_prec: FloatArray,
+    c_log_scale: FloatArray,
+    r_v: FloatArray,
+    calib_x: FloatArray,
+    calib_y: FloatArray,
+    probability: FloatArray,
+) -> int:
+    """``query_from_frames_kernel``'s ``probability[n, k]`` with the orientation interpolated in the slot's
+    lookup row (``lookup_one``) where ``built[s]``, exact elsewhere; returns the exact evaluations.
+
+    A base frame with z up (a mobile base on the floor) only shifts the TCP's ZYZ ``alpha`` by its yaw,
+    so each grasp's angles are computed once and a pair costs its voxel index plus 8 loads.
+    ``probability`` must be zero-filled by the caller.
+    """
+    n_base = T_frame_base.shape[0]
+    n_tcp = T_frame_tcp.shape[0]
+    # per grasp: alpha, and the beta / gamma cell and weights (a z-up base does not change them)
+    zyz = np.empty((n_tcp, 3))
+    cell = np.empty((n_tcp, 3), dtype=np.int64)  # (beta row offsets r0, r1 as b0 * ng, (b0 + 1) * ng; g0)
+    g1s = np.empty(n_tcp, dtype=np.int64)
+    weight = np.empty((n_tcp, 2))  # wb, wg
+    for j in range(n_tcp):
+        a, b, g = zyz_one(T_frame_tcp[j, :3, :3])
+        zyz[j, 0], zyz[j, 1], zyz[j, 2] = a, b, g
+        fb = b * ((n_beta - 1) / math.pi)
+        fg = (g + math.pi) * (n_gamma / (2.0 * math.pi))  # g in [-pi, pi]: fg >= 0
+        b0 = min(max(int(fb), 0), n_beta - 2)
+        g0 = int(fg)
+        weight[j, 0] = min(max(fb - b0, 0.0), 1.0)
+        weight[j, 1] = fg - g0
+        cell[j, 0], cell[j, 1], cell[j, 2] = b0 * n_gamma, (b0 + 1) * n_gamma, g0 % n_gamma
+        g1s[j] = (g0 + 1) % n_gamma
+    stride = n_beta * n_gamma
+    scale_a = n_alpha / (2.0 * math.pi)
+    R = np.empty((3, 3))
+    x = np.empty(dim)
+    q_tmp = np.empty(4)
+    nx, ny, nz = shape[0], shape[1], shape[2]
+    inv_res = 1.0 / resolution
+    exact = 0
+    for n in range(n_base):
+        Tb = T_frame_base[n]
+        upright = abs(Tb[2, 2] - 1.0) < 1e-12
+        yaw = math.atan2(Tb[1, 0], Tb[0, 0])
+        for j in range(n_tcp):
+            Tt = T_frame_tcp[j]
+            d0 = Tt[0, 3] - Tb[0, 3]
+            d1 = Tt[1, 3] - Tb[1, 3]
+            d2 = Tt[2, 3] - Tb[2, 3]
+            fx = ((Tb[0, 0] * d0 + Tb[1, 0] * d1 + Tb[2, 0] * d2) - origin[0]) * inv_res
+            fy = ((Tb[0, 1] * d0 + Tb[1, 1] * d1 + Tb[2, 1] * d2) - origin[1]) * inv_res
+            fz = ((Tb[0, 2] * d0 + Tb[1, 2] * d1 + Tb[2, 2] * d2) - origin[2]) * inv_res
+            if not (fx >= 0.0 and fy >= 0.0 and fz >= 0.0 and fx < nx and fy < ny and fz < nz):
+                continue
+            s = voxel_slot[(int(fx) * ny + int(fy)) * nz + int(fz)]
+            if s < 0:
+                continue
+            if built[s] and upright:
+                row = values[s]
+                fa = (zyz[j, 0] - yaw + 3.0 * math.pi) * scale_a  # alpha - yaw > -3 pi: fa > 0
+                a0 = int(fa)
+                wa = fa - a0
+                a0 %= n_alpha
+                o0 = a0 * stride
+                o1 = ((a0 + 1) % n_alpha) * stride
+                r0, r1, g0 = cell[j, 0], cell[j, 1], cell[j, 2]
+                g1 = g1s[j]
+                wb, wg = weight[j, 0], weight[j, 1]
+                v0 = (1.0 - wb) * ((1.0 - wg) * row[o0 + r0 + g0] + wg * row[o0 + r0 + g1]) + wb * (
+                    (1.0 - wg) * row[o0 + r1 + g0] + wg * row[o0 + r1 + g1]
+                )
+                v1 = (1.0 - wb) * ((1.0 - wg) * row[o1 + r0 + g0] + wg * row[o1 + r0 + g1]) + wb * (
+                    (1.0 - wg) * row[o1 + r1 + g0] + wg * row[o1 + r1 + g1]
+                )
+                probability[n, j] = ((1.0 - wa) * v0 + wa * v1) * (1.0 / 255.0)
+                continue
+            for r in range(3):
+                for c in range(3):
+                    R[r, c] = Tb[0, r] * Tt[0, c] + Tb[1, r] * Tt[1, c] + Tb[2, r] * Tt[2, c]
+            if built[s]:
+                a, b, g = zyz_one(R)
+                probability[n, j] = lookup_one(values[s], a, b, g, n_alpha, n_beta, n_gamma)
+                continue
+            exact += 1
+            probability[n, j] = slot_probability(
+                R, s, code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef,
+                c_means, c_prec, c_log_scale, r_v, calib_x, calib_y, x, q_tmp,
+            )  # fmt: skip
+    return exact

@@ -11,6 +11,7 @@ Usage::
 
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -26,6 +27,7 @@ from gmmgrasp.reachability.sampling import quaternions_to_matrices
 from gmmgrasp.robots.model import Robot
 from gmmgrasp.tables.format import read_table_file
 from gmmgrasp.tables.grid import VoxelGrid
+from gmmgrasp.tables.lookup import OrientationLookup
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
@@ -183,6 +185,8 @@ class ReachabilityTable:
         self.calib_x = np.ascontiguousarray(arrays["calib_x"], dtype=np.float64)
         self.calib_y = np.ascontiguousarray(arrays["calib_y"], dtype=np.float64)
         self._shape = np.asarray(self.grid.shape, dtype=np.int64)
+        self._lookup: OrientationLookup | None = None
+        self._lookup_lock = threading.Lock()
 
     @property
     def n_slots(self) -> int:
@@ -329,11 +333,7 @@ class ReachabilityTable:
         """
         Tb = np.ascontiguousarray(np.asarray(T_frame_base, dtype=np.float64))
         Tt = np.ascontiguousarray(np.asarray(T_frame_tcp, dtype=np.float64))
-        for name, T in (("T_frame_base", Tb), ("T_frame_tcp", Tt)):
-            if T.ndim != 3 or T.shape[1:] != (4, 4):
-                raise InvalidInputError(f"{name}: expected shape (N, 4, 4), got {T.shape}", field=name)
-            if not np.isfinite(T).all():
-                raise InvalidInputError(f"{name}: contains NaN or infinite values", field=name)
+        self.check_frames(Tb, Tt)
         probability = np.zeros((Tb.shape[0], Tt.shape[0]))
         if probability.size == 0:
             return probability
@@ -344,6 +344,23 @@ class ReachabilityTable:
             self._c_log_scale, self._r_v, self.calib_x, self.calib_y, probability,
         )  # fmt: skip
         return probability
+
+    @staticmethod
+    def check_frames(T_frame_base: FloatArray, T_frame_tcp: FloatArray) -> None:
+        """``InvalidInputError`` unless both are finite ``(N, 4, 4)`` stacks."""
+        for name, T in (("T_frame_base", T_frame_base), ("T_frame_tcp", T_frame_tcp)):
+            if T.ndim != 3 or T.shape[1:] != (4, 4):
+                raise InvalidInputError(f"{name}: expected shape (N, 4, 4), got {T.shape}", field=name)
+            if not np.isfinite(T).all():
+                raise InvalidInputError(f"{name}: contains NaN or infinite values", field=name)
+
+    def orientation_lookup(self) -> OrientationLookup:
+        """This table's ``OrientationLookup`` (created empty on first use, one per table; its rows are
+        built by ``OrientationLookup.start_build`` or ``build``)."""
+        with self._lookup_lock:
+            if self._lookup is None:
+                self._lookup = OrientationLookup(self)
+            return self._lookup
 
     def voxel_index(self, position: FloatArray) -> IntArray:
         """Flat voxel index of each position ``(N, 3)`` in [m] (base frame); ``-1`` outside the grid."""

@@ -45,7 +45,7 @@ def shipped_registry() -> Registry:
     registry = load_registry(DEFAULT_TABLES_DIR, ["panda", "ur5"])
     for loaded in registry:
         assert loaded.table is not None
-        placement.warm_up(loaded.table)
+        placement.warm_up(loaded.table, build_lookup=False)  # voxels without lookup rows score exactly
     return registry
 
 
@@ -81,7 +81,8 @@ def test_ranked_verified_placements_and_the_score_grid(placement_client: TestCli
     assert len(grid["score"]) == len(grid["yaw"]) == len(grid["free"]) == n
     assert False in grid["free"] and True in grid["free"]  # the table blocks some cells
     st = out["statistics"]
-    assert st["grasps"] == 64 and st["pairs_scored"] == 64 * (st["free_bases"] + st["fine_bases"])
+    rescored = min(st["free_bases"], placement.RESCORE_BASES)  # the lookup's best coarse bases again, exactly
+    assert st["grasps"] == 64 and st["pairs_scored"] == 64 * (st["free_bases"] + rescored + st["fine_bases"])
 
 
 def test_reasons_are_200s(placement_client: TestClient) -> None:

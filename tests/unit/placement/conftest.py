@@ -18,9 +18,10 @@ from gmmgrasp.tables import ReachabilityTable, load_table
 
 @pytest.fixture(scope="session")
 def panda_table(panda: Robot) -> ReachabilityTable:
-    """The shipped table, its scoring kernel loaded (compiled on a fresh clone) as at service start-up."""
+    """The shipped table, its scoring kernels loaded (compiled on a fresh clone) as at service start-up;
+    its orientation lookup not built (~30 s of CPU): rows the tests need are built by the tests."""
     table = load_table(DEFAULT_TABLES_DIR / "panda.npz", panda)
-    placement.warm_up(table)
+    placement.warm_up(table, build_lookup=False)
     return table
 
 

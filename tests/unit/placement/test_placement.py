@@ -15,7 +15,13 @@ from gmmgrasp.collision.fcl_checker import FclCollisionChecker
 from gmmgrasp.collision.scene import pose_matrix
 from gmmgrasp.errors import InvalidInputError, LimitExceededError
 from gmmgrasp.kinematics import kinematics_for
-from gmmgrasp.placement import PlacementOptions, combine_scores, place_base, verification_scene
+from gmmgrasp.placement import (
+    RESCORE_BASES,
+    PlacementOptions,
+    combine_scores,
+    place_base,
+    verification_scene,
+)
 from gmmgrasp.placement.floor import box_outline, footprint_collides, points_in_polygon
 from gmmgrasp.planning.pipeline import target_from_template
 from gmmgrasp.robots import Robot
@@ -136,7 +142,8 @@ def test_panda_beside_a_table_gets_a_verified_placement(
     assert grid.free.any() and (~grid.free).any()  # the table's cells are blocked
     assert float(grid.score.max()) == pytest.approx(max(p.score for p in result.placements), abs=0.2)
     st = result.statistics
-    assert st.pairs_scored == (st.free_bases + st.fine_bases) * st.grasps
+    # every free base by the lookup, the RESCORE_BASES best again exactly, the fine bases exactly
+    assert st.pairs_scored == (st.free_bases + min(st.free_bases, RESCORE_BASES) + st.fine_bases) * st.grasps
     assert st.verified_bases >= 1 and st.ik_calls >= 1
 
 

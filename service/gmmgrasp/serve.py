@@ -61,9 +61,8 @@ def _warm_up_planning(loaded: LoadedRobot) -> None:
     if loaded.table is not None:
         from gmmgrasp.placement import warm_up as warm_up_placement
 
-        # the scoring kernels; robots on a mobile base also build the table's orientation lookup in
-        # the background (~30-50 s of one core, base placement scores exactly until it is done)
-        warm_up_placement(loaded.table, build_lookup=loaded.robot.spec.mobile_base is not None)
+        # the scoring kernels (the table's orientation lookup is built on the first base-placement call)
+        warm_up_placement(loaded.table, build_lookup=False)
     from gmmgrasp.schemas import CylinderObject, PlanOptionsWire, PlanRequest, make_pose
 
     reach = 0.5 * loaded.robot.reach_radius()

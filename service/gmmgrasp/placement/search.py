@@ -302,6 +302,10 @@ class _Problem:
         T_map_base = mobile_poses(xy, yaw) @ self.T_mobile_base
         P = np.empty((xy.shape[0], self.T_map_tcp.shape[0]))
         lookup = self.table.orientation_lookup() if fast else None
+        if lookup is not None:
+            # built on first use, in the background (once; unbuilt voxels are scored exactly meanwhile):
+            # at start-up it would cost every served robot 30-50 s of a core whether or not anyone asks
+            lookup.start_build()
         try:
             for b0 in range(0, xy.shape[0], SCORE_BLOCK):
                 if self.clock.left() <= 0.0:

@@ -24,7 +24,7 @@ held object is in the scene as the request's ``target``: an obstacle for every l
 object is a plain obstacle. Every trajectory is re-validated by ``planning.validate_motion``
 (python-fcl at 0.005 rad without padding, the same hand-target rule, joint, velocity and acceleration
 limits sampled at 1 ms, the goal reached). A profile pass then runs the joint-space search alone on
-each problem, side by side: the compiled RRT-Connect (sphere checks, coal checks, coal re-check of the
+each problem, side by side: the compiled RRT-Connect (sphere checks, coal checks, re-check of the
 path, kernel time) and OMPL's RRT-Connect with Python callbacks, on the same checker and time limit;
 with ``--peer mplib`` also mplib's planner (``bench/peers/mplib_peer.py``), its paths validated by the
 same python-fcl rule.
@@ -317,7 +317,8 @@ def profile_motion(loaded: LoadedRobot, problem: Problem, time_limit: float) -> 
     """The joint-space search alone, compiled vs OMPL, on one checker (hand may touch the held object).
 
     Where the time goes: sphere-kernel checks, coal checks (states the spheres could not clear), the
-    coal re-check of the returned path; and OMPL's total with its Python validity callbacks.
+    re-check of the returned path (spheres, coal for the rest); and OMPL's total with its Python
+    validity callbacks.
     """
     robot = loaded.robot
     k = held_object(loaded, problem)
@@ -373,7 +374,7 @@ def summarise_profile(profiles: list[dict[str, Any]]) -> dict[str, Any]:
             "checks_p50": float(np.median(checks)),
             "coal_share": float(coal.sum() / max(checks.sum(), 1.0)),
         }
-        if planner == "compiled":  # shares of the total time: coal re-check, simplification
+        if planner == "compiled":  # shares of the total time: re-check, simplification
             total = float(sum(r["time_s"] for r in rows))
             out[planner]["verify_share"] = float(sum(r["verify_s"] for r in rows) / max(total, 1e-12))
             out[planner]["simplify_share"] = float(sum(r["simplify_s"] for r in rows) / max(total, 1e-12))
@@ -657,7 +658,7 @@ def motion_main(
         ["scenario", "planner", "success", "p50 ms", "p95 ms", "invalid", "checks p50", "coal", "re-check"],
         rows,
         title=f"Joint-space search alone, {args.profile_time:g} s limit, same checker (coal: share of "
-        "checks that went to coal; re-check: share of time in the final coal pass)",
+        "checks that went to coal; re-check: share of time in the final re-check of the path)",
     )
     out = {
         "benchmark": "mbm",

@@ -342,3 +342,29 @@ def test_wire_statistics_mirror_the_domain_record() -> None:
 
     assert set(schemas.PlanStatistics.model_fields) == {f.name for f in dataclasses.fields(PlanStatistics)}
     assert set(schemas.PlanReason.__args__) == set(PlanFailure.__args__)  # type: ignore[attr-defined]  # Literal members
+
+
+def test_a_false_zero_of_the_table_costs_time_not_the_grasp() -> None:
+    """A can deep in a bin below the base (MotionBenchMaker box/0030, the bin left out): the shipped
+    table has no model where its grasps are (the build found no reachable orientation there), so every
+    gmm candidate scores 0; the uniform grasps within the arm's reach ball are then tried anyway."""
+    import json
+
+    from gmmgrasp import operations
+    from gmmgrasp.registry import load_registry
+    from gmmgrasp.schemas import PlanRequest
+    from gmmgrasp.settings import DEFAULT_TABLES_DIR, Limits
+
+    loaded = load_registry(DEFAULT_TABLES_DIR, ["panda"]).get("panda")
+    body = {
+        "start": [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785],
+        "object_pose": {
+            "position": {"x": 0.5234865072379947, "y": 0.3830064219952218, "z": -0.3720353127482033},
+            "orientation": {"x": 0.0, "y": 0.0, "z": 0.37812422157457676, "w": 0.9257548666135222},
+        },
+        "object": {"type": "cylinder", "radius": 0.03, "height": 0.14},
+    }
+    res = operations.plan(loaded, PlanRequest.model_validate_json(json.dumps(body)), Limits())
+    assert res.success, res.message
+    assert res.grasp is not None and res.grasp.probability == 0.0  # the table's false zero
+    assert res.statistics.rounds >= 2  # the first round offered nothing worth an IK call

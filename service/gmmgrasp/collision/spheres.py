@@ -682,6 +682,65 @@ def _obstacle_distance(x, y, z, frec, o, kind):  # type: ignore[no-untyped-def]
     return math.sqrt(er * er + ez * ez)
 
 
+@_jit_inline
+def _geometry_near(frec, irec, g, k, margin):  # type: ignore[no-untyped-def]
+    """Whether a sphere of robot geometry ``g`` (placed) lies within ``margin`` of obstacle ``k``: the
+    geometry's bounding ball against the obstacle's ball and the obstacle itself first."""
+    gr = _h(irec, _HF_GEO) + g
+    ob = _h(irec, _HF_OBS) + k
+    gx = frec[gr, 4]
+    gy = frec[gr, 5]
+    gz = frec[gr, 6]
+    grad = frec[gr, 3]
+    dx = gx - frec[ob, 9]
+    dy = gy - frec[ob, 10]
+    dz = gz - frec[ob, 11]
+    reach = grad + frec[ob, 15] + margin
+    if dx * dx + dy * dy + dz * dz > reach * reach:
+        return False
+    kind = irec[_h(irec, _HI_OBS) + k, 0]
+    if _obstacle_distance(gx, gy, gz, frec, ob, kind) > grad + margin:
+        return False
+    osp = _h(irec, _HF_SPH)
+    gi = _h(irec, _HI_GEO) + g
+    for sph in range(irec[gi, 1], irec[gi, 2]):
+        sr = osp + sph
+        if _obstacle_distance(frec[sr, 4], frec[sr, 5], frec[sr, 6], frec, ob, kind) <= frec[sr, 3] + margin:
+            return True
+    return False
+
+
+@_jit_inline
+def _self_pair_near(frec, irec, m, margin):  # type: ignore[no-untyped-def]
+    """Whether the filter's self pair ``m`` (placed) has two spheres within ``margin``: the two
+    geometries' bounding balls first, then every sphere pair."""
+    ogf = _h(irec, _HF_GEO)
+    osp = _h(irec, _HF_SPH)
+    ogi = _h(irec, _HI_GEO)
+    opi = _h(irec, _HI_PAIR)
+    a = irec[opi + m, 0]
+    b = irec[opi + m, 1]
+    ra = ogf + a
+    rb = ogf + b
+    dx = frec[ra, 4] - frec[rb, 4]
+    dy = frec[ra, 5] - frec[rb, 5]
+    dz = frec[ra, 6] - frec[rb, 6]
+    reach = frec[ra, 3] + frec[rb, 3] + margin
+    if dx * dx + dy * dy + dz * dz > reach * reach:
+        return False
+    for sph in range(irec[ogi + a, 1], irec[ogi + a, 2]):
+        sr = osp + sph
+        for t in range(irec[ogi + b, 1], irec[ogi + b, 2]):
+            tr = osp + t
+            dx = frec[sr, 4] - frec[tr, 4]
+            dy = frec[sr, 5] - frec[tr, 5]
+            dz = frec[sr, 6] - frec[tr, 6]
+            reach = frec[sr, 3] + frec[tr, 3] + margin
+            if dx * dx + dy * dy + dz * dz <= reach * reach:
+                return True
+    return False
+
+
 @_jit  # called, not inlined, by the kernels below: compiled once instead of once per kernel
 def _certainly_free(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def]
     G = _h(irec, _HI_G)
@@ -694,7 +753,6 @@ def _certainly_free(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def
     oprm = _h(irec, _HF_PRM)
     ogi = _h(irec, _HI_GEO)
     ooi = _h(irec, _HI_OBS)
-    opi = _h(irec, _HI_PAIR)
     n_bodies = _h(irec, _HI_B)
     obf = _h(irec, _HF_BODY)
     obi = _h(irec, _HI_BODY)
@@ -733,53 +791,16 @@ def _certainly_free(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def
             target = irec[ooi + k, 1] != 0
             for m in range(irec[obi + b, 1], irec[obi + b, 2]):
                 g = irec[omem + m, 0]
-                gi = ogi + g
-                if hand_contact and target and (irec[gi, 3] & _HAND) != 0:
+                if hand_contact and target and (irec[ogi + g, 3] & _HAND) != 0:
                     continue
-                gr = ogf + g
-                gx = frec[gr, 4]
-                gy = frec[gr, 5]
-                gz = frec[gr, 6]
-                grad = frec[gr, 3]
-                dx = gx - frec[ob, 9]
-                dy = gy - frec[ob, 10]
-                dz = gz - frec[ob, 11]
-                reach = grad + frec[ob, 15] + margin
-                if dx * dx + dy * dy + dz * dz > reach * reach:
-                    continue
-                if _obstacle_distance(gx, gy, gz, frec, ob, kind) > grad + margin:
-                    continue
-                for s in range(irec[gi, 1], irec[gi, 2]):
-                    sr = osp + s
-                    if (
-                        _obstacle_distance(frec[sr, 4], frec[sr, 5], frec[sr, 6], frec, ob, kind)
-                        <= frec[sr, 3] + margin
-                    ):
-                        return False
+                if _geometry_near(frec, irec, g, k, margin):
+                    return False
 
     # self-collision pairs: bounding balls, then every sphere pair
     margin = frec[oprm, 1] + frec[oprm, 2]
-    for m in range(P):
-        a = irec[opi + m, 0]
-        b = irec[opi + m, 1]
-        ra = ogf + a
-        rb = ogf + b
-        dx = frec[ra, 4] - frec[rb, 4]
-        dy = frec[ra, 5] - frec[rb, 5]
-        dz = frec[ra, 6] - frec[rb, 6]
-        reach = frec[ra, 3] + frec[rb, 3] + margin
-        if dx * dx + dy * dy + dz * dz > reach * reach:
-            continue
-        for s in range(irec[ogi + a, 1], irec[ogi + a, 2]):
-            sr = osp + s
-            for t in range(irec[ogi + b, 1], irec[ogi + b, 2]):
-                tr = osp + t
-                dx = frec[sr, 4] - frec[tr, 4]
-                dy = frec[sr, 5] - frec[tr, 5]
-                dz = frec[sr, 6] - frec[tr, 6]
-                reach = frec[sr, 3] + frec[tr, 3] + margin
-                if dx * dx + dy * dy + dz * dz <= reach * reach:
-                    return False
+    for m in range(P):  # noqa: SIM110  # a plain loop: numba compiles no generator into all()
+        if _self_pair_near(frec, irec, m, margin):
+            return False
     return True
 
 
@@ -858,73 +879,24 @@ def _uncertain_pairs(frec, irec, hand_contact, out):  # type: ignore[no-untyped-
     G = _h(irec, _HI_G)
     n_obs = _h(irec, _HI_O)
     P = _h(irec, _HI_P)
-    osp = _h(irec, _HF_SPH)
-    ogf = _h(irec, _HF_GEO)
-    oob = _h(irec, _HF_OBS)
     oprm = _h(irec, _HF_PRM)
     ogi = _h(irec, _HI_GEO)
     ooi = _h(irec, _HI_OBS)
-    opi = _h(irec, _HI_PAIR)
     n = 0
     margin = frec[oprm, 0] + frec[oprm, 2]
     for g in range(G):
-        gi = ogi + g
-        if (irec[gi, 3] & _VS_OBSTACLES) == 0:
+        flags = irec[ogi + g, 3]
+        if (flags & _VS_OBSTACLES) == 0:
             continue
-        gr = ogf + g
-        gx = frec[gr, 4]
-        gy = frec[gr, 5]
-        gz = frec[gr, 6]
-        grad = frec[gr, 3]
         for k in range(n_obs):
-            if hand_contact and irec[ooi + k, 1] != 0 and (irec[gi, 3] & _HAND) != 0:
+            if hand_contact and irec[ooi + k, 1] != 0 and (flags & _HAND) != 0:
                 continue
-            ob = oob + k
-            dx = gx - frec[ob, 9]
-            dy = gy - frec[ob, 10]
-            dz = gz - frec[ob, 11]
-            reach = grad + frec[ob, 15] + margin
-            if dx * dx + dy * dy + dz * dz > reach * reach:
-                continue
-            kind = irec[ooi + k, 0]
-            if _obstacle_distance(gx, gy, gz, frec, ob, kind) > grad + margin:
-                continue
-            for sph in range(irec[gi, 1], irec[gi, 2]):
-                sr = osp + sph
-                if (
-                    _obstacle_distance(frec[sr, 4], frec[sr, 5], frec[sr, 6], frec, ob, kind)
-                    <= frec[sr, 3] + margin
-                ):
-                    out[n] = g * n_obs + k
-                    n += 1
-                    break
+            if _geometry_near(frec, irec, g, k, margin):
+                out[n] = g * n_obs + k
+                n += 1
     margin = frec[oprm, 1] + frec[oprm, 2]
     for m in range(P):
-        a = irec[opi + m, 0]
-        b = irec[opi + m, 1]
-        ra = ogf + a
-        rb = ogf + b
-        dx = frec[ra, 4] - frec[rb, 4]
-        dy = frec[ra, 5] - frec[rb, 5]
-        dz = frec[ra, 6] - frec[rb, 6]
-        reach = frec[ra, 3] + frec[rb, 3] + margin
-        if dx * dx + dy * dy + dz * dz > reach * reach:
-            continue
-        near = False
-        for sph in range(irec[ogi + a, 1], irec[ogi + a, 2]):
-            sr = osp + sph
-            for t in range(irec[ogi + b, 1], irec[ogi + b, 2]):
-                tr = osp + t
-                dx = frec[sr, 4] - frec[tr, 4]
-                dy = frec[sr, 5] - frec[tr, 5]
-                dz = frec[sr, 6] - frec[tr, 6]
-                reach = frec[sr, 3] + frec[tr, 3] + margin
-                if dx * dx + dy * dy + dz * dz <= reach * reach:
-                    near = True
-                    break
-            if near:
-                break
-        if near:
+        if _self_pair_near(frec, irec, m, margin):
             out[n] = -(m + 1)
             n += 1
     return n

@@ -27,6 +27,7 @@ a full obstacle.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import coal
@@ -300,25 +301,32 @@ class CollisionChecker(HandTargetSwitch):
 
         The exact verifier of planned paths: it does not trust the sphere pre-filter.
         """
-        W = np.ascontiguousarray(waypoints, dtype=np.float64)
-        for k in range(W.shape[0] - 1):
-            Q = interpolate(W[k], W[k + 1], max_step)
-            order = bisection_order(Q.shape[0])
-            for i in order[order != 0] if k > 0 else order:  # a shared vertex is checked once
-                self.n_checks += 1
-                if self._coal_in_collision(Q[i]):
-                    return k
-        return -1
+        return self._first_bad_segment(waypoints, max_step, self._coal_first_collision)
 
     def first_collision_on_path(self, waypoints: FloatArray, max_step: float) -> int:
         """Index of the first segment of ``waypoints`` ``(K, dof)`` with a state in collision (every
         state ``interpolate`` gives at ``max_step``, ends included, the checker's verdicts), or ``-1``."""
+        return self._first_bad_segment(waypoints, max_step, self.first_collision)
+
+    def _first_bad_segment(
+        self, waypoints: FloatArray, max_step: float, first_hit: Callable[[FloatArray], int]
+    ) -> int:
+        """The segment loop of both path checks: each segment's states in bisection order (a vertex
+        shared with the segment before is checked once) go to ``first_hit`` (first colliding row or -1)."""
         W = np.ascontiguousarray(waypoints, dtype=np.float64)
         for k in range(W.shape[0] - 1):
             Q = interpolate(W[k], W[k + 1], max_step)
             order = bisection_order(Q.shape[0])
-            if self.first_collision(Q[order[order != 0] if k > 0 else order]) >= 0:
+            if first_hit(Q[order[order != 0] if k > 0 else order]) >= 0:
                 return k
+        return -1
+
+    def _coal_first_collision(self, Q: FloatArray) -> int:
+        """``first_collision`` by coal alone, row by row."""
+        for i in range(Q.shape[0]):
+            self.n_checks += 1
+            if self._coal_in_collision(Q[i]):
+                return i
         return -1
 
     def _certainly_free(self, Q: FloatArray) -> BoolArray:

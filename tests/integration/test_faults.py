@@ -245,8 +245,11 @@ def test_the_budget_bounds_queue_wait_of_many_plans(stack: Stack) -> None:
     assert set(statuses) <= {200, 503} and statuses.count(200) >= WORKERS + QUEUE, statuses
     for elapsed, r in answers:
         if r.status_code == 200:
-            # running: RRT-Connect timed out; queued: the budget went on the wait
-            assert r.json()["reason"] in {"planning_timeout", "time_budget_exceeded"}, r.json()["message"]
+            # running: RRT-Connect timed out; queued: the budget went on the wait, all of it
+            # (time_budget_exceeded) or most of it (the search ends at whatever stage it reached)
+            res = r.json()
+            assert not res["success"], res
+            assert res["reason"] == "planning_timeout" or res["statistics"]["budget_exhausted"], res
             assert elapsed <= budget + slack, f"a {budget} s plan answered after {elapsed:.2f} s"
         else:
             assert r.headers["retry-after"] and elapsed < FAST

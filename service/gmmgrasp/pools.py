@@ -14,6 +14,7 @@ from typing import ParamSpec, TypeVar
 
 from gmmgrasp.errors import ServiceBusyError
 from gmmgrasp.settings import Pools
+from gmmgrasp.vetting import BodyVetter
 
 P = ParamSpec("P")
 R = TypeVar("R")
@@ -63,7 +64,8 @@ class BoundedPool:
 
 
 class WorkPools:
-    """The service's two pools: ``plan`` (bounded, 503 when full) and ``compute`` (IK, grasps, ...)."""
+    """The service's pools: ``plan`` (bounded, 503 when full), ``compute`` (IK, grasps, ...) and
+    ``bodies``, the processes that vet large request bodies (``vetting.py``)."""
 
     def __init__(self, options: Pools) -> None:
         self.options = options
@@ -72,7 +74,11 @@ class WorkPools:
         self.compute = BoundedPool(
             "compute", options.compute_workers, 64 * options.compute_workers, options.retry_after
         )
+        self.bodies = BodyVetter(
+            options.decode_workers, options.decode_queue, options.decode_inline_bytes, options.retry_after
+        )
 
     def shutdown(self, wait: bool = True) -> None:
         self.plan.shutdown(wait)
         self.compute.shutdown(wait)
+        self.bodies.shutdown(wait)

@@ -97,6 +97,7 @@ def build_service(settings: Settings) -> Service:
     """Everything but the HTTP server loop: tables loaded, bus started (when enabled)."""
     registry = load_for_serving(settings)
     pools = WorkPools(settings.pools)
+    pools.bodies.warm()  # the body-vetting processes start while the rest starts up
     bus = None
     if settings.zenoh_enabled:
         try:

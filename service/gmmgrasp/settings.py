@@ -46,6 +46,17 @@ class Pools(BaseModel):
     plan_queue: int = Field(default=4, ge=0, description="plans waiting for a worker before 503")
     compute_workers: int = Field(default=4, ge=1, description="threads for reachability, grasps, IK")
     retry_after: float = Field(default=1.0, gt=0.0, description="Retry-After sent with 503, in [s]")
+    # Decoding holds the GIL (pydantic-core): a large body is checked in another process first, so a
+    # flood of tiny invalid elements never stalls the event loop or Zenoh's threads (vetting.py).
+    decode_workers: int = Field(
+        default=1, ge=0, description="processes vetting large request bodies (0: decode in the service)"
+    )
+    decode_queue: int = Field(
+        default=8, ge=0, description="large bodies waiting for a vetting process before 503"
+    )
+    decode_inline_bytes: int = Field(
+        default=16_384, ge=0, description="bodies up to this size are decoded in the service process, in [B]"
+    )
 
 
 class Auth(BaseModel):

@@ -1,5 +1,8 @@
 """Request bodies of the POST routes: read raw, decoded by ``wire.decode_request`` (as over Zenoh).
 
+A body over ``pools.decode_inline_bytes`` is vetted in a worker process first (``vetting.py``): the
+event loop waits for it without holding the GIL, and decodes an accepted one in a thread.
+
 FastAPI's own body handling would parse and validate with unbounded error lists and turn every read
 failure (a body over ``max_body_bytes``, a client gone mid-body) into a 400/422; reading the raw
 bytes here lets the body-limit middleware answer 413 and keeps validation cost bounded by the
@@ -13,11 +16,11 @@ from typing import Any, TypeVar
 from fastapi import Request
 from pydantic import BaseModel
 
+from gmmgrasp.api.deps import get_state
 from gmmgrasp.api.errors import problem_responses
 from gmmgrasp.errors import UnsupportedMediaTypeError
 from gmmgrasp.registry import LoadedRobot
 from gmmgrasp.settings import Limits
-from gmmgrasp.wire import decode_request
 
 M = TypeVar("M", bound=BaseModel)
 
@@ -50,4 +53,5 @@ async def read_body(request: Request, model: type[M], robot: LoadedRobot, limits
     content_type = request.headers.get("content-type")
     if not is_json(content_type):
         raise UnsupportedMediaTypeError(content_type.split(";", 1)[0].strip() if content_type else None)
-    return decode_request(model, await request.body(), limits, dof=robot.robot.dof)
+    raw = await request.body()
+    return await get_state(request).pools.bodies.decode_async(model, raw, limits, dof=robot.robot.dof)

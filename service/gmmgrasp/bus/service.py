@@ -40,7 +40,6 @@ from gmmgrasp.schemas import (
     TableStatus,
 )
 from gmmgrasp.settings import Limits, Settings
-from gmmgrasp.wire import decode_request
 
 log = logging.getLogger("gmmgrasp.bus")
 
@@ -312,13 +311,15 @@ class ZenohBus:
             if len(payload) > limits.max_body_bytes:
                 raise LimitExceededError("max_body_bytes", limits.max_body_bytes, len(payload))
             request = (
-                decode_request(spec.request_model, payload, limits, dof=loaded.robot.dof)
+                self.pools.bodies.decode(spec.request_model, payload, limits, dof=loaded.robot.dof)
                 if spec.request_model
                 else None
             )
             return spec.run(loaded, request, limits, **timing)
 
-        if spec.pool == "inline":
+        # A large payload is vetted in a worker process (pools.bodies); waiting for it inline would
+        # hold Zenoh's callback thread, and every query behind it: a compute thread waits instead.
+        if spec.pool == "inline" and not self.pools.bodies.needs_worker(payload):
             self._serve(reply, op, transport, work)
             return
         pool: BoundedPool = self.pools.plan if spec.pool == "plan" else self.pools.compute

@@ -1,0 +1,168 @@
+"""Large request bodies are vetted in worker processes, so a flood never holds the service's GIL.
+
+``wire.decode_request`` bounds what a body costs by its bytes, but that cost is spent in
+pydantic-core and ``bytes.count``, which hold the GIL: a 2 MB body of a million tiny elements held
+it for ~100 ms, and every thread of the service waited (the event loop too: ``/livez`` p99 376 ms
+during floods, issue 13). A worker thread does not help; another process does.
+
+``BodyVetter.decode`` therefore decodes a body of at most ``inline_bytes`` where it is called (a few
+ms at most), and runs ``decode_request`` on a larger one first in a worker process. A body the
+worker refuses is refused with the worker's error (413 / 422, as ``decode_request`` raises it), and
+the service's own process never parses it; a body the worker accepts is then decoded here, at the
+cost of a valid request of that size. The worker processes start on the first large body (or
+``warm()``); a worker that dies is replaced and its body decoded here. Jobs in flight are bounded
+(``workers + queue``): a full vetter is a 503 (``ServiceBusyError``), like a full plan pool.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+import multiprocessing
+import threading
+from concurrent.futures import Future, ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
+from typing import Any, TypeVar
+
+from pydantic import BaseModel
+
+from gmmgrasp.errors import GmmGraspError, ServiceBusyError
+from gmmgrasp.settings import Limits
+from gmmgrasp.wire import decode_request
+
+M = TypeVar("M", bound=BaseModel)
+
+log = logging.getLogger("gmmgrasp.vetting")
+
+#: What a worker sends back for a refused body: the error's class, message args and attributes.
+_Refusal = tuple[type[GmmGraspError], tuple[Any, ...], dict[str, Any]]
+
+
+def _vet(model: type[BaseModel], raw: bytes, limits: Limits, dof: int | None) -> _Refusal | None:
+    """In a worker process: ``None`` if ``raw`` decodes as ``model``, else the error it raised.
+
+    The error travels as its parts: the package's errors take keyword or differently named arguments,
+    which ``pickle``'s default ``cls(*args)`` cannot rebuild."""
+    try:
+        decode_request(model, raw, limits, dof=dof)
+    except GmmGraspError as exc:
+        return type(exc), exc.args, dict(vars(exc))
+    return None
+
+
+def _rebuild(refusal: _Refusal) -> GmmGraspError:
+    cls, args, attrs = refusal
+    exc = cls.__new__(cls)
+    Exception.__init__(exc, *args)
+    vars(exc).update(attrs)
+    return exc
+
+
+def _ready() -> bool:
+    return True
+
+
+class BodyVetter:
+    """Decodes request bodies, vetting those over ``inline_bytes`` in ``workers`` processes first.
+
+    ``workers=0`` decodes every body in the calling thread (no processes)."""
+
+    def __init__(self, workers: int, queue: int, inline_bytes: int, retry_after: float) -> None:
+        self.workers = workers
+        self.inline_bytes = inline_bytes
+        self.retry_after = retry_after
+        self.capacity = workers + queue
+        self._slots = threading.BoundedSemaphore(max(1, self.capacity))
+        self._lock = threading.Lock()
+        self._executor: ProcessPoolExecutor | None = None
+        self._closed = False
+
+    def _pool(self) -> ProcessPoolExecutor:
+        with self._lock:
+            if self._closed:
+                raise RuntimeError("the body vetter is shut down")
+            if self._executor is None:
+                # forkserver: children are forked from a fresh server process, never from this one
+                # (its Zenoh and HTTP threads); the server preloads the decoder once.
+                ctx = multiprocessing.get_context("forkserver")
+                ctx.set_forkserver_preload(["gmmgrasp.wire"])
+                self._executor = ProcessPoolExecutor(max_workers=self.workers, mp_context=ctx)
+            return self._executor
+
+    def _reset(self, broken: ProcessPoolExecutor) -> None:
+        with self._lock:
+            if self._executor is broken:
+                self._executor = None
+        broken.shutdown(wait=False, cancel_futures=True)
+
+    def warm(self) -> Future[bool] | None:
+        """Start the worker processes now (in the background) instead of on the first large body."""
+        if self.workers == 0:
+            return None
+        pool = self._pool()
+        return pool.submit(_ready)
+
+    def needs_worker(self, raw: bytes) -> bool:
+        return self.workers > 0 and len(raw) > self.inline_bytes
+
+    def submit(
+        self, model: type[BaseModel], raw: bytes, limits: Limits, dof: int | None
+    ) -> Future[_Refusal | None] | None:
+        """Start vetting ``raw`` in a worker; ``None`` when no worker can (it died: decode here).
+
+        Raises ``ServiceBusyError`` when ``workers + queue`` bodies are already being vetted."""
+        if not self._slots.acquire(blocking=False):
+            raise ServiceBusyError(
+                f"the body vetter is full ({self.capacity} large bodies in flight); retry later",
+                retry_after=self.retry_after,
+            )
+        pool = self._pool()
+        try:
+            future = pool.submit(_vet, model, raw, limits, dof)
+        except BrokenProcessPool:
+            self._slots.release()
+            self._reset(pool)
+            return None
+        except BaseException:
+            self._slots.release()
+            raise
+        future.add_done_callback(lambda _f: self._slots.release())
+        return future
+
+    def outcome(self, future: Future[_Refusal | None] | None) -> None:
+        """Raise the error of a refused body (``future`` done); nothing for an accepted one."""
+        if future is None:
+            return
+        try:
+            refusal = future.result()
+        except BrokenProcessPool:  # the worker died (killed, out of memory): decode here instead
+            log.warning("a body vetting worker died; decoding that body in the service process")
+            if self._executor is not None:
+                self._reset(self._executor)
+            return
+        if refusal is not None:
+            raise _rebuild(refusal)
+
+    def decode(self, model: type[M], raw: bytes, limits: Limits, *, dof: int | None = None) -> M:
+        """``decode_request(model, raw, ...)``, a large ``raw`` vetted in a worker first (blocking)."""
+        if self.needs_worker(raw):
+            self.outcome(self.submit(model, raw, limits, dof))
+        return decode_request(model, raw, limits, dof=dof)
+
+    async def decode_async(self, model: type[M], raw: bytes, limits: Limits, *, dof: int | None = None) -> M:
+        """``decode`` for the event loop: a small body decoded in place, a large one vetted in a worker
+        (the loop is free meanwhile) and, accepted, decoded in a thread."""
+        if not self.needs_worker(raw):
+            return decode_request(model, raw, limits, dof=dof)
+        future = self.submit(model, raw, limits, dof)
+        if future is not None:
+            await asyncio.wait((asyncio.wrap_future(future),))
+        self.outcome(future)
+        return await asyncio.to_thread(decode_request, model, raw, limits, dof=dof)
+
+    def shutdown(self, wait: bool = True) -> None:
+        with self._lock:
+            self._closed = True
+            executor, self._executor = self._executor, None
+        if executor is not None:
+            executor.shutdown(wait=wait, cancel_futures=True)

@@ -311,15 +311,12 @@ class CollisionChecker(HandTargetSwitch):
     def _first_bad_segment(
         self, waypoints: FloatArray, max_step: float, first_hit: Callable[[FloatArray], int]
     ) -> int:
-        """The segment loop of both path checks: each segment's states in bisection order (a vertex
-        shared with the segment before is checked once) go to ``first_hit`` (first colliding row or -1)."""
-        W = np.ascontiguousarray(waypoints, dtype=np.float64)
-        for k in range(W.shape[0] - 1):
-            Q = interpolate(W[k], W[k + 1], max_step)
-            order = bisection_order(Q.shape[0])
-            if first_hit(Q[order[order != 0] if k > 0 else order]) >= 0:
-                return k
-        return -1
+        """The segment loop of both path checks: every state of every segment at once (a vertex shared
+        by two segments once, counted in the first) goes to ``first_hit`` (first colliding row or -1);
+        rows are in path order, so the first hit names the first bad segment."""
+        Q, segment = path_states(np.ascontiguousarray(waypoints, dtype=np.float64), max_step)
+        hit = first_hit(Q) if Q.shape[0] else -1
+        return -1 if hit < 0 else int(segment[hit])
 
     def _coal_first_collision(self, Q: FloatArray) -> int:
         """``first_collision`` by coal alone, row by row."""
@@ -412,6 +409,31 @@ def interpolate(q_from: FloatArray, q_to: FloatArray, max_step: float) -> FloatA
     n = max(int(np.ceil(np.max(np.abs(delta)) / max_step)), 1)
     t = np.linspace(0.0, 1.0, n + 1)
     return np.asarray(q_from, dtype=np.float64) + t[:, None] * delta
+
+
+def path_states(W: FloatArray, max_step: float) -> tuple[FloatArray, npt.NDArray[np.int64]]:
+    """Every state ``interpolate`` gives on each segment of ``W`` ``(K, dof)``, each shared vertex once,
+    in path order ``(N, dof)``, and the segment each state is checked for ``(N,)`` (a shared vertex: the
+    segment it ends). ``K < 2`` gives no states.
+
+    One vectorised pass rather than ``interpolate`` per segment: a path's re-check is a few hundred
+    states, and a Python loop over its segments cost more than the checks themselves.
+    """
+    dof = W.shape[1]
+    if W.shape[0] < 2:
+        return np.empty((0, dof)), np.empty(0, dtype=np.int64)
+    if not max_step > 0.0:
+        raise InvalidInputError(f"max_step must be > 0, got {max_step}", field="max_step")
+    D = np.diff(W, axis=0)
+    steps = np.maximum(np.ceil(np.abs(D).max(axis=1) / max_step).astype(np.int64), 1)
+    seg = np.repeat(np.arange(D.shape[0]), steps)
+    first = np.cumsum(steps) - steps
+    i = np.arange(seg.shape[0]) - first[seg]
+    Q = np.empty((seg.shape[0] + 1, dof))
+    Q[:-1] = W[seg] + (i / steps[seg])[:, None] * D[seg]
+    Q[-1] = W[-1]
+    segment = np.append(np.where((i == 0) & (seg > 0), seg - 1, seg), D.shape[0] - 1)
+    return Q, segment
 
 
 def bisection_order(n: int) -> npt.NDArray[np.int64]:

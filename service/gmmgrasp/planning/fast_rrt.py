@@ -11,13 +11,16 @@ ten, most of them close to an obstacle or to the arm itself) goes to coal, throu
 ``objmode`` block (~4 us of overhead on top of coal). Verdicts are the checker's: the spheres
 enclose the robot's collision geometry and the witnesses lie on it, so both answers are coal's.
 
-The algorithm is OMPL's RRT-Connect (Kuffner and LaValle, 2000), as ``og.RRTConnect`` runs it:
+The algorithm is OMPL's RRT-Connect (Kuffner and LaValle, 2000), as ``og.RRTConnect`` runs it, but
+for which tree grows:
 
 * two trees, one rooted at the start, one rooted at **every goal** (a multi-root tree: a path to any
   goal solves the problem; ``add_goal`` plants one more root between tries);
 * each iteration samples a state uniformly in the joint box, extends the current tree towards it by
   at most ``range`` (L2; ``DEFAULT_RANGE`` unless the options set one), then grows the other tree
-  towards the new state step by step until it is reached (solved) or blocked; the trees swap roles;
+  towards the new state step by step until it is reached (solved) or blocked; the next iteration
+  extends the tree with fewer nodes (the balanced variant of the same paper; OMPL swaps the trees
+  every iteration), so a goal tree trapped in a cage or a bin is not starved;
 * a motion is valid when every state on it, at most ``resolution`` [rad] apart in every joint
   (``collision.checker.interpolate``'s states), is free; its far end is checked first, then the
   interior coarse to fine.
@@ -57,7 +60,7 @@ import numpy as np
 import numpy.typing as npt
 from numba import njit, objmode
 
-from gmmgrasp.collision.checker import CollisionChecker, bisection_order, interpolate
+from gmmgrasp.collision.checker import CollisionChecker
 from gmmgrasp.collision.spheres import (
     _HI_G,
     _HI_O,
@@ -285,7 +288,7 @@ def rrt_connect_kernel(  # type: ignore[no-untyped-def]
     qnew = np.empty(dof)
     scratch = np.empty(dof)
     cap = nodes.shape[1]
-    t = stats[_ST_ITER] % 2  # trees swap every iteration; a resumed search keeps the alternation
+    t = 0 if counts[0] <= counts[1] else 1  # the smaller tree grows (see the loop's end)
     while True:
         if stats[_ST_ITER] % CLOCK_EVERY == 0:
             with objmode(now="float64"):
@@ -343,7 +346,10 @@ def rrt_connect_kernel(  # type: ignore[no-untyped-def]
                 ends[t] = new
                 ends[o] = counts[o] - 1
                 return _SOLVED
-        t = o
+        # the next iteration grows the smaller tree (Kuffner and LaValle's balanced variant): a goal
+        # deep in a cage or a bin grows few nodes, and would otherwise get half the iterations but
+        # reach the opening last (MBM motion: 1/3 of the checks in cages, p95 halved elsewhere)
+        t = o if counts[o] == counts[t] else (0 if counts[0] < counts[1] else 1)
 
 
 @_jit
@@ -729,11 +735,7 @@ class CompiledRRTConnect:
 
     def _fine_free(self, W: FloatArray) -> bool:
         assert self.fine_resolution is not None
-        for a, b in itertools.pairwise(W):
-            Q = interpolate(a, b, self.fine_resolution)
-            if self.checker.first_collision(Q[bisection_order(Q.shape[0])]) >= 0:
-                return False
-        return True
+        return self.checker.first_collision_on_path(W, self.fine_resolution) < 0
 
 
 #: First slice of ``plan_with_margin_ladder``'s alternation, [s] (slices double).

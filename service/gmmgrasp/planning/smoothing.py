@@ -879,28 +879,35 @@ def _bad_pieces(
     work: _Work,
 ) -> list[int] | None:
     """The spline pieces (waypoint segments) that leave the joint limits or collide; ``None`` when the
-    time ran out. States at most ``resolution`` apart per joint (``_check_states``), each piece's in
-    bisection order; the knots are the waypoints, already checked."""
+    time ran out. States at most ``resolution`` apart per joint (``_check_states``); the knots are the
+    waypoints, already checked. The states of every piece within the limits go to ``first_collision``
+    in path order, in chunks with the clock read between them; a hit marks its piece and the check
+    goes on at the next piece (a Python loop per piece cost more than the checks of a typical path)."""
     t0 = time.perf_counter()
     qmin, qmax, _ = _piece_bounds(spline.c, np.diff(spline.ss))
     tol = LIMIT_TOLERANCE
     out = np.any(qmin < robot.lower - tol, axis=1) | np.any(qmax > robot.upper + tol, axis=1)
     bad = [int(k) for k in np.flatnonzero(out)]
     s, start = _check_states(spline.c, spline.ss, float(resolution), CHECK_STRETCHES)
-    Q_all = spline(s)
-    for k in np.flatnonzero(~out):
-        rows = Q_all[start[k] : start[k + 1]]
-        if rows.shape[0] == 0:
-            continue
-        order = _bisection(rows.shape[0] + 2)  # over the piece's states with its two knots
-        inner = order[(order != 0) & (order != rows.shape[0] + 1)] - 1
-        ok, checked = _rows_free(first_collision, rows[inner], clock)
-        work.checks += checked
-        if ok is None:
+    piece = np.repeat(np.arange(start.shape[0] - 1), np.diff(start))
+    keep = ~out[piece]
+    Q, piece = spline(s[keep]), piece[keep]
+    pos = 0
+    while pos < Q.shape[0]:
+        if not clock.running():
             work.check_time += time.perf_counter() - t0
             return None
-        if not ok:
-            bad.append(int(k))
+        # big batches while the deadline is far (fewer calls), small ones near it (a late return)
+        n = 4 * CHECK_CHUNK if clock.left() > clock.reserve + 4e-3 else CHECK_CHUNK
+        hit = first_collision(Q[pos : pos + n])
+        if hit < 0:
+            work.checks += min(n, Q.shape[0] - pos)
+            pos += n
+            continue
+        work.checks += hit + 1
+        k = int(piece[pos + hit])
+        bad.append(k)
+        pos = int(np.searchsorted(piece, k, side="right"))
     work.check_time += time.perf_counter() - t0
     return sorted(bad)
 

@@ -36,9 +36,12 @@ import zenoh
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
-sys.path.insert(0, str(HERE.parent / "tests" / "integration"))  # the live-process harness of the tests
+sys.path.insert(0, str(HERE.parent / "tests" / "integration"))  # the tests' plan scenes (scenes.py)
 from scenes import PLAN, blocked_plan  # noqa: E402
-from service_harness import (  # noqa: E402
+
+from common import default_json_path, machine_info, percentiles_ms, print_table, write_json  # noqa: E402
+from gmmgrasp.jobs.tiny import build_small_table  # noqa: E402
+from gmmgrasp.testing import (  # noqa: E402
     Proc,
     Service,
     free_port,
@@ -49,9 +52,6 @@ from service_harness import (  # noqa: E402
     wait_for_queryable,
     zenoh_session,
 )
-
-from common import default_json_path, machine_info, percentiles_ms, print_table, write_json  # noqa: E402
-from gmmgrasp.jobs.tiny import build_small_table  # noqa: E402
 
 PROBLEM = "application/problem+json"
 JSON = {"content-type": "application/json"}

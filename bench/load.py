@@ -32,6 +32,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import default_json_path, machine_info, percentiles_ms, print_table, write_json
+from gmmgrasp.testing import rss_mb
 from service import ROBOT, LocalService, ensure_tables, requests_by_op
 
 EXPECTED = {200, 503}
@@ -138,16 +139,6 @@ def prober(url: str, start: float, stop: float, out: str) -> None:
         time.sleep(max(0.0, LIVEZ_PERIOD - dt))
     conn.close()
     Path(out).write_text(json.dumps({"latencies": lat, "errors": errors}))
-
-
-def rss_mb(pid: int) -> dict[str, float]:
-    """VmRSS and VmHWM (peak) of ``pid`` in [MB] (Linux ``/proc``)."""
-    out = {}
-    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
-        key, _, value = line.partition(":")
-        if key in ("VmRSS", "VmHWM"):
-            out[key] = int(value.split()[0]) / 1024.0
-    return {"rss_mb": out.get("VmRSS", float("nan")), "peak_rss_mb": out.get("VmHWM", float("nan"))}
 
 
 def warm_up(url: str, auth: str, rounds: int = 3) -> None:

@@ -22,7 +22,6 @@ import os
 import re
 import resource
 import shutil
-import socket
 import subprocess
 import sys
 import tempfile
@@ -32,6 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from common import default_json_path, machine_info, print_table, write_json
+from gmmgrasp.testing import Proc, free_port, wait_ready
 
 ROOT = Path(__file__).resolve().parents[1]
 REGION = "0.15,0.45,-0.15,0.15,0.0,0.3"
@@ -43,12 +43,6 @@ PLAN = {
     "object": {"type": "cylinder", "radius": 0.025, "height": 0.1},
     "options": {"time_budget": 5.0},
 }
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
 
 
 def _children_cpu() -> float:
@@ -75,18 +69,10 @@ class Steps:
         proc = subprocess.Popen(
             cmd, cwd=cwd, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True
         )
-        while True:
-            if proc.poll() is not None:
-                raise SystemExit(f"{name} exited: see {log.name}")
-            try:
-                with urllib.request.urlopen(f"http://127.0.0.1:{port}/readyz", timeout=2) as r:
-                    if r.status == 200:
-                        break
-            except OSError:
-                pass
-            if time.monotonic() - t0 > 900:
-                raise SystemExit(f"{name}: not ready in 900 s")
-            time.sleep(0.25)
+        try:
+            wait_ready(f"http://127.0.0.1:{port}", Proc(name, proc, Path(log.name)), timeout=900.0)
+        except RuntimeError as exc:
+            raise SystemExit(f"{name}: {exc}") from None
         self.rows.append({"step": name, "wall_s": time.monotonic() - t0, "cpu_s": None})
         return proc
 
@@ -110,7 +96,7 @@ def main() -> None:
     result: dict[str, Any] = {"machine": machine_info(), "load_average_start": os.getloadavg()}
     scratch = Path(tempfile.mkdtemp(prefix="gmmgrasp-onboard-"))
     try:
-        port, zport = _free_port(), _free_port()
+        port, zport = free_port(), free_port()
         env = {**os.environ, "GMMGRASP_PORT": str(port), "GMMGRASP_ZENOH_LISTEN": f"tcp/127.0.0.1:{zport}"}
         env.pop("GMMGRASP_ROBOT_SPECS_DIR", None)
         env.pop("VIRTUAL_ENV", None)

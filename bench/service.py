@@ -17,7 +17,6 @@ import http.client
 import json
 import os
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -35,18 +34,13 @@ import zenoh
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import default_json_path, machine_info, percentiles_ms, print_table, write_json
+from gmmgrasp.testing import free_port, wait_ready
 
 ROOT = Path(__file__).resolve().parents[1]
 ROBOT = "panda"
 DOWN = {"x": 1.0, "y": 0.0, "z": 0.0, "w": 0.0}
 IDENTITY = {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}
 CONCURRENCY = 16
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
 
 
 # ----------------------------------------------------------------------------------- requests
@@ -108,19 +102,11 @@ class LocalService:
             env = {**os.environ, "GMMGRASP_LOG_LEVEL": "warning"}
             self.proc = subprocess.Popen(cmd, stdout=fh, stderr=subprocess.STDOUT, cwd=ROOT, env=env)
         self.url = f"http://127.0.0.1:{self.http_port}"
-        deadline = time.monotonic() + 120.0
-        while time.monotonic() < deadline:
-            if self.proc.poll() is not None:
-                raise RuntimeError(f"service exited:\n{log.read_text()}")
-            try:
-                with urllib.request.urlopen(f"{self.url}/readyz", timeout=2.0) as r:
-                    if r.status == 200:
-                        return
-            except OSError:
-                pass
-            time.sleep(0.1)
-        self.close()
-        raise RuntimeError(f"service not ready after 120 s:\n{log.read_text()}")
+        try:
+            wait_ready(self.url, timeout=120.0)
+        except RuntimeError as exc:
+            self.close()
+            raise RuntimeError(f"{exc}\n{log.read_text()}") from None
 
     def close(self) -> None:
         if self.proc.poll() is None:

@@ -39,7 +39,6 @@ import os
 import re
 import shlex
 import signal
-import socket
 import subprocess
 import sys
 import threading
@@ -53,6 +52,8 @@ from typing import Any
 
 import yaml
 import zenoh
+
+from gmmgrasp.testing import free_port
 
 ROOT = Path(__file__).resolve().parents[1]
 DOCKER_DIR = ROOT / "docker"
@@ -89,12 +90,6 @@ def docker(*args: str, timeout: float = 120.0, check: bool = True) -> subprocess
             f"docker {shlex.join(args[:4])} ... exited {proc.returncode}:\n{proc.stderr[-4000:]}"
         )
     return proc
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind((LOOPBACK_HOST, 0))
-        return int(s.getsockname()[1])
 
 
 def sub_once(pattern: str, repl: str, text: str, what: str, flags: int = 0) -> str:

@@ -34,15 +34,12 @@ from typing import Annotated
 import typer
 import zenoh
 
+from gmmgrasp.testing import START_TIMEOUT, Proc, free_port, wait_ready
+
 ROOT = Path(__file__).resolve().parents[1]
-HARNESS_DIR = ROOT / "tests" / "integration"
 DOCKERFILE = ROOT / "docker" / "Dockerfile"
 SHIPPED_TABLES = ROOT / "tables"
 
-# The integration harness owns the loopback helpers: free ports, readiness polling, the process record.
-if str(HARNESS_DIR) not in sys.path:
-    sys.path.insert(0, str(HARNESS_DIR))
-from service_harness import START_TIMEOUT, Proc, free_port, wait_ready  # noqa: E402
 
 ROUTER_CONFIG = ROOT / "docker" / "zenoh-router.json5"  # the open router (compose runs the secure one)
 STOP_TIMEOUT = 10.0  # [s] per process group, after SIGTERM, before SIGKILL

@@ -63,8 +63,7 @@ def local(local_deploy: ModuleType, tmp_path_factory: pytest.TempPathFactory) ->
 @pytest.fixture(scope="module")
 def router_session(local: Any) -> Iterator[zenoh.Session]:
     """A Zenoh client whose only endpoint is the router: every answer it gets came through the router."""
-    sys.path.insert(0, str(ROOT / "tests" / "integration"))
-    from service_harness import wait_for_queryable, zenoh_session
+    from gmmgrasp.testing import wait_for_queryable, zenoh_session
 
     with zenoh_session("client", [local.router_endpoint]) as session:
         wait_for_queryable(session, "gmmgrasp/v1/robots")

@@ -10,7 +10,6 @@ import json
 import os
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import time
@@ -21,6 +20,7 @@ import numpy as np
 import pytest
 
 from gmmgrasp.tables import read_table_file
+from gmmgrasp.testing import free_port
 
 pytestmark = [pytest.mark.integration, pytest.mark.slow]
 
@@ -104,17 +104,11 @@ def test_local_pool_build_verifies_and_matches(reference: Path, tmp_path: Path) 
     _assert_same_arrays(out, reference)
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
 @pytest.fixture
 def ray_head(tmp_path: Path) -> Iterator[str]:
     """A real single-node Ray head on loopback, owned by this test (its process group)."""
     pytest.importorskip("ray")
-    port = _free_port()
+    port = free_port()
     temp_dir = Path("/tmp") / f"gmmgrasp-ray-{os.getpid()}-{port}"  # short: Ray's socket paths are bounded
     ray_bin = Path(sys.executable).with_name("ray")
     log = open(tmp_path / "ray_head.log", "w")  # noqa: SIM115  # closed in teardown

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import socket
 import time
 from collections.abc import Callable, Iterator
 
@@ -14,12 +13,7 @@ from gmmgrasp.bus.service import ZenohBus
 from gmmgrasp.pools import WorkPools
 from gmmgrasp.registry import Registry, load_registry
 from gmmgrasp.settings import Settings
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
+from gmmgrasp.testing import free_port as _free_port
 
 
 @pytest.fixture(name="free_port")

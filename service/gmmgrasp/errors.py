@@ -143,13 +143,17 @@ class NoTableError(GmmGraspError):
 
 
 class ServiceBusyError(GmmGraspError):
-    """A bounded worker pool is full; the caller should retry after ``retry_after`` seconds."""
+    """A bounded worker pool is full; the caller should retry after ``retry_after`` seconds.
+
+    ``pool`` names the pool that refused (``plan``, ``compute``, ...): the 503s are counted by it in
+    ``gmmgrasp_pool_rejected{pool}``; None until the caller that submitted the job says."""
 
     code = "service-busy"
 
-    def __init__(self, message: str, retry_after: float = 1.0) -> None:
+    def __init__(self, message: str, retry_after: float = 1.0, pool: str | None = None) -> None:
         super().__init__(message)
         self.retry_after = retry_after
+        self.pool = pool
 
 
 class AuthenticationError(GmmGraspError):

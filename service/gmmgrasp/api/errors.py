@@ -40,7 +40,7 @@ async def _on_domain_error(request: Request, exc: Exception) -> Response:
     headers = None
     if isinstance(exc, ServiceBusyError):
         headers = {"Retry-After": str(max(1, math.ceil(exc.retry_after)))}
-        POOL_REJECTED.labels("plan").inc()
+        POOL_REJECTED.labels(exc.pool or "unknown").inc()
     if problem.status >= 500:
         log.error("domain error on %s: %s", request.url.path, exc)
     return problem_response(problem, headers)

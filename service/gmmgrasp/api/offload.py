@@ -7,11 +7,13 @@ import logging
 import threading
 import time
 from collections.abc import Callable
+from concurrent.futures import Future
 from typing import ParamSpec, TypeVar
 
 from starlette.requests import ClientDisconnect, Request
 
 from gmmgrasp.api import metrics
+from gmmgrasp.errors import ServiceBusyError
 from gmmgrasp.pools import BoundedPool
 
 P = ParamSpec("P")
@@ -22,7 +24,16 @@ log = logging.getLogger("gmmgrasp.api")
 
 async def run_on(pool: BoundedPool, fn: Callable[P, R], /, *args: P.args, **kwargs: P.kwargs) -> R:
     """Await ``fn(*args, **kwargs)`` on ``pool``; a full pool raises ``ServiceBusyError`` (503)."""
-    return await asyncio.wrap_future(pool.submit(fn, *args, **kwargs))
+    return await asyncio.wrap_future(_submit(pool, fn, *args, **kwargs))
+
+
+def _submit(pool: BoundedPool, fn: Callable[P, R], /, *args: P.args, **kwargs: P.kwargs) -> Future[R]:
+    """``pool.submit``; a refusal names the pool (the 503 is counted under it)."""
+    try:
+        return pool.submit(fn, *args, **kwargs)
+    except ServiceBusyError as exc:
+        exc.pool = exc.pool or pool.name
+        raise
 
 
 async def _client_gone(request: Request) -> None:
@@ -45,7 +56,7 @@ async def run_cancellable(
     A full pool raises ``ServiceBusyError`` (503).
     """
     cancel = threading.Event()
-    future = pool.submit(fn, cancel)
+    future = _submit(pool, fn, cancel)
     job = asyncio.wrap_future(future)
     gone = asyncio.ensure_future(_client_gone(request))
     try:

@@ -18,7 +18,7 @@ from gmmgrasp.kinematics.se3 import (
     matrices_to_quaternions_xyzw,
     quaternions_xyzw_to_matrices,
 )
-from gmmgrasp.schemas import Interval, Pose
+from gmmgrasp.schemas import AngleInterval, Interval, Pose
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -54,7 +54,7 @@ def rows_to_matrices(rows: FloatArray, pointer: str) -> FloatArray:
     return make_transforms(R, rows[:, :3])
 
 
-def poses_to_matrices(poses: Sequence[Pose], pointer: str = "/poses") -> FloatArray:
+def wire_poses_to_matrices(poses: Sequence[Pose], pointer: str = "/poses") -> FloatArray:
     """``T`` ``(N, 4, 4)`` from wire poses (quaternions normalised)."""
     return rows_to_matrices(pose_rows(poses), pointer)
 
@@ -98,7 +98,7 @@ def joint_vector(values: Sequence[float] | None, dof: int, pointer: str) -> Floa
     return q
 
 
-def check_interval(interval: Interval, pointer: str) -> None:
+def check_interval(interval: Interval | AngleInterval, pointer: str) -> None:
     """Raise unless ``lower <= upper``."""
     if interval.lower > interval.upper:
         raise InvalidInputError(

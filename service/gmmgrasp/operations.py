@@ -25,8 +25,8 @@ from gmmgrasp.conversions import (
     matrix_to_wire_pose,
     pose_rows,
     pose_to_matrix,
-    poses_to_matrices,
     rows_to_matrices,
+    wire_poses_to_matrices,
 )
 from gmmgrasp.errors import InvalidInputError, LimitExceededError, NoTableError
 from gmmgrasp.kinematics import IKOptions
@@ -456,7 +456,7 @@ def scene_from_wire(
     check_limit("max_mesh_vertices", limits.max_mesh_vertices, sum(len(m.vertices) for m in meshes))
     # every pose in one batch: per obstacle, the conversion cost more than the obstacle itself
     try:
-        T_all = poses_to_matrices([ob.pose for ob in obstacles], "/obstacles") if obstacles else None
+        T_all = wire_poses_to_matrices([ob.pose for ob in obstacles], "/obstacles") if obstacles else None
     except InvalidInputError as exc:
         where = re.sub(r"^(/obstacles/\d+)", r"\1/pose", exc.field or "/obstacles")
         raise InvalidInputError(re.sub(r"^(/obstacles/\d+)", r"\1/pose", str(exc)), field=where) from None

@@ -11,7 +11,6 @@ import hashlib
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 from gmmgrasp.errors import TableError, UnknownRobotError
 from gmmgrasp.kinematics import ArmKinematics, kinematics_for
@@ -150,8 +149,3 @@ def load_registry(
             table_sha256=sha,
         )
     return Registry(robots=loaded)
-
-
-def table_metadata(loaded: LoadedRobot) -> dict[str, Any]:
-    """The table's metadata dict (empty when no table is loaded)."""
-    return dict(loaded.table.metadata) if loaded.table is not None else {}

@@ -6,8 +6,6 @@ import re
 
 PREFIX = "gmmgrasp/v1"
 ROBOTS = f"{PREFIX}/robots"
-#: Per-robot queryable operations, ``gmmgrasp/v1/<robot>/<op>``.
-OPERATIONS = ("info", "reachability", "grasps", "ik", "plan", "motion", "base-placement")
 PROBLEM_ENCODING = "application/problem+json"
 JSON_ENCODING = "application/json"
 

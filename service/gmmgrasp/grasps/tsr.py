@@ -107,11 +107,6 @@ def matrices_to_rpy(R: FloatArray) -> FloatArray:
     return np.stack([roll, pitch, yaw], axis=1)
 
 
-def wrap_angle(a: FloatArray) -> FloatArray:
-    """Angles wrapped into ``[-pi, pi)``, in [rad]."""
-    return np.asarray((a + math.pi) % TWO_PI - math.pi, dtype=np.float64)
-
-
 def _angle_excess(a: FloatArray, lower: FloatArray, width: FloatArray) -> FloatArray:
     """Circular distance [rad] from angles ``a`` to the arcs ``[lower, lower + width]`` (0 inside)."""
     rel = (a - lower) % TWO_PI  # in [0, 2 pi)

@@ -164,7 +164,10 @@ class ReachabilityTable:
         self.slot_n_components = np.asarray(arrays["slot_n_components"], dtype=np.int64)
         self._weights = np.asarray(arrays["weights"], dtype=np.float64)
         self._means = np.asarray(arrays["means"], dtype=np.float64)
-        self._chol = np.asarray(arrays["chol"], dtype=np.float64)
+        # The Cholesky factors stay in the file's dtype (float32: half the memory; 35 MB for the three
+        # shipped tables): the kernels take the float64 precision factors below, and ``voxel_gmm``
+        # widens one voxel's factors, which gives the very values a float64 copy would hold.
+        self._chol = np.asarray(arrays["chol"])
         self._log_coef, self._kmeans, self._prec = kernel_arrays(
             self._weights, self._means, self._chol, fast_inverse=True
         )
@@ -175,7 +178,7 @@ class ReachabilityTable:
         self.slot_c_log_z = np.asarray(arrays["slot_c_log_z"], dtype=np.float64)
         self._c_weights = np.asarray(arrays["c_weights"], dtype=np.float64)
         self._c_means = np.asarray(arrays["c_means"], dtype=np.float64)
-        self._c_chol = np.asarray(arrays["c_chol"], dtype=np.float64)
+        self._c_chol = np.asarray(arrays["c_chol"])  # the file's dtype, as ``_chol``
         self._c_log_coef, self._c_kmeans, self._c_prec = kernel_arrays(
             self._c_weights, self._c_means, self._c_chol
         )
@@ -384,12 +387,12 @@ class ReachabilityTable:
             complement = MixtureParams(
                 weights=self._c_weights[s, :mc].copy(),
                 means=self._c_means[s, :mc].copy(),
-                chol=self._c_chol[s, :mc].copy(),
+                chol=self._c_chol[s, :mc].astype(np.float64),
             )
         params = MixtureParams(
             weights=self._weights[s, :m].copy(),
             means=self._means[s, :m].copy(),
-            chol=self._chol[s, :m].copy(),
+            chol=self._chol[s, :m].astype(np.float64),
         )
         return VoxelGMM(
             voxel=v,
@@ -405,12 +408,6 @@ class ReachabilityTable:
             complement=complement,
             complement_log_z=float(self.slot_c_log_z[s]),
         )
-
-    def reachable_fraction(self, position: FloatArray) -> FloatArray:
-        """``r_v`` of the voxel of each position ``(N, 3)`` [m] (0 for empty or outside)."""
-        v = self.grid.index_of(position)
-        s = np.where(v >= 0, self.voxel_slot[np.maximum(v, 0)], -1)
-        return np.where(s >= 0, self.slot_r[np.maximum(s, 0)], 0.0)
 
 
 def load_table(path: Path | str, robot: Robot | None = None) -> ReachabilityTable:

@@ -161,7 +161,7 @@ class CollisionChecker(HandTargetSwitch):
         self.target = target
 
         geo = self.geometry
-        gm = geo.geometry_model.copy()
+        gm = geo.coal_model.copy()  # convex meshes as coal convex shapes (GJK)
         T_world_base = pin.SE3(
             np.ascontiguousarray(robot.T_world_base[:3, :3]), robot.T_world_base[:3, 3].copy()
         )

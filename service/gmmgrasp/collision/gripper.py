@@ -56,7 +56,7 @@ class GripperChecker(HandTargetSwitch):
         model = pin.Model()
         flyer = model.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "gmmgrasp_tcp_flyer")
         gm = pin.GeometryModel()
-        src = geo.geometry_model.geometryObjects
+        src = geo.coal_model.geometryObjects  # convex meshes as coal convex shapes (GJK)
         for i in body:
             T = T_tcp_joint @ geo.joint_placements[i]
             gm.addGeometryObject(

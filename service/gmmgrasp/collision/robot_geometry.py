@@ -44,7 +44,10 @@ GeometryRepresentation = Literal["mesh", "capsules"]
 class RobotGeometry:
     """Collision shapes of one robot, indexed ``0..n-1`` like ``geometry_model.geometryObjects``.
 
-    ``geometry_model`` holds only the robot (no pairs); checkers copy it and add obstacles and pairs.
+    ``geometry_model`` holds only the robot (no pairs), its meshes as the URDF gives them (BVH models:
+    the sphere cover, the surface witnesses and the python-fcl validator read them). ``coal_model`` is
+    the same objects in the same order with every convex mesh as a coal convex shape, which coal tests
+    by GJK (a few us) instead of triangle by triangle; checkers copy it and add obstacles and pairs.
     Placements of geometry ``i`` are ``oMi[parent_joints[i]] * joint_placements[i]`` in pinocchio's
     world frame.
     """
@@ -53,6 +56,7 @@ class RobotGeometry:
     model_hash: str
     representation: GeometryRepresentation
     geometry_model: pin.GeometryModel = field(repr=False)
+    coal_model: pin.GeometryModel = field(repr=False)
     names: tuple[str, ...]
     link_names: tuple[str, ...]
     parent_joints: IntArray = field(repr=False)
@@ -173,6 +177,7 @@ def build_robot_geometry(robot: Robot, representation: GeometryRepresentation = 
         model_hash=robot.model_hash,
         representation=representation,
         geometry_model=gm,
+        coal_model=_convex_model(gm),
         names=names,
         link_names=links,
         parent_joints=parent_joints,
@@ -224,6 +229,54 @@ def fit_capsule(vertices: FloatArray) -> tuple[float, float, FloatArray]:
     T[:3, :3] = np.column_stack([x, y, z])
     T[:3, 3] = centre + 0.5 * (a + b) * axis
     return radius, b - a, T
+
+
+#: A mesh counts as convex when every vertex lies within this distance [m] of its convex hull's
+#: boundary and its volume is within ``CONVEX_VOLUME_TOLERANCE`` of the hull's: the hull then is the
+#: mesh's solid to well under the sphere filter's ``TOLERANCE`` (panda's collision meshes: 0 m, 0.03 %).
+CONVEX_VERTEX_TOLERANCE = 1e-6
+CONVEX_VOLUME_TOLERANCE = 1e-3
+
+
+def convex_hull_of_convex_mesh(geometry: coal.BVHModelBase) -> coal.ConvexBase | None:
+    """The coal convex shape of a BVH mesh that is convex (see ``CONVEX_VERTEX_TOLERANCE``), else None.
+
+    Not every URDF mesh is convex (ur5's links are not, by up to 2.7 cm): those stay BVH models. The
+    hull contains the mesh, so a convex shape never misses a contact the mesh has.
+    """
+    from scipy.spatial import ConvexHull, QhullError  # scipy: a robust hull (qhull), build time only
+
+    V, F = mesh_arrays(geometry)
+    if V.shape[0] < 4 or F.shape[0] < 4:
+        return None
+    try:
+        hull = ConvexHull(V)
+    except QhullError:  # flat or degenerate
+        return None
+    depth = -(V @ hull.equations[:, :3].T + hull.equations[:, 3]).max(axis=1)
+    a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    volume = abs(float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum()) / 6.0)  # closed meshes only
+    if (
+        depth.max() > CONVEX_VERTEX_TOLERANCE
+        or abs(volume - hull.volume) > CONVEX_VOLUME_TOLERANCE * hull.volume
+    ):
+        return None
+    if not geometry.buildConvexHull(False, "Qt"):
+        return None
+    return geometry.convex
+
+
+def _convex_model(gm: pin.GeometryModel) -> pin.GeometryModel:
+    """``gm`` with every convex BVH mesh replaced by its coal convex shape (same names, order, frames)."""
+    out = pin.GeometryModel()
+    for o in gm.geometryObjects:
+        geo = o.geometry
+        hull = convex_hull_of_convex_mesh(geo) if isinstance(geo, coal.BVHModelBase) else None
+        if hull is None:
+            out.addGeometryObject(pin.GeometryObject(o))
+        else:
+            out.addGeometryObject(pin.GeometryObject(o.name, o.parentJoint, o.parentFrame, o.placement, hull))
+    return out
 
 
 def _capsule_model(gm: pin.GeometryModel) -> pin.GeometryModel:

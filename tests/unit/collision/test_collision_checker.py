@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import coal
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -19,7 +20,11 @@ from gmmgrasp.collision import (
     robot_geometry,
 )
 from gmmgrasp.collision.fcl_checker import FclCollisionChecker, biclique_cover
-from gmmgrasp.collision.robot_geometry import fit_capsule, urdf_adjacent_link_pairs
+from gmmgrasp.collision.robot_geometry import (
+    convex_hull_of_convex_mesh,
+    fit_capsule,
+    urdf_adjacent_link_pairs,
+)
 from gmmgrasp.collision.scene import pose_matrix
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.robots import Robot
@@ -143,6 +148,31 @@ def test_coal_and_fcl_agree_on_random_states(panda: Robot) -> None:
     b = FclCollisionChecker(panda, scene).in_collision_batch(Q)
     assert 0.05 < a.mean() < 0.95  # both outcomes occur
     assert np.array_equal(a, b)
+
+
+def _bvh(vertices: np.ndarray, faces: np.ndarray) -> coal.BVHModelOBBRSS:
+    bvh = coal.BVHModelOBBRSS()
+    bvh.beginModel(int(faces.shape[0]), int(vertices.shape[0]))
+    bvh.addVertices(np.ascontiguousarray(vertices, dtype=np.float64))
+    bvh.addTriangles(np.ascontiguousarray(faces, dtype=np.int64))
+    bvh.endModel()
+    return bvh
+
+
+def test_convex_meshes_become_convex_shapes_and_others_stay_meshes(panda: Robot) -> None:
+    geo = robot_geometry(panda)
+    kinds = [type(o.geometry).__name__ for o in geo.coal_model.geometryObjects]
+    meshes = [type(o.geometry).__name__ for o in geo.geometry_model.geometryObjects]
+    assert [o.name for o in geo.coal_model.geometryObjects] == list(geo.names)
+    # panda's collision meshes are convex (every vertex on the hull): all nine link meshes
+    assert sum(k.startswith("BVH") for k in meshes) == 9 and not any(k.startswith("BVH") for k in kinds)
+    # a tetrahedron is convex; the same with its apex pushed inside (a dent) is not
+    V = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
+    F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    assert convex_hull_of_convex_mesh(_bvh(V, F)) is not None
+    dented = np.vstack([V, [[0.2, 0.2, 0.2]]])  # a fifth vertex inside, faces through it
+    F2 = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 4], [2, 3, 4], [3, 1, 4]])
+    assert convex_hull_of_convex_mesh(_bvh(dented, F2)) is None
 
 
 def test_capsules_are_conservative(panda: Robot) -> None:

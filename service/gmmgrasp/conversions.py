@@ -1,7 +1,7 @@
 """Conversions between wire models (``schemas``) and the domain's numpy types, in one place.
 
 Quaternion order is (x, y, z, w) on both sides; the layout conversions themselves are delegated to
-``kinematics.se3`` (the one module that owns them). Errors name the offending field with a JSON
+``gmmgrasp.se3`` (the one module that owns them). Errors name the offending field with a JSON
 pointer into the request (``/poses/3/orientation``), so the problem body says where to look.
 """
 
@@ -13,12 +13,12 @@ import numpy as np
 import numpy.typing as npt
 
 from gmmgrasp.errors import InvalidInputError
-from gmmgrasp.kinematics.se3 import (
+from gmmgrasp.schemas import AngleInterval, Interval, Pose
+from gmmgrasp.se3 import (
     make_transforms,
     matrices_to_quaternions_xyzw,
     quaternions_xyzw_to_matrices,
 )
-from gmmgrasp.schemas import AngleInterval, Interval, Pose
 
 FloatArray = npt.NDArray[np.float64]
 

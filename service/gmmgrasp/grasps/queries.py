@@ -24,8 +24,8 @@ from gmmgrasp.grasps.samplers import (
 )
 from gmmgrasp.grasps.templates import Box, Cylinder, ObjectTemplate, TemplateOptions, template_tsr_set
 from gmmgrasp.grasps.tsr import TSR, TSRSet
-from gmmgrasp.kinematics.se3 import ORTHONORMAL_TOLERANCE, FloatArray
 from gmmgrasp.robots.model import Robot
+from gmmgrasp.se3 import ORTHONORMAL_TOLERANCE, FloatArray
 from gmmgrasp.tables.table import ReachabilityQuery, ReachabilityTable
 
 

@@ -45,7 +45,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.grasps.tsr import TWO_PI, TSRSet, matrices_to_rpy
-from gmmgrasp.kinematics.se3 import FloatArray
+from gmmgrasp.se3 import FloatArray
 from gmmgrasp.tables.table import ReachabilityQuery, ReachabilityTable
 
 IntArray = npt.NDArray[np.int64]

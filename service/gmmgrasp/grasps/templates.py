@@ -36,8 +36,8 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.grasps.tsr import TSR, TSRSet, TSRVolumeOptions
-from gmmgrasp.kinematics.se3 import FloatArray
 from gmmgrasp.robots.spec import GripperSpec
+from gmmgrasp.se3 import FloatArray
 
 BoxFace = Literal["+x", "-x", "+y", "-y", "+z", "-z"]
 ALL_BOX_FACES: tuple[BoxFace, ...] = ("+x", "-x", "+y", "-y", "+z", "-z")

@@ -37,7 +37,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.grasps._kernels import compose_kernel, sample_compose_kernel
-from gmmgrasp.kinematics.se3 import FloatArray, as_float_array, invert_transforms, validate_transforms
+from gmmgrasp.se3 import FloatArray, as_float_array, invert_transforms, validate_transforms
 
 IntArray = npt.NDArray[np.int64]
 BoolArray = npt.NDArray[np.bool_]

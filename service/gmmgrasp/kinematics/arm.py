@@ -12,7 +12,6 @@ from __future__ import annotations
 import random
 import threading
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
@@ -21,10 +20,8 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.kinematics import _kernels as kern
 from gmmgrasp.kinematics.chain import Chain, extract_chain
-from gmmgrasp.kinematics.se3 import as_float_array, validate_transforms
-
-if TYPE_CHECKING:  # robots.model imports se3 from this package: avoid the cycle at run time
-    from gmmgrasp.robots.model import Robot
+from gmmgrasp.robots.model import Robot
+from gmmgrasp.se3 import as_float_array, validate_transforms
 
 FloatArray = npt.NDArray[np.float64]
 BoolArray = npt.NDArray[np.bool_]

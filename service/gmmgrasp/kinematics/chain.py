@@ -16,16 +16,13 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 import numpy.typing as npt
 
 from gmmgrasp.errors import RobotSpecError
-from gmmgrasp.kinematics.se3 import invert_transforms, se3_to_matrix
-
-if TYPE_CHECKING:  # robots.model imports se3 from this package: avoid the cycle at run time
-    from gmmgrasp.robots.model import Robot
+from gmmgrasp.robots.model import Robot
+from gmmgrasp.se3 import invert_transforms, se3_to_matrix
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]

@@ -15,7 +15,6 @@ import numpy.typing as npt
 import pinocchio as pin
 
 from gmmgrasp.errors import RobotSpecError, UnknownFrameError, UnknownJointError, UnknownRobotError
-from gmmgrasp.kinematics.se3 import quaternions_xyzw_to_matrices
 from gmmgrasp.robots.spec import (
     DEFAULT_ACCELERATION_LIMIT,
     RobotSpec,
@@ -23,6 +22,7 @@ from gmmgrasp.robots.spec import (
     load_spec_file,
     user_specs_dir,
 )
+from gmmgrasp.se3 import quaternions_xyzw_to_matrices
 
 ERD_PREFIX = "example-robot-data:"
 TCP_FRAME = "gmmgrasp_tcp"

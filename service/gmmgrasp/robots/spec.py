@@ -24,7 +24,19 @@ DEFAULT_ACCELERATION_LIMIT = 5.0
 
 
 class TcpOffset(BaseModel):
-    """Pose of the tool centre point in the tip frame."""
+    """Pose of the tool centre point (TCP) in the tip frame: ``T_tip_tcp``.
+
+    The TCP frame's axes are the convention every grasp template builds its grasps in
+    (``grasps/templates.py``, README "Adding a robot"):
+
+    * z: the approach direction, from the palm into the object;
+    * y: the fingers' closing direction (either sign: the jaws are symmetric);
+    * x: y x z (right-handed);
+    * origin: between the fingertips (``GripperSpec.finger_depth`` is measured back from it).
+
+    ``gmmgrasp check`` measures the hand's collision geometry in this frame and says when it does
+    not fit the convention.
+    """
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 

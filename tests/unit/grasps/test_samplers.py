@@ -16,8 +16,8 @@ from gmmgrasp.grasps import (
 )
 from gmmgrasp.grasps.samplers import GraspSamples
 from gmmgrasp.kinematics import IKOptions, kinematics_for
-from gmmgrasp.kinematics.se3 import invert_transforms
 from gmmgrasp.robots import Robot
+from gmmgrasp.se3 import invert_transforms
 from gmmgrasp.tables import ReachabilityTable
 
 SAMPLERS = {"uniform": sample_uniform, "gmm": sample_gmm, "paper": sample_paper}

@@ -7,8 +7,8 @@ import pinocchio as pin
 import pytest
 from scipy.spatial.transform import Rotation
 
+from gmmgrasp import se3
 from gmmgrasp.errors import InvalidInputError
-from gmmgrasp.kinematics import se3
 
 
 def test_quaternion_round_trip() -> None:

@@ -1,6 +1,9 @@
 """Image build step: drop from the service's venv what ``gmmgrasp serve`` never loads (issue 20: <= 800 MB).
 
-    python slim_venv.py VENV SPECS_DIR
+    python slim_venv.py [--no-strip] VENV SPECS_DIR
+
+``--no-strip`` leaves out step 6 (``scripts/setup.sh`` slims a serving venv that way: uv hard-links
+the venv's files to its cache, and strip rewrites a hard-linked file in place, cache and all).
 
 The wheels the service depends on carry their build and test material: C++ headers, CMake and
 pkg-config files and static libraries (cmeel's packages: pinocchio, coal, boost, assimp), test
@@ -24,8 +27,10 @@ service stage exercises IK, collision, reachability and grasps on every robot.
 from __future__ import annotations
 
 import hashlib
+import os
 import re
 import shutil
+import stat
 import subprocess
 import sys
 import tomllib
@@ -41,7 +46,13 @@ def _size(path: Path) -> int:
         return 0
     if path.is_file():
         return path.stat().st_size
-    return sum(p.stat().st_size for p in path.rglob("*") if p.is_file() and not p.is_symlink())
+    total = 0
+    for folder, _, files in os.walk(path):  # os.walk + lstat: a third of pathlib's rglob + stat
+        for name in files:
+            st = os.lstat(os.path.join(folder, name))
+            if stat.S_ISREG(st.st_mode):
+                total += st.st_size
+    return total
 
 
 def _remove(path: Path) -> int:
@@ -131,8 +142,9 @@ def unlinked_libraries(site: Path) -> int:
     candidates = [p for p in lib_dir.glob("lib*.so*") if p.is_file() or p.is_symlink()]
     extensions = [p for p in _shared_objects(site) if p.parent != lib_dir]
     needed: set[Path] = set()
-    for ext in extensions:
-        out = subprocess.run(["ldd", str(ext)], capture_output=True, text=True, timeout=60).stdout
+    for i in range(0, len(extensions), 50):  # one ldd for 50 files
+        batch = [str(p) for p in extensions[i : i + 50]]
+        out = subprocess.run(["ldd", *batch], capture_output=True, text=True, timeout=300).stdout
         needed |= {Path(m).resolve() for m in _LDD_PATH.findall(out)}
     saved = 0
     for lib in candidates:
@@ -175,7 +187,8 @@ def strip_symbols(site: Path) -> int:
 
 
 def main(argv: list[str]) -> int:
-    venv, specs_dir = Path(argv[0]), Path(argv[1])
+    strip = "--no-strip" not in argv
+    venv, specs_dir = (Path(a) for a in argv if a != "--no-strip")
     (site,) = venv.glob("lib/python3*/site-packages")
     total = _size(site)
     steps = (
@@ -184,11 +197,13 @@ def main(argv: list[str]) -> int:
         ("unused robot data", lambda: robot_data(site, specs_dir)),
         ("duplicate libraries", lambda: duplicate_libraries(site)),
         ("unlinked libraries", lambda: unlinked_libraries(site)),
-        ("symbols", lambda: strip_symbols(site)),
+        ("symbols", lambda: strip_symbols(site) if strip else 0),
     )
+    saved = 0
     for name, step in steps:
-        print(f"slim_venv: {name}: -{step() / 1e6:.0f} MB", flush=True)
-    print(f"slim_venv: site-packages {total / 1e6:.0f} -> {_size(site) / 1e6:.0f} MB", flush=True)
+        saved += (part := step())
+        print(f"slim_venv: {name}: -{part / 1e6:.0f} MB", flush=True)
+    print(f"slim_venv: site-packages {total / 1e6:.0f} -> {(total - saved) / 1e6:.0f} MB", flush=True)
     return 0
 
 

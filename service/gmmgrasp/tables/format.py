@@ -159,6 +159,15 @@ def read_table_file(path: Path | str) -> tuple[dict[str, npt.NDArray[Any]], dict
     The robot model hash is checked by ``load_table`` (it needs the robot).
     """
     path = Path(path)
+    arrays = _read_arrays(path, _read_signed(path))
+    metadata = _read_metadata(path, arrays)
+    _check_format_version(path, metadata)
+    _check_arrays(path, arrays, metadata)
+    return arrays, metadata
+
+
+def _read_signed(path: Path) -> bytes:
+    """The file's bytes, after checking the sha256 trailer that ``write_table_file`` appends."""
     if not path.is_file():
         raise TableError(path, "exists", "no such file")
     try:
@@ -174,6 +183,11 @@ def read_table_file(path: Path | str) -> tuple[dict[str, npt.NDArray[Any]], dict
         raise TableError(path, "readable", "truncated, or not a table file (no signed zip trailer)")
     if hashlib.sha256(data[:-_DIGEST_LEN]).hexdigest().encode() != data[-_DIGEST_LEN:]:
         raise TableError(path, "checksum", "file sha256 does not match its trailer (corrupted or edited)")
+    return data
+
+
+def _read_arrays(path: Path, data: bytes) -> dict[str, npt.NDArray[Any]]:
+    """Every array of the npz archive ``data`` (never unpickling)."""
     arrays: dict[str, npt.NDArray[Any]] = {}
     try:
         with np.load(io.BytesIO(data), allow_pickle=False) as npz:
@@ -189,7 +203,11 @@ def read_table_file(path: Path | str) -> tuple[dict[str, npt.NDArray[Any]], dict
         raise TableError(
             path, "readable", f"not a readable npz archive ({type(exc).__name__}: {exc})"
         ) from exc
+    return arrays
 
+
+def _read_metadata(path: Path, arrays: dict[str, npt.NDArray[Any]]) -> dict[str, Any]:
+    """The metadata JSON object, after checking it against its own sha256."""
     for name in ("metadata", "metadata_sha256"):
         if name not in arrays or arrays[name].dtype.kind != "U" or arrays[name].ndim != 0:
             raise TableError(path, "metadata", f"missing or malformed {name!r} string")
@@ -202,7 +220,10 @@ def read_table_file(path: Path | str) -> tuple[dict[str, npt.NDArray[Any]], dict
         raise TableError(path, "metadata", f"metadata is not JSON: {exc}") from exc
     if not isinstance(metadata, dict):
         raise TableError(path, "metadata", "metadata JSON is not an object")
+    return metadata
 
+
+def _check_format_version(path: Path, metadata: dict[str, Any]) -> None:
     version = metadata.get("format_version")
     if not isinstance(version, int) or isinstance(version, bool):
         raise TableError(path, "format-version", f"format_version missing or not an integer: {version!r}")
@@ -215,6 +236,9 @@ def read_table_file(path: Path | str) -> tuple[dict[str, npt.NDArray[Any]], dict
     if version < 1:
         raise TableError(path, "format-version", f"unknown format version {version}")
 
+
+def _check_arrays(path: Path, arrays: dict[str, npt.NDArray[Any]], metadata: dict[str, Any]) -> None:
+    """Every array of ``ARRAY_SPEC`` with its dtype and rank, the string fields, the arrays' sha256."""
     for name, (dtype, ndim) in ARRAY_SPEC.items():
         if name not in arrays:
             raise TableError(path, "arrays", f"array {name!r} is missing")
@@ -233,4 +257,3 @@ def read_table_file(path: Path | str) -> tuple[dict[str, npt.NDArray[Any]], dict
             "checksum",
             f"arrays sha256 {arrays_digest[:16]}... != recorded {metadata['arrays_sha256'][:16]}...",
         )
-    return arrays, metadata

@@ -14,7 +14,7 @@ from __future__ import annotations
 import threading
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 import numpy as np
 import numpy.typing as npt
@@ -201,81 +201,12 @@ class ReachabilityTable:
         return acc if isinstance(acc, dict) else None
 
     def _check_consistency(self, a: dict[str, npt.NDArray[Any]], where: Path | str) -> None:
-        def fail(msg: str) -> None:
-            raise TableError(where, "consistency", msg)
-
-        V = self.grid.size
-        for name in ("voxel_slot", "voxel_attempts", "voxel_reachable"):
-            if a[name].shape != (V,):
-                fail(f"{name} has shape {a[name].shape}, grid has {V} voxels")
-        S = a["slot_r"].shape[0]
-        w, mu, L = a["weights"], a["means"], a["chol"]
-        if w.shape[0] != S or mu.shape[:2] != w.shape or L.shape[:2] != w.shape:
-            fail(f"per-slot arrays disagree: weights {w.shape}, means {mu.shape}, chol {L.shape}")
-        D = mu.shape[2]
-        if self.rep.dim != D or L.shape[2:] != (D, D):
-            fail(f"coordinates have dimension {D}, representation {self.rep.name} needs {self.rep.dim}")
-        for name in ("slot_voxel", "slot_log_z", "slot_n_components"):
-            if a[name].shape != (S,):
-                fail(f"{name} has shape {a[name].shape}, expected ({S},)")
-        if a["slot_ref_quat"].shape != (S, 4):
-            fail(f"slot_ref_quat has shape {a['slot_ref_quat'].shape}, expected ({S}, 4)")
-        slot = a["voxel_slot"]
-        if np.any(slot < -2) or np.any(slot >= S):
-            fail("voxel_slot holds an index outside [-2, n_slots)")
-        sv = a["slot_voxel"]
-        if np.any(sv < 0) or np.any(sv >= V) or not np.array_equal(slot[sv], np.arange(S)):
-            fail("slot_voxel and voxel_slot are not inverse maps")
-        if np.count_nonzero(slot >= 0) != S:
-            fail("some slots are not referenced by any voxel")
-        r = a["slot_r"]
-        if not np.all(np.isfinite(r)) or np.any(r <= 0) or np.any(r > 1):
-            fail("slot_r must lie in (0, 1]")
-        for name in ("slot_log_z", "weights", "means", "chol", "slot_ref_quat"):
-            if not np.all(np.isfinite(a[name])):
-                fail(f"{name} has non-finite entries")
-        if np.any(np.linalg.norm(a["slot_ref_quat"], axis=1) < 0.5):
-            fail("slot_ref_quat has non-unit quaternions")
-        m = a["slot_n_components"].astype(np.int64)
-        M = w.shape[1]
-        if np.any(m < 0) or np.any(m > M):
-            fail("slot_n_components outside [0, M]")
-        used = np.arange(M)[None, :] < m[:, None]
-        if np.any(w[~used] != 0) or np.any(w[used] <= 0):
-            fail("weights must be > 0 for used components and 0 for padding")
-        sums = np.where(m > 0, w.sum(axis=1), 1.0)
-        if np.any(np.abs(sums - 1.0) > 1e-4):
-            fail("mixture weights do not sum to 1")
-        diag = np.diagonal(L, axis1=-2, axis2=-1)
-        if np.any(diag[used] <= 0):
-            fail("Cholesky factors need a positive diagonal")
-        cw, cmu, cL = a["c_weights"], a["c_means"], a["c_chol"]
-        if cw.shape[0] != S or cmu.shape[:2] != cw.shape or cL.shape[:2] != cw.shape:
-            fail(f"complement arrays disagree: c_weights {cw.shape}, c_means {cmu.shape}, c_chol {cL.shape}")
-        if cmu.shape[2] != D or cL.shape[2:] != (D, D):
-            fail("complement mixture has another coordinate dimension than the reachable one")
-        for name in ("slot_c_n_components", "slot_c_log_z"):
-            if a[name].shape != (S,):
-                fail(f"{name} has shape {a[name].shape}, expected ({S},)")
-        for name in ("slot_c_log_z", "c_weights", "c_means", "c_chol"):
-            if not np.all(np.isfinite(a[name])):
-                fail(f"{name} has non-finite entries")
-        cm = a["slot_c_n_components"].astype(np.int64)
-        Mc = cw.shape[1]
-        if np.any(cm < -1) or np.any(cm > Mc):
-            fail("slot_c_n_components outside [-1, Mc]")
-        c_used = np.arange(Mc)[None, :] < cm[:, None]
-        if np.any(cw[~c_used] != 0) or np.any(cw[c_used] <= 0):
-            fail("complement weights must be > 0 for used components and 0 for padding")
-        if np.any(np.diagonal(cL, axis1=-2, axis2=-1)[c_used] <= 0):
-            fail("complement Cholesky factors need a positive diagonal")
-        cx, cy = a["calib_x"], a["calib_y"]
-        if cx.shape != cy.shape or not (np.all(np.isfinite(cx)) and np.all(np.isfinite(cy))):
-            fail("calib_x and calib_y must be finite and of equal length")
-        if np.any(np.diff(cx) < 0) or np.any(np.diff(cy) < 0) or np.any((cy < 0) | (cy > 1)):
-            fail("the recalibration must be monotone and map into [0, 1]")
-        if np.any(a["voxel_attempts"] < a["voxel_reachable"]) or np.any(a["voxel_reachable"] < 0):
-            fail("voxel_reachable must lie in [0, voxel_attempts]")
+        """Shapes, index maps and value ranges of a table's arrays: a ``TableError`` names the first
+        violated rule (checked before any array is used, so a bad file never reaches a kernel)."""
+        _check_slots(a, self.grid.size, self.rep, where)
+        _check_mixture(a, "", where)
+        _check_mixture(a, "c_", where)
+        _check_calibration(a, where)
 
     def query(self, T_base_tcp: FloatArray) -> ReachabilityQuery:
         """Reachability of a batch of poses ``T_base_tcp`` ``(N, 4, 4)`` (a single ``(4, 4)`` is lifted).
@@ -408,6 +339,93 @@ class ReachabilityTable:
             complement=complement,
             complement_log_z=float(self.slot_c_log_z[s]),
         )
+
+
+def _fail(where: Path | str, msg: str) -> NoReturn:
+    raise TableError(where, "consistency", msg)
+
+
+def _check_slots(a: dict[str, npt.NDArray[Any]], V: int, rep: Representation, where: Path | str) -> None:
+    """Per-voxel and per-slot shapes, then their values (``_check_slot_values``)."""
+    for name in ("voxel_slot", "voxel_attempts", "voxel_reachable"):
+        if a[name].shape != (V,):
+            _fail(where, f"{name} has shape {a[name].shape}, grid has {V} voxels")
+    S = a["slot_r"].shape[0]
+    w, mu, L = a["weights"], a["means"], a["chol"]
+    if w.shape[0] != S or mu.shape[:2] != w.shape or L.shape[:2] != w.shape:
+        _fail(where, f"per-slot arrays disagree: weights {w.shape}, means {mu.shape}, chol {L.shape}")
+    D = mu.shape[2]
+    if rep.dim != D or L.shape[2:] != (D, D):
+        _fail(where, f"coordinates have dimension {D}, representation {rep.name} needs {rep.dim}")
+    for name in ("slot_voxel", "slot_log_z", "slot_n_components", "slot_c_n_components", "slot_c_log_z"):
+        if a[name].shape != (S,):
+            _fail(where, f"{name} has shape {a[name].shape}, expected ({S},)")
+    if a["slot_ref_quat"].shape != (S, 4):
+        _fail(where, f"slot_ref_quat has shape {a['slot_ref_quat'].shape}, expected ({S}, 4)")
+    _check_slot_values(a, V, where)
+
+
+def _check_slot_values(a: dict[str, npt.NDArray[Any]], V: int, where: Path | str) -> None:
+    """The voxel <-> slot maps, ``r_v``, finiteness and the reference quaternions."""
+    S = a["slot_r"].shape[0]
+    slot = a["voxel_slot"]
+    if np.any(slot < -2) or np.any(slot >= S):
+        _fail(where, "voxel_slot holds an index outside [-2, n_slots)")
+    sv = a["slot_voxel"]
+    if np.any(sv < 0) or np.any(sv >= V) or not np.array_equal(slot[sv], np.arange(S)):
+        _fail(where, "slot_voxel and voxel_slot are not inverse maps")
+    if np.count_nonzero(slot >= 0) != S:
+        _fail(where, "some slots are not referenced by any voxel")
+    r = a["slot_r"]
+    if not np.all(np.isfinite(r)) or np.any(r <= 0) or np.any(r > 1):
+        _fail(where, "slot_r must lie in (0, 1]")
+    for name in ("slot_log_z", "slot_c_log_z", "slot_ref_quat"):
+        if not np.all(np.isfinite(a[name])):
+            _fail(where, f"{name} has non-finite entries")
+    if np.any(np.linalg.norm(a["slot_ref_quat"], axis=1) < 0.5):
+        _fail(where, "slot_ref_quat has non-unit quaternions")
+    if np.any(a["voxel_attempts"] < a["voxel_reachable"]) or np.any(a["voxel_reachable"] < 0):
+        _fail(where, "voxel_reachable must lie in [0, voxel_attempts]")
+
+
+def _check_mixture(a: dict[str, npt.NDArray[Any]], prefix: str, where: Path | str) -> None:
+    """The padded mixtures: ``""`` the reachable one, ``"c_"`` the complement (``-1`` components: none)."""
+    what = "complement " if prefix else ""
+    w, mu, L = a[f"{prefix}weights"], a[f"{prefix}means"], a[f"{prefix}chol"]
+    S = a["slot_r"].shape[0]
+    if w.shape[0] != S or mu.shape[:2] != w.shape or L.shape[:2] != w.shape:
+        _fail(
+            where,
+            f"{what}arrays disagree: {prefix}weights {w.shape}, {prefix}means {mu.shape}, "
+            f"{prefix}chol {L.shape}",
+        )
+    D = a["means"].shape[2]
+    if mu.shape[2] != D or L.shape[2:] != (D, D):
+        _fail(where, "complement mixture has another coordinate dimension than the reachable one")
+    for name in (f"{prefix}weights", f"{prefix}means", f"{prefix}chol"):
+        if not np.all(np.isfinite(a[name])):
+            _fail(where, f"{name} has non-finite entries")
+    m = a[f"slot_{prefix}n_components"].astype(np.int64)
+    M = w.shape[1]
+    if np.any(m < (-1 if prefix else 0)) or np.any(m > M):
+        _fail(where, f"slot_{prefix}n_components outside [{-1 if prefix else 0}, {'Mc' if prefix else 'M'}]")
+    used = np.arange(M)[None, :] < m[:, None]
+    if np.any(w[~used] != 0) or np.any(w[used] <= 0):
+        _fail(where, f"{what}weights must be > 0 for used components and 0 for padding")
+    if not prefix:
+        sums = np.where(m > 0, w.sum(axis=1), 1.0)
+        if np.any(np.abs(sums - 1.0) > 1e-4):
+            _fail(where, "mixture weights do not sum to 1")
+    if np.any(np.diagonal(L, axis1=-2, axis2=-1)[used] <= 0):
+        _fail(where, f"{what}Cholesky factors need a positive diagonal")
+
+
+def _check_calibration(a: dict[str, npt.NDArray[Any]], where: Path | str) -> None:
+    cx, cy = a["calib_x"], a["calib_y"]
+    if cx.shape != cy.shape or not (np.all(np.isfinite(cx)) and np.all(np.isfinite(cy))):
+        _fail(where, "calib_x and calib_y must be finite and of equal length")
+    if np.any(np.diff(cx) < 0) or np.any(np.diff(cy) < 0) or np.any((cy < 0) | (cy > 1)):
+        _fail(where, "the recalibration must be monotone and map into [0, 1]")
 
 
 def load_table(path: Path | str, robot: Robot | None = None) -> ReachabilityTable:

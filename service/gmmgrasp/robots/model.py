@@ -166,75 +166,11 @@ def build_robot(spec: RobotSpec, spec_path: Path | None = None) -> Robot:
     except Exception as exc:  # pinocchio raises plain RuntimeError/ValueError on parse errors
         raise RobotSpecError(where, f"URDF does not parse: {exc}") from exc
 
-    all_joints = [n for n in full.names[1:]]
-    for j in list(spec.joints) + list(spec.locked_joints):
-        if j not in all_joints:
-            raise UnknownJointError(j, all_joints)
-    q0 = pin.neutral(full)
-    lock_ids = []
-    for jid in range(1, full.njoints):
-        jname = full.names[jid]
-        if jname in spec.joints:
-            continue
-        lock_ids.append(jid)
-        jm = full.joints[jid]
-        if jm.nq != 1:
-            raise RobotSpecError(where, f"cannot lock joint {jname!r} with nq={jm.nq}")
-        value = spec.locked_joints.get(jname, 0.0)
-        lo, hi = full.lowerPositionLimit[jm.idx_q], full.upperPositionLimit[jm.idx_q]
-        q0[jm.idx_q] = float(np.clip(value, lo, hi)) if lo <= hi else value
-    model = pin.buildReducedModel(full, lock_ids, q0) if lock_ids else full
+    model = _arm_model(full, spec, where)
     joint_names = tuple(model.names[1:])
-    if list(joint_names) != list(spec.joints):
-        # buildReducedModel keeps URDF tree order; we require the spec to list joints in that order
-        raise RobotSpecError(where, f"joints must be listed in chain order: {list(joint_names)}")
-    if model.nq != len(joint_names):
-        raise RobotSpecError(where, "only 1-DOF (revolute or prismatic) arm joints are supported")
-
-    for field_name, frame in (("base_frame", spec.base_frame), ("tip_frame", spec.tip_frame)):
-        if not model.existFrame(frame):
-            raise UnknownFrameError(frame, sorted({f.name for f in model.frames}))
-        _require_unique_frame(model, field_name, frame, where)
-    tip_id = model.getFrameId(spec.tip_frame)
-    tip = model.frames[tip_id]
-    T_tip_tcp = np.eye(4)
-    T_tip_tcp[:3, :3] = quaternions_xyzw_to_matrices(spec.tcp.orientation)[0]
-    T_tip_tcp[:3, 3] = spec.tcp.position
-    tcp_placement = tip.placement * pin.SE3(T_tip_tcp[:3, :3].copy(), T_tip_tcp[:3, 3].copy())
-    tcp_frame = pin.Frame(TCP_FRAME, tip.parentJoint, tip_id, tcp_placement, pin.FrameType.OP_FRAME)
-    tcp_id = model.addFrame(tcp_frame)
-    base_id = model.getFrameId(spec.base_frame)
-
-    data = model.createData()
-    pin.framesForwardKinematics(model, data, pin.neutral(model))
-    T_world_base = np.array(data.oMf[base_id].homogeneous)
-    # The base must not move with the arm; check with a second configuration.
-    q_rand = np.random.default_rng(0).uniform(-1.0, 1.0, model.nq)
-    q_rand = np.clip(q_rand, model.lowerPositionLimit, model.upperPositionLimit)
-    pin.framesForwardKinematics(model, data, q_rand)
-    if not np.allclose(data.oMf[base_id].homogeneous, T_world_base, atol=1e-9):
-        raise RobotSpecError(where, f"base frame {spec.base_frame!r} moves with the arm joints")
-
-    lower = np.array(model.lowerPositionLimit, dtype=np.float64)
-    upper = np.array(model.upperPositionLimit, dtype=np.float64)
-    if np.any(lower > upper) or not np.all(np.isfinite(lower)) or not np.all(np.isfinite(upper)):
-        raise RobotSpecError(where, "arm joints need finite limits with lower <= upper")
-    home = np.asarray(spec.home if spec.home is not None else (lower + upper) / 2.0, dtype=np.float64)
-    if home.shape != lower.shape:
-        raise RobotSpecError(where, f"home has {home.size} values for {lower.size} joints")
-    if np.any(home < lower) or np.any(home > upper):
-        raise RobotSpecError(where, "home configuration is outside the joint limits")
-    vel = np.array(model.velocityLimit, dtype=np.float64)
-    vel = np.where((vel > 0) & np.isfinite(vel), vel, 1.0)
-    acc = np.asarray(
-        spec.acceleration_limits
-        if spec.acceleration_limits is not None
-        else [DEFAULT_ACCELERATION_LIMIT] * len(joint_names),
-        dtype=np.float64,
-    )
-    if acc.shape != lower.shape:
-        raise RobotSpecError(where, f"acceleration_limits has {acc.size} values for {lower.size} joints")
-
+    T_tip_tcp, base_id, tcp_id = _add_tcp_frame(model, spec, where)
+    T_world_base = _fixed_base(model, base_id, spec.base_frame, where)
+    lower, upper, vel, acc, home = _limits(model, spec, where)
     for arr in (lower, upper, vel, acc, home, T_world_base, T_tip_tcp):
         arr.setflags(write=False)
     return Robot(
@@ -261,6 +197,92 @@ def build_robot(spec: RobotSpec, spec_path: Path | None = None) -> Robot:
         T_tip_tcp=T_tip_tcp,
         model_hash=_model_hash(urdf_text, spec, lower, upper),
     )
+
+
+def _arm_model(full: pin.Model, spec: RobotSpec, where: Path | str) -> pin.Model:
+    """The URDF model reduced to the spec's arm joints (every other joint locked at its value)."""
+    all_joints = [n for n in full.names[1:]]
+    for j in list(spec.joints) + list(spec.locked_joints):
+        if j not in all_joints:
+            raise UnknownJointError(j, all_joints)
+    q0 = pin.neutral(full)
+    lock_ids = []
+    for jid in range(1, full.njoints):
+        jname = full.names[jid]
+        if jname in spec.joints:
+            continue
+        lock_ids.append(jid)
+        jm = full.joints[jid]
+        if jm.nq != 1:
+            raise RobotSpecError(where, f"cannot lock joint {jname!r} with nq={jm.nq}")
+        value = spec.locked_joints.get(jname, 0.0)
+        lo, hi = full.lowerPositionLimit[jm.idx_q], full.upperPositionLimit[jm.idx_q]
+        q0[jm.idx_q] = float(np.clip(value, lo, hi)) if lo <= hi else value
+    model = pin.buildReducedModel(full, lock_ids, q0) if lock_ids else full
+    joint_names = list(model.names[1:])
+    if joint_names != list(spec.joints):
+        # buildReducedModel keeps URDF tree order; we require the spec to list joints in that order
+        raise RobotSpecError(where, f"joints must be listed in chain order: {joint_names}")
+    if model.nq != len(joint_names):
+        raise RobotSpecError(where, "only 1-DOF (revolute or prismatic) arm joints are supported")
+    return model
+
+
+def _add_tcp_frame(model: pin.Model, spec: RobotSpec, where: Path | str) -> tuple[FloatArray, int, int]:
+    """Add the TCP frame (``spec.tcp`` in the tip frame) to ``model``: ``T_tip_tcp``, the base frame's
+    and the TCP frame's ids."""
+    for field_name, frame in (("base_frame", spec.base_frame), ("tip_frame", spec.tip_frame)):
+        if not model.existFrame(frame):
+            raise UnknownFrameError(frame, sorted({f.name for f in model.frames}))
+        _require_unique_frame(model, field_name, frame, where)
+    tip_id = model.getFrameId(spec.tip_frame)
+    tip = model.frames[tip_id]
+    T_tip_tcp = np.eye(4)
+    T_tip_tcp[:3, :3] = quaternions_xyzw_to_matrices(spec.tcp.orientation)[0]
+    T_tip_tcp[:3, 3] = spec.tcp.position
+    tcp_placement = tip.placement * pin.SE3(T_tip_tcp[:3, :3].copy(), T_tip_tcp[:3, 3].copy())
+    tcp_frame = pin.Frame(TCP_FRAME, tip.parentJoint, tip_id, tcp_placement, pin.FrameType.OP_FRAME)
+    tcp_id = model.addFrame(tcp_frame)
+    return T_tip_tcp, int(model.getFrameId(spec.base_frame)), int(tcp_id)
+
+
+def _fixed_base(model: pin.Model, base_id: int, base_frame: str, where: Path | str) -> FloatArray:
+    """``T_world_base``; the base must not move with the arm (checked with a second configuration)."""
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, pin.neutral(model))
+    T_world_base = np.array(data.oMf[base_id].homogeneous)
+    q_rand = np.random.default_rng(0).uniform(-1.0, 1.0, model.nq)
+    q_rand = np.clip(q_rand, model.lowerPositionLimit, model.upperPositionLimit)
+    pin.framesForwardKinematics(model, data, q_rand)
+    if not np.allclose(data.oMf[base_id].homogeneous, T_world_base, atol=1e-9):
+        raise RobotSpecError(where, f"base frame {base_frame!r} moves with the arm joints")
+    return T_world_base
+
+
+def _limits(
+    model: pin.Model, spec: RobotSpec, where: Path | str
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray]:
+    """Joint ``lower``, ``upper`` [rad or m], velocity, acceleration limits and ``home``, checked."""
+    lower = np.array(model.lowerPositionLimit, dtype=np.float64)
+    upper = np.array(model.upperPositionLimit, dtype=np.float64)
+    if np.any(lower > upper) or not np.all(np.isfinite(lower)) or not np.all(np.isfinite(upper)):
+        raise RobotSpecError(where, "arm joints need finite limits with lower <= upper")
+    home = np.asarray(spec.home if spec.home is not None else (lower + upper) / 2.0, dtype=np.float64)
+    if home.shape != lower.shape:
+        raise RobotSpecError(where, f"home has {home.size} values for {lower.size} joints")
+    if np.any(home < lower) or np.any(home > upper):
+        raise RobotSpecError(where, "home configuration is outside the joint limits")
+    vel = np.array(model.velocityLimit, dtype=np.float64)
+    vel = np.where((vel > 0) & np.isfinite(vel), vel, 1.0)
+    acc = np.asarray(
+        spec.acceleration_limits
+        if spec.acceleration_limits is not None
+        else [DEFAULT_ACCELERATION_LIMIT] * lower.size,
+        dtype=np.float64,
+    )
+    if acc.shape != lower.shape:
+        raise RobotSpecError(where, f"acceleration_limits has {acc.size} values for {lower.size} joints")
+    return lower, upper, vel, acc, home
 
 
 def load_robot(name_or_path: str | Path, specs_dir: Path | None = None) -> Robot:

@@ -246,17 +246,7 @@ def draft_spec(
     links, joints = _parse_urdf(urdf)
     tree = _Tree(links, joints)
     reasons: list[str] = []
-    if base is None:
-        link = tree.root
-        while True:  # down fixed joints to the link the first movable joint hangs from
-            kids = tree.children.get(link, [])
-            if len(kids) != 1 or kids[0].movable:
-                break
-            link = kids[0].child
-        base = link
-        reasons.append(
-            f"base_frame {base!r}: the link the first arm joint hangs from (URDF root {tree.root!r})"
-        )
+    base = base if base is not None else _draft_base(tree, reasons)
     if base not in tree.children:
         raise RobotSpecError(urdf, f"base frame {base!r} is not a link of the URDF")
     if tip is not None:
@@ -267,32 +257,11 @@ def draft_spec(
     if not arm:
         raise RobotSpecError(urdf, f"no movable joint below {base!r}: not an arm")
     reasons.append(f"joints: {len(arm)} movable joints from {base!r} to {hand!r}")
-    tip_frame = hand if (grippers or tip is not None) else _flange(tree, hand)
-    while tip_frame in tree.ambiguous and tip_frame in tree.parent_joint:
-        up = tree.parent_joint[tip_frame]
-        if up.movable:
-            break
-        reasons.append(
-            f"tip {tip_frame!r} is also a joint's name (ambiguous in pinocchio): using {up.parent!r}"
-        )
-        tip_frame = up.parent
+    tip_frame = _draft_tip(tree, hand if (grippers or tip is not None) else _flange(tree, hand), reasons)
     reasons.append(
         f"tip_frame {tip_frame!r}" + (" (no gripper found: TCP at the flange)" if not grippers else "")
     )
-
-    locked: dict[str, float] = {}
-    revolute_jaws = []
-    for j in grippers:
-        if j.mimic:
-            continue
-        if j.type == "prismatic":
-            locked[j.name] = j.upper if abs(j.upper) >= abs(j.lower) else j.lower
-            reasons.append(f"{j.name}: prismatic finger locked open at {locked[j.name]:g} m")
-        else:
-            revolute_jaws.append(j)
-    for j in grippers:
-        if j.mimic:  # a mimic finger follows its leader in the real robot; lock it open like one
-            locked[j.name] = j.upper if abs(j.upper) >= abs(j.lower) else j.lower
+    locked, revolute_jaws = _lock_fingers_open(grippers, reasons)
 
     srdf = next(iter(sorted((urdf.parent.parent / "srdf").glob(f"{urdf.stem}*.srdf"))), None)
     if srdf is None:
@@ -331,6 +300,49 @@ def draft_spec(
     if tcp is not None:
         spec = RobotSpec.model_validate({**spec.model_dump(), **tcp})
     return Draft(spec, reasons)
+
+
+def _draft_base(tree: _Tree, reasons: list[str]) -> str:
+    """From the URDF root down fixed joints to the link the first movable joint hangs from."""
+    link = tree.root
+    while True:
+        kids = tree.children.get(link, [])
+        if len(kids) != 1 or kids[0].movable:
+            break
+        link = kids[0].child
+    reasons.append(f"base_frame {link!r}: the link the first arm joint hangs from (URDF root {tree.root!r})")
+    return link
+
+
+def _draft_tip(tree: _Tree, tip_frame: str, reasons: list[str]) -> str:
+    """``tip_frame``, or up fixed joints to a link whose name no joint shares (pinocchio frames)."""
+    while tip_frame in tree.ambiguous and tip_frame in tree.parent_joint:
+        up = tree.parent_joint[tip_frame]
+        if up.movable:
+            break
+        reasons.append(
+            f"tip {tip_frame!r} is also a joint's name (ambiguous in pinocchio): using {up.parent!r}"
+        )
+        tip_frame = up.parent
+    return tip_frame
+
+
+def _lock_fingers_open(grippers: list[_Joint], reasons: list[str]) -> tuple[dict[str, float], list[_Joint]]:
+    """Prismatic and mimic fingers locked fully open; the revolute jaws, whose angle needs the model."""
+    locked: dict[str, float] = {}
+    revolute_jaws = []
+    for j in grippers:
+        if j.mimic:
+            continue
+        if j.type == "prismatic":
+            locked[j.name] = j.upper if abs(j.upper) >= abs(j.lower) else j.lower
+            reasons.append(f"{j.name}: prismatic finger locked open at {locked[j.name]:g} m")
+        else:
+            revolute_jaws.append(j)
+    for j in grippers:
+        if j.mimic:  # a mimic finger follows its leader in the real robot; lock it open like one
+            locked[j.name] = j.upper if abs(j.upper) >= abs(j.lower) else j.lower
+    return locked, revolute_jaws
 
 
 def _build(spec: RobotSpec, urdf: Path) -> Robot:
@@ -725,6 +737,13 @@ def _check_tcp(robot: Robot) -> list[Problem]:
             )
         )
         return out
+    return out + _check_jaws(spec, pts, near)
+
+
+def _check_jaws(spec: RobotSpec, pts: FloatArray, near: FloatArray) -> list[Problem]:
+    """The jaws on both sides of the TCP along y, and ``max_opening`` / ``finger_depth`` against them
+    (``pts``: the hand's points in the TCP frame; ``near``: those in line with the TCP along y)."""
+    out: list[Problem] = []
     left, right = near[near[:, 1] > 0], near[near[:, 1] < 0]
     if left.size == 0 or right.size == 0:
         side = "+y" if left.size == 0 else "-y"

@@ -237,6 +237,8 @@ class CollisionChecker(HandTargetSwitch):
         self.n_checks = 0
         #: How many of the ``n_checks`` went to coal (the rest the sphere pre-filter answered "free").
         self.n_coal_checks = 0
+        #: ``coal_pairs_free``'s free verdicts: state and pair codes, as bytes
+        self._coal_free_states: set[bytes] = set()
 
     @property
     def hand_target_contact(self) -> bool:
@@ -278,13 +280,24 @@ class CollisionChecker(HandTargetSwitch):
 
         One narrow-phase call per pair (~2 us each) after the placements (~2 us), instead of the broad
         phase over every geometry (~20 us): a state the spheres could not clear has one or two such
-        pairs in a typical scene."""
+        pairs in a typical scene.
+
+        Free verdicts are remembered by state and pairs (bit for bit): coal's answer is a function of
+        them, and the re-check of a returned path visits the very states the planner sent here
+        (``path_states``), so it reads them back instead of asking coal again (a third of a cage
+        plan's coal time). Only computed verdicts count in ``n_coal_checks``."""
+        key = q.tobytes() + codes.tobytes()
+        if key in self._coal_free_states:
+            return True
         self.n_coal_checks += 1
         model, data, gm, gd = self.robot.model, self._data, self._gm, self._gd
         pin.forwardKinematics(model, data, q)
         pin.updateGeometryPlacements(model, data, gm, gd)
         pair = self._code_pair
-        return not any(pin.computeCollision(gm, gd, int(pair[c])) for c in codes.tolist())
+        free = not any(pin.computeCollision(gm, gd, int(pair[c])) for c in codes.tolist())
+        if free:
+            self._coal_free_states.add(key)
+        return free
 
     @property
     def sphere_filter(self) -> SphereFilter | None:
@@ -426,11 +439,21 @@ def path_states(W: FloatArray, max_step: float) -> tuple[FloatArray, npt.NDArray
         raise InvalidInputError(f"max_step must be > 0, got {max_step}", field="max_step")
     D = np.diff(W, axis=0)
     steps = np.maximum(np.ceil(np.abs(D).max(axis=1) / max_step).astype(np.int64), 1)
-    seg = np.repeat(np.arange(D.shape[0]), steps)
+    # interior states from the lexicographically smaller end, as the compiled planner computes them
+    # (``fast_rrt._motion_free``): the same states bit for bit whichever way a segment is walked
+    differs = D != 0.0
+    lead = np.argmax(differs, axis=1)
+    rows = np.arange(D.shape[0])
+    rev = differs[rows, lead] & (D[rows, lead] < 0.0)
+    base = np.where(rev[:, None], W[1:], W[:-1])
+    span = np.where(rev[:, None], -D, D)
+    seg = np.repeat(rows, steps)
     first = np.cumsum(steps) - steps
     i = np.arange(seg.shape[0]) - first[seg]
+    t = np.where(rev[seg], steps[seg] - i, i) / steps[seg]
     Q = np.empty((seg.shape[0] + 1, dof))
-    Q[:-1] = W[seg] + (i / steps[seg])[:, None] * D[seg]
+    Q[:-1] = base[seg] + t[:, None] * span[seg]
+    Q[:-1][i == 0] = W[seg[i == 0]]  # the vertices themselves
     Q[-1] = W[-1]
     segment = np.append(np.where((i == 0) & (seg > 0), seg - 1, seg), D.shape[0] - 1)
     return Q, segment

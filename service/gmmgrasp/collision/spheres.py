@@ -855,6 +855,11 @@ def _certainly_colliding(frec, irec, hand_contact):  # type: ignore[no-untyped-d
             reach = frec[gr, 3] + frec[ob, 15] + padding
             if dx * dx + dy * dy + dz * dz > reach * reach:
                 continue
+            # a witness that counts lies within ``padding`` of the obstacle, and so does a sphere
+            # around it (the spheres enclose the geometry): only a pair whose spheres come that near
+            # can have one (a cage's bars are near most geometries' balls, rarely their spheres)
+            if not _geometry_near(frec, irec, g, k, padding + tol):
+                continue
             kind = irec[ooi + k, 0]
             for w in range(irec[owi + g, 0], irec[owi + g, 1]):
                 wr = owf + w

@@ -166,12 +166,20 @@ def _motion_free(a, b, check_a, res, frec, irec, use_spheres, hand_contact, slot
     """Every state of ``interpolate(a, b, res)`` free (``a`` itself only if ``check_a``); ``q`` scratch.
 
     The far end first, then the interior in bisection order (every odd multiple of ``s`` for ``s``
-    halving from the largest power of two below ``n``), so a blocked middle is found early.
+    halving from the largest power of two below ``n``), so a blocked middle is found early. Interior
+    states are computed from the lexicographically smaller end (``checker.path_states``' rule), so a
+    segment gives the same states bit for bit in either direction: the re-check of a path meets the
+    states coal cleared here, goal-tree edges (walked backwards in the path) included.
     """
     dof = a.shape[0]
     dmax = 0.0
+    rev = False
+    decided = False
     for j in range(dof):
         dmax = max(dmax, abs(b[j] - a[j]))
+        if not decided and a[j] != b[j]:
+            rev = a[j] > b[j]
+            decided = True
     n = max(math.ceil(dmax / res), 1)
     if not _state_free(b, frec, irec, use_spheres, hand_contact, slot, stats):
         return False
@@ -184,9 +192,14 @@ def _motion_free(a, b, check_a, res, frec, irec, use_spheres, hand_contact, slot
         i = s
         while i < n:
             if (i // s) % 2 == 1:
-                t = i / n
-                for j in range(dof):
-                    q[j] = a[j] + t * (b[j] - a[j])
+                if rev:
+                    t = (n - i) / n
+                    for j in range(dof):
+                        q[j] = b[j] + t * (a[j] - b[j])
+                else:
+                    t = i / n
+                    for j in range(dof):
+                        q[j] = a[j] + t * (b[j] - a[j])
                 if not _state_free(q, frec, irec, use_spheres, hand_contact, slot, stats):
                     return False
             i += s

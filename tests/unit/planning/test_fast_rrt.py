@@ -9,6 +9,7 @@ import pytest
 from wall_scene import wall_problem
 
 from gmmgrasp.collision import Box, CollisionChecker, CollisionOptions, Scene, Sphere, interpolate
+from gmmgrasp.collision.checker import path_states
 from gmmgrasp.collision.fcl_checker import FclCollisionChecker
 from gmmgrasp.collision.scene import pose_matrix
 from gmmgrasp.errors import InvalidInputError
@@ -46,6 +47,46 @@ def test_path_around_a_wall_revalidated(panda: Robot) -> None:
     raw = CompiledRRTConnect(checker, q0, q1[None], seed=3, options=RRTConnectOptions(simplify=False))
     W = raw.solve(5.0).waypoints
     assert W.shape[0] > 2 and np.all(np.linalg.norm(np.diff(W, axis=0), axis=1) > 0.0)
+
+
+def test_the_re_check_meets_the_states_the_planner_checked(panda: Robot) -> None:
+    """The re-check of a returned path visits the planner's own states bit for bit, goal-tree edges
+    (walked backwards) included, so every coal verdict it needs was computed during the search."""
+    scene, q0, q1 = wall_problem(panda)
+    checker = CollisionChecker(panda, scene)
+    session = CompiledRRTConnect(checker, q0, q1[None], seed=3, options=RRTConnectOptions(simplify=False))
+    re_check = checker.first_collision_on_path
+    coal_calls: list[int] = []
+
+    def counted(W: np.ndarray, step: float) -> int:
+        before = checker.n_coal_checks
+        try:
+            return re_check(W, step)
+        finally:
+            coal_calls.append(checker.n_coal_checks - before)
+
+    checker.first_collision_on_path = counted  # type: ignore[method-assign]  # count the re-check's calls
+    path = session.solve(5.0)
+    assert path.success and path.waypoints.shape[0] > 3
+    Q, _ = path_states(path.waypoints, session.opts.resolution)
+    assert (checker._classify(Q) == 2).sum() > 0  # states the spheres cannot clear are on the path
+    # the re-check at the planner's resolution asked coal nothing (a fine check at a finer
+    # resolution, for a checker without margin, visits other states)
+    assert coal_calls[0] == 0
+
+
+def test_path_states_are_the_same_either_way() -> None:
+    rng = np.random.default_rng(1)
+    W = rng.uniform(-2.0, 2.0, (6, 7))
+    W[3, 0] = W[2, 0]  # a segment whose first joint does not move
+    Q, seg = path_states(W, 0.05)
+    R, _ = path_states(W[::-1].copy(), 0.05)
+    assert np.array_equal(Q, R[::-1])
+    for k in range(W.shape[0] - 1):  # the states of interpolate, to rounding; a shared vertex once
+        rows = np.flatnonzero(seg == k)
+        expected = interpolate(W[k], W[k + 1], 0.05)[(1 if k else 0) :]
+        np.testing.assert_allclose(Q[rows], expected, atol=1e-12)
+    assert np.array_equal(Q[0], W[0]) and np.array_equal(Q[-1], W[-1])
 
 
 def test_same_seed_same_path_other_seed_other_path(panda: Robot) -> None:

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import multiprocessing
 import os
 import queue
 import socket
@@ -153,9 +154,46 @@ class Poller:
         }
 
 
-def livez_poller(url: str) -> Poller:
+def _probe_livez(url: str, stop: Any, out: Any) -> None:
+    """In the prober process: ``GET /livez`` every 10 ms on one keep-alive connection until ``stop``."""
     client = httpx.Client(base_url=url, timeout=60.0)
-    return Poller(lambda: client.get("/livez").status_code == 200)
+    latencies: list[float] = []
+    while not stop.is_set():
+        t0 = time.perf_counter()
+        try:
+            ok = client.get("/livez").status_code == 200
+        except httpx.HTTPError:
+            ok = False
+        latencies.append(time.perf_counter() - t0 if ok else float("inf"))
+        stop.wait(0.01)
+    out.put(latencies)
+
+
+class LivezProber(Poller):
+    """``/livez`` every 10 ms from a process of its own: the flood bodies this process builds and sends
+    (up to 7.8 MB, in Python) must not delay the probe's own thread, or the client's GIL is measured."""
+
+    def __init__(self, url: str) -> None:
+        super().__init__(lambda: True)
+        ctx = multiprocessing.get_context("spawn")
+        self._stop_event = ctx.Event()
+        self._out = ctx.Queue()
+        self._proc = ctx.Process(target=_probe_livez, args=(url, self._stop_event, self._out), daemon=True)
+
+    def __enter__(self) -> LivezProber:
+        self._proc.start()
+        time.sleep(1.0)  # the prober's interpreter and its first probes
+        return self
+
+    def __exit__(self, *_exc: object) -> None:
+        time.sleep(0.05)
+        self._stop_event.set()
+        self.latencies = self._out.get(timeout=60.0)
+        self._proc.join(timeout=60.0)
+
+
+def livez_poller(url: str) -> Poller:
+    return LivezProber(url)
 
 
 def post(

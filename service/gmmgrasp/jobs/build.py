@@ -335,25 +335,8 @@ def build_table(
     options_json = options.model_dump_json()
     cmd = command or shlex.join(sys.argv)
 
-    results: dict[int, dict[str, Any]] = {}
-    tasks: list[ChunkTask] = []
-    for i, voxels in enumerate(plan.chunks):
-        done = store.load(i, voxels)
-        if done is not None:
-            results[i] = done
-        else:
-            tasks.append(
-                ChunkTask(
-                    i,
-                    voxels,
-                    plan.grid.lower_corner(voxels),
-                    plan.grid.resolution,
-                    options_json,
-                    robot.model_hash,
-                )
-            )
+    results, tasks = _resume(plan, store, options_json, robot.model_hash)
     summary = BuildSummary(out=out, chunks_total=len(plan.chunks), chunks_resumed=len(results))
-    pending_voxels = int(sum(t.voxels.size for t in tasks))
     print(
         f"build-table {robot.name}: {plan.grid.size} grid voxels, {int(plan.sampled.sum())} in reach, "
         f"{int(plan.candidate.sum())} after the FK pre-pass, {len(plan.chunks)} chunks "
@@ -362,54 +345,15 @@ def build_table(
         flush=True,
     )
 
-    bar = None
-    if run.progress and tasks:
-        from tqdm import tqdm  # type: ignore[import-untyped]  # tqdm ships no stubs
-
-        bar = tqdm(total=pending_voxels, unit="voxel", smoothing=0.05, dynamic_ncols=True, file=sys.stderr)
-    attempts_done = 0
-    t_run = time.perf_counter()
-
     def on_result(task: ChunkTask, result: dict[str, Any]) -> None:
-        nonlocal attempts_done
         store.save(task.index, result)
         results[task.index] = result
         summary.chunks_computed += 1
         store.record_run(started_utc, time.perf_counter() - started, summary.chunks_computed, cmd)
-        attempts_done += int(np.sum(result["attempts"]))
-        if bar is not None:
-            rate = attempts_done / max(time.perf_counter() - t_run, 1e-9)
-            bar.set_postfix_str(f"{rate:,.0f} IK/s", refresh=False)
-            bar.update(int(task.voxels.size))
 
-    try:
-        if tasks:
-            if run.ray_address:
-                run_ray(tasks, run.ray_address, run.workers, on_result)
-            else:
-                run_local(tasks, run.workers, on_result)
-    finally:
-        if bar is not None:
-            bar.close()
-
+    _run_chunks(tasks, run, on_result)
     arrays, stats = assemble(plan, [results[i] for i in range(len(plan.chunks))], options)
-    metadata: dict[str, Any] = {
-        "format_version": FORMAT_VERSION,
-        "robot_name": robot.name,
-        "model_hash": robot.model_hash,
-        "representation": options.representation,
-        "resolution": plan.grid.resolution,
-        "grid": {
-            "origin": plan.grid.origin.tolist(),
-            "shape": list(plan.grid.shape),
-            "reach_center": plan.center.tolist(),
-            "reach_radius": plan.radius,
-        },
-        "build": {**options.model_dump(mode="json"), "content_hash": content_hash},
-        "code_version": code_version(),
-        "created_utc": started_utc.isoformat(timespec="seconds"),
-        "stats": stats,
-    }
+    metadata = _table_metadata(robot.name, robot.model_hash, plan, options, content_hash, started_utc, stats)
     bayes = ReachabilityTable(arrays, metadata, None)
     table = bayes
     if options.recalibration_poses > 0:
@@ -432,6 +376,83 @@ def build_table(
         summary.report = draw_report(robot, loaded, out, report)
     _write_manifest(out, summary, cmd, started_utc, run, runs)
     return summary
+
+
+def _resume(
+    plan: BuildPlan, store: CheckpointStore, options_json: str, model_hash: str
+) -> tuple[dict[int, dict[str, Any]], list[ChunkTask]]:
+    """The chunks already checkpointed (index -> result) and the tasks of the others."""
+    results: dict[int, dict[str, Any]] = {}
+    tasks: list[ChunkTask] = []
+    for i, voxels in enumerate(plan.chunks):
+        done = store.load(i, voxels)
+        if done is not None:
+            results[i] = done
+        else:
+            corners = plan.grid.lower_corner(voxels)
+            tasks.append(ChunkTask(i, voxels, corners, plan.grid.resolution, options_json, model_hash))
+    return results, tasks
+
+
+def _run_chunks(tasks: list[ChunkTask], run: RunOptions, on_result: ResultHandler) -> None:
+    """Run ``tasks`` on Ray or the local pool, ``on_result`` after each, with a progress bar."""
+    if not tasks:
+        return
+    bar = None
+    if run.progress:
+        from tqdm import tqdm  # type: ignore[import-untyped]  # tqdm ships no stubs
+
+        total = int(sum(t.voxels.size for t in tasks))
+        bar = tqdm(total=total, unit="voxel", smoothing=0.05, dynamic_ncols=True, file=sys.stderr)
+    attempts_done = 0
+    t_run = time.perf_counter()
+
+    def done(task: ChunkTask, result: dict[str, Any]) -> None:
+        nonlocal attempts_done
+        on_result(task, result)
+        attempts_done += int(np.sum(result["attempts"]))
+        if bar is not None:
+            rate = attempts_done / max(time.perf_counter() - t_run, 1e-9)
+            bar.set_postfix_str(f"{rate:,.0f} IK/s", refresh=False)
+            bar.update(int(task.voxels.size))
+
+    try:
+        if run.ray_address:
+            run_ray(tasks, run.ray_address, run.workers, done)
+        else:
+            run_local(tasks, run.workers, done)
+    finally:
+        if bar is not None:
+            bar.close()
+
+
+def _table_metadata(
+    robot_name: str,
+    model_hash: str,
+    plan: BuildPlan,
+    options: BuildOptions,
+    content_hash: str,
+    started_utc: dt.datetime,
+    stats: dict[str, Any],
+) -> dict[str, Any]:
+    """The table file's metadata (accuracy and recalibration are added once measured)."""
+    return {
+        "format_version": FORMAT_VERSION,
+        "robot_name": robot_name,
+        "model_hash": model_hash,
+        "representation": options.representation,
+        "resolution": plan.grid.resolution,
+        "grid": {
+            "origin": plan.grid.origin.tolist(),
+            "shape": list(plan.grid.shape),
+            "reach_center": plan.center.tolist(),
+            "reach_radius": plan.radius,
+        },
+        "build": {**options.model_dump(mode="json"), "content_hash": content_hash},
+        "code_version": code_version(),
+        "created_utc": started_utc.isoformat(timespec="seconds"),
+        "stats": stats,
+    }
 
 
 def draw_report(robot: Robot, table: ReachabilityTable, out: Path, options: ReportOptions) -> Path | None:
@@ -474,6 +495,11 @@ def assemble(
     plan: BuildPlan, chunks: list[dict[str, Any]], options: BuildOptions
 ) -> tuple[dict[str, Any], dict[str, Any]]:
     """Table arrays (``format.ARRAY_SPEC``) and build statistics from the chunk results, in voxel order."""
+    return _assemble(plan, chunks, options, _concatenated(chunks, options))
+
+
+def _concatenated(chunks: list[dict[str, Any]], options: BuildOptions) -> dict[str, Any]:
+    """Every chunk's per-voxel results concatenated (typed empty arrays when no chunk has any)."""
     D = 4 if options.representation == "quaternion" else 3
     M_opt = options.gmm.max_components
     empty: dict[str, Any] = {
@@ -488,9 +514,12 @@ def assemble(
         empty[p + "means"] = np.zeros((0, M_opt, D), np.float32)
         empty[p + "chol"] = np.zeros((0, M_opt, D, D), np.float32)
         empty[p + "log_z"] = np.zeros(0, np.float32)
-    cat: dict[str, Any] = {
-        k: np.concatenate([empty[k]] + [np.asarray(c[k]) for c in chunks]) for k in CHUNK_KEYS
-    }
+    return {k: np.concatenate([empty[k]] + [np.asarray(c[k]) for c in chunks]) for k in CHUNK_KEYS}
+
+
+def _assemble(
+    plan: BuildPlan, chunks: list[dict[str, Any]], options: BuildOptions, cat: dict[str, Any]
+) -> tuple[dict[str, Any], dict[str, Any]]:
     V = plan.grid.size
     voxel_slot = np.full(V, SLOT_NOT_SAMPLED, dtype=np.int32)
     voxel_slot[plan.sampled] = SLOT_EMPTY
@@ -533,6 +562,25 @@ def assemble(
         "calib_x": np.zeros(0, np.float32),
         "calib_y": np.zeros(0, np.float32),
     }
+    counts = (voxel_attempts, voxel_reachable, slot_voxel)
+    return arrays, _build_stats(plan, chunks, options, counts, n_comp, c_comp)
+
+
+def _build_stats(
+    plan: BuildPlan,
+    chunks: list[dict[str, Any]],
+    options: BuildOptions,
+    counts: tuple[npt.NDArray[np.int64], npt.NDArray[np.int64], npt.NDArray[np.int64]],
+    n_comp: npt.NDArray[np.int8],
+    c_comp: npt.NDArray[np.int8],
+) -> dict[str, Any]:
+    """The build's statistics (metadata ``stats``): voxel counts, IK and fit cost, component counts.
+
+    ``counts``: IK attempts and reachable samples per grid voxel, and each slot's voxel."""
+    voxel_attempts, voxel_reachable, slot_voxel = counts
+    V = plan.grid.size
+    M = max(1, int(n_comp.max()) if n_comp.size else 1)
+    Mc = max(1, int(c_comp.max()) if c_comp.size else 1)
     reach_kept = voxel_reachable[slot_voxel]
     attempts_total = int(voxel_attempts.sum())
     ik_s = float(sum(float(c.get("ik_seconds", 0.0)) for c in chunks))
@@ -562,7 +610,7 @@ def assemble(
             str(m): int(np.count_nonzero(c_comp == m)) for m in range(-1, Mc + 1)
         },
     }
-    return arrays, stats
+    return stats
 
 
 def accuracy_poses(plan: BuildPlan, n: int, rng: np.random.Generator) -> FloatArray:

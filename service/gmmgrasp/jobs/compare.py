@@ -20,10 +20,10 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from gmmgrasp.jobs.build import plan_build
+from gmmgrasp.jobs.build import BuildPlan, plan_build
 from gmmgrasp.jobs.chunk import collect_voxel, voxel_coords, voxel_rng
 from gmmgrasp.jobs.options import BuildOptions
-from gmmgrasp.kinematics import kinematics_for
+from gmmgrasp.kinematics import ArmKinematics, kinematics_for
 from gmmgrasp.reachability.gmm import FitResult, fit_voxel
 from gmmgrasp.reachability.representations import REPRESENTATIONS, Representation
 from gmmgrasp.reachability.sampling import random_poses_in_boxes
@@ -62,10 +62,37 @@ def compare_representations(
     kin = kinematics_for(robot)
     plan = plan_build(robot, kin, options)
     rng = np.random.default_rng(seed)
-    candidates = np.flatnonzero(plan.candidate)
-    order = rng.permutation(candidates)
+    voxels = _sample_voxels(kin, plan, options, rng, n_voxels, test_poses_per_voxel, held_out_fraction)
+    rows = {
+        name: _score(rep, voxels, kin, plan.grid.resolution, options, samples_per_voxel_check, seed)
+        for name, rep in REPRESENTATIONS.items()
+    }
+    haar_success = float(np.mean(np.concatenate([v["y"] for v in voxels]))) if voxels else float("nan")
+    best = max(rows, key=lambda k: rows[k]["held_out_loglik_so3"]) if rows else None
+    return {
+        "robot": robot.name,
+        "voxels": len(voxels),
+        "samples_per_voxel": options.samples,
+        "test_poses": int(sum(v["y"].size for v in voxels)),
+        "haar_ik_success": haar_success,
+        "representations": rows,
+        "best_by_held_out_loglik": best,
+    }
+
+
+def _sample_voxels(
+    kin: ArmKinematics,
+    plan: BuildPlan,
+    options: BuildOptions,
+    rng: np.random.Generator,
+    n_voxels: int,
+    test_poses_per_voxel: int,
+    held_out_fraction: float,
+) -> list[dict[str, Any]]:
+    """Up to ``n_voxels`` random voxels with >= 20 reachable samples: training, held-out and
+    unreachable rotations, and test poses labelled by the IK oracle."""
     voxels: list[dict[str, Any]] = []
-    for v in order:
+    for v in rng.permutation(np.flatnonzero(plan.candidate)):
         if len(voxels) >= n_voxels:
             break
         lower = plan.grid.lower_corner(np.array([v]))[0]
@@ -90,61 +117,58 @@ def compare_representations(
                 "y": y,
             }
         )
-    rows: dict[str, dict[str, Any]] = {}
-    for name, rep in REPRESENTATIONS.items():
-        ll: list[float] = []
-        P_all: list[FloatArray] = []
-        d_all: list[FloatArray] = []
-        y_all: list[npt.NDArray[np.bool_]] = []
-        sample_ok = sample_n = 0
-        fit_s = 0.0
-        for vox in voxels:
-            frng = np.random.default_rng([seed, vox["voxel"]])
-            t0 = time.perf_counter()
-            X, q_ref = voxel_coords(vox["R_train"], rep)
-            fit = fit_voxel(X, rep, options.gmm, frng)
-            comp = None
-            if vox["r_v"] > options.complement_threshold:
-                comp = fit_voxel(rep.to_coords(vox["R_unreach"], q_ref), rep, options.gmm, frng)
-            fit_s += time.perf_counter() - t0
-            if fit.params.n_components == 0:
-                continue
-            xh = rep.to_coords(vox["R_hold"], q_ref)
-            ll.append(float(np.mean(fit.params.log_pdf(xh) - rep.log_haar_density(xh) - fit.log_z)))
-            T = vox["T_test"]
-            xt = rep.to_coords(T[:, :3, :3], q_ref)
-            P_all.append(calibrated_probability(xt, rep, fit, comp, vox["r_v"]))
-            d_all.append(np.exp(fit.params.log_pdf(xt)))
-            y_all.append(vox["y"])
-            # the paper's Table 2: IK success of orientations drawn from the voxel's GMM
-            xs = fit.params.sample(samples_per_voxel_check, frng)
-            Ts = random_poses_in_boxes(
-                np.broadcast_to(vox["lower"], (samples_per_voxel_check, 3)), plan.grid.resolution, frng
-            )
-            Ts[:, :3, :3] = rep.from_coords(xs, q_ref)
-            ok = kin.ik_batch(Ts, options=options.oracle_ik, rng=int(frng.integers(2**62))).success
-            sample_ok += int(ok.sum())
-            sample_n += ok.size
-        P = np.concatenate(P_all)
-        y = np.concatenate(y_all)
-        acc = accuracy_report(P, np.concatenate(d_all), y)
-        rows[name] = {
-            "held_out_loglik_so3": float(np.mean(ll)),
-            "precision_at_recall_90": acc["precision_at_recall_90"],
-            "brier": acc["brier"],
-            "auc": acc["auc"],
-            "density_precision_at_recall_90": acc["density_precision_at_recall_90"],
-            "gmm_sample_ik_success": sample_ok / max(sample_n, 1),
-            "fit_seconds_per_voxel": fit_s / max(len(voxels), 1),
-        }
-    haar_success = float(np.mean(np.concatenate([v["y"] for v in voxels]))) if voxels else float("nan")
-    best = max(rows, key=lambda k: rows[k]["held_out_loglik_so3"]) if rows else None
+    return voxels
+
+
+def _score(
+    rep: Representation,
+    voxels: list[dict[str, Any]],
+    kin: ArmKinematics,
+    resolution: float,
+    options: BuildOptions,
+    samples_per_voxel_check: int,
+    seed: int,
+) -> dict[str, Any]:
+    """One representation's row: held-out log-likelihood, classifier accuracy, GMM-sample IK success."""
+    ll: list[float] = []
+    P_all: list[FloatArray] = []
+    d_all: list[FloatArray] = []
+    y_all: list[npt.NDArray[np.bool_]] = []
+    sample_ok = sample_n = 0
+    fit_s = 0.0
+    for vox in voxels:
+        frng = np.random.default_rng([seed, vox["voxel"]])
+        t0 = time.perf_counter()
+        X, q_ref = voxel_coords(vox["R_train"], rep)
+        fit = fit_voxel(X, rep, options.gmm, frng)
+        comp = None
+        if vox["r_v"] > options.complement_threshold:
+            comp = fit_voxel(rep.to_coords(vox["R_unreach"], q_ref), rep, options.gmm, frng)
+        fit_s += time.perf_counter() - t0
+        if fit.params.n_components == 0:
+            continue
+        xh = rep.to_coords(vox["R_hold"], q_ref)
+        ll.append(float(np.mean(fit.params.log_pdf(xh) - rep.log_haar_density(xh) - fit.log_z)))
+        T = vox["T_test"]
+        xt = rep.to_coords(T[:, :3, :3], q_ref)
+        P_all.append(calibrated_probability(xt, rep, fit, comp, vox["r_v"]))
+        d_all.append(np.exp(fit.params.log_pdf(xt)))
+        y_all.append(vox["y"])
+        # the paper's Table 2: IK success of orientations drawn from the voxel's GMM
+        xs = fit.params.sample(samples_per_voxel_check, frng)
+        lowers = np.broadcast_to(vox["lower"], (samples_per_voxel_check, 3))
+        Ts = random_poses_in_boxes(lowers, resolution, frng)
+        Ts[:, :3, :3] = rep.from_coords(xs, q_ref)
+        ok = kin.ik_batch(Ts, options=options.oracle_ik, rng=int(frng.integers(2**62))).success
+        sample_ok += int(ok.sum())
+        sample_n += ok.size
+    acc = accuracy_report(np.concatenate(P_all), np.concatenate(d_all), np.concatenate(y_all))
     return {
-        "robot": robot.name,
-        "voxels": len(voxels),
-        "samples_per_voxel": options.samples,
-        "test_poses": int(sum(v["y"].size for v in voxels)),
-        "haar_ik_success": haar_success,
-        "representations": rows,
-        "best_by_held_out_loglik": best,
+        "held_out_loglik_so3": float(np.mean(ll)),
+        "precision_at_recall_90": acc["precision_at_recall_90"],
+        "brier": acc["brier"],
+        "auc": acc["auc"],
+        "density_precision_at_recall_90": acc["density_precision_at_recall_90"],
+        "gmm_sample_ik_success": sample_ok / max(sample_n, 1),
+        "fit_seconds_per_voxel": fit_s / max(len(voxels), 1),
     }

@@ -13,7 +13,7 @@ import numpy as np
 import numpy.typing as npt
 
 from gmmgrasp.errors import InvalidInputError
-from gmmgrasp.schemas import AngleInterval, Interval, Pose
+from gmmgrasp.schemas import Interval, Pose
 from gmmgrasp.se3 import (
     make_transforms,
     matrices_to_quaternions_xyzw,
@@ -98,7 +98,7 @@ def joint_vector(values: Sequence[float] | None, dof: int, pointer: str) -> Floa
     return q
 
 
-def check_interval(interval: Interval | AngleInterval, pointer: str) -> None:
+def check_interval(interval: Interval, pointer: str) -> None:
     """Raise unless ``lower <= upper``."""
     if interval.lower > interval.upper:
         raise InvalidInputError(

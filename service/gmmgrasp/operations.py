@@ -17,7 +17,7 @@ import numpy as np
 from gmmgrasp import collision, schemas
 from gmmgrasp import grasps as grasp_domain
 from gmmgrasp import placement as placement_domain
-from gmmgrasp.api import metrics
+from gmmgrasp.boundary import metrics
 from gmmgrasp.conversions import (
     check_interval,
     joint_vector,

@@ -10,8 +10,6 @@ from __future__ import annotations
 import ast
 from pathlib import Path
 
-import pytest
-
 PACKAGE = Path(__file__).resolve().parents[2] / "service" / "gmmgrasp"
 
 
@@ -122,11 +120,6 @@ ADAPTERS = ("gmmgrasp.api", "gmmgrasp.bus")
 API_WIRING = ("gmmgrasp.api", "gmmgrasp.serve", "gmmgrasp.cli")
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="operations.py and bus/ still import api.metrics / api.problems: issue 16 items 1-2 (a "
-    "problems and metrics package both adapters use) remove this",
-)
 def test_only_the_wiring_imports_the_http_adapter() -> None:
     graph = import_graph()
     offenders = sorted(

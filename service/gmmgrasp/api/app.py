@@ -15,7 +15,7 @@ from pydantic.json_schema import models_json_schema
 
 from gmmgrasp import __version__
 from gmmgrasp import schemas as wire_schemas
-from gmmgrasp.api import metrics
+from gmmgrasp.boundary import metrics
 from gmmgrasp.api.auth import SCHEME, AuthMiddleware, key_ring, required_scope
 from gmmgrasp.api.body import BODY_MODELS
 from gmmgrasp.api.deps import BusStatus, ServiceState

@@ -28,7 +28,7 @@ from typing import Literal
 
 from starlette.types import ASGIApp, Receive, Scope, Send
 
-from gmmgrasp.api.problems import PROBLEM_JSON, problem_from_error
+from gmmgrasp.boundary.problems import PROBLEM_JSON, problem_from_error
 from gmmgrasp.errors import AuthenticationError, InvalidAPIKeyError, PermissionDeniedError
 from gmmgrasp.settings import Settings
 

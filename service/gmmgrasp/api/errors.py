@@ -12,8 +12,8 @@ from fastapi.responses import Response
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
 
-from gmmgrasp.api.metrics import POOL_REJECTED
-from gmmgrasp.api.problems import (
+from gmmgrasp.boundary.metrics import POOL_REJECTED
+from gmmgrasp.boundary.problems import (
     PROBLEM_JSON,
     documented_types,
     problem_from_error,

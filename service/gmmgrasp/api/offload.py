@@ -12,7 +12,7 @@ from typing import ParamSpec, TypeVar
 
 from starlette.requests import ClientDisconnect, Request
 
-from gmmgrasp.api import metrics
+from gmmgrasp.boundary import metrics
 from gmmgrasp.errors import ServiceBusyError
 from gmmgrasp.pools import BoundedPool
 

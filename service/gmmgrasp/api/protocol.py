@@ -17,7 +17,7 @@ from typing import Any
 
 from uvicorn.protocols.http.h11_impl import H11Protocol
 
-from gmmgrasp.api.problems import PROBLEM_JSON, problem_from_status
+from gmmgrasp.boundary.problems import PROBLEM_JSON, problem_from_status
 
 log = logging.getLogger("gmmgrasp.api")
 

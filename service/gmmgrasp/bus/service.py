@@ -22,8 +22,8 @@ import zenoh
 from pydantic import BaseModel, ValidationError
 
 from gmmgrasp import operations
-from gmmgrasp.api import metrics
-from gmmgrasp.api.problems import problem_from_error, problem_from_validation, problem_internal
+from gmmgrasp.boundary import metrics
+from gmmgrasp.boundary.problems import problem_from_error, problem_from_validation, problem_internal
 from gmmgrasp.bus import keys
 from gmmgrasp.bus.config import config_from_settings
 from gmmgrasp.errors import GmmGraspError, InvalidInputError, LimitExceededError

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from gmmgrasp import errors
-from gmmgrasp.api.problems import (
+from gmmgrasp.boundary.problems import (
     documented_types,
     problem_from_error,
     problem_from_validation,

@@ -6,7 +6,7 @@ from fastapi import APIRouter, Response
 from fastapi.responses import JSONResponse
 from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 
-from gmmgrasp.api import metrics
+from gmmgrasp.boundary import metrics
 from gmmgrasp.api.deps import StateDep
 from gmmgrasp.schemas import Health
 

@@ -30,7 +30,10 @@ from __future__ import annotations
 
 import contextlib
 import functools
+import hashlib
 import math
+import os
+import zipfile
 from dataclasses import dataclass, field
 
 import coal
@@ -40,6 +43,7 @@ import pinocchio as pin
 from numba import njit
 from scipy.spatial import ConvexHull, QhullError
 
+from gmmgrasp import kernel_cache
 from gmmgrasp.collision.robot_geometry import (
     GeometryRepresentation,
     RobotGeometry,
@@ -188,7 +192,38 @@ def fit_mesh_spheres(
     pieces no longer than a tenth of the mesh's diagonal; every piece then lies inside one ball. The
     count ``k <= max_spheres`` minimises the mean radius plus ``SPHERE_COST`` per sphere: one more
     sphere must make the balls hug the mesh tighter by more than that.
+
+    The cover is kept on disk where ``GMMGRASP_KERNEL_CACHE_DIR`` is set (``kernel_cache``: one folder
+    per digest of the package's source, so any edit of the code fits afresh), keyed by the mesh's
+    bytes and ``max_spheres``: fitting the shipped robots' meshes costs about 2 s of CPU at every
+    start, reading them back a few ms. Without the variable, or when the folder cannot be read or
+    written, the cover is fitted as without a cache.
     """
+    where = kernel_cache.cache_dir(__file__)
+    if where is None:
+        return _fit_mesh_spheres(vertices, tris, max_spheres)
+    h = hashlib.sha256(f"{max_spheres} {SPHERE_COST!r}".encode())
+    h.update(np.ascontiguousarray(vertices, dtype=np.float64).tobytes())
+    h.update(np.ascontiguousarray(tris, dtype=np.int64).tobytes())
+    path = where / f"mesh-cover-{h.hexdigest()[:32]}.npz"
+    with contextlib.suppress(OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile):
+        with np.load(path, allow_pickle=False) as f:
+            centres, radii = np.array(f["centres"], dtype=np.float64), np.array(f["radii"], dtype=np.float64)
+        if centres.ndim == 2 and centres.shape[1] == 3 and radii.shape == (centres.shape[0],):
+            return centres, radii
+    centres, radii = _fit_mesh_spheres(vertices, tris, max_spheres)
+    with contextlib.suppress(OSError):  # a read-only or full cache: the next start fits again
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f"{path.stem}.{os.getpid()}.tmp.npz")
+        np.savez(tmp, centres=centres, radii=radii)
+        os.replace(tmp, path)  # whole or not at all, for processes starting together
+    return centres, radii
+
+
+def _fit_mesh_spheres(
+    vertices: FloatArray, tris: IntArray, max_spheres: int = MAX_SPHERES
+) -> tuple[FloatArray, FloatArray]:
+    """``fit_mesh_spheres`` without the cache."""
     corners = vertices[tris]
     diagonal = float(np.linalg.norm(np.ptp(vertices, axis=0)))
     corners = split_triangles(corners, max(diagonal / 10.0, 1e-6))

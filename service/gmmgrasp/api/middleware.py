@@ -9,8 +9,8 @@ import time
 from starlette.requests import ClientDisconnect
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from gmmgrasp.boundary.metrics import HTTP_LATENCY, HTTP_REQUESTS
-from gmmgrasp.boundary.problems import PROBLEM_JSON, problem_from_error, problem_from_status
+from gmmgrasp.api.metrics import HTTP_LATENCY, HTTP_REQUESTS
+from gmmgrasp.api.problems import PROBLEM_JSON, problem_from_error, problem_from_status
 from gmmgrasp.errors import LimitExceededError
 from gmmgrasp.schemas import Problem
 
@@ -72,66 +72,81 @@ class BodyLimitMiddleware:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
-        declared = None
-        for name, value in scope.get("headers", ()):
-            if name == b"content-length":
-                try:
-                    declared = int(value)
-                except ValueError:
-                    declared = None
-                break
+        declared = _declared_length(scope)
         if declared is not None and declared > self.max_bytes:
             await self._reject(scope, send, declared)
             return
-        received = 0
-        started = False
-        body_done = False
-        deadline: float | None = None
-
-        async def limited_receive() -> Message:
-            nonlocal received, body_done, deadline
-            if body_done:
-                return await receive()  # after the body: disconnect notices, no deadline
-            if self.timeout is None:
-                message = await receive()
-            else:
-                loop = asyncio.get_running_loop()
-                if deadline is None:
-                    deadline = loop.time() + self.timeout
-                try:
-                    message = await asyncio.wait_for(receive(), max(0.0, deadline - loop.time()))
-                except TimeoutError:
-                    raise _BodyTimeoutError from None
-            if message["type"] == "http.request":
-                received += len(message.get("body", b""))
-                if received > self.max_bytes:
-                    raise _BodyTooLargeError
-                body_done = not message.get("more_body", False)
-            elif message["type"] == "http.disconnect":
-                raise _ClientGoneError
-            return message
-
-        async def tracking_send(message: Message) -> None:
-            nonlocal started
-            if message["type"] == "http.response.start":
-                started = True
-            await send(message)
-
+        body = _LimitedBody(receive, send, self.max_bytes, self.timeout)
         try:
-            await self.app(scope, limited_receive, tracking_send)
+            await self.app(scope, body.receive, body.send)
         except _BodyTooLargeError:
-            if started:
+            if body.started:
                 raise
-            await self._reject(scope, send, received)
+            await self._reject(scope, send, body.received)
         except _BodyTimeoutError:
-            if started:
+            if body.started:
                 raise
-            detail = f"the request body did not arrive within {self.timeout:g} s ({received} bytes read)"
+            detail = f"the request body did not arrive within {self.timeout:g} s ({body.received} bytes read)"
             await self._send_problem(send, problem_from_status(408, detail, scope.get("path")))
         except (_ClientGoneError, ClientDisconnect):
             scope[CLIENT_GONE] = True
-            log.debug("client went away during %s %s (%d body bytes read)", scope.get("method"),
-                      scope.get("path"), received)
+            log.debug(
+                "client went away during %s %s (%d body bytes read)",
+                scope.get("method"),
+                scope.get("path"),
+                body.received,
+            )
+
+
+def _declared_length(scope: Scope) -> int | None:
+    """The request's ``Content-Length``, or None (absent or not a number)."""
+    for name, value in scope.get("headers", ()):
+        if name == b"content-length":
+            try:
+                return int(value)
+            except ValueError:
+                return None
+    return None
+
+
+class _LimitedBody:
+    """One request's ``receive`` counting body bytes against ``max_bytes`` within ``timeout`` [s] from
+    its first read, and ``send`` noting whether the response has started."""
+
+    def __init__(self, receive: Receive, send: Send, max_bytes: int, timeout: float | None) -> None:
+        self._receive, self._send = receive, send
+        self.max_bytes, self.timeout = max_bytes, timeout
+        self.received = 0
+        self.started = False
+        self._body_done = False
+        self._deadline: float | None = None
+
+    async def receive(self) -> Message:
+        if self._body_done:
+            return await self._receive()  # after the body: disconnect notices, no deadline
+        if self.timeout is None:
+            message = await self._receive()
+        else:
+            loop = asyncio.get_running_loop()
+            if self._deadline is None:
+                self._deadline = loop.time() + self.timeout
+            try:
+                message = await asyncio.wait_for(self._receive(), max(0.0, self._deadline - loop.time()))
+            except TimeoutError:
+                raise _BodyTimeoutError from None
+        if message["type"] == "http.request":
+            self.received += len(message.get("body", b""))
+            if self.received > self.max_bytes:
+                raise _BodyTooLargeError
+            self._body_done = not message.get("more_body", False)
+        elif message["type"] == "http.disconnect":
+            raise _ClientGoneError
+        return message
+
+    async def send(self, message: Message) -> None:
+        if message["type"] == "http.response.start":
+            self.started = True
+        await self._send(message)
 
 
 class MetricsMiddleware:

@@ -375,13 +375,7 @@ def place_base(
             f"robot {robot.name!r} has no mobile_base in its spec (footprint, mount height)",
             field="mobile_base",
         )
-    region = np.asarray(region, dtype=np.float64)
-    if region.ndim != 2 or region.shape[1] != 2 or region.shape[0] < 3 or not np.isfinite(region).all():
-        raise InvalidInputError("region: expected (V >= 3, 2) finite vertices", field="region")
-    lo, hi = float(yaw_range[0]), float(yaw_range[1])
-    if not (math.isfinite(lo) and math.isfinite(hi) and lo <= hi):
-        raise InvalidInputError(f"yaw range: lower {lo} > upper {hi}", field="yaw")
-    hi = min(hi, lo + 2.0 * math.pi)
+    region, (lo, hi) = _checked_region(region, yaw_range)
     mount = opts.mount_height if opts.mount_height is not None else base.mount_height
     T_mobile_base = mount_transform(base, mount)
 
@@ -407,9 +401,29 @@ def place_base(
     if polygon_area(region) < MIN_REGION_AREA:
         return result("empty_region", f"the region has no area (< {MIN_REGION_AREA:g} m^2): nowhere to stand")
 
-    # ------------------------------------------------------------------ coarse grid
+    xy, yaw, cell_of, axes = _coarse_bases(region, lo, hi, opts)
+    st.coarse_bases = xy.shape[0]
+
+    blockers = [box_outline(b) for b in floor_obstacles if box_bottom(b) < mount]
+    problem = _Problem(robot, table, base, T_mobile_base, region, (lo, hi), blockers, T_map_tcp, opts, clock)
+    try:
+        return _search(problem, xy, yaw, cell_of, axes, T_map_object, floor_obstacles,
+                       obstacles, target, mount, st, result)  # fmt: skip
+    except _OutOfTime:
+        return result(
+            "time_budget_exceeded",
+            f"time budget of {opts.time_budget:g} s spent scoring {st.pairs_scored} base x grasp pairs"
+            + (f" ({st.queue_time:.3f} s queued)" if st.queue_time > 0.001 else ""),
+        )
+
+
+def _coarse_bases(
+    region: FloatArray, lo: float, hi: float, opts: PlacementOptions
+) -> tuple[FloatArray, FloatArray, IntArray, tuple[FloatArray, FloatArray, float]]:
+    """The coarse grid's bases inside ``region``: ``xy`` (N, 2) [m], ``yaw`` (N,) [rad], each one's cell,
+    and the grid's axes ``(xs, ys, yaw_step)``. Counted before anything is allocated: a large region
+    at a fine step is a 413 (``max_placement_bases``), not a MemoryError."""
     (x0, y0), (x1, y1) = region.min(axis=0), region.max(axis=0)
-    # counted before anything is allocated: a large region at a fine step is a 413, not a MemoryError
     yaws, yaw_step = _yaws(lo, hi, opts.yaw_steps)
     n_coarse = _cells(float(x0), float(x1), opts.coarse_resolution)
     n_coarse *= _cells(float(y0), float(y1), opts.coarse_resolution) * yaws.size
@@ -423,27 +437,26 @@ def place_base(
     ys = _axis_centres(float(y0), float(y1), opts.coarse_resolution)
     gx, gy = np.meshgrid(xs, ys)  # (ny, nx): index iy * nx + ix
     cells = np.stack([gx.ravel(), gy.ravel()], axis=1)
-    inside = points_in_polygon(cells, region)
-    cell_index = np.flatnonzero(inside)
+    cell_index = np.flatnonzero(points_in_polygon(cells, region))
     if cell_index.size == 0:  # a region thinner than a cell: stand at its centroid
         centroid = region.mean(axis=0)[None]
         cells, cell_index = np.concatenate([cells, centroid]), np.array([cells.shape[0]])
     xy = np.repeat(cells[cell_index], yaws.size, axis=0)
     yaw = np.tile(yaws, cell_index.size)
-    cell_of = np.repeat(cell_index, yaws.size)
-    st.coarse_bases = xy.shape[0]
+    return xy, yaw, np.repeat(cell_index, yaws.size), (xs, ys, yaw_step)
 
-    blockers = [box_outline(b) for b in floor_obstacles if box_bottom(b) < mount]
-    problem = _Problem(robot, table, base, T_mobile_base, region, (lo, hi), blockers, T_map_tcp, opts, clock)
-    try:
-        return _search(problem, xy, yaw, cell_of, (xs, ys, yaw_step), T_map_object, floor_obstacles,
-                       obstacles, target, mount, st, result)  # fmt: skip
-    except _OutOfTime:
-        return result(
-            "time_budget_exceeded",
-            f"time budget of {opts.time_budget:g} s spent scoring {st.pairs_scored} base x grasp pairs"
-            + (f" ({st.queue_time:.3f} s queued)" if st.queue_time > 0.001 else ""),
-        )
+
+def _checked_region(
+    region: FloatArray, yaw_range: tuple[float, float]
+) -> tuple[FloatArray, tuple[float, float]]:
+    """The region ``(V >= 3, 2)`` and yaw range ``lower <= upper`` (at most one turn), or a 422."""
+    region = np.asarray(region, dtype=np.float64)
+    if region.ndim != 2 or region.shape[1] != 2 or region.shape[0] < 3 or not np.isfinite(region).all():
+        raise InvalidInputError("region: expected (V >= 3, 2) finite vertices", field="region")
+    lo, hi = float(yaw_range[0]), float(yaw_range[1])
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo <= hi):
+        raise InvalidInputError(f"yaw range: lower {lo} > upper {hi}", field="yaw")
+    return region, (lo, min(hi, lo + 2.0 * math.pi))
 
 
 def _search(
@@ -461,8 +474,8 @@ def _search(
     result: Callable[..., PlacementResult],
 ) -> PlacementResult:
     """Steps 2-6 of the module docstring from the coarse bases on (see ``place_base``)."""
-    opts, clock, base, region = problem.options, problem.clock, problem.base, problem.region
-    (xs, ys, yaw_step), (lo, hi) = axes, problem.yaw_range
+    opts, base = problem.options, problem.base
+    xs, ys, yaw_step = axes
     free = problem.free(xy, yaw)
     st.free_bases = int(free.sum())
     if not free.any():
@@ -472,19 +485,7 @@ def _search(
             f"footprint ({base.footprint.type}, {opts.footprint_padding:g} m clearance)",
         )
     xy, yaw, cell_of = xy[free], yaw[free], cell_of[free]
-    P = problem.score(xy, yaw, st, fast=True)
-    scores = combine_scores(P, opts.combine)
-    if (scores > 0.0).any():
-        exact = np.argsort(-scores, kind="stable")[:RESCORE_BASES]
-    else:  # nothing above the lookup's rounding: the exact query says whether it is out of reach
-        exact = np.arange(xy.shape[0])
-    P_exact = problem.score(xy[exact], yaw[exact], st)
-    scores[exact] = combine_scores(P_exact, opts.combine)
-    if not (scores[exact] > 0.0).any() and exact.size < xy.shape[0]:
-        exact = np.arange(xy.shape[0])  # the lookup's best are all unreachable: ask about every base
-        P_exact = problem.score(xy, yaw, st)
-        scores = combine_scores(P_exact, opts.combine)
-
+    scores, exact, P_exact = _coarse_scores(problem, xy, yaw, st)
     grid = None
     if opts.grid:
         grid = _score_grid(xs, ys, opts.coarse_resolution, cell_of, scores, yaw)
@@ -500,25 +501,9 @@ def _search(
     # ------------------------------------------------------------------ coarse to fine
     # from here on only exactly scored bases: the re-scored coarse ones and the fine ones
     xy, yaw, scores = xy[exact], yaw[exact], scores[exact]
-    cand_xy, cand_yaw, cand_P = [xy], [yaw], [P_exact]
-    top = np.argsort(-scores, kind="stable")[: opts.refine]
-    top = top[scores[top] > 0.0]
-    if top.size:
-        fx = _axis_centres(-opts.coarse_resolution / 2, opts.coarse_resolution / 2, opts.fine_resolution)
-        fyaw = (np.arange(opts.fine_yaw_steps) + 0.5) / opts.fine_yaw_steps * yaw_step - yaw_step / 2
-        ox, oy, oa = (g.ravel() for g in np.meshgrid(fx, fx, fyaw, indexing="ij"))
-        fine_xy = (xy[top][:, None, :] + np.stack([ox, oy], axis=1)[None]).reshape(-1, 2)
-        fine_yaw = (yaw[top][:, None] + oa[None]).ravel()
-        # a partial range's coarse yaws lie in [lo, hi] unwrapped: its fine ones stay inside it
-        fine_yaw = _wrap(fine_yaw) if hi - lo >= 2.0 * math.pi - 1e-9 else np.clip(fine_yaw, lo, hi)
-        keep = points_in_polygon(fine_xy, region) & problem.free(fine_xy, fine_yaw)
-        fine_xy, fine_yaw = fine_xy[keep], fine_yaw[keep]
-        st.fine_bases = fine_xy.shape[0]
-        if fine_xy.shape[0]:
-            cand_xy.append(fine_xy)
-            cand_yaw.append(fine_yaw)
-            cand_P.append(problem.score(fine_xy, fine_yaw, st))
-    all_xy, all_yaw, all_P = np.concatenate(cand_xy), np.concatenate(cand_yaw), np.concatenate(cand_P)
+    fine_xy, fine_yaw, fine_P = _refine(problem, xy, yaw, scores, yaw_step, st)
+    all_xy, all_yaw = np.concatenate([xy, fine_xy]), np.concatenate([yaw, fine_yaw])
+    all_P = np.concatenate([P_exact, fine_P])
     all_scores = combine_scores(all_P, opts.combine)
 
     # ------------------------------------------------------------------ ranking
@@ -532,16 +517,7 @@ def _search(
 
     # ------------------------------------------------------------------ verification
     t = time.perf_counter()
-    verified_at = None
-    for rank, placement in enumerate(placements[: opts.verify_candidates]):
-        if clock.left() <= 0.0:
-            st.budget_exhausted = True
-            break
-        checked = _verify(problem, placement, floor_obstacles, obstacles, target, mount, clock, st)
-        placements[rank] = checked
-        if checked.verified:
-            verified_at = rank
-            break
+    verified_at = _verify_in_order(problem, placements, floor_obstacles, obstacles, target, mount, st)
     st.verification_time = time.perf_counter() - t
     if verified_at is None:
         tried = st.verified_bases
@@ -559,6 +535,79 @@ def _search(
     if verified_at:
         message += f" (the {verified_at} ranked before it did not)"
     return result(None, message, placements=placements[: opts.n_results], grid=grid)
+
+
+def _coarse_scores(
+    problem: _Problem, xy: FloatArray, yaw: FloatArray, st: PlacementStatistics
+) -> tuple[FloatArray, IntArray, FloatArray]:
+    """Every free coarse base scored by the orientation lookup, the best ``RESCORE_BASES`` again
+    exactly: ``(scores, exact, P_exact)``, the indices scored exactly and their probabilities."""
+    combine = problem.options.combine
+    scores = combine_scores(problem.score(xy, yaw, st, fast=True), combine)
+    if (scores > 0.0).any():
+        exact = np.argsort(-scores, kind="stable")[:RESCORE_BASES]
+    else:  # nothing above the lookup's rounding: the exact query says whether it is out of reach
+        exact = np.arange(xy.shape[0])
+    P_exact = problem.score(xy[exact], yaw[exact], st)
+    scores[exact] = combine_scores(P_exact, combine)
+    if not (scores[exact] > 0.0).any() and exact.size < xy.shape[0]:
+        exact = np.arange(xy.shape[0])  # the lookup's best are all unreachable: ask about every base
+        P_exact = problem.score(xy, yaw, st)
+        scores = combine_scores(P_exact, combine)
+    return scores, exact, P_exact
+
+
+def _refine(
+    problem: _Problem,
+    xy: FloatArray,
+    yaw: FloatArray,
+    scores: FloatArray,
+    yaw_step: float,
+    st: PlacementStatistics,
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Fine bases around the ``refine`` best coarse ones (inside the region, free), scored exactly:
+    ``(xy (F, 2), yaw (F,), P (F, K))``, ``F`` possibly 0."""
+    opts, region, (lo, hi) = problem.options, problem.region, problem.yaw_range
+    none = (np.zeros((0, 2)), np.zeros(0), np.zeros((0, problem.T_map_tcp.shape[0])))
+    top = np.argsort(-scores, kind="stable")[: opts.refine]
+    top = top[scores[top] > 0.0]
+    if not top.size:
+        return none
+    fx = _axis_centres(-opts.coarse_resolution / 2, opts.coarse_resolution / 2, opts.fine_resolution)
+    fyaw = (np.arange(opts.fine_yaw_steps) + 0.5) / opts.fine_yaw_steps * yaw_step - yaw_step / 2
+    ox, oy, oa = (g.ravel() for g in np.meshgrid(fx, fx, fyaw, indexing="ij"))
+    fine_xy = (xy[top][:, None, :] + np.stack([ox, oy], axis=1)[None]).reshape(-1, 2)
+    fine_yaw = (yaw[top][:, None] + oa[None]).ravel()
+    # a partial range's coarse yaws lie in [lo, hi] unwrapped: its fine ones stay inside it
+    fine_yaw = _wrap(fine_yaw) if hi - lo >= 2.0 * math.pi - 1e-9 else np.clip(fine_yaw, lo, hi)
+    keep = points_in_polygon(fine_xy, region) & problem.free(fine_xy, fine_yaw)
+    fine_xy, fine_yaw = fine_xy[keep], fine_yaw[keep]
+    st.fine_bases = fine_xy.shape[0]
+    if not fine_xy.shape[0]:
+        return none
+    return fine_xy, fine_yaw, problem.score(fine_xy, fine_yaw, st)
+
+
+def _verify_in_order(
+    problem: _Problem,
+    placements: list[Placement],
+    floor_obstacles: tuple[Box, ...],
+    obstacles: tuple[Obstacle, ...],
+    target: Obstacle | None,
+    mount: float,
+    st: PlacementStatistics,
+) -> int | None:
+    """Verify the ranked placements best first until one passes (each is replaced by its checked
+    copy); its rank, or None when none did within ``verify_candidates`` and the time budget."""
+    for rank, placement in enumerate(placements[: problem.options.verify_candidates]):
+        if problem.clock.left() <= 0.0:
+            st.budget_exhausted = True
+            return None
+        checked = _verify(problem, placement, floor_obstacles, obstacles, target, mount, problem.clock, st)
+        placements[rank] = checked
+        if checked.verified:
+            return rank
+    return None
 
 
 def _separated(

@@ -4,10 +4,10 @@
 #   worker:            `gmmgrasp build-table` (tables written to /data/tables); the service image plus
 #                      the `ray` extra (Ray, scikit-learn); also the Ray nodes' image
 #   tests:             the integration suite, run against a deployment via GMMGRASP_URL / GMMGRASP_ZENOH_CONNECT
-#   zenohd, nginx:     stand-ins for the eclipse/zenoh and nginx images, for machines that cannot pull
-#                      them (scripts/container_test.sh): zenoh-python's router, Debian's nginx
-# Build from the repository root (the root .dockerignore keeps .venv, .git and caches out):
-#   docker build -f docker/Dockerfile -t gmmgrasp .
+# (docker/standins.Dockerfile has the zenohd and nginx stand-ins, for machines that cannot pull them.)
+# Build from the repository root (the root .dockerignore keeps .venv, .git and caches out), naming the
+# target (without one, a builder builds the last stage, tests):
+#   docker build -f docker/Dockerfile --target service -t gmmgrasp .
 # Build arguments:
 #   PYTHON_IMAGE   the base: any Debian bookworm image with python 3.11 as `python` (default: the
 #                  official slim image; scripts/container_test.sh makes one with debootstrap)
@@ -16,7 +16,9 @@
 #                  certificate the image cannot verify
 # There is no `# syntax=` line and no BuildKit-only instruction: the legacy builder and an offline
 # BuildKit (which would try to pull the syntax image) both build this file. The legacy builder builds
-# every stage above its target, so the stages run in the order service, worker, tests, stand-ins.
+# every stage above its target, so the stages run in the order service, worker, tests. The service's
+# own code is copied last in each of them (stages `build` and `tests`): an edit of service/ rebuilds
+# a few small layers, not the dependency installs (Ray, the dev extra) or the venv's slimming.
 
 ARG PYTHON_IMAGE=python:3.11-slim-bookworm
 
@@ -46,7 +48,8 @@ RUN mkdir /reqs \
  && python /src/requirements.py /src/pyproject.toml --extras-only ray > /reqs/ray.txt \
  && python /src/requirements.py /src/pyproject.toml --extras-only build > /reqs/build.txt
 
-FROM wheels AS build
+# The service's dependencies, slimmed: every image's venv starts here.
+FROM wheels AS deps
 ARG PIP_NO_INDEX
 # binutils: `strip` for slim_venv.py, in this stage only.
 # hadolint ignore=DL3008
@@ -64,6 +67,9 @@ COPY docker/slim_venv.py /src/docker/
 COPY service/gmmgrasp/robots/specs /src/specs
 RUN python /src/docker/slim_venv.py /opt/venv /src/specs \
  && python -c "import pinocchio, coal, ompl, fcl, zenoh, numba, llvmlite.binding, scipy.spatial, uvloop"
+
+# The service itself over its dependencies.
+FROM deps AS build
 COPY pyproject.toml README.md ./
 COPY service ./service
 RUN pip install --no-deps . && python -c "import gmmgrasp.serve"
@@ -76,13 +82,14 @@ RUN python -m pip uninstall -q -y Cython setuptools pip
 FROM base AS service
 LABEL org.opencontainers.image.title="gmmgrasp" \
       org.opencontainers.image.description="GMM reachability, TSR grasp sampling and grasp planning over HTTP and Zenoh"
-RUN mkdir -p /opt/gmmgrasp/tables /opt/gmmgrasp/numba-cache /data/tables \
- && chown gmmgrasp:gmmgrasp /opt/gmmgrasp/tables /opt/gmmgrasp/numba-cache /data/tables
+RUN mkdir -p /opt/gmmgrasp/tables /opt/gmmgrasp/numba-cache /opt/gmmgrasp/cache /data/tables \
+ && chown gmmgrasp:gmmgrasp /opt/gmmgrasp/tables /opt/gmmgrasp/numba-cache /opt/gmmgrasp/cache /data/tables
 COPY --from=service-venv /opt/venv /opt/venv
 COPY --chown=gmmgrasp:gmmgrasp tables /opt/gmmgrasp/tables
 COPY docker/service_health.py docker/worker_health.py docker/warm_cache.py /opt/gmmgrasp/docker/
 ENV PATH=/opt/venv/bin:$PATH \
     NUMBA_CACHE_DIR=/opt/gmmgrasp/numba-cache \
+    GMMGRASP_KERNEL_CACHE_DIR=/opt/gmmgrasp/cache \
     GMMGRASP_TABLES_DIR=/opt/gmmgrasp/tables \
     GMMGRASP_HOST=0.0.0.0 \
     GMMGRASP_PORT=8000 \
@@ -94,7 +101,8 @@ ENV PATH=/opt/venv/bin:$PATH \
 # refuses to start. /livez and /readyz stay open for health checks.
 USER 10001:10001
 WORKDIR /home/gmmgrasp
-# Compile the kernels now (as the runtime user, into NUMBA_CACHE_DIR): a start takes seconds, not a minute.
+# Compile the kernels now (as the runtime user, into NUMBA_CACHE_DIR) and fit the robots' sphere covers
+# (into GMMGRASP_KERNEL_CACHE_DIR, spheres.fit_mesh_spheres): a start takes seconds, not a minute.
 RUN python /opt/gmmgrasp/docker/warm_cache.py
 EXPOSE 8000 7447
 # /readyz is 200 only when the tables are loaded and the bus is up (GMMGRASP_PORT honoured).
@@ -103,10 +111,11 @@ HEALTHCHECK --interval=10s --timeout=3s --start-period=120s --retries=3 \
 ENTRYPOINT ["gmmgrasp"]
 CMD ["serve"]
 
-# Ray and the table-build extra over the service's venv. Only the files this install adds are kept
-# (/opt/overlay), so the worker image is the service image plus one layer: the legacy builder has no
-# RUN --mount to install from the wheelhouse without copying it into the worker's layers.
-FROM build AS build-ray
+# Ray and the table-build extra over the service's dependencies. Only the files this install adds are
+# kept (/opt/overlay), so the worker image is the service image plus one layer: the legacy builder has
+# no RUN --mount to install from the wheelhouse without copying it into the worker's layers. From
+# `deps`, not `build`: the service's code is not in the overlay, so its edits leave this layer cached.
+FROM deps AS build-ray
 SHELL ["/bin/bash", "-o", "pipefail", "-eu", "-c"]
 ARG PIP_NO_INDEX
 WORKDIR /opt/venv
@@ -130,7 +139,7 @@ FROM base AS requirements-dev
 COPY pyproject.toml docker/requirements.py /src/
 RUN mkdir /reqs && python /src/requirements.py /src/pyproject.toml --extras-only dev > /reqs/dev.txt
 
-FROM build AS tests
+FROM deps AS tests
 ARG PIP_NO_INDEX
 # The integration suite, pointed at a running deployment through GMMGRASP_URL / GMMGRASP_ZENOH_CONNECT,
 # in the environment scripts/test.sh gives it: the dev extra (test tools, Ray, the build extra).
@@ -138,6 +147,9 @@ ARG PIP_NO_INDEX
 COPY --from=requirements-dev /reqs/dev.txt /reqs/dev.txt
 # hadolint ignore=DL3013
 RUN pip install -r /reqs/dev.txt && pip install --force-reinstall --no-deps example-robot-data  # pinned: PIP_CONSTRAINT
+COPY pyproject.toml README.md ./
+COPY service ./service
+RUN pip install --no-deps . && python -c "import gmmgrasp.serve"
 COPY tests ./tests
 COPY client ./client
 COPY openapi.yaml ./
@@ -147,28 +159,3 @@ RUN pip install ./client
 HEALTHCHECK NONE
 # scripts/local_deploy.py runs exactly this command (it reads it from here) against a local deployment.
 ENTRYPOINT ["python", "-m", "pytest", "-q", "tests/integration", "-m", "integration"]
-
-# ---------------------------------------------------------------------------------------- stand-ins
-# For machines that cannot pull the images compose names (scripts/container_test.sh builds these).
-# zenohd: a Zenoh router with zenohd's `-c CONFIG` interface, run by zenoh-python (the same Rust
-# zenoh core and version as the eclipse/zenoh image); Debian's netcat for compose's `nc -z` check.
-FROM wheels AS zenoh-venv
-ARG PIP_NO_INDEX
-RUN python -m venv /opt/zenoh && /opt/zenoh/bin/pip install eclipse-zenoh
-
-FROM base AS zenohd
-# hadolint ignore=DL3008
-RUN apt-get update && apt-get install -y --no-install-recommends netcat-openbsd && rm -rf /var/lib/apt/lists/*
-COPY --from=zenoh-venv /opt/zenoh /opt/zenoh
-COPY docker/zenohd.py /opt/zenoh/zenohd.py
-EXPOSE 7447
-ENTRYPOINT ["/opt/zenoh/bin/python", "/opt/zenoh/zenohd.py"]
-CMD ["-c", "/zenoh/router.json5"]
-
-# nginx: Debian's nginx (1.22: no `server ... resolve`), and wget for compose's check.
-FROM base AS nginx
-# hadolint ignore=DL3008
-RUN apt-get update && apt-get install -y --no-install-recommends nginx-light wget && rm -rf /var/lib/apt/lists/* \
- && ln -sf /dev/stdout /var/log/nginx/access.log && ln -sf /dev/stderr /var/log/nginx/error.log
-EXPOSE 80
-ENTRYPOINT ["nginx", "-g", "daemon off;"]

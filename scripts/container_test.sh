@@ -12,8 +12,9 @@
 # 3. The wheelhouse: docker/wheelhouse/ filled by the host's pip (`pip wheel`, constraints.txt), so
 #    the images install with --no-index (pip inside an image made here cannot verify the index's
 #    certificate; air-gapped builds work the same way).
-# 4. The images, with the legacy builder (layer cache kept between runs): service, worker, tests,
-#    and the zenohd and nginx stand-ins when eclipse/zenoh and nginx cannot be pulled.
+# 4. The images, with the legacy builder (layer cache kept between runs): service, worker, tests
+#    (docker/Dockerfile), and the zenohd and nginx stand-ins (docker/standins.Dockerfile) when
+#    eclipse/zenoh and nginx cannot be pulled.
 # 5. scripts/container_test.py: the compose topology with `docker run`, the tests image, a worker
 #    build, a SIGKILL and restart, the listener check; it removes every container it made.
 #
@@ -107,9 +108,9 @@ python -m pip wheel -q -c constraints.txt --find-links docker/wheelhouse -w dock
 # ------------------------------------------------------------------------------ 4. the images
 python scripts/make_secrets.py  # docker/secrets/, compose's secret files (kept when present)
 image_of() { python -c "import sys,yaml; print(yaml.safe_load(open('docker/compose.yaml'))['services'][sys.argv[1]]['image'])" "$1"; }
-build() {  # build TARGET TAG
+build() {  # build TARGET TAG [DOCKERFILE]
   local t0=$SECONDS
-  DOCKER_BUILDKIT=0 docker build -q --network host -f docker/Dockerfile \
+  DOCKER_BUILDKIT=0 docker build -q --network host -f "${3:-docker/Dockerfile}" \
     --build-arg PYTHON_IMAGE="$BASE" --build-arg PIP_NO_INDEX=1 --target "$1" -t "$2" . >"$WORK/build-$1.log" 2>&1 \
     || { tail -40 "$WORK/build-$1.log" >&2; exit 1; }
   say "built $2 (target $1) in $((SECONDS - t0)) s"
@@ -122,7 +123,7 @@ for svc_target in zenoh-router:zenohd proxy:nginx; do
   svc=${svc_target%%:*}; target=${svc_target##*:}; image=$(image_of "$svc")
   if ! pull "$image"; then
     local_image="gmmgrasp-standin/$target:${image##*:}"
-    build "$target" "$local_image"
+    build "$target" "$local_image" docker/standins.Dockerfile
     standins+=(--image "$image=$local_image")
   fi
 done

@@ -208,10 +208,16 @@ def test_dockerfile_installs_what_pyproject_declares() -> None:
 
     assert "/src/requirements.py /src/pyproject.toml > /reqs/service.txt" in stage("requirements")
     assert "--extras-only ray > /reqs/ray.txt" in stage("requirements")
-    assert "pip install -r /reqs/service.txt" in stage("build")
+    assert "pip install -r /reqs/service.txt" in stage("deps")
     assert "pip install -r /reqs/build.txt -r /reqs/ray.txt" in stage("build-ray")
     assert "COPY --from=service-venv /opt/venv /opt/venv" in stage("service")
-    assert "build-ray" not in stage("service") and "slim_venv.py" in stage("build")
+    assert "build-ray" not in stage("service") and "slim_venv.py" in stage("deps")
+    # the service's code only after the dependency installs: its edits keep Ray's and dev's layers cached
+    for name in ("build-ray", "tests"):
+        assert stage(name).startswith(f"FROM deps AS {name}")
+    assert "COPY service ./service" not in stage("deps") + stage("build-ray")
+    tests = stage("tests")
+    assert tests.index("pip install -r /reqs/dev.txt") < tests.index("COPY service")
     assert "COPY --from=build-ray /opt/overlay/ /opt/venv/" in stage("worker")
     assert "--extras-only dev > /reqs/dev.txt" in stage("requirements-dev")
     assert "pip install -r /reqs/dev.txt" in stage("tests")  # the suite's environment is scripts/test.sh's
@@ -311,7 +317,7 @@ def test_replica_environment_reaches_the_settings(monkeypatch: pytest.MonkeyPatc
 def _build_table_context(args: list[str]) -> dict[str, Any]:
     """Parse ``args`` exactly as ``gmmgrasp build-table`` would (raises on an unknown option)."""
     group = typer.main.get_command(app)
-    command = group.commands["build-table"]  # type: ignore[attr-defined]
+    command = group.commands["build-table"]  # type: ignore[attr-defined]  # typer's Group is a click Group at run time
     return dict(command.make_context("build-table", list(args)).params)
 
 

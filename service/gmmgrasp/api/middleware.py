@@ -9,8 +9,8 @@ import time
 from starlette.requests import ClientDisconnect
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from gmmgrasp.api.metrics import HTTP_LATENCY, HTTP_REQUESTS
-from gmmgrasp.api.problems import PROBLEM_JSON, problem_from_error, problem_from_status
+from gmmgrasp.boundary.metrics import HTTP_LATENCY, HTTP_REQUESTS
+from gmmgrasp.boundary.problems import PROBLEM_JSON, problem_from_error, problem_from_status
 from gmmgrasp.errors import LimitExceededError
 from gmmgrasp.schemas import Problem
 

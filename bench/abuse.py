@@ -38,11 +38,11 @@ import zenoh
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parent / "tests" / "integration"))  # the tests' plan scenes (scenes.py)
-from scenes import PLAN, blocked_plan  # noqa: E402
+from scenes import PLAN, blocked_plan  # noqa: E402  # after the sys.path line that makes bench/ and the tests' scenes importable
 
-from common import default_json_path, machine_info, percentiles_ms, print_table, write_json  # noqa: E402
-from gmmgrasp.jobs.tiny import build_small_table  # noqa: E402
-from gmmgrasp.testing import (  # noqa: E402
+from common import default_json_path, machine_info, percentiles_ms, print_table, write_json  # noqa: E402  # after the sys.path line that makes bench/ and the tests' scenes importable
+from gmmgrasp.jobs.tiny import build_small_table  # noqa: E402  # after the sys.path line that makes bench/ and the tests' scenes importable
+from gmmgrasp.testing import (  # noqa: E402  # after the sys.path line that makes bench/ and the tests' scenes importable
     Proc,
     Service,
     free_port,

@@ -196,7 +196,7 @@ def scoring_kernel(table: ReachabilityTable, robot: Robot, repeats: int = 5) -> 
     rescore_t, _ = timed(lambda: table.query_from_frames(T[top], T_map_tcp))
     exact_t, P = timed(lambda: table.query_from_frames(T, T_map_tcp))
     err = np.abs(F - P)
-    ms = lambda ts: {"min_ms": 1e3 * min(ts), "median_ms": 1e3 * float(np.median(ts))}  # noqa: E731
+    ms = lambda ts: {"min_ms": 1e3 * min(ts), "median_ms": 1e3 * float(np.median(ts))}  # noqa: E731  # a one-line helper inside the report printer
     return {
         "bases": 10_000,
         "grasps": 64,

@@ -65,7 +65,7 @@ def main(argv: list[str] | None = None) -> int:
         finally:
             service.close()
     rows = []
-    for meshes, run in results["runs"].items():  # type: ignore[attr-defined]
+    for meshes, run in results["runs"].items():  # type: ignore[attr-defined]  # the results JSON is untyped
         robot = np.array([x["robotSeconds"] for x in run["loads"]])
         heat = np.array([x["heatSeconds"] for x in run["loads"]])
         run["robot_seconds_median"] = float(np.median(robot))
@@ -74,7 +74,7 @@ def main(argv: list[str] | None = None) -> int:
             [meshes, len(robot), float(np.median(robot)), float(robot.min()), float(np.median(heat)),
              run["voxelsShown"], run["orbit"]["fps"], len(run["errors"])]
         )  # fmt: skip
-    print(f"load average at start: {results['machine']['loadavg_1_5_15']}")  # type: ignore[index]
+    print(f"load average at start: {results['machine']['loadavg_1_5_15']}")  # type: ignore[index]  # the results JSON is untyped
     headers = ["meshes", "loads", "robot p50 [s]", "robot min [s]", "heat map p50 [s]", "voxels"]
     print(format_table([*headers, "orbit [frames/s]", "console errors"], rows))
     write_json(args.json, results)

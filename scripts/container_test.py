@@ -229,7 +229,7 @@ class Topology:
             rest = m.group(1).replace("resolve", "").strip()
             return "\n    ".join(f"server {LOOPBACK_HOST}:{p} {rest};" for p in self.replica_ports)
 
-        text = sub_once(r"server gmmgrasp:8000 ([^;]*);", servers, text, "the upstream")  # type: ignore[arg-type]
+        text = sub_once(r"server gmmgrasp:8000 ([^;]*);", servers, text, "the upstream")  # type: ignore[arg-type]  # the servers text is built from str only
         port = self.ports[("proxy", 80)]
         text = sub_once(r"listen 80;", f"listen {LOOPBACK_HOST}:{port};", text, "the proxy's listen")
         out = self.work / "nginx.conf"

@@ -464,9 +464,9 @@ class MplibPeer:
                     raise PeerError(
                         "peer_error", f"peer runs {self.robot_name!r}, problem is {problem.robot!r}"
                     )
-                if Path(problem.urdf).resolve() != Path(self.robot.urdf_path).resolve():  # type: ignore[union-attr]
+                if Path(problem.urdf).resolve() != Path(self.robot.urdf_path).resolve():  # type: ignore[union-attr]  # set in setup(), which runs before every call
                     raise PeerError("peer_error", f"problem URDF {problem.urdf} is not the robot's")
-                dof = len(self.files.arm_joints)  # type: ignore[union-attr]
+                dof = len(self.files.arm_joints)  # type: ignore[union-attr]  # set in setup(), which runs before every call
                 for what, q in (("start", problem.start), ("goal", problem.goal)):
                     if q.shape != (dof,) or not np.all(np.isfinite(q)):
                         raise PeerError(

@@ -54,7 +54,8 @@ def normalize_quaternions_xyzw(quat_xyzw: object, name: str = "orientation") -> 
     bad = np.flatnonzero(norms < _MIN_QUAT_NORM)
     if bad.size:
         raise InvalidInputError(f"{name}: zero quaternion at index {int(bad[0])}", field=name)
-    return q / norms[:, None]
+    unit: FloatArray = q / norms[:, None]
+    return unit
 
 
 def quaternions_xyzw_to_matrices(quat_xyzw: object) -> FloatArray:

@@ -261,7 +261,11 @@ def test_tests_service_runs_the_integration_marker() -> None:
     """The image runs ``-m integration``: the marker is declared and every module applies it."""
     local_deploy = load_local_deploy()
     cmd = local_deploy.stage_entrypoint(DOCKERFILE, "tests")
-    assert cmd == ["python", "-m", "pytest", "-q", "tests/integration", "-m", "integration"]
+    assert cmd[:7] == ["python", "-m", "pytest", "-q", "tests/integration", "-m", "integration"]
+    # left out: the two modules that test the checkout (README commands, client-ts under node)
+    ignored = sorted(a.removeprefix("--ignore=") for a in cmd[7:])
+    assert ignored == ["tests/integration/test_readme.py", "tests/integration/test_ts_client.py"], cmd
+    assert all((ROOT / path).is_file() for path in ignored)
     assert not {"command", "entrypoint"} & set(SERVICES["tests"])  # compose runs the image's command as is
     markers = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["pytest"]["ini_options"]["markers"]
     assert any(m.startswith("integration:") for m in markers)

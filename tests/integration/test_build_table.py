@@ -67,12 +67,12 @@ def _assert_same_arrays(a: Path, b: Path) -> None:
         assert x[name].tobytes() == y[name].tobytes(), f"array {name!r} differs"
 
 
-def _verify(path: Path) -> dict:  # type: ignore[type-arg]
+def _verify(path: Path) -> dict:  # type: ignore[type-arg]  # the verify-table JSON report: any JSON
     res = subprocess.run(
         _cli("verify-table", str(path), "--json"), capture_output=True, text=True, timeout=120
     )
     assert res.returncode == 0, res.stdout + res.stderr
-    return json.loads(res.stdout)  # type: ignore[no-any-return]
+    return json.loads(res.stdout)  # type: ignore[no-any-return]  # json.loads is Any
 
 
 @pytest.fixture(scope="module")

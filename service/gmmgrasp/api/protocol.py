@@ -48,12 +48,12 @@ class _HeaderDeadline:
             self.transport.close()
 
     def connection_made(self, transport: asyncio.Transport) -> None:
-        super().connection_made(transport)  # type: ignore[misc]
+        super().connection_made(transport)  # type: ignore[misc]  # uvicorn's protocol classes are untyped
         self._arm_header_timer()
 
     def connection_lost(self, exc: Exception | None) -> None:
         self._disarm_header_timer()
-        super().connection_lost(exc)  # type: ignore[misc]
+        super().connection_lost(exc)  # type: ignore[misc]  # uvicorn's protocol classes are untyped
 
     def send_400_response(self, msg: str) -> None:
         """A malformed request (the parser gave up): a 400 problem, then close (uvicorn: text/plain)."""
@@ -67,7 +67,7 @@ class _HeaderDeadline:
         self.transport.close()
 
     def on_response_complete(self) -> None:
-        super().on_response_complete()  # type: ignore[misc]
+        super().on_response_complete()  # type: ignore[misc]  # uvicorn's protocol classes are untyped
         if not self.transport.is_closing():
             self._arm_header_timer()  # the next request's headers get the same deadline
 

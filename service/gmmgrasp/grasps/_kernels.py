@@ -16,7 +16,7 @@ _jit = njit(cache=True, nogil=True, error_model="numpy")
 
 
 @_jit
-def _compose_one(T_base_w, Tw_e, k, d, i, out):  # type: ignore[no-untyped-def]
+def _compose_one(T_base_w, Tw_e, k, d, i, out):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types, mypy cannot check them
     """``out[i] = T_base_w[k] @ [Rz Ry Rx (d[i, 3:6]), d[i, :3]] @ Tw_e[k]`` (no temporaries)."""
     cr, sr = math.cos(d[i, 3]), math.sin(d[i, 3])
     cp, sp = math.cos(d[i, 4]), math.sin(d[i, 4])
@@ -43,7 +43,7 @@ def _compose_one(T_base_w, Tw_e, k, d, i, out):  # type: ignore[no-untyped-def]
 
 
 @_jit
-def compose_kernel(T_base_w, Tw_e, idx, d, out):  # type: ignore[no-untyped-def]
+def compose_kernel(T_base_w, Tw_e, idx, d, out):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types, mypy cannot check them
     """``out[i] = T_base_w[idx[i]] @ Tw(d[i]) @ Tw_e[idx[i]]`` for every row.
 
     Shapes: ``T_base_w``, ``Tw_e`` ``(K, 4, 4)``; ``idx`` ``(N,)``; ``d`` ``(N, 6)``; ``out`` ``(N, 4, 4)``.
@@ -53,7 +53,7 @@ def compose_kernel(T_base_w, Tw_e, idx, d, out):  # type: ignore[no-untyped-def]
 
 
 @_jit
-def sample_compose_kernel(T_base_w, Tw_e, lower, upper, cdf, u, idx, d, out):  # type: ignore[no-untyped-def]
+def sample_compose_kernel(T_base_w, Tw_e, lower, upper, cdf, u, idx, d, out):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types, mypy cannot check them
     """Uniform TSR-set samples in one pass, from uniforms ``u`` ``(N, 7)`` drawn by the caller.
 
     ``u[i, 0]`` picks the TSR by inverse CDF over ``cdf`` ``(K,)``, ``u[i, 1:7]`` the displacement in
@@ -72,7 +72,7 @@ def sample_compose_kernel(T_base_w, Tw_e, lower, upper, cdf, u, idx, d, out):  #
 
 
 @_jit
-def check_poses_kernel(T, tol):  # type: ignore[no-untyped-def]
+def check_poses_kernel(T, tol):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types, mypy cannot check them
     """First bad pose of ``T`` ``(N, 4, 4)``: ``(index, code, orthonormality error, det)``, index -1 if none.
 
     Codes: 1 non-finite entry, 2 rotation block not orthonormal within ``tol`` or a reflection,

@@ -73,7 +73,7 @@ def _seed_stream(state: np.ndarray, base_seed: int, index: int) -> None:
 
 
 @_jit_inline
-def _frames(q, M, axis, jtype, parent, T_bw, R, p):  # type: ignore[no-untyped-def]
+def _frames(q, M, axis, jtype, parent, T_bw, R, p):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types, mypy cannot check them
     """Fill ``R (dof+1, 3, 3)`` and ``p (dof+1, 3)`` with every joint frame in the base frame."""
     for r in range(3):
         for c in range(3):
@@ -122,7 +122,7 @@ def _frames(q, M, axis, jtype, parent, T_bw, R, p):  # type: ignore[no-untyped-d
 
 
 @_jit_inline
-def _tcp(R, p, ee, T_et, Rt, pt):  # type: ignore[no-untyped-def]
+def _tcp(R, p, ee, T_et, Rt, pt):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types, mypy cannot check them
     """TCP rotation ``Rt (3, 3)`` and position ``pt (3,)`` in base from the frames."""
     i = ee + 1
     for r in range(3):
@@ -135,7 +135,7 @@ def _tcp(R, p, ee, T_et, Rt, pt):  # type: ignore[no-untyped-def]
 
 
 @_jit_inline
-def _jacobian(R, p, pt, axis, jtype, on_path, J):  # type: ignore[no-untyped-def]
+def _jacobian(R, p, pt, axis, jtype, on_path, J):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types, mypy cannot check them
     """Geometric TCP Jacobian ``J (6, dof)``, rows ``[v; w]`` in base axes, origin at the TCP."""
     dof = axis.shape[0]
     for j in range(dof):
@@ -170,7 +170,7 @@ def _jacobian(R, p, pt, axis, jtype, on_path, J):  # type: ignore[no-untyped-def
 
 
 @_jit_inline
-def _pose_error(T_target, Rc, pc, e):  # type: ignore[no-untyped-def]
+def _pose_error(T_target, Rc, pc, e):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types, mypy cannot check them
     """Residual ``e (6,)`` = [p_t - p_c; log(R_t R_c^T)] in base axes; returns (|e_p| [m], angle [rad])."""
     e[0] = T_target[0, 3] - pc[0]
     e[1] = T_target[1, 3] - pc[1]
@@ -236,7 +236,7 @@ def _pose_error(T_target, Rc, pc, e):  # type: ignore[no-untyped-def]
 
 
 @_jit
-def fk_batch_kernel(Q, M, axis, jtype, parent, T_bw, ee, T_et, out):  # type: ignore[no-untyped-def]
+def fk_batch_kernel(Q, M, axis, jtype, parent, T_bw, ee, T_et, out):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types, mypy cannot check them
     """``out (N, 4, 4)`` = T_base_tcp for each row of ``Q (N, dof)``."""
     dof = Q.shape[1]
     R = np.empty((dof + 1, 3, 3))
@@ -255,7 +255,7 @@ def fk_batch_kernel(Q, M, axis, jtype, parent, T_bw, ee, T_et, out):  # type: ig
 
 
 @_jit
-def jacobian_kernel(q, M, axis, jtype, parent, T_bw, ee, T_et, on_path, J):  # type: ignore[no-untyped-def]
+def jacobian_kernel(q, M, axis, jtype, parent, T_bw, ee, T_et, on_path, J):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types, mypy cannot check them
     """``J (6, dof)``: TCP Jacobian at ``q``, rows ``[v; w]`` in base axes, origin at the TCP."""
     dof = q.shape[0]
     R = np.empty((dof + 1, 3, 3))
@@ -268,7 +268,7 @@ def jacobian_kernel(q, M, axis, jtype, parent, T_bw, ee, T_et, on_path, J):  # t
 
 
 @_jit_inline
-def _evaluate(q, T_target, M, axis, jtype, parent, T_bw, ee, T_et, R, p, Rt, pt, e, w2):  # type: ignore[no-untyped-def]
+def _evaluate(q, T_target, M, axis, jtype, parent, T_bw, ee, T_et, R, p, Rt, pt, e, w2):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types, mypy cannot check them
     """FK at ``q`` then the residual; returns (cost, |e_p| [m], angle [rad])."""
     _frames(q, M, axis, jtype, parent, T_bw, R, p)
     _tcp(R, p, ee, T_et, Rt, pt)
@@ -278,7 +278,7 @@ def _evaluate(q, T_target, M, axis, jtype, parent, T_bw, ee, T_et, R, p, Rt, pt,
 
 
 @_jit_inline
-def _solve_step(J, e, w2, lam, free, A, g, dq):  # type: ignore[no-untyped-def]
+def _solve_step(J, e, w2, lam, free, A, g, dq):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types, mypy cannot check them
     """``dq`` from (J^T W J + lam I) dq = J^T W e over the free joints (others: dq = 0), by Cholesky."""
     n = J.shape[1]
     for a in range(n):
@@ -323,7 +323,7 @@ def _solve_step(J, e, w2, lam, free, A, g, dq):  # type: ignore[no-untyped-def]
 
 
 @_jit
-def _solve_pose(T_target, seed, use_seed, home, lower, upper, chain, reach, of, oi, rng, ws, q_out):  # type: ignore[no-untyped-def]
+def _solve_pose(T_target, seed, use_seed, home, lower, upper, chain, reach, of, oi, rng, ws, q_out):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types, mypy cannot check them
     """One pose: attempts from the seed (or home) then random restarts; best q into ``q_out``.
 
     ``chain`` = (M, axis, jtype, parent, T_bw, ee, T_et, on_path), ``reach`` = (centre, radius),
@@ -438,7 +438,7 @@ def _solve_pose(T_target, seed, use_seed, home, lower, upper, chain, reach, of, 
 
 
 @_jit
-def _workspace(dof):  # type: ignore[no-untyped-def]
+def _workspace(dof):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types, mypy cannot check them
     """Scratch arrays for ``_solve_pose``, allocated once per batch."""
     return (
         np.empty((dof + 1, 3, 3)),
@@ -460,7 +460,7 @@ def _workspace(dof):  # type: ignore[no-untyped-def]
 
 
 @_jit
-def ik_batch_kernel(  # type: ignore[no-untyped-def]
+def ik_batch_kernel(  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types, mypy cannot check them
     T_targets, seeds, use_seed, home, lower, upper, M, axis, jtype, parent, T_bw, ee, T_et, on_path,
     reach_center, reach_radius, of, oi, base_seed, out_q, out_ok, out_perr, out_oerr, out_iters,
     out_restarts,

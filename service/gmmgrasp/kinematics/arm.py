@@ -171,7 +171,8 @@ class ArmKinematics:
     def fk(self, q: object) -> FloatArray:
         """``T_base_tcp`` (4, 4) for one configuration ``q`` (dof,) [rad] or [m]."""
         Q = self._configurations(q, "q", single=True)
-        return self._fk(Q)[0]
+        T: FloatArray = self._fk(Q)[0]
+        return T
 
     def fk_batch(self, Q: object) -> FloatArray:
         """``T_base_tcp`` (N, 4, 4) for configurations ``Q`` (N, dof)."""

@@ -35,7 +35,9 @@ def points_in_polygon(points: FloatArray, vertices: FloatArray) -> BoolArray:
     with np.errstate(divide="ignore", invalid="ignore"):
         x_at = ax + (py - ay) * (bx - ax) / (by - ay)
     inside = (np.count_nonzero(crosses & (px < x_at), axis=1) % 2) == 1
-    return inside | (_segment_distance(points, a, b).min(axis=1) <= 1e-9)
+    on_edge = _segment_distance(points, a, b).min(axis=1) <= 1e-9
+    result: npt.NDArray[np.bool_] = inside | on_edge
+    return result
 
 
 def _segment_distance(points: FloatArray, a: FloatArray, b: FloatArray) -> FloatArray:
@@ -45,7 +47,8 @@ def _segment_distance(points: FloatArray, a: FloatArray, b: FloatArray) -> Float
     rel = points[:, None, :] - a[None]
     t = np.clip((rel * ab[None]).sum(axis=2) / ab2, 0.0, 1.0)
     closest = a[None] + t[..., None] * ab[None]
-    return np.linalg.norm(points[:, None, :] - closest, axis=2)
+    d: FloatArray = np.linalg.norm(points[:, None, :] - closest, axis=2)
+    return d
 
 
 def box_outline(box: Box) -> FloatArray:
@@ -83,7 +86,8 @@ def footprint_collides(
         r = footprint.radius + padding
         # the centre is inside, or within r of an edge
         inside = (((xy[:, None, :] - a[None]) * normal[None]).sum(axis=2) <= 0.0).all(axis=1)
-        return inside | (_segment_distance(xy, a, b).min(axis=1) < r)
+        touches: npt.NDArray[np.bool_] = inside | (_segment_distance(xy, a, b).min(axis=1) < r)
+        return touches
     assert footprint.size_x is not None and footprint.size_y is not None
     hx, hy = footprint.size_x / 2.0 + padding, footprint.size_y / 2.0 + padding
     c, s = np.cos(yaw), np.sin(yaw)
@@ -94,7 +98,7 @@ def footprint_collides(
     extent = hx * np.abs(ux @ normal.T) + hy * np.abs(uy @ normal.T)
     proj = a @ normal.T  # (V, E)
     gap = (centre - extent > proj.max(axis=0)) | (centre + extent < proj.min(axis=0))
-    separated = gap.any(axis=1)
+    separated: npt.NDArray[np.bool_] = gap.any(axis=1)
     for axis, half in ((ux, hx), (uy, hy)):
         p = np.einsum("vd,nd->nv", a, axis)  # outline vertices on the axis, (N, V)
         mid = (xy * axis).sum(axis=1)

@@ -340,7 +340,8 @@ def combine_scores(P: FloatArray, how: Combine) -> FloatArray:
     if how == "max":
         out: FloatArray = P.max(axis=1)
         return out
-    return -np.expm1(np.log1p(-np.clip(P, 0.0, 1.0 - 1e-12)).sum(axis=1))
+    any_of: FloatArray = -np.expm1(np.log1p(-np.clip(P, 0.0, 1.0 - 1e-12)).sum(axis=1))
+    return any_of
 
 
 def place_base(

@@ -56,7 +56,8 @@ class Representation:
         q = np.ascontiguousarray(np.asarray(q_ref, dtype=np.float64).reshape(-1, 4))
         if q.shape[0] not in (1, n):
             raise InvalidInputError(f"q_ref has {q.shape[0]} rows for {n} rotations", field="q_ref")
-        return q / np.linalg.norm(q, axis=1, keepdims=True)
+        unit: FloatArray = q / np.linalg.norm(q, axis=1, keepdims=True)
+        return unit
 
     def to_coords(self, R: FloatArray, q_ref: object = None) -> FloatArray:
         """Canonical coordinates ``(N, dim)`` of rotation matrices ``R`` ``(N, 3, 3)``."""

@@ -105,7 +105,8 @@ class Robot:
 
     def within_limits(self, q: FloatArray, tol: float = 1e-9) -> npt.NDArray[np.bool_]:
         """Per row of ``q`` (``(N, dof)``): all joints within limits (with ``tol``)."""
-        return np.all((q >= self.lower - tol) & (q <= self.upper + tol), axis=-1)
+        ok: npt.NDArray[np.bool_] = np.all((q >= self.lower - tol) & (q <= self.upper + tol), axis=-1)
+        return ok
 
     def reach_radius(self) -> float:
         """Upper bound on the TCP's distance from the first joint's axis origin, in [m]."""

@@ -162,7 +162,8 @@ def accuracy_report(
         "calibration": calibration_table(p, y),
     }
     report.update(report_intervals(report))
-    return _json_clean(report)
+    clean: dict[str, Any] = _json_clean(report)
+    return clean
 
 
 def group_report(
@@ -188,7 +189,8 @@ def group_report(
             "precision_at_threshold": prec,
             "recall_at_threshold": rec,
         }
-    return _json_clean({"threshold": threshold, "groups": out})
+    clean: dict[str, Any] = _json_clean({"threshold": threshold, "groups": out})
+    return clean
 
 
 def _json_clean(value: Any) -> Any:

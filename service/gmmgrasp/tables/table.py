@@ -97,7 +97,8 @@ class VoxelGMM:
 
     @property
     def R_ref(self) -> FloatArray:  # noqa: N802  # a rotation matrix, named like one
-        return quaternions_to_matrices(self.q_ref[None])[0]
+        R: FloatArray = quaternions_to_matrices(self.q_ref[None])[0]
+        return R
 
     def to_coords(self, R: FloatArray) -> FloatArray:
         """Coordinates ``(N, D)`` of rotations ``(N, 3, 3)`` in this voxel's chart."""

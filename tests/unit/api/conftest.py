@@ -21,7 +21,7 @@ def registry_without_tables(tmp_path_factory: pytest.TempPathFactory) -> Registr
 
 
 def make_client(registry: Registry, **settings: object) -> TestClient:
-    s = Settings(robots=registry.names, require_tables=False, zenoh_enabled=False, **settings)  # type: ignore[arg-type]
+    s = Settings(robots=registry.names, require_tables=False, zenoh_enabled=False, **settings)  # type: ignore[arg-type]  # pydantic validates the overrides at run time
     return TestClient(create_app(s, registry), raise_server_exceptions=False)
 
 

@@ -78,7 +78,7 @@ def test_a_keys_file_names_the_bad_line(tmp_path: Path) -> None:
 
 def test_key_names_are_unique_and_verify_finds_the_key() -> None:
     ring = KeyRing(parse_key_line(line) for line in LINES)
-    assert ring.verify(FULL_KEY) is not None and ring.verify(FULL_KEY).name == "cell-3"  # type: ignore[union-attr]
+    assert ring.verify(FULL_KEY) is not None and ring.verify(FULL_KEY).name == "cell-3"  # type: ignore[union-attr]  # verify() was just asserted not None
     assert ring.verify(FULL_KEY + "x") is None
     with pytest.raises(KeyConfigError, match="unique"):
         KeyRing([parse_key_line(LINES[0]), parse_key_line(LINES[0])])

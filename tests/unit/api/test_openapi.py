@@ -9,7 +9,7 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[3]
 sys.path.insert(0, str(ROOT / "scripts"))
 
-import export_openapi  # noqa: E402  (the script lives outside the package)
+import export_openapi  # noqa: E402  # the script lives outside the package
 
 
 def _walk(node: Any) -> Any:

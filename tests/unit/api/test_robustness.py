@@ -127,7 +127,7 @@ def _mesh(indices: list[int]) -> dict[str, object]:
     return {
         "type": "mesh",
         "pose": POSE,
-        "vertices": [{"x": 0.0, "y": 0.0, "z": 0.0}, {"x": 0.1, "y": 0.0, "z": 0.0}, {"x": 0.0, "y": 0.1, "z": 0.0}],  # noqa: E501
+        "vertices": [{"x": 0.0, "y": 0.0, "z": 0.0}, {"x": 0.1, "y": 0.0, "z": 0.0}, {"x": 0.0, "y": 0.1, "z": 0.0}],  # noqa: E501  # one mesh literal reads best on one line
         "triangles": [{"vertex_indices": [0, 1, 2]}, {"vertex_indices": indices}],
     }
 

@@ -39,7 +39,7 @@ def test_floods_are_refused_fast_with_a_capped_error_list(peer: zenoh.Session) -
     assert elapsed < FAST and problem["status"] == 413 and problem["bound"] == "max_poses_per_request"
     elapsed, problem = _problem(peer, "reachability", json.dumps({"poses": [1] * 10_000}).encode())
     assert elapsed < FAST and problem["status"] == 422
-    assert len(problem["errors"]) == 20 and problem["errors_total"] == 10_000  # type: ignore[arg-type]
+    assert len(problem["errors"]) == 20 and problem["errors_total"] == 10_000  # type: ignore[arg-type]  # the problem body is untyped JSON
     elapsed, problem = _problem(peer, "plan", json.dumps({**TEMPLATE, "obstacles": [1] * 1_000_000}).encode())
     assert elapsed < FAST and problem["status"] == 413 and problem["bound"] == "max_obstacles"
     keys_flood = ",".join(f'"k{i}":1' for i in range(200_000))
@@ -54,7 +54,7 @@ def test_a_vertex_index_past_int64_is_422(peer: zenoh.Session) -> None:
     mesh = {
         "type": "mesh",
         "pose": POSE,
-        "vertices": [{"x": 0.0, "y": 0.0, "z": 0.0}, {"x": 0.1, "y": 0.0, "z": 0.0}, {"x": 0.0, "y": 0.1, "z": 0.0}],  # noqa: E501
+        "vertices": [{"x": 0.0, "y": 0.0, "z": 0.0}, {"x": 0.1, "y": 0.0, "z": 0.0}, {"x": 0.0, "y": 0.1, "z": 0.0}],  # noqa: E501  # one mesh literal reads best on one line
         "triangles": [{"vertex_indices": [0, 1, 2**63]}],
     }
     for body, pointer in [

@@ -71,7 +71,7 @@ def test_sample_grasps_rejects_bad_requests(
     panda: Robot, can_table: ReachabilityTable, can_pose: np.ndarray
 ) -> None:
     with pytest.raises(InvalidInputError, match="unknown sampler 'best'"):
-        sample_grasps(panda, can_table, can_pose, PAPER_CAN, 5, sampler="best")  # type: ignore[arg-type]
+        sample_grasps(panda, can_table, can_pose, PAPER_CAN, 5, sampler="best")  # type: ignore[arg-type]  # a wrong value on purpose: the test checks it is refused
     with pytest.raises(InvalidInputError, match="integer >= 1"):
         sample_grasps(panda, can_table, can_pose, PAPER_CAN, 0)
     with pytest.raises(LimitExceededError, match="max_grasps"):
@@ -90,7 +90,7 @@ def test_sample_grasps_rejects_bad_requests(
     with pytest.raises(InvalidInputError, match="single"):
         sample_grasps(panda, can_table, np.tile(can_pose, (2, 1, 1)), PAPER_CAN, 5)
     with pytest.raises(InvalidInputError, match="TSRSet, a list of TSRs or an object template"):
-        sample_grasps(panda, can_table, can_pose, "can", 5)  # type: ignore[arg-type]
+        sample_grasps(panda, can_table, can_pose, "can", 5)  # type: ignore[arg-type]  # a wrong value on purpose: the test checks it is refused
 
 
 def test_sample_grasps_refuses_another_robots_table(

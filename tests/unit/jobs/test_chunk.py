@@ -12,7 +12,7 @@ from gmmgrasp.kinematics import kinematics_for
 from gmmgrasp.robots import Robot
 
 
-def _task(index: int, voxels: np.ndarray, plan, options, robot: Robot) -> ChunkTask:  # type: ignore[no-untyped-def]
+def _task(index: int, voxels: np.ndarray, plan, options, robot: Robot) -> ChunkTask:  # type: ignore[no-untyped-def]  # the fixture yields an untyped (plan, options) tuple
     return ChunkTask(
         index,
         voxels,
@@ -24,7 +24,7 @@ def _task(index: int, voxels: np.ndarray, plan, options, robot: Robot) -> ChunkT
 
 
 @pytest.fixture(scope="module")
-def setup(panda: Robot):  # type: ignore[no-untyped-def]
+def setup(panda: Robot):  # type: ignore[no-untyped-def]  # the fixture yields an untyped (plan, options) tuple
     options = tiny_options(
         "panda", samples=60, max_attempts=400, complement_samples=10, complement_max_attempts=200
     )
@@ -32,7 +32,7 @@ def setup(panda: Robot):  # type: ignore[no-untyped-def]
     return options, plan
 
 
-def test_plan_covers_candidates(setup, panda: Robot) -> None:  # type: ignore[no-untyped-def]
+def test_plan_covers_candidates(setup, panda: Robot) -> None:  # type: ignore[no-untyped-def]  # the fixture yields an untyped (plan, options) tuple
     options, plan = setup
     assert np.all(plan.candidate <= plan.sampled)
     chunked = np.concatenate(plan.chunks)
@@ -40,7 +40,7 @@ def test_plan_covers_candidates(setup, panda: Robot) -> None:  # type: ignore[no
     assert all(len(c) <= options.chunk_size for c in plan.chunks)
 
 
-def test_voxel_result_does_not_depend_on_its_chunk(setup, panda: Robot) -> None:  # type: ignore[no-untyped-def]
+def test_voxel_result_does_not_depend_on_its_chunk(setup, panda: Robot) -> None:  # type: ignore[no-untyped-def]  # the fixture yields an untyped (plan, options) tuple
     options, plan = setup
     v = np.flatnonzero(plan.candidate)[:3]
     together = run_chunk(_task(0, v, plan, options, panda))
@@ -55,7 +55,7 @@ def test_voxel_result_does_not_depend_on_its_chunk(setup, panda: Robot) -> None:
     assert arrays["voxel_attempts"].sum() == together["attempts"].sum()
 
 
-def test_collect_respects_target_and_cap(setup, panda: Robot) -> None:  # type: ignore[no-untyped-def]
+def test_collect_respects_target_and_cap(setup, panda: Robot) -> None:  # type: ignore[no-untyped-def]  # the fixture yields an untyped (plan, options) tuple
     options, _ = setup
     kin = kinematics_for(panda)
     # a voxel in front of the arm reaches the target; an unreachable one stops after the probe

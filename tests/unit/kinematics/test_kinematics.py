@@ -231,7 +231,7 @@ def _bad_rotation() -> np.ndarray:
 def test_bad_input_raises_invalid_input(panda: Robot, call: object, match: str) -> None:
     kin = kinematics_for(panda)
     with pytest.raises(InvalidInputError, match=match):
-        call(kin)  # type: ignore[operator]
+        call(kin)  # type: ignore[operator]  # the parametrised callable is typed object
 
 
 def test_options_validate() -> None:

@@ -23,7 +23,7 @@ def _two_clusters(n: int, rng: np.random.Generator) -> np.ndarray:
 @pytest.mark.parametrize("selection", ["cv", "bic"])
 def test_selection_finds_the_number_of_clusters(selection: str) -> None:
     rng = np.random.default_rng(0)
-    opts = GMMOptions(selection=selection, max_components=5)  # type: ignore[arg-type]
+    opts = GMMOptions(selection=selection, max_components=5)  # type: ignore[arg-type]  # parametrised Literal values as str
     two = select_and_fit(_two_clusters(600, rng), opts, rng)
     assert two.params.n_components == 2
     one = select_and_fit(rng.normal(0.0, 0.3, size=(600, 3)), opts, rng)

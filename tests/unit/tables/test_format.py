@@ -15,7 +15,7 @@ from gmmgrasp.tables import FORMAT_VERSION, load_table, read_table_file, write_t
 from gmmgrasp.tables.format import signed_npz_bytes
 
 
-def _rewrite(src: Path, dst: Path, edit_meta=None, edit_arrays=None) -> Path:  # type: ignore[no-untyped-def]
+def _rewrite(src: Path, dst: Path, edit_meta=None, edit_arrays=None) -> Path:  # type: ignore[no-untyped-def]  # the metadata / array dict as the test edits it
     """Copy a table with edits, re-signed by the writer (so only the edited check can fail)."""
     arrays, meta = read_table_file(src)
     arrays = {k: v for k, v in arrays.items() if k not in ("metadata", "metadata_sha256")}
@@ -99,7 +99,7 @@ def test_other_robot_model(tiny_table_path: Path, tmp_path: Path) -> None:
     err = _expect(tiny_table_path, "model-hash", load_robot("ur5"))
     assert "ur5" in str(err)
 
-    def edit(meta: dict) -> None:  # type: ignore[type-arg]
+    def edit(meta: dict) -> None:  # type: ignore[type-arg]  # the metadata / array dict as the test edits it
         meta["model_hash"] = "0" * 64
 
     stale = _rewrite(tiny_table_path, tmp_path / "stale.npz", edit_meta=edit)
@@ -108,7 +108,7 @@ def test_other_robot_model(tiny_table_path: Path, tmp_path: Path) -> None:
 
 
 def test_newer_format_version(tiny_table_path: Path, tmp_path: Path) -> None:
-    def edit(meta: dict) -> None:  # type: ignore[type-arg]
+    def edit(meta: dict) -> None:  # type: ignore[type-arg]  # the metadata / array dict as the test edits it
         meta["format_version"] = FORMAT_VERSION + 1
 
     newer = _rewrite(tiny_table_path, tmp_path / "newer.npz", edit_meta=edit)
@@ -125,7 +125,7 @@ def test_missing_array(tiny_table_path: Path, tmp_path: Path) -> None:
 
 
 def test_inconsistent_arrays(tiny_table_path: Path, tmp_path: Path) -> None:
-    def edit(arrays: dict) -> None:  # type: ignore[type-arg]
+    def edit(arrays: dict) -> None:  # type: ignore[type-arg]  # the metadata / array dict as the test edits it
         arrays["slot_r"] = arrays["slot_r"] + np.float32(2.0)
 
     bad = _rewrite(tiny_table_path, tmp_path / "inconsistent.npz", edit_arrays=edit)

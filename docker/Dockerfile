@@ -158,4 +158,7 @@ COPY docker/zenoh-router.json5 docker/zenoh-router.secure.json5 ./docker/
 RUN pip install ./client
 HEALTHCHECK NONE
 # scripts/local_deploy.py runs exactly this command (it reads it from here) against a local deployment.
-ENTRYPOINT ["python", "-m", "pytest", "-q", "tests/integration", "-m", "integration"]
+# Two modules test the checkout, not a deployment, and are left out: test_readme runs the README's
+# commands (scripts/, a .venv) and test_ts_client runs client-ts under node with its node_modules;
+# this image has neither, and scripts/test.sh runs both against its own live services.
+ENTRYPOINT ["python", "-m", "pytest", "-q", "tests/integration", "-m", "integration", "--ignore=tests/integration/test_readme.py", "--ignore=tests/integration/test_ts_client.py"]

@@ -528,7 +528,9 @@ class CompiledRRTConnect:
             raise InvalidInputError(f"bounds and start must have {dof} joints")
         self.range = self.opts.range if self.opts.range > 0.0 else DEFAULT_RANGE
         self.nodes = np.empty((2, capacity, dof))
-        self.parent = np.full((2, capacity), -1, dtype=np.int64)
+        # written as nodes are added (roots -1): no fill of the whole capacity (~0.3 ms a session)
+        self.parent = np.empty((2, capacity), dtype=np.int64)
+        self.parent[0, 0] = -1  # the start
         self.counts = np.zeros(2, dtype=np.int64)
         self.root_nodes: list[int] = []  # goal-tree roots (node indices), in the order added
         self.goal_of_root: list[int] = []  # per root: its index among every goal offered

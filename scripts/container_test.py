@@ -295,12 +295,31 @@ def wait_http(url: str, timeout: float, headers: dict[str, str] | None = None) -
     raise ContainerCheckError(f"{url} did not answer 200 within {timeout} s")
 
 
-def wait_all_ready(targets: list[tuple[str, float]], timeout: float = HEALTHY_TIMEOUT_S) -> list[float]:
-    """Per ``(url, t0)``: seconds from ``t0`` (its ``docker run``) to ``url``'s first 200; polled together."""
-    done: dict[str, float] = {}
+def container_cpu_s(container: str) -> float | None:
+    """CPU seconds the container's processes have used (its cgroup's counter; None where not found)."""
+    cid = docker("inspect", "-f", "{{.Id}}", container).stdout.strip()
+    v1 = Path("/sys/fs/cgroup/cpuacct/docker") / cid / "cpuacct.usage"  # cgroup v1, cgroupfs driver
+    with contextlib.suppress(OSError, ValueError):
+        return int(v1.read_text()) / 1e9
+    for v2 in (
+        Path("/sys/fs/cgroup/docker") / cid / "cpu.stat",  # cgroup v2, cgroupfs driver
+        Path("/sys/fs/cgroup/system.slice") / f"docker-{cid}.scope" / "cpu.stat",  # v2, systemd driver
+    ):
+        with contextlib.suppress(OSError, ValueError):
+            stat = dict(line.split() for line in v2.read_text().splitlines())
+            return int(stat["usage_usec"]) / 1e6
+    return None
+
+
+def wait_all_ready(
+    targets: list[tuple[str, float, str]], timeout: float = HEALTHY_TIMEOUT_S
+) -> list[tuple[float, float | None]]:
+    """Per ``(url, t0, container)``: seconds from ``t0`` (its ``docker run``) to ``url``'s first 200, and
+    the CPU seconds the container had used by then (the figure a loaded machine does not inflate)."""
+    done: dict[str, tuple[float, float | None]] = {}
     deadline = time.monotonic() + timeout
     while len(done) < len(targets) and time.monotonic() < deadline:
-        for url, t0 in targets:
+        for url, t0, container in targets:
             if url in done:
                 continue
             with (
@@ -308,12 +327,14 @@ def wait_all_ready(targets: list[tuple[str, float]], timeout: float = HEALTHY_TI
                 urllib.request.urlopen(url, timeout=1.0) as response,
             ):
                 if response.status == 200:
-                    done[url] = round(time.monotonic() - t0, 2)
+                    wall = round(time.monotonic() - t0, 2)
+                    cpu = container_cpu_s(container)
+                    done[url] = (wall, None if cpu is None else round(cpu, 2))
         time.sleep(0.05)
-    missing = [url for url, _ in targets if url not in done]
+    missing = [url for url, _, _ in targets if url not in done]
     if missing:
         raise ContainerCheckError(f"not ready within {timeout} s: {missing}")
-    return [done[url] for url, _ in targets]
+    return [done[url] for url, _, _ in targets]
 
 
 # ------------------------------------------------------------------------------------ listeners
@@ -425,14 +446,20 @@ def bring_up(run: Run, key: str) -> None:
         started.append(c)
     ready = wait_all_ready(
         [
-            (f"http://{LOOPBACK_HOST}:{c.host_port}/readyz", t_run[str(i)])
+            (f"http://{LOOPBACK_HOST}:{c.host_port}/readyz", t_run[str(i)], c.name)
             for i, c in enumerate(started, start=1)
         ]
     )
     healthy = [round(run.wait_healthy(c.name), 2) for c in started]
     run.results["replicas"] = [
-        {"container": c.name, "port": c.host_port, "start_to_ready_s": r, "start_to_healthy_s": h}
-        for c, r, h in zip(started, ready, healthy, strict=True)
+        {
+            "container": c.name,
+            "port": c.host_port,
+            "start_to_ready_s": r,
+            "cpu_to_ready_s": cpu,
+            "start_to_healthy_s": h,
+        }
+        for c, (r, cpu), h in zip(started, ready, healthy, strict=True)
     ]
     proxy = run.start("proxy", volume_overrides={"./nginx.conf": topo.nginx_conf()})
     proxy.host_port = topo.ports[("proxy", 80)]
@@ -572,8 +599,8 @@ def print_table(results: dict[str, Any]) -> None:
     for r in results["replicas"]:
         rows.append(
             (
-                f"{r['container']} start to ready / healthy",
-                f"{r['start_to_ready_s']} s / {r['start_to_healthy_s']} s",
+                f"{r['container']} start to ready / healthy (CPU to ready)",
+                f"{r['start_to_ready_s']} s / {r['start_to_healthy_s']} s ({r.get('cpu_to_ready_s')} s)",
             )
         )
     for name, mib in results["memory_mib"].items():

@@ -16,44 +16,44 @@ import threading
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import Any, Literal
+from functools import partial
+from typing import Any
 
 import zenoh
 from pydantic import BaseModel, ValidationError
 
 from gmmgrasp import operations
-from gmmgrasp.boundary import metrics
+from gmmgrasp.boundary import catalog, metrics
+from gmmgrasp.boundary.catalog import Operation, PoolName
 from gmmgrasp.boundary.problems import problem_from_error, problem_from_validation, problem_internal
 from gmmgrasp.bus import keys
 from gmmgrasp.bus.config import config_from_settings
 from gmmgrasp.errors import GmmGraspError, InvalidInputError, LimitExceededError
 from gmmgrasp.pools import BoundedPool, WorkPools
 from gmmgrasp.registry import LoadedRobot, Registry
-from gmmgrasp.schemas import (
-    BasePlacementRequest,
-    GraspsRequest,
-    IKRequest,
-    MotionRequest,
-    PlanRequest,
-    Problem,
-    ReachabilityRequest,
-    TableStatus,
-)
+from gmmgrasp.schemas import Problem, TableStatus
 from gmmgrasp.settings import Limits, Settings
 
 log = logging.getLogger("gmmgrasp.bus")
 
-PoolName = Literal["inline", "compute", "plan"]
 _PROBLEM_ENCODING = zenoh.Encoding(keys.PROBLEM_ENCODING)
 
 
 @dataclass(frozen=True)
 class BusOperation:
-    """How the bus serves one per-robot operation."""
+    """How the bus serves one per-robot operation: a catalog entry, or the bus's own ``info``."""
 
     request_model: type[BaseModel] | None  # None: the payload is ignored (info)
     run: Callable[..., BaseModel]  # (loaded, request, limits, **timing); plans also take received_at
     pool: PoolName
+    pool_for: Callable[[BaseModel], PoolName] | None = None  # the catalog's offload policy
+
+    @classmethod
+    def of(cls, op: Operation) -> BusOperation:
+        return cls(op.request, op.run, op.pool, op.pool_for)
+
+    def pool_of(self, request: BaseModel | None) -> PoolName:
+        return self.pool_for(request) if self.pool_for is not None and request is not None else self.pool
 
 
 def _info(loaded: LoadedRobot, _request: Any, _limits: Limits) -> BaseModel:
@@ -61,16 +61,9 @@ def _info(loaded: LoadedRobot, _request: Any, _limits: Limits) -> BaseModel:
 
 
 def default_operations() -> dict[str, BusOperation]:
-    """The per-robot operations served on ``gmmgrasp/v1/<robot>/<op>``."""
-    return {
-        "info": BusOperation(None, _info, "inline"),
-        "reachability": BusOperation(ReachabilityRequest, operations.reachability, "inline"),
-        "grasps": BusOperation(GraspsRequest, operations.grasps, "compute"),
-        "ik": BusOperation(IKRequest, operations.ik, "compute"),
-        "plan": BusOperation(PlanRequest, operations.plan, "plan"),
-        "motion": BusOperation(MotionRequest, operations.motion, "plan"),
-        "base-placement": BusOperation(BasePlacementRequest, operations.base_placement, "plan"),
-    }
+    """The per-robot operations served on ``gmmgrasp/v1/<robot>/<op>``: ``info`` and the catalog's."""
+    ops = {op.name: BusOperation.of(op) for op in catalog.OPERATIONS}
+    return {"info": BusOperation(None, _info, "inline"), **ops}
 
 
 class _Reply:
@@ -307,22 +300,35 @@ class ZenohBus:
         # a plan's time budget counts from here, so time queued for a plan worker is part of it
         timing: dict[str, float] = {"received_at": time.perf_counter()} if spec.pool == "plan" else {}
 
-        def work() -> BaseModel:
+        def decoded() -> BaseModel | None:
             if len(payload) > limits.max_body_bytes:
                 raise LimitExceededError("max_body_bytes", limits.max_body_bytes, len(payload))
-            request = (
-                self.pools.bodies.decode(spec.request_model, payload, limits, dof=loaded.robot.dof)
-                if spec.request_model
-                else None
-            )
+            if spec.request_model is None:
+                return None
+            return self.pools.bodies.decode(spec.request_model, payload, limits, dof=loaded.robot.dof)
+
+        def run(request: BaseModel | None) -> BaseModel:
             return spec.run(loaded, request, limits, **timing)
 
         # A large payload is vetted in a worker process (pools.bodies); waiting for it inline would
         # hold Zenoh's callback thread, and every query behind it: a compute thread waits instead.
+        where = spec.pool
+        work: Callable[[], BaseModel]
         if spec.pool == "inline" and not self.pools.bodies.needs_worker(payload):
+            try:
+                request = decoded()
+            except Exception as exc:  # answered as any failure of the work is (problem, metrics)
+                self._serve(reply, op, transport, partial(_reraise, exc))
+                return
+            where = spec.pool_of(request)  # the catalog's policy: a large batch goes to compute
+            work = partial(run, request)
+        else:
+            where = "compute" if spec.pool == "inline" else spec.pool
+            work = lambda: run(decoded())  # noqa: E731  # decoded on the worker thread
+        if where == "inline":
             self._serve(reply, op, transport, work)
             return
-        pool: BoundedPool = self.pools.plan if spec.pool == "plan" else self.pools.compute
+        pool: BoundedPool = self.pools.plan if where == "plan" else self.pools.compute
         try:
             pool.submit(self._serve, reply, op, transport, work)
         except GmmGraspError as exc:  # the pool is full: service-busy
@@ -354,6 +360,10 @@ class ZenohBus:
         finally:
             metrics.ZENOH_REQUESTS.labels(op=op, transport=transport, outcome=outcome).inc()
             metrics.ZENOH_LATENCY.labels(op=op).observe(time.perf_counter() - t0)
+
+
+def _reraise(exc: Exception) -> BaseModel:
+    raise exc
 
 
 def _unknown_operation(op: str, ops: Mapping[str, BusOperation]) -> GmmGraspError:

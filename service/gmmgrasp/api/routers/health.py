@@ -6,8 +6,8 @@ from fastapi import APIRouter, Response
 from fastapi.responses import JSONResponse
 from prometheus_client import CONTENT_TYPE_LATEST, generate_latest
 
-from gmmgrasp.boundary import metrics
 from gmmgrasp.api.deps import StateDep
+from gmmgrasp.boundary import metrics
 from gmmgrasp.schemas import Health
 
 router = APIRouter(tags=["health"])

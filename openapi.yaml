@@ -14,6 +14,24 @@ info:
     is bound to loopback (setting `auth.required`; on in the container image). Each operation names the
     key scope it needs in `x-gmmgrasp-scope`: `query` (robots, reachability, grasps, ik), `plan` (plan,
     motion, base-placement) or `metrics`; `/livez` and `/readyz` are always open.
+
+    The schemas state every rule they can (types without coercion, required tags, bounds with the
+    served limits, the non-zero quaternion, `object` xor `tsrs`); an integer field takes any JSON
+    number without a fraction (`3.0` is 3). The rules below depend on the robot or on the request's
+    geometry, which JSON Schema cannot compare; breaking one is a 422 (or the 413 named):
+    - a joint vector (`start`, an IK `seed`, a joint goal) holds exactly the robot's `dof` values;
+    - an interval has `lower <= upper`;
+    - a mesh's triangle indices are below its vertex count and its triangles have a positive area;
+      the mesh bounds hold for all meshes of a request together, `max_obstacles` for `obstacles` and
+      `floor_obstacles` together;
+    - every obstacle lies within 50 m of the base (its frame's distance plus its bounding radius;
+      413 `max_extent`);
+    - an object template has a grasp for the gripper (the robot's or the request's) and the
+      template options;
+    - the grasp poses composed from the object pose and its TSRs stay within 1e6 m;
+    - a base placement's search grid (region area over the grid step, times the yaw steps) stays
+      within `max_placement_bases` (413); a robot without a mobile base in its spec needs
+      `footprint` and `mount_height`.
   license:
     name: BSD-3-Clause
     identifier: BSD-3-Clause
@@ -2426,6 +2444,27 @@ paths:
       x-gmmgrasp-scope: plan
 components:
   schemas:
+    AngleInterval:
+      additionalProperties: false
+      description: |-
+        A closed interval of angles ``[lower, upper]`` in [rad], each within a full turn of zero;
+        ``lower <= upper`` and ``upper - lower <= 2 pi`` are checked by the server.
+      properties:
+        lower:
+          maximum: 6.283185308179586
+          minimum: -6.283185308179586
+          title: Lower
+          type: number
+        upper:
+          maximum: 6.283185308179586
+          minimum: -6.283185308179586
+          title: Upper
+          type: number
+      required:
+      - lower
+      - upper
+      title: AngleInterval
+      type: object
     BasePlacement:
       additionalProperties: false
       description: 'A base pose: the mobile base frame at ``(x, y)`` [m] turned ``yaw`` [rad] on the map''s
@@ -2964,7 +3003,7 @@ components:
           $ref: '#/components/schemas/Pose'
           description: obstacle frame in the robot's base frame
         size:
-          $ref: '#/components/schemas/Vector3'
+          $ref: '#/components/schemas/BoxSize'
       required:
       - type
       - pose
@@ -2991,6 +3030,32 @@ components:
       - x
       - y
       title: BoxRegion
+      type: object
+    BoxSize:
+      additionalProperties: false
+      description: 'Full edge lengths of a box along its frame''s x, y and z, in [m]: each positive, at
+        most 1 km.'
+      properties:
+        x:
+          exclusiveMinimum: 0.0
+          maximum: 1000.0
+          title: X
+          type: number
+        y:
+          exclusiveMinimum: 0.0
+          maximum: 1000.0
+          title: Y
+          type: number
+        z:
+          exclusiveMinimum: 0.0
+          maximum: 1000.0
+          title: Z
+          type: number
+      required:
+      - x
+      - y
+      - z
+      title: BoxSize
       type: object
     CircleFootprint:
       additionalProperties: false
@@ -3334,6 +3399,7 @@ components:
           description: 'IK seed joint positions; default: home; exactly `dof` values of the robot, in
             its `joint_names` order'
           title: Seed
+          x-gmmgrasp-joints: true
         options:
           anyOf:
           - $ref: '#/components/schemas/IKOptionsWire'
@@ -3430,6 +3496,7 @@ components:
           minItems: 1
           title: Positions
           type: array
+          x-gmmgrasp-joints: true
         tolerance:
           default: 0.0
           description: how far outside the joint limits a position may lie and be moved onto them, [rad]
@@ -3651,6 +3718,7 @@ components:
           description: 'start joint positions; default: home; exactly `dof` values of the robot, in its
             `joint_names` order'
           title: Start
+          x-gmmgrasp-joints: true
         goal:
           discriminator:
             mapping:
@@ -4001,6 +4069,7 @@ components:
           description: 'start joint positions; default: home; exactly `dof` values of the robot, in its
             `joint_names` order'
           title: Start
+          x-gmmgrasp-joints: true
         object_pose:
           $ref: '#/components/schemas/Pose'
           description: object frame in the robot's base frame
@@ -4833,17 +4902,17 @@ components:
             lower: 0.0
             upper: 0.0
         roll:
-          $ref: '#/components/schemas/Interval'
+          $ref: '#/components/schemas/AngleInterval'
           default:
             lower: 0.0
             upper: 0.0
         pitch:
-          $ref: '#/components/schemas/Interval'
+          $ref: '#/components/schemas/AngleInterval'
           default:
             lower: 0.0
             upper: 0.0
         yaw:
-          $ref: '#/components/schemas/Interval'
+          $ref: '#/components/schemas/AngleInterval'
           default:
             lower: 0.0
             upper: 0.0

@@ -277,6 +277,17 @@ export type webhooks = Record<string, never>;
 export interface components {
     schemas: {
         /**
+         * AngleInterval
+         * @description A closed interval of angles ``[lower, upper]`` in [rad], each within a full turn of zero;
+         *     ``lower <= upper`` and ``upper - lower <= 2 pi`` are checked by the server.
+         */
+        AngleInterval: {
+            /** Lower */
+            lower: number;
+            /** Upper */
+            upper: number;
+        };
+        /**
          * BasePlacement
          * @description A base pose: the mobile base frame at ``(x, y)`` [m] turned ``yaw`` [rad] on the map's floor.
          */
@@ -605,7 +616,7 @@ export interface components {
             name?: string;
             /** @description obstacle frame in the robot's base frame */
             pose: components["schemas"]["Pose"];
-            size: components["schemas"]["Vector3"];
+            size: components["schemas"]["BoxSize"];
         };
         /**
          * BoxRegion
@@ -621,6 +632,18 @@ export interface components {
             x: components["schemas"]["Interval"];
             /** @description y range, [m] */
             y: components["schemas"]["Interval"];
+        };
+        /**
+         * BoxSize
+         * @description Full edge lengths of a box along its frame's x, y and z, in [m]: each positive, at most 1 km.
+         */
+        BoxSize: {
+            /** X */
+            x: number;
+            /** Y */
+            y: number;
+            /** Z */
+            z: number;
         };
         /**
          * CircleFootprint
@@ -1780,21 +1803,21 @@ export interface components {
              *       "upper": 0
              *     }
              */
-            roll?: components["schemas"]["Interval"];
+            roll?: components["schemas"]["AngleInterval"];
             /**
              * @default {
              *       "lower": 0,
              *       "upper": 0
              *     }
              */
-            pitch?: components["schemas"]["Interval"];
+            pitch?: components["schemas"]["AngleInterval"];
             /**
              * @default {
              *       "lower": 0,
              *       "upper": 0
              *     }
              */
-            yaw?: components["schemas"]["Interval"];
+            yaw?: components["schemas"]["AngleInterval"];
         };
         /**
          * TSRGoal

@@ -10,15 +10,69 @@ belongs to ``poses[i]``.
 
 from __future__ import annotations
 
+import math
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, with_config
+from pydantic import BaseModel, ConfigDict, Field, GetCoreSchemaHandler, GetJsonSchemaHandler, with_config
+from pydantic.json_schema import JsonSchemaValue
+from pydantic_core import PydanticCustomError, core_schema
 from typing_extensions import TypedDict
 
 #: Every wire model and TypedDict validates strictly: no coercion, so a controller's bug is a 422
 #: instead of a plan for the wrong pose. Booleans and strings are not numbers, strings are not
-#: booleans, a float is not an integer (JSON integers are accepted for floats).
+#: booleans, a number with a fraction is not an integer (JSON integers are accepted for floats, and
+#: integer fields take ``INTEGRAL``: ``3.0`` is the integer 3).
 STRICT = ConfigDict(extra="forbid", strict=True)
+
+
+def _integral_float(value: float) -> int:
+    """The integer a float without a fraction is (Python runs only for floats given to an int field;
+    pydantic's ``multiple_of=1`` passes 2.6e-42, within its float tolerance)."""
+    if not value.is_integer():
+        raise PydanticCustomError("integer_type", "Input should be an integer")
+    return int(value)
+
+
+_BOUND_OPS = (("ge", ">="), ("gt", ">"), ("le", "<="), ("lt", "<"))
+
+
+class _IntegralNumbers:
+    """``Annotated`` marker of an integer field: it also takes a JSON number without a fraction (``3.0``
+    is the integer 3, as JSON Schema's ``integer`` reads it, and as ``json.dumps(3.0)`` writes it);
+    strings, booleans and ``3.5`` stay a 422. Put it after the field's bounds (``Field(ge=...)``), which
+    hold either way.
+
+    One rust-side union (no Python call per value: a mesh holds thousands of vertex indices), whose
+    issue names the field's bounds instead of listing both branches."""
+
+    def __get_pydantic_core_schema__(
+        self, source: Any, handler: GetCoreSchemaHandler
+    ) -> core_schema.CoreSchema:
+        ints = handler(source)
+        floats = core_schema.chain_schema(
+            [
+                core_schema.float_schema(strict=True, allow_inf_nan=False),
+                core_schema.no_info_plain_validator_function(_integral_float),
+                ints,
+            ]
+        )
+        given: dict[str, Any] = dict(ints)
+        bounds = [f" {op} {given[k]}" for k, op in _BOUND_OPS if k in given]
+        return core_schema.union_schema(
+            [ints, floats],
+            mode="left_to_right",
+            custom_error_type="integer_type",  # pydantic's int_type takes no message of ours
+            custom_error_message="Input should be an integer" + " and".join(bounds),
+        )
+
+    def __get_pydantic_json_schema__(
+        self, schema: core_schema.CoreSchema, handler: GetJsonSchemaHandler
+    ) -> JsonSchemaValue:
+        assert schema["type"] == "union"
+        return handler(schema["choices"][0])  # the integer branch
+
+
+INTEGRAL = _IntegralNumbers()
 
 #: A float that must be finite (NaN and +-inf are a 422).
 Finite = Annotated[float, Field(allow_inf_nan=False)]
@@ -31,7 +85,7 @@ Coordinate = Annotated[float, Field(allow_inf_nan=False, ge=-1e6, le=1e6)]
 Length = Annotated[float, Field(allow_inf_nan=False, gt=0.0, le=1e3)]
 RobotName = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]{0,63}$", examples=["panda"])]
 #: A random seed: a non-negative int64.
-Seed = Annotated[int, Field(ge=0, le=2**63 - 1)]
+Seed = Annotated[int, Field(ge=0, le=2**63 - 1), INTEGRAL]
 #: A free label of an object, obstacle or TSR.
 Label = Annotated[str, Field(max_length=128)]
 
@@ -49,12 +103,19 @@ def limited(setting: str, description: str) -> dict[str, Any]:
     }
 
 
+#: JSON Schema extension of a joint vector: a served document bounds its length by the served robots'
+#: fewest and most joints (``api.app``).
+JOINTS_KEY = "x-gmmgrasp-joints"
+
+
 def joints_field(description: str, **kwargs: Any) -> Any:
     """A joint vector field: exactly the robot's DOF values, in ``joint_names`` order (not expressible
-    in a schema shared by every robot: the length is in ``GET /v1/robots/{robot}``)."""
+    in a schema shared by every robot: the length is in ``GET /v1/robots/{robot}``; a served document
+    says ``minItems``/``maxItems`` of its robots' DOFs)."""
     return Field(
         description=f"{description}; exactly `dof` values of the robot, in its `joint_names` order",
         max_length=MAX_DOF,
+        json_schema_extra={JOINTS_KEY: True},
         **kwargs,
     )
 
@@ -84,6 +145,15 @@ class Vector3(TypedDict):
     x: Coordinate
     y: Coordinate
     z: Coordinate
+
+
+@with_config(STRICT)
+class BoxSize(TypedDict):
+    """Full edge lengths of a box along its frame's x, y and z, in [m]: each positive, at most 1 km."""
+
+    x: Length
+    y: Length
+    z: Length
 
 
 #: JSON Schema of "not the zero quaternion" (JSON numbers compare by value: 0, 0.0 and -0.0 alike).
@@ -129,6 +199,19 @@ class Interval(WireModel):
 
     lower: Coordinate
     upper: Coordinate
+
+
+#: Largest TSR angle bound, [rad]: a full turn, with the tolerance of ``grasps.tsr.validate_bounds``.
+ANGLE_LIMIT = 2.0 * math.pi + 1e-9
+Angle = Annotated[float, Field(allow_inf_nan=False, ge=-ANGLE_LIMIT, le=ANGLE_LIMIT)]
+
+
+class AngleInterval(WireModel):
+    """A closed interval of angles ``[lower, upper]`` in [rad], each within a full turn of zero;
+    ``lower <= upper`` and ``upper - lower <= 2 pi`` are checked by the server."""
+
+    lower: Angle
+    upper: Angle
 
 
 # ----------------------------------------------------------------------------------- robots
@@ -265,9 +348,9 @@ class TSRBounds(WireModel):
     x: Interval = Interval(lower=0.0, upper=0.0)
     y: Interval = Interval(lower=0.0, upper=0.0)
     z: Interval = Interval(lower=0.0, upper=0.0)
-    roll: Interval = Interval(lower=0.0, upper=0.0)
-    pitch: Interval = Interval(lower=0.0, upper=0.0)
-    yaw: Interval = Interval(lower=0.0, upper=0.0)
+    roll: AngleInterval = AngleInterval(lower=0.0, upper=0.0)
+    pitch: AngleInterval = AngleInterval(lower=0.0, upper=0.0)
+    yaw: AngleInterval = AngleInterval(lower=0.0, upper=0.0)
 
 
 class TSR(WireModel):
@@ -361,7 +444,7 @@ class GraspsRequest(WireModel):
     tsrs: list[TSR] | None = Field(
         default=None, min_length=1, **limited("max_tsrs", "TSRs in the object frame (give this or object)")
     )
-    n: Annotated[int, Field(ge=1)] = Field(default=10, **limited("max_grasps", "grasps to return"))
+    n: Annotated[int, Field(ge=1), INTEGRAL] = Field(default=10, **limited("max_grasps", "grasps to return"))
     sampler: Sampler = "gmm"
     seed: Seed | None = Field(default=None, description="makes the draw deterministic")
     gripper: GripperParams | None = Field(default=None, description="override the robot's gripper")
@@ -398,7 +481,7 @@ class BoxObstacle(WireModel):
     type: Literal["box"]
     name: Label = ""
     pose: Pose = Field(description="obstacle frame in the robot's base frame")
-    size: Vector3
+    size: BoxSize
 
 
 class SphereObstacle(WireModel):
@@ -423,7 +506,7 @@ class CylinderObstacle(WireModel):
 class MeshTriangle(WireModel):
     """``shape_msgs/MeshTriangle``: three indices into the mesh's vertices."""
 
-    vertex_indices: list[Annotated[int, Field(ge=0)]] = Field(min_length=3, max_length=3)
+    vertex_indices: list[Annotated[int, Field(ge=0), INTEGRAL]] = Field(min_length=3, max_length=3)
 
 
 class MeshObstacle(WireModel):
@@ -457,7 +540,7 @@ class PlanOptionsWire(WireModel):
     """Planning tunables; omitted fields take the planner's defaults."""
 
     time_budget: Positive = Field(default=2.0, **limited("max_plan_time", "bound on the whole call, in [s]"))
-    n_grasps: Annotated[int, Field(ge=1, le=1000)] | None = Field(
+    n_grasps: Annotated[int, Field(ge=1, le=1000), INTEGRAL] | None = Field(
         default=None, description="grasp candidates"
     )
     pregrasp_offset: Annotated[float, Field(ge=0.0, le=0.5, allow_inf_nan=False)] | None = Field(
@@ -466,7 +549,7 @@ class PlanOptionsWire(WireModel):
     planning_time_per_goal: Positive | None = Field(
         default=None, description="RRT-Connect limit of a goal's first try, [s] (later tries double it)"
     )
-    goal_retries: Annotated[int, Field(ge=0, le=50)] | None = Field(
+    goal_retries: Annotated[int, Field(ge=0, le=50), INTEGRAL] | None = Field(
         default=None, description="IK re-solves from random seeds when a goal collides"
     )
     min_pregrasp_offset: Annotated[float, Field(ge=0.0, le=0.5, allow_inf_nan=False)] | None = Field(
@@ -642,10 +725,10 @@ class MotionOptionsWire(WireModel):
     range: Annotated[float, Field(ge=0.0, le=10.0, allow_inf_nan=False)] | None = Field(
         default=None, description="RRT-Connect extension length, [rad] (L2); 0: OMPL's default"
     )
-    max_goals: Annotated[int, Field(ge=1, le=64)] | None = Field(
+    max_goals: Annotated[int, Field(ge=1, le=64), INTEGRAL] | None = Field(
         default=None, description="pose and TSR goals: goal configurations searched for at once"
     )
-    goal_samples: Annotated[int, Field(ge=1, le=256)] | None = Field(
+    goal_samples: Annotated[int, Field(ge=1, le=256), INTEGRAL] | None = Field(
         default=None, description="pose and TSR goals: IK problems per goal-sampling round"
     )
     planning_time_per_goal: Positive | None = Field(
@@ -726,10 +809,10 @@ class IKOptionsWire(WireModel):
 
     position_tolerance: Positive | None = Field(default=None, description="in [m]")
     orientation_tolerance: Positive | None = Field(default=None, description="in [rad]")
-    max_restarts: Annotated[int, Field(ge=0, le=1000)] | None = Field(
+    max_restarts: Annotated[int, Field(ge=0, le=1000), INTEGRAL] | None = Field(
         default=None, description="random restarts after the seed"
     )
-    max_iterations: Annotated[int, Field(ge=1, le=100_000)] | None = Field(
+    max_iterations: Annotated[int, Field(ge=1, le=100_000), INTEGRAL] | None = Field(
         default=None, description="iterations per attempt"
     )
 
@@ -884,7 +967,7 @@ class BasePlacementOptionsWire(WireModel):
     """Base placement tunables; omitted fields take the search's defaults (``placement.PlacementOptions``)."""
 
     time_budget: Positive = Field(default=2.0, **limited("max_plan_time", "bound on the whole call, in [s]"))
-    n_grasps: Annotated[int, Field(ge=1)] | None = Field(
+    n_grasps: Annotated[int, Field(ge=1), INTEGRAL] | None = Field(
         default=None, **limited("max_placement_grasps", "candidate grasps scored at every base (default 64)")
     )
     combine: Literal["max", "any"] | None = Field(
@@ -895,16 +978,16 @@ class BasePlacementOptionsWire(WireModel):
     coarse_resolution: Annotated[float, Field(ge=0.01, le=5.0, allow_inf_nan=False)] | None = Field(
         default=None, description="coarse grid step, [m] (default 0.15)"
     )
-    yaw_steps: Annotated[int, Field(ge=1, le=360)] | None = Field(
+    yaw_steps: Annotated[int, Field(ge=1, le=360), INTEGRAL] | None = Field(
         default=None, description="coarse yaws over a full turn (default 12)"
     )
-    refine: Annotated[int, Field(ge=0, le=100)] | None = Field(
+    refine: Annotated[int, Field(ge=0, le=100), INTEGRAL] | None = Field(
         default=None, description="best coarse bases searched again on the fine grid (default 8)"
     )
     fine_resolution: Annotated[float, Field(ge=0.005, le=5.0, allow_inf_nan=False)] | None = Field(
         default=None, description="fine grid step, [m] (default 0.05)"
     )
-    fine_yaw_steps: Annotated[int, Field(ge=1, le=36)] | None = Field(
+    fine_yaw_steps: Annotated[int, Field(ge=1, le=36), INTEGRAL] | None = Field(
         default=None, description="fine yaws over one coarse yaw step (default 3)"
     )
     min_separation: Annotated[float, Field(ge=0.0, le=10.0, allow_inf_nan=False)] | None = Field(
@@ -917,10 +1000,10 @@ class BasePlacementOptionsWire(WireModel):
         default=None, description="clearance between the footprint and floor obstacles, [m] (default 0.05)"
     )
     verify: bool = Field(default=True, description="check the best bases with IK and collision checks")
-    verify_candidates: Annotated[int, Field(ge=1, le=100)] | None = Field(
+    verify_candidates: Annotated[int, Field(ge=1, le=100), INTEGRAL] | None = Field(
         default=None, description="bases verified at most, best first, until one passes (default 5)"
     )
-    verify_grasps: Annotated[int, Field(ge=1, le=256)] | None = Field(
+    verify_grasps: Annotated[int, Field(ge=1, le=256), INTEGRAL] | None = Field(
         default=None, description="grasps tried per verified base, most probable first (default 16)"
     )
     grid: bool = Field(default=False, description="return the coarse score map")
@@ -966,7 +1049,7 @@ class BasePlacementRequest(WireModel):
         default_factory=list,
         **limited("max_obstacles", "obstacles for the arm only, map frame, without the target"),
     )
-    n: Annotated[int, Field(ge=1, le=100)] = Field(default=5, description="placements to return")
+    n: Annotated[int, Field(ge=1, le=100), INTEGRAL] = Field(default=5, description="placements to return")
     seed: Seed | None = Field(default=0, description="grasp candidates and IK restarts; null: fresh entropy")
     options: BasePlacementOptionsWire | None = None
 

@@ -29,6 +29,7 @@ from gmmgrasp_client.models import (
     BasePlacementResponse,
     BoxObstacle,
     BoxRegion,
+    BoxSize,
     CylinderObject,
     GraspsRequest,
     GraspsResponse,
@@ -243,7 +244,7 @@ def test_plan_the_readme_grasp(api: Client) -> None:
         type_="box",
         name="table",
         pose=Pose(position=Vector3(x=0.5, y=0.0, z=0.1), orientation=IDENTITY),
-        size=Vector3(x=0.6, y=1.0, z=0.085),
+        size=BoxSize(x=0.6, y=1.0, z=0.085),
     )
     body = PlanRequest(
         object_pose=Pose(position=Vector3(x=0.5, y=0.0, z=0.2), orientation=IDENTITY),
@@ -260,7 +261,7 @@ def test_base_placement(api: Client) -> None:
         type_="box",
         name="table",
         pose=Pose(position=Vector3(x=0.2, y=0.0, z=0.375), orientation=IDENTITY),
-        size=Vector3(x=0.6, y=1.0, z=0.75),
+        size=BoxSize(x=0.6, y=1.0, z=0.75),
     )
     body = BasePlacementRequest(
         object_pose=Pose(position=Vector3(x=0.0, y=0.0, z=0.8085), orientation=IDENTITY),

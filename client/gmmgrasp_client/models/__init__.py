@@ -1,5 +1,6 @@
 """Contains all the data models used in inputs/outputs"""
 
+from .angle_interval import AngleInterval
 from .base_placement import BasePlacement
 from .base_placement_options_wire import BasePlacementOptionsWire
 from .base_placement_options_wire_combine_type_0 import BasePlacementOptionsWireCombineType0
@@ -11,6 +12,7 @@ from .box_footprint import BoxFootprint
 from .box_object import BoxObject
 from .box_obstacle import BoxObstacle
 from .box_region import BoxRegion
+from .box_size import BoxSize
 from .circle_footprint import CircleFootprint
 from .cylinder_object import CylinderObject
 from .cylinder_obstacle import CylinderObstacle
@@ -76,6 +78,7 @@ from .voxel_table import VoxelTable
 
 __all__ = (
     "TSR",
+    "AngleInterval",
     "BasePlacement",
     "BasePlacementOptionsWire",
     "BasePlacementOptionsWireCombineType0",
@@ -87,6 +90,7 @@ __all__ = (
     "BoxObject",
     "BoxObstacle",
     "BoxRegion",
+    "BoxSize",
     "CircleFootprint",
     "CylinderObject",
     "CylinderObstacle",

@@ -8,8 +8,8 @@ from attrs import define as _attrs_define
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
+    from ..models.box_size import BoxSize
     from ..models.pose import Pose
-    from ..models.vector_3 import Vector3
 
 
 T = TypeVar("T", bound="BoxObstacle")
@@ -22,13 +22,13 @@ class BoxObstacle:
     Attributes:
         type_ (Literal['box']):
         pose (Pose): ``geometry_msgs/Pose``: position in [m] and orientation (x, y, z, w) of a frame.
-        size (Vector3): A point or vector (``geometry_msgs/Point``), in [m] unless a field says otherwise.
+        size (BoxSize): Full edge lengths of a box along its frame's x, y and z, in [m]: each positive, at most 1 km.
         name (str | Unset):  Default: ''.
     """
 
     type_: Literal["box"]
     pose: Pose
-    size: Vector3
+    size: BoxSize
     name: str | Unset = ""
 
     def to_dict(self) -> dict[str, Any]:
@@ -56,8 +56,8 @@ class BoxObstacle:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.box_size import BoxSize
         from ..models.pose import Pose
-        from ..models.vector_3 import Vector3
 
         d = dict(src_dict)
         type_ = cast(Literal["box"], d.pop("type"))
@@ -66,7 +66,7 @@ class BoxObstacle:
 
         pose = Pose.from_dict(d.pop("pose"))
 
-        size = Vector3.from_dict(d.pop("size"))
+        size = BoxSize.from_dict(d.pop("size"))
 
         name = d.pop("name", UNSET)
 

@@ -8,6 +8,7 @@ from attrs import define as _attrs_define
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
+    from ..models.angle_interval import AngleInterval
     from ..models.interval import Interval
 
 
@@ -25,17 +26,23 @@ class TSRBounds:
             x (Interval | Unset): A closed interval ``[lower, upper]``; ``lower <= upper`` is checked by the server.
             y (Interval | Unset): A closed interval ``[lower, upper]``; ``lower <= upper`` is checked by the server.
             z (Interval | Unset): A closed interval ``[lower, upper]``; ``lower <= upper`` is checked by the server.
-            roll (Interval | Unset): A closed interval ``[lower, upper]``; ``lower <= upper`` is checked by the server.
-            pitch (Interval | Unset): A closed interval ``[lower, upper]``; ``lower <= upper`` is checked by the server.
-            yaw (Interval | Unset): A closed interval ``[lower, upper]``; ``lower <= upper`` is checked by the server.
+            roll (AngleInterval | Unset): A closed interval of angles ``[lower, upper]`` in [rad], each within a full turn
+                of zero;
+                ``lower <= upper`` and ``upper - lower <= 2 pi`` are checked by the server.
+            pitch (AngleInterval | Unset): A closed interval of angles ``[lower, upper]`` in [rad], each within a full turn
+                of zero;
+                ``lower <= upper`` and ``upper - lower <= 2 pi`` are checked by the server.
+            yaw (AngleInterval | Unset): A closed interval of angles ``[lower, upper]`` in [rad], each within a full turn of
+                zero;
+                ``lower <= upper`` and ``upper - lower <= 2 pi`` are checked by the server.
     """
 
     x: Interval | Unset = UNSET
     y: Interval | Unset = UNSET
     z: Interval | Unset = UNSET
-    roll: Interval | Unset = UNSET
-    pitch: Interval | Unset = UNSET
-    yaw: Interval | Unset = UNSET
+    roll: AngleInterval | Unset = UNSET
+    pitch: AngleInterval | Unset = UNSET
+    yaw: AngleInterval | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         x: dict[str, Any] | Unset = UNSET
@@ -82,6 +89,7 @@ class TSRBounds:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.angle_interval import AngleInterval
         from ..models.interval import Interval
 
         d = dict(src_dict)
@@ -107,25 +115,25 @@ class TSRBounds:
             z = Interval.from_dict(_z)
 
         _roll = d.pop("roll", UNSET)
-        roll: Interval | Unset
+        roll: AngleInterval | Unset
         if isinstance(_roll, Unset):
             roll = UNSET
         else:
-            roll = Interval.from_dict(_roll)
+            roll = AngleInterval.from_dict(_roll)
 
         _pitch = d.pop("pitch", UNSET)
-        pitch: Interval | Unset
+        pitch: AngleInterval | Unset
         if isinstance(_pitch, Unset):
             pitch = UNSET
         else:
-            pitch = Interval.from_dict(_pitch)
+            pitch = AngleInterval.from_dict(_pitch)
 
         _yaw = d.pop("yaw", UNSET)
-        yaw: Interval | Unset
+        yaw: AngleInterval | Unset
         if isinstance(_yaw, Unset):
             yaw = UNSET
         else:
-            yaw = Interval.from_dict(_yaw)
+            yaw = AngleInterval.from_dict(_yaw)
 
         tsr_bounds = cls(
             x=x,

@@ -15,19 +15,18 @@ from pydantic.json_schema import models_json_schema
 
 from gmmgrasp import __version__
 from gmmgrasp import schemas as wire_schemas
+from gmmgrasp.boundary import metrics
 from gmmgrasp.api.auth import SCHEME, AuthMiddleware, key_ring, required_scope
 from gmmgrasp.api.body import BODY_MODELS
 from gmmgrasp.api.deps import BusStatus, ServiceState
 from gmmgrasp.api.errors import install_error_handlers, problem_responses
 from gmmgrasp.api.examples import add_examples
 from gmmgrasp.api.middleware import BodyLimitMiddleware, MetricsMiddleware
-from gmmgrasp.api.routers import health, robots, viewer
+from gmmgrasp.api.routers import grasps, health, ik, motion, placement, plan, reachability, robots, viewer
 from gmmgrasp.api.routers import model as robot_model
-from gmmgrasp.api.routers.operations import operations_router
-from gmmgrasp.boundary import metrics
 from gmmgrasp.pools import WorkPools
 from gmmgrasp.registry import Registry
-from gmmgrasp.schemas import LIMIT_KEY, Problem
+from gmmgrasp.schemas import JOINTS_KEY, LIMIT_KEY, Problem
 from gmmgrasp.settings import Limits, Settings
 from gmmgrasp.viewer import STATIC_DIR
 
@@ -45,6 +44,24 @@ Authentication: `Authorization: Bearer <API key>` (scheme `bearerAuth`), require
 is bound to loopback (setting `auth.required`; on in the container image). Each operation names the
 key scope it needs in `x-gmmgrasp-scope`: `query` (robots, reachability, grasps, ik), `plan` (plan,
 motion, base-placement) or `metrics`; `/livez` and `/readyz` are always open.
+
+The schemas state every rule they can (types without coercion, required tags, bounds with the
+served limits, the non-zero quaternion, `object` xor `tsrs`); an integer field takes any JSON
+number without a fraction (`3.0` is 3). The rules below depend on the robot or on the request's
+geometry, which JSON Schema cannot compare; breaking one is a 422 (or the 413 named):
+- a joint vector (`start`, an IK `seed`, a joint goal) holds exactly the robot's `dof` values;
+- an interval has `lower <= upper`;
+- a mesh's triangle indices are below its vertex count and its triangles have a positive area;
+  the mesh bounds hold for all meshes of a request together, `max_obstacles` for `obstacles` and
+  `floor_obstacles` together;
+- every obstacle lies within 50 m of the base (its frame's distance plus its bounding radius;
+  413 `max_extent`);
+- an object template has a grasp for the gripper (the robot's or the request's) and the
+  template options;
+- the grasp poses composed from the object pose and its TSRs stay within 1e6 m;
+- a base placement's search grid (region area over the grid step, times the yaw steps) stays
+  within `max_placement_bases` (413); a robot without a mobile base in its spec needs
+  `footprint` and `mount_height`.
 """
 
 #: The routers' tags, declared in the document in this order.
@@ -146,6 +163,24 @@ def _write_limits(schemas: dict[str, Any], limits: Limits) -> None:
             raise TypeError(f"{LIMIT_KEY} on a property of types {kinds}: not an array or number")
 
 
+def _write_robots(schema: dict[str, Any], registry: Registry) -> None:
+    """What a served document knows of its robots (none in the exported openapi.yaml): the ``robot``
+    path parameter's ``enum``, and joint vectors between the fewest and most joints of a served robot."""
+    if not len(registry):
+        return
+    names = sorted(registry.names)
+    for item in schema["paths"].values():
+        for op in item.values():
+            for param in op.get("parameters", []):
+                if param.get("in") == "path" and param.get("name") == "robot":
+                    param["schema"]["enum"] = names
+    dofs = [loaded.robot.dof for loaded in registry]
+    for node in _walk(schema["components"]["schemas"]):
+        if node.get(JOINTS_KEY) is True:
+            branch = next((b for b in node.get("anyOf", [node]) if b.get("type") == "array"), node)
+            branch["minItems"], branch["maxItems"] = min(dofs), max(dofs)
+
+
 def _openapi(app: FastAPI) -> dict[str, Any]:
     if app.openapi_schema is not None:
         return app.openapi_schema
@@ -170,6 +205,7 @@ def _openapi(app: FastAPI) -> dict[str, Any]:
         components.setdefault(name, sub)
     _exact_schemas(components)
     _write_limits(components, app.state.service.settings.limits)
+    _write_robots(schema, app.state.service.registry)
     schema["components"]["schemas"] = dict(sorted(components.items()))
     _declare_security(schema)
     add_examples(schema)
@@ -237,8 +273,17 @@ def create_app(
     app.state.service = state
     install_error_handlers(app)
     app.include_router(health.router)
-    # the POST operations come from one table (boundary/catalog.py), as the Zenoh queryables do
-    for router in (robots.router, robot_model.router, operations_router()):
+    v1 = [
+        robots.router,
+        robot_model.router,
+        reachability.router,
+        grasps.router,
+        ik.router,
+        plan.router,
+        motion.router,
+    ]
+    v1.append(placement.router)
+    for router in v1:
         app.include_router(router, prefix=API_PREFIX)
     app.include_router(viewer.router)
     app.mount(viewer.ASSETS_PATH, StaticFiles(directory=STATIC_DIR), name="viewer-assets")

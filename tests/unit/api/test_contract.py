@@ -4,16 +4,20 @@ tsrs) judged alike by a JSON Schema validator and by the service."""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 import pytest
+import yaml
 from fastapi.testclient import TestClient
 from jsonschema import Draft202012Validator
 
 from gmmgrasp.registry import Registry
 from gmmgrasp.settings import Limits
 
+ROOT = Path(__file__).resolve().parents[3]
 PROBLEM = "application/problem+json"
 POSE = {"position": {"x": 0.5, "y": 0.0, "z": 0.3}, "orientation": {"x": 1.0, "y": 0.0, "z": 0.0, "w": 0.0}}
 CAN = {"type": "cylinder", "radius": 0.033, "height": 0.115}
@@ -21,6 +25,17 @@ TSR = {
     "T0_w": {"position": {"x": 0.0, "y": 0.0, "z": 0.0}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}},
     "Tw_e": {"position": {"x": 0.0, "y": 0.0, "z": 0.1}, "orientation": {"x": 1, "y": 0, "z": 0, "w": 0}},
     "Bw": {"yaw": {"lower": -3.14, "upper": 3.14}},
+}
+#: A one-triangle mesh 0.6 m off the arm.
+MESH = {
+    "type": "mesh",
+    "pose": {"position": {"x": 0.0, "y": 0.6, "z": 0.6}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}},
+    "vertices": [
+        {"x": 0.0, "y": 0.0, "z": 0.0},
+        {"x": 0.1, "y": 0.0, "z": 0.0},
+        {"x": 0.0, "y": 0.1, "z": 0.0},
+    ],
+    "triangles": [{"vertex_indices": [0, 1, 2]}],
 }
 ROUTES = ["reachability", "grasps", "ik", "plan", "motion"]
 
@@ -43,7 +58,17 @@ def _validator(doc: dict[str, Any], name: str) -> Draft202012Validator:
             "/poses/0/position/x",
         ),
         ("grasps", {"object_pose": POSE, "object": CAN, "n": "3"}, "/n"),
-        ("grasps", {"object_pose": POSE, "object": CAN, "n": 3.0}, "/n"),
+        ("grasps", {"object_pose": POSE, "object": CAN, "n": 3.5}, "/n"),
+        ("grasps", {"object_pose": POSE, "object": CAN, "n": True}, "/n"),
+        (
+            "plan",
+            {
+                "object_pose": POSE,
+                "object": CAN,
+                "obstacles": [{**MESH, "triangles": [{"vertex_indices": [0, 1, "2"]}]}],
+            },
+            "/obstacles/0/mesh/triangles/0/vertex_indices/2",
+        ),
         (
             "grasps",
             {"object_pose": POSE, "object": CAN, "template_options": {"side": "yes"}},
@@ -66,6 +91,50 @@ def test_no_coercion(table_client: TestClient, route: str, body: dict[str, Any],
 def test_integers_are_accepted_for_floats(table_client: TestClient) -> None:
     pose = {"position": {"x": 0, "y": 0, "z": 1}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}
     assert table_client.post("/v1/robots/panda/reachability", json={"poses": [pose]}).status_code == 200
+
+
+def test_numbers_without_a_fraction_are_integers_as_the_schema_reads_them(table_client: TestClient) -> None:
+    """JSON Schema's ``integer`` takes ``3.0`` (and ``json.dumps(3.0)`` writes it): so does the service,
+    as the same value as ``3``; ``3.5`` stays a 422 on both sides."""
+    doc = table_client.get("/openapi.json").json()
+    grasps = _validator(doc, "GraspsRequest")
+    answers = {}
+    for n, valid in [(3, True), (3.0, True), (3.5, False)]:
+        body = {"object_pose": POSE, "object": CAN, "n": n, "seed": 7.0}
+        assert grasps.is_valid(body) == valid, n
+        r = table_client.post("/v1/robots/panda/grasps", json=body)
+        assert r.status_code == (200 if valid else 422), (n, r.text)
+        if valid:
+            answers[n] = r.json()
+    assert len(answers[3]["grasps"]) == 3 and answers[3.0] == answers[3]
+    plan = _validator(doc, "PlanRequest")
+    for indices, valid in [
+        ([0, 1, 2], True),
+        ([0.0, 1.0, 2.0], True),
+        ([0, 1, 2.5], False),
+        ([0, -1.0, 2], False),
+    ]:
+        obstacle = {**MESH, "triangles": [{"vertex_indices": indices}]}
+        body = {"object_pose": POSE, "object": CAN, "obstacles": [obstacle], "options": {"time_budget": 0.3}}
+        assert plan.is_valid(body) == valid, indices
+        r = table_client.post("/v1/robots/panda/plan", json=body)
+        assert r.status_code == (200 if valid else 422), (indices, r.text[:300])
+        if not valid:
+            assert r.json()["errors"][0]["message"] == "Input should be an integer >= 0", r.text
+
+
+def test_a_box_has_positive_edges_and_the_schema_says_so(table_client: TestClient) -> None:
+    doc = table_client.get("/openapi.json").json()
+    motion = _validator(doc, "MotionRequest")
+    goal = {"type": "joints", "positions": [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]}
+    for size, valid in [({"x": 0.1, "y": 0.1, "z": 0.1}, True), ({"x": 0.0, "y": 0.1, "z": 0.1}, False)]:
+        box = {"type": "box", "pose": {**POSE, "position": {"x": 0.0, "y": 0.6, "z": 0.6}}, "size": size}
+        body = {"goal": goal, "obstacles": [box], "options": {"time_budget": 0.3}}
+        assert motion.is_valid(body) == valid, size
+        r = table_client.post("/v1/robots/panda/motion", json=body)
+        assert r.status_code == (200 if valid else 422), (size, r.text[:300])
+        if not valid:
+            assert r.json()["errors"][0]["pointer"] == "/obstacles/0/box/size/x", r.text
 
 
 @pytest.mark.parametrize(
@@ -202,3 +271,42 @@ def test_document_declares_servers_license_and_tags(client: TestClient) -> None:
     declared = {t["name"] for t in doc["tags"]}
     used = {tag for item in doc["paths"].values() for op in item.values() for tag in op.get("tags", [])}
     assert used <= declared
+
+
+def test_a_served_document_names_its_robots_and_bounds_joint_vectors_by_their_dofs(
+    client: TestClient,
+) -> None:
+    """Served: panda (7 joints) and ur5 (6). The exported openapi.yaml (no robots) states neither."""
+    doc = client.get("/openapi.json").json()
+    for path, item in doc["paths"].items():
+        for op in item.values():
+            robot = [p for p in op.get("parameters", []) if p["in"] == "path" and p["name"] == "robot"]
+            assert [p["schema"].get("enum") for p in robot] == (
+                [["panda", "ur5"]] if "{robot}" in path else []
+            )
+    ik = _validator(doc, "IKRequest")
+    for n, valid in [(5, False), (6, True), (7, True), (8, False)]:
+        assert ik.is_valid({"pose": POSE, "seed": [0.0] * n}) == valid, n
+        r = client.post(
+            "/v1/robots/ur5/ik", json={"pose": POSE, "seed": [0.0] * n, "options": {"max_restarts": 0}}
+        )
+        assert (r.status_code == 422) == (n != 6), (n, r.text[:300])  # ur5: exactly 6 (the rest: described)
+    exported = yaml.safe_load((ROOT / "openapi.yaml").read_text())
+    seed = exported["components"]["schemas"]["IKRequest"]["properties"]["seed"]["anyOf"][0]
+    assert "minItems" not in seed and seed["maxItems"] == 64
+
+
+def test_tsr_angles_within_a_full_turn_as_the_schema_states_it(table_client: TestClient) -> None:
+    doc = table_client.get("/openapi.json").json()
+    grasps = _validator(doc, "GraspsRequest")
+    turn = 2 * math.pi
+    for yaw, valid in [
+        ({"lower": -turn - 1e-9, "upper": -turn + 1.0}, True),  # the service's own tolerance
+        ({"lower": turn - 1.0, "upper": turn + 1e-9}, True),
+        ({"lower": -turn - 2e-9, "upper": 0.0}, False),
+        ({"lower": 0.0, "upper": 360.0}, False),  # degrees
+    ]:
+        body = {"object_pose": POSE, "tsrs": [{**TSR, "Bw": {"yaw": yaw}}], "n": 2, "sampler": "uniform"}
+        assert grasps.is_valid(body) == valid, yaw
+        r = table_client.post("/v1/robots/panda/grasps", json=body)
+        assert r.status_code == (200 if valid else 422), (yaw, r.text[:300])

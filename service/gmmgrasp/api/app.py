@@ -15,15 +15,16 @@ from pydantic.json_schema import models_json_schema
 
 from gmmgrasp import __version__
 from gmmgrasp import schemas as wire_schemas
-from gmmgrasp.boundary import metrics
 from gmmgrasp.api.auth import SCHEME, AuthMiddleware, key_ring, required_scope
 from gmmgrasp.api.body import BODY_MODELS
 from gmmgrasp.api.deps import BusStatus, ServiceState
 from gmmgrasp.api.errors import install_error_handlers, problem_responses
 from gmmgrasp.api.examples import add_examples
 from gmmgrasp.api.middleware import BodyLimitMiddleware, MetricsMiddleware
-from gmmgrasp.api.routers import grasps, health, ik, motion, placement, plan, reachability, robots, viewer
+from gmmgrasp.api.routers import health, robots, viewer
 from gmmgrasp.api.routers import model as robot_model
+from gmmgrasp.api.routers.operations import operations_router
+from gmmgrasp.boundary import metrics
 from gmmgrasp.pools import WorkPools
 from gmmgrasp.registry import Registry
 from gmmgrasp.schemas import JOINTS_KEY, LIMIT_KEY, Problem
@@ -273,17 +274,8 @@ def create_app(
     app.state.service = state
     install_error_handlers(app)
     app.include_router(health.router)
-    v1 = [
-        robots.router,
-        robot_model.router,
-        reachability.router,
-        grasps.router,
-        ik.router,
-        plan.router,
-        motion.router,
-    ]
-    v1.append(placement.router)
-    for router in v1:
+    # the POST operations come from one table (boundary/catalog.py), as the Zenoh queryables do
+    for router in (robots.router, robot_model.router, operations_router()):
         app.include_router(router, prefix=API_PREFIX)
     app.include_router(viewer.router)
     app.mount(viewer.ASSETS_PATH, StaticFiles(directory=STATIC_DIR), name="viewer-assets")

@@ -27,16 +27,11 @@ pytestmark = [pytest.mark.integration, pytest.mark.slow, pytest.mark.timeout(180
 HERE = Path(__file__).resolve().parent
 MAX_EXAMPLES = int(os.environ.get("GMMGRASP_FUZZ_EXAMPLES", "100"))
 SEED = os.environ.get("GMMGRASP_FUZZ_SEED", "1")
-#: Every check runs, but positive_data_acceptance and negative_data_rejection only with
-#: GMMGRASP_FUZZ_STRICT=1: they still find schema-valid requests the service refuses for rules that
-#: depend on the geometry (a template with no grasp for the gripper, a base-placement region over
-#: max_placement_bases, a ur5 without a mobile base) and coverage-phase negative cases the hooks
-#: made valid; until they pass they would fail every CI run.
-EXCLUDED = (
-    []
-    if os.environ.get("GMMGRASP_FUZZ_STRICT") == "1"
-    else ["--exclude-checks", "positive_data_acceptance,negative_data_rejection"]
-)
+#: Every check runs; schemathesis' positive_data_acceptance through ``fuzz_hooks``'
+#: ``positive_data_acceptance_but_geometry``, which calls it and lets pass exactly the refusals of
+#: schema-valid requests that openapi.yaml documents and JSON Schema cannot state
+#: (``fuzz_hooks.GEOMETRIC_REFUSALS``).
+EXCLUDED = ["--exclude-checks", "positive_data_acceptance"]
 
 
 @dataclass
@@ -96,4 +91,6 @@ def test_schemathesis_finds_nothing(fuzz_target: Target, tmp_path: Path) -> None
     env = {**os.environ, "SCHEMATHESIS_HOOKS": "fuzz_hooks", "PYTHONPATH": str(HERE)}
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=1500, cwd=ROOT, env=env)
     out = proc.stdout + proc.stderr
-    assert proc.returncode == 0, out[-8000:]
+    (tmp_path / "schemathesis.log").write_text(out)
+    start = out.find(" FAILURES ")  # the failures, then the summary
+    assert proc.returncode == 0, out[start if start >= 0 else -8000 :][:30_000]

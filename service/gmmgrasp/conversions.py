@@ -15,6 +15,7 @@ import numpy.typing as npt
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.schemas import AngleInterval, Interval, Pose
 from gmmgrasp.se3 import (
+    Poses,
     make_transforms,
     matrices_to_quaternions_xyzw,
     quaternions_xyzw_to_matrices,
@@ -35,8 +36,9 @@ def pose_rows(poses: Sequence[Pose]) -> FloatArray:
     return rows.reshape(-1, 7)
 
 
-def rows_to_matrices(rows: FloatArray, pointer: str) -> FloatArray:
-    """``(N, 4, 4)`` from ``(N, 7)`` pose rows; a zero quaternion raises naming its index."""
+def rows_to_matrices(rows: FloatArray, pointer: str) -> Poses:
+    """``(N, 4, 4)`` from ``(N, 7)`` pose rows; a non-finite number or a zero quaternion raises naming
+    its index. The one check of wire poses: the result is ``Poses`` (see ``gmmgrasp.se3``)."""
     if not np.all(np.isfinite(rows)):
         bad = int(np.flatnonzero(~np.all(np.isfinite(rows), axis=1))[0])
         raise InvalidInputError(f"{pointer}/{bad}: non-finite number", field=f"{pointer}/{bad}")
@@ -51,7 +53,7 @@ def rows_to_matrices(rows: FloatArray, pointer: str) -> FloatArray:
         )
     q = rows[:, 3:] / scale[:, None]
     R = quaternions_xyzw_to_matrices(q / np.linalg.norm(q, axis=1)[:, None])
-    return make_transforms(R, rows[:, :3])
+    return Poses(make_transforms(R, rows[:, :3]))  # finite, unit quaternions: proper rotations
 
 
 def wire_poses_to_matrices(poses: Sequence[Pose], pointer: str = "/poses") -> FloatArray:

@@ -253,16 +253,21 @@ def require_table(loaded: LoadedRobot) -> ReachabilityTable:
 
 def _grasp_limits(limits: Limits) -> grasp_domain.GraspLimits:
     return grasp_domain.GraspLimits(
-        max_poses=limits.max_poses_per_request, max_grasps=limits.max_grasps, max_tsrs=limits.max_tsrs
+        max_poses_per_request=limits.max_poses_per_request,
+        max_grasps=limits.max_grasps,
+        max_tsrs=limits.max_tsrs,
     )
 
 
 def reachability(loaded: LoadedRobot, request: ReachabilityRequest, limits: Limits) -> ReachabilityResponse:
-    """Calibrated probability, raw density and in-workspace flag of every pose (one vectorised query)."""
+    """Calibrated probability, raw density and in-workspace flag of every pose (one vectorised query).
+
+    The poses are checked once, here (count, finite, non-zero quaternions, normalised); the table's
+    query takes them as ``Poses`` without checking again."""
     table = require_table(loaded)
     check_limit("max_poses_per_request", limits.max_poses_per_request, len(request.poses))
     T_base_tcp = rows_to_matrices(pose_rows(request.poses), "/poses")
-    result = grasp_domain.reachability(table, T_base_tcp, _grasp_limits(limits))
+    result = table.query_poses(T_base_tcp)
     metrics.POSES_QUERIED.labels(loaded.name).inc(len(request.poses))
     # model_construct: the lists come straight from float64/bool arrays, nothing to validate.
     return ReachabilityResponse.model_construct(

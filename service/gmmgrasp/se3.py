@@ -13,6 +13,8 @@ Layouts used across the package:
 
 from __future__ import annotations
 
+from typing import NewType
+
 import numpy as np
 import numpy.typing as npt
 from scipy.spatial.transform import Rotation
@@ -20,6 +22,12 @@ from scipy.spatial.transform import Rotation
 from gmmgrasp.errors import InvalidInputError
 
 FloatArray = npt.NDArray[np.float64]
+
+#: ``(N, 4, 4)`` float64 C-contiguous rigid transforms checked once, where they entered the service:
+#: finite, proper rotation blocks, last row ``(0, 0, 0, 1)``. Made by ``checked_poses`` (any array) or
+#: ``conversions.rows_to_matrices`` (wire poses: finite rows, normalised quaternions); functions that
+#: take ``Poses`` do not check them again (``ReachabilityTable.query_poses``).
+Poses = NewType("Poses", FloatArray)
 
 #: A rotation matrix whose columns deviate from orthonormal by more than this is rejected.
 ORTHONORMAL_TOLERANCE = 1e-6
@@ -115,6 +123,11 @@ def validate_transforms(T: object, name: str = "pose") -> FloatArray:
     if not np.all(np.abs(mat[:, 3, :] - _LAST_ROW) <= 1e-8 + 1e-5 * _LAST_ROW):
         raise InvalidInputError(f"{name}: last row of a homogeneous transform must be (0, 0, 0, 1)")
     return mat
+
+
+def checked_poses(T: object, name: str = "pose") -> Poses:
+    """``T`` ``(N, 4, 4)`` (a single ``(4, 4)`` is lifted) as ``Poses``; raises as ``validate_transforms``."""
+    return Poses(np.ascontiguousarray(validate_transforms(T, name)))
 
 
 def make_transforms(R: FloatArray, p: FloatArray) -> FloatArray:

@@ -25,7 +25,7 @@ from gmmgrasp.grasps.samplers import (
 from gmmgrasp.grasps.templates import Box, Cylinder, ObjectTemplate, TemplateOptions, template_tsr_set
 from gmmgrasp.grasps.tsr import TSR, TSRSet
 from gmmgrasp.robots.model import Robot
-from gmmgrasp.se3 import ORTHONORMAL_TOLERANCE, FloatArray
+from gmmgrasp.se3 import ORTHONORMAL_TOLERANCE, FloatArray, Poses
 from gmmgrasp.tables.table import ReachabilityQuery, ReachabilityTable
 
 
@@ -34,7 +34,7 @@ class GraspLimits(BaseModel):
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
-    max_poses: int = Field(default=10000, ge=1, description="poses per reachability call")
+    max_poses_per_request: int = Field(default=10000, ge=1, description="poses per reachability call")
     max_grasps: int = Field(default=1000, ge=1, description="grasps per sampling call")
     max_tsrs: int = Field(default=64, ge=1, description="TSRs per sampling call")
 
@@ -83,14 +83,15 @@ def reachability(
 ) -> ReachabilityQuery:
     """Reachability of poses ``T_base_tcp`` ``(N, 4, 4)`` or ``(4, 4)`` in the robot's base frame.
 
-    Validates (shape, finite, proper rotations, at most ``limits.max_poses``), then ``table.query``:
+    Validates (shape, finite, proper rotations, at most ``limits.max_poses_per_request``), then
+    ``table.query_poses``:
     calibrated probability, raw density, in-workspace flag and voxel per pose.
     """
     lim = limits or GraspLimits()
     T = _check_poses(T_base_tcp, "T_base_tcp")
-    if T.shape[0] > lim.max_poses:
-        raise LimitExceededError("max_poses", lim.max_poses, T.shape[0])
-    return table.query(T)
+    if T.shape[0] > lim.max_poses_per_request:
+        raise LimitExceededError("max_poses_per_request", lim.max_poses_per_request, T.shape[0])
+    return table.query_poses(Poses(T))
 
 
 def resolve_tsr_set(

@@ -25,6 +25,7 @@ from gmmgrasp.reachability.gmm import MixtureParams, kernel_arrays
 from gmmgrasp.reachability.representations import Representation, get_representation
 from gmmgrasp.reachability.sampling import quaternions_to_matrices
 from gmmgrasp.robots.model import Robot
+from gmmgrasp.se3 import Poses
 from gmmgrasp.tables.format import read_table_file
 from gmmgrasp.tables.grid import VoxelGrid
 from gmmgrasp.tables.lookup import OrientationLookup
@@ -225,6 +226,10 @@ class ReachabilityTable:
         T = np.ascontiguousarray(T)
         if not np.isfinite(T).all():
             raise InvalidInputError("T_base_tcp: contains NaN or infinite values", field="T_base_tcp")
+        return self.query_poses(Poses(T))
+
+    def query_poses(self, T: Poses) -> ReachabilityQuery:
+        """``query`` of poses checked at the boundary (``gmmgrasp.se3.Poses``): no check again."""
         n = T.shape[0]
         probability = np.empty(n)
         log_density = np.empty(n)

@@ -39,8 +39,8 @@ def test_reachability_rejects_bad_poses_and_enforces_the_limit(can_table: Reacha
         reachability(can_table, T)
     with pytest.raises(InvalidInputError, match=r"expected shape \(N, 4, 4\)"):
         reachability(can_table, np.zeros((3, 3)))
-    with pytest.raises(LimitExceededError, match="max_poses is limited to 2, got 3"):
-        reachability(can_table, np.tile(np.eye(4), (3, 1, 1)), GraspLimits(max_poses=2))
+    with pytest.raises(LimitExceededError, match="max_poses_per_request is limited to 2, got 3"):
+        reachability(can_table, np.tile(np.eye(4), (3, 1, 1)), GraspLimits(max_poses_per_request=2))
 
 
 def test_sample_grasps_from_a_template_is_deterministic_and_ordered(

@@ -10,8 +10,9 @@ ms at most), and runs ``decode_request`` on a larger one first in a worker proce
 worker refuses is refused with the worker's error (413 / 422, as ``decode_request`` raises it), and
 the service's own process never parses it; a body the worker accepts is then decoded here, at the
 cost of a valid request of that size. The worker processes start on the first large body (or
-``warm()``); a worker that dies is replaced and its body decoded here. Jobs in flight are bounded
-(``workers + queue``): a full vetter is a 503 (``ServiceBusyError``), like a full plan pool.
+``warm()``, in the background); a worker that dies is replaced and its body decoded here. Jobs in
+flight are bounded (``workers + queue``): a full vetter is a 503 (``ServiceBusyError``), like a full
+plan pool.
 """
 
 from __future__ import annotations
@@ -95,12 +96,20 @@ class BodyVetter:
                 self._executor = None
         broken.shutdown(wait=False, cancel_futures=True)
 
-    def warm(self) -> Future[bool] | None:
-        """Start the worker processes now (in the background) instead of on the first large body."""
+    def warm(self) -> threading.Thread | None:
+        """Start the worker processes now, in a background thread (the forkserver's import of the
+        decoder takes seconds on a busy machine), instead of on the first large body."""
         if self.workers == 0:
             return None
-        pool = self._pool()
-        return pool.submit(_ready)
+        thread = threading.Thread(target=self._warm, name="gmmgrasp-vetting-warm", daemon=True)
+        thread.start()
+        return thread
+
+    def _warm(self) -> None:
+        try:
+            self._pool().submit(_ready).result()
+        except Exception as exc:  # shut down meanwhile, or a worker that cannot start: the next body says
+            log.warning("body vetting workers did not start: %s", exc)
 
     def needs_worker(self, raw: bytes) -> bool:
         return self.workers > 0 and len(raw) > self.inline_bytes

@@ -42,7 +42,7 @@ REFUSED: dict[str, tuple[type[BaseModel], bytes]] = {
 @pytest.fixture(scope="module")
 def vetter() -> Iterator[BodyVetter]:
     v = BodyVetter(workers=1, queue=4, inline_bytes=16_384, retry_after=1.0)
-    v.warm().result(timeout=60)  # type: ignore[union-attr]  # warm() returns None only without workers; these tests have workers
+    v.warm().join(timeout=60)  # type: ignore[union-attr]  # warm() returns None only without workers; these tests have workers
     yield v
     v.shutdown()
 
@@ -117,7 +117,7 @@ def test_a_full_vetter_is_busy() -> None:
 def test_a_killed_worker_is_replaced_and_its_body_decoded_here() -> None:
     v = BodyVetter(workers=1, queue=2, inline_bytes=0, retry_after=1.0)
     try:
-        v.warm().result(timeout=60)  # type: ignore[union-attr]  # warm() returns None only without workers; these tests have workers
+        v.warm().join(timeout=60)  # type: ignore[union-attr]  # warm() returns None only without workers; these tests have workers
         executor = v._executor
         assert executor is not None
         (pid,) = executor._processes  # the worker process of the pool

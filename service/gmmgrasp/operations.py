@@ -861,19 +861,6 @@ def base_placement(
         received_at=received_at,
         cancel=cancel,
     )
-    grid = None
-    if result.grid is not None:
-        g = result.grid
-        grid = schemas.ScoreGridWire(
-            origin_x=g.origin_x,
-            origin_y=g.origin_y,
-            resolution=g.resolution,
-            nx=g.nx,
-            ny=g.ny,
-            score=g.score.tolist(),
-            yaw=g.yaw.tolist(),
-            free=g.free.tolist(),
-        )
     return schemas.BasePlacementResponse(
         success=result.success,
         reason=result.reason,
@@ -881,6 +868,19 @@ def base_placement(
         mobile_base_frame=mobile.frame,
         mount_height=result.mount_height,
         placements=[_placement_to_wire(p, result) for p in result.placements],
-        grid=grid,
+        grid=_grid_to_wire(result.grid) if result.grid is not None else None,
         statistics=schemas.BasePlacementStatistics(**dataclasses.asdict(result.statistics)),
+    )
+
+
+def _grid_to_wire(g: placement_domain.ScoreGrid) -> schemas.ScoreGridWire:
+    return schemas.ScoreGridWire(
+        origin_x=g.origin_x,
+        origin_y=g.origin_y,
+        resolution=g.resolution,
+        nx=g.nx,
+        ny=g.ny,
+        score=g.score.tolist(),
+        yaw=g.yaw.tolist(),
+        free=g.free.tolist(),
     )

@@ -9,7 +9,7 @@ from pathlib import Path
 from pydantic import ValidationError
 
 from gmmgrasp.errors import GmmGraspError
-from gmmgrasp.jobs.build import build_table
+from gmmgrasp.jobs.build import BuildSummary, build_table
 from gmmgrasp.jobs.options import BuildOptions, ReportOptions, RunOptions
 from gmmgrasp.kinematics import IKOptions
 from gmmgrasp.reachability.gmm import GMMOptions
@@ -90,6 +90,12 @@ def build_command(
     except GmmGraspError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 1
+    _print_summary(summary, out)
+    return 0
+
+
+def _print_summary(summary: BuildSummary, out: Path) -> None:
+    """What was written, and the table's accuracy with its 95 % intervals."""
     meta = summary.metadata
     acc = meta.get("accuracy") or {}
     stats = meta["stats"]
@@ -110,7 +116,6 @@ def build_command(
             print(f"warning: {ci['warning']}")
     if summary.report is not None:
         print(f"report: {summary.report}")
-    return 0
 
 
 def _interval(ci: list[float] | None) -> str:

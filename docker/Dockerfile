@@ -147,9 +147,20 @@ ARG PIP_NO_INDEX
 COPY --from=requirements-dev /reqs/dev.txt /reqs/dev.txt
 # hadolint ignore=DL3013
 RUN pip install -r /reqs/dev.txt && pip install --force-reinstall --no-deps example-robot-data  # pinned: PIP_CONSTRAINT
+# An editable install over a source tree with the shipped tables, as scripts/test.sh has it: the
+# suite's own services (test_new_robot serves its robot beside the shipped ur5 table) find tables/.
 COPY pyproject.toml README.md ./
+COPY tables ./tables
 COPY service ./service
-RUN pip install --no-deps . && python -c "import gmmgrasp.serve"
+RUN pip install --no-deps -e . && python -c "import gmmgrasp.serve"
+# The kernels the suite's own processes compile (serve's, and build-table's: test_build_table gives a
+# tiny build 240 s), compiled now into the tree's __pycache__ rather than in every run of the image.
+COPY docker/warm_cache.py ./docker/
+RUN python docker/warm_cache.py \
+ && gmmgrasp build-table --robot panda --resolution 0.25 --samples 150 --region 0.25,0.75,-0.25,0.25,0.0,0.75 \
+      --max-attempts 1500 --chunk-size 4 --accuracy-poses 400 --selection bic --max-components 3 \
+      --workers 1 --no-progress --no-report --out /tmp/warm/panda.npz \
+ && rm -rf /tmp/warm
 COPY tests ./tests
 COPY client ./client
 COPY openapi.yaml ./

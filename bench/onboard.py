@@ -12,6 +12,13 @@ Each step's wall time and CPU time (its processes') are printed and written to
 
     .venv/bin/python bench/onboard.py            # both parts (several minutes)
     .venv/bin/python bench/onboard.py --quick    # part 2 only, in this checkout's venv
+    .venv/bin/python bench/onboard.py --serve-only --caches cold   # part 1 only, nothing cached
+
+``--caches`` says what the fresh clone finds on the machine: ``warm`` (as it is: uv, its wheel cache
+and the compiled kernels of this source, as a machine that ran the quick start before has them),
+``cold-kernels`` (uv's caches warm, an empty kernel cache: the kernels compile) or ``cold`` (no uv,
+no wheel cache, no kernels: everything downloaded and compiled). The JSON goes to
+``bench/results/onboard.json``, or ``onboard_serve_<caches>.json`` with ``--serve-only``.
 """
 
 from __future__ import annotations
@@ -90,26 +97,49 @@ def _du_mb(path: Path) -> float:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="only the walk-through, in this checkout")
-    ap.add_argument("--json", type=Path, default=default_json_path("onboard"))
+    ap.add_argument("--serve-only", action="store_true", help="only the fresh clone's scripts/serve.sh")
+    ap.add_argument("--caches", choices=["warm", "cold-kernels", "cold"], default="warm")
+    ap.add_argument("--rev", default="HEAD", help="the commit to clone (several runs of one source)")
+    ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args()
+    if args.json is None:
+        args.json = default_json_path(f"onboard_serve_{args.caches}" if args.serve_only else "onboard")
     steps = Steps()
-    result: dict[str, Any] = {"machine": machine_info(), "load_average_start": os.getloadavg()}
+    result: dict[str, Any] = {
+        "machine": machine_info(),
+        "load_average_start": os.getloadavg(),
+        "caches": args.caches,
+    }
     scratch = Path(tempfile.mkdtemp(prefix="gmmgrasp-onboard-"))
     try:
         port, zport = free_port(), free_port()
         env = {**os.environ, "GMMGRASP_PORT": str(port), "GMMGRASP_ZENOH_LISTEN": f"tcp/127.0.0.1:{zport}"}
         env.pop("GMMGRASP_ROBOT_SPECS_DIR", None)
         env.pop("VIRTUAL_ENV", None)
+        if args.caches != "warm":  # scripts/setup.sh's kernel cache: GMMGRASP_KERNEL_CACHE_DIR first
+            env["GMMGRASP_KERNEL_CACHE_DIR"] = str(scratch / "kernels")
+        if args.caches == "cold":  # no uv (setup.sh installs it there), no wheel cache
+            env["XDG_CACHE_HOME"] = str(scratch / "cache")
+            env["UV_CACHE_DIR"] = str(scratch / "cache" / "uv")
+            env["PATH"] = os.pathsep.join(
+                d for d in env["PATH"].split(os.pathsep) if not (Path(d) / "uv").exists()
+            )
         if args.quick:
             repo = ROOT
             work = scratch
         else:
             repo = scratch / "gmmgrasp"
             steps.run("git clone", ["git", "clone", "-q", str(ROOT), str(repo)], scratch, env)
+            subprocess.run(["git", "checkout", "-q", args.rev], cwd=repo, check=True)
+            result["rev"] = subprocess.run(
+                ["git", "rev-parse", "--short", "HEAD"], cwd=repo, capture_output=True, text=True, check=True
+            ).stdout.strip()
             name = "fresh clone: scripts/serve.sh until /readyz 200"
             proc = steps.serve(name, ["bash", "scripts/serve.sh"], repo, env, port)
             _stop(proc)
             result["venv_mb_serve"] = _du_mb(repo / ".venv")
+            if args.serve_only:
+                return _report(steps, result, args.json)  # (the finally below cleans up)
             steps.run("scripts/setup.sh build", ["bash", "scripts/setup.sh", "build"], repo, env)
             result["venv_mb_build"] = _du_mb(repo / ".venv")
             work = repo
@@ -146,6 +176,10 @@ def main() -> None:
             _stop(proc)
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
+    _report(steps, result, args.json)
+
+
+def _report(steps: Steps, result: dict[str, Any], json_path: Path) -> None:
     result["steps"] = steps.rows
     walk = [r for r in steps.rows if not r["step"].startswith(("git clone", "fresh clone"))]
     result["walkthrough_wall_s"] = sum(r["wall_s"] for r in walk)
@@ -154,11 +188,13 @@ def main() -> None:
         [r["step"], f"{r['wall_s']:.1f}", "-" if r["cpu_s"] is None else f"{r['cpu_s']:.1f}"]
         for r in steps.rows
     ]
-    print_table(["step", "wall [s]", "CPU [s]"], rows, title="onboarding, timed")
-    for key in ("venv_mb_serve", "venv_mb_build", "plan_success", "walkthrough_wall_s", "load_average_start"):
+    title = f"onboarding, timed (caches: {result['caches']})"
+    print_table(["step", "wall [s]", "CPU [s]"], rows, title=title)
+    keys = ("venv_mb_serve", "venv_mb_build", "plan_success", "walkthrough_wall_s", "load_average_start")
+    for key in keys:
         if key in result:
             print(f"{key}: {result[key]}")
-    write_json(args.json, result)
+    write_json(json_path, result)
 
 
 if __name__ == "__main__":

@@ -191,6 +191,19 @@ def _spec_ref(urdf: Path, out_dir: Path | None) -> str:
     return str(urdf.resolve())
 
 
+def _find_srdf(urdf: Path) -> Path | None:
+    """The SRDF beside the URDF (``../srdf/`` or its own folder): ``<urdf stem>*.srdf`` first, else the
+    one named for the whole robot that the URDF is a part of (``talos.srdf`` for
+    ``talos_left_arm.urdf``: same link names, so its disabled collision pairs hold)."""
+    folders = [urdf.parent.parent / "srdf", urdf.parent]
+    for folder in folders:
+        match = next(iter(sorted(folder.glob(f"{urdf.stem}*.srdf"))), None)
+        if match is not None:
+            return match
+    whole = [p for folder in folders for p in folder.glob("*.srdf") if urdf.stem.startswith(p.stem + "_")]
+    return max(whole, key=lambda p: len(p.stem), default=None)
+
+
 def _srdf_homes(srdf: Path | None, arm: list[str]) -> list[tuple[str, list[float]]]:
     """The SRDF's group states that set every arm joint, "home" and "ready" first."""
     if srdf is None:
@@ -201,7 +214,12 @@ def _srdf_homes(srdf: Path | None, arm: list[str]) -> list[tuple[str, list[float
         return []
     out = []
     for state in root.findall("group_state"):
-        values = {j.get("name"): float(j.get("value", "0")) for j in state.findall("joint")}
+        values = {}
+        for j in state.findall("joint"):
+            try:
+                values[j.get("name")] = float(j.get("value", "0"))
+            except ValueError:  # a multi-DOF joint ("0 0 1.02 0 0 0 1": a humanoid's free flyer)
+                continue
         if all(n in values for n in arm):
             out.append((state.get("name", ""), [values[n] for n in arm]))
     return sorted(out, key=lambda s: s[0] not in ("home", "ready"))
@@ -219,13 +237,21 @@ def _free_home(robot: Robot, homes: list[tuple[str, list[float]]], reasons: list
         ("a random configuration (seed 0)", robot.random_configurations(1, rng)[0].tolist())
         for _ in range(200)
     ]
+    failed: dict[str, list[str]] = {}  # label -> the first contact of each try (random draws: many)
+    free = None
     for label, q in candidates:
         q = np.clip(q, robot.lower, robot.upper).tolist()
         contacts = checker.contacts(np.asarray(q))
         if not contacts:
-            reasons.append(f"home: {label}, free of self-collision")
-            return [round(float(v), 4) for v in q]
-        reasons.append(f"home: not {label}: {contacts[0].first} touches {contacts[0].second}")
+            free = (label, [round(float(v), 4) for v in q])
+            break
+        failed.setdefault(label, []).append(f"{contacts[0].first} touches {contacts[0].second}")
+    for label, hits in failed.items():
+        reasons.append(f"home: not {label}: {hits[0]}" + (f" ({len(hits)} tried)" if len(hits) > 1 else ""))
+    if free is not None:
+        reasons.append(f"home: {free[0]}, free of self-collision")
+        return free[1]
+    reasons.append("home: every candidate is in self-collision: the middle of the ranges; set home by hand")
     return middle
 
 
@@ -263,9 +289,7 @@ def draft_spec(
     )
     locked, revolute_jaws = _lock_fingers_open(grippers, reasons)
 
-    srdf = next(iter(sorted((urdf.parent.parent / "srdf").glob(f"{urdf.stem}*.srdf"))), None)
-    if srdf is None:
-        srdf = next(iter(sorted(urdf.parent.glob(f"{urdf.stem}*.srdf"))), None)
+    srdf = _find_srdf(urdf)
     homes = _srdf_homes(srdf, [j.name for j in arm])
     robot_name = name or re.sub(r"[^a-z0-9_]", "_", urdf.stem.lower()).strip("_") or "my_arm"
     if not re.match(r"^[a-z]", robot_name):
@@ -299,7 +323,22 @@ def draft_spec(
     tcp = infer_tcp(hand_points, finger_points, grippers, robot, reasons)
     if tcp is not None:
         spec = RobotSpec.model_validate({**spec.model_dump(), **tcp})
+        spec = _depth_within_palm(spec, urdf, reasons)
     return Draft(spec, reasons)
+
+
+def _depth_within_palm(spec: RobotSpec, urdf: Path, reasons: list[str]) -> RobotSpec:
+    """``finger_depth`` no deeper than the palm as ``check`` measures it in the TCP frame (jaws that
+    close in a V, like Talos's, leave the hand between them sooner than the slab at the TCP shows)."""
+    palm = palm_behind_tcp(hand_points_in(_build(spec, urdf), "gmmgrasp_tcp"))
+    if palm is None or spec.gripper.finger_depth <= palm:
+        return spec
+    depth = max(round(palm, 3), 0.005)
+    reasons.append(
+        f"gripper: finger_depth {spec.gripper.finger_depth} -> {depth} m: the hand lies between the jaws "
+        f"{palm * 1000:.0f} mm behind the TCP"
+    )
+    return spec.model_copy(update={"gripper": spec.gripper.model_copy(update={"finger_depth": depth})})
 
 
 def _draft_base(tree: _Tree, reasons: list[str]) -> str:
@@ -431,9 +470,25 @@ def _surface_points(geometry: object) -> FloatArray:
     return np.zeros((0, 3))
 
 
+def _jaw_links(robot: Robot) -> set[str]:
+    """The links that the locked gripper joints below the tip move (each jaw and what hangs off it)."""
+    tree = _Tree(*_parse_urdf(robot.urdf_path))
+    out: set[str] = set()
+    todo = [j.child for j in tree.movable_below(robot.spec.tip_frame) if j.name not in robot.spec.joints]
+    while todo:
+        link = todo.pop()
+        out.add(link)
+        todo.extend(k.child for k in tree.children.get(link, []))
+    return out
+
+
 def hand_points_in(robot: Robot, frame: str, links: set[str] | None = None) -> FloatArray:
     """Points on the hand's collision geometry (or only ``links``'), in ``frame`` (a URDF frame on the
-    hand's joint, or the TCP frame ``gmmgrasp_tcp``)."""
+    hand's joint, or the TCP frame ``gmmgrasp_tcp``).
+
+    The hand is the geometry on the last arm joint less the link that joint moves directly; when that
+    leaves only the locked jaws (the SO-101's fixed jaw is part of its wrist link), the wrist link's
+    geometry is the hand's fixed side and is included."""
     from gmmgrasp.collision.robot_geometry import robot_geometry
 
     geo = robot_geometry(robot)
@@ -441,13 +496,15 @@ def hand_points_in(robot: Robot, frame: str, links: set[str] | None = None) -> F
     f = robot.model.frames[fid]
     T_frame_joint = np.linalg.inv(np.asarray(f.placement.homogeneous))
     objs = list(geo.geometry_model.geometryObjects)
+    on_joint = [i for i in range(geo.n) if objs[i].parentJoint == f.parentJoint]
+    hand = {i for i in on_joint if geo.hand[i]}
+    if links is None and hand and {geo.link_names[i] for i in hand} <= _jaw_links(robot):
+        hand = set(on_joint)
     out = []
-    for i in range(geo.n):
-        if objs[i].parentJoint != f.parentJoint:
-            continue
+    for i in on_joint:
         if links is not None and geo.link_names[i] not in links:
             continue
-        if links is None and not geo.hand[i]:
+        if links is None and i not in hand:
             continue
         T = T_frame_joint @ np.asarray(objs[i].placement.homogeneous)
         p = _surface_points(objs[i].geometry)
@@ -484,6 +541,8 @@ def _tcp_frame(
         return None
     all_fingers = np.concatenate(moving)
     z = _snap(all_fingers.mean(axis=0))  # the fingers stick out of the palm along the approach
+    if len(moving) == 1 and grippers[0].type in ("revolute", "continuous") and abs(np.max(np.abs(z))) < 1.0:
+        z = _furthest_across(hand, _joint_axis_in_tip(robot, grippers[0]))
     if len(moving) >= 2:
         d = moving[1].mean(axis=0) - moving[0].mean(axis=0)
     else:
@@ -514,6 +573,22 @@ def _tcp_frame(
     behind = between[(between @ z) < depth - 1e-4]
     palm_depth = depth - float(np.max(behind @ z)) if behind.size else reach - palm
     return np.c_[x, y, z], y, position, hi - lo, palm_depth
+
+
+def _furthest_across(hand: FloatArray, axis: FloatArray) -> FloatArray:
+    """The direction across a revolute jaw's ``axis`` along which the hand reaches furthest, snapped.
+
+    One jaw swinging beside a fixed one (SO-101): the jaw's own centre lies off to its side, so the mean
+    of its points is no approach; both jaws' tips are furthest out along it, and it is across the axis
+    the jaw turns about."""
+    a = axis / np.linalg.norm(axis)
+    u = np.cross(a, [1.0, 0.0, 0.0] if abs(a[0]) < 0.9 else [0.0, 1.0, 0.0])
+    u /= np.linalg.norm(u)
+    v = np.cross(a, u)
+    t = np.linspace(0.0, 2.0 * np.pi, 360, endpoint=False)
+    dirs = np.outer(np.cos(t), u) + np.outer(np.sin(t), v)
+    reach = (hand @ dirs.T).max(axis=0)
+    return _snap(dirs[int(np.argmax(reach))])
 
 
 def _joint_axis_in_tip(robot: Robot, j: _Joint) -> FloatArray:
@@ -654,6 +729,15 @@ def check_spec(ref: str | Path) -> tuple[Robot | None, list[Problem]]:
                 f"uses the file name, so name them alike",
             )
         )
+    if len(spec.joints) < 6:
+        problems.append(
+            Problem(
+                "warning",
+                f"{len(spec.joints)} arm joints: the TCP reaches a {len(spec.joints)}-dimensional set of "
+                "poses, so a grasp at a given position and orientation is almost never reachable (tables, "
+                "IK and the grasp templates need 6 or more)",
+            )
+        )
     velocity = np.asarray(robot.model.velocityLimit)
     for name, v in zip(robot.joint_names, velocity, strict=True):
         if not (math.isfinite(v) and v > 0):
@@ -740,6 +824,19 @@ def _check_tcp(robot: Robot) -> list[Problem]:
     return out + _check_jaws(spec, pts, near)
 
 
+def palm_behind_tcp(pts: FloatArray) -> float | None:
+    """How far behind the TCP the hand first lies between the jaws (``pts``: the hand's points in the
+    TCP frame), within 2 cm of it along x: the deepest an object may enter. None: no jaws beside it."""
+    near = pts[(np.abs(pts[:, 2]) <= SLAB) & (np.abs(pts[:, 0]) < 0.02)]
+    left, right = near[near[:, 1] > 0], near[near[:, 1] < 0]
+    if left.size == 0 or right.size == 0:
+        return None
+    lo, hi = float(np.max(right[:, 1])), float(np.min(left[:, 1]))
+    centre, half = 0.5 * (lo + hi), 0.5 * (hi - lo)  # the gap's middle: a few mm off the TCP at most
+    between = pts[(np.abs(pts[:, 1] - centre) < half - 1e-4) & (np.abs(pts[:, 0]) < 0.02) & (pts[:, 2] < 0)]
+    return -float(np.max(between[:, 2])) if between.size else None
+
+
 def _check_jaws(spec: RobotSpec, pts: FloatArray, near: FloatArray) -> list[Problem]:
     """The jaws on both sides of the TCP along y, and ``max_opening`` / ``finger_depth`` against them
     (``pts``: the hand's points in the TCP frame; ``near``: those in line with the TCP along y)."""
@@ -775,17 +872,15 @@ def _check_jaws(spec: RobotSpec, pts: FloatArray, near: FloatArray) -> list[Prob
                 f"the TCP ({gap:.3f} m): the templates would offer grasps the jaws cannot take",
             )
         )
-    between = pts[(np.abs(pts[:, 1]) < 0.5 * gap - 1e-4) & (np.abs(pts[:, 0]) < 0.02) & (pts[:, 2] < 0)]
-    if between.size:
-        palm = -float(np.max(between[:, 2]))
-        if spec.gripper.finger_depth > palm + 0.005:
-            out.append(
-                Problem(
-                    "error",
-                    f"gripper.finger_depth {spec.gripper.finger_depth} m reaches past the palm "
-                    f"({palm:.3f} m behind the TCP)",
-                )
+    palm = palm_behind_tcp(pts)
+    if palm is not None and spec.gripper.finger_depth > palm + 0.005:
+        out.append(
+            Problem(
+                "error",
+                f"gripper.finger_depth {spec.gripper.finger_depth} m reaches past the palm "
+                f"({palm:.3f} m behind the TCP)",
             )
+        )
     return out
 
 

@@ -54,3 +54,29 @@ def test_check_explains_a_misplaced_tcp_in_one_line(tmp_path: Path, tcp: str, ex
     errors = [str(p) for p in problems if p.level == "error"]
     assert any(expected in e for e in errors), errors
     assert all("\n" not in e for e in errors)
+
+
+@pytest.mark.slow
+def test_one_jaw_beside_a_fixed_one_on_the_wrist_link(tmp_path: Path) -> None:
+    """SO-101: the fixed jaw is part of the wrist link and the moving jaw's centre lies off to its side;
+    the approach is still the way both jaws point (tip -z) and they close along tip x."""
+    draft = draft_spec(ERD / "so_arm_description" / "urdf" / "so101.urdf")
+    assert any(line.startswith("tcp: approach z = tip -z") for line in draft.reasons), draft.reasons
+    assert any("closing y = tip +x" in line for line in draft.reasons), draft.reasons
+    write_draft(draft, tmp_path / "so101.toml")
+    _, problems = check_spec(tmp_path / "so101.toml")
+    assert [p for p in problems if p.level == "error"] == []
+    assert any("5 arm joints" in str(p) for p in problems if p.level == "warning")  # 5 DOF: said so
+
+
+@pytest.mark.slow
+def test_an_arm_cut_from_a_whole_robot_takes_the_robots_srdf(tmp_path: Path) -> None:
+    """talos_left_arm.urdf: talos.srdf (a free-flyer state with seven values, disabled pairs without
+    which the wrist links always touch); V-shaped jaws: finger_depth as check measures the palm."""
+    draft = draft_spec(ERD / "talos_data" / "robots" / "talos_left_arm.urdf")
+    assert draft.spec.srdf is not None and draft.spec.srdf.endswith("srdf/talos.srdf")
+    assert "home: SRDF state 'half_sitting', free of self-collision" in draft.reasons
+    assert sum("not a random configuration" in line for line in draft.reasons) <= 1
+    write_draft(draft, tmp_path / "talos_left_arm.toml")
+    _, problems = check_spec(tmp_path / "talos_left_arm.toml")
+    assert [str(p) for p in problems] == []

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ctypes
 import logging
 import sys
 from dataclasses import dataclass
@@ -19,6 +20,11 @@ from gmmgrasp.registry import LoadedRobot, Registry, load_registry
 from gmmgrasp.settings import DEFAULT_TABLES_DIR, Limits, Settings
 
 log = logging.getLogger("gmmgrasp.serve")
+
+#: glibc's mallopt parameter number for the mmap threshold (malloc.h).
+_M_MMAP_THRESHOLD = -3
+#: Allocations from this size on get their own mapping, returned to the OS when freed, in [bytes].
+MMAP_THRESHOLD = 1 << 20
 
 
 class StartupError(Exception):
@@ -93,8 +99,25 @@ class Service:
         self.pools.shutdown(wait=False)
 
 
+def return_freed_arrays_to_the_os() -> bool:
+    """Fix glibc's mmap threshold at ``MMAP_THRESHOLD`` (whether it could: glibc only).
+
+    By default glibc raises the threshold after the first large block is freed (up to 32 MiB), so the
+    temporaries of the table loads then come from the heap and stay there as holes after they are
+    freed. With the threshold fixed, every large array is its own mapping and goes back to the OS:
+    ~40 MB less RSS for the three shipped tables (``bench/memory.py``), at the cost of a page fault per
+    4 KiB on arrays over 1 MiB, which no hot path allocates per request.
+    """
+    try:
+        libc = ctypes.CDLL("libc.so.6")
+    except OSError:  # not glibc (musl, macOS): keep the allocator's defaults
+        return False
+    return bool(libc.mallopt(_M_MMAP_THRESHOLD, MMAP_THRESHOLD))
+
+
 def build_service(settings: Settings) -> Service:
     """Everything but the HTTP server loop: tables loaded, bus started (when enabled)."""
+    return_freed_arrays_to_the_os()  # before the tables load (their temporaries are large)
     registry = load_for_serving(settings)
     pools = WorkPools(settings.pools)
     pools.bodies.warm()  # the body-vetting processes start while the rest starts up

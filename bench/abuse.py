@@ -154,9 +154,12 @@ class Poller:
         }
 
 
-def _probe_livez(url: str, stop: Any, out: Any) -> None:
-    """In the prober process: ``GET /livez`` every 10 ms on one keep-alive connection until ``stop``."""
+def _probe_livez(url: str, ready: Any, stop: Any, out: Any) -> None:
+    """In the prober process: ``GET /livez`` every 10 ms on one keep-alive connection until ``stop``
+    (``ready`` set once the connection answered)."""
     client = httpx.Client(base_url=url, timeout=60.0)
+    client.get("/livez")
+    ready.set()
     latencies: list[float] = []
     while not stop.is_set():
         t0 = time.perf_counter()
@@ -176,13 +179,18 @@ class LivezProber(Poller):
     def __init__(self, url: str) -> None:
         super().__init__(lambda: True)
         ctx = multiprocessing.get_context("spawn")
+        self._ready = ctx.Event()
         self._stop_event = ctx.Event()
         self._out = ctx.Queue()
-        self._proc = ctx.Process(target=_probe_livez, args=(url, self._stop_event, self._out), daemon=True)
+        args = (url, self._ready, self._stop_event, self._out)
+        self._proc = ctx.Process(target=_probe_livez, args=args, daemon=True)
 
     def __enter__(self) -> LivezProber:
         self._proc.start()
-        time.sleep(1.0)  # the prober's interpreter and its first probes
+        # the prober's interpreter imports this script first: seconds on a busy machine
+        if not self._ready.wait(timeout=120.0):
+            raise RuntimeError("the /livez prober process did not start within 120 s")
+        time.sleep(0.05)
         return self
 
     def __exit__(self, *_exc: object) -> None:

@@ -6,7 +6,8 @@ it for ~100 ms, and every thread of the service waited (the event loop too: ``/l
 during floods, issue 13). A worker thread does not help; another process does.
 
 ``BodyVetter.decode`` therefore decodes a body of at most ``inline_bytes`` where it is called (a few
-ms at most), and runs ``decode_request`` on a larger one first in a worker process. A body the
+ms at most); a larger one gets the size and value-count scan here (``wire.check_values``, in short
+GIL holds), then ``decode_request`` in a worker process. A body the
 worker refuses is refused with the worker's error (413 / 422, as ``decode_request`` raises it), and
 the service's own process never parses it; a body the worker accepts is then decoded here, at the
 cost of a valid request of that size. The worker processes start on the first large body (or
@@ -29,7 +30,7 @@ from pydantic import BaseModel
 
 from gmmgrasp.errors import GmmGraspError, ServiceBusyError
 from gmmgrasp.settings import Limits
-from gmmgrasp.wire import decode_request
+from gmmgrasp.wire import check_values, decode_request
 
 M = TypeVar("M", bound=BaseModel)
 
@@ -124,6 +125,7 @@ class BodyVetter:
             raise ServiceBusyError(
                 f"the body vetter is full ({self.capacity} large bodies in flight); retry later",
                 retry_after=self.retry_after,
+                pool="bodies",  # gmmgrasp_pool_rejected{pool="bodies"}
             )
         pool = self._pool()
         try:
@@ -153,8 +155,12 @@ class BodyVetter:
             raise _rebuild(refusal)
 
     def decode(self, model: type[M], raw: bytes, limits: Limits, *, dof: int | None = None) -> M:
-        """``decode_request(model, raw, ...)``, a large ``raw`` vetted in a worker first (blocking)."""
+        """``decode_request(model, raw, ...)``, a large ``raw`` vetted in a worker first (blocking).
+
+        The size and value-count checks run here first (``wire.check_values``: a scan in short GIL
+        holds), so a body they refuse is not copied to a worker."""
         if self.needs_worker(raw):
+            check_values(model, raw, limits, dof=dof)
             self.outcome(self.submit(model, raw, limits, dof))
         return decode_request(model, raw, limits, dof=dof)
 
@@ -163,6 +169,7 @@ class BodyVetter:
         (the loop is free meanwhile) and, accepted, decoded in a thread."""
         if not self.needs_worker(raw):
             return decode_request(model, raw, limits, dof=dof)
+        await asyncio.to_thread(check_values, model, raw, limits, dof=dof)
         future = self.submit(model, raw, limits, dof)
         if future is not None:
             await asyncio.wait((asyncio.wrap_future(future),))

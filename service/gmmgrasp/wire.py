@@ -191,19 +191,34 @@ def issues_of(exc: ValidationError, limit: int = MAX_ISSUES) -> list[dict[str, A
     return [{"loc": tuple(e["loc"]), "msg": e["msg"], "type": e["type"]} for e in complete[:limit]]
 
 
+#: ``check_values`` scans this many bytes per ``bytes.count`` call: each call holds the GIL, a loop of
+#: them lets other threads in between (about 1 ms each).
+SCAN_CHUNK = 1 << 20
+
+
+def check_values(model: type[BaseModel], raw: bytes, limits: Limits, *, dof: int | None = None) -> None:
+    """Steps 1 and 2 of ``decode_request`` alone (size, then the value count): a linear scan of ``raw``
+    that never holds the GIL for more than one ``SCAN_CHUNK``. Raises ``LimitExceededError`` (413)."""
+    if len(raw) > limits.max_body_bytes:
+        raise LimitExceededError("max_body_bytes", limits.max_body_bytes, len(raw))
+    bound = value_bound(model, limits, dof)
+    if bound < 0:
+        return
+    values = 0
+    for start in range(0, len(raw), SCAN_CHUNK):
+        end = start + SCAN_CHUNK
+        values += raw.count(b",", start, end) + raw.count(b":", start, end)
+    if values > bound:
+        raise LimitExceededError("max_json_values", bound, values)
+
+
 def decode_request(model: type[M], raw: bytes, limits: Limits, *, dof: int | None = None) -> M:
     """``model`` from the JSON body ``raw``; see the module docstring for the order of the checks.
 
     Raises ``LimitExceededError`` (413), ``InvalidInputError`` or ``_RequestValidationFailedError``
     (422, the first ``MAX_ISSUES`` issues and their count).
     """
-    if len(raw) > limits.max_body_bytes:
-        raise LimitExceededError("max_body_bytes", limits.max_body_bytes, len(raw))
-    bound = value_bound(model, limits, dof)
-    if bound >= 0:
-        values = raw.count(b",") + raw.count(b":")
-        if values > bound:
-            raise LimitExceededError("max_json_values", bound, values)
+    check_values(model, raw, limits, dof=dof)
     try:
         data = pydantic_core.from_json(raw)
     except ValueError as exc:

@@ -13,7 +13,7 @@ from typing import Any
 import pytest
 from pydantic import BaseModel
 
-from gmmgrasp import vetting
+from gmmgrasp import vetting, wire
 from gmmgrasp.errors import GmmGraspError, ServiceBusyError
 from gmmgrasp.schemas import IKRequest, PlanRequest, ReachabilityRequest
 from gmmgrasp.settings import Limits
@@ -105,7 +105,7 @@ def test_a_full_vetter_is_busy() -> None:
         first = v.submit(PlanRequest, raw, LIMITS, 7)
         with pytest.raises(ServiceBusyError) as info:
             v.submit(PlanRequest, raw, LIMITS, 7)
-        assert info.value.retry_after == 2.0
+        assert info.value.retry_after == 2.0 and info.value.pool == "bodies"
         assert first is not None
         assert first.result(timeout=60) is not None  # refused, and its slot is free again:
         second = v.submit(PlanRequest, raw, LIMITS, 7)
@@ -141,3 +141,11 @@ def test_no_workers_decodes_here() -> None:
     error = _refusal(lambda: v.decode(model, raw, LIMITS, dof=7))
     assert getattr(error, "bound", None) == "max_obstacles"
     assert v._executor is None
+
+
+def test_the_value_scan_counts_across_its_chunks() -> None:
+    raw = _body({"poses": [1] * (3 * wire.SCAN_CHUNK // 2 + 7)})  # 3 chunks, commas on the seams
+    error = _refusal(lambda: wire.check_values(ReachabilityRequest, raw, LIMITS))
+    assert getattr(error, "got", None) == raw.count(b",") + raw.count(b":")
+    assert getattr(error, "bound", None) == "max_json_values"
+    wire.check_values(ReachabilityRequest, _body({"poses": [POSE] * 100}), LIMITS)  # within: no error

@@ -15,6 +15,7 @@ from fastapi.testclient import TestClient
 
 from gmmgrasp.api import body
 from gmmgrasp.api.app import create_app
+from gmmgrasp.api.auth import required_scope
 from gmmgrasp.boundary import catalog
 from gmmgrasp.bus import keys
 from gmmgrasp.bus.config import zenoh_config
@@ -92,6 +93,9 @@ def test_both_adapters_serve_the_table(registry: Registry) -> None:
     for op in catalog.OPERATIONS:
         bus_op = default_operations()[op.name]
         assert (bus_op.request_model, bus_op.run, bus_op.pool) == (op.request, op.run, op.pool)
+    scopes = {op.name: required_scope(f"/v1/robots/panda/{op.name}") for op in catalog.OPERATIONS}
+    plans = {"plan": "plan", "motion": "plan", "base-placement": "plan"}
+    assert scopes == {op.name: plans.get(op.name, "query") for op in catalog.OPERATIONS}
 
 
 def test_one_offload_policy() -> None:
@@ -121,6 +125,7 @@ def test_a_new_entry_is_served_over_http(registry: Registry, with_toy: None) -> 
         doc = client.app.openapi()  # type: ignore[attr-defined]  # TestClient.app is the ASGI app
     op = doc["paths"]["/v1/robots/{robot}/echo"]["post"]
     assert op["operationId"] == "echo_twice" and op["summary"] == "Twice n"
+    assert op["x-gmmgrasp-scope"] == "query"  # not on the plan pool
     assert op["requestBody"]["content"]["application/json"]["schema"]["$ref"].endswith("/EchoRequest")
 
 

@@ -28,6 +28,7 @@ from typing import Literal
 
 from starlette.types import ASGIApp, Receive, Scope, Send
 
+from gmmgrasp.boundary import catalog
 from gmmgrasp.boundary.problems import PROBLEM_JSON, problem_from_error
 from gmmgrasp.errors import AuthenticationError, InvalidAPIKeyError, PermissionDeniedError
 from gmmgrasp.settings import Settings
@@ -198,8 +199,9 @@ def required_scope(path: str) -> ScopeName | Literal["any"] | None:
     if path == "/metrics":
         return "metrics"
     if path.startswith("/v1/"):
-        # base placement verifies with the planning pipeline: as expensive as a plan
-        return "plan" if path.rstrip("/").endswith(("/plan", "/motion", "/base-placement")) else "query"
+        # the operations on the plan pool (plan, motion, base placement) need the plan scope
+        planned = tuple(f"/{op.name}" for op in catalog.OPERATIONS if op.pool == "plan")
+        return "plan" if path.rstrip("/").endswith(planned) else "query"
     return "any"
 
 

@@ -4,6 +4,7 @@
 #   scripts/setup.sh            what serving needs (scripts/serve.sh runs this), slimmed (below)
 #   scripts/setup.sh build      + table builds on the local pool (scikit-learn, tqdm), all robot data
 #   scripts/setup.sh ray        + build + Ray (build-table --ray-address)
+#   scripts/setup.sh report     + matplotlib (gmmgrasp report, the HTML report of build-table)
 #   scripts/setup.sh dev        + build + ray + test and lint tools + the generated client (scripts/test.sh)
 #
 # Installs with uv (PyPI's `uv`, installed once per machine into ~/.cache/gmmgrasp/uv-VERSION unless
@@ -26,8 +27,8 @@ CACHE=${XDG_CACHE_HOME:-$HOME/.cache}/gmmgrasp
 extras=()
 for arg in "$@"; do
   case $arg in
-    build | ray | dev) extras+=("$arg") ;;
-    *) echo "scripts/setup.sh: unknown extra '$arg' (build, ray or dev)" >&2; exit 2 ;;
+    build | ray | report | dev) extras+=("$arg") ;;
+    *) echo "scripts/setup.sh: unknown extra '$arg' (build, ray, report or dev)" >&2; exit 2 ;;
   esac
 done
 

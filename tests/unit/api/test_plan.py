@@ -83,7 +83,7 @@ def test_plan_bad_input_and_bounds(table_client: TestClient) -> None:
                 "obstacles": [{**TABLE_TOP, "size": {"x": -1, "y": 1, "z": 1}}],
             },
             422,
-            "/obstacles/0",
+            "/obstacles/0/box/size/x",  # the schema's bound (BoxSize), the union member named
         ),
         (
             {

@@ -40,8 +40,8 @@ from gmmgrasp.collision.robot_geometry import GeometryRepresentation, RobotGeome
 from gmmgrasp.collision.scene import Box, Cylinder, Mesh, Obstacle, Scene, SceneLimits, Sphere, validate_scene
 from gmmgrasp.collision.spheres import SphereFilter, UnsupportedGeometryError
 from gmmgrasp.errors import InvalidInputError
-from gmmgrasp.kinematics.se3 import as_float_array
 from gmmgrasp.robots.model import Robot
+from gmmgrasp.se3 import as_float_array
 
 FloatArray = npt.NDArray[np.float64]
 BoolArray = npt.NDArray[np.bool_]

@@ -26,8 +26,8 @@ from gmmgrasp.collision.checker import (
 )
 from gmmgrasp.collision.robot_geometry import robot_geometry
 from gmmgrasp.collision.scene import Obstacle, Scene
-from gmmgrasp.kinematics.se3 import as_float_array
 from gmmgrasp.robots.model import Robot
+from gmmgrasp.se3 import as_float_array
 
 FloatArray = npt.NDArray[np.float64]
 BoolArray = npt.NDArray[np.bool_]

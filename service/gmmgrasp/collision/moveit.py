@@ -27,7 +27,7 @@ from scipy.spatial.transform import Rotation
 
 from gmmgrasp.collision.scene import Box, Cylinder, Mesh, Obstacle, Sphere
 from gmmgrasp.errors import InvalidInputError
-from gmmgrasp.kinematics.se3 import FloatArray
+from gmmgrasp.se3 import FloatArray
 
 # shape_msgs/SolidPrimitive type constants
 _PRIMITIVE_TYPES = {1: "box", 2: "sphere", 3: "cylinder", 4: "cone"}

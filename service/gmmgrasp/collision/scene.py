@@ -25,7 +25,7 @@ import numpy.typing as npt
 from pydantic import BaseModel, ConfigDict, Field
 
 from gmmgrasp.errors import InvalidInputError, LimitExceededError
-from gmmgrasp.kinematics.se3 import ORTHONORMAL_TOLERANCE, as_float_array, validate_transforms
+from gmmgrasp.se3 import ORTHONORMAL_TOLERANCE, as_float_array, validate_transforms
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]

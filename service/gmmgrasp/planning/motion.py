@@ -55,13 +55,13 @@ from gmmgrasp.collision.scene import Obstacle, Scene
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.grasps import TSRSet
 from gmmgrasp.kinematics import ArmKinematics, IKOptions, kinematics_for
-from gmmgrasp.kinematics.se3 import as_float_array, validate_transforms
 from gmmgrasp.planning.clock import CallClock as _Clock
 from gmmgrasp.planning.fast_rrt import FINE_CHECK_BELOW, FINE_RESOLUTION, plan_with_margin_ladder
 from gmmgrasp.planning.rrt import JointPath, RRTConnectOptions, RRTConnectSession
 from gmmgrasp.planning.smoothing import finish_trajectory
 from gmmgrasp.planning.trajectory import JointTrajectory, TimingOptions
 from gmmgrasp.robots.model import Robot
+from gmmgrasp.se3 import as_float_array, validate_transforms
 
 FloatArray = npt.NDArray[np.float64]
 

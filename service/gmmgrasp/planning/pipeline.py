@@ -98,13 +98,13 @@ from gmmgrasp.grasps import Box as BoxTemplate
 from gmmgrasp.grasps import Cylinder as CylinderTemplate
 from gmmgrasp.grasps.queries import resolve_tsr_set
 from gmmgrasp.kinematics import ArmKinematics, IKOptions, kinematics_for
-from gmmgrasp.kinematics.se3 import as_float_array, validate_transforms
 from gmmgrasp.planning.clock import CallClock as _Clock
 from gmmgrasp.planning.fast_rrt import FINE_CHECK_BELOW, FINE_RESOLUTION, MarginLadder
 from gmmgrasp.planning.rrt import JointPath, RRTConnectOptions, RRTConnectSession, straight_line_free
 from gmmgrasp.planning.smoothing import finish_trajectory
 from gmmgrasp.planning.trajectory import JointTrajectory, TimingOptions
 from gmmgrasp.robots.model import Robot
+from gmmgrasp.se3 import as_float_array, validate_transforms
 from gmmgrasp.tables.table import ReachabilityTable
 
 FloatArray = npt.NDArray[np.float64]

@@ -27,7 +27,8 @@ info:
     - every obstacle lies within 50 m of the base (its frame's distance plus its bounding radius;
       413 `max_extent`);
     - an object template has a grasp for the gripper (the robot's or the request's) and the
-      template options;
+      template options, and at most `max_tsrs` TSRs (413; cylinder side grasps come in 4 mm levels
+      over the finger depth);
     - the grasp poses composed from the object pose and its TSRs stay within 1e6 m;
     - a base placement's search grid (region area over the grid step, times the yaw steps) stays
       within `max_placement_bases` (413); a robot without a mobile base in its spec needs
@@ -3310,16 +3311,16 @@ components:
       type: object
     GripperParams:
       additionalProperties: false
-      description: Parallel-jaw gripper overriding the robot's own, in [m].
+      description: Parallel-jaw gripper overriding the robot's own, in [m] (each at most 0.5 m).
       properties:
         max_opening:
           exclusiveMinimum: 0.0
-          maximum: 1000.0
+          maximum: 0.5
           title: Max Opening
           type: number
         finger_depth:
           exclusiveMinimum: 0.0
-          maximum: 1000.0
+          maximum: 0.5
           title: Finger Depth
           type: number
       required:

@@ -812,7 +812,7 @@ export interface components {
         };
         /**
          * GripperParams
-         * @description Parallel-jaw gripper overriding the robot's own, in [m].
+         * @description Parallel-jaw gripper overriding the robot's own, in [m] (each at most 0.5 m).
          */
         GripperParams: {
             /** Max Opening */

@@ -383,11 +383,17 @@ ObjectTemplate = Annotated[CylinderObject | BoxObject, Field(discriminator="type
 BoxFace = Literal["+x", "-x", "+y", "-y", "+z", "-z"]
 
 
-class GripperParams(WireModel):
-    """Parallel-jaw gripper overriding the robot's own, in [m]."""
+#: A gripper dimension: positive and at most 0.5 m (the largest parallel-jaw grippers open about
+#: 0.3 m). Cylinder side grasps come in 4 mm levels over the finger depth: a 955 m finger made
+#: 417,801 TSRs in 295 s, 0.5 m makes about 200 in 0.3 s.
+GripperLength = Annotated[float, Field(allow_inf_nan=False, gt=0.0, le=0.5)]
 
-    max_opening: Length
-    finger_depth: Length
+
+class GripperParams(WireModel):
+    """Parallel-jaw gripper overriding the robot's own, in [m] (each at most 0.5 m)."""
+
+    max_opening: GripperLength
+    finger_depth: GripperLength
 
 
 class TemplateOptionsWire(WireModel):

@@ -11,14 +11,11 @@ already breaks the schema and must be refused whatever else it holds):
   at most a full turn (its upper bound cut);
 - a mesh's triangles have a positive area with indices below its vertex count (a degenerate mesh is
   replaced by a tetrahedron at its first vertex);
-- an object template with ``template_options`` or a ``gripper`` override that leave it no grasp is a
-  422 whose cause depends on the geometry: positive cases keep the robot's gripper and the template
-  defaults;
 - a base placement's search grid (region area over the position step, times the yaw steps) stays
   within ``max_placement_bases``: positive cases keep the default steps and a box region at most
   3 m wide, a polygon region within 2 m of its first vertex (scaled).
 
-Two rules are left to the check instead (``positive_data_acceptance_but_geometry``, run in place of
+Five rules are left to the check instead (``positive_data_acceptance_but_geometry``, run in place of
 schemathesis' ``positive_data_acceptance``, which it calls): a positive case may be refused only with
 exactly one of the problems in ``GEOMETRIC_REFUSALS``, each a rule of the request's geometry that
 openapi.yaml states in words (``info.description``) and JSON Schema cannot.
@@ -127,9 +124,6 @@ def map_case(context: schemathesis.HookContext, case: schemathesis.Case) -> sche
     goal = body.get("goal")
     if isinstance(goal, dict) and goal.get("type") == "joints" and "positions" in goal:
         goal["positions"] = _joints(goal["positions"], dof)
-    if isinstance(body.get("object"), dict):
-        body.pop("template_options", None)
-        body.pop("gripper", None)
     region = body.get("region")
     if "region" in body:  # a base placement
         body.pop("options", None)
@@ -166,6 +160,11 @@ class Refusal:
         )
 
 
+def _template_tsrs(body: Any, problem: dict[str, Any]) -> bool:
+    """The TSRs refused are a template's (the request gave ``object``, not a list of TSRs)."""
+    return isinstance(body, dict) and isinstance(body.get("object"), dict) and not body.get("tsrs")
+
+
 def _obstacles_together(body: Any, problem: dict[str, Any]) -> bool:
     """A base placement's ``floor_obstacles`` and ``obstacles`` together are the count refused."""
     if not isinstance(body, dict) or "region" not in body:
@@ -197,6 +196,13 @@ GEOMETRIC_REFUSALS = (
         "lists' lengths (each list alone has the maxItems)",
         bound="max_obstacles",
         holds=_obstacles_together,
+    ),
+    Refusal(
+        413,
+        "an object template whose TSRs (side grasps in 4 mm levels over the finger depth) number more "
+        "than max_tsrs: a count of the gripper and the template together",
+        bound="max_tsrs",
+        holds=_template_tsrs,
     ),
     Refusal(
         422,

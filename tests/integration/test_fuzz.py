@@ -94,3 +94,4 @@ def test_schemathesis_finds_nothing(fuzz_target: Target, tmp_path: Path) -> None
     (tmp_path / "schemathesis.log").write_text(out)
     start = out.find(" FAILURES ")  # the failures, then the summary
     assert proc.returncode == 0, out[start if start >= 0 else -8000 :][:30_000]
+    print(out[out.find(" SUMMARY ") :])  # with -s or -rP: operations, phases, cases, time

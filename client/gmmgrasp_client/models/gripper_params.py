@@ -10,7 +10,7 @@ T = TypeVar("T", bound="GripperParams")
 
 @_attrs_define
 class GripperParams:
-    """Parallel-jaw gripper overriding the robot's own, in [m].
+    """Parallel-jaw gripper overriding the robot's own, in [m] (each at most 0.5 m).
 
     Attributes:
         max_opening (float):

@@ -58,7 +58,8 @@ geometry, which JSON Schema cannot compare; breaking one is a 422 (or the 413 na
 - every obstacle lies within 50 m of the base (its frame's distance plus its bounding radius;
   413 `max_extent`);
 - an object template has a grasp for the gripper (the robot's or the request's) and the
-  template options;
+  template options, and at most `max_tsrs` TSRs (413; cylinder side grasps come in 4 mm levels
+  over the finger depth);
 - the grasp poses composed from the object pose and its TSRs stay within 1e6 m;
 - a base placement's search grid (region area over the grid step, times the yaw steps) stays
   within `max_placement_bases` (413); a robot without a mobile base in its spec needs

@@ -310,3 +310,21 @@ def test_tsr_angles_within_a_full_turn_as_the_schema_states_it(table_client: Tes
         assert grasps.is_valid(body) == valid, yaw
         r = table_client.post("/v1/robots/panda/grasps", json=body)
         assert r.status_code == (200 if valid else 422), (yaw, r.text[:300])
+
+
+def test_a_gripper_override_is_at_most_half_a_metre_as_the_schema_states_it(table_client: TestClient) -> None:
+    """Side grasps come in 4 mm levels over the finger depth: a 955 m finger made 417,801 TSRs (295 s,
+    found by schemathesis as a read timeout); the bound keeps a template's TSRs to a few hundred."""
+    doc = table_client.get("/openapi.json").json()
+    grasps = _validator(doc, "GraspsRequest")
+    for size, status in [(0.1, 200), (0.5, 413), (0.5000001, 422), (955.4, 422)]:
+        gripper = {"max_opening": size, "finger_depth": size}
+        body = {"object_pose": POSE, "object": CAN, "gripper": gripper, "n": 2}
+        assert grasps.is_valid(body) == (status != 422), size
+        r = table_client.post("/v1/robots/panda/grasps", json=body)
+        assert r.status_code == status, (size, r.text[:300])
+        if status == 413:  # documented (info.description): a template's TSRs count against max_tsrs
+            assert r.json()["bound"] == "max_tsrs", r.text
+        if status == 422:
+            pointers = {e["pointer"] for e in r.json()["errors"]}
+            assert pointers == {"/gripper/max_opening", "/gripper/finger_depth"}, r.text

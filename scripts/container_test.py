@@ -485,9 +485,9 @@ def run_tests_image(run: Run, watch: ListenWatch) -> None:
         "seconds": round(time.monotonic() - t0, 1),
     }
     log(f"tests image: {summary.strip('= ')} (exit {proc.returncode})")
-    if proc.returncode != 0 or " passed" not in summary:
+    if proc.returncode != 0 or " passed" not in summary:  # failed at the end, after the other checks ran
         print(proc.stdout[-6000:], proc.stderr[-2000:], sep="\n")
-        raise ContainerCheckError(f"the tests image failed against the proxy and the router: {summary}")
+        run.results["tests_image"]["failed"] = True
 
 
 def worker_build(run: Run) -> None:
@@ -696,6 +696,9 @@ def main(argv: list[str]) -> int:
         }
         print_table(run.results)
         problems = []
+        if run.results.get("tests_image", {}).get("failed"):
+            t = run.results["tests_image"]
+            problems.append(f"the tests image failed against the proxy and the router: {t['summary']}")
         if run.results["images_mb"]["service"] > SERVICE_IMAGE_LIMIT_MB:
             problems.append(
                 f"service image {run.results['images_mb']['service']} MB > {SERVICE_IMAGE_LIMIT_MB} MB"

@@ -323,14 +323,18 @@ def draft_spec(
     tcp = infer_tcp(hand_points, finger_points, grippers, robot, reasons)
     if tcp is not None:
         spec = RobotSpec.model_validate({**spec.model_dump(), **tcp})
-        spec = _depth_within_palm(spec, urdf, reasons)
+        spec = _depth_within_palm(spec, hand_points, reasons)
     return Draft(spec, reasons)
 
 
-def _depth_within_palm(spec: RobotSpec, urdf: Path, reasons: list[str]) -> RobotSpec:
+def _depth_within_palm(spec: RobotSpec, hand: FloatArray, reasons: list[str]) -> RobotSpec:
     """``finger_depth`` no deeper than the palm as ``check`` measures it in the TCP frame (jaws that
-    close in a V, like Talos's, leave the hand between them sooner than the slab at the TCP shows)."""
-    palm = palm_behind_tcp(hand_points_in(_build(spec, urdf), "gmmgrasp_tcp"))
+    close in a V, like Talos's, leave the hand between them sooner than the slab at the TCP shows).
+    ``hand``: the hand's points in the tip frame, moved here into the spec's TCP frame."""
+    from gmmgrasp.se3 import quaternions_xyzw_to_matrices
+
+    R = quaternions_xyzw_to_matrices(np.asarray([spec.tcp.orientation], dtype=np.float64))[0]
+    palm = palm_behind_tcp((hand - np.asarray(spec.tcp.position)) @ R)
     if palm is None or spec.gripper.finger_depth <= palm:
         return spec
     depth = max(round(palm, 3), 0.005)

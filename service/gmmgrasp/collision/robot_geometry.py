@@ -253,14 +253,17 @@ def convex_hull_of_convex_mesh(geometry: coal.BVHModelBase) -> coal.ConvexBase |
         hull = ConvexHull(V)
     except QhullError:  # flat or degenerate
         return None
-    depth = -(V @ hull.equations[:, :3].T + hull.equations[:, 3]).max(axis=1)
+    # the volume first (O(faces)): it turns down most non-convex meshes before the vertex test, whose
+    # cost is vertices x hull facets (a detailed visual-grade mesh: 10^4 x 10^4)
     a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
     volume = abs(float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum()) / 6.0)  # closed meshes only
-    if (
-        depth.max() > CONVEX_VERTEX_TOLERANCE
-        or abs(volume - hull.volume) > CONVEX_VOLUME_TOLERANCE * hull.volume
-    ):
+    if abs(volume - hull.volume) > CONVEX_VOLUME_TOLERANCE * hull.volume:
         return None
+    E = hull.equations
+    for i in range(0, V.shape[0], 1024):  # in blocks: bounded memory
+        depth = -(V[i : i + 1024] @ E[:, :3].T + E[:, 3]).max(axis=1)
+        if depth.max() > CONVEX_VERTEX_TOLERANCE:
+            return None
     if not geometry.buildConvexHull(False, "Qt"):
         return None
     return geometry.convex

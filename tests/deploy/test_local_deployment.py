@@ -255,7 +255,9 @@ def test_the_test_subcommand_passes_end_to_end(tmp_path: Path) -> None:
     runs = re.findall(r"== (gmmgrasp-\d): exit (\d+)", out)
     assert runs == [("gmmgrasp-1", "0"), ("gmmgrasp-2", "0")], out
     # the interpreter is this one (python or python3, by path); the rest is the Dockerfile ENTRYPOINT
-    assert out.count(" -m pytest -q tests/integration -m integration -k not slow") == 2
+    ignores = r"( --ignore=tests/integration/\S+\.py)*"
+    command = rf" -m pytest -q tests/integration -m integration{ignores} -k not slow"
+    assert len(re.findall(command, out)) == 2, out
     assert len(re.findall(r"\d+ passed", out)) == 2
     assert time.monotonic() - t0 < 600
 

@@ -171,5 +171,7 @@ HEALTHCHECK NONE
 # scripts/local_deploy.py runs exactly this command (it reads it from here) against a local deployment.
 # Two modules test the checkout, not a deployment, and are left out: test_readme runs the README's
 # commands (scripts/, a .venv) and test_ts_client runs client-ts under node with its node_modules;
-# this image has neither, and scripts/test.sh runs both against its own live services.
-ENTRYPOINT ["python", "-m", "pytest", "-q", "tests/integration", "-m", "integration", "--ignore=tests/integration/test_readme.py", "--ignore=tests/integration/test_ts_client.py"]
+# this image has neither, and scripts/test.sh runs both against its own live services. The Ray head
+# test is left out too: Ray's gcs_server, raylet and agents listen on every interface whatever
+# --node-ip-address says, and this image shares the host's network (seen: *:PORT and 0.0.0.0:PORT).
+ENTRYPOINT ["python", "-m", "pytest", "-q", "tests/integration", "-m", "integration", "--ignore=tests/integration/test_readme.py", "--ignore=tests/integration/test_ts_client.py", "--deselect=tests/integration/test_build_table.py::test_ray_head_build_matches_local"]

@@ -262,10 +262,16 @@ def test_tests_service_runs_the_integration_marker() -> None:
     local_deploy = load_local_deploy()
     cmd = local_deploy.stage_entrypoint(DOCKERFILE, "tests")
     assert cmd[:7] == ["python", "-m", "pytest", "-q", "tests/integration", "-m", "integration"]
-    # left out: the two modules that test the checkout (README commands, client-ts under node)
-    ignored = sorted(a.removeprefix("--ignore=") for a in cmd[7:])
+    # left out: the two modules that test the checkout (README commands, client-ts under node), and the
+    # Ray head test (Ray listens on every interface, and the image runs on the host's network)
+    ignored = sorted(a.removeprefix("--ignore=") for a in cmd[7:] if a.startswith("--ignore="))
     assert ignored == ["tests/integration/test_readme.py", "tests/integration/test_ts_client.py"], cmd
     assert all((ROOT / path).is_file() for path in ignored)
+    deselected = [a.removeprefix("--deselect=") for a in cmd[7:] if a.startswith("--deselect=")]
+    assert deselected == ["tests/integration/test_build_table.py::test_ray_head_build_matches_local"], cmd
+    path, name = deselected[0].split("::")
+    assert f"def {name}(" in (ROOT / path).read_text()
+    assert len(ignored) + len(deselected) == len(cmd) - 7, cmd
     assert not {"command", "entrypoint"} & set(SERVICES["tests"])  # compose runs the image's command as is
     markers = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["pytest"]["ini_options"]["markers"]
     assert any(m.startswith("integration:") for m in markers)

@@ -239,4 +239,8 @@ def test_full_plan_pool_is_503(
             assert r.json()["type"] == "urn:gmmgrasp:problem:service-busy"
         finally:
             gate.set()
+        # the slot is released by the job's done callback, just after the job returns: wait for it
+        deadline = time.monotonic() + 10.0
+        while pool.in_flight and time.monotonic() < deadline:
+            time.sleep(0.01)
         assert client.post(URL, json={"goal": JOINTS}).status_code == 200

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import threading
+import time
 from collections.abc import Callable
 
 import numpy as np
@@ -29,7 +30,15 @@ def test_plan_trajectory_is_valid(table_client: TestClient) -> None:
     robot = load_robot("panda")
     r = table_client.post(
         "/v1/robots/panda/plan",
-        json={"object_pose": OBJECT_POSE, "object": CAN, "obstacles": [TABLE_TOP], "seed": 0},
+        # a generous budget: this checks the trajectory, not the speed (a first call on a loaded
+        # machine may spend the default 2 s loading compiled kernels before its first grasp)
+        json={
+            "object_pose": OBJECT_POSE,
+            "object": CAN,
+            "obstacles": [TABLE_TOP],
+            "seed": 0,
+            "options": {"time_budget": 10.0},
+        },
     )
     assert r.status_code == 200, r.text
     body = r.json()
@@ -127,5 +136,9 @@ def test_full_plan_pool_is_503_with_retry_after(
             assert r.json()["type"] == "urn:gmmgrasp:problem:service-busy"
         finally:
             gate.set()
+        # the slot is released by the job's done callback, just after the job returns: wait for it
+        deadline = time.monotonic() + 10.0
+        while pool.in_flight and time.monotonic() < deadline:
+            time.sleep(0.01)
         r = client.post("/v1/robots/panda/plan", json={"object_pose": OBJECT_POSE, "object": CAN})
         assert r.status_code == 200

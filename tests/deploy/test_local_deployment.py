@@ -255,7 +255,7 @@ def test_the_test_subcommand_passes_end_to_end(tmp_path: Path) -> None:
     runs = re.findall(r"== (gmmgrasp-\d): exit (\d+)", out)
     assert runs == [("gmmgrasp-1", "0"), ("gmmgrasp-2", "0")], out
     # the interpreter is this one (python or python3, by path); the rest is the Dockerfile ENTRYPOINT
-    ignores = r"( --ignore=tests/integration/\S+\.py)*"
+    ignores = r"( --(?:ignore|deselect)=tests/integration/\S+)*"
     command = rf" -m pytest -q tests/integration -m integration{ignores} -k not slow"
     assert len(re.findall(command, out)) == 2, out
     assert len(re.findall(r"\d+ passed", out)) == 2

@@ -126,7 +126,10 @@ def test_abandoned_plans_are_cancelled_and_free_the_pool(service: Service) -> No
         == WORKERS + QUEUE - 2
     )
     assert delta("gmmgrasp_http_requests_total", method="POST", route="plan_motion", status="499") == 2
-    assert delta("gmmgrasp_plan_outcomes_total", robot="panda", reason="cancelled") == WORKERS
+    # the running plans end as cancelled; a queued plan that a freed worker took up just before its
+    # own hang-up was noticed ran too, and ends the same way
+    outcomes = delta("gmmgrasp_plan_outcomes_total", robot="panda", reason="cancelled")
+    assert WORKERS <= outcomes <= WORKERS + QUEUE - 2, outcomes
     log = service.proc.log()
     print(*(line for line in log.splitlines() if "client went away" in line), sep="\n")
     assert "client went away; stopped" in log and "client went away; dropped from the queue" in log

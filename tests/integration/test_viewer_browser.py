@@ -151,7 +151,8 @@ def test_bad_input_shows_the_problem_detail(viewer_run: tuple[dict[str, Any], Pa
     assert bad["problemVisible"] is True
     problem = bad["state"]["lastProblem"]
     assert problem["status"] == 422 and problem["type"] == "urn:gmmgrasp:problem:invalid-input"
-    assert "/obstacles/0" in bad["problemText"] and "edge lengths must be > 0" in bad["problemText"]
+    # the schema's bound on a box edge (BoxSize), named with its JSON pointer
+    assert "/obstacles/0/box/size/x" in bad["problemText"] and "greater than 0" in bad["problemText"]
     _assert_picture(out / "viewer-bad-scene.png")
     not_json = _step(result, "not_json")
     assert "is not JSON" in not_json["problemText"]

@@ -489,14 +489,46 @@ def _scene_limits(limits: Limits, extra_obstacles: int) -> collision.SceneLimits
 CANCELLABLE_TRY = 0.1
 
 
-def _plan_options(request: PlanRequest, limits: Limits) -> planning.PlanOptions:
+def _plan_options(
+    request: PlanRequest, limits: Limits, cancel: threading.Event | None
+) -> planning.PlanOptions:
+    """The planner's options for a request: the wire options over the defaults, the service's time
+    budget and scene limits, and RRT-Connect tries of at most ``CANCELLABLE_TRY`` when cancellable."""
     wire = with_time_budget(request.options or PlanOptionsWire(), limits)
     overrides: dict[str, Any] = wire.model_dump(exclude_none=True)
     overrides.update(sampler=request.sampler, seed=request.seed)
     options = planning.PlanOptions(**overrides)
     # The checker validates the scene with the target added: one more than the caller's obstacles.
     collision_options = options.collision.model_copy(update={"limits": _scene_limits(limits, 1)})
-    return options.model_copy(update={"collision": collision_options})
+    options = options.model_copy(update={"collision": collision_options})
+    if cancel is None:
+        return options
+    tries = {
+        "planning_time_per_goal": min(options.planning_time_per_goal, CANCELLABLE_TRY),
+        "max_planning_time_per_goal": min(options.max_planning_time_per_goal, CANCELLABLE_TRY),
+    }
+    return options.model_copy(update=tries)
+
+
+def _plan_tsr_set(loaded: LoadedRobot, request: PlanRequest, limits: Limits) -> grasp_domain.TSRSet:
+    """The plan's grasp regions, built and limited exactly as ``/grasps`` builds them."""
+    grasp_request = GraspsRequest(
+        object_pose=request.object_pose,
+        object=request.object,
+        tsrs=request.tsrs,
+        gripper=request.gripper,
+        template_options=request.template_options,
+    )
+    return grasp_tsr_set(loaded, grasp_request, limits)
+
+
+def _plan_target(request: PlanRequest, T_base_object: np.ndarray) -> collision.Obstacle | None:
+    """The object to grasp as an obstacle: the request's ``target``, else its template's shape, else none."""
+    if request.target is not None:
+        return _obstacle_from_wire(request.target, "/target")
+    if request.object is not None:
+        return planning.target_from_template(_template(request.object), T_base_object)
+    return None
 
 
 def _outcome(reason: str | None, cancel: threading.Event | None) -> str:
@@ -544,32 +576,13 @@ def plan(
     (an HTTP client hung up); the plan then stops at its next clock check (counted as ``cancelled``).
     """
     robot = loaded.robot
-    options = _plan_options(request, limits)
-    if cancel is not None:
-        tries = {
-            "planning_time_per_goal": min(options.planning_time_per_goal, CANCELLABLE_TRY),
-            "max_planning_time_per_goal": min(options.max_planning_time_per_goal, CANCELLABLE_TRY),
-        }
-        options = options.model_copy(update=tries)
+    options = _plan_options(request, limits, cancel)
     if loaded.table is None and options.sampler != "uniform":
         raise NoTableError(loaded.name)
     start = joint_vector(request.start, robot.dof, "/start")
     T_base_object = pose_to_matrix(request.object_pose, "/object_pose")
-    grasp_request = GraspsRequest(
-        object_pose=request.object_pose,
-        object=request.object,
-        tsrs=request.tsrs,
-        gripper=request.gripper,
-        template_options=request.template_options,
-    )
-    tsr_set = grasp_tsr_set(loaded, grasp_request, limits)
+    tsr_set = _plan_tsr_set(loaded, request, limits)
     scene = scene_from_wire(request.obstacles, limits, request.target)
-    if request.target is not None:
-        target: collision.Obstacle | None = _obstacle_from_wire(request.target, "/target")
-    elif request.object is not None:
-        target = planning.target_from_template(_template(request.object), T_base_object)
-    else:
-        target = None
     result = planning.plan_grasp(
         robot,
         loaded.table,
@@ -578,40 +591,46 @@ def plan(
         T_base_object,
         tsr_set,
         options,
-        target=target,
+        target=_plan_target(request, T_base_object),
         received_at=received_at,
         cancel=cancel,
     )
-    st = result.statistics
     metrics.PLAN_OUTCOMES.labels(robot.name, _outcome(result.reason, cancel)).inc()
-    metrics.PLAN_IK_CALLS.labels(robot.name).inc(st.ik_calls)
-    grasp = None
-    if result.grasp is not None:
-        grasp = PlannedGrasp(
-            pose=matrix_to_wire_pose(result.grasp.T_base_tcp),
-            probability=result.grasp.probability,
-            candidate_index=result.grasp.index,
-            tsr_index=result.grasp.tsr_index,
-            approach=result.grasp.approach,
-            pregrasp_offset=result.grasp.pregrasp_offset,
-        )
+    metrics.PLAN_IK_CALLS.labels(robot.name).inc(result.statistics.ik_calls)
+    return plan_result_to_wire(result)
+
+
+def planned_grasp_to_wire(grasp: planning.ChosenGrasp) -> PlannedGrasp:
+    """The wire form of the grasp a plan chose."""
+    return PlannedGrasp(
+        pose=matrix_to_wire_pose(grasp.T_base_tcp),
+        probability=grasp.probability,
+        candidate_index=grasp.index,
+        tsr_index=grasp.tsr_index,
+        approach=grasp.approach,
+        pregrasp_offset=grasp.pregrasp_offset,
+    )
+
+
+def plan_result_to_wire(result: planning.PlanResult) -> PlanResponse:
+    """The wire ``PlanResponse`` of a domain plan result; ``approach_start`` indexes the trajectory's
+    points where the straight approach to the grasp begins."""
     trajectory = None
     approach_start = None
     if result.trajectory is not None:
-        traj = result.trajectory
-        trajectory = trajectory_to_wire(traj)
+        trajectory = trajectory_to_wire(result.trajectory)
         if result.approach_index is not None:
-            approach_start = int(traj.waypoint_indices[result.approach_index])
+            approach_start = int(result.trajectory.waypoint_indices[result.approach_index])
     return PlanResponse(
         success=result.success,
         reason=result.reason,
         message=result.message,
-        grasp=grasp,
+        grasp=None if result.grasp is None else planned_grasp_to_wire(result.grasp),
         goal=None if result.goal_q is None else result.goal_q.tolist(),
         pregrasp=None if result.pregrasp_q is None else result.pregrasp_q.tolist(),
         approach_start=approach_start,
         trajectory=trajectory,
-        statistics=PlanStatistics(**dataclasses.asdict(st)),
+        statistics=PlanStatistics(**dataclasses.asdict(result.statistics)),
     )
 
 

@@ -18,7 +18,9 @@ first point is the start, the final TCP inside the object's TSR set by pinocchio
 trajectory counts as a failure.
 
 **Motion mode** (``--mode motion``). The same problems as start -> goal configuration motions: a JSON
-``/motion`` body (``goal`` of type ``joints`` = the MBM goal), answered by ``operations.motion``. The
+``/motion`` body (``goal`` of type ``joints`` = the MBM goal, read as MoveIt reads it: a goal up to
+``plan_command.MOVEIT_BOUNDS_CLAMP`` outside the joint limits is moved onto them; ``strict`` counts
+those as failures), answered by ``operations.motion``. The
 held object is in the scene as the request's ``target``: an obstacle for every link except the hand's
 (palm and fingers), which may touch it, as they do at the goal (MBM goals grasp it); every other
 object is a plain obstacle. Every trajectory is re-validated by ``planning.validate_motion``
@@ -36,6 +38,7 @@ same python-fcl rule.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import io
 import itertools
 import json
@@ -66,6 +69,7 @@ from gmmgrasp.collision import (
 )
 from gmmgrasp.collision.fcl_checker import FclCollisionChecker
 from gmmgrasp.conversions import matrix_to_wire_pose
+from gmmgrasp.plan_command import MOVEIT_BOUNDS_CLAMP, moveit_joint_goal
 from gmmgrasp.planning import PlanResult, fast_rrt, validate_motion, validate_plan
 from gmmgrasp.planning.fast_rrt import CompiledRRTConnect
 from gmmgrasp.planning.rrt import RRTConnectSession
@@ -251,12 +255,22 @@ def run_problem(
     return rec
 
 
+def moveit_goal(loaded: LoadedRobot, q: np.ndarray) -> np.ndarray:
+    """The goal ``/motion`` plans to for the MBM goal ``q``: moved onto the joint limits when at most
+    ``MOVEIT_BOUNDS_CLAMP`` outside them (as ``moveit_joint_goal`` asks), else ``q`` as it is."""
+    lo, hi = loaded.robot.lower, loaded.robot.upper
+    outside = float(np.max(np.maximum(lo - q, q - hi)))
+    return np.clip(q, lo, hi) if outside <= MOVEIT_BOUNDS_CLAMP else q
+
+
 def motion_body(loaded: LoadedRobot, problem: Problem, options: dict[str, Any] | None) -> dict[str, Any]:
     """The ``/motion`` JSON body of a problem: start -> MBM goal, the held object the ``target``."""
     k = held_object(loaded, problem)
     body: dict[str, Any] = {
         "start": problem.start.tolist(),
-        "goal": {"type": "joints", "positions": problem.goal.tolist()},
+        # read as MoveIt reads the MBM request: a goal a little outside the joint limits is moved
+        # onto them (plan_command.moveit_joint_goal; MBM's panda model allows a little more)
+        "goal": moveit_joint_goal(problem.goal.tolist()).model_dump(mode="json"),
         "target": obstacle_to_wire(problem.obstacles[k]),
         "obstacles": [obstacle_to_wire(ob) for i, ob in enumerate(problem.obstacles) if i != k],
     }
@@ -285,6 +299,10 @@ def run_motion(
         "cpu_s": cpu,
         "collision_checks": st.collision_checks,
         "path_status": st.path_status,
+        # how far the MBM goal lies outside our URDF's joint limits, [rad] (0: inside)
+        "goal_outside_limits": float(
+            np.max(np.maximum(loaded.robot.lower - problem.goal, problem.goal - loaded.robot.upper).clip(0.0))
+        ),
         "valid": None,
         "path_length": None,
         "duration": None,
@@ -384,8 +402,9 @@ def summarise_profile(profiles: list[dict[str, Any]]) -> dict[str, Any]:
 
 
 def summarise_motion(records: list[dict[str, Any]]) -> dict[str, Any]:
-    """``summarise`` plus trajectory durations, and success among the problems whose MBM goal lies in
-    our URDF's joint limits (MBM's panda model allows a little more: ``goal_out_of_limits``)."""
+    """``summarise`` plus trajectory durations, the goals moved onto the joint limits (MoveIt's reading of
+    a goal outside them, up to ``MOVEIT_BOUNDS_CLAMP``; further out ``goal_out_of_limits``) and success
+    counting those as failures (``success_rate_strict``: the goal taken exactly as written)."""
     base = summarise(records)
     ok = [r for r in records if r["success"] and r["valid"]]
     durations = [r["duration"] for r in ok]
@@ -394,9 +413,12 @@ def summarise_motion(records: list[dict[str, Any]]) -> dict[str, Any]:
         ms = np.array([r[field] for r in records]) * 1e3
         base[f"{key}_ms_p50"] = float(np.percentile(ms, 50)) if ms.size else float("nan")
         base[f"{key}_ms_p95"] = float(np.percentile(ms, 95)) if ms.size else float("nan")
-    feasible = [r for r in records if r["reason"] != "goal_out_of_limits"]
-    base["goals_out_of_limits"] = len(records) - len(feasible)
-    base["success_rate_in_limits"] = len(ok) / len(feasible) if feasible else float("nan")
+    outside = [r["goal_outside_limits"] for r in records if r["goal_outside_limits"] > 0.0]
+    base["goals_moved_onto_limits"] = sum(1 for v in outside if v <= MOVEIT_BOUNDS_CLAMP)
+    base["goals_out_of_limits"] = sum(1 for v in outside if v > MOVEIT_BOUNDS_CLAMP)
+    base["goal_outside_limits_rad"] = sorted(outside)
+    strict = [r for r in ok if r["goal_outside_limits"] == 0.0]
+    base["success_rate_strict"] = len(strict) / len(records) if records else float("nan")
     return base
 
 
@@ -588,7 +610,7 @@ def motion_main(
             "scenario",
             "solved",
             "success",
-            "in limits",
+            "strict",
             "p50 ms",
             "p95 ms",
             "search p50/p95",
@@ -603,7 +625,7 @@ def motion_main(
                 s,
                 f"{g['solved']}/{g['problems']}",
                 f"{100 * g['success_rate']:.1f} %",
-                f"{100 * g['success_rate_in_limits']:.1f} %",
+                f"{100 * g['success_rate_strict']:.1f} %",
                 g["plan_ms_p50"],
                 g["plan_ms_p95"],
                 f"{g['search_ms_p50']:.1f} / {g['search_ms_p95']:.0f}",
@@ -628,6 +650,8 @@ def motion_main(
 
         peer = mplib_peer
     for p in problems:
+        # the goal the /motion call planned to (moved onto the limits as MoveIt would), for every planner
+        p = dataclasses.replace(p, goal=moveit_goal(loaded, p.goal))
         prof = profile_motion(loaded, p, args.profile_time)
         if peer is not None:
             prof["mplib"] = run_peer(loaded, peer, p, args.profile_time)

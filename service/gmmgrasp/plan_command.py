@@ -11,7 +11,8 @@ the command line, HTTP and Zenoh cannot drift apart.
   joints, e.g. fingers, ignored), else the robot's home;
 * motion goal: ``--goal-joints q1,...,qn``, ``--goal-pose x,y,z,qx,qy,qz,qw`` (TCP in the base frame,
   quaternion (x, y, z, w)) with ``--position-tolerance`` / ``--orientation-tolerance``, else the
-  request's joint constraints (their largest tolerance becomes the goal's); pose and orientation
+  request's joint constraints read as MoveIt reads them (``moveit_joint_goal``: a constraint outside
+  the joint limits is moved onto them, here up to ``MOVEIT_BOUNDS_CLAMP``); pose and orientation
   constraints in a request are not read (give ``--goal-pose``);
 * ``--target ID``: a collision object of the scene taken out of the obstacles: for ``motion`` the held
   object the hand may touch, for ``plan`` the object to grasp (a cylinder or box becomes the grasp
@@ -111,8 +112,25 @@ def request_start(robot: Robot, request: Mapping[str, Any]) -> list[float] | Non
     return [float(v) for v in positions[: robot.dof]]
 
 
+#: How far outside the joint limits [rad] a MoveIt joint constraint may lie and be moved onto them
+#: (``JointGoal.tolerance``; the wire's bound on it). MoveIt's ``JointConstraint::configure`` moves a
+#: constraint that lies outside the bounds onto the bound ("Assuming maximum bounds instead") however
+#: far out it is; the service keeps a bound so that a goal for another robot's model is refused
+#: (``goal_out_of_limits``) rather than silently changed.
+MOVEIT_BOUNDS_CLAMP = 0.1
+
+
+def moveit_joint_goal(positions: Sequence[float]) -> JointGoal:
+    """A MoveIt joint goal as the service's ``JointGoal``: positions in ``joint_names`` order, moved onto
+    the joint limits when outside them by at most ``MOVEIT_BOUNDS_CLAMP`` (MoveIt's reading of a joint
+    constraint outside the bounds). The path ends exactly at those positions, which lie inside any goal
+    region the constraints' ``tolerance_above`` / ``tolerance_below`` give, so those are not read."""
+    return JointGoal(type="joints", positions=[float(v) for v in positions], tolerance=MOVEIT_BOUNDS_CLAMP)
+
+
 def request_joint_goal(robot: Robot, request: Mapping[str, Any]) -> JointGoal | None:
-    """The first goal constraint's joint constraints as a joint goal (None without any)."""
+    """The first goal constraint's joint constraints as a joint goal (None without any), read as MoveIt
+    reads them (``moveit_joint_goal``)."""
     goals = request.get("goal_constraints") or []
     if not goals:
         return None
@@ -123,10 +141,7 @@ def request_joint_goal(robot: Robot, request: Mapping[str, Any]) -> JointGoal | 
         return None
     names = [c.get("joint_name") for c in joints]
     positions = _by_name(robot, names, [c.get("position") for c in joints], "goal_constraints[0]")
-    tolerance = max(
-        (float(c.get(k) or 0.0) for c in joints for k in ("tolerance_above", "tolerance_below")), default=0.0
-    )
-    return JointGoal(type="joints", positions=positions, tolerance=min(tolerance, 0.1))
+    return moveit_joint_goal(positions)
 
 
 def split_target(

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
+import yaml  # type: ignore[import-untyped]  # PyYAML ships no type stubs
 from typer.testing import CliRunner
 
 from gmmgrasp.cli import app
@@ -154,3 +154,26 @@ def test_bad_input_is_exit_2_and_no_plan_exit_1(tmp_path: Path) -> None:
     # a goal outside the joint limits is a plan that fails: exit 1 with the reason
     r = runner.invoke(app, ["motion", *base, "--goal-joints", "0,0,0,0.5,0,0,0"])
     assert r.exit_code == 1 and "reason: goal_out_of_limits" in r.output, r.output
+
+
+def test_a_request_goal_a_little_outside_the_limits_is_moved_onto_them(panda: Robot, tmp_path: Path) -> None:
+    """MoveIt moves a joint constraint outside the bounds onto them; the reader does up to 0.1 rad."""
+    request = yaml.safe_load(REQUEST.read_text())
+    j4 = next(c for c in request["goal_constraints"][0]["joint_constraints"] if c["joint_name"] == "panda_joint4")
+    i4 = panda.joint_names.index("panda_joint4")
+    upper = float(panda.upper[i4])
+    for over, planned in ((0.03, True), (0.3, False)):
+        j4["position"] = upper + over
+        path = tmp_path / f"request_{over}.yaml"
+        path.write_text(yaml.safe_dump(request))
+        out = tmp_path / f"motion_{over}.json"
+        args = ["motion", "--robot", "panda", "--scene", str(SCENE), "--request", str(path), *SLOW]
+        r = runner.invoke(app, [*args, "--target", "Can3", "--out", str(out)])
+        if not planned:
+            assert r.exit_code == 1 and "reason: goal_out_of_limits" in r.output, r.output
+            assert "panda_joint4" in r.output
+            continue
+        assert r.exit_code == 0, r.output
+        traj = _trajectory(out)
+        assert traj.positions[-1][i4] == pytest.approx(upper, abs=1e-12)  # on the limit, not past it
+        assert np.all(panda.within_limits(traj.positions, tol=0.0))

@@ -14,6 +14,12 @@ cost of a valid request of that size. The worker processes start on the first la
 ``warm()``, in the background); a worker that dies is replaced and its body decoded here. Jobs in
 flight are bounded (``workers + queue``): a full vetter is a 503 (``ServiceBusyError``), like a full
 plan pool.
+
+A worker exits when the service process does, however it ends (``_exit_with_service``): the
+forkserver hands every worker the write end of its own "alive" pipe, so a worker blocked on its job
+queue kept the forkserver, itself and multiprocessing's resource tracker alive after a SIGKILLed
+service (orphans with PPID 1). ``PR_SET_PDEATHSIG`` would not do: a worker's parent is the
+forkserver, which outlives the service for as long as a worker does.
 """
 
 from __future__ import annotations
@@ -21,7 +27,10 @@ from __future__ import annotations
 import asyncio
 import logging
 import multiprocessing
+import os
+import select
 import threading
+import time
 from concurrent.futures import Future, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from typing import Any, TypeVar
@@ -64,6 +73,40 @@ def _ready() -> bool:
     return True
 
 
+#: [s] how often a worker without ``os.pidfd_open`` (not Linux) checks that the service still runs
+_POLL_SERVICE = 0.5
+
+
+def _exit_with_service(service_pid: int) -> None:
+    """Worker initializer: a daemon thread that ends this worker when process ``service_pid`` ends."""
+    threading.Thread(
+        target=_watch_service, args=(service_pid,), name="gmmgrasp-vetting-watch", daemon=True
+    ).start()
+
+
+def _watch_service(service_pid: int) -> None:
+    """Return never: ``os._exit`` once ``service_pid`` has ended (already gone: at once).
+
+    Linux: a pidfd, readable when the process ends (no polling); elsewhere ``os.kill(pid, 0)`` every
+    ``_POLL_SERVICE`` seconds. ``os._exit``: the worker may be mid-decode, and nothing of it is worth
+    flushing."""
+    try:
+        fd = os.pidfd_open(service_pid)
+    except ProcessLookupError:
+        os._exit(0)
+    except (AttributeError, OSError):  # no pidfds here (not Linux, or an old kernel): poll
+        while True:
+            try:
+                os.kill(service_pid, 0)
+            except ProcessLookupError:
+                os._exit(0)
+            except PermissionError:  # exists, another user's: our service is gone, its pid reused
+                os._exit(0)
+            time.sleep(_POLL_SERVICE)
+    select.select([fd], [], [])
+    os._exit(0)
+
+
 class BodyVetter:
     """Decodes request bodies, vetting those over ``inline_bytes`` in ``workers`` processes first.
 
@@ -88,7 +131,12 @@ class BodyVetter:
                 # (its Zenoh and HTTP threads); the server preloads the decoder once.
                 ctx = multiprocessing.get_context("forkserver")
                 ctx.set_forkserver_preload(["gmmgrasp.wire"])
-                self._executor = ProcessPoolExecutor(max_workers=self.workers, mp_context=ctx)
+                self._executor = ProcessPoolExecutor(
+                    max_workers=self.workers,
+                    mp_context=ctx,
+                    initializer=_exit_with_service,
+                    initargs=(os.getpid(),),
+                )
             return self._executor
 
     def _reset(self, broken: ProcessPoolExecutor) -> None:

@@ -746,8 +746,20 @@ def main(argv: list[str] | None = None) -> int:
         action="store_true",
         help="about a minute: floods twice, 2 s plans, 1 s / 2 s slow-client deadlines, no SIGKILL row",
     )
-    ap.add_argument("--json", type=Path, default=default_json_path("abuse"))
+    ap.add_argument(
+        "--rows",
+        default=None,
+        help="comma-separated rows to run (e.g. 1 or 1,F1; default: all); a partial run writes its JSON "
+        "next to --json as abuse_rows_<rows>.json unless --json is given",
+    )
+    ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args(argv)
+    chosen = None if args.rows is None else {r.strip() for r in args.rows.split(",") if r.strip()}
+    if chosen is not None and not chosen <= {key for key, *_ in ROWS}:
+        ap.error(f"--rows: unknown rows {sorted(chosen - {key for key, *_ in ROWS})}")
+    if args.json is None:
+        suffix = "" if chosen is None else "_rows_" + "_".join(sorted(chosen))
+        args.json = default_json_path("abuse" + suffix)
     budget = args.plan_budget or (2.0 if args.quick else 10.0)
     info = machine_info()
     results: dict[str, Any] = {}
@@ -771,15 +783,20 @@ def main(argv: list[str] | None = None) -> int:
                     ("9", lambda: row9_router_down(t, agent)),
                 ]
                 for key, step in steps:
+                    if chosen is not None and key not in chosen:
+                        continue
                     t0 = time.monotonic()
                     results[key] = step()
                     print(f"row {key:>2} ({time.monotonic() - t0:5.1f} s): {results[key]['now']}", flush=True)
                 errors_before_kill = server_errors(t.metrics())
-                if args.quick:
+                if chosen is not None and "F1" not in chosen:
+                    pass
+                elif args.quick:
                     results["F1"] = {"now": "not run (--quick)", "met": None}
                 else:
                     results["F1"] = fault_sigkill(t)
-                print(f"row F1: {results['F1']['now']}", flush=True)
+                if "F1" in results:
+                    print(f"row F1: {results['F1']['now']}", flush=True)
                 errors_after = server_errors(t.metrics())
             tracebacks = t.service.proc.log().count("Traceback")
         finally:
@@ -794,6 +811,7 @@ def main(argv: list[str] | None = None) -> int:
             results[key]["now"],
         ]
         for key, what, seen, must in ROWS
+        if key in results
     ]
     print_table(["#", "what", "seen (issue)", "must be", "met", "now"], table, "issue #13, measured now")
     server = {**errors_before_kill, **{f"after restart: {k}": v for k, v in errors_after.items()}}
@@ -811,11 +829,12 @@ def main(argv: list[str] | None = None) -> int:
         "rows": {
             key: {"what": what, "seen": seen, "must_be": must, **results[key]}
             for key, what, seen, must in ROWS
+            if key in results
         },
         "server_errors": server,
     }
     print(f"wrote {write_json(args.json, out)}")
-    return 0 if all(results[k]["met"] is not False for k, *_ in ROWS) and not server else 1
+    return 0 if all(r["met"] is not False for r in results.values()) and not server else 1
 
 
 if __name__ == "__main__":

@@ -13,7 +13,12 @@ already breaks the schema and must be refused whatever else it holds):
   replaced by a tetrahedron at its first vertex);
 - a base placement's search grid (region area over the position step, times the yaw steps) stays
   within ``max_placement_bases``: positive cases keep the default steps and a box region at most
-  3 m wide, a polygon region within 2 m of its first vertex (scaled).
+  3 m wide, a polygon region within 2 m of its first vertex (scaled);
+- a base placement for a robot without a mobile base in its spec (ur5) gives ``footprint`` and
+  ``mount_height`` (a missing one is added: a 0.3 m circle, 0.45 m).
+
+The robots' DOF and mobile bases are read from the shipped specs (``gmmgrasp/robots/specs``), the
+files the service loads them from.
 
 Five rules are left to the check instead (``positive_data_acceptance_but_geometry``, run in place of
 schemathesis' ``positive_data_acceptance``, which it calls): a positive case may be refused only with
@@ -25,8 +30,10 @@ from __future__ import annotations
 
 import json
 import re
+import tomllib
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -34,8 +41,18 @@ import schemathesis
 from schemathesis.openapi.checks import RejectedPositiveData
 from schemathesis.specs.openapi.checks import positive_data_acceptance
 
+import gmmgrasp
+
+#: ``gmmgrasp.robots.spec.BUILTIN_SPECS_DIR``, without importing the robots package (pinocchio, numba)
+SPECS_DIR = Path(gmmgrasp.__file__).resolve().parent / "robots" / "specs"
+_SPECS = {p.stem: tomllib.loads(p.read_text()) for p in sorted(SPECS_DIR.glob("*.toml"))}
 #: DOF of the shipped robots (``GET /v1/robots/{robot}``); other names are a 404 anyway.
-DOF = {"panda": 7, "baxter_left": 7, "ur5": 6}
+DOF = {name: len(spec["joints"]) for name, spec in _SPECS.items()}
+#: The shipped robots whose spec has no ``[mobile_base]``: their base placements need the request's.
+NO_MOBILE_BASE = frozenset(name for name, spec in _SPECS.items() if "mobile_base" not in spec)
+#: What a positive base placement for such a robot is given when it lacks them.
+FOOTPRINT = {"type": "circle", "radius": 0.3}
+MOUNT_HEIGHT = 0.45
 
 
 def _number(v: Any) -> bool:
@@ -116,7 +133,8 @@ def map_case(context: schemathesis.HookContext, case: schemathesis.Case) -> sche
     meta = case.meta
     if not isinstance(body, dict) or meta is None or not meta.generation.mode.is_positive:
         return case
-    dof = DOF.get(str((case.path_parameters or {}).get("robot")), 7)
+    robot = str((case.path_parameters or {}).get("robot"))
+    dof = DOF.get(robot, 7)
     body = _fix(body)
     for key in ("start", "seed"):
         if key in body and not (key == "seed" and not isinstance(body[key], list)):
@@ -127,6 +145,11 @@ def map_case(context: schemathesis.HookContext, case: schemathesis.Case) -> sche
     region = body.get("region")
     if "region" in body:  # a base placement
         body.pop("options", None)
+        if robot in NO_MOBILE_BASE:
+            if body.get("footprint") is None:
+                body["footprint"] = FOOTPRINT
+            if body.get("mount_height") is None:
+                body["mount_height"] = MOUNT_HEIGHT
         if isinstance(region, dict) and region.get("type") == "box":
             for axis in ("x", "y"):
                 iv = region.get(axis)

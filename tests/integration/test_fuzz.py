@@ -51,10 +51,14 @@ def fuzz_target(deployment: Deployment, tmp_path_factory: pytest.TempPathFactory
     key = subprocess.run(
         [*create, "--keys-file", str(keys_file)], capture_output=True, text=True, check=True
     ).stdout.strip()
+    # Every shipped robot, as the container image and a default `gmmgrasp serve` serve them: the
+    # served document's robot enum then holds ur5 (6 DOF, no mobile base in its spec) and baxter_left
+    # too, so the rules that depend on the robot are fuzzed here as against the containers.
     service: Service = start_service(
         "service-fuzz",
         deployment.tables_dir,
         tmp_path_factory.mktemp("fuzz-logs"),
+        shipped_tables=True,
         zenoh_mode="peer",
         listen=[f"tcp/127.0.0.1:{free_port()}"],
         env={

@@ -29,12 +29,14 @@ so a dozen arrays would cost more than the tests.
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import functools
 import hashlib
 import math
 import os
 import zipfile
 from dataclasses import dataclass, field
+from typing import Any
 
 import coal
 import numpy as np
@@ -193,8 +195,8 @@ def fit_mesh_spheres(
     count ``k <= max_spheres`` minimises the mean radius plus ``SPHERE_COST`` per sphere: one more
     sphere must make the balls hug the mesh tighter by more than that.
 
-    The cover is kept on disk where ``GMMGRASP_KERNEL_CACHE_DIR`` is set (``kernel_cache``: one folder
-    per digest of the package's source, so any edit of the code fits afresh), keyed by the mesh's
+    The cover is kept on disk where ``GMMGRASP_KERNEL_CACHE_DIR`` is set (``kernel_cache.cache_dir``: one
+    folder per digest of this file, so an edit of the fitting code fits afresh), keyed by the mesh's
     bytes and ``max_spheres``: fitting the shipped robots' meshes costs about 2 s of CPU at every
     start, reading them back a few ms. Without the variable, or when the folder cannot be read or
     written, the cover is fitted as without a cache.
@@ -556,6 +558,62 @@ def _bodies(spheres: RobotSpheres, geo: RobotGeometry) -> tuple[FloatArray, IntA
     )
 
 
+def _padded(block: npt.NDArray[Any], width: int) -> npt.NDArray[Any]:
+    """``block`` ``(rows, <= width)`` in a zero-padded ``(rows, width)`` array of its dtype."""
+    out = np.zeros((block.shape[0], width), dtype=block.dtype)
+    out[:, : block.shape[1]] = block
+    return out
+
+
+@dataclass(frozen=True, eq=False)
+class _RobotRecords:
+    """The robot's records of a packed filter, padded to the record widths (scene-independent)."""
+
+    joint: FloatArray
+    t_base_world: FloatArray
+    frames: FloatArray
+    spheres: FloatArray
+    geometries: FloatArray
+    bodies: FloatArray
+    witnesses: FloatArray
+    i_joint: IntArray
+    i_geometries: IntArray
+    i_bodies: IntArray
+    i_members: IntArray
+    i_witnesses: IntArray
+
+
+@functools.lru_cache(maxsize=16)
+def _robot_records(chain: Chain, spheres: RobotSpheres, geo: RobotGeometry) -> _RobotRecords:
+    """The records of ``pack_filter`` that depend on the robot only, computed once per robot: packing
+    them cost ~0.3 ms of every checker (a tenth of a typical MotionBenchMaker motion's set-up)."""
+    dof = chain.dof
+    T_bw = chain.T_base_world
+    flags = np.where(geo.moving, _VS_OBSTACLES, 0) | np.where(geo.hand, _HAND, 0)
+    slots = geo.parent_joints  # pinocchio joint id j is the chain's frame slot j (0: the world)
+    body_balls, body_rows, members = _bodies(spheres, geo)
+    wf = spheres.witness_first
+    records = _RobotRecords(
+        joint=_padded(np.column_stack([chain.M_parent_joint[:, :3, :4].reshape(dof, 12), chain.axis]), _FW),
+        t_base_world=_padded(np.concatenate([T_bw[:3, :3].reshape(9), T_bw[:3, 3]])[None], _FW),
+        frames=np.zeros((dof + 1, _FW)),
+        spheres=_padded(np.column_stack([spheres.centres, spheres.radii]), _FW),
+        geometries=_padded(np.column_stack([spheres.bound_centres, spheres.bound_radii]), _FW),
+        bodies=_padded(body_balls, _FW),
+        witnesses=_padded(spheres.witness.reshape(-1, 3), _FW),
+        i_joint=_padded(np.column_stack([chain.joint_type, chain.parent]).astype(np.int64), _IW),
+        i_geometries=_padded(
+            np.column_stack([slots, spheres.first[:-1], spheres.first[1:], flags]).astype(np.int64), _IW
+        ),
+        i_bodies=_padded(body_rows, _IW),
+        i_members=_padded(members, _IW),
+        i_witnesses=_padded(np.column_stack([wf[:-1], wf[1:]]).reshape(-1, 2).astype(np.int64), _IW),
+    )
+    for a in dataclasses.astuple(records):
+        a.setflags(write=False)  # shared by every checker of the robot: copied into each pack
+    return records
+
+
 def pack_filter(
     chain: Chain,
     spheres: RobotSpheres,
@@ -568,56 +626,49 @@ def pack_filter(
 ) -> PackedFilter:
     """Pack a robot's chain and spheres, a scene (``target_index`` its target or -1) and the margins."""
     dof, G, S, n_obs, P = chain.dof, geo.n, spheres.n, len(obstacles), len(self_pairs)
+    robot = _robot_records(chain, spheres, geo)
     f_blocks: list[FloatArray] = []
     i_blocks: list[IntArray] = []
     header = np.zeros(_N_HEADER_ROWS * _IW, dtype=np.int64)
     header[[_HI_DOF, _HI_G, _HI_S, _HI_O, _HI_P]] = dof, G, S, n_obs, P
     rows = {"f": 0, "i": _N_HEADER_ROWS}
 
-    def add_f(slot: int, block: FloatArray) -> None:
-        out = np.zeros((block.shape[0], _FW))
-        out[:, : block.shape[1]] = block
+    def add_f(slot: int, block: FloatArray) -> None:  # block: (rows, _FW)
         header[slot] = rows["f"]
         rows["f"] += block.shape[0]
-        f_blocks.append(out)
+        f_blocks.append(block)
 
-    def add_i(slot: int, block: IntArray) -> None:
-        out = np.zeros((block.shape[0], _IW), dtype=np.int64)
-        out[:, : block.shape[1]] = block
+    def add_i(slot: int, block: IntArray) -> None:  # block: (rows, _IW)
         header[slot] = rows["i"]
         rows["i"] += block.shape[0]
-        i_blocks.append(out)
+        i_blocks.append(block)
 
-    add_f(_HF_JOINT, np.column_stack([chain.M_parent_joint[:, :3, :4].reshape(dof, 12), chain.axis]))
-    T_bw = chain.T_base_world
-    add_f(_HF_TBW, np.concatenate([T_bw[:3, :3].reshape(9), T_bw[:3, 3]])[None])
-    add_f(_HF_FRAME, np.zeros((dof + 1, 12)))
-    add_f(_HF_SPH, np.column_stack([spheres.centres, spheres.radii]))
-    add_f(_HF_GEO, np.column_stack([spheres.bound_centres, spheres.bound_radii]))
+    add_f(_HF_JOINT, robot.joint)
+    add_f(_HF_TBW, robot.t_base_world)
+    add_f(_HF_FRAME, robot.frames)
+    add_f(_HF_SPH, robot.spheres)
+    add_f(_HF_GEO, robot.geometries)
     kinds = np.zeros(n_obs, dtype=np.int64)
     recs = np.zeros((n_obs, _FW))
     for k, ob in enumerate(obstacles):
         kinds[k], recs[k] = obstacle_record(ob)
     add_f(_HF_OBS, recs)
-    add_f(_HF_PRM, np.array([[padding, self_padding, TOLERANCE]]))
-    add_i(_HI_JOINT, np.column_stack([chain.joint_type, chain.parent]))
-    flags = np.where(geo.moving, _VS_OBSTACLES, 0) | np.where(geo.hand, _HAND, 0)
-    slots = geo.parent_joints  # pinocchio joint id j is the chain's frame slot j (0: the world)
-    add_i(_HI_GEO, np.column_stack([slots, spheres.first[:-1], spheres.first[1:], flags]))
+    add_f(_HF_PRM, _padded(np.array([[padding, self_padding, TOLERANCE]]), _FW))
+    add_i(_HI_JOINT, robot.i_joint)
+    add_i(_HI_GEO, robot.i_geometries)
     target = np.zeros(n_obs, dtype=np.int64)
     if target_index >= 0:
         target[target_index] = 1
     solid = np.array([0 if isinstance(ob, Mesh) else 1 for ob in obstacles], dtype=np.int64)
-    add_i(_HI_OBS, np.column_stack([kinds, target, solid]))
-    add_i(_HI_PAIR, np.asarray(self_pairs, dtype=np.int64).reshape(P, 2))
-    body_balls, body_rows, members = _bodies(spheres, geo)
-    header[_HI_B] = body_rows.shape[0]
-    add_f(_HF_BODY, body_balls)
-    add_i(_HI_BODY, body_rows)
-    add_i(_HI_MEMBER, members)
-    add_f(_HF_WIT, spheres.witness.reshape(-1, 3))
-    wf = spheres.witness_first
-    add_i(_HI_WIT, np.column_stack([wf[:-1], wf[1:]]).reshape(-1, 2))
+    add_i(_HI_OBS, _padded(np.column_stack([kinds, target, solid]), _IW))
+    add_i(_HI_PAIR, _padded(np.asarray(self_pairs, dtype=np.int64).reshape(P, 2), _IW))
+    header[_HI_B] = robot.i_bodies.shape[0]
+    add_f(_HF_BODY, robot.bodies)
+    add_i(_HI_BODY, robot.i_bodies)
+    add_i(_HI_MEMBER, robot.i_members)
+    add_f(_HF_WIT, robot.witnesses)
+    add_i(_HI_WIT, robot.i_witnesses)
+    # np.concatenate copies: every pack owns its records (frec holds the kernels' scratch)
     frec = np.ascontiguousarray(np.concatenate(f_blocks))
     irec = np.ascontiguousarray(np.concatenate([header.reshape(_N_HEADER_ROWS, _IW), *i_blocks]))
     return PackedFilter(frec, irec)

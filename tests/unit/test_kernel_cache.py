@@ -1,7 +1,8 @@
-"""gmmgrasp.kernel_cache: two checkouts of the same source share compiled kernels, a changed one does not.
+"""gmmgrasp.kernel_cache: checkouts share a compiled kernel while what it compiles from is the same.
 
-Real numba, real compiles, in fresh interpreters: the package is copied twice to scratch folders
-(as two clones would hold it) and one small cached kernel is called from each.
+Real numba, real compiles, in fresh interpreters: the package is copied to scratch folders (as clones
+of different commits would hold it) and one small cached kernel is called from each. The digest's
+sensitivity is checked in-process too, on kernels made from source text.
 """
 
 from __future__ import annotations
@@ -11,22 +12,27 @@ import os
 import shutil
 import subprocess
 import sys
+import types
 from pathlib import Path
 
+import numba
 import pytest
 
 import gmmgrasp
+import gmmgrasp.kernel_cache as kc
 
 PACKAGE = Path(gmmgrasp.__file__).resolve().parent
+SHARED = "gmmgrasp.kernel_cache.SharedSourceLocator,InTreeCacheLocator"
 CALL = """
 import json, numpy as np
-import gmmgrasp.kernel_cache as kc
 from gmmgrasp.reachability import _kernels as k
-out = np.zeros(3)
-k.coords_one(np.eye(3), k.EULER, np.array([0.0, 0.0, 0.0, 1.0]), np.zeros(4), out)
+out = np.zeros(4)
+k.coords_one(np.eye(3), k.QUATERNION, np.array([0.0, 0.0, 0.0, 1.0]), np.zeros(4), out)
 s = k.coords_one.stats
+loc = k.coords_one._cache._impl.locator
 print(json.dumps({"hits": sum(s.cache_hits.values()), "misses": sum(s.cache_misses.values()),
-                  "file": k.__file__, "digest": kc.source_digest(), "out": out.tolist()}))
+                  "file": k.__file__, "digest": getattr(loc, "digest", None),
+                  "exact": getattr(loc, "exact", None), "out": out.tolist()}))
 """
 
 
@@ -36,7 +42,14 @@ def _checkout(root: Path) -> Path:
     return root
 
 
-def _call(checkout: Path, cache: Path, locators: str) -> dict[str, object]:
+def _edit(checkout: Path, rel: str, old: str, new: str) -> None:
+    path = checkout / "gmmgrasp" / rel
+    text = path.read_text()
+    assert text.count(old) >= 1, (rel, old)
+    path.write_text(text.replace(old, new, 1))
+
+
+def _call(checkout: Path, cache: Path, locators: str = SHARED) -> dict[str, object]:
     env = {
         **os.environ,
         "PYTHONPATH": str(checkout),
@@ -54,35 +67,108 @@ def _call(checkout: Path, cache: Path, locators: str) -> dict[str, object]:
 
 
 @pytest.mark.slow
-def test_a_second_checkout_loads_the_first_ones_kernels_and_a_changed_one_compiles(tmp_path: Path) -> None:
+def test_checkouts_share_a_kernel_until_what_it_compiles_from_changes(tmp_path: Path) -> None:
     cache = tmp_path / "kernels"
-    shared = "gmmgrasp.kernel_cache.SharedSourceLocator,InTreeCacheLocator"
-    a = _call(_checkout(tmp_path / "a"), cache, shared)
-    assert (a["hits"], a["misses"]) == (0, 1)
-    assert list(cache.iterdir()) == [cache / str(a["digest"])]
-    assert list((cache / str(a["digest"]) / "reachability").glob("_kernels.coords_one-*.nbi"))
+    a = _call(_checkout(tmp_path / "a"), cache)
+    assert (a["hits"], a["misses"], a["exact"]) == (0, 1, True)
+    folder = cache / "numba" / "reachability"
+    assert [p.name for p in folder.glob("_kernels.coords_one-*.nbi")] == [
+        f"_kernels.coords_one-{a['digest']}.py{sys.version_info[0]}{sys.version_info[1]}.nbi"
+    ]
     assert not list((tmp_path / "a" / "gmmgrasp" / "reachability").glob("__pycache__/*.nbi"))
 
-    b = _call(_checkout(tmp_path / "b"), cache, shared)
+    b = _call(_checkout(tmp_path / "b"), cache)  # another clone of the same source
     assert (b["hits"], b["misses"], b["digest"]) == (1, 0, a["digest"])
-    assert b["out"] == a["out"] == [0.0, 0.0, 0.0]
+    assert b["out"] == a["out"] == [0.0, 0.0, 0.0, 1.0]
 
-    c_root = _checkout(tmp_path / "c")  # a change in a file with no kernel at all
-    with (c_root / "gmmgrasp" / "errors.py").open("a") as f:
+    c = _checkout(tmp_path / "c")  # a commit that touches no kernel: an edit elsewhere, lines moved
+    with (c / "gmmgrasp" / "errors.py").open("a") as f:
         f.write("\n# changed\n")
-    c = _call(c_root, cache, shared)
-    assert c["digest"] != a["digest"]
-    assert (c["hits"], c["misses"]) == (0, 1)
-    assert sorted(p.name for p in cache.iterdir()) == sorted([str(a["digest"]), str(c["digest"])])
+    _edit(c, "reachability/_kernels.py", '"""Numba kernels:', '# a new first line\n"""Numba kernels:')
+    moved = _call(c, cache)
+    assert (moved["hits"], moved["misses"], moved["digest"]) == (1, 0, a["digest"])
+
+    d = _checkout(tmp_path / "d")  # a changed callee (inlined into coords_one) recompiles the caller
+    _edit(d, "reachability/_kernels.py", "    q[3] = w / n\n", "    q[3] = 2.0 * w / n\n")
+    changed = _call(d, cache)
+    assert (changed["hits"], changed["misses"]) == (0, 1)
+    assert changed["digest"] != a["digest"]
+    assert changed["out"] == [0.0, 0.0, 0.0, 2.0]  # the new code ran, not the cached one
+
+    e = _checkout(tmp_path / "e")  # a changed constant that the kernel reads
+    _edit(e, "reachability/_kernels.py", "QUATERNION = 1\n", "QUATERNION = 1\nQUATERNION = 5\n")
+    assert _call(e, cache)["misses"] == 1
+
+    again = _call(tmp_path / "a", cache)  # the first version is still there, beside the others
+    assert (again["hits"], again["misses"], again["out"]) == (1, 0, a["out"])
+    assert len(list(folder.glob("_kernels.coords_one-*.nbi"))) == 3
 
 
 @pytest.mark.slow
 def test_without_the_variable_kernels_stay_in_the_checkouts_pycache(tmp_path: Path) -> None:
     checkout = _checkout(tmp_path / "a")
-    env = {**os.environ, "PYTHONPATH": str(checkout), "NUMBA_CACHE_LOCATOR_CLASSES":
-           "gmmgrasp.kernel_cache.SharedSourceLocator,InTreeCacheLocator"}  # fmt: skip
+    env = {**os.environ, "PYTHONPATH": str(checkout), "NUMBA_CACHE_LOCATOR_CLASSES": SHARED}
     env.pop("GMMGRASP_KERNEL_CACHE_DIR", None)
     env.pop("NUMBA_CACHE_DIR", None)
     proc = subprocess.run([sys.executable, "-c", CALL], env=env, capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
     assert list((checkout / "gmmgrasp" / "reachability" / "__pycache__").glob("_kernels.coords_one-*.nbi"))
+
+
+# -- the digest, in-process (nothing compiles: numba dispatchers are made lazily) --------------------
+
+BASE = """
+import numba
+SCALE = 2.0
+TABLE = (1, 2, 3)
+
+@numba.njit
+def callee(x):
+    return x * SCALE
+
+@numba.njit{options}
+def kernel(x):
+    return callee(x) + TABLE[0]
+"""
+
+
+def _kernel(source: str, **subs: str) -> types.FunctionType:
+    text = source.format(**{"options": "", **subs})
+    g: dict[str, object] = {"__name__": "scratch_kernels"}
+    exec(compile(text, "<scratch>", "exec"), g)  # the test's own source text
+    disp = g["kernel"]
+    assert isinstance(disp, numba.core.dispatcher.Dispatcher)
+    return disp.py_func  # type: ignore[no-any-return]
+
+
+def _digest(source: str, **subs: str) -> str:
+    f = _kernel(source, **subs)
+    disp = f.__globals__["kernel"]
+    return kc.kernel_digest(f, disp.targetoptions)  # type: ignore[attr-defined]
+
+
+def test_the_digest_follows_the_code_callees_constants_and_options_but_not_lines() -> None:
+    base = _digest(BASE)
+    assert _digest(BASE) == base  # deterministic
+    assert _digest("\n\n# moved down\n" + BASE) == base  # line numbers and comments do not count
+    assert _digest(BASE.replace("x * SCALE", "x * SCALE + 1")) != base  # a callee's code
+    assert _digest(BASE.replace("SCALE = 2.0", "SCALE = 3.0")) != base  # a constant a callee reads
+    assert _digest(BASE.replace("(1, 2, 3)", "(4, 2, 3)")) != base  # a tuple the kernel reads
+    assert _digest(BASE, options="(fastmath=True)") != base  # the decorator's options
+    assert _digest(BASE.replace("+ TABLE[0]", "- TABLE[0]")) != base  # its own code
+
+
+def test_a_global_not_bound_at_decoration_cannot_be_digested() -> None:
+    f = _kernel(BASE.replace("return callee(x)", "return later(x)"))
+    with pytest.raises(kc.UnresolvedGlobalError, match="later"):
+        kc.kernel_digest(f, {})
+
+
+def test_data_folders_are_keyed_by_their_module(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv(kc.ENV, str(tmp_path))
+    spheres = PACKAGE / "collision" / "spheres.py"
+    where = kc.cache_dir(spheres)
+    assert where == tmp_path / "data" / "collision" / kc.file_digest(str(spheres))
+    assert kc.cache_dir(tmp_path / "elsewhere.py") is None
+    monkeypatch.delenv(kc.ENV)
+    assert kc.cache_dir(spheres) is None

@@ -30,7 +30,8 @@ def test_a_cover_is_read_back_without_fitting(
     monkeypatch.setenv(kernel_cache.ENV, str(tmp_path))
     fitted = spheres.fit_mesh_spheres(*link_mesh)
     assert len(_covers(tmp_path)) == 1
-    assert _covers(tmp_path)[0].parent == tmp_path / kernel_cache.source_digest() / "collision"
+    digest = kernel_cache.file_digest(spheres.__file__)
+    assert _covers(tmp_path)[0].parent == tmp_path / "data" / "collision" / digest
 
     def no_fit(*_: object) -> None:
         raise AssertionError("fitted again although the cover is on disk")

@@ -144,7 +144,7 @@ def _kernel(source: str, **subs: str) -> types.FunctionType:
 def _digest(source: str, **subs: str) -> str:
     f = _kernel(source, **subs)
     disp = f.__globals__["kernel"]
-    return kc.kernel_digest(f, disp.targetoptions)  # type: ignore[attr-defined]
+    return kc.kernel_digest(f, disp.targetoptions)
 
 
 def test_the_digest_follows_the_code_callees_constants_and_options_but_not_lines() -> None:

@@ -12,8 +12,9 @@
 # cannot be had, or with GMMGRASP_INSTALLER=pip.
 # A serving-only venv is slimmed by docker/slim_venv.py (headers, static libraries, test suites, the
 # example-robot-data robots no shipped spec uses, duplicate libraries: 1.3 GB -> about 0.65 GB), and
-# its compiled numba kernels are cached in ~/.cache/gmmgrasp/kernels, shared by every clone of the same
-# source (service/gmmgrasp/kernel_cache.py; GMMGRASP_KERNEL_CACHE_DIR= turns it off). An extra asked
+# its compiled numba kernels are cached in ~/.cache/gmmgrasp/kernels, each under a digest of what it
+# compiles from, so clones and later commits that leave a kernel as it is share it
+# (service/gmmgrasp/kernel_cache.py; GMMGRASP_KERNEL_CACHE_DIR= turns it off). An extra asked
 # for later rebuilds such a venv whole, so build, ray and dev venvs are never slimmed ones.
 # Extras add up: a venv set up with `dev` stays a dev venv when serve.sh later runs this without one.
 # Idempotent: a second run with nothing new to install only compares the stamp files (well under 1 s).
@@ -117,8 +118,8 @@ if ((serving_only && installed)); then
   touch .venv/.gmmgrasp-slim
 fi
 # The shared kernel cache, for every process of a serving or build venv (a .pth line runs at each
-# interpreter start). Not in dev venvs: its key is the whole package's source, so each edit would
-# compile every kernel again; numba's in-tree cache recompiles only the edited file's.
+# interpreter start). Not in dev venvs (yet): they keep numba's in-tree cache in the checkout's
+# __pycache__, which the test runs of a checkout share.
 site=$(.venv/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
 if [[ -f .venv/.gmmgrasp-dev ]]; then
   rm -f "$site/gmmgrasp-kernel-cache.pth"
@@ -127,10 +128,24 @@ elif [[ ! -f $site/gmmgrasp-kernel-cache.pth ]]; then
 import os; os.environ.setdefault("GMMGRASP_KERNEL_CACHE_DIR", "$CACHE/kernels"); os.environ.setdefault("NUMBA_CACHE_LOCATOR_CLASSES", "gmmgrasp.kernel_cache.SharedSourceLocator,InTreeCacheLocator")
 PTH
 fi
-# kernels of the five most recent sources are kept
+# the five newest versions of each kernel are kept (files named <module>.<function>-<digest>.pyXY.*),
+# and of each module's data folder (data/<folder>/<digest>); the per-source folders of the layout
+# before kernel digests (kernels/<16 hex digits>) go
 if [[ -d $CACHE/kernels ]]; then
-  find "$CACHE/kernels" -mindepth 1 -maxdepth 1 -type d -printf '%T@ %p\n' | sort -rn | tail -n +6 |
-    cut -d' ' -f2- | xargs -r rm -rf
+  find "$CACHE/kernels" -mindepth 1 -maxdepth 1 -type d -regextype posix-extended -regex '.*/[0-9a-f]{16}' \
+    -exec rm -rf {} +
+  if [[ -d $CACHE/kernels/numba ]]; then
+    find "$CACHE/kernels/numba" -name '*.nbi' -printf '%T@ %p\n' | sort -rn | cut -d' ' -f2- |
+      awk '{ k = $0; sub(/-[0-9a-f]+\.py[0-9]+\.nbi$/, "", k); if (++n[k] > 5) print }' |
+      while IFS= read -r index; do rm -f "$index" "${index%.nbi}".*.nbc; done
+  fi
+  if [[ -d $CACHE/kernels/data ]]; then
+    find "$CACHE/kernels/data" -mindepth 2 -type d -regextype posix-extended -regex '.*/[0-9a-f]{16}' \
+      -printf '%T@ %p\n' | sort -rn | cut -d' ' -f2- |
+      awk '{ d = $0; sub(/\/[^\/]+$/, "", d); if (++n[d] > 5) print }' | while IFS= read -r dir; do
+      rm -rf "$dir"
+    done
+  fi
 fi
 
 # npm ci in a folder with a committed package-lock.json, once per lock change (Node 18+ and npm: here,

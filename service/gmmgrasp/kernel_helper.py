@@ -1,0 +1,153 @@
+"""Compiling the serving kernels on a second core when a start finds them uncached (``gmmgrasp serve``).
+
+numba compiles one kernel at a time in a process (a global compiler lock), so a start whose kernels
+are not in the cache (a fresh clone of a commit that changed kernels, or a machine that never served)
+spends about 65 s of one core compiling them before ``/readyz`` answers, while the machine's other
+core idles. ``start_helper`` runs the planning warm-ups (``fast_rrt.warm_up`` and
+``smoothing.warm_up``: the RRT, sphere-filter and trajectory kernels, about half the compile time) in
+a separate Python process, which compiles them into the shared kernel cache (``gmmgrasp.kernel_cache``)
+while the service compiles the kinematics and scoring kernels. The service then waits for the helper
+and runs the same warm-ups itself, which now load the helper's kernels from the cache; only then does
+it answer ``/readyz``, so no request ever waits for a compilation.
+
+Nothing changes in what runs: the helper only fills the cache, from the same source, for the same
+argument types (they do not depend on the robot: any served robot's spec will do). Where its kernels
+are missing when the service gets to them (the helper failed, was killed, or the cache could not be
+written), the service compiles them itself, as without a helper.
+
+The helper runs only where it can pay: kernels cached in the shared cache (``GMMGRASP_KERNEL_CACHE_DIR``;
+not numba's in-tree cache of dev venvs), at least two usable cores, and the helper's part not marked as
+compiled: after a helper succeeded, a marker named by the digest of every kernel of its modules
+(``<dir>/numba/warm-<part>-<digest>``) tells the next start that they are in the cache, so a start with
+cached kernels spawns nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import importlib
+import logging
+import os
+import subprocess
+import sys
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+log = logging.getLogger("gmmgrasp.kernel_helper")
+
+#: The helper's part of the serving warm-ups: ``module:function(robot)``, called in this order.
+PLANNING = ("gmmgrasp.planning.fast_rrt:warm_up", "gmmgrasp.planning.smoothing:warm_up")
+#: A helper still running after this long is stopped (the service then compiles what is missing).
+TIMEOUT_S = 900.0
+
+
+def usable_cores() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        return os.cpu_count() or 1
+
+
+def _functions(calls: Sequence[str]) -> list[object]:
+    out = []
+    for call in calls:
+        module, _, name = call.partition(":")
+        out.append(getattr(importlib.import_module(module), name))
+    return out
+
+
+def part_digest(calls: Sequence[str]) -> str | None:
+    """sha256 over the kernel digests of every cached kernel of the calls' modules (hex, 16 chars), or
+    None when one of them is not in the shared kernel cache (the variable unset, a fallback locator)."""
+    from numba.core.dispatcher import Dispatcher
+
+    from gmmgrasp.kernel_cache import SharedSourceLocator
+
+    h = hashlib.sha256()
+    n = 0
+    for call in sorted(calls):
+        module = importlib.import_module(call.partition(":")[0])
+        for name, obj in sorted(vars(module).items()):
+            if not isinstance(obj, Dispatcher) or obj.py_func.__module__ != module.__name__:
+                continue
+            locator = getattr(getattr(getattr(obj, "_cache", None), "_impl", None), "locator", None)
+            if not isinstance(locator, SharedSourceLocator):
+                return None
+            h.update(f"{module.__name__}.{name}={locator.digest}\n".encode())
+            n += 1
+    return h.hexdigest()[:16] if n else None
+
+
+@dataclass
+class Helper:
+    """A running helper process and the marker it earns by finishing."""
+
+    proc: subprocess.Popen[bytes]
+    marker: Path
+    started: float
+
+    def wait(self, timeout: float = TIMEOUT_S) -> bool:
+        """Wait for the helper (stopped after ``timeout`` [s]); whether it compiled its part."""
+        try:
+            _, err = self.proc.communicate(timeout=max(0.0, timeout - (time.monotonic() - self.started)))
+        except subprocess.TimeoutExpired:
+            self.stop()
+            log.warning("kernel warm-up helper stopped after %.0f s: compiling its kernels here", timeout)
+            return False
+        if self.proc.returncode != 0:
+            tail = err.decode(errors="replace").strip().splitlines()[-3:]
+            log.warning("kernel warm-up helper failed (%s): %s", self.proc.returncode, " | ".join(tail))
+            return False
+        try:
+            self.marker.parent.mkdir(parents=True, exist_ok=True)
+            self.marker.touch()
+        except OSError:
+            pass  # the next start spawns a helper again, which then only loads
+        log.info("kernel warm-up helper done in %.1f s", time.monotonic() - self.started)
+        return True
+
+    def stop(self) -> None:
+        if self.proc.poll() is None:
+            self.proc.kill()
+            self.proc.communicate()
+
+
+def start_helper(spec_path: Path | None, calls: Sequence[str] = PLANNING) -> Helper | None:
+    """Start compiling the kernels of ``calls`` in a helper process, or None when it would not pay
+    (see the module's doc). ``spec_path``: a robot spec file the helper loads its robot from."""
+    from gmmgrasp.kernel_cache import ENV
+
+    root = os.environ.get(ENV)
+    if spec_path is None or not root or usable_cores() < 2:
+        return None
+    digest = part_digest(calls)
+    if digest is None:
+        return None
+    part = "-".join(c.partition(":")[0].rsplit(".", 1)[-1] for c in calls)
+    marker = Path(root).expanduser() / "numba" / f"warm-{part}-{digest}"
+    if marker.exists():
+        return None
+    cmd = [sys.executable, "-m", "gmmgrasp.kernel_helper", str(spec_path), *calls]
+    proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    log.info("kernels not cached: compiling %s in a helper process (pid %d)", ", ".join(calls), proc.pid)
+    return Helper(proc, marker, time.monotonic())
+
+
+def main(argv: Sequence[str] | None = None) -> None:
+    """The helper: load the robot of a spec file, run the warm-ups named ``module:function``."""
+    ap = argparse.ArgumentParser(description="compile kernels into the shared kernel cache")
+    ap.add_argument("spec", type=Path)
+    ap.add_argument("calls", nargs="+")
+    args = ap.parse_args(argv)
+    from gmmgrasp.robots import load_robot
+
+    robot = load_robot(args.spec)
+    for fn in _functions(args.calls):
+        fn(robot)  # type: ignore[operator]  # module:function names from the command line
+
+
+if __name__ == "__main__":
+    main()

@@ -78,6 +78,16 @@ TABLES_LOADED = Gauge(
     ["robot"],
     registry=REGISTRY,
 )
+WARM_UP_DONE = Gauge(
+    "gmmgrasp_warm_up_done",
+    "1 once the start-up warm-up (kernels, collision models; gmmgrasp.warmup) has ended, else 0",
+    registry=REGISTRY,
+)
+WARM_UP_SECONDS = Gauge(
+    "gmmgrasp_warm_up_seconds",
+    "Wall time the start-up warm-up took, in [s] (0 until it ends)",
+    registry=REGISTRY,
+)
 POOL_IN_FLIGHT = Gauge(
     "gmmgrasp_pool_in_flight",
     "Jobs running or waiting in a worker pool",

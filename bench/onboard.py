@@ -13,12 +13,15 @@ Each step's wall time and CPU time (its processes') are printed and written to
     .venv/bin/python bench/onboard.py            # both parts (several minutes)
     .venv/bin/python bench/onboard.py --quick    # part 2 only, in this checkout's venv
     .venv/bin/python bench/onboard.py --serve-only --caches cold   # part 1 only, nothing cached
+    .venv/bin/python bench/onboard.py --serve-only --caches previous-commit --kernels-from 2d4e4c3
 
 ``--caches`` says what the fresh clone finds on the machine: ``warm`` (as it is: uv, its wheel cache
 and the compiled kernels of this source, as a machine that ran the quick start before has them),
-``cold-kernels`` (uv's caches warm, an empty kernel cache: the kernels compile) or ``cold`` (no uv,
-no wheel cache, no kernels: everything downloaded and compiled). The JSON goes to
-``bench/results/onboard.json``, or ``onboard_serve_<caches>.json`` with ``--serve-only``.
+``previous-commit`` (uv's caches warm, and the kernels that a fresh clone of ``--kernels-from`` compiled
+when it served, into an empty kernel cache, before: a user pulling a new commit; only kernels that
+changed since compile), ``cold-kernels`` (uv's caches warm, an empty kernel cache: every kernel
+compiles) or ``cold`` (no uv, no wheel cache, no kernels: everything downloaded and compiled). The
+JSON goes to ``bench/results/onboard.json``, or ``onboard_serve_<caches>.json`` with ``--serve-only``.
 """
 
 from __future__ import annotations
@@ -98,7 +101,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="only the walk-through, in this checkout")
     ap.add_argument("--serve-only", action="store_true", help="only the fresh clone's scripts/serve.sh")
-    ap.add_argument("--caches", choices=["warm", "cold-kernels", "cold"], default="warm")
+    ap.add_argument("--caches", choices=["warm", "previous-commit", "cold-kernels", "cold"], default="warm")
+    ap.add_argument("--kernels-from", default="HEAD~1", help="previous-commit: the commit served first")
     ap.add_argument("--rev", default="HEAD", help="the commit to clone (several runs of one source)")
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args()
@@ -124,6 +128,17 @@ def main() -> None:
             env["PATH"] = os.pathsep.join(
                 d for d in env["PATH"].split(os.pathsep) if not (Path(d) / "uv").exists()
             )
+        if args.caches == "previous-commit":  # its fresh clone serves once, filling the kernel cache
+            prev = scratch / "previous"
+            clone = ["git", "clone", "-q", str(ROOT), str(prev)]
+            steps.run("git clone (previous commit)", clone, scratch, env)
+            subprocess.run(["git", "checkout", "-q", args.kernels_from], cwd=prev, check=True)
+            result["kernels_from"] = subprocess.run(
+                ["git", "rev-parse", "--short", "HEAD"], cwd=prev, capture_output=True, text=True, check=True
+            ).stdout.strip()
+            name = "previous commit: scripts/serve.sh until /readyz 200"
+            _stop(steps.serve(name, ["bash", "scripts/serve.sh"], prev, env, port))
+            shutil.rmtree(prev, ignore_errors=True)
         if args.quick:
             repo = ROOT
             work = scratch
@@ -181,7 +196,8 @@ def main() -> None:
 
 def _report(steps: Steps, result: dict[str, Any], json_path: Path) -> None:
     result["steps"] = steps.rows
-    walk = [r for r in steps.rows if not r["step"].startswith(("git clone", "fresh clone"))]
+    setup = ("git clone", "fresh clone", "previous commit")
+    walk = [r for r in steps.rows if not r["step"].startswith(setup)]
     result["walkthrough_wall_s"] = sum(r["wall_s"] for r in walk)
     result["load_average_end"] = os.getloadavg()
     rows = [
@@ -190,7 +206,8 @@ def _report(steps: Steps, result: dict[str, Any], json_path: Path) -> None:
     ]
     title = f"onboarding, timed (caches: {result['caches']})"
     print_table(["step", "wall [s]", "CPU [s]"], rows, title=title)
-    keys = ("venv_mb_serve", "venv_mb_build", "plan_success", "walkthrough_wall_s", "load_average_start")
+    keys = ("kernels_from", "rev", "venv_mb_serve", "venv_mb_build", "plan_success", "walkthrough_wall_s")
+    keys += ("load_average_start",)
     for key in keys:
         if key in result:
             print(f"{key}: {result[key]}")

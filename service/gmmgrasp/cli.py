@@ -1,5 +1,5 @@
-"""Command line: ``gmmgrasp robots | new-robot | check | build-table | verify-table | serve | plan | motion
-| report | keys``.
+"""Command line: ``gmmgrasp robots | new-robot | check | build-table | verify-table | recalibrate-table
+| serve | plan | motion | report | keys``.
 
 Each subcommand lives next to the code it drives and is registered here, so this file stays a list.
 """
@@ -171,6 +171,38 @@ def verify_table_command(
     from gmmgrasp.tables.verify import verify_command
 
     raise typer.Exit(code=verify_command(path, as_json, robot))
+
+
+@app.command("recalibrate-table")
+def recalibrate_table_command(
+    path: Annotated[Path, typer.Argument(help="table file (.npz); rewritten in place unless --out")],
+    out: Annotated[Path | None, typer.Option("--out", help="write the recalibrated table here")] = None,
+    uniform_poses: Annotated[int, typer.Option(help="fresh uniform fit poses (oracle labels)")] = 10_000,
+    region_poses: Annotated[int, typer.Option(help="fresh grasp-region fit poses per kind")] = 5000,
+    seed: Annotated[int | None, typer.Option(help="seed of the fit poses (default: the build's)")] = None,
+    interpolate: Annotated[
+        bool, typer.Option("--interpolate/--no-interpolate", help="trilinear between voxel centres")
+    ] = True,
+    post_maps: Annotated[
+        bool, typer.Option("--post-maps", help="per-approach maps after the interpolation (see docs)")
+    ] = False,
+) -> None:
+    """Refit a table's calibration (format 2: per-class score maps, no floor), re-measure its accuracy
+    report and grasp-region report on fresh poses, rewrite it and its manifest; the GMMs stay."""
+    from gmmgrasp.errors import GmmGraspError
+    from gmmgrasp.jobs.recalibrate import recalibrate_table
+    from gmmgrasp.tables.verify import render_report, verify_table
+
+    try:
+        recalibrate_table(
+            path, out, uniform_poses=uniform_poses, region_poses_per_kind=region_poses, seed=seed,
+            interpolate=interpolate, post_maps=post_maps,
+        )  # fmt: skip
+        table, checks = verify_table(out or path)
+    except GmmGraspError as exc:
+        typer.echo(f"FAILED {exc}", err=True)
+        raise typer.Exit(code=1) from None
+    typer.echo(render_report(table, checks))
 
 
 _SCENE_HELP = "MoveIt PlanningScene YAML (world.collision_objects)"

@@ -230,6 +230,74 @@ def interp_one(p: float, xs: FloatArray, ys: FloatArray) -> float:
     return float(ys[lo] + (ys[hi] - ys[lo]) * (p - xs[lo]) / dx)
 
 
+#: Score-mode calibration (table format 2): ``calib_x`` / ``calib_y`` hold one monotone map per voxel
+#: class from an unclipped log-odds score to P, the class ``c``'s knots in the band
+#: ``[c * SCORE_BAND - SCORE_SPAN, c * SCORE_BAND + SCORE_SPAN]`` (scores are clamped to +-SCORE_SPAN),
+#: so one ascending knot list serves every class. A map whose first knot is negative is in score mode
+#: (a Bayes-probability map starts at >= 0). Classes: 0 = the reachable mixture only
+#: (score ``log(r_v p(x) / (Z_v h(x)))``; a uniform model scores ``log r_v``), 1 = a complement model
+#: too (the two-class log-odds ``log(r_v p(x) / Z_v) - log((1 - r_v) p_u(x) / Z_u)``).
+SCORE_SPAN = 40.0
+SCORE_BAND = 100.0
+SCORE_CLASSES = 2
+#: An interpolating table (``trilinear_probability``) may carry ``POST_MAPS`` more maps, one per
+#: approach direction (``approach_bin``), in the bands after the classes': from the interpolated
+#: probability ``P`` (at ``POST_OFFSET + b * SCORE_BAND + P``) to the final one.
+POST_OFFSET = SCORE_CLASSES * SCORE_BAND
+POST_MAPS = 3
+#: ``approach_bin``: the TCP's approach axis (z) points down (its base-frame z below -APPROACH_Z), up
+#: (above +APPROACH_Z) or sideways (between).
+APPROACH_Z = 0.5
+
+
+@nb.njit(cache=True, inline="always")
+def approach_bin(R: FloatArray) -> int:
+    """0 down, 1 sideways, 2 up: the approach axis' (``R[:, 2]``) base-frame z (``APPROACH_Z``)."""
+    az = R[2, 2]
+    if az < -APPROACH_Z:
+        return 0
+    if az > APPROACH_Z:
+        return 2
+    return 1
+
+
+@nb.njit(cache=True, inline="always")
+def score_to_probability(cls: int, score: float, calib_x: FloatArray, calib_y: FloatArray) -> float:
+    """P of a class score through the score-mode map (see ``SCORE_SPAN``)."""
+    z = min(max(score, -SCORE_SPAN), SCORE_SPAN) + cls * SCORE_BAND
+    return interp_one(z, calib_x, calib_y)
+
+
+@nb.njit(cache=True, inline="always")
+def class_score(
+    x: FloatArray,
+    lh: float,
+    lp: float,
+    s: int,
+    uniform: npt.NDArray[np.bool_],
+    c_mode: npt.NDArray[np.int64],
+    c_log_coef: FloatArray,
+    c_means: FloatArray,
+    c_prec: FloatArray,
+    log_scale: FloatArray,
+    c_log_scale: FloatArray,
+) -> tuple[int, float]:
+    """(class, score) of chart point ``x`` in slot ``s``; ``lh`` log-Haar, ``lp`` the reachable mixture's
+    log-density there (ignored for a uniform model)."""
+    lr = lh if uniform[s] else lp
+    cm = c_mode[s]
+    if cm < 0:
+        return 0, lr - lh + log_scale[s]
+    lu = lh if cm == 0 else mixture_logpdf_one(x, c_log_coef[s], c_means[s], c_prec[s])
+    a = lr + log_scale[s]
+    b = lu + c_log_scale[s]
+    if a == -math.inf:
+        return 1, -math.inf
+    if b == -math.inf:
+        return 1, math.inf
+    return 1, a - b
+
+
 @nb.njit(cache=True)
 def query_kernel(
     T: FloatArray,
@@ -253,6 +321,7 @@ def query_kernel(
     r_v: FloatArray,
     calib_x: FloatArray,
     calib_y: FloatArray,
+    interpolate: bool,
     probability: FloatArray,
     log_density: FloatArray,
     voxel: npt.NDArray[np.int64],
@@ -273,6 +342,7 @@ def query_kernel(
     q_tmp = np.empty(4)
     nx, ny, nz = shape[0], shape[1], shape[2]
     inv_res = 1.0 / resolution
+    score_mode = calib_x.shape[0] > 0 and calib_x[0] < 0.0
     for i in range(n):
         fx = (T[i, 0, 3] - origin[0]) * inv_res
         fy = (T[i, 1, 3] - origin[1]) * inv_res
@@ -288,6 +358,12 @@ def query_kernel(
         voxel[i] = v
         s = voxel_slot[v]
         if s < 0:
+            if interpolate:  # next to a modelled voxel, an empty one's pose is not certainly unreachable
+                probability[i] = trilinear_probability(
+                    T[i, 0, 3], T[i, 1, 3], T[i, 2, 3], T[i, :3, :3], origin, resolution, shape,
+                    voxel_slot, code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef,
+                    c_means, c_prec, c_log_scale, r_v, calib_x, calib_y, x, q_tmp,
+                )  # fmt: skip
             continue
         in_workspace[i] = True
         coords_one(T[i, :3, :3], code, q_ref[s], q_tmp, x)
@@ -296,7 +372,20 @@ def query_kernel(
             log_density[i] = lh
         else:
             log_density[i] = mixture_logpdf_one(x, log_coef[s], means[s], prec[s])
+        if interpolate:
+            probability[i] = trilinear_probability(
+                T[i, 0, 3], T[i, 1, 3], T[i, 2, 3], T[i, :3, :3], origin, resolution, shape, voxel_slot,
+                code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef, c_means, c_prec,
+                c_log_scale, r_v, calib_x, calib_y, x, q_tmp,
+            )  # fmt: skip
+            continue
         if lh == -math.inf:
+            continue
+        if score_mode:
+            cls, sc = class_score(
+                x, lh, log_density[i], s, uniform, c_mode, c_log_coef, c_means, c_prec, log_scale, c_log_scale
+            )
+            probability[i] = score_to_probability(cls, sc, calib_x, calib_y)
             continue
         cm = c_mode[s]
         if cm == 0 or (cm < 0 and uniform[s]):
@@ -311,7 +400,7 @@ def query_kernel(
                 continue
             z = lp - lh + log_scale[s]
             probability[i] = 1.0 if z >= 0.0 else math.exp(z)
-    if calib_x.shape[0] > 0:
+    if calib_x.shape[0] > 0 and not score_mode and not interpolate:
         for i in range(n):
             if in_workspace[i]:
                 probability[i] = interp_one(probability[i], calib_x, calib_y)
@@ -343,6 +432,14 @@ def slot_probability(
     the raw density); ``x`` ``(dim,)`` and ``q_tmp`` ``(4,)`` are scratch buffers."""
     coords_one(R, code, q_ref[s], q_tmp, x)
     lh = log_haar_one(x, code)
+    if calib_x.shape[0] > 0 and calib_x[0] < 0.0:  # score mode (``SCORE_SPAN``)
+        if lh == -math.inf:
+            return 0.0
+        lp = lh if uniform[s] else mixture_logpdf_one(x, log_coef[s], means[s], prec[s])
+        cls, sc = class_score(
+            x, lh, lp, s, uniform, c_mode, c_log_coef, c_means, c_prec, log_scale, c_log_scale
+        )
+        return score_to_probability(cls, sc, calib_x, calib_y)
     cm = c_mode[s]
     p = 0.0
     if lh == -math.inf:
@@ -361,6 +458,74 @@ def slot_probability(
             p = 1.0 if z >= 0.0 else math.exp(z)
     return interp_one(p, calib_x, calib_y) if calib_x.shape[0] > 0 else p
 
+
+@nb.njit(cache=True, inline="always")
+def trilinear_probability(
+    px: float,
+    py: float,
+    pz: float,
+    R: FloatArray,
+    origin: FloatArray,
+    resolution: float,
+    shape: npt.NDArray[np.int64],
+    voxel_slot: npt.NDArray[np.int32],
+    code: int,
+    q_ref: FloatArray,
+    log_coef: FloatArray,
+    means: FloatArray,
+    prec: FloatArray,
+    log_scale: FloatArray,
+    uniform: npt.NDArray[np.bool_],
+    c_mode: npt.NDArray[np.int64],
+    c_log_coef: FloatArray,
+    c_means: FloatArray,
+    c_prec: FloatArray,
+    c_log_scale: FloatArray,
+    r_v: FloatArray,
+    calib_x: FloatArray,
+    calib_y: FloatArray,
+    x: FloatArray,
+    q_tmp: FloatArray,
+) -> float:
+    """P of orientation ``R`` at position ``(px, py, pz)`` (base frame, [m]) interpolated trilinearly
+    between the 8 voxel centres around it: each centre's voxel answers for the same orientation
+    (``slot_probability``), a voxel without a model (or outside the grid) answers 0. A table's
+    probability thus varies continuously with the position instead of jumping at voxel faces. A
+    post-interpolation map (``POST_OFFSET``) then recalibrates a non-zero result."""
+    nx, ny, nz = shape[0], shape[1], shape[2]
+    inv_res = 1.0 / resolution
+    fx = (px - origin[0]) * inv_res - 0.5
+    fy = (py - origin[1]) * inv_res - 0.5
+    fz = (pz - origin[2]) * inv_res - 0.5
+    ix0, iy0, iz0 = math.floor(fx), math.floor(fy), math.floor(fz)
+    wx, wy, wz = fx - ix0, fy - iy0, fz - iz0
+    total = 0.0
+    for dx in range(2):
+        ix = int(ix0) + dx
+        w1 = wx if dx else 1.0 - wx
+        if ix < 0 or ix >= nx or w1 == 0.0:
+            continue
+        for dy in range(2):
+            iy = int(iy0) + dy
+            w2 = w1 * (wy if dy else 1.0 - wy)
+            if iy < 0 or iy >= ny or w2 == 0.0:
+                continue
+            for dz in range(2):
+                iz = int(iz0) + dz
+                w3 = w2 * (wz if dz else 1.0 - wz)
+                if iz < 0 or iz >= nz or w3 == 0.0:
+                    continue
+                s = voxel_slot[(ix * ny + iy) * nz + iz]
+                if s < 0:
+                    continue
+                total += w3 * slot_probability(
+                    R, s, code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef,
+                    c_means, c_prec, c_log_scale, r_v, calib_x, calib_y, x, q_tmp,
+                )  # fmt: skip
+    k = calib_x.shape[0]
+    if total > 0.0 and k > 0 and calib_x[k - 1] >= POST_OFFSET - SCORE_SPAN:
+        return interp_one(POST_OFFSET + approach_bin(R) * SCORE_BAND + total, calib_x, calib_y)
+    return total
 
 
 @nb.njit(cache=True)
@@ -387,6 +552,7 @@ def query_from_frames_kernel(
     r_v: FloatArray,
     calib_x: FloatArray,
     calib_y: FloatArray,
+    interpolate: bool,
     probability: FloatArray,
 ) -> None:
     """``probability[n, k]`` of TCP pose ``k`` seen from base pose ``n`` (both ``T_frame_*`` in one frame).
@@ -417,11 +583,19 @@ def query_from_frames_kernel(
             if not (fx >= 0.0 and fy >= 0.0 and fz >= 0.0 and fx < nx and fy < ny and fz < nz):
                 continue
             s = voxel_slot[(int(fx) * ny + int(fy)) * nz + int(fz)]
-            if s < 0:
+            if s < 0 and not interpolate:
                 continue
             for r in range(3):
                 for c in range(3):
                     R[r, c] = Tb[0, r] * Tt[0, c] + Tb[1, r] * Tt[1, c] + Tb[2, r] * Tt[2, c]
+            if interpolate:
+                probability[n, j] = trilinear_probability(
+                    fx * resolution + origin[0], fy * resolution + origin[1], fz * resolution + origin[2],
+                    R, origin, resolution, shape, voxel_slot, code, q_ref, log_coef, means, prec,
+                    log_scale, uniform, c_mode, c_log_coef, c_means, c_prec, c_log_scale, r_v, calib_x,
+                    calib_y, x, q_tmp,
+                )  # fmt: skip
+                continue
             probability[n, j] = slot_probability(
                 R, s, code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef,
                 c_means, c_prec, c_log_scale, r_v, calib_x, calib_y, x, q_tmp,

@@ -1,6 +1,6 @@
 """The table file: one compressed ``.npz`` of plain arrays plus a JSON metadata string, checked on read.
 
-Layout (format version 1; ``S`` slots = non-empty voxels, ``M`` max components, ``D`` coordinates):
+Layout (format version 2; ``S`` slots = non-empty voxels, ``M`` max components, ``D`` coordinates):
 
 ==================  =============  ================================================================
 array               dtype, shape   meaning
@@ -28,8 +28,14 @@ slot_c_log_z        float32 (S,)   its log mass on the chart domain
 c_weights           float32 (S,Mc) its weights, means, Cholesky factors
 c_means             float32 (S,Mc,D)
 c_chol              float32 (S,Mc,D,D)
-calib_x, calib_y    float32 (K,)   isotonic recalibration knots (P_bayes -> P), K = 0: none
+calib_x, calib_y    float32 (K,)   recalibration knots, K = 0: none; format 1: an isotonic map
+                                   P_bayes -> P; format 2 may instead hold score-mode maps (first
+                                   knot < 0): one monotone map per voxel class from an unclipped
+                                   log-odds score to P (``gmmgrasp.tables.calibration``)
 ==================  =============  ================================================================
+
+Format 2 changed no array: a format-1 file loads as before (its arrays and hashes unchanged), and a
+format-1 reader refuses a format-2 file at the ``format-version`` check rather than misread its maps.
 
 The reachable-class mixture (``weights``, ...) is what samplers draw from and what the raw density
 reports; mostly reachable voxels (r_v > 0.5 at build time) serve their calibrated probability from
@@ -61,7 +67,7 @@ import numpy.typing as npt
 
 from gmmgrasp.errors import TableError
 
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
 
 #: name -> (dtype, ndim) of every array besides the two metadata strings.
 ARRAY_SPEC: dict[str, tuple[str, int]] = {

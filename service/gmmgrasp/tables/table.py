@@ -189,6 +189,11 @@ class ReachabilityTable:
         self._r_v = np.ascontiguousarray(self.slot_r)
         self.calib_x = np.ascontiguousarray(arrays["calib_x"], dtype=np.float64)
         self.calib_y = np.ascontiguousarray(arrays["calib_y"], dtype=np.float64)
+        #: ``metadata["query"]["position"] == "trilinear"`` (format 2): the probability is interpolated
+        #: between the 8 voxel centres around a pose (``_kernels.trilinear_probability``); else the
+        #: pose's own voxel answers (format 1).
+        query_meta = metadata.get("query")
+        self.interpolate = isinstance(query_meta, dict) and query_meta.get("position") == "trilinear"
         self._shape = np.asarray(self.grid.shape, dtype=np.int64)
         self._lookup: OrientationLookup | None = None
         self._lookup_lock = threading.Lock()
@@ -208,7 +213,8 @@ class ReachabilityTable:
         _check_slots(a, self.grid.size, self.rep, where)
         _check_mixture(a, "", where)
         _check_mixture(a, "c_", where)
-        _check_calibration(a, where)
+        version = self.metadata.get("format_version", 1)
+        _check_calibration(a, where, version if isinstance(version, int) else 1)
 
     def query(self, T_base_tcp: FloatArray) -> ReachabilityQuery:
         """Reachability of a batch of poses ``T_base_tcp`` ``(N, 4, 4)`` (a single ``(4, 4)`` is lifted).
@@ -257,6 +263,7 @@ class ReachabilityTable:
             self._r_v,
             self.calib_x,
             self.calib_y,
+            self.interpolate,
             probability,
             log_density,
             voxel,
@@ -281,7 +288,7 @@ class ReachabilityTable:
             Tb, Tt, self.grid.origin, self.grid.resolution, self._shape, self.voxel_slot, self.rep.code,
             self.rep.dim, self.slot_ref_quat, self._log_coef, self._kmeans, self._prec, self._log_scale,
             self._uniform, self.slot_c_n_components, self._c_log_coef, self._c_kmeans, self._c_prec,
-            self._c_log_scale, self._r_v, self.calib_x, self.calib_y, probability,
+            self._c_log_scale, self._r_v, self.calib_x, self.calib_y, self.interpolate, probability,
         )  # fmt: skip
         return probability
 
@@ -426,11 +433,27 @@ def _check_mixture(a: dict[str, npt.NDArray[Any]], prefix: str, where: Path | st
         _fail(where, f"{what}Cholesky factors need a positive diagonal")
 
 
-def _check_calibration(a: dict[str, npt.NDArray[Any]], where: Path | str) -> None:
+def _check_calibration(a: dict[str, npt.NDArray[Any]], where: Path | str, version: int = 1) -> None:
+    """A Bayes-probability map (format 1) is monotone over ``[0, ...]``; a score-mode map (format 2,
+    ``_kernels.SCORE_SPAN``: first knot negative) is monotone within each class's band."""
     cx, cy = a["calib_x"], a["calib_y"]
     if cx.shape != cy.shape or not (np.all(np.isfinite(cx)) and np.all(np.isfinite(cy))):
         _fail(where, "calib_x and calib_y must be finite and of equal length")
-    if np.any(np.diff(cx) < 0) or np.any(np.diff(cy) < 0) or np.any((cy < 0) | (cy > 1)):
+    if np.any(np.diff(cx) < 0) or np.any((cy < 0) | (cy > 1)):
+        _fail(where, "the recalibration must be monotone and map into [0, 1]")
+    if cx.size and cx[0] < 0:
+        if version < 2:
+            _fail(where, "a score-mode recalibration (first knot < 0) needs format version >= 2")
+        band = np.floor((cx.astype(np.float64) + K.SCORE_SPAN) / K.SCORE_BAND)
+        if np.any(band < 0) or np.any(band >= K.SCORE_CLASSES + K.POST_MAPS):
+            _fail(where, "score-mode recalibration knots outside the class bands")
+        every = np.arange(K.SCORE_CLASSES + K.POST_MAPS)
+        if band[-1] >= K.SCORE_CLASSES and not np.all(np.isin(every, band)):
+            _fail(where, "a score-mode recalibration with post-interpolation maps needs every band")
+        for c in range(K.SCORE_CLASSES + K.POST_MAPS):  # the class bands, then the post-interpolation maps
+            if np.any(np.diff(cy[band == c]) < 0):
+                _fail(where, "the recalibration must be monotone and map into [0, 1]")
+    elif np.any(np.diff(cy) < 0):
         _fail(where, "the recalibration must be monotone and map into [0, 1]")
 
 

@@ -131,6 +131,7 @@ def render_report(table: ReachabilityTable, checks: list[str]) -> str:
                     f"precision {_fmt(g['precision_at_threshold'])}, "
                     f"recall {_fmt(g['recall_at_threshold'])}, Brier {_fmt(g['brier'])}"
                 )
+        lines += _regions_lines(acc.get("regions"))
         lines.append("  calibration  bin          count  predicted  observed")
         for row in acc.get("calibration", []):
             if row["count"]:
@@ -139,6 +140,28 @@ def render_report(table: ReachabilityTable, checks: list[str]) -> str:
                     f"{row['mean_predicted']:9.3f}  {row['observed']:8.3f}"
                 )
     return "\n".join(lines)
+
+
+def _regions_lines(reg: Any) -> list[str]:
+    """The grasp-region report (``gmmgrasp.tables.evaluate.region_report``), when the table has one."""
+    if not isinstance(reg, dict):
+        return []
+    lines = [f"  fresh sets (seed {reg.get('seed')}): precision@R90, Brier (base rate), AUC, worst bin >= 20 "
+             "poses, unreachable among P >= 0.9"]  # fmt: skip
+    sets = [("uniform", reg["uniform"]), ("grasp region", reg["grasp_region"])]
+    sets += [(f"  {k} grasps", v) for k, v in reg["grasp_region"].get("by_kind", {}).items()]
+    for name, g in sets:
+        nc = g["near_certain"]
+        lines.append(
+            f"    {name:<16} {g['n_poses']:>5} poses: {_fmt(g['precision_at_recall_90'])}, "
+            f"{_fmt(g['brier'])} ({_fmt(g['brier_base_rate'])}), {_fmt(g['auc'])}, "
+            f"{_fmt(g['worst_bin_gap'])}, {nc['unreachable']}/{nc['count']}"
+        )
+    for name, f in reg.get("false_zeros_fk_region", {}).items():
+        lines.append(
+            f"    false zeros {name:<10} {f['p_below_0.05']}/{f['n_poses']} reachable poses with P < 0.05"
+        )
+    return lines
 
 
 def verify_command(path: Path, as_json: bool, robot_ref: str | None = None) -> int:

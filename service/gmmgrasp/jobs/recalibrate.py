@@ -1,0 +1,146 @@
+"""``gmmgrasp recalibrate-table``: refit a table's calibration (format 2), re-measure, rewrite, re-manifest.
+
+The GMMs, r_v and every other array stay as built; only ``calib_x`` / ``calib_y`` change (score-mode
+maps, ``gmmgrasp.tables.calibration``). Steps: load and verify the table -> draw fresh fit poses
+(uniform as the build's report, plus grasp-region top and side grasps; seed stream
+``FIT_STREAM``) labelled by the table's IK oracle -> fit -> the build's accuracy report again, on the
+very poses the build measured it on (same seed stream, so before -> after is like for like) -> the
+grasp-region report on poses of another seed (``accuracy.regions``) -> atomic write -> reload with every
+check -> the manifest next to the table gets the new hashes, size and headline (the build's command
+and timings stay; ``recalibration`` records this step).
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import json
+import shlex
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from gmmgrasp.jobs.build import _atomic_write_text, code_version, measure_accuracy, plan_build
+from gmmgrasp.jobs.options import BuildOptions
+from gmmgrasp.kinematics import IKOptions, kinematics_for
+from gmmgrasp.robots import load_robot
+from gmmgrasp.tables.calibration import fit_score_calibration, uncalibrated
+from gmmgrasp.tables.evaluate import labelled_sets, region_report
+from gmmgrasp.tables.format import FORMAT_VERSION, read_table_file, write_table_file
+from gmmgrasp.tables.table import ReachabilityTable, load_table
+
+FIT_STREAM = 4  # next to gmmgrasp.jobs.chunk's streams 0-3
+#: Seed offset of the grasp-region report's poses (never the fit poses' seed).
+REPORT_SEED_OFFSET = 1_000_003
+
+
+def recalibrate_table(
+    path: Path,
+    out: Path | None = None,
+    *,
+    uniform_poses: int = 10_000,
+    region_poses_per_kind: int = 5000,
+    seed: int | None = None,
+    interpolate: bool = True,
+    post_maps: bool = False,
+    report_poses: int = 5000,
+    command: str | None = None,
+) -> dict[str, Any]:
+    """Refit ``path``'s calibration and write the table to ``out`` (default: in place); returns the
+    new metadata. ``interpolate``: the table answers by trilinear interpolation between voxel centres
+    (``metadata["query"]["position"] = "trilinear"``); ``post_maps``: see ``fit_score_calibration``;
+    ``report_poses`` sizes the grasp-region report (uniform; half per grasp kind; a fifth per kind of
+    FK-generated reachable poses)."""
+    started = time.perf_counter()
+    out = out or path
+    arrays, metadata = read_table_file(path)
+    robot = load_robot(metadata["robot_name"])
+    load_table(path, robot)  # every check before anything is computed from it
+    kin = kinematics_for(robot)
+    build = dict(metadata["build"])
+    build.pop("content_hash", None)
+    options = BuildOptions.model_validate(build)
+    seed = options.seed if seed is None else seed
+    oracle = IKOptions(**options.oracle_ik.model_dump())
+
+    bayes = uncalibrated(arrays, metadata)
+    rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(FIT_STREAM,)))
+    sets = labelled_sets(robot, bayes, kin, oracle, uniform_poses, region_poses_per_kind, rng)
+    T_fit = np.concatenate([T for T, _ in sets.values()])
+    y_fit = np.concatenate([y for _, y in sets.values()])
+    cx, cy, info = fit_score_calibration(arrays, metadata, T_fit, y_fit, interpolate, post_maps)
+
+    new_arrays = dict(arrays)
+    new_arrays["calib_x"], new_arrays["calib_y"] = cx, cy
+    meta = dict(metadata)
+    meta["format_version"] = max(FORMAT_VERSION, 2)
+    previous_accuracy = metadata.get("accuracy") or {}
+    info.update(
+        {
+            "fit_poses": {k: int(y.size) for k, (_, y) in sets.items()},
+            "fit_reachable": {k: int(y.sum()) for k, (_, y) in sets.items()},
+            "fit_seed": seed,
+            "fit_stream": FIT_STREAM,
+            "previous": metadata.get("recalibration"),
+            "code_version": code_version(),
+            "utc": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
+        }
+    )
+    meta["recalibration"] = info
+    if interpolate:
+        meta["query"] = {"position": "trilinear"}
+    else:
+        meta.pop("query", None)
+    table = ReachabilityTable(new_arrays, meta, None)
+    plan = plan_build(robot, kin, options)
+    accuracy = measure_accuracy(table, plan, kin, options, uncalibrated=bayes)
+    accuracy["before_recalibration"] = {
+        k: previous_accuracy.get(k)
+        for k in ("precision_at_recall_90", "recall_at_recall_90", "brier", "auc", "calibration")
+    }
+    accuracy["regions"] = region_report(
+        robot, table, kin, oracle, n_uniform=report_poses, n_region_per_kind=report_poses // 2,
+        n_fk_per_kind=report_poses // 5, seed=seed + REPORT_SEED_OFFSET,
+    )  # fmt: skip
+    meta["accuracy"] = accuracy
+    write_table_file(out, new_arrays, meta)
+    loaded = load_table(out, robot)
+    seconds = time.perf_counter() - started
+    _update_manifest(path, out, loaded.metadata, command or shlex.join(sys.argv), seconds)
+    return loaded.metadata
+
+
+def _update_manifest(src: Path, out: Path, meta: dict[str, Any], command: str, seconds: float) -> None:
+    src_manifest = src.with_name(src.stem + ".manifest.json")
+    manifest: dict[str, Any] = json.loads(src_manifest.read_text()) if src_manifest.is_file() else {}
+    acc = meta.get("accuracy") or {}
+    manifest.update(
+        {
+            "table": out.name,
+            "file_bytes": out.stat().st_size,
+            "arrays_sha256": meta["arrays_sha256"],
+            "code_version": meta["code_version"],
+            "accuracy_headline": {
+                k: acc.get(k)
+                for k in (
+                    "n_poses",
+                    "n_reachable",
+                    "precision_at_recall_90",
+                    "recall_at_recall_90",
+                    "brier",
+                    "auc",
+                )
+            },
+            "recalibration": {
+                "command": command,
+                "method": meta["recalibration"]["method"],
+                "utc": meta["recalibration"]["utc"],
+                "seconds": seconds,
+                "code_version": meta["recalibration"]["code_version"],
+            },
+        }
+    )
+    path = out.with_name(out.stem + ".manifest.json")
+    _atomic_write_text(path, json.dumps(manifest, indent=2, sort_keys=True) + "\n")

@@ -1,0 +1,157 @@
+"""Per-class score calibration (table format 2): no clipped Bayes estimate, no hard floor.
+
+Format-1 tables pass a clipped Bayes probability through one isotonic map. In mostly reachable voxels
+the complement form ``1 - clip((1 - r_v) p_u / (Z_u h), 0, 1)`` is 0 wherever the unreachable
+mixture's density exceeds the voxel's mass, so the map's first knot (0.0122 on panda) became a floor
+on which reachable poses sat. Format 2 scores each pose by an unclipped log-odds
+(``_kernels.class_score``: the reachable mixture's Bayes log-ratio in voxels with one model, the
+two-class log-odds of the reachable and the unreachable mixtures where both exist) and maps it to P
+by one monotone map per voxel class (``_kernels.SCORE_SPAN`` lays them out in ``calib_x`` /
+``calib_y``). The maps are isotonic fits on fresh oracle-labelled poses (uniform and grasp-region),
+never the poses a report is measured on; the GMMs are not refitted, so a shipped table is
+recalibrated in seconds (``gmmgrasp recalibrate-table``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from gmmgrasp.reachability import _kernels as K  # noqa: N812  # K reads as the kernels' namespace
+from gmmgrasp.tables.table import ReachabilityTable
+
+FloatArray = npt.NDArray[np.float64]
+BoolArray = npt.NDArray[np.bool_]
+IntArray = npt.NDArray[np.int64]
+
+#: Fewer fit poses of a class than this (or only one label among them): its map is the model's own
+#: probability (``sigmoid`` of the two-class log-odds; ``min(e^score, 1)`` for the one-model class).
+MIN_CLASS_POSES = 50
+#: Knots of a fallback map.
+FALLBACK_KNOTS = 81
+
+
+def class_scores(table: ReachabilityTable, T: FloatArray) -> tuple[IntArray, FloatArray]:
+    """(class, score) per pose ``(N, 4, 4)``: class ``-1`` outside the model (P = 0), else the voxel
+    class of ``_kernels.SCORE_SPAN`` and its unclipped score (``-inf`` outside the chart's domain)."""
+    q = table.query(T)
+    n = T.shape[0]
+    cls = np.full(n, -1, dtype=np.int64)
+    score = np.full(n, -np.inf)
+    ws = np.flatnonzero(q.in_workspace)
+    if ws.size == 0:
+        return cls, score
+    s = table.voxel_slot[q.voxel[ws]].astype(np.int64)
+    R = np.ascontiguousarray(T[ws, :3, :3])
+    x = K.coords_batch(R, table.rep.code, table.slot_ref_quat[s], table.rep.dim)
+    lh = K.log_haar_batch(x, table.rep.code)
+    lr = K.mixture_logpdf_batch(x, s, table._log_coef, table._kmeans, table._prec)
+    lr = np.where(table._uniform[s], lh, lr)
+    cm = table.slot_c_n_components[s]
+    lu = K.mixture_logpdf_batch(x, np.where(cm > 0, s, -1), table._c_log_coef, table._c_kmeans, table._c_prec)
+    lu = np.where(cm == 0, lh, lu)
+    with np.errstate(invalid="ignore"):
+        one = lr - lh + table._log_scale[s]
+        a = lr + table._log_scale[s]
+        b = lu + table._c_log_scale[s]
+        two = np.where(a == -np.inf, -np.inf, np.where(b == -np.inf, np.inf, a - b))
+    sc = np.where(cm >= 0, two, one)
+    sc = np.where(np.isfinite(lh), sc, -np.inf)
+    cls[ws] = (cm >= 0).astype(np.int64)
+    score[ws] = sc
+    return cls, score
+
+
+def _fallback(c: int) -> tuple[FloatArray, FloatArray]:
+    z = np.linspace(-K.SCORE_SPAN, K.SCORE_SPAN, FALLBACK_KNOTS)
+    p = 1.0 / (1.0 + np.exp(-z)) if c == 1 else np.minimum(np.exp(z), 1.0)
+    return z, p
+
+
+def _class_map(
+    z: FloatArray, y: BoolArray, lo: float = -K.SCORE_SPAN, hi: float = K.SCORE_SPAN
+) -> tuple[FloatArray, FloatArray, dict[str, Any]]:
+    """Isotonic map of clamped scores ``z`` to labels ``y``, extended to the band edges, strictly
+    increasing (a 1e-3 slope keeps the ranking of the scores), kept off 0 and 1 by half a pose."""
+    from sklearn.isotonic import IsotonicRegression
+
+    iso = IsotonicRegression(y_min=0.0, y_max=1.0, increasing=True, out_of_bounds="clip")
+    iso.fit(z, y.astype(np.float64))
+    xs, first = np.unique(np.asarray(iso.X_thresholds_, dtype=np.float64), return_index=True)
+    ys = np.asarray(iso.y_thresholds_, dtype=np.float64)[first]
+    edge = 0.5 / z.size
+    ys = np.clip(np.maximum.accumulate(ys), edge, 1.0 - edge)
+    if xs[0] > lo:
+        xs, ys = np.r_[lo, xs], np.r_[ys[0], ys]
+    if xs[-1] < hi:
+        xs, ys = np.r_[xs, hi], np.r_[ys, ys[-1]]
+    ys = (ys + 1e-3 * (xs - lo) / (hi - lo)) / (1.0 + 1e-3)
+    return xs, ys, {"poses": int(z.size), "reachable": int(y.sum()), "knots": int(xs.size)}
+
+
+def uncalibrated(arrays: Mapping[str, npt.NDArray[Any]], metadata: dict[str, Any]) -> ReachabilityTable:
+    """The table of ``arrays`` without its recalibration and interpolation (the models' own answer)."""
+    a = dict(arrays)
+    a["calib_x"] = np.zeros(0, np.float32)
+    a["calib_y"] = np.zeros(0, np.float32)
+    meta = {k: v for k, v in metadata.items() if k != "query"}
+    return ReachabilityTable(a, meta, None)
+
+
+def fit_score_calibration(
+    arrays: Mapping[str, npt.NDArray[Any]],
+    metadata: dict[str, Any],
+    T: FloatArray,
+    y: BoolArray,
+    interpolate: bool = True,
+    post_maps: bool = False,
+) -> tuple[npt.NDArray[np.float32], npt.NDArray[np.float32], dict[str, Any]]:
+    """The score-mode ``calib_x`` / ``calib_y`` for the table of ``arrays`` / ``metadata``, fitted on
+    poses ``T`` with oracle labels ``y``. ``post_maps`` (with ``interpolate``): plus one isotonic map per
+    approach direction after the interpolation (``_kernels.POST_OFFSET``). They calibrate the
+    interpolated probability better (panda: worst reliability bin 0.21 -> 0.10 on the uniform set) but
+    push rare reachable poses under 0.05 (panda: 0 -> 0.5 % of FK-generated grasp-region poses), so
+    they are off by default."""
+    cls, score = class_scores(uncalibrated(arrays, metadata), T)
+    z = np.clip(score, -K.SCORE_SPAN, K.SCORE_SPAN)
+    xs_all, ys_all = [], []
+    info: dict[str, Any] = {"method": "class-score isotonic", "classes": {}}
+    for c in range(K.SCORE_CLASSES):
+        sel = cls == c
+        name = ("reachable model only", "with complement model")[c]
+        if sel.sum() < MIN_CLASS_POSES or y[sel].all() or not y[sel].any():
+            xs, ys = _fallback(c)
+            info["classes"][name] = {"poses": int(sel.sum()), "fallback": "model probability"}
+        else:
+            xs, ys, info["classes"][name] = _class_map(z[sel], y[sel])
+        xs_all.append(xs + c * K.SCORE_BAND)
+        ys_all.append(ys)
+    # float32 rounding keeps the knots ascending (the consistency check) and the first one negative
+    cx = np.maximum.accumulate(np.concatenate(xs_all).astype(np.float32))
+    cy = np.concatenate(ys_all).astype(np.float32)
+    if interpolate and post_maps:
+        # the interpolated probability averages 8 voxels' answers, which flattens sharp reachability
+        # edges: one more isotonic map, fitted on the same poses, restores the scale
+        a = dict(arrays)
+        a["calib_x"], a["calib_y"] = cx, cy
+        meta = dict(metadata)
+        meta["format_version"] = max(int(meta.get("format_version", 1)), 2)
+        meta["query"] = {"position": "trilinear"}
+        p = ReachabilityTable(a, meta, None).query(T).probability
+        az = T[:, 2, 2]
+        b = np.where(az < -K.APPROACH_Z, 0, np.where(az > K.APPROACH_Z, 2, 1))
+        info["post_interpolation"] = {}
+        for k, name in enumerate(("approach down", "approach sideways", "approach up")):
+            sel = (p > 0.0) & (b == k)
+            if sel.sum() >= MIN_CLASS_POSES and y[sel].any() and not y[sel].all():
+                xs, ys, info["post_interpolation"][name] = _class_map(p[sel], y[sel], lo=0.0, hi=1.0)
+            else:
+                xs, ys = np.array([0.0, 1.0]), np.array([0.0, 1.0])
+                info["post_interpolation"][name] = {"poses": int(sel.sum()), "fallback": "identity"}
+            cx = np.r_[cx, (xs + K.POST_OFFSET + k * K.SCORE_BAND).astype(np.float32)]
+            cy = np.r_[cy, ys.astype(np.float32)]
+    info["knots"] = int(cx.size)
+    return cx, cy, info

@@ -1,0 +1,153 @@
+"""A table's accuracy where it matters: the uniform set, the grasp-region set and the false-zero sets.
+
+``region_report`` is what ``build-table`` and ``recalibrate-table`` store as ``accuracy.regions`` and
+``bench/table_accuracy.py`` prints: per set the precision at 90 % recall, Brier (and the base-rate
+predictor's), AUC, reliability bins, near-certain misses (unreachable among P >= 0.9) and low-P hits
+(reachable among P < 0.05); the grasp-region set also per grasp kind (top, side); and on FK-generated
+reachable grasp-region poses (``regions.fk_region_poses``) the false-zero rate, P < 0.05.
+Every set is fresh: drawn from its own seed stream, never the poses a calibration was fitted on.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from gmmgrasp.kinematics import ArmKinematics, IKOptions
+from gmmgrasp.reachability.sampling import random_poses_in_boxes
+from gmmgrasp.robots import Robot
+from gmmgrasp.tables import regions
+from gmmgrasp.tables.accuracy import _json_clean, _pr_at, calibration_table, roc_auc, threshold_for_recall
+from gmmgrasp.tables.table import ReachabilityTable
+
+FloatArray = npt.NDArray[np.float64]
+BoolArray = npt.NDArray[np.bool_]
+
+LOW_P = 0.05
+HIGH_P = 0.9
+#: Reliability bins with at least this many poses must lie within ``BIN_TOLERANCE`` of the diagonal.
+MIN_BIN_POSES = 20
+BIN_TOLERANCE = 0.08
+
+
+def set_report(p: FloatArray, y: BoolArray) -> dict[str, Any]:
+    """The figures of one labelled set (JSON-ready)."""
+    p = np.asarray(p, dtype=np.float64)
+    y = np.asarray(y, dtype=bool)
+    base = float(y.mean()) if y.size else float("nan")
+    t90 = threshold_for_recall(p, y, 0.9)
+    prec90, rec90 = _pr_at(p, y, t90)
+    bins = calibration_table(p, y)
+    worst = max(
+        (abs(b["mean_predicted"] - b["observed"]) for b in bins if b["count"] >= MIN_BIN_POSES),
+        default=float("nan"),
+    )
+    high, low = p >= HIGH_P, p < LOW_P
+    out: dict[str, Any] = _json_clean(
+        {
+            "n_poses": int(y.size),
+            "n_reachable": int(y.sum()),
+            "base_rate": base,
+            "precision_at_recall_90": prec90,
+            "recall_at_recall_90": rec90,
+            "threshold_at_recall_90": t90,
+            "brier": float(np.mean((p - y) ** 2)) if y.size else float("nan"),
+            "brier_base_rate": float(np.mean((base - y) ** 2)) if y.size else float("nan"),
+            "auc": roc_auc(p, y),
+            "calibration": bins,
+            "worst_bin_gap": worst,
+            "near_certain": {"count": int(high.sum()), "unreachable": int((high & ~y).sum())},
+            "near_certain_miss_rate": float((high & ~y).sum() / high.sum()) if high.any() else None,
+            "low_p": {"count": int(low.sum()), "reachable": int((low & y).sum())},
+        }
+    )
+    return out
+
+
+def false_zero_report(p: FloatArray) -> dict[str, Any]:
+    """How many of these reachable poses get P < ``LOW_P`` (and exactly 0)."""
+    p = np.asarray(p, dtype=np.float64)
+    n = int(p.size)
+    low = int(np.count_nonzero(p < LOW_P))
+    return {
+        "n_poses": n,
+        "p_below_0.05": low,
+        "rate": low / n if n else None,
+        "p_zero": int(np.count_nonzero(p == 0.0)),
+        "p_quantiles": [float(x) for x in np.quantile(p, [0.01, 0.05, 0.5])] if n else None,
+    }
+
+
+def uniform_poses(table: ReachabilityTable, n: int, rng: np.random.Generator) -> FloatArray:
+    """The build's accuracy-set sampling: a voxel uniform among those meeting the reach ball (the FK
+    pre-pass's skipped ones included, as the build's report), a position uniform in it, a Haar-uniform
+    orientation. Tables without the ball in their metadata: the IK-sampled voxels."""
+    grid = table.metadata.get("grid") or {}
+    region = (table.metadata.get("build") or {}).get("region")
+    if "reach_center" in grid and "reach_radius" in grid:
+        ball = table.grid.voxels_meeting_ball(
+            np.asarray(grid["reach_center"], dtype=np.float64), float(grid["reach_radius"]), region
+        )
+        sampled = np.flatnonzero(ball | (table.voxel_attempts > 0))
+    else:
+        sampled = np.flatnonzero(table.voxel_attempts > 0)
+    return random_poses_in_boxes(table.grid.lower_corner(rng.choice(sampled, size=n)), table.resolution, rng)
+
+
+def labelled_sets(
+    robot: Robot,
+    table: ReachabilityTable,
+    kin: ArmKinematics,
+    oracle: IKOptions,
+    n_uniform: int,
+    n_region_per_kind: int,
+    rng: np.random.Generator,
+) -> dict[str, tuple[FloatArray, BoolArray]]:
+    """Fresh oracle-labelled sets: ``uniform``, ``region_top``, ``region_side`` -> (poses, labels)."""
+    region = regions.grasp_region(robot)
+    out: dict[str, tuple[FloatArray, BoolArray]] = {}
+    T = uniform_poses(table, n_uniform, rng)
+    out["uniform"] = (T, kin.ik_batch(T, options=oracle, rng=int(rng.integers(2**62))).success)
+    for kind in regions.KINDS:
+        T = regions.region_poses(region, n_region_per_kind, kind, rng)
+        out[f"region_{kind}"] = (T, kin.ik_batch(T, options=oracle, rng=int(rng.integers(2**62))).success)
+    return out
+
+
+def region_report(
+    robot: Robot,
+    table: ReachabilityTable,
+    kin: ArmKinematics,
+    oracle: IKOptions,
+    *,
+    n_uniform: int = 5000,
+    n_region_per_kind: int = 2500,
+    n_fk_per_kind: int = 1000,
+    seed: int = 0,
+    extra_reachable: dict[str, FloatArray] | None = None,
+) -> dict[str, Any]:
+    """The report of the module docstring, on sets drawn from ``seed``; ``extra_reachable`` adds named
+    sets of known-reachable poses to the false-zero block (e.g. a benchmark's goal hand poses)."""
+    rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(0xE7A1,)))
+    sets = labelled_sets(robot, table, kin, oracle, n_uniform, n_region_per_kind, rng)
+    probs = {k: table.query(T).probability for k, (T, _) in sets.items()}
+    report: dict[str, Any] = {"seed": seed, "region": regions.grasp_region(robot).describe()}
+    report["uniform"] = set_report(probs["uniform"], sets["uniform"][1])
+    p_reg = np.concatenate([probs["region_top"], probs["region_side"]])
+    y_reg = np.concatenate([sets["region_top"][1], sets["region_side"][1]])
+    report["grasp_region"] = set_report(p_reg, y_reg)
+    report["grasp_region"]["by_kind"] = {
+        kind: set_report(probs[f"region_{kind}"], sets[f"region_{kind}"][1]) for kind in regions.KINDS
+    }
+    fk = regions.fk_region_poses(robot, kin, regions.grasp_region(robot), n_fk_per_kind, rng)
+    fz: dict[str, Any] = {k: false_zero_report(table.query(T).probability) for k, T in fk.items()}
+    allp = np.concatenate([table.query(T).probability for T in fk.values()])
+    fz["all"] = false_zero_report(allp)
+    for name, T in (extra_reachable or {}).items():
+        fz[name] = false_zero_report(table.query(T).probability)
+    report["false_zeros_fk_region"] = fz
+    report["oracle"] = oracle.model_dump(mode="json")
+    out: dict[str, Any] = _json_clean(report)
+    return out

@@ -1,0 +1,167 @@
+"""Format 2: per-class score calibration, trilinear interpolation, the grasp region, recalibrate-table.
+
+The query kernels are checked against a numpy re-implementation of the class bands and the trilinear
+interpolation (the per-pose class scores come from ``calibration.class_scores``), on a tiny table built
+by the real job and recalibrated by the real command.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from gmmgrasp.errors import TableError
+from gmmgrasp.jobs.recalibrate import recalibrate_table
+from gmmgrasp.kinematics import kinematics_for
+from gmmgrasp.reachability import _kernels as K  # noqa: N812
+from gmmgrasp.reachability.sampling import haar_rotations
+from gmmgrasp.robots import load_robot
+from gmmgrasp.tables import load_table, read_table_file, regions, write_table_file
+from gmmgrasp.tables.calibration import class_scores, uncalibrated
+from gmmgrasp.tables.table import ReachabilityTable
+
+
+@pytest.fixture(scope="module")
+def recalibrated(tiny_table_path: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("recal") / tiny_table_path.name
+    shutil.copy(tiny_table_path, out)
+    manifest = tiny_table_path.with_name(tiny_table_path.stem + ".manifest.json")
+    shutil.copy(manifest, out.with_name(manifest.name))
+    recalibrate_table(out, uniform_poses=1500, region_poses_per_kind=600, report_poses=600, command="test")
+    return out
+
+
+def _poses(table: ReachabilityTable, n: int, seed: int) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    T = np.zeros((n, 4, 4))
+    lo = table.grid.origin
+    T[:, :3, 3] = rng.uniform(lo, lo + table.resolution * np.asarray(table.grid.shape), size=(n, 3))
+    T[:, :3, :3] = haar_rotations(n, rng)
+    T[:, 3, 3] = 1.0
+    return T
+
+
+def _reference_point(table: ReachabilityTable, T: np.ndarray) -> np.ndarray:
+    """Score-mode P of each pose from its own voxel: numpy interpolation of the class bands."""
+    cls, score = class_scores(uncalibrated(*read_table_file(table.path)) if table.path else table, T)
+    z = np.clip(score, -K.SCORE_SPAN, K.SCORE_SPAN) + np.maximum(cls, 0) * K.SCORE_BAND
+    p = np.interp(z, table.calib_x, table.calib_y)
+    return np.where(cls >= 0, p, 0.0)
+
+
+def _reference_trilinear(table: ReachabilityTable, T: np.ndarray) -> np.ndarray:
+    f = (T[:, :3, 3] - table.grid.origin) / table.resolution - 0.5
+    i0 = np.floor(f)
+    w = f - i0
+    out = np.zeros(T.shape[0])
+    for d in np.ndindex(2, 2, 2):
+        dd = np.asarray(d)
+        T2 = T.copy()
+        T2[:, :3, 3] = table.grid.origin + (i0 + dd + 0.5) * table.resolution
+        out += np.prod(np.where(dd, w, 1.0 - w), axis=1) * _reference_point(table, T2)
+    return out
+
+
+def test_recalibrated_table_is_format_2_and_verifies(recalibrated: Path) -> None:
+    table = load_table(recalibrated)
+    assert table.metadata["format_version"] == 2 and table.interpolate
+    assert table.calib_x[0] < 0  # score mode
+    rec = table.metadata["recalibration"]
+    assert rec["method"] == "class-score isotonic" and rec["previous"]["method"] == "isotonic"
+    acc = table.metadata["accuracy"]
+    assert acc["n_poses"] == 400 and "before_recalibration" in acc
+    reg = acc["regions"]
+    assert {"uniform", "grasp_region", "false_zeros_fk_region"} <= set(reg)
+    assert set(reg["grasp_region"]["by_kind"]) == {"top", "side"}
+    manifest = json.loads(recalibrated.with_name(recalibrated.stem + ".manifest.json").read_text())
+    assert manifest["arrays_sha256"] == table.metadata["arrays_sha256"]
+    assert manifest["file_bytes"] == recalibrated.stat().st_size
+    assert manifest["recalibration"]["command"] == "test"
+
+
+def test_query_matches_the_numpy_reference(recalibrated: Path) -> None:
+    table = load_table(recalibrated)
+    T = _poses(table, 3000, 1)
+    q = table.query(T)
+    np.testing.assert_allclose(q.probability, _reference_trilinear(table, T), atol=1e-9)
+    assert np.all((q.probability >= 0) & (q.probability <= 1))
+    # the same table without interpolation answers from the pose's own voxel
+    arrays, meta = read_table_file(recalibrated)
+    meta.pop("query")
+    point = ReachabilityTable(arrays, meta, None)
+    np.testing.assert_allclose(point.query(T).probability, _reference_point(table, T), atol=1e-9)
+
+
+def test_query_from_frames_agrees_with_query(recalibrated: Path) -> None:
+    table = load_table(recalibrated)
+    rng = np.random.default_rng(3)
+    Tb = np.tile(np.eye(4), (4, 1, 1))
+    Tb[:, :3, 3] = rng.uniform(-0.05, 0.05, size=(4, 3))
+    Tt = _poses(table, 200, 4)
+    P = table.query_from_frames(Tb, Tt)
+    for n in range(4):
+        np.testing.assert_allclose(P[n], table.query(np.linalg.inv(Tb[n]) @ Tt).probability, atol=1e-9)
+
+
+def test_a_format_1_table_still_loads_and_answers_as_before(tiny_table_path: Path, tmp_path: Path) -> None:
+    arrays, meta = read_table_file(tiny_table_path)
+    v1 = tmp_path / "v1.npz"
+    write_table_file(v1, arrays, {**meta, "format_version": 1})
+    old, new = load_table(v1), load_table(tiny_table_path)
+    assert not old.interpolate and old.calib_x[0] >= 0
+    T = _poses(old, 500, 2)
+    np.testing.assert_array_equal(old.query(T).probability, new.query(T).probability)
+
+
+def test_score_mode_maps_need_format_2_and_their_bands(recalibrated: Path, tmp_path: Path) -> None:
+    arrays, meta = read_table_file(recalibrated)
+    bad = tmp_path / "bad.npz"
+    write_table_file(bad, arrays, {**meta, "format_version": 1})
+    with pytest.raises(TableError, match="format version >= 2"):
+        load_table(bad)
+    a = dict(arrays)
+    a["calib_x"] = np.r_[arrays["calib_x"], np.float32(9 * K.SCORE_BAND)].astype(np.float32)
+    a["calib_y"] = np.r_[arrays["calib_y"], np.float32(1.0)].astype(np.float32)
+    write_table_file(bad, a, meta)
+    with pytest.raises(TableError, match="outside the class bands"):
+        load_table(bad)
+
+
+def test_the_grasp_region_is_derived_from_the_spec() -> None:
+    assert regions.grasp_region(load_robot("panda")).z_table == pytest.approx(0.75 - 0.45)
+    assert regions.grasp_region(load_robot("baxter_left")).z_table == pytest.approx(0.75 - 0.93)
+    assert regions.grasp_region(load_robot("ur5")).z_table == 0.0
+
+
+@pytest.mark.parametrize("kind", ["top", "side"])
+def test_region_poses_are_grasps_of_their_kind(kind: str) -> None:
+    robot = load_robot("panda")
+    region = regions.grasp_region(robot)
+    T = regions.region_poses(region, 500, kind, np.random.default_rng(0))
+    assert T.shape == (500, 4, 4)
+    assert np.all(regions.classify(region, T) == regions.KINDS[kind])
+    np.testing.assert_allclose(
+        T[:, :3, :3] @ T[:, :3, :3].transpose(0, 2, 1), np.tile(np.eye(3), (500, 1, 1)), atol=1e-9
+    )
+    np.testing.assert_allclose(np.linalg.det(T[:, :3, :3]), 1.0, atol=1e-9)
+    # a pose turned upside down is not a grasp of either kind
+    flipped = T.copy()
+    flipped[:, :3, 2] *= -1
+    flipped[:, :3, 1] *= -1
+    if kind == "top":
+        assert np.all(regions.classify(region, flipped) != regions.TOP)
+
+
+def test_fk_region_poses_are_reachable_grasps() -> None:
+    robot = load_robot("panda")
+    kin = kinematics_for(robot)
+    region = regions.grasp_region(robot)
+    fk = regions.fk_region_poses(robot, kin, region, 50, np.random.default_rng(0))
+    for kind, T in fk.items():
+        assert T.shape == (50, 4, 4)
+        assert np.all(regions.classify(region, T) == regions.KINDS[kind])
+        assert kin.ik_batch(T, rng=0).success.mean() > 0.9  # FK poses: the planning IK finds them

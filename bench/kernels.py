@@ -1,11 +1,14 @@
 """What the numba kernels cost a service start: compile time per function and signature, by phase.
 
-Runs ``gmmgrasp.serve.load_for_serving`` (every shipped robot and table, as ``gmmgrasp serve`` loads
-them before ``/readyz`` answers) in child processes on a snapshot of this checkout's package (so the
-edits of others in a shared work tree do not change it between runs), all with one kernel cache
-(``gmmgrasp.kernel_cache``) that starts empty:
+Loads the shipped robots and tables and runs the serving warm-ups (``gmmgrasp.warmup``'s
+``warm_up_robot`` for each robot, all that ``gmmgrasp serve`` compiles before ready in ``before-ready``
+mode) in child processes on the package of one commit (``--rev``, from ``git archive``: the edits of
+others in a shared work tree do not change it between runs):
 
-1. ``cold``: every kernel compiles;
+0. ``cold, helper process``: an empty kernel cache of its own, with ``gmmgrasp.kernel_helper``
+   compiling the planning kernels in a second process while this one compiles the IK and scoring
+   kernels (what ``gmmgrasp serve`` does with the helper);
+1. ``cold``: one process, every kernel compiles (the runs below share its kernel cache);
 2. ``cached``: the same source again (everything should load from the cache);
 3. ``unrelated edit``: a line added to a module without kernels (``errors.py``), as most commits do;
 4. ``kernel file edit``: a comment line added at the top of ``planning/fast_rrt.py`` (every kernel
@@ -28,7 +31,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import shutil
+import resource
 import subprocess
 import sys
 import tempfile
@@ -93,10 +96,12 @@ def _child() -> None:
     w, c = time.perf_counter(), time.process_time()
     import gmmgrasp.operations as operations
     import gmmgrasp.placement as placement
-    from gmmgrasp import serve
+    from gmmgrasp import kernel_helper, serve
     from gmmgrasp.kinematics.arm import ArmKinematics
     from gmmgrasp.planning import fast_rrt, smoothing
+    from gmmgrasp.registry import load_registry
     from gmmgrasp.settings import Settings
+    from gmmgrasp.warmup import _warm_up_planning
 
     phases["import"] = [time.perf_counter() - w, time.process_time() - c]
     wrap(ArmKinematics, "warmup", "kinematics")
@@ -105,7 +110,22 @@ def _child() -> None:
     wrap(placement, "warm_up", "placement")
     wrap(operations, "plan", "plan")
     phase[0] = "registry"
-    serve.load_for_serving(Settings())
+    settings = Settings()
+    registry = load_registry(
+        serve.served_tables_dirs(settings), settings.robots, require_tables=settings.require_tables,
+        specs_dir=settings.robot_specs_dir,
+    )  # fmt: skip
+    helper = kernel_helper.start_for(registry) if "--helper" in sys.argv else None
+    for loaded in registry:  # gmmgrasp.warmup.warm_up_robot, with the helper as serve runs it
+        loaded.kinematics.warmup()
+        if helper is not None:  # the scoring kernels meanwhile, then the helper's
+            if loaded.table is not None:
+                placement.warm_up(loaded.table, build_lookup=False)
+            w, c = time.perf_counter(), time.process_time()
+            helper.wait()
+            phases["helper wait"] = [time.perf_counter() - w, time.process_time() - c]
+            helper = None
+        _warm_up_planning(loaded)
     total = [time.perf_counter() - t_start, time.process_time() - c_start]
     registry_cpu = total[1] - sum(v[1] for v in phases.values())
     phases["registry"] = [total[0] - sum(v[0] for v in phases.values()), registry_cpu]
@@ -132,23 +152,28 @@ def _child() -> None:
     exact = {k["function"]: k["exact"] for k in cached_kernels()}
     for d in dispatchers:
         d["exact_digest"] = exact.get(d["function"])
-    print(json.dumps({"records": records, "phases": phases, "total": total, "dispatchers": dispatchers}))
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    print(json.dumps({"records": records, "phases": phases, "total": total, "dispatchers": dispatchers,
+                      "children_cpu_s": ru.ru_utime + ru.ru_stime}))  # fmt: skip
 
 
-def _snapshot(dst: Path) -> Path:
-    """A copy of the package (``dst/service/gmmgrasp``) beside a link to the shipped tables."""
-    skip = shutil.ignore_patterns("__pycache__", "static", "*.npz")
-    shutil.copytree(ROOT / "service" / "gmmgrasp", dst / "service" / "gmmgrasp", ignore=skip)
+def _snapshot(dst: Path, rev: str) -> Path:
+    """The package at ``rev`` (``dst/service/gmmgrasp``, from ``git archive``) beside the shipped tables."""
+    dst.mkdir(parents=True)
+    archive = subprocess.run(
+        ["git", "archive", rev, "service/gmmgrasp"], cwd=ROOT, capture_output=True, check=True
+    )
+    subprocess.run(["tar", "-x", "-C", str(dst)], input=archive.stdout, check=True)
     (dst / "tables").symlink_to(ROOT / "tables")
     return dst / "service"
 
 
-def _run(cache: Path, source: Path) -> dict[str, Any]:
+def _run(cache: Path, source: Path, *flags: str) -> dict[str, Any]:
     env = {**os.environ, "GMMGRASP_KERNEL_CACHE_DIR": str(cache), "NUMBA_CACHE_LOCATOR_CLASSES": LOCATORS,
            "PYTHONPATH": str(source)}  # fmt: skip
     t0 = time.perf_counter()
     proc = subprocess.run(
-        [sys.executable, __file__, "--child"], env=env, capture_output=True, text=True, cwd=ROOT
+        [sys.executable, __file__, "--child", *flags], env=env, capture_output=True, text=True, cwd=ROOT
     )
     if proc.returncode != 0:
         raise SystemExit(f"child failed ({proc.returncode}):\n{proc.stderr[-4000:]}")
@@ -161,6 +186,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument("--top", type=int, default=40, help="rows of the per-function table")
+    ap.add_argument("--rev", default="HEAD", help="the commit whose package is measured")
+    ap.add_argument("--helper", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument("--json", type=Path, default=default_json_path("kernels"))
     args = ap.parse_args()
     if args.child:
@@ -168,7 +195,8 @@ def main() -> None:
     load0 = os.getloadavg()
     runs: dict[str, dict[str, Any]] = {}
     with tempfile.TemporaryDirectory(prefix="gmmgrasp-kernels-") as tmp:
-        cache, source = Path(tmp) / "kernels", _snapshot(Path(tmp) / "src")
+        cache, source = Path(tmp) / "kernels", _snapshot(Path(tmp) / "src", args.rev)
+        runs["cold, helper process"] = _run(Path(tmp) / "kernels-helper", source, "--helper")
         runs["cold"] = _run(cache, source)
         runs["cached"] = _run(cache, source)
         with (source / "gmmgrasp" / "errors.py").open("a") as f:
@@ -232,10 +260,20 @@ def main() -> None:
         misses = sum(d["cache_misses"] for d in r["dispatchers"])
         compile_cpu = sum(x["exclusive_cpu_s"] for x in r["records"] if x["function"].startswith("gmmgrasp"))
         summary[f"run {name}"] = {"wall_s": r["total"][0], "cpu_s": r["total"][1], "cache_hits": hits,
-                                  "cache_misses": misses, "compile_cpu_s": compile_cpu}  # fmt: skip
-        total = f"{r['total'][0]:.1f}", f"{r['total'][1]:.1f}"
+                                  "cache_misses": misses, "compile_cpu_s": compile_cpu,
+                                  "helper_cpu_s": r["children_cpu_s"]}  # fmt: skip
+        total = f"{r['total'][0]:.1f}", f"{r['total'][1]:.1f}", f"{r['children_cpu_s']:.1f}"
         run_rows.append([name, *total, hits, misses, f"{compile_cpu:.1f}"])
-    print_table(["run", "wall [s]", "CPU [s]", "signatures loaded", "compiled", "compile CPU [s]"], run_rows,
+    head = [
+        "run",
+        "wall [s]",
+        "CPU [s]",
+        "helper CPU [s]",
+        "signatures loaded",
+        "compiled",
+        "compile CPU [s]",
+    ]
+    print_table(head, run_rows,
                 title="load_for_serving, one kernel cache")  # fmt: skip
     for k, v in summary.items():
         print(f"{k}: {v}")

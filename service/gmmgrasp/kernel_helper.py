@@ -32,9 +32,13 @@ import os
 import subprocess
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from gmmgrasp.registry import LoadedRobot
 
 log = logging.getLogger("gmmgrasp.kernel_helper")
 
@@ -134,6 +138,13 @@ def start_helper(spec_path: Path | None, calls: Sequence[str] = PLANNING) -> Hel
     proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     log.info("kernels not cached: compiling %s in a helper process (pid %d)", ", ".join(calls), proc.pid)
     return Helper(proc, marker, time.monotonic())
+
+
+def start_for(robots: Iterable[LoadedRobot]) -> Helper | None:
+    """``start_helper`` with the spec file of the first of ``robots`` that has one (the warm-ups'
+    argument types are the same for every robot)."""
+    spec = next((r.robot.spec_path for r in robots if r.robot.spec_path is not None), None)
+    return start_helper(spec)
 
 
 def main(argv: Sequence[str] | None = None) -> None:

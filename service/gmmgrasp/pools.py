@@ -75,7 +75,11 @@ class WorkPools:
             "compute", options.compute_workers, 64 * options.compute_workers, options.retry_after
         )
         self.bodies = BodyVetter(
-            options.decode_workers, options.decode_queue, options.decode_inline_bytes, options.retry_after
+            options.decode_workers,
+            options.decode_queue,
+            options.decode_inline_bytes,
+            options.retry_after,
+            inline_values=options.decode_inline_values,
         )
 
     def shutdown(self, wait: bool = True) -> None:

@@ -55,7 +55,16 @@ class Pools(BaseModel):
         default=8, ge=0, description="large bodies waiting for a vetting process before 503"
     )
     decode_inline_bytes: int = Field(
-        default=16_384, ge=0, description="bodies up to this size are decoded in the service process, in [B]"
+        default=262_144,
+        ge=0,
+        description="bodies up to this size with at most decode_inline_values JSON values are decoded in "
+        "the service process, larger ones in a vetting process, in [B]",
+    )
+    decode_inline_values: int = Field(
+        default=2048,
+        ge=0,
+        description="JSON values (commas and colons) of a body decoded in the service process; a body "
+        "with more is decoded in a vetting process (decoding costs ~1-5 us a value)",
     )
 
 

@@ -5,15 +5,18 @@ pydantic-core and ``bytes.count``, which hold the GIL: a 2 MB body of a million 
 it for ~100 ms, and every thread of the service waited (the event loop too: ``/livez`` p99 376 ms
 during floods, issue 13). A worker thread does not help; another process does.
 
-``BodyVetter.decode`` therefore decodes a body of at most ``inline_bytes`` where it is called (a few
-ms at most); a larger one gets the size and value-count scan here (``wire.check_values``, in short
-GIL holds), then ``decode_request`` in a worker process. A body the
+``BodyVetter.decode`` therefore runs the checks that need no parse here first (``wire.check_values``:
+size, value count and shape, in short GIL holds or none), then decodes a body of at most
+``inline_bytes`` and ``inline_values`` JSON values where it is called, and any other in a worker
+process. What decoding costs follows the values, not the bytes (a 16 KiB body of 10,000 empty mesh
+vertices is 30,000 validation issues, ~25 ms), so the value bound keeps an inline decode to a few ms
+while a 100-pose reachability body (1,600 values, 8-21 kB) never waits for a worker. A body the
 worker refuses is refused with the worker's error (413 / 422, as ``decode_request`` raises it), and
-the service's own process never parses it; a body the worker accepts is then decoded here, at the
-cost of a valid request of that size. The worker processes start on the first large body (or
-``warm()``, in the background); a worker that dies is replaced and its body decoded here. Jobs in
-flight are bounded (``workers + queue``): a full vetter is a 503 (``ServiceBusyError``), like a full
-plan pool.
+the service's own process never parses it; a body the worker accepts comes back as the decoded model
+(pickled: the service unpickles it instead of decoding the body a second time). The worker processes
+start on the first large body (or ``warm()``, in the background); a worker that dies is replaced and
+its body decoded here. Jobs in flight are bounded (``workers + queue``): a full vetter is a 503
+(``ServiceBusyError``), like a full plan pool.
 
 A worker exits when the service process does, however it ends (``_exit_with_service``): the
 forkserver hands every worker the write end of its own "alive" pipe, so a worker blocked on its job
@@ -39,7 +42,7 @@ from pydantic import BaseModel
 
 from gmmgrasp.errors import GmmGraspError, ServiceBusyError
 from gmmgrasp.settings import Limits
-from gmmgrasp.wire import check_values, decode_request
+from gmmgrasp.wire import check_values, count_values, decode_request
 
 M = TypeVar("M", bound=BaseModel)
 
@@ -47,18 +50,20 @@ log = logging.getLogger("gmmgrasp.vetting")
 
 #: What a worker sends back for a refused body: the error's class, message args and attributes.
 _Refusal = tuple[type[GmmGraspError], tuple[Any, ...], dict[str, Any]]
+#: What a worker sends back: the decoded model of an accepted body, or the refusal.
+_Verdict = BaseModel | _Refusal
 
 
-def _vet(model: type[BaseModel], raw: bytes, limits: Limits, dof: int | None) -> _Refusal | None:
-    """In a worker process: ``None`` if ``raw`` decodes as ``model``, else the error it raised.
+def _vet(model: type[BaseModel], raw: bytes, limits: Limits, dof: int | None) -> _Verdict:
+    """In a worker process: the ``model`` that ``raw`` decodes to, else the error it raised.
 
-    The error travels as its parts: the package's errors take keyword or differently named arguments,
-    which ``pickle``'s default ``cls(*args)`` cannot rebuild."""
+    ``raw`` passed ``check_values`` in the service already. The error travels as its parts: the
+    package's errors take keyword or differently named arguments, which ``pickle``'s default
+    ``cls(*args)`` cannot rebuild."""
     try:
-        decode_request(model, raw, limits, dof=dof)
+        return decode_request(model, raw, limits, dof=dof, checked=True)
     except GmmGraspError as exc:
         return type(exc), exc.args, dict(vars(exc))
-    return None
 
 
 def _rebuild(refusal: _Refusal) -> GmmGraspError:
@@ -108,13 +113,17 @@ def _watch_service(service_pid: int) -> None:
 
 
 class BodyVetter:
-    """Decodes request bodies, vetting those over ``inline_bytes`` in ``workers`` processes first.
+    """Decodes request bodies: those over ``inline_bytes`` or ``inline_values`` JSON values (``,`` and
+    ``:`` bytes) in ``workers`` processes.
 
     ``workers=0`` decodes every body in the calling thread (no processes)."""
 
-    def __init__(self, workers: int, queue: int, inline_bytes: int, retry_after: float) -> None:
+    def __init__(
+        self, workers: int, queue: int, inline_bytes: int, retry_after: float, inline_values: int = 2048
+    ) -> None:
         self.workers = workers
         self.inline_bytes = inline_bytes
+        self.inline_values = inline_values
         self.retry_after = retry_after
         self.capacity = workers + queue
         self._slots = threading.BoundedSemaphore(max(1, self.capacity))
@@ -161,11 +170,15 @@ class BodyVetter:
             log.warning("body vetting workers did not start: %s", exc)
 
     def needs_worker(self, raw: bytes) -> bool:
-        return self.workers > 0 and len(raw) > self.inline_bytes
+        """Whether ``decode`` would send ``raw`` (passing ``check_values``) to a worker."""
+        return not self._inline(len(raw), count_values(raw))
+
+    def _inline(self, size: int, values: int) -> bool:
+        return self.workers == 0 or (size <= self.inline_bytes and values <= self.inline_values)
 
     def submit(
         self, model: type[BaseModel], raw: bytes, limits: Limits, dof: int | None
-    ) -> Future[_Refusal | None] | None:
+    ) -> Future[_Verdict] | None:
         """Start vetting ``raw`` in a worker; ``None`` when no worker can (it died: decode here).
 
         Raises ``ServiceBusyError`` when ``workers + queue`` bodies are already being vetted."""
@@ -188,41 +201,52 @@ class BodyVetter:
         future.add_done_callback(lambda _f: self._slots.release())
         return future
 
-    def outcome(self, future: Future[_Refusal | None] | None) -> None:
-        """Raise the error of a refused body (``future`` done); nothing for an accepted one."""
+    def outcome(self, model: type[M], future: Future[_Verdict] | None) -> M | None:
+        """The decoded model of an accepted body (``future`` done), or raise the error of a refused one;
+        ``None``: no worker vetted it (it died), decode it here."""
         if future is None:
-            return
+            return None
         try:
-            refusal = future.result()
+            verdict = future.result()
         except BrokenProcessPool:  # the worker died (killed, out of memory): decode here instead
             log.warning("a body vetting worker died; decoding that body in the service process")
             if self._executor is not None:
                 self._reset(self._executor)
-            return
-        if refusal is not None:
-            raise _rebuild(refusal)
+            return None
+        if isinstance(verdict, model):
+            return verdict
+        if isinstance(verdict, BaseModel):  # not possible: the worker decodes the model it is given
+            raise TypeError(f"a vetting worker returned {type(verdict).__name__}, not {model.__name__}")
+        raise _rebuild(verdict)
 
     def decode(self, model: type[M], raw: bytes, limits: Limits, *, dof: int | None = None) -> M:
-        """``decode_request(model, raw, ...)``, a large ``raw`` vetted in a worker first (blocking).
+        """``decode_request(model, raw, ...)``, a large ``raw`` decoded in a worker (blocking).
 
-        The size and value-count checks run here first (``wire.check_values``: a scan in short GIL
-        holds), so a body they refuse is not copied to a worker."""
-        if self.needs_worker(raw):
-            check_values(model, raw, limits, dof=dof)
-            self.outcome(self.submit(model, raw, limits, dof))
-        return decode_request(model, raw, limits, dof=dof)
+        The size, value-count and shape checks run here first (``wire.check_values``: scans in short
+        GIL holds, or none), so a body they refuse is not copied to a worker."""
+        values = check_values(model, raw, limits, dof=dof)
+        if self._inline(len(raw), values):
+            return decode_request(model, raw, limits, dof=dof, checked=True)
+        decoded = self.outcome(model, self.submit(model, raw, limits, dof))
+        return decoded if decoded is not None else decode_request(model, raw, limits, dof=dof, checked=True)
 
     async def decode_async(self, model: type[M], raw: bytes, limits: Limits, *, dof: int | None = None) -> M:
-        """``decode`` for the event loop: a small body decoded in place, a large one vetted in a worker
-        (the loop is free meanwhile) and, accepted, decoded in a thread."""
-        if not self.needs_worker(raw):
-            return decode_request(model, raw, limits, dof=dof)
-        await asyncio.to_thread(check_values, model, raw, limits, dof=dof)
+        """``decode`` for the event loop: a small body checked and decoded in place (at most
+        ``inline_bytes``, ``inline_values``: a few ms), a large one checked in a thread and decoded in a
+        worker (the loop is free meanwhile)."""
+        if self.workers == 0 or len(raw) <= self.inline_bytes:
+            values = check_values(model, raw, limits, dof=dof)
+        else:
+            values = await asyncio.to_thread(check_values, model, raw, limits, dof=dof)
+        if self._inline(len(raw), values):
+            return decode_request(model, raw, limits, dof=dof, checked=True)
         future = self.submit(model, raw, limits, dof)
         if future is not None:
             await asyncio.wait((asyncio.wrap_future(future),))
-        self.outcome(future)
-        return await asyncio.to_thread(decode_request, model, raw, limits, dof=dof)
+        decoded = self.outcome(model, future)
+        if decoded is not None:
+            return decoded
+        return await asyncio.to_thread(decode_request, model, raw, limits, dof=dof, checked=True)
 
     def shutdown(self, wait: bool = True) -> None:
         with self._lock:

@@ -8,6 +8,10 @@ elements would cost far more than its size. ``decode_request`` therefore
 2. refuses, before parsing, a body with more JSON values than twice the largest valid request
    within the limits could hold (413 ``max_json_values``; the values are counted as the body's
    ``,`` and ``:`` bytes, a C-speed scan), so floods never reach the parser;
+2b. refuses, before parsing, a body with an array longer than the longest list a valid request may
+   hold or an object wider than any model (``check_shape``: one compiled pass, no GIL held); a
+   too-long list that step 4 bounds gets the error step 4 would give (413 naming the bound, 422 for
+   a joint vector), any other the 413 ``max_json_array``;
 3. parses it once (pydantic-core's JSON parser, linear in the bytes);
 4. checks the lengths of the lists the limits bound (poses, TSRs, obstacles, mesh vertices and
    triangles, joint vectors, a motion goal's TSRs and joint values) on the parsed JSON, before any
@@ -191,34 +195,151 @@ def issues_of(exc: ValidationError, limit: int = MAX_ISSUES) -> list[dict[str, A
     return [{"loc": tuple(e["loc"]), "msg": e["msg"], "type": e["type"]} for e in complete[:limit]]
 
 
+#: The lists ``precheck`` bounds, per model, by (nesting depth, member name) as ``jsonscan`` reports
+#: them (a list of the root object: depth 2; of an object the root holds: 3; of an obstacle: 4): the
+#: ``Limits`` field, or ``JOINTS``, and the list's JSON pointer. A region's vertices and a target's
+#: share (3, "vertices") in a base placement: left out, such a list gets the generic bound.
+JOINTS = "joints"
+_MESH_LISTS = {
+    (3, "vertices"): ("max_mesh_vertices", "/target/vertices"),
+    (3, "triangles"): ("max_mesh_triangles", "/target/triangles"),
+    (4, "vertices"): ("max_mesh_vertices", "/obstacles/vertices"),
+    (4, "triangles"): ("max_mesh_triangles", "/obstacles/triangles"),
+}
+_NAMED_LISTS: dict[type[BaseModel], dict[tuple[int, str], tuple[str, str]]] = {
+    ReachabilityRequest: {(2, "poses"): ("max_poses_per_request", "/poses")},
+    GraspsRequest: {(2, "tsrs"): ("max_tsrs", "/tsrs")},
+    IKRequest: {(2, "seed"): (JOINTS, "/seed")},
+    PlanRequest: {
+        (2, "start"): (JOINTS, "/start"),
+        (2, "tsrs"): ("max_tsrs", "/tsrs"),
+        (2, "obstacles"): ("max_obstacles", "/obstacles"),
+        **_MESH_LISTS,
+    },
+    MotionRequest: {
+        (2, "start"): (JOINTS, "/start"),
+        (2, "obstacles"): ("max_obstacles", "/obstacles"),
+        (3, "positions"): (JOINTS, "/goal/positions"),
+        (3, "tsrs"): ("max_tsrs", "/goal/tsrs"),
+        **_MESH_LISTS,
+    },
+    BasePlacementRequest: {
+        (2, "tsrs"): ("max_tsrs", "/tsrs"),
+        (2, "obstacles"): ("max_obstacles", "/obstacles"),
+        (2, "floor_obstacles"): ("max_obstacles", "/floor_obstacles"),
+        (3, "triangles"): ("max_mesh_triangles", "/target/triangles"),
+        (4, "vertices"): ("max_mesh_vertices", "/obstacles/vertices"),
+        (4, "triangles"): ("max_mesh_triangles", "/obstacles/triangles"),
+    },
+}
+#: No array of a valid request is refused by the shape check below this length, whatever the limits:
+#: the check is for floods, and a short array of the wrong kind is the validator's to explain (422).
+ARRAY_FLOOR = 1024
+#: No object of a valid request has more members (the widest model has about 20 fields).
+MAX_OBJECT_MEMBERS = 256
+#: The longest JSON joint vector a request may carry when the robot is not known (``schemas``' bound).
+_MAX_JOINTS = 64
+#: Fixed-length lists of the wire models (a triangle's 3 indices, a template's 6 box faces).
+_FIXED_LISTS = 6
+
+
+def array_bound(model: type[BaseModel], limits: Limits, dof: int | None = None) -> int:
+    """The longest JSON array a valid ``model`` request within ``limits`` may hold (at least
+    ``ARRAY_FLOOR``); ``-1``: no bound for ``model``. ``tests/unit/test_wire_shape.py`` checks it against
+    every list of the models' JSON schemas."""
+    joints = dof if dof is not None else _MAX_JOINTS
+    if model is ReachabilityRequest:
+        longest = limits.max_poses_per_request
+    elif model is GraspsRequest:
+        longest = max(limits.max_tsrs, _FIXED_LISTS)
+    elif model is IKRequest:
+        longest = joints
+    elif model is PlanRequest or model is MotionRequest or model is BasePlacementRequest:
+        longest = max(
+            limits.max_obstacles, limits.max_mesh_vertices, limits.max_mesh_triangles, limits.max_tsrs,
+            limits.max_region_vertices if model is BasePlacementRequest else 0, joints, _FIXED_LISTS,
+        )  # fmt: skip
+    else:
+        return -1
+    return max(longest, ARRAY_FLOOR)
+
+
+def check_shape(model: type[BaseModel], raw: bytes, limits: Limits, *, dof: int | None = None) -> None:
+    """Step 2b of ``decode_request``: ``raw``'s longest array and widest object against what a valid
+    ``model`` request may hold (``jsonscan.scan``, compiled, the GIL released). Raises
+    ``LimitExceededError`` (413), ``InvalidInputError`` (422: a joint vector, an object too wide) or
+    ``_RequestValidationFailedError`` (422: nested deeper than ``jsonscan.MAX_DEPTH``)."""
+    bound = array_bound(model, limits, dof)
+    if bound < 0:
+        return
+    from gmmgrasp import jsonscan  # numba: not imported by the vetting processes, which never scan
+
+    shape = jsonscan.scan(raw)
+    if shape.too_deep:
+        issue = {
+            "loc": (),
+            "msg": f"the body nests deeper than {jsonscan.MAX_DEPTH} levels",
+            "type": "json_invalid",
+        }
+        raise _RequestValidationFailedError([issue], 1)
+    if shape.longest_array > bound:
+        n = shape.longest_array
+        named, pointer = _NAMED_LISTS.get(model, {}).get((shape.depth, shape.key or ""), ("", ""))
+        if named == JOINTS and dof is not None:
+            raise InvalidInputError(f"{pointer}: expected {dof} joint values, got {n}", field=pointer)
+        if named and named != JOINTS:
+            raise LimitExceededError(named, getattr(limits, named), n)
+        raise LimitExceededError("max_json_array", bound, n)
+    if shape.widest_object > MAX_OBJECT_MEMBERS:
+        raise InvalidInputError(
+            f"an object of the body has {shape.widest_object} members; no object of a valid request has "
+            f"more than {MAX_OBJECT_MEMBERS}",
+            field="",  # the whole body (RFC 6901)
+        )
+
+
 #: ``check_values`` scans this many bytes per ``bytes.count`` call: each call holds the GIL, a loop of
 #: them lets other threads in between (about 1 ms each).
 SCAN_CHUNK = 1 << 20
 
 
-def check_values(model: type[BaseModel], raw: bytes, limits: Limits, *, dof: int | None = None) -> None:
-    """Steps 1 and 2 of ``decode_request`` alone (size, then the value count): a linear scan of ``raw``
-    that never holds the GIL for more than one ``SCAN_CHUNK``. Raises ``LimitExceededError`` (413)."""
-    if len(raw) > limits.max_body_bytes:
-        raise LimitExceededError("max_body_bytes", limits.max_body_bytes, len(raw))
-    bound = value_bound(model, limits, dof)
-    if bound < 0:
-        return
+def count_values(raw: bytes) -> int:
+    """The ``,`` and ``:`` bytes of ``raw`` (an upper bound of its JSON values but one), counted in
+    ``SCAN_CHUNK`` pieces so that no ``bytes.count`` call holds the GIL for more than ~1 ms."""
     values = 0
     for start in range(0, len(raw), SCAN_CHUNK):
         end = start + SCAN_CHUNK
         values += raw.count(b",", start, end) + raw.count(b":", start, end)
+    return values
+
+
+def check_values(model: type[BaseModel], raw: bytes, limits: Limits, *, dof: int | None = None) -> int:
+    """Steps 1, 2 and 2b of ``decode_request`` alone (size, the value count, the shape): linear scans of
+    ``raw`` that never hold the GIL for more than one ``SCAN_CHUNK``. Returns the value count (``,`` and
+    ``:`` bytes). Raises ``LimitExceededError`` (413) or, for the shape, a 422 (``check_shape``)."""
+    if len(raw) > limits.max_body_bytes:
+        raise LimitExceededError("max_body_bytes", limits.max_body_bytes, len(raw))
+    values = count_values(raw)
+    bound = value_bound(model, limits, dof)
+    if bound < 0:
+        return values
     if values > bound:
         raise LimitExceededError("max_json_values", bound, values)
+    check_shape(model, raw, limits, dof=dof)
+    return values
 
 
-def decode_request(model: type[M], raw: bytes, limits: Limits, *, dof: int | None = None) -> M:
+def decode_request(
+    model: type[M], raw: bytes, limits: Limits, *, dof: int | None = None, checked: bool = False
+) -> M:
     """``model`` from the JSON body ``raw``; see the module docstring for the order of the checks.
 
+    ``checked``: steps 1-2b already passed (``check_values``, as ``vetting`` runs it before a worker).
     Raises ``LimitExceededError`` (413), ``InvalidInputError`` or ``_RequestValidationFailedError``
     (422, the first ``MAX_ISSUES`` issues and their count).
     """
-    check_values(model, raw, limits, dof=dof)
+    if not checked:
+        check_values(model, raw, limits, dof=dof)
     try:
         data = pydantic_core.from_json(raw)
     except ValueError as exc:

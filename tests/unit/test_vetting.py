@@ -16,7 +16,7 @@ from pydantic import BaseModel
 from gmmgrasp import vetting, wire
 from gmmgrasp.errors import GmmGraspError, ServiceBusyError
 from gmmgrasp.schemas import IKRequest, PlanRequest, ReachabilityRequest
-from gmmgrasp.settings import Limits
+from gmmgrasp.settings import Limits, Pools
 from gmmgrasp.vetting import BodyVetter
 from gmmgrasp.wire import decode_request
 
@@ -29,13 +29,16 @@ def _body(obj: Any) -> bytes:
     return json.dumps(obj, separators=(",", ":")).encode()
 
 
-#: Bodies over the inline size that ``decode_request`` refuses, one per kind of refusal.
+#: Bodies over the inline size or value count that ``decode_request`` refuses, one per kind of refusal.
+#: The first two are refused in this process before any parse (``wire.check_values``), the rest by the
+#: worker.
 REFUSED: dict[str, tuple[type[BaseModel], bytes]] = {
     "max_json_values (413)": (ReachabilityRequest, _body({"poses": [1] * 1_000_000})),
-    "a list bound (413)": (PlanRequest, _body({**TEMPLATE, "obstacles": [1] * 300_000})),
+    "an array too long (413)": (PlanRequest, _body({**TEMPLATE, "obstacles": [1] * 300_000})),
+    "a list bound (413)": (PlanRequest, _body({**TEMPLATE, "obstacles": [1] * 1000, "pad": [0] * 1500})),
     "validation issues (422)": (ReachabilityRequest, _body({"poses": [1] * 10_000})),
     "a joint vector (422)": (IKRequest, _body({"pose": POSE, "seed": [0.0] * 50, "pad": "x" * 40_000})),
-    "not JSON (422)": (ReachabilityRequest, b'{"poses": [' + b"1," * 20_000),
+    "not JSON (422)": (ReachabilityRequest, b'{"poses": [' + b"1," * 5_000),
 }
 
 
@@ -82,10 +85,60 @@ def test_a_refused_body_is_not_parsed_by_this_process(
     assert calls == [len(small)]  # a small body: decoded here, no worker
 
 
+def test_a_body_the_scans_refuse_never_reaches_a_worker(
+    vetter: BodyVetter, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    def no_worker(*_args: Any) -> None:
+        raise AssertionError("sent to a worker")
+
+    monkeypatch.setattr(vetter, "submit", no_worker)
+    for case, bound in (
+        ("max_json_values (413)", "max_json_values"),
+        ("an array too long (413)", "max_obstacles"),
+    ):
+        model, raw = REFUSED[case]
+        with pytest.raises(GmmGraspError) as info:
+            vetter.decode(model, raw, LIMITS, dof=7)
+        assert getattr(info.value, "bound", None) == bound
+
+
 def test_an_accepted_body_decodes_as_here(vetter: BodyVetter) -> None:
     raw = _body({"poses": [POSE] * 400})
     assert vetter.needs_worker(raw)
     assert vetter.decode(ReachabilityRequest, raw, LIMITS) == decode_request(ReachabilityRequest, raw, LIMITS)
+
+
+def test_an_accepted_body_is_decoded_once_in_the_worker(
+    vetter: BodyVetter, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The worker hands the decoded model back: this process does not decode the body again."""
+
+    def counting(*args: Any, **kwargs: Any) -> Any:
+        raise AssertionError("decoded in the service process")
+
+    raw = _body({"poses": [POSE] * 400})
+    expected = decode_request(ReachabilityRequest, raw, LIMITS)
+    monkeypatch.setattr(vetting, "decode_request", counting)  # this process only: the worker is forked
+    assert vetter.decode(ReachabilityRequest, raw, LIMITS) == expected
+    assert asyncio.run(vetter.decode_async(ReachabilityRequest, raw, LIMITS)) == expected
+
+
+def test_the_default_settings_keep_small_requests_inline_and_floods_out() -> None:
+    """100 poses (~1,600 values; 21 kB with indentation) never wait for a worker; 16 kB of empty mesh
+    vertices (33,000 validation issues) always do."""
+    defaults = Pools()
+    v = BodyVetter(
+        workers=1,
+        queue=1,
+        inline_bytes=defaults.decode_inline_bytes,
+        retry_after=1.0,
+        inline_values=defaults.decode_inline_values,
+    )
+    poses = json.dumps({"poses": [POSE] * 100}, indent=4).encode()
+    assert len(poses) > 16_384 and not v.needs_worker(poses)
+    vertices = _body({**TEMPLATE, "obstacles": [{"type": "mesh", "pose": POSE, "vertices": [{}] * 5000}]})
+    assert len(vertices) < 16_384 and v.needs_worker(vertices)
+    assert v._executor is None  # needs_worker starts nothing
 
 
 def test_the_event_loop_path_gives_the_same_answers(vetter: BodyVetter) -> None:
@@ -101,15 +154,15 @@ def test_the_event_loop_path_gives_the_same_answers(vetter: BodyVetter) -> None:
 def test_a_full_vetter_is_busy() -> None:
     v = BodyVetter(workers=1, queue=0, inline_bytes=0, retry_after=2.0)
     try:
-        _, raw = REFUSED["a list bound (413)"]  # tens of ms in the worker: still in flight below
-        first = v.submit(PlanRequest, raw, LIMITS, 7)
+        model, raw = REFUSED["validation issues (422)"]  # 10-20 ms in the worker: still in flight below
+        first = v.submit(model, raw, LIMITS, 7)
         with pytest.raises(ServiceBusyError) as info:
-            v.submit(PlanRequest, raw, LIMITS, 7)
+            v.submit(model, raw, LIMITS, 7)
         assert info.value.retry_after == 2.0 and info.value.pool == "bodies"
         assert first is not None
-        assert first.result(timeout=60) is not None  # refused, and its slot is free again:
-        second = v.submit(PlanRequest, raw, LIMITS, 7)
-        assert second is not None and second.result(timeout=60) is not None
+        assert isinstance(first.result(timeout=60), tuple)  # refused, and its slot is free again:
+        second = v.submit(model, raw, LIMITS, 7)
+        assert second is not None and isinstance(second.result(timeout=60), tuple)
     finally:
         v.shutdown()
 

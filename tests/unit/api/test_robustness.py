@@ -51,6 +51,9 @@ def test_a_flood_of_tiny_invalid_elements_is_refused_fast(client: TestClient) ->
 
 
 def test_the_error_list_is_capped_with_a_count_of_all(client: TestClient) -> None:
+    # 10,000 values: decoded in the vetting process, whose start (seconds on a loaded machine) is not timed
+    warming = client.app.state.service.pools.bodies.warm()  # type: ignore[attr-defined]  # TestClient.app is the ASGI app: ours is a FastAPI app
+    warming.join(timeout=120.0)
     elapsed, r = _post(client, "reachability", json.dumps({"poses": [1] * 10_000}).encode())
     assert r.status_code == 422 and elapsed < FAST
     problem = r.json()

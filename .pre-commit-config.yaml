@@ -10,11 +10,11 @@ repos:
         language: system
         types_or: [python, pyi]
       - id: mypy
-        name: mypy (strict, service/)
+        name: mypy (strict, service/ and tests/)
         entry: .venv/bin/mypy
         language: system
         pass_filenames: false
-        files: ^(service/|pyproject\.toml$)
+        files: ^(service/|tests/|scripts/export_openapi\.py$|pyproject\.toml$)
       - id: changelog
         name: CHANGELOG.md has an Unreleased section
         entry: 'grep -q "^## \[Unreleased\]" CHANGELOG.md'

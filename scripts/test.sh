@@ -6,5 +6,5 @@ bash scripts/setup.sh dev
 bash scripts/setup_viewer.sh  # node, npm ci in viewer/, chromium: the viewer's tests
 . .venv/bin/activate
 echo "== ruff"; ruff check service tests bench scripts
-echo "== mypy"; mypy
+echo "== mypy"; mypy  # strict over service/gmmgrasp and tests/ (pyproject.toml's files)
 echo "== pytest"; pytest "$@"

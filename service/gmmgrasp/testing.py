@@ -25,7 +25,7 @@ import threading
 import time
 import urllib.error
 import urllib.request
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -84,7 +84,7 @@ def spawn(
 
 
 def start_router(
-    endpoint: str, log_dir: Path, config: Path | None = None, overrides: dict[str, object] | None = None
+    endpoint: str, log_dir: Path, config: Path | None = None, overrides: Mapping[str, object] | None = None
 ) -> Proc:
     """A Zenoh router in its own process (see the module docstring), listening on ``endpoint``; with
     ``config``, that zenohd JSON5 file with ``overrides`` (config key -> JSON value) applied."""

@@ -24,7 +24,7 @@ from typing import Any
 
 import pytest
 import typer.main
-import yaml
+import yaml  # type: ignore[import-untyped]  # PyYAML ships no type stubs
 import zenoh
 from typer.testing import CliRunner
 

@@ -34,7 +34,7 @@ import tomllib
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeGuard
 
 import numpy as np
 import schemathesis
@@ -55,7 +55,7 @@ FOOTPRINT = {"type": "circle", "radius": 0.3}
 MOUNT_HEIGHT = 0.45
 
 
-def _number(v: Any) -> bool:
+def _number(v: Any) -> TypeGuard[float]:
     return isinstance(v, int | float) and not isinstance(v, bool)
 
 
@@ -74,9 +74,9 @@ def _mesh(mesh: dict[str, Any]) -> dict[str, Any]:
     which the schema bounds, stay as generated)."""
     vertices, triangles = mesh.get("vertices"), mesh.get("triangles")
     try:
-        V = np.array([[v["x"], v["y"], v["z"]] for v in vertices], dtype=np.float64)  # type: ignore[union-attr]
+        V = np.array([[v["x"], v["y"], v["z"]] for v in vertices], dtype=np.float64)  # type: ignore[union-attr]  # None raises TypeError, caught below
         # Python ints first: an index may be any JSON integer (1e22, 756.0), beyond int64
-        rows = [[int(i) % len(V) for i in t["vertex_indices"]] for t in triangles]  # type: ignore[union-attr]
+        rows = [[int(i) % len(V) for i in t["vertex_indices"]] for t in triangles]  # type: ignore[union-attr]  # None raises TypeError, caught below
         F = np.array(rows, dtype=np.int64).reshape(-1, 3)
         area = np.linalg.norm(np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1)
         if np.all(np.isfinite(area)) and np.all(area > 1e-9):
@@ -128,7 +128,7 @@ def _fix(node: Any) -> Any:
 
 
 @schemathesis.hook
-def map_case(context: schemathesis.HookContext, case: schemathesis.Case) -> schemathesis.Case:
+def map_case(context: schemathesis.HookContext, case: schemathesis.Case[Any]) -> schemathesis.Case[Any]:
     body = case.body
     meta = case.meta
     if not isinstance(body, dict) or meta is None or not meta.generation.mode.is_positive:
@@ -249,7 +249,7 @@ def geometric_refusal(status: int, answer: bytes | str | None, request: Any) -> 
 
 @schemathesis.check
 def positive_data_acceptance_but_geometry(
-    ctx: schemathesis.CheckContext, response: schemathesis.Response, case: schemathesis.Case
+    ctx: schemathesis.CheckContext, response: schemathesis.Response, case: schemathesis.Case[Any]
 ) -> bool | None:
     """schemathesis' ``positive_data_acceptance``, except for exactly the ``GEOMETRIC_REFUSALS``."""
     try:

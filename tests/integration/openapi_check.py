@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 import httpx
-import yaml
+import yaml  # type: ignore[import-untyped]  # PyYAML ships no type stubs
 from jsonschema import Draft202012Validator
 
 ROOT = Path(__file__).resolve().parents[2]

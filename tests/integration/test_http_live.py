@@ -276,7 +276,7 @@ def test_base_placement(api: Client) -> None:
 
 def test_every_operation_answered_as_documented(request: pytest.FixtureRequest) -> None:
     """Last in the module: every answer above was checked by CHECK; every operation must have been one."""
-    here = [item for item in request.session.items if item.module is request.module]
+    here = [item for item in request.session.items if getattr(item, "module", None) is request.module]
     if len(here) < len([n for n in dir(request.module) if n.startswith("test_")]):
         pytest.skip("needs the whole module (the other tests make the calls)")
     missing = sorted(set(CHECK.operations()) - CHECK.answered())

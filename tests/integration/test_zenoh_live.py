@@ -102,7 +102,9 @@ def test_errors_come_back_with_reply_err_and_the_problem_json(bus_session: zenoh
         "object": {"type": "cylinder", "radius": 0.03, "height": 0.1},
         "n": 100000,
     }
-    problem = json.loads(_get(bus_session, "gmmgrasp/v1/panda/grasps", too_many).err.payload.to_bytes())
+    refused = _get(bus_session, "gmmgrasp/v1/panda/grasps", too_many).err
+    assert refused is not None
+    problem = json.loads(refused.payload.to_bytes())
     assert problem["status"] == 413 and problem["bound"] == "max_grasps"
 
 
@@ -131,9 +133,9 @@ def test_liveliness_and_table_status(bus_session: zenoh.Session) -> None:
     ]
     assert any(t.startswith("gmmgrasp/v1/services/") for t in tokens)
     assert any(t.startswith("gmmgrasp/v1/panda/alive/") for t in tokens)
-    replies = [r for r in bus_session.get("gmmgrasp/v1/panda/table", timeout=TIMEOUT) if r.ok]
-    assert replies
-    status = TableStatus.model_validate_json(replies[0].ok.payload.to_bytes())
+    replies = [r.ok for r in bus_session.get("gmmgrasp/v1/panda/table", timeout=TIMEOUT) if r.ok]
+    assert replies and replies[0] is not None
+    status = TableStatus.model_validate_json(replies[0].payload.to_bytes())
     assert status.loaded and status.table is not None and status.table.file == "panda.npz"
 
 

@@ -142,7 +142,8 @@ def test_a_session_without_valid_credentials_is_refused(
 ) -> None:
     with pytest.raises(zenoh.ZError):
         _open(secure, user, password, ca=ca)
-    _open(secure, "panda-agent").close()  # the control: the right password gets in
+    with _open(secure, "panda-agent"):  # the control: the right password gets in
+        pass
 
 
 def test_a_client_that_cannot_verify_the_router_is_refused(secure: Secure) -> None:

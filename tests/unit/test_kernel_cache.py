@@ -138,7 +138,8 @@ def _kernel(source: str, **subs: str) -> types.FunctionType:
     exec(compile(text, "<scratch>", "exec"), g)  # the test's own source text
     disp = g["kernel"]
     assert isinstance(disp, numba.core.dispatcher.Dispatcher)
-    return disp.py_func  # type: ignore[no-any-return]
+    func: types.FunctionType = disp.py_func
+    return func
 
 
 def _digest(source: str, **subs: str) -> str:

@@ -15,12 +15,19 @@ from gmmgrasp import operations
 from gmmgrasp.errors import InvalidInputError, LimitExceededError, NoTableError, UnknownRobotError
 from gmmgrasp.kinematics import IKOptions, kinematics_for
 from gmmgrasp.registry import Registry, load_registry
-from gmmgrasp.schemas import CylinderObject, GraspsRequest, IKRequest, ReachabilityRequest, make_pose
+from gmmgrasp.schemas import (
+    CylinderObject,
+    GraspsRequest,
+    IKRequest,
+    Quaternion,
+    ReachabilityRequest,
+    make_pose,
+)
 from gmmgrasp.se3 import poses_to_matrices
 from gmmgrasp.settings import Limits
 
 SHIPPED = Path(__file__).resolve().parents[2] / "tables"
-DOWN = {"x": 1.0, "y": 0.0, "z": 0.0, "w": 0.0}  # the TCP z axis pointing down
+DOWN: Quaternion = {"x": 1.0, "y": 0.0, "z": 0.0, "w": 0.0}  # the TCP z axis pointing down
 LIMITS = Limits()
 
 
@@ -51,7 +58,7 @@ def test_reachability_is_the_tables_answer(registry: Registry) -> None:
     p = rng.uniform([0.2, -0.4, 0.0], [0.7, 0.4, 0.8], size=(50, 3))
     q = rng.normal(size=(50, 4)) * rng.uniform(0.1, 10.0, size=(50, 1))  # any non-zero norm
     poses = [
-        make_pose(*pi, orientation={"x": qi[0], "y": qi[1], "z": qi[2], "w": qi[3]})
+        make_pose(pi[0], pi[1], pi[2], orientation={"x": qi[0], "y": qi[1], "z": qi[2], "w": qi[3]})
         for pi, qi in zip(p.tolist(), q.tolist(), strict=True)
     ]
     answer = operations.reachability(panda, ReachabilityRequest(poses=poses), LIMITS)

@@ -44,7 +44,8 @@ def test_kernel_rotation_vector_is_scipys_of_se3s_quaternion() -> None:
     out = np.empty(3)
     for sign in (1.0, -1.0):  # any sign of the quaternion: the same rotation vector
         for qi in q:
-            K._quat_to_rotvec(*(sign * qi), out)
+            x, y, z, w = (sign * qi).tolist()
+            K._quat_to_rotvec(x, y, z, w, out)
             expected = Rotation.from_quat(qi).as_rotvec()
             if np.linalg.norm(expected) > np.pi - 1e-6:  # a half turn: +-axis * pi are one rotation
                 assert min(np.abs(out - expected).max(), np.abs(out + expected).max()) < 1e-6

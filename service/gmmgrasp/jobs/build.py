@@ -400,7 +400,7 @@ def _run_chunks(tasks: list[ChunkTask], run: RunOptions, on_result: ResultHandle
         return
     bar = None
     if run.progress:
-        from tqdm import tqdm  # type: ignore[import-untyped]  # tqdm ships no stubs
+        from tqdm import tqdm
 
         total = int(sum(t.voxels.size for t in tasks))
         bar = tqdm(total=total, unit="voxel", smoothing=0.05, dynamic_ncols=True, file=sys.stderr)

@@ -157,7 +157,7 @@ def limit_threads() -> None:
     for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(var, "1")
     try:
-        from threadpoolctl import threadpool_limits  # type: ignore[import-untyped]  # no stubs
+        from threadpoolctl import threadpool_limits
 
         threadpool_limits(1)
     except ImportError:  # threadpoolctl comes with scikit-learn; without it the env vars still apply

@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-import yaml
+import yaml  # type: ignore[import-untyped]  # PyYAML ships no type stubs
 from fastapi.testclient import TestClient
 from jsonschema import Draft202012Validator
 
@@ -210,14 +210,15 @@ def test_object_xor_tsrs_as_the_schema_states_it(table_client: TestClient) -> No
     for name, route in (("GraspsRequest", "grasps"), ("PlanRequest", "plan")):
         schema = _validator(doc, name)
         extra = {"options": {"time_budget": 0.3}} if route == "plan" else {"n": 2}
-        for members, valid in [
+        cases: list[tuple[dict[str, object], bool]] = [
             ({"object": CAN}, True),
             ({"tsrs": [TSR]}, True),
             ({"object": CAN, "tsrs": None}, True),
             ({"object": CAN, "tsrs": [TSR]}, False),
             ({}, False),
             ({"object": None, "tsrs": None}, False),
-        ]:
+        ]
+        for members, valid in cases:
             body = {"object_pose": POSE, **members, **extra}
             assert schema.is_valid(body) == valid, (name, members)
             r = table_client.post(f"/v1/robots/panda/{route}", json=body)

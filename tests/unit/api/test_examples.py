@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-import yaml
+import yaml  # type: ignore[import-untyped]  # PyYAML ships no type stubs
 from fastapi.testclient import TestClient
 from jsonschema import Draft202012Validator
 

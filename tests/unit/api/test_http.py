@@ -21,7 +21,7 @@ def _pinocchio_base_tcp(robot_name: str, q: list[float]) -> np.ndarray:
     data = robot.model.createData()
     pin.framesForwardKinematics(robot.model, data, np.asarray(q))
     T_world_tcp = np.array(data.oMf[robot.tcp_frame_id].homogeneous)
-    return np.linalg.inv(robot.T_world_base) @ T_world_tcp
+    return np.asarray(np.linalg.inv(robot.T_world_base) @ T_world_tcp, dtype=np.float64)
 
 
 def _pose(T: np.ndarray) -> dict[str, dict[str, float]]:

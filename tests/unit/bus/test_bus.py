@@ -28,11 +28,18 @@ def _one(session: zenoh.Session, key: str, payload: bytes | str | None = None) -
     return replies[0]
 
 
+def _ok(session: zenoh.Session, key: str) -> zenoh.Sample:
+    """The one reply to ``key``, which must be a success."""
+    reply = _one(session, key)
+    assert reply.ok is not None, reply.err and reply.err.payload.to_string()
+    return reply.ok
+
+
 def test_robots_and_info(peer: zenoh.Session) -> None:
     reply = _one(peer, keys.ROBOTS)
     assert reply.ok is not None
     assert [r.name for r in RobotList.model_validate_json(reply.ok.payload.to_bytes()).robots] == ["panda"]
-    info = RobotInfo.model_validate_json(_one(peer, keys.operation("panda", "info")).ok.payload.to_bytes())
+    info = RobotInfo.model_validate_json(_ok(peer, keys.operation("panda", "info")).payload.to_bytes())
     assert info.joint_names == list(load_robot("panda").joint_names)
 
 
@@ -61,7 +68,7 @@ def test_ik_query_matches_fk(peer: zenoh.Session, bus: ZenohBus) -> None:
 
 
 def test_bad_payloads_reply_err_with_the_problem_json(peer: zenoh.Session) -> None:
-    for payload, pointer in [
+    cases: list[tuple[bytes | str | None, str]] = [
         (b"{not json", ""),  # RFC 6901: the whole payload
         (
             json.dumps(
@@ -75,7 +82,8 @@ def test_bad_payloads_reply_err_with_the_problem_json(peer: zenoh.Session) -> No
             "/pose/orientation",
         ),
         (None, ""),
-    ]:
+    ]
+    for payload, pointer in cases:
         reply = _one(peer, keys.operation("panda", "ik"), payload)
         assert reply.err is not None
         assert str(reply.err.encoding) == keys.PROBLEM_ENCODING
@@ -90,7 +98,7 @@ def test_pubsub_request_gets_its_result(peer: zenoh.Session) -> None:
         time.sleep(0.3)  # let the subscription propagate to the service
         peer.put(keys.request("panda", "info", "req-1"), b"")
         peer.put(keys.request("panda", "nope", "req-2"), b"{}")
-        got = {}
+        got: dict[str, zenoh.Sample] = {}
         deadline = time.monotonic() + 5.0
         while len(got) < 2 and time.monotonic() < deadline:
             try:
@@ -108,7 +116,7 @@ def test_liveliness_and_table_status(peer: zenoh.Session, bus: ZenohBus) -> None
     tokens = [str(r.ok.key_expr) for r in peer.liveliness().get("gmmgrasp/v1/**", timeout=2.0) if r.ok]
     assert keys.liveliness(bus.zid) in tokens
     assert keys.robot_liveliness("panda", bus.zid) in tokens
-    status = TableStatus.model_validate_json(_one(peer, keys.table("panda")).ok.payload.to_bytes())
+    status = TableStatus.model_validate_json(_ok(peer, keys.table("panda")).payload.to_bytes())
     assert status.robot == "panda" and status.loaded is False and status.service_id == bus.zid
     published: queue.Queue[zenoh.Sample] = queue.Queue()
     with peer.declare_subscriber(keys.table("panda"), published.put):

@@ -17,7 +17,7 @@ def test_credentials_and_ca_reach_the_session_config(tmp_path: Path) -> None:
         zenoh_mode="client",
         zenoh_connect=["tls/router.example:7447"],
         zenoh_username="gmmgrasp",
-        zenoh_password="s3cret",  # type: ignore[arg-type]  # pydantic makes the SecretStr
+        zenoh_password="s3cret",
         zenoh_tls_root_ca=tmp_path / "ca.pem",
     )
     conf = config_from_settings(settings)

@@ -105,15 +105,15 @@ def test_readyz_in_client_mode_follows_the_router(
                 while True:
                     r = http.get("/readyz")
                     if r.json()["checks"]["bus_up"] is expected or time.monotonic() > deadline:
-                        return r.status_code
+                        return int(r.status_code)
                     time.sleep(0.1)
 
             assert ready(True) == 200
-            router.close()
+            router.close()  # type: ignore[no-untyped-call]  # zenoh's stub leaves Session.close untyped
             assert ready(False) == 503
             assert not bus.is_up
     finally:
         bus.close()
         pools.shutdown()
         if not router.is_closed():
-            router.close()
+            router.close()  # type: ignore[no-untyped-call]  # zenoh's stub leaves Session.close untyped

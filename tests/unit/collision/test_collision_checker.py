@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import coal
 import numpy as np
 import pinocchio as pin
@@ -13,6 +15,7 @@ from gmmgrasp.collision import (
     CollisionOptions,
     Cylinder,
     Mesh,
+    Obstacle,
     Scene,
     Sphere,
     bisection_order,
@@ -35,13 +38,15 @@ FOLDED = np.array([0.0, 0.0, 0.0, -3.0, 0.0, 0.5, 0.0])  # elbow folded: the han
 def _tcp(robot: Robot, q: np.ndarray) -> np.ndarray:
     data = robot.model.createData()
     pin.framesForwardKinematics(robot.model, data, q)
-    return np.linalg.inv(robot.T_world_base) @ data.oMf[robot.tcp_frame_id].homogeneous
+    T_world_tcp = np.array(data.oMf[robot.tcp_frame_id].homogeneous)
+    return np.asarray(np.linalg.inv(robot.T_world_base) @ T_world_tcp, dtype=np.float64)
 
 
 def _link_origin(robot: Robot, q: np.ndarray, frame: str) -> np.ndarray:
     data = robot.model.createData()
     pin.framesForwardKinematics(robot.model, data, q)
-    return (np.linalg.inv(robot.T_world_base) @ data.oMf[robot.model.getFrameId(frame)].homogeneous)[:3, 3]
+    T_world_frame = np.array(data.oMf[robot.model.getFrameId(frame)].homogeneous)
+    return np.asarray(np.linalg.inv(robot.T_world_base) @ T_world_frame, dtype=np.float64)[:3, 3]
 
 
 def test_home_is_free_and_folded_self_collides(panda: Robot) -> None:
@@ -83,19 +88,21 @@ def test_hand_links(panda: Robot) -> None:
 @pytest.mark.parametrize(
     "make",
     [
-        lambda T: Box([0.1, 0.1, 0.1], T),
+        lambda T: Box(np.array([0.1, 0.1, 0.1]), T),
         lambda T: Sphere(0.05, T),
         lambda T: Cylinder(0.05, 0.1, T),
         lambda T: Mesh(np.array([[0, 0, 0.0], [0.1, 0, 0], [0, 0.1, 0], [0, 0, 0.1]]) - 0.03,
                        np.array([[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]]), T),
     ],
 )  # fmt: skip
-def test_obstacle_at_the_hand_collides_far_away_does_not(panda: Robot, make: object) -> None:
+def test_obstacle_at_the_hand_collides_far_away_does_not(
+    panda: Robot, make: Callable[[np.ndarray], Obstacle]
+) -> None:
     T_hand = _tcp(panda, panda.home)
     T_hand[:3, 3] = _link_origin(panda, panda.home, "panda_hand")  # the palm, not the gap between fingers
-    assert CollisionChecker(panda, Scene((make(T_hand),))).in_collision(panda.home)  # type: ignore[operator]
+    assert CollisionChecker(panda, Scene((make(T_hand),))).in_collision(panda.home)
     T_far = pose_matrix(T_hand[:3, 3] + [0.0, 0.0, 0.5])
-    assert not CollisionChecker(panda, Scene((make(T_far),))).in_collision(panda.home)  # type: ignore[operator]
+    assert not CollisionChecker(panda, Scene((make(T_far),))).in_collision(panda.home)
 
 
 def test_box_edge_distance_by_hand(panda: Robot) -> None:
@@ -103,7 +110,10 @@ def test_box_edge_distance_by_hand(panda: Robot) -> None:
     T = _tcp(panda, panda.home)
     # At home the TCP points straight down; the fingertips sit ~ at the TCP height (z of the TCP).
     tip_z = T[2, 3]
-    slab = lambda top: Box([0.4, 0.4, 0.1], pose_matrix([T[0, 3], T[1, 3], top - 0.05]))  # noqa: E731
+
+    def slab(top: float) -> Box:
+        return Box(np.array([0.4, 0.4, 0.1]), pose_matrix([T[0, 3], T[1, 3], top - 0.05]))
+
     assert CollisionChecker(panda, Scene((slab(tip_z + 0.005),))).in_collision(panda.home)
     assert not CollisionChecker(panda, Scene((slab(tip_z - 0.03),))).in_collision(panda.home)
 
@@ -137,8 +147,8 @@ def test_target_rule_lets_only_the_hand_touch(panda: Robot) -> None:
 def test_coal_and_fcl_agree_on_random_states(panda: Robot) -> None:
     scene = Scene(
         (
-            Box([1.2, 1.6, 0.05], pose_matrix([0.3, 0.0, -0.035])),
-            Box([0.06, 0.06, 0.3], pose_matrix([0.45, 0.1, 0.15])),
+            Box(np.array([1.2, 1.6, 0.05]), pose_matrix([0.3, 0.0, -0.035])),
+            Box(np.array([0.06, 0.06, 0.3]), pose_matrix([0.45, 0.1, 0.15])),
             Sphere(0.08, pose_matrix([0.3, -0.3, 0.4])),
             Cylinder(0.033, 0.115, pose_matrix([0.5, -0.1, 0.06])),
         )
@@ -177,7 +187,7 @@ def test_convex_meshes_become_convex_shapes_and_others_stay_meshes(panda: Robot)
 
 def test_capsules_are_conservative(panda: Robot) -> None:
     Q = panda.random_configurations(300, np.random.default_rng(3))
-    scene = Scene((Box([1.2, 1.6, 0.05], pose_matrix([0.3, 0.0, -0.035])),))
+    scene = Scene((Box(np.array([1.2, 1.6, 0.05]), pose_matrix([0.3, 0.0, -0.035])),))
     mesh = CollisionChecker(panda, scene).in_collision_batch(Q)
     caps = CollisionChecker(
         panda, scene, options=CollisionOptions(robot_geometry="capsules")
@@ -202,7 +212,7 @@ def test_motion_through_a_box(panda: Robot) -> None:
     q1 = panda.home.copy()
     q0[0], q1[0] = -1.0, 1.0
     wall = Box(
-        [0.05, 0.05, 0.05], pose_matrix(_tcp(panda, panda.home)[:3, 3])
+        np.array([0.05, 0.05, 0.05]), pose_matrix(_tcp(panda, panda.home)[:3, 3])
     )  # where the TCP passes at q1 = 0
     c = CollisionChecker(panda, Scene((wall,)))
     assert not c.in_collision(q0) and not c.in_collision(q1)
@@ -249,8 +259,8 @@ def test_gripper_check_is_a_necessary_condition(panda: Robot) -> None:
 
     scene = Scene(
         (
-            Box([1.2, 1.6, 0.05], pose_matrix([0.3, 0.0, -0.035])),
-            Box([0.06, 0.06, 0.3], pose_matrix([0.45, 0.1, 0.15])),
+            Box(np.array([1.2, 1.6, 0.05]), pose_matrix([0.3, 0.0, -0.035])),
+            Box(np.array([0.06, 0.06, 0.3]), pose_matrix([0.45, 0.1, 0.15])),
             Sphere(0.08, pose_matrix([0.3, -0.3, 0.4])),
         )
     )

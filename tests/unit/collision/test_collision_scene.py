@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 import pytest
 
@@ -45,11 +47,11 @@ def test_the_fast_pose_check_accepts_what_the_full_one_does() -> None:
     for R in Rotation.random(50, random_state=rng).as_matrix():
         T = np.eye(4)
         T[:3, :3], T[:3, 3] = R, rng.uniform(-2, 2, 3)
-        assert np.array_equal(Box([0.1, 0.1, 0.1], T).T_base_obj, T)
+        assert np.array_equal(Box(np.array([0.1, 0.1, 0.1]), T).T_base_obj, T)
 
 
 def test_valid_obstacles_are_frozen_arrays() -> None:
-    b = Box([0.1, 0.2, 0.3], pose_matrix([1.0, 0.0, 0.0]))
+    b = Box(np.array([0.1, 0.2, 0.3]), pose_matrix([1.0, 0.0, 0.0]))
     assert b.size.tolist() == [0.1, 0.2, 0.3]
     with pytest.raises(ValueError):
         b.size[0] = 5.0  # read-only
@@ -62,40 +64,41 @@ def test_valid_obstacles_are_frozen_arrays() -> None:
 @pytest.mark.parametrize(
     ("make", "needle"),
     [
-        (lambda: Box([0.1, -0.2, 0.3]), "box.size"),
-        (lambda: Box([0.1, 0.0, 0.3]), "box.size"),
-        (lambda: Box([0.1, float("nan"), 0.3]), "NaN"),
-        (lambda: Box([0.1, 0.2]), "box.size"),
+        (lambda: Box(np.array([0.1, -0.2, 0.3])), "box.size"),
+        (lambda: Box(np.array([0.1, 0.0, 0.3])), "box.size"),
+        (lambda: Box(np.array([0.1, float("nan"), 0.3])), "NaN"),
+        (lambda: Box(np.array([0.1, 0.2])), "box.size"),
         (lambda: Sphere(-0.1), "sphere.radius"),
         (lambda: Sphere(float("inf")), "sphere.radius"),
-        (lambda: Sphere("big"), "sphere.radius"),  # type: ignore[arg-type]
+        (lambda: Sphere("big"), "sphere.radius"),  # type: ignore[arg-type]  # a wrong value on purpose: the test checks it is refused
         (lambda: Cylinder(0.1, 0.0), "cylinder.length"),
         (lambda: Cylinder(float("nan"), 0.1), "cylinder.radius"),
-        (lambda: Box([0.1, 0.1, 0.1], np.diag([1.0, 1.0, 2.0, 1.0])), "not a rotation"),
-        (lambda: Box([0.1, 0.1, 0.1], np.full((4, 4), np.nan)), "NaN"),
+        (lambda: Box(np.array([0.1, 0.1, 0.1]), np.diag([1.0, 1.0, 2.0, 1.0])), "not a rotation"),
+        (lambda: Box(np.array([0.1, 0.1, 0.1]), np.full((4, 4), np.nan)), "NaN"),
         # (4, 4) arrays take the fast check first (scene._rigid); what it refuses, the full one explains
-        (lambda: Box([0.1, 0.1, 0.1], np.diag([1.0, 1.0, -1.0, 1.0])), "not a rotation"),  # reflection
-        (lambda: Box([0.1, 0.1, 0.1], _sheared()), "not a rotation"),
+        # a reflection
+        (lambda: Box(np.array([0.1, 0.1, 0.1]), np.diag([1.0, 1.0, -1.0, 1.0])), "not a rotation"),
+        (lambda: Box(np.array([0.1, 0.1, 0.1]), _sheared()), "not a rotation"),
         (lambda: Sphere(0.1, _with(3, 0, 0.5)), "last row"),
         (lambda: Cylinder(0.1, 0.2, _with(0, 3, np.inf)), "NaN"),
         (lambda: Mesh(CUBE_V, CUBE_F + 1), "outside [0, 8)"),
         (lambda: Mesh(CUBE_V, -CUBE_F), "outside"),
         (lambda: Mesh(CUBE_V, np.array([[0, 0, 1]])), "degenerate"),
         (lambda: Mesh(np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0.0]]), np.array([[0, 1, 2]])), "degenerate"),
-        (lambda: Mesh(CUBE_V, CUBE_F + 0.5), "integers"),
+        (lambda: Mesh(CUBE_V, CUBE_F + 0.5), "integers"),  # type: ignore[arg-type]  # a wrong value on purpose: the test checks it is refused
         (lambda: Mesh(CUBE_V[:2], np.array([[0, 1, 1]])), "at least 3"),
         (lambda: Mesh(CUBE_V, np.zeros((0, 3), dtype=int)), "F >= 1"),
         (lambda: Mesh(np.where(CUBE_V > 0, np.nan, CUBE_V), CUBE_F), "NaN"),
     ],
 )
-def test_bad_obstacles_raise_clear_errors(make: object, needle: str) -> None:
+def test_bad_obstacles_raise_clear_errors(make: Callable[[], object], needle: str) -> None:
     with pytest.raises(InvalidInputError, match=needle.replace("[", r"\[").replace(")", r"\)")):
-        make()  # type: ignore[operator]
+        make()
 
 
 def test_scene_rejects_non_obstacles() -> None:
     with pytest.raises(InvalidInputError, match="obstacles\\[1\\]"):
-        Scene((Sphere(0.1), "box"))  # type: ignore[arg-type]
+        Scene((Sphere(0.1), "box"))  # type: ignore[arg-type]  # a wrong value on purpose: the test checks it is refused
 
 
 def _grid_mesh(n: int) -> Mesh:

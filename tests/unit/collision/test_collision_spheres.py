@@ -18,11 +18,23 @@ from gmmgrasp.collision import (
     Sphere,
     robot_geometry,
 )
-from gmmgrasp.collision.robot_geometry import mesh_arrays
+from gmmgrasp.collision.robot_geometry import GeometryRepresentation, mesh_arrays
 from gmmgrasp.collision.scene import pose_matrix
-from gmmgrasp.collision.spheres import RobotSpheres, geometry_spheres, robot_spheres, split_triangles
+from gmmgrasp.collision.spheres import (
+    RobotSpheres,
+    SphereFilter,
+    geometry_spheres,
+    robot_spheres,
+    split_triangles,
+)
 from gmmgrasp.kinematics.arm import kinematics_for
 from gmmgrasp.robots import Robot
+
+
+def _filter(checker: CollisionChecker) -> SphereFilter:
+    """The checker's sphere pre-filter, which these tests need (on by default)."""
+    assert checker.sphere_filter is not None
+    return checker.sphere_filter
 
 
 def _points_on_triangles(corners: np.ndarray, per_triangle: int, rng: np.random.Generator) -> np.ndarray:
@@ -44,7 +56,8 @@ def _points_in_shape(geometry: object, n: int, rng: np.random.Generator) -> np.n
         return np.concatenate([corners, (rng.random((n, 3)) * 2.0 - 1.0) * h])
     if isinstance(geometry, coal.Sphere):
         d = rng.normal(size=(n, 3))
-        return d / np.linalg.norm(d, axis=1, keepdims=True) * geometry.radius
+        unit = np.asarray(d / np.linalg.norm(d, axis=1, keepdims=True), dtype=np.float64)
+        return unit * float(geometry.radius)
     if isinstance(geometry, coal.Cylinder | coal.Capsule):
         r, hl = float(geometry.radius), float(geometry.halfLength)
         phi = rng.random(n) * 2.0 * np.pi
@@ -80,9 +93,9 @@ def _uncovered(points: np.ndarray, centres: np.ndarray, radii: np.ndarray) -> in
 
 
 @pytest.mark.parametrize("representation", ["mesh", "capsules"])
-def test_spheres_hold_every_geometry(any_robot: Robot, representation: str) -> None:
-    geo = robot_geometry(any_robot, representation)  # type: ignore[arg-type]
-    spheres = robot_spheres(any_robot, representation)  # type: ignore[arg-type]
+def test_spheres_hold_every_geometry(any_robot: Robot, representation: GeometryRepresentation) -> None:
+    geo = robot_geometry(any_robot, representation)
+    spheres = robot_spheres(any_robot, representation)
     rng = np.random.default_rng(0)
     assert spheres.first.shape == (geo.n + 1,) and spheres.first[-1] == spheres.n
     for g, obj in enumerate(geo.geometry_model.geometryObjects):
@@ -111,7 +124,10 @@ def test_the_cover_check_has_teeth(panda: Robot) -> None:
 def test_split_triangles_keeps_the_area_and_bounds_the_edges() -> None:
     tri = np.array([[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.3, 0.0]]])
     pieces = split_triangles(tri, 0.1)
-    area = lambda t: 0.5 * np.linalg.norm(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0]), axis=1)  # noqa: E731
+
+    def area(t: np.ndarray) -> np.ndarray:
+        return 0.5 * np.asarray(np.linalg.norm(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0]), axis=1))
+
     assert np.isclose(area(pieces).sum(), area(tri).sum())
     edges = np.linalg.norm(pieces - np.roll(pieces, 1, axis=1), axis=2)
     assert edges.max() <= 0.1
@@ -132,7 +148,7 @@ def test_kernel_places_spheres_like_pinocchio(any_robot: Robot) -> None:
     data = model.createData()
     T_base_world = np.linalg.inv(any_robot.T_world_base)
     for q in any_robot.random_configurations(5, np.random.default_rng(2)):
-        got = checker._spheres.sphere_centres(q)  # type: ignore[union-attr]
+        got = _filter(checker).sphere_centres(q)
         pin.forwardKinematics(model, data, q)
         for g in range(geo.n):
             T = T_base_world @ data.oMi[int(geo.parent_joints[g])].homogeneous
@@ -152,12 +168,12 @@ def _shelf_scene() -> tuple[Scene, Obstacle]:
         [[1.0, 0.0, 0.0], [0.0, 0.8, -0.6], [0.0, 0.6, 0.8]]
     )
     obstacles: tuple[Obstacle, ...] = (
-        Box([1.2, 1.6, 0.05], pose_matrix([0.3, 0.0, -0.035])),  # floor / table
-        Box([0.4, 0.9, 0.02], pose_matrix([0.65, 0.0, 0.3])),  # shelf boards
-        Box([0.4, 0.9, 0.02], pose_matrix([0.65, 0.0, 0.65])),
-        Box([0.4, 0.02, 0.8], pose_matrix([0.65, 0.45, 0.4])),  # sides
-        Box([0.4, 0.02, 0.8], pose_matrix([0.65, -0.45, 0.4])),
-        Box([0.1, 0.3, 0.2], pose_matrix([-0.35, 0.3, 0.3], R)),  # a tilted box behind
+        Box(np.array([1.2, 1.6, 0.05]), pose_matrix([0.3, 0.0, -0.035])),  # floor / table
+        Box(np.array([0.4, 0.9, 0.02]), pose_matrix([0.65, 0.0, 0.3])),  # shelf boards
+        Box(np.array([0.4, 0.9, 0.02]), pose_matrix([0.65, 0.0, 0.65])),
+        Box(np.array([0.4, 0.02, 0.8]), pose_matrix([0.65, 0.45, 0.4])),  # sides
+        Box(np.array([0.4, 0.02, 0.8]), pose_matrix([0.65, -0.45, 0.4])),
+        Box(np.array([0.1, 0.3, 0.2]), pose_matrix([-0.35, 0.3, 0.3], R)),  # a tilted box behind
         Sphere(0.08, pose_matrix([0.3, -0.35, 0.45])),
         Sphere(0.05, pose_matrix([-0.2, -0.4, 0.7])),
         Cylinder(0.033, 0.115, pose_matrix([0.6, -0.2, 0.37])),
@@ -208,7 +224,7 @@ def test_prefilter_never_changes_a_verdict(panda: Robot, padding: float, hand: b
     assert exact.n_coal_checks == exact.n_checks
     assert np.array_equal(fast.in_collision_batch(Q), want)
     # and both of its answers occur: "free" by the spheres, "in collision" by a surface witness
-    verdicts = fast.sphere_filter.classify_batch(Q, hand)  # type: ignore[union-attr]
+    verdicts = _filter(fast).classify_batch(Q, hand)
     assert (verdicts == 0).mean() > 0.1 and (verdicts == 1).mean() > 0.1, np.bincount(verdicts)
 
 
@@ -232,8 +248,12 @@ def test_prefilter_never_changes_a_verdict_on_every_robot(any_robot: Robot) -> N
     obstacles: list[Obstacle] = []
     tcp = tcp[np.linalg.norm(tcp, axis=1) > 0.35]  # not in the robot's base (never free to spheres)
     for k, p in enumerate(tcp[:12]):
-        obstacles.append([Box([0.1, 0.2, 0.05], pose_matrix(p)), Sphere(0.06, pose_matrix(p)),
-                          Cylinder(0.04, 0.2, pose_matrix(p))][k % 3])  # fmt: skip
+        shapes: list[Obstacle] = [
+            Box(np.array([0.1, 0.2, 0.05]), pose_matrix(p)),
+            Sphere(0.06, pose_matrix(p)),
+            Cylinder(0.04, 0.2, pose_matrix(p)),
+        ]
+        obstacles.append(shapes[k % 3])
     scene = Scene(tuple(obstacles))
     Q = any_robot.random_configurations(1500, rng)
     for padding in (0.0, 0.01):
@@ -274,7 +294,7 @@ def test_a_wrong_filter_would_be_caught(panda: Robot) -> None:
     """Spheres shrunk by 2 cm answer "free" where coal finds contact: the equality tests would fail."""
     scene, target = _shelf_scene()
     exact, fast = _checkers(panda, scene, target, False, 0.0)
-    rec = fast._spheres.packed.sphere_records()  # type: ignore[union-attr]
+    rec = _filter(fast).packed.sphere_records()
     rec[:, 3] = np.maximum(rec[:, 3] - 0.02, 0.0)
     Q = panda.random_configurations(2000, np.random.default_rng(9))
     assert np.any(fast.in_collision_batch(Q) != exact.in_collision_batch(Q))
@@ -284,7 +304,7 @@ def test_a_wrong_witness_would_be_caught(panda: Robot) -> None:
     """Witnesses pushed 3 cm off the surface answer "in collision" where coal finds none."""
     scene, target = _shelf_scene()
     exact, fast = _checkers(panda, scene, target, False, 0.0)
-    rec = fast._spheres.packed.witness_records()  # type: ignore[union-attr]
+    rec = _filter(fast).packed.witness_records()
     assert rec.shape[0] > 100
     norm = np.linalg.norm(rec[:, :3], axis=1, keepdims=True)
     rec[:, :3] *= (norm + 0.03) / np.maximum(norm, 1e-9)
@@ -305,7 +325,7 @@ def test_capsule_robots_and_odd_inputs(panda: Robot) -> None:
     # a non-finite joint is never "certainly free"; a strided or integer q is checked like any other
     bad = panda.home.copy()
     bad[3] = np.nan
-    assert not fast._spheres.certainly_free(bad, False)  # type: ignore[union-attr]
+    assert not _filter(fast).certainly_free(bad, False)
     strided = np.repeat(panda.home, 2)[::2]
     assert fast.in_collision(strided) == exact.in_collision(strided)
     assert fast.in_collision(np.zeros(7, dtype=np.int64)) == exact.in_collision(np.zeros(7))
@@ -318,19 +338,19 @@ def test_pair_ids_match_pinocchio(panda: Robot) -> None:
     _, fast = _checkers(panda, scene, target, False, 0.01)
     for k, cp in enumerate(fast._gm.collisionPairs):
         assert fast._pair_id[cp.first, cp.second] == k
-    n_obs = fast.sphere_filter.n_obstacles  # type: ignore[union-attr]
+    n_obs = _filter(fast).n_obstacles
     moving = np.repeat(fast.geometry.moving, n_obs)  # only moving geometries are tested vs obstacles
     assert np.all(fast._code_pair[: moving.shape[0]][moving] >= 0)
     assert np.all(fast._code_pair[moving.shape[0] :] >= 0)
     rng = np.random.default_rng(11)
     named = 0
     for q in panda.random_configurations(200, rng):
-        codes = fast.sphere_filter.uncertain_pairs(q, False)  # type: ignore[union-attr]
+        codes = _filter(fast).uncertain_pairs(q, False)
         named += codes.shape[0]
         for c in codes.tolist():
             cp = fast._gm.collisionPairs[int(fast._code_pair[c])]
             if c >= 0:  # robot geometry g vs obstacle k
                 assert (cp.first, cp.second) == (c // n_obs, fast.geometry.n + c % n_obs)
             else:
-                assert (cp.first, cp.second) == fast.sphere_filter.pairs[-c - 1]  # type: ignore[union-attr]
+                assert (cp.first, cp.second) == _filter(fast).pairs[-c - 1]
     assert named > 0

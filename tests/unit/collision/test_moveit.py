@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -95,7 +97,7 @@ def test_other_frames_need_their_transform() -> None:
         (lambda o: o[0].update(operation=1), "is not ADD"),
     ],
 )
-def test_bad_scenes_are_clear_errors(edit, match: str) -> None:  # type: ignore[no-untyped-def]
+def test_bad_scenes_are_clear_errors(edit: Callable[[list[Any]], None], match: str) -> None:
     scene = yaml.safe_load(SCENE)
     edit(scene["world"]["collision_objects"])
     with pytest.raises(InvalidInputError, match=match):

@@ -26,7 +26,7 @@ SAMPLERS = {"uniform": sample_uniform, "gmm": sample_gmm, "paper": sample_paper}
 def _draw(
     name: str, tsrs: TSRSet, T_obj: np.ndarray, n: int, table: ReachabilityTable, seed: int
 ) -> GraspSamples:
-    return SAMPLERS[name](tsrs, T_obj, n, table, np.random.default_rng(seed))  # type: ignore[operator]  # SAMPLERS values share no call signature mypy can see
+    return SAMPLERS[name](tsrs, T_obj, n, table, np.random.default_rng(seed))
 
 
 @pytest.fixture(scope="module")

@@ -44,7 +44,7 @@ def can_pose() -> np.ndarray:
 @pytest.fixture()
 def table_top() -> Box:
     """The table: top face 1 mm below the robot's base plane."""
-    return Box([1.0, 1.4, 0.05], pose_matrix([0.45, 0.0, -0.026]), name="table")
+    return Box(np.array([1.0, 1.4, 0.05]), pose_matrix([0.45, 0.0, -0.026]), name="table")
 
 
 @pytest.fixture()

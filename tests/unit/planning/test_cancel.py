@@ -53,9 +53,9 @@ def test_a_motion_cancelled_inside_rrt_connect_stops_within_a_slice(panda: Robot
     """Walls leave no path: without the event the search would run its whole 20 s budget."""
     walls = Scene(
         (
-            Box([1.9, 0.02, 3.0], pose_matrix([1.05, 0.0, 0.5])),
-            Box([1.83, 0.02, 3.0], pose_matrix([-1.085, 0.0, 0.5])),
-            Box([0.27, 0.02, 1.4], pose_matrix([-0.035, 0.0, 1.3])),
+            Box(np.array([1.9, 0.02, 3.0]), pose_matrix([1.05, 0.0, 0.5])),
+            Box(np.array([1.83, 0.02, 3.0]), pose_matrix([-1.085, 0.0, 0.5])),
+            Box(np.array([0.27, 0.02, 1.4]), pose_matrix([-0.035, 0.0, 1.3])),
         )
     )
     q0 = np.array([-2.5, 0.6, 0.0, -1.8, 0.0, 2.0, 0.8])

@@ -58,10 +58,10 @@ def test_the_re_check_meets_the_states_the_planner_checked(panda: Robot) -> None
     re_check = checker.first_collision_on_path
     coal_calls: list[int] = []
 
-    def counted(W: np.ndarray, step: float) -> int:
+    def counted(waypoints: np.ndarray, max_step: float) -> int:
         before = checker.n_coal_checks
         try:
-            return re_check(W, step)
+            return re_check(waypoints, max_step)
         finally:
             coal_calls.append(checker.n_coal_checks - before)
 
@@ -181,7 +181,7 @@ def test_margin_ladder_keeps_the_margin_when_it_can_and_drops_it_when_it_must(pa
     # a plate a few mm below the fingertips at the goal: free, but inside a 1 cm margin; only the
     # low-margin (1 mm) search can reach it
     T = tcp_pose_pinocchio(panda, q1)
-    plate = Box([0.2, 0.2, 0.01], pose_matrix(T[:3, 3] + 0.02 * T[:3, 2]))
+    plate = Box(np.array([0.2, 0.2, 0.01]), pose_matrix(T[:3, 3] + 0.02 * T[:3, 2]))
     near = Scene((*scene.obstacles, plate))
     padded = CollisionChecker(panda, near, options=CollisionOptions(padding=0.01))
     bare = CollisionChecker(panda, near)

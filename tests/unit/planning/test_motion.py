@@ -17,6 +17,7 @@ from gmmgrasp.grasps import TSR, TSRSet
 from gmmgrasp.kinematics import kinematics_for
 from gmmgrasp.planning import (
     JointGoal,
+    JointTrajectory,
     MotionGoal,
     MotionOptions,
     MotionResult,
@@ -54,7 +55,8 @@ def _valid(
     res: MotionResult,
     target: Sphere | None = None,
     min_states: int = 10,
-) -> None:
+) -> JointTrajectory:
+    """Checks a successful result independently and returns its trajectory."""
     assert res.success and res.reason is None, res.message
     assert res.trajectory is not None and res.goal_q is not None and res.goals is not None
     np.testing.assert_array_equal(res.trajectory.positions[0], start)
@@ -62,20 +64,21 @@ def _valid(
     report = validate_motion(robot, scene, start, res.trajectory, goal, target=target)
     assert report.valid, report.problems
     assert report.states_checked >= min_states
+    return res.trajectory
 
 
 def test_joint_goal_around_a_wall(panda: Robot) -> None:
     scene, q0, q1 = wall_problem(panda)
     goal = JointGoal(q1)
     res = plan_motion(panda, q0, goal, scene)
-    _valid(panda, scene, q0, goal, res)
+    traj = _valid(panda, scene, q0, goal, res)
     assert res.statistics.path_status == "exact"  # the straight segment crosses the wall
     assert res.statistics.goals == 1 and res.statistics.padding == 0.01
     assert res.statistics.collision_checks > 0 and res.statistics.planning_time > 0.0
     # the independent check is not vacuous: the same trajectory in a scene with a box on its way fails
-    mid = tcp_pose_pinocchio(panda, res.trajectory.positions[len(res.trajectory) // 2])  # type: ignore[union-attr]
+    mid = tcp_pose_pinocchio(panda, traj.positions[len(traj) // 2])
     blocked = Scene((*scene.obstacles, Sphere(0.05, pose_matrix(mid[:3, 3]))))
-    assert not validate_motion(panda, blocked, q0, res.trajectory, goal).valid  # type: ignore[arg-type]
+    assert not validate_motion(panda, blocked, q0, traj, goal).valid
 
 
 def test_pose_goal_reached_within_tolerance_by_pinocchio_fk(panda: Robot) -> None:
@@ -85,8 +88,8 @@ def test_pose_goal_reached_within_tolerance_by_pinocchio_fk(panda: Robot) -> Non
     for scene, start, pos_tol, ang_tol in ((wall, q0, 1e-3, 1e-2), (Scene(), panda.home, 5e-3, 5e-2)):
         goal = PoseGoal(T_goal, position_tolerance=pos_tol, orientation_tolerance=ang_tol)
         res = plan_motion(panda, start, goal, scene)
-        _valid(panda, scene, start, goal, res)
-        T = tcp_pose_pinocchio(panda, res.trajectory.positions[-1])  # type: ignore[union-attr]
+        traj = _valid(panda, scene, start, goal, res)
+        T = tcp_pose_pinocchio(panda, traj.positions[-1])
         assert np.linalg.norm(T[:3, 3] - T_goal[:3, 3]) <= pos_tol
         cos = 0.5 * (np.trace(T_goal[:3, :3].T @ T[:3, :3]) - 1.0)
         assert np.arccos(np.clip(cos, -1.0, 1.0)) <= ang_tol
@@ -95,12 +98,12 @@ def test_pose_goal_reached_within_tolerance_by_pinocchio_fk(panda: Robot) -> Non
         assert 1 <= st.goals <= 4 and st.time_to_first_goal is not None
     # a goal pose elsewhere is not met by this trajectory
     far = PoseGoal(tcp_pose_pinocchio(panda, q0))
-    assert not validate_motion(panda, Scene(), panda.home, res.trajectory, far).valid  # type: ignore[arg-type]
+    assert not validate_motion(panda, Scene(), panda.home, traj, far).valid
 
 
 def test_tsr_goal_inside_the_set(panda: Robot) -> None:
     """Hand down anywhere on a 10 cm line, any turn about the vertical, above a table."""
-    table = Box([0.6, 1.0, 0.05], pose_matrix([0.5, 0.0, -0.026]), name="table")
+    table = Box(np.array([0.6, 1.0, 0.05]), pose_matrix([0.5, 0.0, -0.026]), name="table")
     scene = Scene((table,))
     Tw_e = np.eye(4)
     Tw_e[:3, :3] = DOWN
@@ -108,15 +111,15 @@ def test_tsr_goal_inside_the_set(panda: Robot) -> None:
     tsr_set = TSRSet.from_tsrs([TSR.from_arrays(np.eye(4), Tw_e, Bw)])
     goal = TSRGoal(tsr_set, pose_matrix([0.5, 0.1, 0.25]))
     res = plan_motion(panda, panda.home, goal, scene)
-    _valid(panda, scene, panda.home, goal, res)
-    T = tcp_pose_pinocchio(panda, res.trajectory.positions[-1])  # type: ignore[union-attr]
+    traj = _valid(panda, scene, panda.home, goal, res)
+    T = tcp_pose_pinocchio(panda, traj.positions[-1])
     T_obj_tcp = np.linalg.inv(goal.T_base_object) @ T
     assert tsr_set.distance(T_obj_tcp[None])[0] < 5e-3
 
 
 def test_goal_in_collision(panda: Robot) -> None:
     T = tcp_pose_pinocchio(panda, GOAL_Q)
-    block = Scene((Box([0.15, 0.15, 0.15], pose_matrix(T[:3, 3]), name="block"),))
+    block = Scene((Box(np.array([0.15, 0.15, 0.15]), pose_matrix(T[:3, 3]), name="block"),))
     res = plan_motion(panda, panda.home, JointGoal(GOAL_Q), block)
     assert res.reason == "goal_in_collision" and "block" in res.message and "panda_hand" in res.message
     assert res.trajectory is None and res.statistics.goals_in_collision == 1
@@ -162,9 +165,9 @@ def test_held_object_may_touch_the_hand_only(panda: Robot) -> None:
     res = plan_motion(panda, panda.home, JointGoal(GOAL_Q), Scene((can,)))
     assert res.reason == "goal_in_collision" and "can" in res.message  # as an obstacle
     res = plan_motion(panda, panda.home, JointGoal(GOAL_Q), Scene(), target=can)
-    _valid(panda, Scene(), panda.home, JointGoal(GOAL_Q), res, target=can)
+    traj = _valid(panda, Scene(), panda.home, JointGoal(GOAL_Q), res, target=can)
     # the re-validator applies the same rule: the hand touches the can at the end
-    as_obstacle = validate_motion(panda, Scene((can,)), panda.home, res.trajectory, JointGoal(GOAL_Q))  # type: ignore[arg-type]
+    as_obstacle = validate_motion(panda, Scene((can,)), panda.home, traj, JointGoal(GOAL_Q))
     assert not as_obstacle.valid
     # no other link may touch it: the same object at the elbow blocks the goal
     data = panda.model.createData()
@@ -182,9 +185,9 @@ def test_no_path_is_planning_timeout(panda: Robot) -> None:
     """Joint 1 from -2.5 to 2.5 must pass 0, where walls in the plane y = 0 leave no room for the arm."""
     walls = Scene(
         (
-            Box([1.9, 0.02, 3.0], pose_matrix([1.05, 0.0, 0.5]), name="front"),
-            Box([1.83, 0.02, 3.0], pose_matrix([-1.085, 0.0, 0.5]), name="back"),
-            Box([0.27, 0.02, 1.4], pose_matrix([-0.035, 0.0, 1.3]), name="lintel"),
+            Box(np.array([1.9, 0.02, 3.0]), pose_matrix([1.05, 0.0, 0.5]), name="front"),
+            Box(np.array([1.83, 0.02, 3.0]), pose_matrix([-1.085, 0.0, 0.5]), name="back"),
+            Box(np.array([0.27, 0.02, 1.4]), pose_matrix([-0.035, 0.0, 1.3]), name="lintel"),
         )
     )
     q0 = np.array([-2.5, 0.6, 0.0, -1.8, 0.0, 2.0, 0.8])
@@ -210,8 +213,8 @@ def test_deterministic_goal_for_a_seed(panda: Robot) -> None:
     a = plan_motion(panda, panda.home, goal, Scene(), MotionOptions(seed=3))
     b = plan_motion(panda, panda.home, goal, Scene(), MotionOptions(seed=3))
     assert a.success and b.success
-    np.testing.assert_array_equal(a.goals, b.goals)  # type: ignore[arg-type]
-    np.testing.assert_array_equal(a.goal_q, b.goal_q)  # type: ignore[arg-type]
+    np.testing.assert_array_equal(a.goals, b.goals)
+    np.testing.assert_array_equal(a.goal_q, b.goal_q)
 
 
 def test_start_equal_to_goal_is_one_point_at_rest(panda: Robot) -> None:

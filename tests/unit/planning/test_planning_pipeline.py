@@ -44,9 +44,9 @@ def test_gmm_plan_on_a_table_is_valid(
     assert s.candidates_sampled == 32 and 1 <= s.candidates_tried <= 32
     assert s.ik_calls >= s.candidates_tried and s.time_to_first_ik is not None
     assert 0.0 < s.time_to_first_ik <= s.total_time and s.collision_checks > 0
-    assert res.grasp is not None and res.grasp.probability > 0.0
+    assert res.grasp is not None and res.grasp.probability > 0.0 and res.trajectory is not None
     # the trajectory ends at the grasp: pinocchio FK of the goal is the grasp pose (IK tolerance)
-    T = tcp_pose_pinocchio(panda, res.trajectory.positions[-1])  # type: ignore[union-attr]
+    T = tcp_pose_pinocchio(panda, res.trajectory.positions[-1])
     assert np.linalg.norm(T[:3, 3] - res.grasp.T_base_tcp[:3, 3]) < 1.5e-3
     # the final approach is a straight line along the TCP's z, pregrasp_offset long
     assert res.approach_index is not None and res.waypoints is not None and res.pregrasp_q is not None
@@ -60,7 +60,8 @@ def test_deterministic_for_a_seed(
     a = plan_grasp(panda, plan_table, table_scene, panda.home, can_pose, PAPER_CAN, PlanOptions(seed=5))
     b = plan_grasp(panda, plan_table, table_scene, panda.home, can_pose, PAPER_CAN, PlanOptions(seed=5))
     assert a.success and b.success and a.grasp is not None and b.grasp is not None
-    assert a.grasp.index == b.grasp.index and np.array_equal(a.goal_q, b.goal_q)  # type: ignore[arg-type]
+    assert a.goal_q is not None and b.goal_q is not None
+    assert a.grasp.index == b.grasp.index and np.array_equal(a.goal_q, b.goal_q)
 
 
 def test_plan_around_obstacles_with_a_hand_built_tsr(
@@ -70,10 +71,13 @@ def test_plan_around_obstacles_with_a_hand_built_tsr(
     tsr_set = _top_grasp_tsr(PAPER_CAN.height)
     p = can_pose[:3, 3]
     boxes = tuple(
-        Box([0.04, 0.04, 0.25], pose_matrix(p + np.array([0.15 * np.cos(a), 0.15 * np.sin(a), 0.07])))
+        Box(
+            np.array([0.04, 0.04, 0.25]),
+            pose_matrix(p + np.array([0.15 * np.cos(a), 0.15 * np.sin(a), 0.07])),
+        )
         for a in (0.5, 2.5, 4.5)
     )
-    scene = Scene((table_top, *boxes, Box([0.3, 0.05, 0.4], pose_matrix([0.3, 0.4, 0.3]))))
+    scene = Scene((table_top, *boxes, Box(np.array([0.3, 0.05, 0.4]), pose_matrix([0.3, 0.4, 0.3]))))
     res = plan_grasp(
         panda, None, scene, panda.home, can_pose, tsr_set, PlanOptions(sampler="uniform", n_grasps=4),
         target=target_from_template(PAPER_CAN, can_pose),
@@ -127,7 +131,8 @@ def test_unreachable_object(panda: Robot, plan_table: ReachabilityTable, table_s
 def test_goal_in_collision(
     panda: Robot, plan_table: ReachabilityTable, table_top: Box, can_pose: np.ndarray
 ) -> None:
-    cage = Box([0.25, 0.25, 0.3], pose_matrix(can_pose[:3, 3] + [0.0, 0.0, 0.1]))  # the can is inside it
+    # the can is inside it
+    cage = Box(np.array([0.25, 0.25, 0.3]), pose_matrix(can_pose[:3, 3] + [0.0, 0.0, 0.1]))
     res = plan_grasp(panda, plan_table, Scene((table_top, cage)), panda.home, can_pose, PAPER_CAN)
     assert not res.success and res.reason == "grasp_in_collision"
     # the wrist body alone hits the cage at every grasp: no IK is spent at all, and the reason says so
@@ -321,7 +326,7 @@ def test_time_queued_before_the_call_counts_against_the_budget(
 def test_every_candidate_is_counted_at_the_stage_it_stopped(
     panda: Robot, plan_table: ReachabilityTable, table_top: Box, can_pose: np.ndarray
 ) -> None:
-    cage = Box([0.25, 0.25, 0.3], pose_matrix(can_pose[:3, 3] + [0.0, 0.0, 0.1]))
+    cage = Box(np.array([0.25, 0.25, 0.3]), pose_matrix(can_pose[:3, 3] + [0.0, 0.0, 0.1]))
     res = plan_grasp(
         panda, plan_table, Scene((table_top, cage)), panda.home, can_pose, PAPER_CAN,
         PlanOptions(gripper_precheck=False, max_rounds=2),
@@ -336,12 +341,13 @@ def test_every_candidate_is_counted_at_the_stage_it_stopped(
 def test_wire_statistics_mirror_the_domain_record() -> None:
     """operations.plan copies the record field for field; a field added on one side only fails here."""
     import dataclasses
+    import typing
 
     from gmmgrasp import schemas
     from gmmgrasp.planning import PlanStatistics
 
     assert set(schemas.PlanStatistics.model_fields) == {f.name for f in dataclasses.fields(PlanStatistics)}
-    assert set(schemas.PlanReason.__args__) == set(PlanFailure.__args__)  # type: ignore[attr-defined]  # Literal members
+    assert set(typing.get_args(schemas.PlanReason)) == set(typing.get_args(PlanFailure))
 
 
 def test_a_false_zero_of_the_table_costs_time_not_the_grasp() -> None:

@@ -56,7 +56,10 @@ def test_direct_path_when_free(panda: Robot) -> None:
 def test_ends_and_timeout(panda: Robot) -> None:
     scene, q0, q1 = wall_problem(panda)
     c = CollisionChecker(panda, scene)
-    free = lambda q: not c.in_collision(q)  # noqa: E731
+
+    def free(q: np.ndarray) -> bool:
+        return not c.in_collision(q)
+
     inside_wall = panda.home.copy()
     assert plan_rrt_connect(panda.lower, panda.upper, free, inside_wall, q1, 1.0).status == "invalid_start"
     assert plan_rrt_connect(panda.lower, panda.upper, free, q0, inside_wall, 1.0).status == "invalid_goal"

@@ -66,8 +66,12 @@ def _compiled(panda: Robot) -> None:
     smoothing.warm_up(panda)
 
 
+#: The wall scene, an RRT-Connect path around the wall ``(K, dof)``, and the checker that found it.
+WallPath = tuple[Scene, np.ndarray, CollisionChecker]
+
+
 @pytest.fixture(scope="module")
-def wall_path(panda: Robot) -> tuple[Scene, np.ndarray, CollisionChecker]:
+def wall_path(panda: Robot) -> WallPath:
     """An unsimplified RRT-Connect path around the wall (many waypoints to shortcut), checked as the
     pipeline checks: 1 cm padding at 0.02 rad, so that a finer unpadded re-check passes."""
     scene, q0, q1 = wall_problem(panda)
@@ -96,7 +100,7 @@ def _limits_ok(robot: Robot, traj: JointTrajectory) -> tuple[float, float]:
     )
 
 
-def test_shortcuts_never_cut_through_the_wall(panda: Robot, wall_path) -> None:  # type: ignore[no-untyped-def]
+def test_shortcuts_never_cut_through_the_wall(panda: Robot, wall_path: WallPath) -> None:
     scene, W, checker = wall_path
     assert not straight_line_free(lambda q: not checker.in_collision(q), W[0], W[-1], 0.02)[0]
     short, report = shortcut_path(W, checker.first_collision, 0.02, max_iterations=300, rng=1)
@@ -110,7 +114,7 @@ def test_shortcuts_never_cut_through_the_wall(panda: Robot, wall_path) -> None: 
         assert not fcl.in_collision_batch(interpolate(a, b, 0.005)).any()
 
 
-def test_shortcut_is_deterministic_for_a_seed(panda: Robot, wall_path) -> None:  # type: ignore[no-untyped-def]
+def test_shortcut_is_deterministic_for_a_seed(panda: Robot, wall_path: WallPath) -> None:
     _, W, checker = wall_path
     a, _ = shortcut_path(W, checker.first_collision, 0.02, max_iterations=50, rng=3)
     b, _ = shortcut_path(
@@ -119,7 +123,7 @@ def test_shortcut_is_deterministic_for_a_seed(panda: Robot, wall_path) -> None: 
     assert np.array_equal(a, b)  # the checker's batch test and a per-state one agree
 
 
-def test_toppra_trajectory_within_limits_and_collision_free(panda: Robot, wall_path) -> None:  # type: ignore[no-untyped-def]
+def test_toppra_trajectory_within_limits_and_collision_free(panda: Robot, wall_path: WallPath) -> None:
     scene, W, checker = wall_path
     # no shortcutting: the RRT path differs from run to run (OMPL's process-wide seed follows the test
     # order), and a path that shortcuts to one straight segment is rightly timed rest to rest instead
@@ -152,7 +156,7 @@ def test_toppra_trajectory_within_limits_and_collision_free(panda: Robot, wall_p
     assert np.all(np.diff(traj.waypoint_indices) >= 0)
 
 
-def test_a_repeated_waypoint_is_smoothed_like_the_path_without_it(panda: Robot, wall_path) -> None:  # type: ignore[no-untyped-def]
+def test_a_repeated_waypoint_is_smoothed_like_the_path_without_it(panda: Robot, wall_path: WallPath) -> None:
     """RRT-Connect's trees meet at one state, once a node of each: a zero-length segment made the
     spline NaN, every re-check collide and the trajectory fall back to rest to rest."""
     _, W, checker = wall_path
@@ -170,7 +174,7 @@ def test_a_repeated_waypoint_is_smoothed_like_the_path_without_it(panda: Robot, 
     assert len(traj.waypoint_indices) == repeated.shape[0]  # every waypoint, the repeat too, reached
 
 
-def test_rest_to_rest_option_is_the_old_timing(panda: Robot, wall_path) -> None:  # type: ignore[no-untyped-def]
+def test_rest_to_rest_option_is_the_old_timing(panda: Robot, wall_path: WallPath) -> None:
     _, W, checker = wall_path
     opts = TimingOptions(method="rest_to_rest")
     traj, report = finish_trajectory(
@@ -205,7 +209,7 @@ def test_rest_to_rest_points_interpolate_within_limits(panda: Robot, accel: str 
     assert np.array_equal(traj.positions[traj.waypoint_indices], W)
 
 
-def test_keep_from_keeps_the_approach_straight(panda: Robot, wall_path) -> None:  # type: ignore[no-untyped-def]
+def test_keep_from_keeps_the_approach_straight(panda: Robot, wall_path: WallPath) -> None:
     _, W, checker = wall_path
     # an "approach" of three waypoints appended after the transit's end, as the pipeline builds it
     approach = W[-1] + np.array([[0.0, 0.05, 0, 0.05, 0, 0, 0], [0.0, 0.1, 0, 0.08, 0, 0, 0]])
@@ -298,7 +302,7 @@ def test_acceleration_limits_from_the_spec_are_not_in_the_model_hash(panda: Robo
     assert ur5.spec.acceleration_limits is None and np.all(ur5.acceleration_limits == 5.0)
 
 
-def test_validate_plan_checks_the_interpolated_motion(panda: Robot, wall_path) -> None:  # type: ignore[no-untyped-def]
+def test_validate_plan_checks_the_interpolated_motion(panda: Robot, wall_path: WallPath) -> None:
     scene, W, checker = wall_path
     traj, _ = finish_trajectory(
         W, panda, checker, keep_from=None, resolution=0.02, deadline=None, options=UNHURRIED
@@ -395,7 +399,7 @@ def test_collision_states_are_resolution_apart(panda: Robot) -> None:
         assert np.max(Q.max(axis=0) - Q.min(axis=0)) <= 0.02 + 1e-12
 
 
-def test_topp_ra_is_the_toppra_packages_solution(panda: Robot, wall_path) -> None:  # type: ignore[no-untyped-def]
+def test_topp_ra_is_the_toppra_packages_solution(panda: Robot, wall_path: WallPath) -> None:
     """The compiled TOPP-RA against ``toppra`` 0.6 (seidel solver) on the same spline and grid, with
     the same constraints (joint velocity; joint acceleration, interpolation scheme, toppra's default):
     the same squared path velocities, so the same time-optimal duration."""

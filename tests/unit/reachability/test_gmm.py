@@ -23,7 +23,7 @@ def _two_clusters(n: int, rng: np.random.Generator) -> np.ndarray:
 @pytest.mark.parametrize("selection", ["cv", "bic"])
 def test_selection_finds_the_number_of_clusters(selection: str) -> None:
     rng = np.random.default_rng(0)
-    opts = GMMOptions(selection=selection, max_components=5)  # type: ignore[arg-type]  # parametrised Literal values as str
+    opts = GMMOptions(selection=selection, max_components=5)
     two = select_and_fit(_two_clusters(600, rng), opts, rng)
     assert two.params.n_components == 2
     one = select_and_fit(rng.normal(0.0, 0.3, size=(600, 3)), opts, rng)
@@ -69,7 +69,7 @@ def test_calibrated_probability_on_a_known_reachable_set(name: str) -> None:
     r_true = (theta0 - math.sin(theta0)) / math.pi  # Haar mass of the ball of radius theta0
 
     def reachable(R: np.ndarray) -> np.ndarray:
-        return (R0.inv() * Rotation.from_matrix(R)).magnitude() < theta0
+        return np.asarray((R0.inv() * Rotation.from_matrix(R)).magnitude() < theta0, dtype=bool)
 
     R = haar_rotations(40000, rng)
     ok = reachable(R)

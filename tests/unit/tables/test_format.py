@@ -86,7 +86,7 @@ def test_tampered_array_fails_the_checksum(tiny_table_path: Path, tmp_path: Path
     arrays, _ = read_table_file(tiny_table_path)
     arrays["slot_r"] = arrays["slot_r"] * np.float32(0.5)
     bad = tmp_path / "tampered.npz"
-    np.savez_compressed(bad, **arrays)  # no signed trailer
+    np.savez_compressed(bad, **arrays)  # type: ignore[arg-type]  # numpy's stub types **kwds as allow_pickle; no signed trailer
     _expect(bad, "readable")
     bad.write_bytes(signed_npz_bytes(arrays))  # signed file, stale arrays_sha256 in the metadata
     _expect(bad, "checksum")

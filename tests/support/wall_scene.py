@@ -1,4 +1,4 @@
-"""The planning tests' wall problem: ``from wall_scene import wall_problem`` (this folder is on sys.path)."""
+"""The planning tests' wall problem: ``from wall_scene import wall_problem`` (tests/support: on sys.path)."""
 
 from __future__ import annotations
 
@@ -15,8 +15,8 @@ def wall_problem(robot: Robot) -> tuple[Scene, np.ndarray, np.ndarray]:
     data = robot.model.createData()
     pin.framesForwardKinematics(robot.model, data, robot.home)
     p = data.oMf[robot.tcp_frame_id].translation
-    wall = Box([0.3, 0.05, 0.6], pose_matrix([p[0], 0.0, p[2]]))
-    floor = Box([2.0, 2.0, 0.05], pose_matrix([0.0, 0.0, -0.03]))
+    wall = Box(np.array([0.3, 0.05, 0.6]), pose_matrix([p[0], 0.0, p[2]]))
+    floor = Box(np.array([2.0, 2.0, 0.05]), pose_matrix([0.0, 0.0, -0.03]))
     q0, q1 = robot.home.copy(), robot.home.copy()
     q0[0], q1[0] = -1.2, 1.2
     return Scene((wall, floor)), q0, q1

@@ -337,6 +337,56 @@ def wait_all_ready(
     return [done[url] for url, _, _ in targets]
 
 
+#: The line gmmgrasp.warmup logs when the start-up warm-up ended (the image warms up after ready).
+_WARM_UP_DONE = re.compile(r"warm-up done in ([\d.]+) s \(([\d.]+) s CPU\)")
+#: A small plan on panda (a can on a table, as the README's example), timed at the replica's ready.
+FIRST_PLAN = {
+    "object_pose": {
+        "position": {"x": 0.5, "y": 0.0, "z": 0.3},
+        "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0},
+    },
+    "object": {"type": "cylinder", "radius": 0.03, "height": 0.1},
+    "seed": 0,
+}
+
+
+def timed_plan(port: int, key: str) -> dict[str, Any]:
+    """One ``POST /v1/robots/panda/plan`` straight to a replica: seconds and status (the first request
+    after ready meets the warm-up still running)."""
+    request = urllib.request.Request(
+        f"http://{LOOPBACK_HOST}:{port}/v1/robots/panda/plan",
+        data=json.dumps(FIRST_PLAN).encode(),
+        headers={"Authorization": f"Bearer {key}", "Content-Type": "application/json"},
+        method="POST",
+    )
+    t0 = time.monotonic()
+    try:
+        with urllib.request.urlopen(request, timeout=120.0) as response:
+            status, success = response.status, json.loads(response.read()).get("success")
+    except urllib.error.HTTPError as exc:
+        status, success = exc.code, None
+    return {"seconds": round(time.monotonic() - t0, 3), "status": status, "success": success}
+
+
+def wait_warm_up(container: str, t0: float, timeout: float = HEALTHY_TIMEOUT_S) -> dict[str, Any]:
+    """Seconds from ``t0`` (the ``docker run``) until the container logged the warm-up's end, with the
+    warm-up's own wall and CPU seconds and the container's CPU seconds then."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        logs = docker("logs", container, check=False)
+        m = _WARM_UP_DONE.search(logs.stdout + logs.stderr)
+        if m:
+            cpu = container_cpu_s(container)
+            return {
+                "start_to_warm_s": round(time.monotonic() - t0, 2),
+                "warm_up_s": float(m.group(1)),
+                "warm_up_cpu_s": float(m.group(2)),
+                "cpu_to_warm_s": None if cpu is None else round(cpu, 2),
+            }
+        time.sleep(0.2)
+    raise ContainerCheckError(f"{container} logged no 'warm-up done' within {timeout} s")
+
+
 # ------------------------------------------------------------------------------------ listeners
 _SS_USER = re.compile(r"pid=(\d+)")
 
@@ -450,6 +500,10 @@ def bring_up(run: Run, key: str) -> None:
             for i, c in enumerate(started, start=1)
         ]
     )
+    assert started[0].host_port is not None
+    first_plan = timed_plan(started[0].host_port, key)
+    memory_at_ready = {c.name: round(memory_mib(c.name), 1) for c in started}
+    warm = [wait_warm_up(c.name, t_run[str(i)]) for i, c in enumerate(started, start=1)]
     healthy = [round(run.wait_healthy(c.name), 2) for c in started]
     run.results["replicas"] = [
         {
@@ -458,9 +512,12 @@ def bring_up(run: Run, key: str) -> None:
             "start_to_ready_s": r,
             "cpu_to_ready_s": cpu,
             "start_to_healthy_s": h,
+            **w,
         }
-        for c, (r, cpu), h in zip(started, ready, healthy, strict=True)
+        for c, (r, cpu), h, w in zip(started, ready, healthy, warm, strict=True)
     ]
+    run.results["first_plan_at_ready"] = {"container": started[0].name, **first_plan}
+    run.results["memory_mib_at_ready"] = memory_at_ready
     proxy = run.start("proxy", volume_overrides={"./nginx.conf": topo.nginx_conf()})
     proxy.host_port = topo.ports[("proxy", 80)]
     run.results["proxy_healthy_s"] = round(run.wait_healthy(proxy.name), 2)
@@ -603,8 +660,20 @@ def print_table(results: dict[str, Any]) -> None:
                 f"{r['start_to_ready_s']} s / {r['start_to_healthy_s']} s ({r.get('cpu_to_ready_s')} s)",
             )
         )
-    for name, mib in results["memory_mib"].items():
-        rows.append((f"{name} memory", f"{mib:.0f} MiB"))
+        if "start_to_warm_s" in r:
+            rows.append(
+                (
+                    f"{r['container']} start to warm (warm-up wall / CPU)",
+                    f"{r['start_to_warm_s']} s ({r['warm_up_s']} / {r['warm_up_cpu_s']} s)",
+                )
+            )
+    if "first_plan_at_ready" in results:
+        p = results["first_plan_at_ready"]
+        rows.append((f"{p['container']} first plan at ready", f"{p['seconds']} s, {p['status']}"))
+    memories = (("at ready", "memory_mib_at_ready"), ("warm", "memory_mib_warm"), ("end", "memory_mib"))
+    for label, key in memories:
+        for name, mib in results.get(key, {}).items():
+            rows.append((f"{name} memory {label}", f"{mib:.0f} MiB"))
     if "tests_image" in results:
         t = results["tests_image"]
         rows.append(("tests image vs proxy + router", f"{t['summary']} ({t['seconds']} s)"))
@@ -678,8 +747,11 @@ def main(argv: list[str]) -> int:
         bring_up(run, key)
         watch = ListenWatch([c.name for c in run.started])
         replicas_c = [c.name for c in run.started if c.service == "gmmgrasp"]
-        run.results["memory_mib_at_ready"] = {c: round(memory_mib(c), 1) for c in replicas_c}
-        log(f"up: {run.results['replicas']}; memory {run.results['memory_mib_at_ready']}")
+        run.results["memory_mib_warm"] = {c: round(memory_mib(c), 1) for c in replicas_c}
+        log(
+            f"up: {run.results['replicas']}; first plan {run.results['first_plan_at_ready']}; memory at "
+            f"ready {run.results['memory_mib_at_ready']}, warm {run.results['memory_mib_warm']}"
+        )
         watch.containers.append(f"{topo.project}-tests-run")
         if not args.no_tests_image:
             run_tests_image(run, watch)

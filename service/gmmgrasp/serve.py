@@ -9,15 +9,17 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import uvicorn
+from fastapi import FastAPI
 
+from gmmgrasp import jsonscan, warmup
 from gmmgrasp.api.app import create_app
 from gmmgrasp.api.auth import KeyConfigError, is_loopback, key_ring
 from gmmgrasp.api.protocol import protocol_class
 from gmmgrasp.bus.service import ZenohBus
 from gmmgrasp.errors import GmmGraspError
 from gmmgrasp.pools import WorkPools
-from gmmgrasp.registry import LoadedRobot, Registry, load_registry
-from gmmgrasp.settings import DEFAULT_TABLES_DIR, Limits, Settings
+from gmmgrasp.registry import Registry, load_registry
+from gmmgrasp.settings import DEFAULT_TABLES_DIR, Settings
 
 log = logging.getLogger("gmmgrasp.serve")
 
@@ -31,8 +33,9 @@ class StartupError(Exception):
     """The service refused to start; the message names the file and the check that failed."""
 
 
-def load_for_serving(settings: Settings) -> Registry:
-    """Load robots, kinematics and tables; warm every IK kernel so the first request is fast."""
+def load_for_serving(settings: Settings, *, warm: bool = True) -> Registry:
+    """Load robots, kinematics and tables; with ``warm``, run the warm-ups (``gmmgrasp.warmup``) here,
+    so the first request is fast."""
     try:
         registry = load_registry(
             served_tables_dirs(settings),
@@ -42,9 +45,8 @@ def load_for_serving(settings: Settings) -> Registry:
         )
     except GmmGraspError as exc:
         raise StartupError(f"refusing to start: {exc}") from exc
-    for loaded in registry:
-        loaded.kinematics.warmup()
-        _warm_up_planning(loaded)
+    if warm:
+        warmup.warm_up(registry)
     return registry
 
 
@@ -57,33 +59,6 @@ def served_tables_dirs(settings: Settings) -> list[Path]:
     return dirs
 
 
-def _warm_up_planning(loaded: LoadedRobot) -> None:
-    """One small plan, so collision models and compiled kernels are ready before the first request."""
-    from gmmgrasp import operations
-    from gmmgrasp.planning import fast_rrt, smoothing
-
-    fast_rrt.warm_up(loaded.robot)  # the warm-up plan below may never need the RRT kernels
-    smoothing.warm_up(loaded.robot)  # nor every trajectory kernel
-    if loaded.table is not None:
-        from gmmgrasp.placement import warm_up as warm_up_placement
-
-        # the scoring kernels (the table's orientation lookup is built on the first base-placement call)
-        warm_up_placement(loaded.table, build_lookup=False)
-    from gmmgrasp.schemas import CylinderObject, PlanOptionsWire, PlanRequest, make_pose
-
-    reach = 0.5 * loaded.robot.reach_radius()
-    request = PlanRequest(
-        object_pose=make_pose(reach, 0.0, 0.3),
-        object=CylinderObject(type="cylinder", radius=0.03, height=0.1),
-        sampler="gmm" if loaded.table is not None else "uniform",
-        options=PlanOptionsWire(time_budget=0.5),
-    )
-    try:
-        operations.plan(loaded, request, Limits())
-    except GmmGraspError as exc:  # warm-up only: a robot whose warm-up plan is refused still serves
-        log.warning("planning warm-up for %s skipped: %s", loaded.name, exc)
-
-
 @dataclass
 class Service:
     """A running service process: registry, pools, bus, HTTP server; ``close()`` stops all of it."""
@@ -92,6 +67,15 @@ class Service:
     registry: Registry
     pools: WorkPools
     bus: ZenohBus | None
+    #: the warm-up thread (setting ``warm_up = "background"``), once ``start_warm_up`` started it
+    warm_up: warmup.BackgroundWarmUp | None = None
+
+    def start_warm_up(self) -> None:
+        """The warm-ups in a background thread, when the settings leave them until after ready (with the
+        body-vetting processes and the body scan's kernel, which ``build_service`` starts otherwise)."""
+        if self.settings.warm_up == "background" and self.warm_up is None:
+            self.pools.bodies.warm()
+            self.warm_up = warmup.start_in_background(self.registry, first=[jsonscan.warm_up])
 
     def close(self) -> None:
         if self.bus is not None:
@@ -118,9 +102,11 @@ def return_freed_arrays_to_the_os() -> bool:
 def build_service(settings: Settings) -> Service:
     """Everything but the HTTP server loop: tables loaded, bus started (when enabled)."""
     return_freed_arrays_to_the_os()  # before the tables load (their temporaries are large)
-    registry = load_for_serving(settings)
+    registry = load_for_serving(settings, warm=settings.warm_up == "before-ready")
     pools = WorkPools(settings.pools)
-    pools.bodies.warm()  # the body-vetting processes start while the rest starts up
+    if settings.warm_up != "background":  # else Service.start_warm_up, after ready
+        pools.bodies.warm()  # the body-vetting processes start while the rest starts up
+        jsonscan.warm_up()  # the body shape scan's kernel, compiled or loaded now, not on the first request
     bus = None
     if settings.zenoh_enabled:
         try:
@@ -129,6 +115,23 @@ def build_service(settings: Settings) -> Service:
             pools.shutdown(wait=False)
             raise StartupError(f"refusing to start: zenoh session failed to open: {exc}") from exc
     return Service(settings=settings, registry=registry, pools=pools, bus=bus)
+
+
+def uvicorn_config(app: FastAPI, settings: Settings) -> uvicorn.Config:
+    """uvicorn's settings for serving ``app`` (bench/service.py serves its floor route with them too)."""
+    return uvicorn.Config(
+        app,
+        host=settings.host,
+        port=settings.port,
+        log_level=settings.log_level.lower(),
+        access_log=False,  # metrics count every request; a log line per request costs latency
+        http=protocol_class(settings.http_parser, settings.http_header_timeout),
+        loop=settings.event_loop,
+        lifespan="on",
+        timeout_keep_alive=settings.http_keep_alive_timeout,
+        limit_concurrency=settings.http_max_connections,
+        h11_max_incomplete_event_size=settings.http_max_header_bytes,
+    )
 
 
 def serve(settings: Settings) -> None:
@@ -148,22 +151,11 @@ def serve(settings: Settings) -> None:
     service = build_service(settings)
     try:
         if not settings.http_enabled:
+            service.start_warm_up()
             _wait_forever()
             return
         app = create_app(settings, service.registry, pools=service.pools, bus=service.bus)
-        config = uvicorn.Config(
-            app,
-            host=settings.host,
-            port=settings.port,
-            log_level=settings.log_level.lower(),
-            access_log=False,  # metrics count every request; a log line per request costs latency
-            http=protocol_class(settings.http_parser, settings.http_header_timeout),
-            loop=settings.event_loop,
-            lifespan="on",
-            timeout_keep_alive=settings.http_keep_alive_timeout,
-            limit_concurrency=settings.http_max_connections,
-            h11_max_incomplete_event_size=settings.http_max_header_bytes,
-        )
+        config = uvicorn_config(app, settings)
         robots = ", ".join(
             f"{r.name}{'' if r.table is not None else ' (no table)'}" for r in service.registry
         )
@@ -173,6 +165,7 @@ def serve(settings: Settings) -> None:
             file=sys.stderr,
             flush=True,
         )
+        service.start_warm_up()  # ready as soon as uvicorn listens: the warm-up does not gate /readyz
         uvicorn.Server(config).run()
     finally:
         service.close()

@@ -166,6 +166,12 @@ class Settings(BaseSettings):
         description="CA certificate (PEM) that verifies the router's TLS certificate, for tls/ endpoints",
     )
 
+    warm_up: Literal["before-ready", "background", "off"] = Field(
+        default="before-ready",
+        description="the start-up warm-up (kernels, collision models; gmmgrasp.warmup): before /readyz "
+        "says ready, in a thread from ready on (background: the container image, whose kernels are "
+        "compiled at build), or not at all (off: each loads at its first call); answers are the same",
+    )
     gil_switch_interval: float = Field(
         default=0.001,
         gt=0.0,

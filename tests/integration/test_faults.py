@@ -198,6 +198,21 @@ def test_floods_are_answered_fast_and_livez_is_unaffected(stack: Stack) -> None:
     _no_server_errors(stack.url)
 
 
+def test_a_flood_refused_before_its_end_is_answered_and_the_client_goes_on(stack: Stack) -> None:
+    """A body over the value bound is refused at its first chunk over it, the rest unread (api/body.py):
+    the client, which sends it all, still reads the 413, and its next requests are answered."""
+    flood = json.dumps({"poses": [1] * 3_900_000}, separators=(",", ":")).encode()  # 7.8 MB
+    with httpx.Client(base_url=stack.url, timeout=60.0) as c:  # keep-alive, as a real client would
+        for _ in range(3):
+            r = c.post("/v1/robots/panda/reachability", content=flood, headers=JSON)
+            assert r.status_code == 413, r.text[:300]
+            problem = r.json()
+            assert problem["bound"] == "max_json_values" and problem["got"] > problem["limit"]
+            ok = c.post("/v1/robots/panda/reachability", json={"poses": [POSE]})
+            assert ok.status_code == 200, ok.text[:300]
+    _no_server_errors(stack.url)
+
+
 def test_a_zenoh_flood_does_not_stall_other_queries(stack: Stack, client: zenoh.Session) -> None:
     """Row 1 over Zenoh: while floods are decoded, another agent's queries are answered promptly."""
     flood = json.dumps({"poses": [1] * 1_000_000}).encode()

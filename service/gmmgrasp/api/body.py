@@ -1,7 +1,8 @@
 """Request bodies of the POST routes: read raw, decoded by ``wire.decode_request`` (as over Zenoh).
 
-A body over ``pools.decode_inline_bytes`` is vetted in a worker process first (``vetting.py``): the
-event loop waits for it without holding the GIL, and decodes an accepted one in a thread.
+Its JSON values are counted as it arrives: a flood over the value bound is refused without being
+kept. A body over ``pools.decode_inline_bytes`` or ``decode_inline_values`` is decoded in a worker
+process (``vetting.py``): the event loop waits for it without holding the GIL.
 
 FastAPI's own body handling would parse and validate with unbounded error lists and turn every read
 failure (a body over ``max_body_bytes``, a client gone mid-body) into a 400/422; reading the raw
@@ -18,9 +19,10 @@ from pydantic import BaseModel
 
 from gmmgrasp.api.deps import get_state
 from gmmgrasp.api.errors import problem_responses
-from gmmgrasp.errors import UnsupportedMediaTypeError
+from gmmgrasp.errors import LimitExceededError, UnsupportedMediaTypeError
 from gmmgrasp.registry import LoadedRobot
 from gmmgrasp.settings import Limits
+from gmmgrasp.wire import count_values, value_bound
 
 M = TypeVar("M", bound=BaseModel)
 
@@ -53,5 +55,22 @@ async def read_body(request: Request, model: type[M], robot: LoadedRobot, limits
     content_type = request.headers.get("content-type")
     if not is_json(content_type):
         raise UnsupportedMediaTypeError(content_type.split(";", 1)[0].strip() if content_type else None)
-    raw = await request.body()
+    raw = await _read_counted(request, value_bound(model, limits, robot.robot.dof))
     return await get_state(request).pools.bodies.decode_async(model, raw, limits, dof=robot.robot.dof)
+
+
+async def _read_counted(request: Request, bound: int) -> bytes:
+    """The body, its JSON values counted chunk by chunk as they arrive (``wire.count_values``).
+
+    Over ``bound`` (``wire.value_bound``; ``-1``: none) it is refused at once, the rest unread: 413
+    ``max_json_values``, whose ``got`` is the count so far (over the bound; ``wire.check_values``, as
+    over Zenoh, counts the whole body). uvicorn reads and drops the rest after the answer, and the
+    connection stays usable. A 7.8 MB flood is thus never kept, joined nor scanned whole."""
+    chunks: list[bytes] = []
+    values = 0
+    async for chunk in request.stream():
+        values += count_values(chunk)
+        if 0 <= bound < values:
+            raise LimitExceededError("max_json_values", bound, values)
+        chunks.append(chunk)
+    return b"".join(chunks)

@@ -225,7 +225,43 @@ def zenoh_get(session: zenoh.Session, key: str, payload: bytes | None) -> tuple[
     return dt, "ok", len(replies[0].ok.payload.to_bytes())
 
 
+def _proc_stat(pid: int) -> list[str] | None:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()
+    except OSError:
+        return None
+
+
+def tree_cpu_s(root: int) -> float:
+    """CPU seconds (user + system) of process ``root`` and every process below it (Linux ``/proc``): the
+    service with its forkserver and body-vetting worker."""
+    children: dict[int, list[int]] = {}
+    for entry in os.listdir("/proc"):
+        if entry.isdigit() and (st := _proc_stat(int(entry))) is not None:
+            children.setdefault(int(st[1]), []).append(int(entry))
+    ticks, todo = 0, [root]
+    while todo:
+        pid = todo.pop()
+        if (st := _proc_stat(pid)) is not None:
+            ticks += int(st[11]) + int(st[12])
+        todo.extend(children.get(pid, []))
+    return ticks / os.sysconf("SC_CLK_TCK")
+
+
 # ------------------------------------------------------------------------------------------ rows
+
+
+def _largest_mesh_plan() -> dict[str, Any]:
+    """A plan whose one obstacle is a mesh at ``max_mesh_vertices`` and ``max_mesh_triangles`` (the
+    defaults), every value valid but the last triangle's last index (-1: a 422 of the schema)."""
+    n, m = 60_000, 20_000
+    vertices = [
+        {"x": (i % 100) * 1e-3, "y": (i // 100 % 100) * 1e-3, "z": (i // 10_000) * 1e-3} for i in range(n)
+    ]
+    triangles = [{"vertex_indices": [i % n, (i + 1) % n, (i + 2) % n]} for i in range(m - 1)]
+    triangles.append({"vertex_indices": [0, 1, -1]})
+    mesh = {"type": "mesh", "pose": POSE, "vertices": vertices, "triangles": triangles}
+    return {**TEMPLATE, "obstacles": [mesh]}
 
 
 def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]:
@@ -241,6 +277,9 @@ def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]
         ("plan", "start ['a'] x 500k", {**TEMPLATE, "start": ["a"] * 500_000}),
         ("grasps", "tsrs [1] x 1M", {"object_pose": POSE, "tsrs": [1] * 1_000_000}),
         ("ik", "seed ['a'] x 500k", {"pose": POSE, "seed": ["a"] * 500_000}),
+        # not a flood: the largest mesh the limits allow, refused by its last index only after a full
+        # decode (in the vetting process); what a valid body of that size costs to decode
+        ("plan", "largest mesh (60k vertices, 20k triangles), last index bad", _largest_mesh_plan()),
     ]
     keys = ",".join(f'"k{i}":1' for i in range(200_000))
     bodies = [
@@ -248,10 +287,12 @@ def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]
         for op, name, b in cases
     ]
     rss_before = t.rss_mb()
+    pid = t.service.proc.popen.pid
     http_rows = []
     with livez_poller(t.url) as livez:
         for op, name, body in bodies:
             times, statuses, sizes = [], set(), 0
+            cpu0 = tree_cpu_s(pid)
             for _ in range(repeats):
                 dt, r = post(t.url, op, body)
                 times.append(dt)
@@ -265,6 +306,7 @@ def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]
                     "statuses": sorted(statuses),
                     "max_ms": max(times) * 1e3,
                     **percentiles_ms(times, (50,)),
+                    "service_cpu_ms": (tree_cpu_s(pid) - cpu0) / repeats * 1e3,
                     "answer_bytes": sizes,
                 }
             )
@@ -279,6 +321,7 @@ def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]
         with Poller(other_query) as others:
             for op, name, body in bodies:
                 times, statuses = [], set()
+                cpu0 = tree_cpu_s(pid)
                 for _ in range(repeats):
                     dt, status, _ = zenoh_get(agent, f"gmmgrasp/v1/panda/{op}", body)
                     times.append(dt)
@@ -290,9 +333,32 @@ def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]
                         "statuses": sorted(statuses),
                         "max_ms": max(times) * 1e3,
                         **percentiles_ms(times, (50,)),
+                        "service_cpu_ms": (tree_cpu_s(pid) - cpu0) / repeats * 1e3,
                     }
                 )
+    floods = [r for r in http_rows + zenoh_rows if not r["flood"].startswith("largest mesh")]
+    mesh = [r["max_ms"] for r in http_rows + zenoh_rows if r["flood"].startswith("largest mesh")]
     worst = max(r["max_ms"] for r in http_rows + zenoh_rows)
+    worst_flood = max(r["max_ms"] for r in floods)
+    worst_cpu = max(r["service_cpu_ms"] for r in http_rows + zenoh_rows)
+    print_table(
+        ["adapter", "op", "flood", "status", "p50 ms", "max ms", "service CPU ms"],
+        [
+            [
+                adapter,
+                r["op"],
+                r["flood"],
+                ",".join(map(str, r["statuses"])),
+                f"{r['p50_ms']:.1f}",
+                f"{r['max_ms']:.1f}",
+                f"{r['service_cpu_ms']:.1f}",
+            ]
+            for adapter, rows in (("HTTP", http_rows), ("Zenoh", zenoh_rows))
+            for r in rows
+        ],
+        f"row 1: floods, {repeats} answers each (service CPU: the service and its vetting processes, "
+        "per answer; over HTTP with the /livez probes)",
+    )
     lv, ot = livez.summary(), others.summary()
     return {
         "http": http_rows,
@@ -300,8 +366,11 @@ def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]
         "livez_during_http_floods": lv,
         "other_zenoh_queries_during_floods": ot,
         "rss_mb_before_after": [rss_before, rss_after],
-        "now": f"slowest answer {worst:.0f} ms (HTTP {max(r['max_ms'] for r in http_rows):.0f}, Zenoh "
-        f"{max(r['max_ms'] for r in zenoh_rows):.0f}); error body <= "
+        "now": f"slowest flood answer {worst_flood:.0f} ms (HTTP "
+        f"{max(r['max_ms'] for r in floods if r in http_rows):.0f}, Zenoh "
+        f"{max(r['max_ms'] for r in floods if r in zenoh_rows):.0f}); the largest mesh refused at its last "
+        f"index: {' / '.join(f'{x:.0f}' for x in mesh)} ms (HTTP / Zenoh); service CPU per answer <= "
+        f"{worst_cpu:.0f} ms; error body <= "
         f"{max(r['answer_bytes'] for r in http_rows)} B; /livez p99 {lv['p99_ms']:.0f} ms (max "
         f"{lv['max_ms']:.0f}); other Zenoh queries max {ot['max_ms']:.0f} ms; RSS {rss_before:.0f} -> "
         f"{rss_after:.0f} MB",

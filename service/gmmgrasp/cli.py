@@ -181,7 +181,7 @@ def recalibrate_table_command(
     region_poses: Annotated[int, typer.Option(help="fresh grasp-region fit poses per kind")] = 5000,
     seed: Annotated[int | None, typer.Option(help="seed of the fit poses (default: the build's)")] = None,
     interpolate: Annotated[
-        bool, typer.Option("--interpolate/--no-interpolate", help="trilinear between voxel centres")
+        bool, typer.Option("--interpolate/--no-interpolate", help="interpolate between voxel centres")
     ] = True,
     post_maps: Annotated[
         bool, typer.Option("--post-maps", help="per-approach maps after the interpolation (see docs)")

@@ -49,8 +49,8 @@ def recalibrate_table(
     command: str | None = None,
 ) -> dict[str, Any]:
     """Refit ``path``'s calibration and write the table to ``out`` (default: in place); returns the
-    new metadata. ``interpolate``: the table answers by trilinear interpolation between voxel centres
-    (``metadata["query"]["position"] = "trilinear"``); ``post_maps``: see ``fit_score_calibration``;
+    new metadata. ``interpolate``: the table answers by linear interpolation between voxel centres
+    (``metadata["query"]["position"] = "simplex"``); ``post_maps``: see ``fit_score_calibration``;
     ``report_poses`` sizes the grasp-region report (uniform; half per grasp kind; a fifth per kind of
     FK-generated reachable poses)."""
     started = time.perf_counter()
@@ -90,7 +90,7 @@ def recalibrate_table(
     )
     meta["recalibration"] = info
     if interpolate:
-        meta["query"] = {"position": "trilinear"}
+        meta["query"] = {"position": "simplex"}
     else:
         meta.pop("query", None)
     table = ReachabilityTable(new_arrays, meta, None)

@@ -240,7 +240,7 @@ def interp_one(p: float, xs: FloatArray, ys: FloatArray) -> float:
 SCORE_SPAN = 40.0
 SCORE_BAND = 100.0
 SCORE_CLASSES = 2
-#: An interpolating table (``trilinear_probability``) may carry ``POST_MAPS`` more maps, one per
+#: An interpolating table (``interpolated_probability``) may carry ``POST_MAPS`` more maps, one per
 #: approach direction (``approach_bin``), in the bands after the classes': from the interpolated
 #: probability ``P`` (at ``POST_OFFSET + b * SCORE_BAND + P``) to the final one.
 POST_OFFSET = SCORE_CLASSES * SCORE_BAND
@@ -359,7 +359,7 @@ def query_kernel(
         s = voxel_slot[v]
         if s < 0:
             if interpolate:  # next to a modelled voxel, an empty one's pose is not certainly unreachable
-                probability[i] = trilinear_probability(
+                probability[i] = interpolated_probability(
                     T[i, 0, 3], T[i, 1, 3], T[i, 2, 3], T[i, :3, :3], origin, resolution, shape,
                     voxel_slot, code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef,
                     c_means, c_prec, c_log_scale, r_v, calib_x, calib_y, x, q_tmp,
@@ -373,7 +373,7 @@ def query_kernel(
         else:
             log_density[i] = mixture_logpdf_one(x, log_coef[s], means[s], prec[s])
         if interpolate:
-            probability[i] = trilinear_probability(
+            probability[i] = interpolated_probability(
                 T[i, 0, 3], T[i, 1, 3], T[i, 2, 3], T[i, :3, :3], origin, resolution, shape, voxel_slot,
                 code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef, c_means, c_prec,
                 c_log_scale, r_v, calib_x, calib_y, x, q_tmp,
@@ -460,7 +460,7 @@ def slot_probability(
 
 
 @nb.njit(cache=True, inline="always")
-def trilinear_probability(
+def interpolated_probability(
     px: float,
     py: float,
     pz: float,
@@ -487,41 +487,46 @@ def trilinear_probability(
     x: FloatArray,
     q_tmp: FloatArray,
 ) -> float:
-    """P of orientation ``R`` at position ``(px, py, pz)`` (base frame, [m]) interpolated trilinearly
-    between the 8 voxel centres around it: each centre's voxel answers for the same orientation
-    (``slot_probability``), a voxel without a model (or outside the grid) answers 0. A table's
-    probability thus varies continuously with the position instead of jumping at voxel faces. A
-    post-interpolation map (``POST_OFFSET``) then recalibrates a non-zero result."""
+    """P of orientation ``R`` at position ``(px, py, pz)`` (base frame, [m]) interpolated linearly
+    between 4 of the 8 voxel centres around it, the corners of the cell's Kuhn simplex holding the
+    position (piecewise linear and continuous, like trilinear interpolation, at half its cost): each
+    corner's voxel answers for the same orientation (``slot_probability``); a voxel without a model
+    (or outside the grid) answers 0. A table's probability thus varies continuously with the position
+    instead of jumping at voxel faces. A post-interpolation map (``POST_OFFSET``) then recalibrates a
+    non-zero result."""
     nx, ny, nz = shape[0], shape[1], shape[2]
     inv_res = 1.0 / resolution
     fx = (px - origin[0]) * inv_res - 0.5
     fy = (py - origin[1]) * inv_res - 0.5
     fz = (pz - origin[2]) * inv_res - 0.5
-    ix0, iy0, iz0 = math.floor(fx), math.floor(fy), math.floor(fz)
-    wx, wy, wz = fx - ix0, fy - iy0, fz - iz0
+    i = np.empty(3, dtype=np.int64)
+    i[0], i[1], i[2] = math.floor(fx), math.floor(fy), math.floor(fz)
+    w0, w1, w2 = fx - i[0], fy - i[1], fz - i[2]
+    # Kuhn (Freudenthal) simplex of the cell: walk from the low corner along the axes in order of
+    # decreasing fraction; the corners' weights are the successive differences of the sorted fractions
+    a0, a1, a2 = 0, 1, 2
+    if w1 > w0:
+        a0, a1 = a1, a0
+    if w2 > (w0 if a0 == 0 else w1):
+        a0, a1, a2 = 2, a0, a1
+    elif w2 > (w0 if a1 == 0 else w1):
+        a1, a2 = 2, a1
+    w = (w0, w1, w2)
+    weights = (1.0 - w[a0], w[a0] - w[a1], w[a1] - w[a2], w[a2])
     total = 0.0
-    for dx in range(2):
-        ix = int(ix0) + dx
-        w1 = wx if dx else 1.0 - wx
-        if ix < 0 or ix >= nx or w1 == 0.0:
+    for corner in range(4):
+        if corner > 0:
+            i[(a0, a1, a2)[corner - 1]] += 1
+        wt = weights[corner]
+        if wt <= 0.0 or i[0] < 0 or i[1] < 0 or i[2] < 0 or i[0] >= nx or i[1] >= ny or i[2] >= nz:
             continue
-        for dy in range(2):
-            iy = int(iy0) + dy
-            w2 = w1 * (wy if dy else 1.0 - wy)
-            if iy < 0 or iy >= ny or w2 == 0.0:
-                continue
-            for dz in range(2):
-                iz = int(iz0) + dz
-                w3 = w2 * (wz if dz else 1.0 - wz)
-                if iz < 0 or iz >= nz or w3 == 0.0:
-                    continue
-                s = voxel_slot[(ix * ny + iy) * nz + iz]
-                if s < 0:
-                    continue
-                total += w3 * slot_probability(
-                    R, s, code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef,
-                    c_means, c_prec, c_log_scale, r_v, calib_x, calib_y, x, q_tmp,
-                )  # fmt: skip
+        s = voxel_slot[(i[0] * ny + i[1]) * nz + i[2]]
+        if s < 0:
+            continue
+        total += wt * slot_probability(
+            R, s, code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef,
+            c_means, c_prec, c_log_scale, r_v, calib_x, calib_y, x, q_tmp,
+        )  # fmt: skip
     k = calib_x.shape[0]
     if total > 0.0 and k > 0 and calib_x[k - 1] >= POST_OFFSET - SCORE_SPAN:
         return interp_one(POST_OFFSET + approach_bin(R) * SCORE_BAND + total, calib_x, calib_y)
@@ -589,7 +594,7 @@ def query_from_frames_kernel(
                 for c in range(3):
                     R[r, c] = Tb[0, r] * Tt[0, c] + Tb[1, r] * Tt[1, c] + Tb[2, r] * Tt[2, c]
             if interpolate:
-                probability[n, j] = trilinear_probability(
+                probability[n, j] = interpolated_probability(
                     fx * resolution + origin[0], fy * resolution + origin[1], fz * resolution + origin[2],
                     R, origin, resolution, shape, voxel_slot, code, q_ref, log_coef, means, prec,
                     log_scale, uniform, c_mode, c_log_coef, c_means, c_prec, c_log_scale, r_v, calib_x,
@@ -715,10 +720,14 @@ def lookup_from_frames_kernel(
     r_v: FloatArray,
     calib_x: FloatArray,
     calib_y: FloatArray,
+    interpolate: bool,
     probability: FloatArray,
 ) -> int:
     """``query_from_frames_kernel``'s ``probability[n, k]`` with the orientation interpolated in the slot's
-    lookup row (``lookup_one``) where ``built[s]``, exact elsewhere; returns the exact evaluations.
+    lookup row (``lookup_one``) where ``built[s]``, exact elsewhere; returns the exact evaluations. A
+    row holds its voxel's own answer (an interpolating table's answer at the voxel centre); where
+    there is no row (an empty voxel, or one not built yet), an interpolating table answers exactly
+    (``interpolated_probability``).
 
     A base frame with z up (a mobile base on the floor) only shifts the TCP's ZYZ ``alpha`` by its yaw,
     so each grasp's angles are computed once and a pair costs its voxel index plus 8 loads.
@@ -765,9 +774,9 @@ def lookup_from_frames_kernel(
             if not (fx >= 0.0 and fy >= 0.0 and fz >= 0.0 and fx < nx and fy < ny and fz < nz):
                 continue
             s = voxel_slot[(int(fx) * ny + int(fy)) * nz + int(fz)]
-            if s < 0:
+            if s < 0 and not interpolate:
                 continue
-            if built[s] and upright:
+            if s >= 0 and built[s] and upright:
                 row = values[s]
                 fa = (zyz[j, 0] - yaw + 3.0 * math.pi) * scale_a  # alpha - yaw > -3 pi: fa > 0
                 a0 = int(fa)
@@ -789,11 +798,19 @@ def lookup_from_frames_kernel(
             for r in range(3):
                 for c in range(3):
                     R[r, c] = Tb[0, r] * Tt[0, c] + Tb[1, r] * Tt[1, c] + Tb[2, r] * Tt[2, c]
-            if built[s]:
+            if s >= 0 and built[s]:
                 a, b, g = zyz_one(R)
                 probability[n, j] = lookup_one(values[s], a, b, g, n_alpha, n_beta, n_gamma)
                 continue
             exact += 1
+            if interpolate:
+                probability[n, j] = interpolated_probability(
+                    fx * resolution + origin[0], fy * resolution + origin[1], fz * resolution + origin[2],
+                    R, origin, resolution, shape, voxel_slot, code, q_ref, log_coef, means, prec,
+                    log_scale, uniform, c_mode, c_log_coef, c_means, c_prec, c_log_scale, r_v, calib_x,
+                    calib_y, x, q_tmp,
+                )  # fmt: skip
+                continue
             probability[n, j] = slot_probability(
                 R, s, code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef,
                 c_means, c_prec, c_log_scale, r_v, calib_x, calib_y, x, q_tmp,

@@ -139,7 +139,7 @@ def fit_score_calibration(
         a["calib_x"], a["calib_y"] = cx, cy
         meta = dict(metadata)
         meta["format_version"] = max(int(meta.get("format_version", 1)), 2)
-        meta["query"] = {"position": "trilinear"}
+        meta["query"] = {"position": "simplex"}
         p = ReachabilityTable(a, meta, None).query(T).probability
         az = T[:, 2, 2]
         b = np.where(az < -K.APPROACH_Z, 0, np.where(az > K.APPROACH_Z, 2, 1))

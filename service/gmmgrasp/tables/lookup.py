@@ -136,6 +136,6 @@ class OrientationLookup:
             Tb, Tt, t.grid.origin, t.grid.resolution, t._shape, t.voxel_slot, N_ALPHA, N_BETA, N_GAMMA,
             self.values, self.built, t.rep.code, t.rep.dim, t.slot_ref_quat, t._log_coef, t._kmeans,
             t._prec, t._log_scale, t._uniform, t.slot_c_n_components, t._c_log_coef, t._c_kmeans,
-            t._c_prec, t._c_log_scale, t._r_v, t.calib_x, t.calib_y, probability,
+            t._c_prec, t._c_log_scale, t._r_v, t.calib_x, t.calib_y, t.interpolate, probability,
         )  # fmt: skip
         return probability, int(exact)

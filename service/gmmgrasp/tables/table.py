@@ -189,11 +189,11 @@ class ReachabilityTable:
         self._r_v = np.ascontiguousarray(self.slot_r)
         self.calib_x = np.ascontiguousarray(arrays["calib_x"], dtype=np.float64)
         self.calib_y = np.ascontiguousarray(arrays["calib_y"], dtype=np.float64)
-        #: ``metadata["query"]["position"] == "trilinear"`` (format 2): the probability is interpolated
-        #: between the 8 voxel centres around a pose (``_kernels.trilinear_probability``); else the
-        #: pose's own voxel answers (format 1).
+        #: ``metadata["query"]["position"] == "simplex"`` (format 2): the probability is interpolated
+        #: between 4 of the 8 voxel centres around a pose (``_kernels.interpolated_probability``); else
+        #: the pose's own voxel answers (format 1).
         query_meta = metadata.get("query")
-        self.interpolate = isinstance(query_meta, dict) and query_meta.get("position") == "trilinear"
+        self.interpolate = isinstance(query_meta, dict) and query_meta.get("position") == "simplex"
         self._shape = np.asarray(self.grid.shape, dtype=np.int64)
         self._lookup: OrientationLookup | None = None
         self._lookup_lock = threading.Lock()

@@ -67,7 +67,12 @@ def test_fast_score_agrees_with_the_exact_query(panda: Robot, panda_table: Reach
         exact = panda_table.query_from_frames(T_map_base, T_map_tcp)
         _build_rows_hit(panda_table, T_map_base, T_map_tcp)
         fast, n_exact = lookup.query_from_frames(T_map_base, T_map_tcp)
-        assert n_exact == 0  # every row built: all pairs from the lookup
+        # every row built: all pairs from the lookup, but those in voxels without a row (no model),
+        # which an interpolating table (format 2) answers exactly from the modelled voxels around
+        T_base_tcp = (np.linalg.inv(T_map_base)[:, None] @ T_map_tcp[None]).reshape(-1, 4, 4)
+        q = panda_table.query(T_base_tcp)
+        no_row = int(np.count_nonzero((q.voxel >= 0) & ~q.in_workspace))
+        assert n_exact == (no_row if panda_table.interpolate else 0)
         in_reach = exact > 0.0
         assert in_reach.mean() > 0.2  # enough pairs in modelled voxels for the test to mean something
         err = np.abs(fast - exact)

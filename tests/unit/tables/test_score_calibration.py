@@ -1,6 +1,6 @@
-"""Format 2: per-class score calibration, trilinear interpolation, the grasp region, recalibrate-table.
+"""Format 2: per-class score calibration, interpolation between voxel centres, the grasp region, recalibrate-table.
 
-The query kernels are checked against a numpy re-implementation of the class bands and the trilinear
+The query kernels are checked against a numpy re-implementation of the class bands and the simplex
 interpolation (the per-pose class scores come from ``calibration.class_scores``), on a tiny table built
 by the real job and recalibrated by the real command.
 """
@@ -53,16 +53,23 @@ def _reference_point(table: ReachabilityTable, T: np.ndarray) -> np.ndarray:
     return np.where(cls >= 0, p, 0.0)
 
 
-def _reference_trilinear(table: ReachabilityTable, T: np.ndarray) -> np.ndarray:
+def _reference_simplex(table: ReachabilityTable, T: np.ndarray) -> np.ndarray:
+    """Linear interpolation on the Kuhn simplex of the cell of voxel centres around each pose."""
     f = (T[:, :3, 3] - table.grid.origin) / table.resolution - 0.5
     i0 = np.floor(f)
     w = f - i0
+    order = np.argsort(-w, axis=1, kind="stable")
+    ws = np.take_along_axis(w, order, axis=1)
+    weights = np.c_[1.0 - ws[:, 0], ws[:, 0] - ws[:, 1], ws[:, 1] - ws[:, 2], ws[:, 2]]
+    corner = i0.copy()
     out = np.zeros(T.shape[0])
-    for d in np.ndindex(2, 2, 2):
-        dd = np.asarray(d)
+    rows = np.arange(T.shape[0])
+    for k in range(4):
+        if k > 0:
+            corner[rows, order[:, k - 1]] += 1
         T2 = T.copy()
-        T2[:, :3, 3] = table.grid.origin + (i0 + dd + 0.5) * table.resolution
-        out += np.prod(np.where(dd, w, 1.0 - w), axis=1) * _reference_point(table, T2)
+        T2[:, :3, 3] = table.grid.origin + (corner + 0.5) * table.resolution
+        out += weights[:, k] * _reference_point(table, T2)
     return out
 
 
@@ -87,7 +94,7 @@ def test_query_matches_the_numpy_reference(recalibrated: Path) -> None:
     table = load_table(recalibrated)
     T = _poses(table, 3000, 1)
     q = table.query(T)
-    np.testing.assert_allclose(q.probability, _reference_trilinear(table, T), atol=1e-9)
+    np.testing.assert_allclose(q.probability, _reference_simplex(table, T), atol=1e-9)
     assert np.all((q.probability >= 0) & (q.probability <= 1))
     # the same table without interpolation answers from the pose's own voxel
     arrays, meta = read_table_file(recalibrated)

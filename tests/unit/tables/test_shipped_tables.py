@@ -57,3 +57,20 @@ def test_panda_table_accuracy() -> None:
     table, _ = verify_table(TABLES / "panda.npz", load_robot("panda"))
     acc = table.metadata["accuracy"]
     assert acc["precision_at_recall_90"] >= 0.90 and acc["recall_at_recall_90"] >= 0.90
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_shipped_tables_serve_the_format_2_calibration(name: str) -> None:
+    """Issue 15: recalibrated (score maps, interpolation), with a grasp-region report on fresh poses that
+    keeps false zeros rare and does not lose Brier against the build's own calibration."""
+    table, _ = verify_table(TABLES / f"{name}.npz", load_robot(name))
+    meta = table.metadata
+    assert meta["format_version"] >= 2 and table.interpolate and table.calib_x[0] < 0
+    acc = meta["accuracy"]
+    assert acc["brier"] <= acc["before_recalibration"]["brier"]
+    assert acc["precision_at_recall_90"] >= acc["before_recalibration"]["precision_at_recall_90"]
+    reg = acc["regions"]
+    assert reg["seed"] != meta["recalibration"]["fit_seed"]  # reported on other poses than the fit's
+    fz = reg["false_zeros_fk_region"]["all"]
+    assert fz["n_poses"] >= 2000 and fz["rate"] <= 0.001
+    assert reg["uniform"]["n_poses"] >= 5000 and reg["grasp_region"]["n_poses"] >= 5000

@@ -34,6 +34,7 @@ keeping between starts (``collision.spheres``' mesh covers), keyed by that file'
 
 from __future__ import annotations
 
+import ast
 import builtins
 import dis
 import enum
@@ -109,12 +110,39 @@ def _names(co: types.CodeType) -> tuple[tuple[str, ...], tuple[str, ...]]:
     )
 
 
+@cache
+def _module_functions(
+    path: str, mtime_ns: int, size: int
+) -> dict[str, tuple[types.CodeType, str, tuple[str, ...]]]:
+    """The top-level functions of a module's source: name -> (the body's code object, the decorators'
+    syntax trees as text, the names the decorators read). ``mtime_ns``, ``size``: a changed file is
+    read again."""
+    tree = ast.parse(Path(path).read_text(), path)
+    out = {}
+    for node in tree.body:
+        if not isinstance(node, ast.FunctionDef):
+            continue
+        decorators = "\n".join(ast.dump(d) for d in node.decorator_list)
+        names = tuple(
+            sorted({n.id for d in node.decorator_list for n in ast.walk(d) if isinstance(n, ast.Name)})
+        )
+        bare = ast.FunctionDef(
+            name=node.name, args=node.args, body=node.body, decorator_list=[], returns=None,
+            type_comment=None, lineno=node.lineno, col_offset=node.col_offset,
+        )  # fmt: skip
+        module = compile(ast.Module(body=[bare], type_ignores=[]), path, "exec", dont_inherit=True)
+        co = next(c for c in module.co_consts if isinstance(c, types.CodeType))
+        out[node.name] = (co, decorators, names)
+    return out
+
+
 class _Digest:
     """One walk over a kernel and everything it compiles from, into one sha256."""
 
     def __init__(self) -> None:
         self.h = hashlib.sha256(f"numba {numba.__version__} numpy {np.__version__}".encode())
         self.seen: set[int] = set()
+        self.forwards: set[str] = set()
 
     def put(self, *parts: object) -> None:
         for p in parts:
@@ -147,17 +175,46 @@ class _Digest:
             elif hasattr(builtins, name):
                 self.put("builtin", name)
             else:
-                raise UnresolvedGlobalError(name)
+                self.forward(name, g)
+
+    def forward(self, name: str, g: dict[str, Any]) -> None:
+        """A global not bound yet: a function defined further down the same module is read from its
+        source (its body compiled here, its decorators as written, with the values of the names they
+        use); anything else cannot be digested."""
+        path = g.get("__file__")
+        st = os.stat(path) if path else None
+        found = _module_functions(path, st.st_mtime_ns, st.st_size).get(name) if path and st else None
+        if found is None:
+            raise UnresolvedGlobalError(name)
+        key = f"{path}:{name}"
+        self.put("forward", name)
+        if key in self.forwards:
+            return
+        self.forwards.add(key)
+        co, decorators, decorator_names = found
+        self.put(decorators)
+        for n in decorator_names:
+            if n in g:
+                self.value(g[n], ())
+        self.code(co, g)
+
+    def container(self, v: tuple[Any, ...] | list[Any] | dict[Any, Any]) -> None:
+        self.put(type(v).__name__, len(v))
+        if isinstance(v, dict):
+            for k in sorted(v, key=repr):
+                self.value(k, ())
+                self.value(v[k], ())
+        else:
+            for x in v:
+                self.value(x, ())
 
     def value(self, v: Any, attrs: tuple[str, ...]) -> None:
         if isinstance(v, Dispatcher):
             self.function(v.py_func, v.targetoptions)
         elif v is None or isinstance(v, (bool, int, float, complex, str, bytes, np.generic, enum.Enum)):
             self.put(type(v).__name__, v)
-        elif isinstance(v, (tuple, list)):
-            self.put(type(v).__name__, len(v))
-            for x in v:
-                self.value(x, attrs)
+        elif isinstance(v, (tuple, list, dict)):
+            self.container(v)
         elif isinstance(v, np.ndarray):
             self.put("ndarray", v.dtype.str, v.shape, np.ascontiguousarray(v).tobytes())
         elif isinstance(v, types.ModuleType):
@@ -169,6 +226,10 @@ class _Digest:
                         self.value(getattr(v, a), ())
         elif isinstance(v, types.FunctionType) and v.__module__.split(".")[0] == PACKAGE:
             self.function(v, None)
+        elif isinstance(v, types.FunctionType) and v.__closure__:  # e.g. njit(...)'s decorator: its options
+            self.put("closure", v.__module__, v.__qualname__)
+            for cell in v.__closure__:
+                self.value(cell.cell_contents, ())
         elif isinstance(v, (type, types.FunctionType, types.BuiltinFunctionType)):
             self.put("callable", getattr(v, "__module__", None), getattr(v, "__qualname__", None))
         else:  # a numba type, an objmode context, a library object: its type and a stable repr

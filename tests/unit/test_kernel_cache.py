@@ -7,6 +7,7 @@ sensitivity is checked in-process too, on kernels made from source text.
 
 from __future__ import annotations
 
+import itertools
 import json
 import os
 import shutil
@@ -173,3 +174,56 @@ def test_data_folders_are_keyed_by_their_module(tmp_path: Path, monkeypatch: pyt
     assert kc.cache_dir(tmp_path / "elsewhere.py") is None
     monkeypatch.delenv(kc.ENV)
     assert kc.cache_dir(spheres) is None
+
+
+FORWARD = """
+import numba
+
+@numba.njit
+def kernel(x):
+    return later(x) + 1.0
+
+# ---- cut: the lines below are not run before the digest is taken
+@numba.njit(fastmath=False)
+def later(x):
+    return x * 2.0  # a comment
+"""
+
+
+_MTIMES = itertools.count(1)
+
+
+def _forward_digest(tmp_path: Path, source: str) -> str:
+    path = tmp_path / "forward_kernels.py"
+    path.write_text(source)
+    stamp = 10**9 * next(_MTIMES)  # a new mtime for each text, as an edit gives
+    os.utime(path, ns=(stamp, stamp))
+    g: dict[str, object] = {"__name__": "forward_kernels", "__file__": str(path)}
+    exec(compile(source.split("# ---- cut")[0], str(path), "exec"), g)  # as far as the decoration
+    disp = g["kernel"]
+    assert isinstance(disp, numba.core.dispatcher.Dispatcher) and "later" not in g
+    return kc.kernel_digest(disp.py_func, disp.targetoptions)
+
+
+def test_a_function_further_down_the_module_is_digested_from_its_source(tmp_path: Path) -> None:
+    base = _forward_digest(tmp_path, FORWARD)
+    assert _forward_digest(tmp_path, FORWARD.replace("# a comment", "# another")) == base
+    assert _forward_digest(tmp_path, FORWARD.replace("x * 2.0", "x * 3.0")) != base
+    assert _forward_digest(tmp_path, FORWARD.replace("fastmath=False", "fastmath=True")) != base
+
+
+def test_every_kernel_of_the_service_has_its_own_digest(tmp_path: Path) -> None:
+    """No kernel falls back to the package digest (which any edit anywhere changes): a global that a
+    kernel reads must be bound at its decoration or be a function further down its module."""
+    code = (
+        "import json, gmmgrasp.serve, gmmgrasp.warmup, gmmgrasp.operations, gmmgrasp.placement\n"
+        "import gmmgrasp.planning.fast_rrt, gmmgrasp.planning.smoothing\n"
+        "from gmmgrasp.kernel_cache import cached_kernels\n"
+        "print(json.dumps(cached_kernels()))\n"
+    )
+    env = {**os.environ, "GMMGRASP_KERNEL_CACHE_DIR": str(tmp_path), "NUMBA_CACHE_LOCATOR_CLASSES": SHARED}
+    proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    kernels = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert len(kernels) > 40
+    assert [k["function"] for k in kernels if not k["exact"]] == []

@@ -19,9 +19,10 @@ from __future__ import annotations
 import logging
 import threading
 import time
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 
+from gmmgrasp import kernel_helper
 from gmmgrasp.errors import GmmGraspError
 from gmmgrasp.registry import LoadedRobot
 
@@ -37,13 +38,31 @@ def warm_up_robot(loaded: LoadedRobot) -> None:
 
 def warm_up(robots: Iterable[LoadedRobot]) -> tuple[float, float]:
     """``warm_up_robot`` for each robot, in this thread; then the ``gmmgrasp_warm_up_*`` gauges set and
-    a log line. Returns its wall and CPU seconds."""
+    a log line. Returns its wall and CPU seconds. Where the planning kernels are not in the shared
+    kernel cache, ``kernel_helper`` compiles them in a second process while this one compiles the IK
+    and scoring kernels of the first robot (about 35 s instead of 65 s of a cold start's compiling,
+    on two idle cores)."""
     from gmmgrasp.boundary import metrics
 
     todo = list(robots)
     t0, c0 = time.monotonic(), time.thread_time()
-    for loaded in todo:
-        warm_up_robot(loaded)
+    helper = kernel_helper.start_for(todo)  # uncached planning kernels: compiled in a second process
+    try:
+        for loaded in todo:
+            if helper is None:
+                warm_up_robot(loaded)
+                continue
+            loaded.kinematics.warmup()  # the IK and scoring kernels compile here meanwhile
+            if loaded.table is not None:
+                from gmmgrasp.placement import warm_up as warm_up_placement
+
+                warm_up_placement(loaded.table, build_lookup=False)
+            helper.wait()  # then the planning warm-ups load the helper's kernels
+            helper = None
+            _warm_up_planning(loaded)
+    finally:
+        if helper is not None:
+            helper.stop()
     seconds, cpu_seconds = time.monotonic() - t0, time.thread_time() - c0
     metrics.WARM_UP_SECONDS.set(seconds)
     metrics.WARM_UP_DONE.set(1)
@@ -93,13 +112,18 @@ class BackgroundWarmUp:
         return self.done.wait(timeout)
 
 
-def start_in_background(robots: Iterable[LoadedRobot]) -> BackgroundWarmUp:
-    """Start ``warm_up`` over ``robots`` in a daemon thread; returns at once."""
+def start_in_background(
+    robots: Iterable[LoadedRobot], first: Sequence[Callable[[], object]] = ()
+) -> BackgroundWarmUp:
+    """Start ``warm_up`` over ``robots`` in a daemon thread, after the calls ``first`` (other warm-ups
+    of the process); returns at once."""
     todo = list(robots)
     state = BackgroundWarmUp()
 
     def run() -> None:
         try:
+            for call in first:
+                call()
             state.seconds, state.cpu_seconds = warm_up(todo)
         except Exception as exc:  # never fatal: each kernel still loads at its first call
             state.error = exc

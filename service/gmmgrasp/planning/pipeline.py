@@ -7,8 +7,9 @@ order, and the first that passes them all returns the plan:
 1. **Grasps** (``Stage.PRECHECK`` onwards). Round ``r`` draws ``n_grasps * round_growth**r`` candidates
    (at most ``max_round_grasps``) from the object's TSR set, a fresh draw each round. ``gmm`` (default)
    orders them by calibrated reachability and skips those the table gives probability 0; a
-   ``uniform_share`` of every round is drawn uniformly instead and tried whatever the table says, so a
-   false zero in the table costs time, never the grasp. ``uniform``: draw order, every grasp tried.
+   ``uniform_share`` of every round is drawn uniformly instead and tried whatever the table says
+   (wherever the TCP lies within the arm's reach ball, also outside the table's voxels), so a false
+   zero in the table costs time, never the grasp. ``uniform``: draw order, every grasp tried.
 2. **Wrist pre-check** (``Stage.PRECHECK``, ``gripper_precheck``): the body rigid with the TCP (Panda:
    link 7, hand, fingers) is placed free-floating at the grasp (hand may touch the target) and at the
    pre-grasp offsets (target is an obstacle); a grasp whose wrist collides at the grasp, or at every
@@ -602,17 +603,14 @@ class _GraspSearch:
             )  # fmt: skip
             samples = _concat(main, extra)
             uniform = np.concatenate([uniform, np.ones(len(extra), dtype=bool)])
-            # outside every voxel with a model the build found no reachable pose at all (of up to its
-            # attempt cap): not worth an IK call while the table offers anything else. After a round
-            # with nothing to try, the uniform grasps within the arm's reach ball are tried anyway: at
-            # the edge of the reach the build's random attempts miss the few reachable orientations
-            # (MotionBenchMaker: cans deep in a bin below the base), and a false zero must cost time,
-            # not the grasp
-            tryable_mask = extra.in_workspace
-            if self.empty_rounds:
-                chain = self.kin.chain
-                d = np.linalg.norm(extra.T_base_tcp[:, :3, 3] - chain.reach_center, axis=1)
-                tryable_mask = tryable_mask | (d <= chain.reach_radius)
+            # the uniform share is tried wherever the arm might reach (its reach ball, a sound test),
+            # also outside every voxel the table models: at the edge of the reach the build's random
+            # attempts miss the few reachable orientations (MotionBenchMaker: cans deep in a bin below
+            # the base, reachable only at the rim, on the side nearest the shoulder), and a false zero
+            # must cost time, not the grasp
+            chain = self.kin.chain
+            d = np.linalg.norm(extra.T_base_tcp[:, :3, 3] - chain.reach_center, axis=1)
+            tryable_mask = extra.in_workspace | (d <= chain.reach_radius)
             tryable = np.flatnonzero(tryable_mask)
             order = _interleave(order, len(main) + tryable, opts.ik_chunk)
         self.st.sampling_time += time.perf_counter() - t

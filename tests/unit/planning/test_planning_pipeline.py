@@ -350,27 +350,33 @@ def test_wire_statistics_mirror_the_domain_record() -> None:
     assert set(typing.get_args(schemas.PlanReason)) == set(typing.get_args(PlanFailure))
 
 
-def test_a_false_zero_of_the_table_costs_time_not_the_grasp() -> None:
-    """A can deep in a bin below the base (MotionBenchMaker box/0030, the bin left out): the shipped
-    table has no model where its grasps are (the build found no reachable orientation there), so every
-    gmm candidate scores 0; the uniform grasps within the arm's reach ball are then tried anyway."""
-    import json
-
-    from gmmgrasp import operations
+def test_the_uniform_share_is_tried_outside_the_table_within_the_reach() -> None:
+    """A false zero of the table costs time, not the grasp: a round's uniform share is tried wherever the
+    arm might reach (its reach ball), also where the table has no model at all, from the first round on
+    (MotionBenchMaker bins: cans below the base reachable only at the rim nearest the shoulder, where the
+    build found nothing). Grasps beyond the reach ball are never tried."""
+    from gmmgrasp.collision import Scene
+    from gmmgrasp.grasps import Cylinder as CylinderTemplate
+    from gmmgrasp.planning.clock import CallClock
+    from gmmgrasp.planning.pipeline import PlanOptions, _GraspSearch
     from gmmgrasp.registry import load_registry
-    from gmmgrasp.schemas import PlanRequest
-    from gmmgrasp.settings import DEFAULT_TABLES_DIR, Limits
+    from gmmgrasp.settings import DEFAULT_TABLES_DIR
 
     loaded = load_registry(DEFAULT_TABLES_DIR, ["panda"]).get("panda")
-    body = {
-        "start": [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785],
-        "object_pose": {
-            "position": {"x": 0.5234865072379947, "y": 0.3830064219952218, "z": -0.3720353127482033},
-            "orientation": {"x": 0.0, "y": 0.0, "z": 0.37812422157457676, "w": 0.9257548666135222},
-        },
-        "object": {"type": "cylinder", "radius": 0.03, "height": 0.14},
-    }
-    res = operations.plan(loaded, PlanRequest.model_validate_json(json.dumps(body)), Limits())
-    assert res.success, res.message
-    assert res.grasp is not None and res.grasp.probability == 0.0  # the table's false zero
-    assert res.statistics.rounds >= 2  # the first round offered nothing worth an IK call
+    robot, table = loaded.robot, loaded.table
+    chain = loaded.kinematics.chain
+    T_obj = np.eye(4)
+    # a can whose grasps straddle the edge of the reach: some within the reach ball, some beyond it
+    T_obj[:3, 3] = chain.reach_center + np.array([chain.reach_radius - 0.02, 0.0, 0.0])
+    opts = PlanOptions(n_grasps=400, max_round_grasps=400)
+    can = CylinderTemplate(0.03, 0.14)
+    search = _GraspSearch(robot, table, Scene(), robot.home.copy(), T_obj, can, opts, CallClock(2.0), None)
+    cands = search.draw(0)
+    tried = np.zeros(len(cands.samples.probability), dtype=bool)
+    tried[cands.order] = True
+    d = np.linalg.norm(cands.samples.T_base_tcp[:, :3, 3] - chain.reach_center, axis=1)
+    uniform, outside = cands.uniform, ~cands.samples.in_workspace
+    assert np.any(uniform & outside & (d <= chain.reach_radius)), "the draw offers the case"
+    assert np.all(tried[uniform & (d <= chain.reach_radius)])  # in the ball: tried, modelled or not
+    assert not np.any(tried[uniform & outside & (d > chain.reach_radius)])  # beyond it: never
+

@@ -165,7 +165,9 @@ def mixture_logpdf_one(x: FloatArray, log_coef: FloatArray, means: FloatArray, p
     """Log-density of one point under a full-covariance mixture.
 
     ``log_coef[k] = log w_k - D/2 log(2 pi) - log det L_k`` (``-inf`` for padding components),
-    ``prec[k] = L_k^{-1}`` (lower triangular, ``Sigma_k = L_k L_k^T``).
+    ``prec[k]`` the lower triangle of ``L_k^{-1}`` (``Sigma_k = L_k L_k^T``) packed by rows
+    (``gmm.pack_lower``: entry ``(i, j)``, ``j <= i``, at ``i (i + 1) / 2 + j``). ``means`` may be
+    float32 (a table's, as in its file): each is widened exactly before the float64 arithmetic.
     """
     m = log_coef.shape[0]
     d = x.shape[0]
@@ -176,10 +178,12 @@ def mixture_logpdf_one(x: FloatArray, log_coef: FloatArray, means: FloatArray, p
         if c == -math.inf:
             continue
         maha = 0.0
+        at = 0
         for i in range(d):
             s = 0.0
             for j in range(i + 1):
-                s += prec[k, i, j] * (x[j] - means[k, j])
+                s += prec[k, at] * (x[j] - means[k, j])
+                at += 1
             maha += s * s
         v = c - 0.5 * maha
         # streaming log-sum-exp: one pass, no temporaries

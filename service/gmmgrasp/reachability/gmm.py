@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 import numpy.typing as npt
@@ -117,10 +117,27 @@ def lower_triangular_inverse(L: FloatArray) -> FloatArray:
     return X
 
 
+def pack_lower(A: npt.NDArray[Any]) -> npt.NDArray[Any]:
+    """The lower triangles of a stack of square matrices ``(..., D, D)``, by rows: ``(..., D (D + 1) / 2)``
+    (entry ``(i, j)``, ``j <= i``, at ``i (i + 1) / 2 + j``), in ``A``'s dtype."""
+    rows, cols = np.tril_indices(A.shape[-1])
+    return np.ascontiguousarray(A[..., rows, cols])
+
+
+def unpack_lower(packed: npt.NDArray[Any], d: int) -> FloatArray:
+    """``pack_lower``'s inverse as float64 ``(..., d, d)``, zeros above the diagonal."""
+    rows, cols = np.tril_indices(d)
+    out = np.zeros((*packed.shape[:-1], d, d))
+    out[..., rows, cols] = packed
+    return out
+
+
 def kernel_arrays(
-    weights: FloatArray, means: FloatArray, chol: FloatArray, fast_inverse: bool = False
-) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """Kernel inputs from padded per-slot parameters ``(S, M)``, ``(S, M, D)``, ``(S, M, D, D)``.
+    weights: FloatArray, means: npt.NDArray[Any], chol: FloatArray, fast_inverse: bool = False
+) -> tuple[FloatArray, npt.NDArray[Any], FloatArray]:
+    """Kernel inputs from padded per-slot parameters ``(S, M)``, ``(S, M, D)``, ``(S, M, D, D)``:
+    ``log_coef`` ``(S, M)``, the means as given (float32 or float64, made contiguous) and the packed
+    precision factors ``(S, M, D (D + 1) / 2)`` (``pack_lower``).
 
     Padding components (weight 0) get ``log_coef = -inf`` and are skipped by the kernels.
     ``fast_inverse`` uses ``lower_triangular_inverse`` (table loads) instead of LAPACK (fits).
@@ -136,11 +153,10 @@ def kernel_arrays(
         log_coef = np.where(valid, np.log(np.where(valid, w, 1.0)) - 0.5 * d * K.LOG_2PI - log_det, -np.inf)
     # inv of a lower-triangular matrix is lower triangular: tril drops LAPACK's round-off above it
     prec = lower_triangular_inverse(safe_L) if fast_inverse else np.tril(np.linalg.inv(safe_L))
-    return (
-        np.ascontiguousarray(log_coef),
-        np.ascontiguousarray(np.asarray(means, dtype=np.float64)),
-        np.ascontiguousarray(prec),
-    )
+    means = np.asarray(means)
+    if means.dtype not in (np.float32, np.float64):
+        means = means.astype(np.float64)
+    return np.ascontiguousarray(log_coef), np.ascontiguousarray(means), pack_lower(prec)
 
 
 @dataclass(frozen=True)

@@ -21,7 +21,7 @@ import numpy.typing as npt
 
 from gmmgrasp.errors import InvalidInputError, TableError
 from gmmgrasp.reachability import _kernels as K  # noqa: N812  # K reads as the kernels' namespace
-from gmmgrasp.reachability.gmm import MixtureParams, kernel_arrays
+from gmmgrasp.reachability.gmm import MixtureParams, kernel_arrays, pack_lower, unpack_lower
 from gmmgrasp.reachability.representations import Representation, get_representation
 from gmmgrasp.reachability.sampling import quaternions_to_matrices
 from gmmgrasp.robots.model import Robot
@@ -164,25 +164,28 @@ class ReachabilityTable:
             np.ascontiguousarray(q / np.linalg.norm(q, axis=1, keepdims=True)) if q.size else q
         )
         self.slot_n_components = np.asarray(arrays["slot_n_components"], dtype=np.int64)
-        self._weights = np.asarray(arrays["weights"], dtype=np.float64)
-        self._means = np.asarray(arrays["means"], dtype=np.float64)
-        # The Cholesky factors stay in the file's dtype (float32: half the memory; 35 MB for the three
-        # shipped tables): the kernels take the float64 precision factors below, and ``voxel_gmm``
-        # widens one voxel's factors, which gives the very values a float64 copy would hold.
-        self._chol = np.asarray(arrays["chol"])
+        # The mixtures stay in the file's float32 where the kernels read them as such: weights (the
+        # kernels take log_coef) and means (widened exactly inside the kernels), and the Cholesky factors
+        # as packed lower triangles (``voxel_gmm`` widens one voxel's: the very values a float64 copy
+        # holds); the precision factors are float64, packed. 52 MB less for the three shipped tables.
+        self._weights = np.asarray(arrays["weights"])
+        self._means = np.ascontiguousarray(arrays["means"])
+        self._chol = pack_lower(np.asarray(arrays["chol"]))
         self._log_coef, self._kmeans, self._prec = kernel_arrays(
-            self._weights, self._means, self._chol, fast_inverse=True
+            self._weights, self._means, np.asarray(arrays["chol"]), fast_inverse=True
         )
         with np.errstate(divide="ignore"):
             self._log_scale = np.ascontiguousarray(np.log(self.slot_r) - self.slot_log_z)
         self._uniform = np.ascontiguousarray(self.slot_n_components == 0)
         self.slot_c_n_components = np.ascontiguousarray(arrays["slot_c_n_components"], dtype=np.int64)
         self.slot_c_log_z = np.asarray(arrays["slot_c_log_z"], dtype=np.float64)
-        self._c_weights = np.asarray(arrays["c_weights"], dtype=np.float64)
-        self._c_means = np.asarray(arrays["c_means"], dtype=np.float64)
-        self._c_chol = np.asarray(arrays["c_chol"])  # the file's dtype, as ``_chol``
+        self._c_weights = np.asarray(arrays["c_weights"])
+        self._c_means = np.ascontiguousarray(arrays["c_means"])
+        self._c_chol = pack_lower(np.asarray(arrays["c_chol"]))
+        # forward substitution as for the reachable mixture (LAPACK's batched inv took ~0.2 s of a start
+        # for baxter_left's; the two differ in the last bits: probabilities by <= 3e-15)
         self._c_log_coef, self._c_kmeans, self._c_prec = kernel_arrays(
-            self._c_weights, self._c_means, self._c_chol
+            self._c_weights, self._c_means, np.asarray(arrays["c_chol"]), fast_inverse=True
         )
         with np.errstate(divide="ignore"):
             self._c_log_scale = np.ascontiguousarray(np.log1p(-self.slot_r) - self.slot_c_log_z)
@@ -329,14 +332,14 @@ class ReachabilityTable:
         complement = None
         if mc >= 0:
             complement = MixtureParams(
-                weights=self._c_weights[s, :mc].copy(),
-                means=self._c_means[s, :mc].copy(),
-                chol=self._c_chol[s, :mc].astype(np.float64),
+                weights=self._c_weights[s, :mc].astype(np.float64),
+                means=self._c_means[s, :mc].astype(np.float64),
+                chol=unpack_lower(self._c_chol[s, :mc], self.rep.dim),
             )
         params = MixtureParams(
-            weights=self._weights[s, :m].copy(),
-            means=self._means[s, :m].copy(),
-            chol=self._chol[s, :m].astype(np.float64),
+            weights=self._weights[s, :m].astype(np.float64),
+            means=self._means[s, :m].astype(np.float64),
+            chol=unpack_lower(self._chol[s, :m], self.rep.dim),
         )
         return VoxelGMM(
             voxel=v,

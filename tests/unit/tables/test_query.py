@@ -14,6 +14,7 @@ from gmmgrasp.reachability import haar_rotations
 from gmmgrasp.robots import Robot
 from gmmgrasp.tables import ReachabilityTable, load_table
 from gmmgrasp.tables.accuracy import accuracy_report, group_report, threshold_for_recall
+from gmmgrasp.tables.format import read_table_file
 
 
 @pytest.fixture(scope="module")
@@ -166,3 +167,32 @@ def test_group_report_splits_at_one_threshold() -> None:
     assert b["recall_at_threshold"] == pytest.approx(0.5)
     assert b["brier"] == pytest.approx(np.mean((p[4:] - y[4:]) ** 2))
     assert none["n_poses"] == 0 and none["brier"] is None and none["auc"] is None
+
+
+def test_voxel_gmm_widens_the_files_values_exactly(table: ReachabilityTable, tiny_table_path: Path) -> None:
+    """The table keeps the file's float32 mixtures (Cholesky factors as packed lower triangles) and
+    float64 packed precision factors; a voxel's model is the file's values widened, bit for bit."""
+    arrays, _ = read_table_file(tiny_table_path)
+    d = table.rep.dim
+    assert table._means.dtype == table._weights.dtype == table._chol.dtype == np.float32
+    assert table._chol.shape[-1] == table._prec.shape[-1] == d * (d + 1) // 2
+    assert table._prec.dtype == np.float64
+    for slot in np.flatnonzero(table.slot_c_n_components > 0)[:20]:
+        g = table.voxel_gmm(table.grid.center(np.array([table.slot_voxel[slot]]))[0])
+        assert g is not None and g.complement is not None
+        m, mc = int(table.slot_n_components[slot]), int(table.slot_c_n_components[slot])
+        for got, want in (
+            (g.weights, arrays["weights"][slot, :m]),
+            (g.means, arrays["means"][slot, :m]),
+            (g.chol, arrays["chol"][slot, :m]),
+            (g.complement.chol, arrays["c_chol"][slot, :mc]),
+            (g.complement.means, arrays["c_means"][slot, :mc]),
+        ):
+            assert got.dtype == np.float64
+            np.testing.assert_array_equal(got, want.astype(np.float64))
+    # what stays in memory per slot: 1152 B for D = 3 and M = Mc = 6 (was 1776 with float64 copies)
+    kept = (table._weights, table._means, table._chol, table._log_coef, table._prec)
+    kept_c = (table._c_weights, table._c_means, table._c_chol, table._c_log_coef, table._c_prec)
+    per_slot = sum(a.nbytes for a in (*kept, *kept_c)) / table.n_slots
+    M, Mc = table._weights.shape[1], table._c_weights.shape[1]
+    assert per_slot == (M + Mc) * (4 + 4 * d + 4 * d * (d + 1) // 2 + 8 + 8 * d * (d + 1) // 2)

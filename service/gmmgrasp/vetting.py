@@ -170,8 +170,11 @@ class BodyVetter:
             log.warning("body vetting workers did not start: %s", exc)
 
     def needs_worker(self, raw: bytes) -> bool:
-        """Whether ``decode`` would send ``raw`` (passing ``check_values``) to a worker."""
-        return not self._inline(len(raw), count_values(raw))
+        """Whether ``decode`` would send ``raw`` (passing ``check_values``) to a worker: O(1) for a body
+        over ``inline_bytes``, else its values counted (a smaller body: at most ~0.1 ms)."""
+        if self.workers == 0 or len(raw) > self.inline_bytes:
+            return self.workers > 0
+        return count_values(raw) > self.inline_values
 
     def _inline(self, size: int, values: int) -> bool:
         return self.workers == 0 or (size <= self.inline_bytes and values <= self.inline_values)

@@ -32,6 +32,8 @@ IntArray = npt.NDArray[np.int64]
 MIN_CLASS_POSES = 50
 #: Knots of a fallback map.
 FALLBACK_KNOTS = 81
+#: A post-interpolation map keeps ``P >= min(P_interpolated, LOW_KEEP)``.
+LOW_KEEP = 0.05
 
 
 def class_scores(table: ReachabilityTable, T: FloatArray) -> tuple[IntArray, FloatArray]:
@@ -111,10 +113,11 @@ def fit_score_calibration(
 ) -> tuple[npt.NDArray[np.float32], npt.NDArray[np.float32], dict[str, Any]]:
     """The score-mode ``calib_x`` / ``calib_y`` for the table of ``arrays`` / ``metadata``, fitted on
     poses ``T`` with oracle labels ``y``. ``post_maps`` (with ``interpolate``): plus one isotonic map per
-    approach direction after the interpolation (``_kernels.POST_OFFSET``). They calibrate the
-    interpolated probability better (panda: worst reliability bin 0.21 -> 0.10 on the uniform set) but
-    push rare reachable poses under 0.05 (panda: 0 -> 0.5 % of FK-generated grasp-region poses), so
-    they are off by default."""
+    approach direction after the interpolation (``_kernels.POST_OFFSET``), kept at or above
+    ``min(P, LOW_KEEP)`` (without that bound they pushed 0.5 % of panda's FK-generated reachable
+    grasp-region poses under 0.05). Measured (bench/table_accuracy.py): Brier a little lower, but more
+    unreachable poses at P >= 0.9 (panda uniform 7/1220 -> 18/1419) and no steadier reliability bins,
+    so they are off by default."""
     cls, score = class_scores(uncalibrated(arrays, metadata), T)
     z = np.clip(score, -K.SCORE_SPAN, K.SCORE_SPAN)
     xs_all, ys_all = [], []
@@ -148,6 +151,11 @@ def fit_score_calibration(
             sel = (p > 0.0) & (b == k)
             if sel.sum() >= MIN_CLASS_POSES and y[sel].any() and not y[sel].all():
                 xs, ys, info["post_interpolation"][name] = _class_map(p[sel], y[sel], lo=0.0, hi=1.0)
+                # never below LOW_KEEP where the interpolation is at or above it: a reachable pose the
+                # models rate >= LOW_KEEP is not made a near-zero (costs <= LOW_KEEP in the lowest bin)
+                grid = np.union1d(xs, np.linspace(0.0, 1.0, 201))
+                ys = np.maximum(np.interp(grid, xs, ys), np.minimum(grid, LOW_KEEP))
+                xs = grid
             else:
                 xs, ys = np.array([0.0, 1.0]), np.array([0.0, 1.0])
                 info["post_interpolation"][name] = {"poses": int(sel.sum()), "fallback": "identity"}

@@ -2,7 +2,16 @@
 
 Per operation (reachability of 1 and 1000 poses, grasps N=100, IK, plan): p50/p99 latency with one
 sequential client and with 16 concurrent clients, and requests/s; plus ``/livez`` p99 while 4 plan
-requests run. Starts its own service (peer-mode Zenoh on a loopback port) on ``--tables-dir`` (default:
+requests run.
+
+The layer-cost floor (issue 16): ``bench/floor.py`` serves a minimal FastAPI route and a bare Zenoh
+queryable under the service's own uvicorn and Zenoh settings; the same clients time them and one-pose
+reachability in alternating rounds (the machine's load drifts). In this process, the same request's
+layers are timed alone: the domain function (``ReachabilityTable.query``), the body's decoding and
+validation, ``operations.reachability`` and the answer's JSON. Over the floor, one-pose reachability
+should cost at most 0.3 ms (HTTP) and 0.1 ms (Zenoh) at p50. ``--floor-only`` runs this part alone.
+
+Starts its own service (peer-mode Zenoh on a loopback port) on ``--tables-dir`` (default:
 the shipped tables; a small table is built when panda has none), or measures ``--url`` /
 ``--zenoh-connect``. ``--quick`` finishes in under a minute. The machine is shared: the JSON records
 the load average at the start.
@@ -34,13 +43,15 @@ import zenoh
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import default_json_path, machine_info, percentiles_ms, print_table, write_json
-from gmmgrasp.testing import free_port, wait_ready
+from gmmgrasp.testing import Proc, free_port, spawn, wait_ready
 
 ROOT = Path(__file__).resolve().parents[1]
 ROBOT = "panda"
 DOWN = {"x": 1.0, "y": 0.0, "z": 0.0, "w": 0.0}
 IDENTITY = {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}
 CONCURRENCY = 16
+#: The issue's bounds on one-pose reachability over the floor at p50, [ms].
+FLOOR_TARGET_MS = {"http": 0.3, "zenoh": 0.1}
 
 
 # ----------------------------------------------------------------------------------- requests
@@ -172,37 +183,55 @@ def http_sequential(url: str, path: str, body: bytes, n: int) -> dict[str, float
         conn.close()
 
 
-def http_concurrent(url: str, path: str, body: bytes, n: int, clients: int) -> dict[str, float]:
-    """``clients`` threads, each with its own keep-alive connection, ``n`` requests in total."""
-    parsed = urllib.parse.urlsplit(url)
+def concurrently(
+    clients: int, per_client: int, open_client: Callable[[], tuple[Callable[[], bool], Callable[[], None]]]
+) -> dict[str, float]:
+    """``clients`` threads; each opens its client (``open_client()``: a call that says whether its answer
+    was ok, and a close) and makes ``per_client`` calls. Latencies, requests/s and ``not_ok``."""
     lat: list[float] = []
     lock = threading.Lock()
     errors = [0]
-    per_client = max(1, n // clients)
-    headers = {"content-type": "application/json"}
 
     def worker() -> None:
-        conn = http.client.HTTPConnection(parsed.hostname or "127.0.0.1", parsed.port or 80, timeout=120.0)
+        call, close = open_client()
         try:
             for _ in range(per_client):
                 t = time.perf_counter()
-                conn.request("POST", path, body=body, headers=headers)
-                r = conn.getresponse()
-                r.read()
+                ok = call()
                 dt = time.perf_counter() - t
                 with lock:
                     lat.append(dt)
-                    if r.status != 200:  # 503 when the plan pool is full: counted, not fatal
-                        errors[0] += 1
+                    errors[0] += not ok
         finally:
-            conn.close()
+            close()
 
     t0 = time.perf_counter()
     with ThreadPoolExecutor(clients) as pool:
         for f in [pool.submit(worker) for _ in range(clients)]:
             f.result()
     out = summarise(lat, time.perf_counter() - t0)
-    out["non_200"] = errors[0]
+    out["not_ok"] = errors[0]
+    return out
+
+
+def http_concurrent(url: str, path: str, body: bytes, n: int, clients: int) -> dict[str, float]:
+    """``clients`` threads, each with its own keep-alive connection, ``n`` requests in total."""
+    parsed = urllib.parse.urlsplit(url)
+    headers = {"content-type": "application/json"}
+
+    def open_client() -> tuple[Callable[[], bool], Callable[[], None]]:
+        conn = http.client.HTTPConnection(parsed.hostname or "127.0.0.1", parsed.port or 80, timeout=120.0)
+
+        def call() -> bool:
+            conn.request("POST", path, body=body, headers=headers)
+            r = conn.getresponse()
+            r.read()
+            return r.status == 200  # 503 when the plan pool is full: counted, not fatal
+
+        return call, conn.close
+
+    out = concurrently(clients, max(1, n // clients), open_client)
+    out["non_200"] = out.pop("not_ok")
     return out
 
 
@@ -217,27 +246,14 @@ def zenoh_sequential(session: zenoh.Session, key: str, body: bytes, n: int) -> d
 
 
 def zenoh_concurrent(session: zenoh.Session, key: str, body: bytes, n: int, clients: int) -> dict[str, float]:
-    lat: list[float] = []
-    lock = threading.Lock()
-    errors = [0]
-    per_client = max(1, n // clients)
+    """``clients`` threads querying ``key`` on one session, ``n`` queries in total."""
 
-    def worker() -> None:
-        for _ in range(per_client):
-            t = time.perf_counter()
-            replies = list(session.get(key, payload=body, timeout=120.0))
-            dt = time.perf_counter() - t
-            with lock:
-                lat.append(dt)
-                if len(replies) != 1 or replies[0].ok is None:
-                    errors[0] += 1
+    def call() -> bool:
+        replies = list(session.get(key, payload=body, timeout=120.0))
+        return len(replies) == 1 and replies[0].ok is not None
 
-    t0 = time.perf_counter()
-    with ThreadPoolExecutor(clients) as pool:
-        for f in [pool.submit(worker) for _ in range(clients)]:
-            f.result()
-    out = summarise(lat, time.perf_counter() - t0)
-    out["non_ok"] = errors[0]
+    out = concurrently(clients, max(1, n // clients), lambda: (call, lambda: None))
+    out["non_ok"] = out.pop("not_ok")
     return out
 
 
@@ -288,6 +304,150 @@ def livez_under_plan_load(url: str, plan_body: bytes, seconds: float, planners: 
     return out
 
 
+# ----------------------------------------------------------------------------------- the floor
+
+
+class FloorService:
+    """``bench/floor.py`` in a subprocess: the minimal route and the bare queryable, on loopback."""
+
+    def __init__(self, log_dir: Path) -> None:
+        port = free_port()
+        self.zenoh_endpoint = f"tcp/127.0.0.1:{free_port()}"
+        self.url = f"http://127.0.0.1:{port}"
+        cmd = [sys.executable, str(Path(__file__).resolve().parent / "floor.py"), "--port", str(port),
+               "--zenoh-listen", self.zenoh_endpoint]  # fmt: skip
+        self.proc: Proc = spawn("floor", cmd, log_dir)
+        deadline = time.monotonic() + 60.0
+        while True:
+            try:
+                http_sequential(self.url, "/floor", b"{}", 1)
+                return
+            except OSError:
+                if self.proc.popen.poll() is not None or time.monotonic() > deadline:
+                    self.proc.stop()
+                    raise RuntimeError(f"bench/floor.py did not start:\n{self.proc.log()}") from None
+                time.sleep(0.1)
+
+    def close(self) -> None:
+        self.proc.stop()
+
+
+def alternating(timers: dict[str, Callable[[int], dict[str, float]]], n: int, rounds: int) -> dict[str, Any]:
+    """Each timer ``n`` calls in all, in ``rounds`` alternating rounds; p50 per round and overall (the
+    median of the round p50s), so that a drift of the machine's load falls on every timer alike."""
+    per_round: dict[str, list[float]] = {name: [] for name in timers}
+    for _ in range(rounds):
+        for name, timer in timers.items():
+            per_round[name].append(timer(max(1, n // rounds))["p50_ms"])
+    return {name: {"p50_ms": float(np.median(p)), "round_p50s_ms": p} for name, p in per_round.items()}
+
+
+def in_process_layers(tables_dir: Path, body: bytes, n: int) -> dict[str, dict[str, float]]:
+    """One-pose reachability's layers timed alone in this process, each p50 over ``n`` calls [ms]."""
+    from gmmgrasp import operations
+    from gmmgrasp.registry import load_registry
+    from gmmgrasp.schemas import ReachabilityRequest
+    from gmmgrasp.se3 import poses_to_matrices
+    from gmmgrasp.settings import Limits
+    from gmmgrasp.wire import decode_request
+
+    loaded = load_registry(tables_dir, [ROBOT]).get(ROBOT)
+    assert loaded.table is not None, f"no {ROBOT} table in {tables_dir}"
+    table, limits, dof = loaded.table, Limits(), loaded.robot.dof
+    request = decode_request(ReachabilityRequest, body, limits, dof=dof)
+    pose = json.loads(body)["poses"][0]
+    T = poses_to_matrices(
+        np.array([[pose["position"][k] for k in "xyz"]]), np.array([[pose["orientation"][k] for k in "xyzw"]])
+    )
+    answer = operations.reachability(loaded, request, limits)
+    steps: dict[str, Callable[[], object]] = {
+        "domain: ReachabilityTable.query": lambda: table.query(T),
+        "decode + validate the body": lambda: decode_request(ReachabilityRequest, body, limits, dof=dof),
+        "operations.reachability": lambda: operations.reachability(loaded, request, limits),
+        "answer to JSON": answer.model_dump_json,
+    }
+
+    def timed(step: Callable[[], object]) -> dict[str, float]:
+        def once() -> None:
+            step()
+
+        return time_sequential(once, n)
+
+    return {name: timed(step) for name, step in steps.items()}
+
+
+def floor_section(
+    url: str, endpoint: str | None, tables_dir: Path, body: bytes, n: int, log_dir: Path
+) -> dict[str, Any]:
+    """The floor and one-pose reachability over both transports, and the in-process layers."""
+    floor = FloorService(log_dir)
+    try:
+        http = alternating(
+            {
+                "floor": lambda k: http_sequential(floor.url, "/floor", body, k),
+                "reachability_1": lambda k: http_sequential(url, HTTP_PATH["reachability_1"], body, k),
+            },
+            n,
+            rounds=5,
+        )
+        zen: dict[str, Any] = {}
+        if endpoint:
+            with _peer_session([endpoint, floor.zenoh_endpoint]) as session:
+                key = f"gmmgrasp/v1/{ROBOT}/reachability"
+                _wait_for_queryables(session, [f"gmmgrasp/v1/{ROBOT}/info", "bench/floor"])
+                zen = alternating(
+                    {
+                        "floor": lambda k: zenoh_sequential(session, "bench/floor", body, k),
+                        "reachability_1": lambda k: zenoh_sequential(session, key, body, k),
+                    },
+                    n,
+                    rounds=5,
+                )
+    finally:
+        floor.close()
+    layers = in_process_layers(tables_dir, body, 5 * n)
+    out: dict[str, Any] = {"http": http, "zenoh": zen, "in_process": layers}
+    for transport, res in (("http", http), ("zenoh", zen)):
+        if res:
+            over = res["reachability_1"]["p50_ms"] - res["floor"]["p50_ms"]
+            res["over_floor_ms"] = over
+            res["target_ms"] = FLOOR_TARGET_MS[transport]
+            res["met"] = over <= FLOOR_TARGET_MS[transport]
+    return out
+
+
+def print_floor(floor: dict[str, Any]) -> None:
+    rows: list[list[Any]] = []
+    for transport in ("http", "zenoh"):
+        res = floor[transport]
+        if not res:
+            continue
+        rows.append([transport, "floor (minimal route / bare queryable)", res["floor"]["p50_ms"], ""])
+        verdict = "met" if res["met"] else "not met"
+        over = f"+{res['over_floor_ms']:.3f} (target {res['target_ms']}: {verdict})"
+        rows.append([transport, "reachability, 1 pose", res["reachability_1"]["p50_ms"], over])
+    for name, t in floor["in_process"].items():
+        rows.append(["in process", name, t["p50_ms"], ""])
+    print_table(["where", "layer", "p50 ms", "over the floor ms"], rows, title="the layer-cost floor")
+
+
+def _peer_session(endpoints: list[str]) -> zenoh.Session:
+    conf = zenoh.Config()
+    conf.insert_json5("mode", '"peer"')
+    conf.insert_json5("connect/endpoints", json.dumps(endpoints))
+    conf.insert_json5("scouting/multicast/enabled", "false")
+    return zenoh.open(conf)
+
+
+def _wait_for_queryables(session: zenoh.Session, keys: list[str], timeout: float = 10.0) -> None:
+    deadline = time.monotonic() + timeout
+    for key in keys:
+        while not any(r.ok for r in session.get(key, timeout=1.0)):
+            if time.monotonic() > deadline:
+                raise RuntimeError(f"no queryable answers {key}")
+            time.sleep(0.05)
+
+
 # ----------------------------------------------------------------------------------- main
 
 
@@ -296,15 +456,85 @@ def _row(transport: str, op: str, seq: dict[str, float], con: dict[str, float]) 
             con["p99_ms"], con["requests_per_s"]]  # fmt: skip
 
 
+def run_operations(
+    url: str,
+    endpoint: str | None,
+    bodies: dict[str, bytes],
+    counts: dict[str, int],
+    concurrent: dict[str, int],
+) -> tuple[dict[str, Any], list[list[Any]]]:
+    """Every operation sequentially and with ``CONCURRENCY`` clients, over HTTP and (with an endpoint)
+    Zenoh: the results by transport and operation, and the table's rows."""
+    results: dict[str, Any] = {"http": {}, "zenoh": {}}
+    rows = []
+    for op, body in bodies.items():
+        seq = http_sequential(url, HTTP_PATH[op], body, counts[op])
+        con = http_concurrent(url, HTTP_PATH[op], body, concurrent[op], CONCURRENCY)
+        results["http"][op] = {"sequential": seq, f"concurrent_{CONCURRENCY}": con}
+        rows.append(_row("http", op, seq, con))
+    if endpoint:
+        with _peer_session([endpoint]) as session:
+            _wait_for_queryables(session, ["gmmgrasp/v1/robots"])
+            for op, body in bodies.items():
+                key = f"gmmgrasp/v1/{ROBOT}/{ZENOH_KEY[op]}"
+                seq = zenoh_sequential(session, key, body, counts[op])
+                con = zenoh_concurrent(session, key, body, concurrent[op], CONCURRENCY)
+                results["zenoh"][op] = {"sequential": seq, f"concurrent_{CONCURRENCY}": con}
+                rows.append(_row("zenoh", op, seq, con))
+    return results, rows
+
+
+def floor_headline(floor: dict[str, Any]) -> dict[str, Any]:
+    """The floor section's figures a machine compares: p50s and the cost over the floor, [ms]."""
+    out: dict[str, Any] = {}
+    for transport in ("http", "zenoh"):
+        res = floor[transport]
+        if res:
+            out[transport] = {
+                "floor_ms_p50": res["floor"]["p50_ms"],
+                "reachability_1_ms_p50": res["reachability_1"]["p50_ms"],
+                "over_floor_ms": res["over_floor_ms"],
+                "target_ms": res["target_ms"],
+                "met": res["met"],
+            }
+    out["in_process_ms_p50"] = {name: t["p50_ms"] for name, t in floor["in_process"].items()}
+    return out
+
+
+def print_report(results: dict[str, Any], rows: list[list[Any]], livez: dict[str, float]) -> None:
+    headers = ["transport", "operation", "seq p50 ms", "seq p99 ms", "seq req/s", "16x p50 ms", "16x p99 ms",
+               "16x req/s"]  # fmt: skip
+    load = results["machine"]["loadavg_1_5_15"]
+    print_table(headers, rows, title=f"gmmgrasp service on loopback ({ROBOT}; load average at start {load})")
+    print(f"\n/livez under 4 concurrent plans: p50 {livez['p50_ms']:.2f} ms, p99 {livez['p99_ms']:.2f} ms "
+          f"({livez['n']} probes, {livez['plans_completed']} plans completed)")  # fmt: skip
+
+
+def headline(results: dict[str, Any], livez: dict[str, float]) -> dict[str, Any]:
+    def p50(transport: str, op: str) -> float:
+        return float(results[transport].get(op, {}).get("sequential", {}).get("p50_ms", float("nan")))
+
+    ops = ("reachability_1", "reachability_1000", "grasps_100", "ik", "plan")
+    return {
+        **{t: {f"{op}_ms_p50": p50(t, op) for op in ops} for t in ("http", "zenoh")},
+        "livez_ms_p99_under_plan_load": float(livez["p99_ms"]),
+        "floor": floor_headline(results["floor"]),
+        "details": results,
+    }
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
     parser.add_argument("--quick", action="store_true", help="fewer requests; under 60 s")
-    parser.add_argument("--json", type=Path, default=default_json_path("service"))
+    parser.add_argument(
+        "--json", type=Path, default=None, help="default bench/results/service.json (--floor-only: _floor)"
+    )
     parser.add_argument("--url", help="measure this HTTP service instead of starting one")
     parser.add_argument("--zenoh-connect", help="Zenoh endpoint of that service (peer mode dials it)")
     parser.add_argument("--tables-dir", type=Path, default=None)
+    parser.add_argument("--floor-only", action="store_true", help="only the layer-cost floor section")
     args = parser.parse_args(argv)
 
     counts = (
@@ -317,86 +547,41 @@ def main(argv: list[str] | None = None) -> int:
     livez_seconds = 4.0 if args.quick else 15.0
 
     bodies = {op: json.dumps(b).encode() for op, b in requests_by_op().items()}
-    info = machine_info()
+    results: dict[str, Any] = {"machine": machine_info(), "quick": args.quick}
+    rows: list[list[Any]] = []
+    livez: dict[str, float] = {}
     service = None
     scratch = tempfile.TemporaryDirectory(prefix="gmmgrasp-bench-")
     try:
+        tables = ensure_tables(args.tables_dir, Path(scratch.name))
         if args.url:
             url, endpoint = args.url.rstrip("/"), args.zenoh_connect
         else:
-            tables = ensure_tables(args.tables_dir, Path(scratch.name))
             service = LocalService(tables, Path(scratch.name) / "service.log")
             url, endpoint = service.url, service.zenoh_endpoint
-        results: dict[str, Any] = {"http": {}, "zenoh": {}, "machine": info, "quick": args.quick}
-        rows = []
-        for op, body in bodies.items():
-            seq = http_sequential(url, HTTP_PATH[op], body, counts[op])
-            con = http_concurrent(url, HTTP_PATH[op], body, concurrent_counts[op], CONCURRENCY)
-            results["http"][op] = {"sequential": seq, f"concurrent_{CONCURRENCY}": con}
-            rows.append(_row("http", op, seq, con))
-        if endpoint:
-            conf = zenoh.Config()
-            conf.insert_json5("mode", '"peer"')
-            conf.insert_json5("connect/endpoints", json.dumps([endpoint]))
-            conf.insert_json5("scouting/multicast/enabled", "false")
-            with zenoh.open(conf) as session:
-                deadline = time.monotonic() + 10.0
-                while (
-                    not list(session.get("gmmgrasp/v1/robots", timeout=1.0)) and time.monotonic() < deadline
-                ):
-                    time.sleep(0.05)
-                for op, body in bodies.items():
-                    key = f"gmmgrasp/v1/{ROBOT}/{ZENOH_KEY[op]}"
-                    seq = zenoh_sequential(session, key, body, counts[op])
-                    con = zenoh_concurrent(session, key, body, concurrent_counts[op], CONCURRENCY)
-                    results["zenoh"][op] = {"sequential": seq, f"concurrent_{CONCURRENCY}": con}
-                    rows.append(_row("zenoh", op, seq, con))
-        livez = livez_under_plan_load(url, bodies["plan"], livez_seconds)
-        results["livez_under_plan_load"] = livez
+        n_floor = 5 * counts["reachability_1"]
+        results["floor"] = floor_section(
+            url, endpoint, tables, bodies["reachability_1"], n_floor, Path(scratch.name)
+        )
+        if not args.floor_only:
+            by_transport, rows = run_operations(url, endpoint, bodies, counts, concurrent_counts)
+            results.update(by_transport)
+            livez = livez_under_plan_load(url, bodies["plan"], livez_seconds)
+            results["livez_under_plan_load"] = livez
     finally:
         if service is not None:
             service.close()
         scratch.cleanup()
 
-    print_table(
-        [
-            "transport",
-            "operation",
-            "seq p50 ms",
-            "seq p99 ms",
-            "seq req/s",
-            "16x p50 ms",
-            "16x p99 ms",
-            "16x req/s",
-        ],
-        rows,
-        title=f"gmmgrasp service on loopback ({ROBOT}; load average at start {info['loadavg_1_5_15']})",
-    )
-    print(f"\n/livez under 4 concurrent plans: p50 {livez['p50_ms']:.2f} ms, p99 {livez['p99_ms']:.2f} ms "
-          f"({livez['n']} probes, {livez['plans_completed']} plans completed)")  # fmt: skip
-
-    def p50(transport: str, op: str) -> float:
-        return float(results[transport].get(op, {}).get("sequential", {}).get("p50_ms", float("nan")))
-
-    headline = {
-        "http": {
-            "reachability_1_ms_p50": p50("http", "reachability_1"),
-            "reachability_1000_ms_p50": p50("http", "reachability_1000"),
-            "grasps_100_ms_p50": p50("http", "grasps_100"),
-            "ik_ms_p50": p50("http", "ik"),
-            "plan_ms_p50": p50("http", "plan"),
-        },
-        "zenoh": {
-            "reachability_1_ms_p50": p50("zenoh", "reachability_1"),
-            "reachability_1000_ms_p50": p50("zenoh", "reachability_1000"),
-            "grasps_100_ms_p50": p50("zenoh", "grasps_100"),
-            "ik_ms_p50": p50("zenoh", "ik"),
-            "plan_ms_p50": p50("zenoh", "plan"),
-        },
-        "livez_ms_p99_under_plan_load": float(livez["p99_ms"]),
-        "details": results,
-    }
-    path = write_json(args.json, headline)
+    if args.floor_only:
+        print_floor(results["floor"])
+        out = {"floor": floor_headline(results["floor"]), "details": results}
+        path = write_json(args.json or default_json_path("service_floor"), out)
+    else:
+        print_report(results, rows, livez)
+        print()
+        print_floor(results["floor"])
+        path = write_json(args.json or default_json_path("service"), headline(results, livez))
     print(f"wrote {path}")
     return 0
 

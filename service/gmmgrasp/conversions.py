@@ -18,7 +18,7 @@ from gmmgrasp.se3 import (
     Poses,
     make_transforms,
     matrices_to_quaternions_xyzw,
-    quaternions_xyzw_to_matrices,
+    unit_quaternions_to_matrices,
 )
 
 FloatArray = npt.NDArray[np.float64]
@@ -52,7 +52,7 @@ def rows_to_matrices(rows: FloatArray, pointer: str) -> Poses:
             f"{where}: zero quaternion (x, y, z, w); it must have a non-zero norm", field=where
         )
     q = rows[:, 3:] / scale[:, None]
-    R = quaternions_xyzw_to_matrices(q / np.linalg.norm(q, axis=1)[:, None])
+    R = unit_quaternions_to_matrices(q / np.linalg.norm(q, axis=1)[:, None])
     return Poses(make_transforms(R, rows[:, :3]))  # finite, unit quaternions: proper rotations
 
 

@@ -66,6 +66,38 @@ def normalize_quaternions_xyzw(quat_xyzw: object, name: str = "orientation") -> 
     return unit
 
 
+#: Rotation matrix entries (row-major) as linear maps of the 16 products ``q_i q_j`` of a quaternion
+#: ``(x, y, z, w)``: the homogeneous form (``R00 = xx - yy - zz + ww``, ``R01 = 2 (xy - zw)``, ...),
+#: exact for unit quaternions.
+_PRODUCTS_TO_ROTATION = np.zeros((16, 9))
+for _entry, _terms in enumerate(
+    (
+        ((0, 0, 1), (1, 1, -1), (2, 2, -1), (3, 3, 1)),
+        ((0, 1, 2), (2, 3, -2)),
+        ((0, 2, 2), (1, 3, 2)),
+        ((0, 1, 2), (2, 3, 2)),
+        ((0, 0, -1), (1, 1, 1), (2, 2, -1), (3, 3, 1)),
+        ((1, 2, 2), (0, 3, -2)),
+        ((0, 2, 2), (1, 3, -2)),
+        ((1, 2, 2), (0, 3, 2)),
+        ((0, 0, -1), (1, 1, -1), (2, 2, 1), (3, 3, 1)),
+    )
+):
+    for _i, _j, _c in _terms:
+        _PRODUCTS_TO_ROTATION[4 * _i + _j, _entry] = _c
+
+
+def unit_quaternions_to_matrices(q: FloatArray) -> FloatArray:
+    """Rotation matrices ``(N, 3, 3)`` from unit quaternions ``(x, y, z, w)`` ``(N, 4)``, unchecked.
+
+    For callers that hold unit quaternions already (wire poses the boundary checked and normalised):
+    two numpy operations whatever ``N``, where ``quaternions_xyzw_to_matrices`` (checks, then scipy)
+    cost ~60 us for one pose, most of a one-pose reachability request's own work.
+    """
+    products = (q[:, :, None] * q[:, None, :]).reshape(-1, 16)
+    return (products @ _PRODUCTS_TO_ROTATION).reshape(-1, 3, 3)
+
+
 def quaternions_xyzw_to_matrices(quat_xyzw: object) -> FloatArray:
     """Rotation matrices ``(N, 3, 3)`` from quaternions ``(x, y, z, w)`` (normalised first)."""
     q = normalize_quaternions_xyzw(quat_xyzw)

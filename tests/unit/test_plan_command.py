@@ -159,7 +159,8 @@ def test_bad_input_is_exit_2_and_no_plan_exit_1(tmp_path: Path) -> None:
 def test_a_request_goal_a_little_outside_the_limits_is_moved_onto_them(panda: Robot, tmp_path: Path) -> None:
     """MoveIt moves a joint constraint outside the bounds onto them; the reader does up to 0.1 rad."""
     request = yaml.safe_load(REQUEST.read_text())
-    j4 = next(c for c in request["goal_constraints"][0]["joint_constraints"] if c["joint_name"] == "panda_joint4")
+    constraints = request["goal_constraints"][0]["joint_constraints"]
+    j4 = next(c for c in constraints if c["joint_name"] == "panda_joint4")
     i4 = panda.joint_names.index("panda_joint4")
     upper = float(panda.upper[i4])
     for over, planned in ((0.03, True), (0.3, False)):

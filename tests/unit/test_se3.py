@@ -42,6 +42,18 @@ def test_pose_round_trip_and_inverse() -> None:
     np.testing.assert_allclose(M, T[0], atol=1e-12)
 
 
+def test_unit_quaternions_closed_form_is_scipys() -> None:
+    """The unchecked closed form the boundary uses is scipy's rotation, to rounding, for every sign."""
+    rng = np.random.default_rng(16)
+    q = rng.normal(size=(2000, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    q = np.concatenate([q, -q, np.eye(4)])  # both covers, and the four axes
+    R = se3.unit_quaternions_to_matrices(q)
+    assert R.shape == (q.shape[0], 3, 3)
+    assert np.abs(R - Rotation.from_quat(q).as_matrix()).max() < 2e-15
+    assert np.abs(se3.unit_quaternions_to_matrices(q[:1]) - R[:1]).max() == 0.0  # one pose as in a batch
+
+
 def test_quaternion_is_normalised() -> None:
     q = se3.normalize_quaternions_xyzw([[0, 0, 0, 2.0]])
     np.testing.assert_allclose(q, [[0, 0, 0, 1.0]])

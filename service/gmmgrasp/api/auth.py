@@ -28,8 +28,9 @@ from typing import Literal
 
 from starlette.types import ASGIApp, Receive, Scope, Send
 
+from gmmgrasp.api.middleware import send_problem
 from gmmgrasp.boundary import catalog
-from gmmgrasp.boundary.problems import PROBLEM_JSON, problem_from_error
+from gmmgrasp.boundary.problems import problem_from_error
 from gmmgrasp.errors import AuthenticationError, InvalidAPIKeyError, PermissionDeniedError
 from gmmgrasp.settings import Settings
 
@@ -269,17 +270,4 @@ async def _refuse(
     scope: Scope, send: Send, error: AuthenticationError | PermissionDeniedError, challenge: str
 ) -> None:
     problem = problem_from_error(error, instance=scope.get("path"))
-    body = problem.model_dump_json(exclude_none=True).encode()
-    await send(
-        {
-            "type": "http.response.start",
-            "status": problem.status,
-            "headers": [
-                (b"content-type", PROBLEM_JSON.encode()),
-                (b"content-length", str(len(body)).encode()),
-                (b"www-authenticate", challenge.encode()),
-                (b"connection", b"close"),  # the unread request body is not drained
-            ],
-        }
-    )
-    await send({"type": "http.response.body", "body": body})
+    await send_problem(send, problem, (b"www-authenticate", challenge.encode()))

@@ -1,4 +1,9 @@
-"""FastAPI dependencies as ``Annotated`` aliases: the service state, the registry, the robot, limits."""
+"""FastAPI dependencies as ``Annotated`` aliases: the service state, the registry, the robot, limits.
+
+Each is an ``async def``: FastAPI runs a plain ``def`` dependency on its thread pool, and the hop
+there and back cost more than everything else of a one-pose reachability request (about 0.25 ms a
+dependency, four per request; ``bench/service.py``'s floor section). These only read the app state.
+"""
 
 from __future__ import annotations
 
@@ -35,34 +40,39 @@ def get_state(request: Request) -> ServiceState:
     return state
 
 
-StateDep = Annotated[ServiceState, Depends(get_state)]
+async def _state(request: Request) -> ServiceState:
+    return get_state(request)
 
 
-def get_registry(state: StateDep) -> Registry:
+StateDep = Annotated[ServiceState, Depends(_state)]
+
+
+async def get_registry(state: StateDep) -> Registry:
     return state.registry
 
 
 RegistryDep = Annotated[Registry, Depends(get_registry)]
 
 
-def get_limits(state: StateDep) -> Limits:
+async def get_limits(state: StateDep) -> Limits:
     return state.settings.limits
 
 
 LimitsDep = Annotated[Limits, Depends(get_limits)]
 
 
-def get_pools(state: StateDep) -> WorkPools:
+async def get_pools(state: StateDep) -> WorkPools:
     return state.pools
 
 
 PoolsDep = Annotated[WorkPools, Depends(get_pools)]
 
 
-def get_robot(
-    robot: Annotated[str, Path(description="robot name, as listed by GET /v1/robots", examples=["panda"])],
-    registry: RegistryDep,
-) -> LoadedRobot:
+#: The ``{robot}`` path parameter.
+RobotName = Annotated[str, Path(description="robot name, as listed by GET /v1/robots", examples=["panda"])]
+
+
+async def get_robot(robot: RobotName, registry: RegistryDep) -> LoadedRobot:
     """The served robot named in the path; unknown names are a 404 listing the valid ones."""
     return registry.get(robot)
 

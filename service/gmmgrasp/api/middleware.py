@@ -22,6 +22,25 @@ CLIENT_GONE = "gmmgrasp.client_gone"
 CLIENT_CLOSED_REQUEST = 499
 
 
+async def send_problem(send: Send, problem: Problem, *headers: tuple[bytes, bytes]) -> None:
+    """Answer with ``problem`` from ASGI middleware (before any route), ``headers`` added, and close
+    the connection: the request's unread body is not drained."""
+    body = problem.model_dump_json(exclude_none=True).encode()
+    await send(
+        {
+            "type": "http.response.start",
+            "status": problem.status,
+            "headers": [
+                (b"content-type", PROBLEM_JSON.encode()),
+                (b"content-length", str(len(body)).encode()),
+                *headers,
+                (b"connection", b"close"),
+            ],
+        }
+    )
+    await send({"type": "http.response.body", "body": body})
+
+
 class _BodyTooLargeError(Exception):
     pass
 
@@ -48,25 +67,9 @@ class BodyLimitMiddleware:
         self.max_bytes = max_bytes
         self.timeout = timeout
 
-    @staticmethod
-    async def _send_problem(send: Send, problem: Problem) -> None:
-        body = problem.model_dump_json(exclude_none=True).encode()
-        await send(
-            {
-                "type": "http.response.start",
-                "status": problem.status,
-                "headers": [
-                    (b"content-type", PROBLEM_JSON.encode()),
-                    (b"content-length", str(len(body)).encode()),
-                    (b"connection", b"close"),
-                ],
-            }
-        )
-        await send({"type": "http.response.body", "body": body})
-
     async def _reject(self, scope: Scope, send: Send, got: int) -> None:
         error = LimitExceededError("max_body_bytes", self.max_bytes, got)
-        await self._send_problem(send, problem_from_error(error, instance=scope.get("path")))
+        await send_problem(send, problem_from_error(error, instance=scope.get("path")))
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
@@ -87,7 +90,7 @@ class BodyLimitMiddleware:
             if body.started:
                 raise
             detail = f"the request body did not arrive within {self.timeout:g} s ({body.received} bytes read)"
-            await self._send_problem(send, problem_from_status(408, detail, scope.get("path")))
+            await send_problem(send, problem_from_status(408, detail, scope.get("path")))
         except (_ClientGoneError, ClientDisconnect):
             scope[CLIENT_GONE] = True
             log.debug(

@@ -7,6 +7,7 @@ import json
 import time
 from collections.abc import Iterator
 
+import httpx
 from fastapi.testclient import TestClient
 
 from gmmgrasp.schemas import GraspsRequest, PlanRequest, ReachabilityRequest
@@ -20,7 +21,7 @@ TEMPLATE = {"object_pose": POSE, "object": {"type": "cylinder", "radius": 0.03, 
 FAST = 2.0
 
 
-def _post(client: TestClient, op: str, body: bytes) -> tuple[float, object]:
+def _post(client: TestClient, op: str, body: bytes) -> tuple[float, httpx.Response]:
     t0 = time.perf_counter()
     r = client.post(f"/v1/robots/panda/{op}", content=body, headers={"content-type": "application/json"})
     return time.perf_counter() - t0, r

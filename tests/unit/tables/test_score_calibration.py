@@ -1,4 +1,5 @@
-"""Format 2: per-class score calibration, interpolation between voxel centres, the grasp region, recalibrate-table.
+"""Format 2: per-class score calibration, interpolation between voxel centres, the grasp region,
+recalibrate-table.
 
 The query kernels are checked against a numpy re-implementation of the class bands and the simplex
 interpolation (the per-pose class scores come from ``calibration.class_scores``), on a tiny table built
@@ -17,7 +18,7 @@ import pytest
 from gmmgrasp.errors import TableError
 from gmmgrasp.jobs.recalibrate import recalibrate_table
 from gmmgrasp.kinematics import kinematics_for
-from gmmgrasp.reachability import _kernels as K  # noqa: N812
+from gmmgrasp.reachability import _kernels as K  # noqa: N812  # K reads as the kernels' namespace
 from gmmgrasp.reachability.sampling import haar_rotations
 from gmmgrasp.robots import load_robot
 from gmmgrasp.tables import load_table, read_table_file, regions, write_table_file

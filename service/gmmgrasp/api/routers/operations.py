@@ -3,6 +3,11 @@
 Each route reads its body (``read_body``: 415 unless JSON, large bodies vetted in a worker process)
 and runs the operation where ``Operation.pool_for`` says: inline on the event loop, on the compute
 pool, or on the bounded plan pool (503 when full), where a client that hangs up cancels its job.
+
+The route takes the robot's name and the request and reads the service state itself instead of
+through ``RobotDep`` / ``LimitsDep`` / ``PoolsDep``: FastAPI's resolution of those five dependencies
+cost about 0.1 ms of every call, as much as a one-pose reachability query and its conversions. The
+OpenAPI document is the same (the path parameter is ``deps.RobotName``).
 """
 
 from __future__ import annotations
@@ -15,7 +20,7 @@ from fastapi import APIRouter, Request
 from pydantic import BaseModel
 
 from gmmgrasp.api.body import json_body, read_body
-from gmmgrasp.api.deps import LimitsDep, PoolsDep, RobotDep
+from gmmgrasp.api.deps import RobotName, get_state
 from gmmgrasp.api.errors import problem_responses
 from gmmgrasp.api.offload import run_cancellable, run_on
 from gmmgrasp.boundary import catalog
@@ -27,19 +32,22 @@ Endpoint = Callable[..., Coroutine[Any, Any, BaseModel]]
 def endpoint(op: Operation) -> Endpoint:
     """The route function of ``op``."""
 
-    async def serve(robot: RobotDep, request: Request, limits: LimitsDep, pools: PoolsDep) -> BaseModel:
+    async def serve(robot: RobotName, request: Request) -> BaseModel:
         received_at = time.perf_counter()  # a plan's time budget counts from here, queue wait included
-        body = await read_body(request, op.request, robot, limits)
+        state = get_state(request)
+        loaded = state.registry.get(robot)  # an unknown name: 404 listing the served ones
+        limits, pools = state.settings.limits, state.pools
+        body = await read_body(request, op.request, loaded, limits)
         pool = op.pool_for(body)
         if pool == "inline":
-            return op.run(robot, body, limits)
+            return op.run(loaded, body, limits)
         if pool == "compute":
-            return await run_on(pools.compute, op.run, robot, body, limits)
+            return await run_on(pools.compute, op.run, loaded, body, limits)
         return await run_cancellable(
             request,
             pools.plan,
             op.name,
-            lambda cancel: op.run(robot, body, limits, received_at=received_at, cancel=cancel),
+            lambda cancel: op.run(loaded, body, limits, received_at=received_at, cancel=cancel),
         )
 
     serve.__name__ = serve.__qualname__ = op.operation_id

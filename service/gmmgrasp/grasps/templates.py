@@ -108,6 +108,14 @@ class TemplateOptions(BaseModel):
         default=("+x", "-x", "+y", "-y", "+z"),
         description="box faces to approach (outward normal); the bottom -z is off by default",
     )
+    max_tilt: float = Field(
+        default=math.pi / 4,
+        ge=0.0,
+        le=math.pi / 2,
+        description="box grasps: farthest the hand may turn about its closing axis from a face's normal, "
+        "towards a neighbouring face in box_faces, [rad] (pi/4: the tilted grasps of two neighbouring "
+        "faces meet half way; 0: face-normal grasps only)",
+    )
     volume: TSRVolumeOptions = TSRVolumeOptions()
 
 
@@ -283,12 +291,30 @@ def box_tsrs(
     ``min_grasp_depth`` to ``min(finger_depth, size_n) - clearance`` inside the face. Each fitting (face,
     closing axis) gives one TSR, and a second one turned half a turn about the approach when
     ``include_flipped``. A face wider than the gripper in both tangent directions gives none.
+
+    **Tilted grasps.** Turning the hand about its closing axis keeps the jaws square to the two faces
+    they close on, so it is still a parallel-jaw grasp of the same faces; only the palm comes nearer
+    the box's edge. For every (face, closing axis) and each direction towards a neighbouring face along
+    ``b`` that is in ``box_faces``, the TCP may turn by up to ``max_tilt`` about the closing axis, its
+    approach through the box's centroid, the fingertips at distance ``d`` from the centroid. The box
+    reaches ``s(t) = size_n/2 cos t + size_b/2 sin t`` along the turned normal, so the palm stays clear
+    (``s(t) <= d + finger_depth - clearance``) and the fingertips stay on the box (``d <= s(t) -
+    min_grasp_depth``) for every turn ``t`` when ``d`` lies in ``[max s - finger_depth + clearance,
+    min s - min_grasp_depth]``; that range becomes levels ``SIDE_LEVEL_STEP`` apart (one TSR each, as
+    for cylinder side grasps). Two neighbouring faces' tilts meet at ``pi/4``: the whole quarter turn
+    between a side and the top is covered (a cube behind a cage's front bar, reached from above it).
     """
-    g = gripper or GripperSpec()
-    o = options or TemplateOptions()
+    return _box_tsrs_weighted(box, gripper or GripperSpec(), options or TemplateOptions())[0]
+
+
+def _box_tsrs_weighted(box: Box, g: GripperSpec, o: TemplateOptions) -> tuple[list[TSR], list[float]]:
+    """``box_tsrs`` and each TSR's sampling weight: the face grasp's volume; each tilt direction's levels
+    share that same volume between them (so tilted grasps are drawn about as often as face grasps)."""
     size = box.size
     width_limit = g.max_opening - 2.0 * o.jaw_clearance
     out: list[TSR] = []
+    weights: list[float] = []
+    rotations = [("", _R_W_TCP_DOWN)] + ([("-flipped", _R_W_TCP_DOWN_FLIPPED)] if o.include_flipped else [])
     for face in o.box_faces:
         sign = 1.0 if face[0] == "+" else -1.0
         n_axis = "xyz".index(face[1])
@@ -308,21 +334,53 @@ def box_tsrs(
             y_w = np.zeros(3)
             y_w[close_axis] = 1.0
             x_w = np.cross(y_w, z_w)
-            R0_w = np.column_stack([x_w, y_w, z_w])
+            T0_w = _transform(np.column_stack([x_w, y_w, z_w]), [0.0, 0.0, 0.0])
             half_slide = max(size[slide_axis] / 2.0 - o.edge_margin, 0.0)
             Bw = np.zeros((6, 2))
             Bw[0] = [-half_slide, half_slide]
             Bw[2] = [0.0, deep - shallow]  # from the deepest grasp out towards the face
             p_w_tcp = [0.0, 0.0, size[n_axis] / 2.0 - deep]
             label = f"{face}/close-{'xyz'[close_axis]}"
-            T0_w = _transform(R0_w, [0.0, 0.0, 0.0])
-            out.append(TSR.from_arrays(T0_w, _transform(_R_W_TCP_DOWN, p_w_tcp), Bw, name=label))
-            if o.include_flipped:
-                out.append(
-                    TSR.from_arrays(
-                        T0_w, _transform(_R_W_TCP_DOWN_FLIPPED, p_w_tcp), Bw, name=label + "-flipped"
-                    )
-                )
+            face_weight = 0.0
+            for suffix, R in rotations:
+                tsr = TSR.from_arrays(T0_w, _transform(R, p_w_tcp), Bw, name=label + suffix)
+                face_weight = tsr.volume(o.volume)
+                out.append(tsr)
+                weights.append(face_weight)
+            for towards, Bw_tilt, levels in _tilts(size, n_axis, slide_axis, x_w, g, o):
+                for d in levels:
+                    for suffix, R in rotations:
+                        name = f"{label}/tilt{towards}@{1e3 * d:.1f}mm{suffix}"
+                        out.append(TSR.from_arrays(T0_w, _transform(R, [0.0, 0.0, d]), Bw_tilt, name=name))
+                        weights.append(face_weight / len(levels))
+    return out, weights
+
+
+def _tilts(
+    size: FloatArray, n_axis: int, slide_axis: int, x_w: FloatArray, g: GripperSpec, o: TemplateOptions
+) -> list[tuple[str, FloatArray, list[float]]]:
+    """The tilted grasps of one (face, closing axis) (``box_tsrs``): per direction towards a neighbouring
+    face in ``box_faces``, its name, its ``Bw`` (pitch about the closing axis y_w) and the distances of
+    the fingertips from the centroid, [m]."""
+    if o.max_tilt <= 0.0:
+        return []
+    a, b, t = float(size[n_axis]) / 2.0, float(size[slide_axis]) / 2.0, o.max_tilt
+    # s(t) = a cos t + b sin t is concave on [0, pi/2]: its least value is at an end, its largest at
+    # atan2(b, a) (where s = hypot(a, b)) when that lies within the tilt
+    s_end = a * math.cos(t) + b * math.sin(t)
+    s_max = math.hypot(a, b) if math.atan2(b, a) <= t else max(a, s_end)
+    levels = _levels(s_max - g.finger_depth + o.clearance, min(a, s_end) - o.min_grasp_depth)
+    out: list[tuple[str, FloatArray, list[float]]] = []
+    if not levels:
+        return out
+    for direction in (1.0, -1.0):
+        # a positive pitch about y_w turns the approach normal z_w towards +x_w
+        towards = ("+" if direction * x_w[slide_axis] > 0.0 else "-") + "xyz"[slide_axis]
+        if towards not in o.box_faces:
+            continue
+        Bw = np.zeros((6, 2))
+        Bw[4] = [0.0, o.max_tilt] if direction > 0.0 else [-o.max_tilt, 0.0]
+        out.append((towards, Bw, levels))
     return out
 
 
@@ -342,8 +400,7 @@ def _cached_tsr_set(template: ObjectTemplate, gripper: GripperSpec, options: Tem
     if isinstance(template, Cylinder):
         tsrs, weights = _cylinder_tsrs_weighted(template, gripper, options)
     else:
-        tsrs = box_tsrs(template, gripper, options)
-        weights = [t.volume(options.volume) for t in tsrs]
+        tsrs, weights = _box_tsrs_weighted(template, gripper, options)
     if not tsrs:
         raise InvalidInputError(
             f"{template} has no grasp for this gripper (max opening {gripper.max_opening:g} m, "

@@ -14,6 +14,7 @@ from gmmgrasp.robots import Robot
 from gmmgrasp.robots.spec import GripperSpec
 
 PANDA_HAND = GripperSpec(max_opening=0.08, finger_depth=0.04)
+FACE_ONLY = TemplateOptions(max_tilt=0.0)
 
 
 def test_paper_can_gives_side_levels_flipped_and_top() -> None:
@@ -111,7 +112,7 @@ def test_template_options_select_grasp_families() -> None:
 
 def test_box_faces_too_wide_for_the_gripper_give_no_tsr() -> None:
     box = Box(0.05, 0.2, 0.1)  # only x (0.05 m) fits between the jaws
-    names = [t.name for t in box_tsrs(box, PANDA_HAND)]
+    names = [t.name for t in box_tsrs(box, PANDA_HAND, FACE_ONLY)]
     # +-x faces are 0.2 x 0.1 (both wider than the 0.078 m usable opening): none; bottom -z is off by default
     assert names == [
         "+y/close-x",
@@ -122,15 +123,20 @@ def test_box_faces_too_wide_for_the_gripper_give_no_tsr() -> None:
         "+z/close-x-flipped",
     ]
     cube = Box(0.06, 0.06, 0.06)  # both tangents fit on every face: 2 closing axes x 2 flips x 5 faces
-    assert len(box_tsrs(cube, PANDA_HAND)) == 20
-    assert len(box_tsrs(cube, PANDA_HAND, TemplateOptions(box_faces=("+z",), include_flipped=False))) == 2
+    assert len(box_tsrs(cube, PANDA_HAND, FACE_ONLY)) == 20
+    only_top = TemplateOptions(box_faces=("+z",), include_flipped=False)
+    assert len(box_tsrs(cube, PANDA_HAND, only_top)) == 2  # no neighbouring face to tilt towards
+    # tilts towards a neighbouring face, never the bottom (-z is off), and none from the top towards the
+    # long +-y faces: tilted there, the palm would meet the box's 0.2 m edge
+    tilts = {t.name.split("@")[0] for t in box_tsrs(box, PANDA_HAND) if "tilt" in t.name}
+    assert tilts == {"+y/close-x/tilt+z", "-y/close-x/tilt+z"}
     with pytest.raises(InvalidInputError, match="no grasp"):
         Box(0.2, 0.2, 0.2).tsr_set(PANDA_HAND)
 
 
 def test_box_face_grasp_geometry() -> None:
     box = Box(0.05, 0.2, 0.1)
-    s = box.tsr_set(PANDA_HAND)
+    s = box.tsr_set(PANDA_HAND, FACE_ONLY)
     T, idx = s.sample(2000, np.random.default_rng(2))
     approach, closing, p = T[:, :3, 2], T[:, :3, 1], T[:, :3, 3]
     # every grasp closes along the box's x edge (the only one that fits)
@@ -145,6 +151,53 @@ def test_box_face_grasp_geometry() -> None:
         depth = box.size[axis] / 2 - np.einsum("ni,i->n", p[sel], normal)
         assert depth.min() >= -1e-12 and depth.max() <= 0.035 + 1e-12
         assert np.all(np.abs(p[sel, 0]) < 1e-12)
+
+
+def test_tilted_box_grasps_turn_about_the_closing_axis_within_max_tilt() -> None:
+    cube = Box(0.07, 0.07, 0.07)
+    s = cube.tsr_set(PANDA_HAND)
+    tilted = [k for k, t in enumerate(s.tsrs) if "tilt" in t.name]
+    assert tilted and len(s) > len(box_tsrs(cube, PANDA_HAND, FACE_ONLY))
+    T, idx = s.sample(4000, np.random.default_rng(3))
+    for k in tilted:
+        sel = idx == k
+        face_grasp = s.tsrs[k].T0_w[:3, :3]  # z: the face's outward normal, y: the closing axis
+        closing = T[sel, :3, 1]
+        # the jaws stay square to the faces they close on
+        np.testing.assert_allclose(np.abs(closing @ face_grasp[:, 1]), 1.0, atol=1e-12)
+        # the approach (through the centroid) leaves the face normal by at most max_tilt, towards the
+        # named neighbour, never below the horizontal
+        cos = -T[sel, :3, 2] @ face_grasp[:, 2]
+        assert np.all(cos >= math.cos(math.pi / 4) - 1e-12)
+        np.testing.assert_allclose(np.cross(T[sel, :3, 3], T[sel, :3, 2]), 0.0, atol=1e-12)
+        assert np.all(-T[sel, 2, 2] >= -1e-12)
+    # no tilt with max_tilt = 0, and a cube too large to grip has none either
+    assert not any("tilt" in t.name for t in box_tsrs(cube, PANDA_HAND, FACE_ONLY))
+    assert box_tsrs(Box(0.1, 0.1, 0.1), PANDA_HAND) == []
+
+
+def test_every_box_grasp_keeps_the_hand_off_the_box(panda: Robot) -> None:
+    """The oracle of the template geometry: the Panda's own hand meshes (coal, no margin), placed at
+    grasps drawn from every TSR of a box (face and tilted), never touch the box; a hand whose fingers
+    were shorter than its spec says would (the palm meets the box's edge)."""
+    from gmmgrasp.collision import Box as BoxObstacle
+    from gmmgrasp.collision import CollisionOptions, Scene
+    from gmmgrasp.collision.gripper import GripperChecker
+
+    bare = CollisionOptions(padding=0.0, self_padding=0.0)
+    T_obj = np.eye(4)
+    T_obj[:3, 3] = [0.5, 0.0, 0.3]
+    for size in ((0.07, 0.07, 0.07), (0.05, 0.2, 0.1), (0.04, 0.06, 0.15)):
+        box = BoxObstacle(np.array(size), T_obj)
+        hand = GripperChecker(panda, Scene(), target=box, options=bare)
+        T, _ = Box(*size).tsr_set(panda.spec.gripper).sample(3000, np.random.default_rng(4), T_obj)
+        assert not hand.in_collision_batch(T, hand_target_contact=False).any(), size
+    # the same test fails for a spec that claims fingers longer than the hand's (a defect it must catch)
+    longer = panda.spec.gripper.model_copy(update={"finger_depth": 0.05})
+    T, _ = Box(0.07, 0.07, 0.07).tsr_set(longer).sample(3000, np.random.default_rng(4), T_obj)
+    box = BoxObstacle(np.array([0.07, 0.07, 0.07]), T_obj)
+    hand = GripperChecker(panda, Scene(), target=box, options=bare)
+    assert hand.in_collision_batch(T, hand_target_contact=False).mean() > 0.05
 
 
 def test_templates_reject_bad_dimensions() -> None:

@@ -83,8 +83,18 @@ class Steps:
             wait_ready(f"http://127.0.0.1:{port}", Proc(name, proc, Path(log.name)), timeout=900.0)
         except RuntimeError as exc:
             raise SystemExit(f"{name}: {exc}") from None
-        self.rows.append({"step": name, "wall_s": time.monotonic() - t0, "cpu_s": None})
+        self.rows.append({"step": name, "wall_s": time.monotonic() - t0, "cpu_s": _process_cpu(proc.pid)})
         return proc
+
+
+def _process_cpu(pid: int) -> float | None:
+    """CPU seconds of a process and of its children it waited for (``scripts/serve.sh`` execs the
+    service, so: setup, the service's start and the kernel helper), from ``/proc``."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except OSError:
+        return None
+    return sum(int(f) for f in fields[11:15]) / os.sysconf("SC_CLK_TCK")  # utime stime cutime cstime
 
 
 def _stop(proc: subprocess.Popen[bytes]) -> None:

@@ -503,28 +503,43 @@ def interpolated_probability(
     fx = (px - origin[0]) * inv_res - 0.5
     fy = (py - origin[1]) * inv_res - 0.5
     fz = (pz - origin[2]) * inv_res - 0.5
-    i = np.empty(3, dtype=np.int64)
-    i[0], i[1], i[2] = math.floor(fx), math.floor(fy), math.floor(fz)
-    w0, w1, w2 = fx - i[0], fy - i[1], fz - i[2]
+    ix, iy, iz = math.floor(fx), math.floor(fy), math.floor(fz)
+    w0, w1, w2 = fx - ix, fy - iy, fz - iz
     # Kuhn (Freudenthal) simplex of the cell: walk from the low corner along the axes in order of
     # decreasing fraction; the corners' weights are the successive differences of the sorted fractions
     a0, a1, a2 = 0, 1, 2
     if w1 > w0:
-        a0, a1 = a1, a0
-    if w2 > (w0 if a0 == 0 else w1):
+        a0, a1 = 1, 0
+    wa0 = w0 if a0 == 0 else w1
+    wa1 = w0 if a1 == 0 else w1
+    if w2 > wa0:
         a0, a1, a2 = 2, a0, a1
-    elif w2 > (w0 if a1 == 0 else w1):
+    elif w2 > wa1:
         a1, a2 = 2, a1
-    w = (w0, w1, w2)
-    weights = (1.0 - w[a0], w[a0] - w[a1], w[a1] - w[a2], w[a2])
+    f0 = w0 if a0 == 0 else (w1 if a0 == 1 else w2)
+    f1 = w0 if a1 == 0 else (w1 if a1 == 1 else w2)
+    f2 = w0 if a2 == 0 else (w1 if a2 == 1 else w2)
     total = 0.0
     for corner in range(4):
         if corner > 0:
-            i[(a0, a1, a2)[corner - 1]] += 1
-        wt = weights[corner]
-        if wt <= 0.0 or i[0] < 0 or i[1] < 0 or i[2] < 0 or i[0] >= nx or i[1] >= ny or i[2] >= nz:
+            axis = a0 if corner == 1 else (a1 if corner == 2 else a2)
+            if axis == 0:
+                ix += 1
+            elif axis == 1:
+                iy += 1
+            else:
+                iz += 1
+        if corner == 0:
+            wt = 1.0 - f0
+        elif corner == 1:
+            wt = f0 - f1
+        elif corner == 2:
+            wt = f1 - f2
+        else:
+            wt = f2
+        if wt <= 0.0 or ix < 0 or iy < 0 or iz < 0 or ix >= nx or iy >= ny or iz >= nz:
             continue
-        s = voxel_slot[(i[0] * ny + i[1]) * nz + i[2]]
+        s = voxel_slot[(ix * ny + iy) * nz + iz]
         if s < 0:
             continue
         total += wt * slot_probability(

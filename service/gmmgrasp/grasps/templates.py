@@ -295,21 +295,24 @@ def box_tsrs(
     **Tilted grasps.** Turning the hand about its closing axis keeps the jaws square to the two faces
     they close on, so it is still a parallel-jaw grasp of the same faces; only the palm comes nearer
     the box's edge. For every (face, closing axis) and each direction towards a neighbouring face along
-    ``b`` that is in ``box_faces``, the TCP may turn by up to ``max_tilt`` about the closing axis, its
-    approach through the box's centroid, the fingertips at distance ``d`` from the centroid. The box
-    reaches ``s(t) = size_n/2 cos t + size_b/2 sin t`` along the turned normal, so the palm stays clear
-    (``s(t) <= d + finger_depth - clearance``) and the fingertips stay on the box (``d <= s(t) -
-    min_grasp_depth``) for every turn ``t`` when ``d`` lies in ``[max s - finger_depth + clearance,
-    min s - min_grasp_depth]``; that range becomes levels ``SIDE_LEVEL_STEP`` apart (one TSR each, as
-    for cylinder side grasps). Two neighbouring faces' tilts meet at ``pi/4``: the whole quarter turn
-    between a side and the top is covered (a cube behind a cage's front bar, reached from above it).
+    ``b`` that is in ``box_faces``, one TSR (and its flipped twin): the hand turned by ``t`` in
+    ``[0, max_tilt]`` about the closing axis, the fingertips at distance ``s`` from the centroid along
+    the turned normal. The box reaches ``r(t) = size_n/2 cos t + size_b/2 sin t`` along that normal, so
+    the palm stays clear (``r(t) <= s + finger_depth - clearance``) and the fingertips stay on the box
+    (``s <= r(t) - min_grasp_depth``) for every ``t`` when ``s`` lies in ``[max r - finger_depth +
+    clearance, min r - min_grasp_depth]``. In the TSR the depth is a translation along the face normal
+    before the turn, so at a turn ``t`` the approach passes ``z sin t`` from the centroid and the tips
+    lie ``z cos t`` farther out (``z`` the depth offset): both within the bounds above (``cos t <= 1``;
+    the palm's plane does not depend on the offset). Two neighbouring faces' tilts meet at ``pi/4``:
+    the whole quarter turn between a side and the top is covered (a cube behind a cage's front bar,
+    reached from above it).
     """
     return _box_tsrs_weighted(box, gripper or GripperSpec(), options or TemplateOptions())[0]
 
 
 def _box_tsrs_weighted(box: Box, g: GripperSpec, o: TemplateOptions) -> tuple[list[TSR], list[float]]:
-    """``box_tsrs`` and each TSR's sampling weight: the face grasp's volume; each tilt direction's levels
-    share that same volume between them (so tilted grasps are drawn about as often as face grasps)."""
+    """``box_tsrs`` and each TSR's sampling weight: the face grasp's volume, each tilted TSR too (so
+    every tilt direction is drawn as often as its face grasp)."""
     size = box.size
     width_limit = g.max_opening - 2.0 * o.jaw_clearance
     out: list[TSR] = []
@@ -347,21 +350,20 @@ def _box_tsrs_weighted(box: Box, g: GripperSpec, o: TemplateOptions) -> tuple[li
                 face_weight = tsr.volume(o.volume)
                 out.append(tsr)
                 weights.append(face_weight)
-            for towards, Bw_tilt, levels in _tilts(size, n_axis, slide_axis, x_w, g, o):
-                for d in levels:
-                    for suffix, R in rotations:
-                        name = f"{label}/tilt{towards}@{1e3 * d:.1f}mm{suffix}"
-                        out.append(TSR.from_arrays(T0_w, _transform(R, [0.0, 0.0, d]), Bw_tilt, name=name))
-                        weights.append(face_weight / len(levels))
+            for towards, Bw_tilt, d_min in _tilts(size, n_axis, slide_axis, x_w, g, o):
+                for suffix, R in rotations:
+                    name = f"{label}/tilt{towards}{suffix}"
+                    out.append(TSR.from_arrays(T0_w, _transform(R, [0.0, 0.0, d_min]), Bw_tilt, name=name))
+                    weights.append(face_weight)
     return out, weights
 
 
 def _tilts(
     size: FloatArray, n_axis: int, slide_axis: int, x_w: FloatArray, g: GripperSpec, o: TemplateOptions
-) -> list[tuple[str, FloatArray, list[float]]]:
+) -> list[tuple[str, FloatArray, float]]:
     """The tilted grasps of one (face, closing axis) (``box_tsrs``): per direction towards a neighbouring
-    face in ``box_faces``, its name, its ``Bw`` (pitch about the closing axis y_w) and the distances of
-    the fingertips from the centroid, [m]."""
+    face in ``box_faces``, its name, its ``Bw`` (pitch about the closing axis y_w; z: how much farther
+    than ``d_min`` from the centroid the fingertips are) and ``d_min`` [m]."""
     if o.max_tilt <= 0.0:
         return []
     a, b, t = float(size[n_axis]) / 2.0, float(size[slide_axis]) / 2.0, o.max_tilt
@@ -369,9 +371,10 @@ def _tilts(
     # atan2(b, a) (where s = hypot(a, b)) when that lies within the tilt
     s_end = a * math.cos(t) + b * math.sin(t)
     s_max = math.hypot(a, b) if math.atan2(b, a) <= t else max(a, s_end)
-    levels = _levels(s_max - g.finger_depth + o.clearance, min(a, s_end) - o.min_grasp_depth)
-    out: list[tuple[str, FloatArray, list[float]]] = []
-    if not levels:
+    d_min = s_max - g.finger_depth + o.clearance
+    d_max = min(a, s_end) - o.min_grasp_depth
+    out: list[tuple[str, FloatArray, float]] = []
+    if d_max < d_min:
         return out
     for direction in (1.0, -1.0):
         # a positive pitch about y_w turns the approach normal z_w towards +x_w
@@ -379,8 +382,9 @@ def _tilts(
         if towards not in o.box_faces:
             continue
         Bw = np.zeros((6, 2))
-        Bw[4] = [0.0, o.max_tilt] if direction > 0.0 else [-o.max_tilt, 0.0]
-        out.append((towards, Bw, levels))
+        Bw[2] = [0.0, d_max - d_min]
+        Bw[4] = [0.0, t] if direction > 0.0 else [-t, 0.0]
+        out.append((towards, Bw, d_min))
     return out
 
 

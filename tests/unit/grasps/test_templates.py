@@ -128,7 +128,7 @@ def test_box_faces_too_wide_for_the_gripper_give_no_tsr() -> None:
     assert len(box_tsrs(cube, PANDA_HAND, only_top)) == 2  # no neighbouring face to tilt towards
     # tilts towards a neighbouring face, never the bottom (-z is off), and none from the top towards the
     # long +-y faces: tilted there, the palm would meet the box's 0.2 m edge
-    tilts = {t.name.split("@")[0] for t in box_tsrs(box, PANDA_HAND) if "tilt" in t.name}
+    tilts = {t.name.removesuffix("-flipped") for t in box_tsrs(box, PANDA_HAND) if "tilt" in t.name}
     assert tilts == {"+y/close-x/tilt+z", "-y/close-x/tilt+z"}
     with pytest.raises(InvalidInputError, match="no grasp"):
         Box(0.2, 0.2, 0.2).tsr_set(PANDA_HAND)
@@ -165,12 +165,17 @@ def test_tilted_box_grasps_turn_about_the_closing_axis_within_max_tilt() -> None
         closing = T[sel, :3, 1]
         # the jaws stay square to the faces they close on
         np.testing.assert_allclose(np.abs(closing @ face_grasp[:, 1]), 1.0, atol=1e-12)
-        # the approach (through the centroid) leaves the face normal by at most max_tilt, towards the
-        # named neighbour, never below the horizontal
+        # the approach leaves the face normal by at most max_tilt, never from below the horizontal, and
+        # passes the centroid by at most the depth offset times sin(tilt)
         cos = -T[sel, :3, 2] @ face_grasp[:, 2]
         assert np.all(cos >= math.cos(math.pi / 4) - 1e-12)
-        np.testing.assert_allclose(np.cross(T[sel, :3, 3], T[sel, :3, 2]), 0.0, atol=1e-12)
         assert np.all(-T[sel, 2, 2] >= -1e-12)
+        miss = np.linalg.norm(np.cross(T[sel, :3, 3], T[sel, :3, 2]), axis=1)
+        assert np.all(miss <= s.tsrs[k].Bw[2, 1] * math.sin(math.pi / 4) + 1e-12)
+    # a cube's TSRs, tilted ones included, stay within the served max_tsrs (a template counts against it)
+    from gmmgrasp.settings import Limits
+
+    assert len(s) <= Limits().max_tsrs
     # no tilt with max_tilt = 0, and a cube too large to grip has none either
     assert not any("tilt" in t.name for t in box_tsrs(cube, PANDA_HAND, FACE_ONLY))
     assert box_tsrs(Box(0.1, 0.1, 0.1), PANDA_HAND) == []

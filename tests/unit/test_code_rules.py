@@ -23,21 +23,11 @@ ROOT = Path(__file__).resolve().parents[2]
 CHECKED = ("service", "tests", "bench", "scripts")
 #: Generated or installed code, not ours.
 SKIPPED = ("client/gmmgrasp_client", ".venv", "service/gmmgrasp.egg-info")
-#: Temporary exception: the planner, collision and grasp packages and the MBM / plan benches are
-#: being reworked (issue 16 item 9 waits for that work); their ignores get reasons with it.
-IGNORES_PENDING = (
-    "service/gmmgrasp/planning/",
-    "service/gmmgrasp/collision/",
-    "service/gmmgrasp/grasps/",
-    "bench/mbm.py",
-    "bench/plan.py",
-)
+#: Temporary exceptions to the ignore rule, by path prefix (none left).
+IGNORES_PENDING: tuple[str, ...] = ()
 MAX_FUNCTION_LINES = 80
-#: Temporary exception, in the planner being reworked (same files as above): (path, qualified name).
-LONG_FUNCTIONS_PENDING = {
-    ("service/gmmgrasp/collision/checker.py", "CollisionChecker.__init__"),
-    ("service/gmmgrasp/planning/smoothing.py", "smooth_path"),
-}
+#: Temporary exceptions to the length rule: (path, qualified name) (none left).
+LONG_FUNCTIONS_PENDING: set[tuple[str, str]] = set()
 
 _PRAGMA = re.compile(
     r"#\s*(?P<kind>noqa|type:\s*ignore)\b(?P<codes>\[[^\]]*\]|:\s*[A-Z]+[0-9]+(?:\s*,\s*[A-Z]+[0-9]+)*)?"
@@ -97,8 +87,8 @@ def test_the_ignore_rule_itself(comment: str, ok: bool) -> None:
 
 def test_every_ignore_names_its_codes_and_says_why() -> None:
     paths = [p for top in CHECKED for p in _python_files(top)]
-    pending = [p for p in paths if _rel(p).startswith(IGNORES_PENDING)]
-    assert pending, "the pending exception lists folders that no longer hold files: remove it"
+    pending = [p for p in paths if IGNORES_PENDING and _rel(p).startswith(IGNORES_PENDING)]
+    assert pending or not IGNORES_PENDING, "the pending exception lists folders without files: remove it"
     bad = ignores_without_reason([p for p in paths if p not in pending])
     assert not bad, "ignores without a code or a reason:\n" + "\n".join(bad)
 

@@ -159,14 +159,48 @@ class CollisionChecker(HandTargetSwitch):
         self.scene = checked_scene(scene, target, self.options)
         self.geometry: RobotGeometry = robot_geometry(robot, self.options.robot_geometry)
         self.target = target
+        obstacles: list[Obstacle] = list(self.scene.obstacles) + ([target] if target is not None else [])
+        self._gm, self._labels = self._geometry_model(obstacles)
+        mask = self._pair_mask()
+        self._gm.setCollisionPairs(mask, True)  # upper triangle of a symmetric mask
+        # pair ids by geometry indices: pinocchio adds the upper triangle's pairs in row-major order
+        # (``test_pair_ids_match_pinocchio`` holds it to that)
+        self._pair_id = np.full(mask.shape, -1, dtype=np.int64)
+        ij = np.argwhere(np.triu(mask, 1))
+        self._pair_id[ij[:, 0], ij[:, 1]] = np.arange(ij.shape[0])
+        self._gd = pin.GeometryData(self._gm)
+        self._set_margins()
+        # Pairs hand x target: switched off while the hand may touch the target (one GeometryData, so
+        # the planner's two rules cost one checker).
+        self._hand_target_pairs: list[int] = []
+        if target is not None:
+            t = self._gm.ngeoms - 1
+            for i in np.flatnonzero(self.geometry.moving & self.geometry.hand):
+                self._hand_target_pairs.append(int(self._gm.findCollisionPair(pin.CollisionPair(int(i), t))))
+        self._contact_allowed = False
+        self._data = robot.model.createData()
+        self._manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(robot.model, self._gm, self._gd)
+        self.set_hand_target_contact(allow_hand_target_contact)
+        self.n_pairs = len(self._gm.collisionPairs)
+        # The sphere pre-filter tests the same pairs with the same margins and target rule.
+        self._spheres = self._sphere_filter(obstacles)
+        # the coal pair of each code of ``SphereFilter.uncertain_pairs``
+        self._code_pair = self._code_pairs(len(obstacles))
+        self.n_checks = 0
+        #: How many of the ``n_checks`` went to coal (the rest the sphere pre-filter answered "free").
+        self.n_coal_checks = 0
+        #: ``coal_pairs_free``'s free verdicts: state and pair codes, as bytes
+        self._coal_free_states: set[bytes] = set()
 
-        geo = self.geometry
-        gm = geo.coal_model.copy()  # convex meshes as coal convex shapes (GJK)
+    def _geometry_model(self, obstacles: list[Obstacle]) -> tuple[pin.GeometryModel, list[str]]:
+        """The robot's coal model (convex meshes as coal convex shapes, GJK) with the obstacles (the
+        target last) added in the world frame, and every geometry's label."""
+        robot, target = self.robot, self.target
+        gm = self.geometry.coal_model.copy()
         T_world_base = pin.SE3(
             np.ascontiguousarray(robot.T_world_base[:3, :3]), robot.T_world_base[:3, 3].copy()
         )
-        obstacles: list[Obstacle] = list(self.scene.obstacles) + ([target] if target is not None else [])
-        self._labels: list[str] = list(geo.names)
+        labels: list[str] = list(self.geometry.names)
         for k, ob in enumerate(obstacles):
             is_target = target is not None and k == len(obstacles) - 1
             name = TARGET_NAME if is_target else f"obstacle[{k}]" + (f":{ob.name}" if ob.name else "")
@@ -174,71 +208,55 @@ class CollisionChecker(HandTargetSwitch):
                 np.ascontiguousarray(ob.T_base_obj[:3, :3]), ob.T_base_obj[:3, 3].copy()
             )
             gm.addGeometryObject(pin.GeometryObject(name, 0, 0, placement, obstacle_to_coal(ob)))
-            self._labels.append(name)
+            labels.append(name)
+        return gm, labels
 
-        n_robot = geo.n
-        mask = np.zeros((gm.ngeoms, gm.ngeoms), dtype=bool)
+    def _pair_mask(self) -> npt.NDArray[np.bool_]:
+        """The symmetric mask of tested pairs: self pairs (if asked for) and moving links x obstacles."""
+        geo, n = self.geometry, self._gm.ngeoms
+        mask = np.zeros((n, n), dtype=bool)
         if self.options.self_collision and geo.self_pairs:
             ij = np.asarray(geo.self_pairs)
             mask[ij[:, 0], ij[:, 1]] = True
-        mask[np.ix_(np.flatnonzero(geo.moving), np.arange(n_robot, gm.ngeoms))] = True
-        mask = mask | mask.T
-        gm.setCollisionPairs(mask, True)  # upper triangle of a symmetric mask
-        # pair ids by geometry indices: pinocchio adds the upper triangle's pairs in row-major order
-        # (``test_pair_ids_match_pinocchio`` holds it to that)
-        self._pair_id = np.full((gm.ngeoms, gm.ngeoms), -1, dtype=np.int64)
-        ij = np.argwhere(np.triu(mask, 1))
-        self._pair_id[ij[:, 0], ij[:, 1]] = np.arange(ij.shape[0])
-        self._gm = gm
-        self._gd = pin.GeometryData(gm)
+        mask[np.ix_(np.flatnonzero(geo.moving), np.arange(geo.n, n))] = True
+        return mask | mask.T
+
+    def _set_margins(self) -> None:
         if self.options.padding > 0.0 or self.options.self_padding > 0.0:
             # pinocchio's broad phase inflates each object's AABB by its pairs' margins, so the margin
             # holds through the broad phase too
-            margins = np.full((gm.ngeoms, gm.ngeoms), self.options.padding)
-            margins[:n_robot, :n_robot] = self.options.self_padding
-            self._gd.setSecurityMargins(gm, margins, True, True)
-        # Pairs hand x target: switched off while the hand may touch the target (one GeometryData, so
-        # the planner's two rules cost one checker).
-        self._hand_target_pairs: list[int] = []
-        if target is not None:
-            t = gm.ngeoms - 1
-            for i in np.flatnonzero(geo.moving & geo.hand):
-                self._hand_target_pairs.append(int(gm.findCollisionPair(pin.CollisionPair(int(i), t))))
-        self._contact_allowed = False
-        self._data = robot.model.createData()
-        self._manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(robot.model, gm, self._gd)
-        self.set_hand_target_contact(allow_hand_target_contact)
-        self.n_pairs = len(gm.collisionPairs)
-        # The sphere pre-filter tests the same pairs with the same margins and target rule.
-        self._spheres: SphereFilter | None = None
-        if self.options.sphere_prefilter:
-            try:
-                self._spheres = SphereFilter(
-                    robot,
-                    geo,
-                    obstacles,
-                    len(obstacles) - 1 if target is not None else -1,
-                    list(geo.self_pairs) if self.options.self_collision else [],
-                    self.options.padding,
-                    self.options.self_padding,
-                )
-            except UnsupportedGeometryError:  # a geometry type without a sphere cover: coal alone
-                self._spheres = None
-        # the coal pair of each code of ``SphereFilter.uncertain_pairs``
-        self._code_pair = np.zeros(0, dtype=np.int64)
-        if self._spheres is not None:
-            n_obs = len(obstacles)
-            g_k = np.arange(n_robot * n_obs)
-            ids = self._pair_id[g_k // max(n_obs, 1), n_robot + g_k % max(n_obs, 1)] if n_obs else g_k
-            a_b = np.asarray(self._spheres.pairs, dtype=np.int64).reshape(-1, 2)
-            self_ids = self._pair_id[np.minimum(a_b[:, 0], a_b[:, 1]), np.maximum(a_b[:, 0], a_b[:, 1])]
-            # codes >= 0 index the first part, -(m + 1) the second from the end: self pair m
-            self._code_pair = np.concatenate([ids, self_ids[::-1]])
-        self.n_checks = 0
-        #: How many of the ``n_checks`` went to coal (the rest the sphere pre-filter answered "free").
-        self.n_coal_checks = 0
-        #: ``coal_pairs_free``'s free verdicts: state and pair codes, as bytes
-        self._coal_free_states: set[bytes] = set()
+            margins = np.full((self._gm.ngeoms, self._gm.ngeoms), self.options.padding)
+            margins[: self.geometry.n, : self.geometry.n] = self.options.self_padding
+            self._gd.setSecurityMargins(self._gm, margins, True, True)
+
+    def _sphere_filter(self, obstacles: list[Obstacle]) -> SphereFilter | None:
+        if not self.options.sphere_prefilter:
+            return None
+        geo = self.geometry
+        try:
+            return SphereFilter(
+                self.robot,
+                geo,
+                obstacles,
+                len(obstacles) - 1 if self.target is not None else -1,
+                list(geo.self_pairs) if self.options.self_collision else [],
+                self.options.padding,
+                self.options.self_padding,
+            )
+        except UnsupportedGeometryError:  # a geometry type without a sphere cover: coal alone
+            return None
+
+    def _code_pairs(self, n_obs: int) -> npt.NDArray[np.int64]:
+        """The coal pair id of each code of ``SphereFilter.uncertain_pairs`` (empty without a filter):
+        codes >= 0 index geometry x obstacle, -(m + 1) the filter's self pair m (from the end)."""
+        if self._spheres is None:
+            return np.zeros(0, dtype=np.int64)
+        n_robot = self.geometry.n
+        g_k = np.arange(n_robot * n_obs)
+        ids = self._pair_id[g_k // max(n_obs, 1), n_robot + g_k % max(n_obs, 1)] if n_obs else g_k
+        a_b = np.asarray(self._spheres.pairs, dtype=np.int64).reshape(-1, 2)
+        self_ids = self._pair_id[np.minimum(a_b[:, 0], a_b[:, 1]), np.maximum(a_b[:, 0], a_b[:, 1])]
+        return np.concatenate([ids, self_ids[::-1]])
 
     @property
     def hand_target_contact(self) -> bool:

@@ -192,10 +192,10 @@ def build_robot_geometry(robot: Robot, representation: GeometryRepresentation = 
 def mesh_arrays(geometry: object) -> tuple[FloatArray, IntArray]:
     """Vertices ``(V, 3)`` and triangles ``(F, 3)`` of a coal BVH model."""
     v = np.array(geometry.vertices(), dtype=np.float64)  # type: ignore[attr-defined]  # coal BVHModel
-    n = int(geometry.num_tris)  # type: ignore[attr-defined]
+    n = int(geometry.num_tris)  # type: ignore[attr-defined]  # coal BVHModel: no stubs
     tris = np.empty((n, 3), dtype=np.int64)
     for k in range(n):  # build time only, a few hundred triangles per link
-        t = geometry.tri_indices(k)  # type: ignore[attr-defined]
+        t = geometry.tri_indices(k)  # type: ignore[attr-defined]  # coal BVHModel: no stubs
         tris[k] = (t[0], t[1], t[2])
     return v, tris
 

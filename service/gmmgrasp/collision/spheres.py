@@ -679,13 +679,13 @@ _jit_inline = njit(cache=True, nogil=True, error_model="numpy", inline="always")
 
 
 @_jit_inline
-def _h(irec, k):  # type: ignore[no-untyped-def]
+def _h(irec, k):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     """Header entry ``k`` (row-major over the first rows of ``irec``)."""
     return irec[k // _IW, k % _IW]
 
 
 @_jit_inline
-def _frames_rec(q, frec, irec, oj, ot, ofr, oji):  # type: ignore[no-untyped-def]
+def _frames_rec(q, frec, irec, oj, ot, ofr, oji):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     """Every joint frame in the base frame into the frame records (``kinematics._kernels._frames`` on
     records: views and reshapes cost ~50 ns each in numba, more than this whole loop)."""
     for c in range(12):
@@ -735,7 +735,7 @@ def _frames_rec(q, frec, irec, oj, ot, ofr, oji):  # type: ignore[no-untyped-def
 
 
 @_jit_inline
-def _place(frec, fr, row):  # type: ignore[no-untyped-def]
+def _place(frec, fr, row):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     """``frec[row, 4:7] = R @ frec[row, 0:3] + p`` with the frame record ``fr``."""
     x = frec[row, 0]
     y = frec[row, 1]
@@ -747,7 +747,7 @@ def _place(frec, fr, row):  # type: ignore[no-untyped-def]
 
 
 @_jit_inline
-def _obstacle_distance(x, y, z, frec, o, kind):  # type: ignore[no-untyped-def]
+def _obstacle_distance(x, y, z, frec, o, kind):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     """Distance [m] from point (x, y, z) (base frame) to the solid obstacle record ``o`` (0 inside)."""
     dx = x - frec[o, 9]
     dy = y - frec[o, 10]
@@ -769,7 +769,7 @@ def _obstacle_distance(x, y, z, frec, o, kind):  # type: ignore[no-untyped-def]
 
 
 @_jit_inline
-def _geometry_near(frec, irec, g, k, margin):  # type: ignore[no-untyped-def]
+def _geometry_near(frec, irec, g, k, margin):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     """Whether a sphere of robot geometry ``g`` (placed) lies within ``margin`` of obstacle ``k``: the
     geometry's bounding ball against the obstacle's ball and the obstacle itself first."""
     gr = _h(irec, _HF_GEO) + g
@@ -797,7 +797,7 @@ def _geometry_near(frec, irec, g, k, margin):  # type: ignore[no-untyped-def]
 
 
 @_jit_inline
-def _self_pair_near(frec, irec, m, margin):  # type: ignore[no-untyped-def]
+def _self_pair_near(frec, irec, m, margin):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     """Whether the filter's self pair ``m`` (placed) has two spheres within ``margin``: the two
     geometries' bounding balls first, then every sphere pair."""
     ogf = _h(irec, _HF_GEO)
@@ -828,7 +828,7 @@ def _self_pair_near(frec, irec, m, margin):  # type: ignore[no-untyped-def]
 
 
 @_jit  # called, not inlined, by the kernels below: compiled once instead of once per kernel
-def _certainly_free(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def]
+def _certainly_free(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     G = _h(irec, _HI_G)
     n_obs = _h(irec, _HI_O)
     P = _h(irec, _HI_P)
@@ -891,7 +891,7 @@ def _certainly_free(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def
 
 
 @_jit_inline
-def _inside_depth(x, y, z, frec, o, kind):  # type: ignore[no-untyped-def]
+def _inside_depth(x, y, z, frec, o, kind):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     """How deep point (x, y, z) (base frame) lies inside the solid obstacle record ``o`` [m] (<= 0: not)."""
     dx = x - frec[o, 9]
     dy = y - frec[o, 10]
@@ -907,7 +907,7 @@ def _inside_depth(x, y, z, frec, o, kind):  # type: ignore[no-untyped-def]
 
 
 @_jit  # called, not inlined (compiled once)
-def _certainly_colliding(frec, irec, hand_contact):  # type: ignore[no-untyped-def]
+def _certainly_colliding(frec, irec, hand_contact):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     """Whether a witness point of a robot geometry lies inside a solid obstacle, or within the margin of
     one, at the configuration the last ``_certainly_free`` call placed (its frames and bounding balls):
     coal would then report a collision (``surface_witnesses``). False: not known."""
@@ -961,7 +961,7 @@ def _certainly_colliding(frec, irec, hand_contact):  # type: ignore[no-untyped-d
 
 
 @_jit  # called, not inlined (compiled once)
-def _uncertain_pairs(frec, irec, hand_contact, out):  # type: ignore[no-untyped-def]
+def _uncertain_pairs(frec, irec, hand_contact, out):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     """The pairs the spheres cannot clear at the configuration the last ``_certainly_free`` call placed
     (every geometry's frame, bounding ball and spheres); their number. Codes in ``out``: ``g * n_obs +
     k`` for robot geometry ``g`` vs obstacle ``k``, ``-(m + 1)`` for the filter's self pair ``m``. Every
@@ -994,7 +994,7 @@ def _uncertain_pairs(frec, irec, hand_contact, out):  # type: ignore[no-untyped-
 
 
 @_jit
-def uncertain_pairs_kernel(q, frec, irec, hand_contact, out):  # type: ignore[no-untyped-def]
+def uncertain_pairs_kernel(q, frec, irec, hand_contact, out):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     """``_uncertain_pairs`` at ``q`` (finite); 0 when the spheres clear every pair."""
     if _certainly_free(q, frec, irec, hand_contact):
         return 0
@@ -1002,7 +1002,7 @@ def uncertain_pairs_kernel(q, frec, irec, hand_contact, out):  # type: ignore[no
 
 
 @_jit
-def classify_kernel(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def]
+def classify_kernel(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     """0: certainly free, 1: certainly in collision (a witness inside an obstacle), 2: ask coal."""
     if _certainly_free(q, frec, irec, hand_contact):
         return 0
@@ -1013,27 +1013,27 @@ def classify_kernel(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def
 
 
 @_jit
-def classify_batch_kernel(Q, frec, irec, hand_contact, out):  # type: ignore[no-untyped-def]
+def classify_batch_kernel(Q, frec, irec, hand_contact, out):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     """``out[i] = classify(Q[i])`` for every row of ``Q`` ``(N, dof)``."""
     for i in range(Q.shape[0]):
         out[i] = classify_kernel(Q[i], frec, irec, hand_contact)
 
 
 @_jit
-def certainly_free_kernel(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def]
+def certainly_free_kernel(q, frec, irec, hand_contact):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     """Whether the spheres at ``q`` ``(dof,)`` clear every tested pair (True: free; False: maybe)."""
     return _certainly_free(q, frec, irec, hand_contact)
 
 
 @_jit
-def certainly_free_batch_kernel(Q, frec, irec, hand_contact, out):  # type: ignore[no-untyped-def]
+def certainly_free_batch_kernel(Q, frec, irec, hand_contact, out):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     """``out[i] = certainly_free(Q[i])`` for every row of ``Q`` ``(N, dof)``."""
     for i in range(Q.shape[0]):
         out[i] = _certainly_free(Q[i], frec, irec, hand_contact)
 
 
 @_jit
-def sphere_centres_kernel(q, frec, irec, out):  # type: ignore[no-untyped-def]
+def sphere_centres_kernel(q, frec, irec, out):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     """Every sphere's centre at ``q`` in the base frame, ``out (S, 3)`` (for tests and diagnostics)."""
     _certainly_free(q, frec, irec, False)
     osp = _h(irec, _HF_SPH)

@@ -128,7 +128,7 @@ _jit = njit(cache=True, error_model="numpy")
 
 
 @_jit
-def _next(rng):  # type: ignore[no-untyped-def]
+def _next(rng):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     """xorshift64* (Vigna 2016): the next float in [0, 1) from the state ``rng[0]`` (uint64)."""
     x = rng[0]
     x ^= x >> np.uint64(12)
@@ -140,7 +140,7 @@ def _next(rng):  # type: ignore[no-untyped-def]
 
 
 @_jit
-def _state_free(q, frec, irec, use_spheres, hand_contact, slot, stats):  # type: ignore[no-untyped-def]
+def _state_free(q, frec, irec, use_spheres, hand_contact, slot, stats):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     stats[_ST_CHECKS] += 1
     if use_spheres:
         if _certainly_free(q, frec, irec, hand_contact):
@@ -162,7 +162,7 @@ def _state_free(q, frec, irec, use_spheres, hand_contact, slot, stats):  # type:
 
 
 @_jit
-def _motion_free(a, b, check_a, res, frec, irec, use_spheres, hand_contact, slot, stats, q):  # type: ignore[no-untyped-def]
+def _motion_free(a, b, check_a, res, frec, irec, use_spheres, hand_contact, slot, stats, q):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     """Every state of ``interpolate(a, b, res)`` free (``a`` itself only if ``check_a``); ``q`` scratch.
 
     The far end first, then the interior in bisection order (every odd multiple of ``s`` for ``s``
@@ -208,7 +208,7 @@ def _motion_free(a, b, check_a, res, frec, irec, use_spheres, hand_contact, slot
 
 
 @_jit
-def _nearest(nodes, count, q):  # type: ignore[no-untyped-def]
+def _nearest(nodes, count, q):  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     best = 0
     best_d = np.inf
     dof = q.shape[0]
@@ -232,7 +232,7 @@ _REACHED = 2
 
 
 @_jit
-def _grow(  # type: ignore[no-untyped-def]
+def _grow(  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     t,
     q,
     nodes,
@@ -276,7 +276,7 @@ def _grow(  # type: ignore[no-untyped-def]
 
 
 @_jit
-def rrt_connect_kernel(  # type: ignore[no-untyped-def]
+def rrt_connect_kernel(  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     nodes,
     parent,
     counts,
@@ -366,7 +366,7 @@ def rrt_connect_kernel(  # type: ignore[no-untyped-def]
 
 
 @_jit
-def simplify_kernel(  # type: ignore[no-untyped-def]
+def simplify_kernel(  # type: ignore[no-untyped-def]  # numba kernel: numba infers the types
     W, res, frec, irec, use_spheres, hand_contact, slot, stats, rng, attempts, deadline
 ):
     """Shorten the path ``W`` ``(K, dof)`` (ends fixed); returns the simplified ``(K', dof)`` copy.

@@ -983,15 +983,7 @@ def smooth_path(
     """
     t_start = time.perf_counter()
     opts = options or TimingOptions()
-    vmax = np.asarray(robot.velocity_limits, dtype=np.float64) * opts.velocity_scale
-    amax = np.asarray(robot.acceleration_limits, dtype=np.float64) * opts.acceleration_scale
-    W = check_waypoints(waypoints, vmax, robot.joint_names)
-    K = W.shape[0]
-    kf = K - 1 if keep_from is None else int(keep_from)
-    if not 0 <= kf <= K - 1:
-        raise InvalidInputError(f"keep_from must be in [0, {K - 1}], got {keep_from}", field="keep_from")
-    if not resolution > 0.0:
-        raise InvalidInputError(f"resolution must be > 0, got {resolution}", field="resolution")
+    W, vmax, amax, kf = _checked_inputs(waypoints, robot, opts, keep_from, resolution)
     clock = _Clock(min(t_start + opts.time_limit, math.inf if deadline is None else deadline))
     transit, approach = W[: kf + 1], W[kf:]
     every_transit_waypoint = transit  # repeats included: the trajectory reaches each of them
@@ -1026,28 +1018,11 @@ def smooth_path(
             rng=sc.seed,
         )
 
-    # pick the path and its timing by the TOPP-RA time (cheap) before the re-checks (the costly part)
     work = _Work()
-    t0 = time.perf_counter()
     candidates = [short] if sc_report.accepted == 0 else [short, transit]
-    rest = [rest_to_rest_duration(c, vmax, amax) for c in candidates]
-    spline_time = []
-    for cand in candidates:
-        timed = _time_spline(_Spline(cand), vmax, amax) if cand.shape[0] > 2 else None
-        spline_time.append(math.inf if timed is None else timed.duration)
-    work.toppra_time += time.perf_counter() - t0
-    best = int(np.argmin([min(r, s) for r, s in zip(rest, spline_time, strict=True)]))
-    chosen = candidates[best]
-    timed_samples: _Samples | None = None
-    fallback: Fallback = "rest_to_rest_faster"
-    if spline_time[best] < rest[best]:
-        used, timed_samples, fallback = _time_and_check(
-            chosen, robot, first_collision, vmax, amax, resolution, opts.spline_sample_period, clock, work
-        )
-        if timed_samples is not None and float(timed_samples[0][-1]) >= rest[best]:
-            timed_samples, fallback = None, "rest_to_rest_faster"  # slowed down below rest to rest
-        if timed_samples is not None:
-            chosen = used
+    best, chosen, timed_samples, fallback = _choose_timing(
+        candidates, robot, first_collision, vmax, amax, resolution, opts.spline_sample_period, clock, work
+    )
     if timed_samples is None:
         add_rest_to_rest(builder, chosen, vmax, amax, opts.sample_period)
     else:
@@ -1062,7 +1037,15 @@ def smooth_path(
         transit_end,
         *add_rest_to_rest(builder, approach, vmax, amax, opts.sample_period),
     ]
-    report = SmoothingReport(
+    report = _report(sc_report, best, fallback, work, t_start)
+    return SmoothingResult(builder.trajectory(robot.joint_names, reached), chosen, report)
+
+
+def _report(
+    sc_report: ShortcutReport, best: int, fallback: Fallback, work: _Work, t_start: float
+) -> SmoothingReport:
+    """The report of a smoothed path (``best`` 0: the shortcut path was used, if it had shortcuts)."""
+    return SmoothingReport(
         shortcut=sc_report,
         shortcut_used=sc_report.accepted > 0 and best == 0,
         refinements=work.refinements,
@@ -1076,7 +1059,59 @@ def smooth_path(
         sample_time=work.sample_time,
         total_time=time.perf_counter() - t_start,
     )
-    return SmoothingResult(builder.trajectory(robot.joint_names, reached), chosen, report)
+
+
+def _checked_inputs(
+    waypoints: FloatArray, robot: Robot, opts: TimingOptions, keep_from: int | None, resolution: float
+) -> tuple[FloatArray, FloatArray, FloatArray, int]:
+    """``smooth_path``'s inputs checked: the waypoints, the velocity and acceleration limits (scaled)
+    and the index the kept approach starts at."""
+    vmax = np.asarray(robot.velocity_limits, dtype=np.float64) * opts.velocity_scale
+    amax = np.asarray(robot.acceleration_limits, dtype=np.float64) * opts.acceleration_scale
+    W = check_waypoints(waypoints, vmax, robot.joint_names)
+    K = W.shape[0]
+    kf = K - 1 if keep_from is None else int(keep_from)
+    if not 0 <= kf <= K - 1:
+        raise InvalidInputError(f"keep_from must be in [0, {K - 1}], got {keep_from}", field="keep_from")
+    if not resolution > 0.0:
+        raise InvalidInputError(f"resolution must be > 0, got {resolution}", field="resolution")
+    return W, vmax, amax, kf
+
+
+def _choose_timing(
+    candidates: list[FloatArray],
+    robot: Robot,
+    first_collision: FirstCollisionFn,
+    vmax: FloatArray,
+    amax: FloatArray,
+    resolution: float,
+    sample_period: float,
+    clock: _Clock,
+    work: _Work,
+) -> tuple[int, FloatArray, _Samples | None, Fallback]:
+    """The path of ``candidates`` (the shortcut one first) and its timing: picked by duration (TOPP-RA's,
+    cheap, against rest to rest) before the re-checks (the costly part), then timed and checked
+    (``_time_and_check``). Returns (index of the path, the path the samples follow, the samples or None
+    for rest to rest, the fallback's reason)."""
+    t0 = time.perf_counter()
+    rest = [rest_to_rest_duration(c, vmax, amax) for c in candidates]
+    spline_time = []
+    for cand in candidates:
+        timed = _time_spline(_Spline(cand), vmax, amax) if cand.shape[0] > 2 else None
+        spline_time.append(math.inf if timed is None else timed.duration)
+    work.toppra_time += time.perf_counter() - t0
+    best = int(np.argmin([min(r, s) for r, s in zip(rest, spline_time, strict=True)]))
+    chosen = candidates[best]
+    if not spline_time[best] < rest[best]:
+        return best, chosen, None, "rest_to_rest_faster"
+    used, timed_samples, fallback = _time_and_check(
+        chosen, robot, first_collision, vmax, amax, resolution, sample_period, clock, work
+    )
+    if timed_samples is not None and float(timed_samples[0][-1]) >= rest[best]:
+        return best, chosen, None, "rest_to_rest_faster"  # slowed down below rest to rest
+    if timed_samples is None:
+        return best, chosen, None, fallback
+    return best, used, timed_samples, fallback
 
 
 def _nearest_indices(points: FloatArray, targets: FloatArray) -> list[int]:

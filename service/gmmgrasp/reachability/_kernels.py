@@ -552,6 +552,45 @@ def interpolated_probability(
     return total
 
 
+#: ``slot_at`` of a position outside the grid: below the file's slot codes (``tables/format.py``:
+#: -1 sampled and empty, -2 not sampled).
+OUTSIDE = -3
+
+
+@nb.njit(cache=True, inline="always")
+def base_tcp_cell(
+    Tb: FloatArray, Tt: FloatArray, origin: FloatArray, inv_res: float
+) -> tuple[float, float, float]:
+    """Grid coordinates (voxels from the grid's origin) of TCP pose ``Tt`` seen from base pose ``Tb``
+    (both ``(4, 4)`` in one frame): ``p_base_tcp = R_frame_base^T (p_frame_tcp - p_frame_base)``."""
+    d0 = Tt[0, 3] - Tb[0, 3]
+    d1 = Tt[1, 3] - Tb[1, 3]
+    d2 = Tt[2, 3] - Tb[2, 3]
+    fx = ((Tb[0, 0] * d0 + Tb[1, 0] * d1 + Tb[2, 0] * d2) - origin[0]) * inv_res
+    fy = ((Tb[0, 1] * d0 + Tb[1, 1] * d1 + Tb[2, 1] * d2) - origin[1]) * inv_res
+    fz = ((Tb[0, 2] * d0 + Tb[1, 2] * d1 + Tb[2, 2] * d2) - origin[2]) * inv_res
+    return fx, fy, fz
+
+
+@nb.njit(cache=True, inline="always")
+def slot_at(
+    fx: float, fy: float, fz: float, nx: int, ny: int, nz: int, voxel_slot: npt.NDArray[np.int32]
+) -> int:
+    """The slot of the voxel holding grid coordinates ``(fx, fy, fz)``: ``-1`` for a voxel without a
+    model, ``OUTSIDE`` off the grid."""
+    if not (fx >= 0.0 and fy >= 0.0 and fz >= 0.0 and fx < nx and fy < ny and fz < nz):
+        return OUTSIDE
+    return int(voxel_slot[(int(fx) * ny + int(fy)) * nz + int(fz)])
+
+
+@nb.njit(cache=True, inline="always")
+def base_tcp_rotation(Tb: FloatArray, Tt: FloatArray, R: FloatArray) -> None:
+    """``R = R_frame_base^T R_frame_tcp`` ``(3, 3)``: the TCP's rotation in the base frame."""
+    for r in range(3):
+        for c in range(3):
+            R[r, c] = Tb[0, r] * Tt[0, c] + Tb[1, r] * Tt[1, c] + Tb[2, r] * Tt[2, c]
+
+
 @nb.njit(cache=True)
 def query_from_frames_kernel(
     T_frame_base: FloatArray,
@@ -597,21 +636,11 @@ def query_from_frames_kernel(
         Tb = T_frame_base[n]
         for j in range(n_tcp):
             Tt = T_frame_tcp[j]
-            d0 = Tt[0, 3] - Tb[0, 3]
-            d1 = Tt[1, 3] - Tb[1, 3]
-            d2 = Tt[2, 3] - Tb[2, 3]
-            # p_base_tcp = R_frame_base^T (p_frame_tcp - p_frame_base)
-            fx = ((Tb[0, 0] * d0 + Tb[1, 0] * d1 + Tb[2, 0] * d2) - origin[0]) * inv_res
-            fy = ((Tb[0, 1] * d0 + Tb[1, 1] * d1 + Tb[2, 1] * d2) - origin[1]) * inv_res
-            fz = ((Tb[0, 2] * d0 + Tb[1, 2] * d1 + Tb[2, 2] * d2) - origin[2]) * inv_res
-            if not (fx >= 0.0 and fy >= 0.0 and fz >= 0.0 and fx < nx and fy < ny and fz < nz):
+            fx, fy, fz = base_tcp_cell(Tb, Tt, origin, inv_res)
+            s = slot_at(fx, fy, fz, nx, ny, nz, voxel_slot)
+            if s == OUTSIDE or (s < 0 and not interpolate):
                 continue
-            s = voxel_slot[(int(fx) * ny + int(fy)) * nz + int(fz)]
-            if s < 0 and not interpolate:
-                continue
-            for r in range(3):
-                for c in range(3):
-                    R[r, c] = Tb[0, r] * Tt[0, c] + Tb[1, r] * Tt[1, c] + Tb[2, r] * Tt[2, c]
+            base_tcp_rotation(Tb, Tt, R)
             if interpolate:
                 probability[n, j] = interpolated_probability(
                     fx * resolution + origin[0], fy * resolution + origin[1], fz * resolution + origin[2],
@@ -784,16 +813,9 @@ def lookup_from_frames_kernel(
         yaw = math.atan2(Tb[1, 0], Tb[0, 0])
         for j in range(n_tcp):
             Tt = T_frame_tcp[j]
-            d0 = Tt[0, 3] - Tb[0, 3]
-            d1 = Tt[1, 3] - Tb[1, 3]
-            d2 = Tt[2, 3] - Tb[2, 3]
-            fx = ((Tb[0, 0] * d0 + Tb[1, 0] * d1 + Tb[2, 0] * d2) - origin[0]) * inv_res
-            fy = ((Tb[0, 1] * d0 + Tb[1, 1] * d1 + Tb[2, 1] * d2) - origin[1]) * inv_res
-            fz = ((Tb[0, 2] * d0 + Tb[1, 2] * d1 + Tb[2, 2] * d2) - origin[2]) * inv_res
-            if not (fx >= 0.0 and fy >= 0.0 and fz >= 0.0 and fx < nx and fy < ny and fz < nz):
-                continue
-            s = voxel_slot[(int(fx) * ny + int(fy)) * nz + int(fz)]
-            if s < 0 and not interpolate:
+            fx, fy, fz = base_tcp_cell(Tb, Tt, origin, inv_res)
+            s = slot_at(fx, fy, fz, nx, ny, nz, voxel_slot)
+            if s == OUTSIDE or (s < 0 and not interpolate):
                 continue
             if s >= 0 and built[s] and upright:
                 row = values[s]
@@ -814,9 +836,7 @@ def lookup_from_frames_kernel(
                 )
                 probability[n, j] = ((1.0 - wa) * v0 + wa * v1) * (1.0 / 255.0)
                 continue
-            for r in range(3):
-                for c in range(3):
-                    R[r, c] = Tb[0, r] * Tt[0, c] + Tb[1, r] * Tt[1, c] + Tb[2, r] * Tt[2, c]
+            base_tcp_rotation(Tb, Tt, R)
             if s >= 0 and built[s]:
                 a, b, g = zyz_one(R)
                 probability[n, j] = lookup_one(values[s], a, b, g, n_alpha, n_beta, n_gamma)

@@ -7,7 +7,9 @@
    ``gmmgrasp new-robot`` (Unitree Z1), ``check``, the small ``build-table``, ``verify-table``,
    ``serve`` beside the shipped robots until ready, one ``/plan``.
 
-Each step's wall time and CPU time (its processes') are printed and written to
+Each step's wall time and CPU time (its processes'; for a service: with setup and the kernel helper,
+and the service's own; from its log: setup's wall time, the warm-up's wall and CPU time, the kernel
+helper's wall time) are printed and written to
 ``bench/results/onboard.json`` with the machine's load average. Ports are free loopback ports.
 
     .venv/bin/python bench/onboard.py            # both parts (several minutes)
@@ -83,18 +85,38 @@ class Steps:
             wait_ready(f"http://127.0.0.1:{port}", Proc(name, proc, Path(log.name)), timeout=900.0)
         except RuntimeError as exc:
             raise SystemExit(f"{name}: {exc}") from None
-        self.rows.append({"step": name, "wall_s": time.monotonic() - t0, "cpu_s": _process_cpu(proc.pid)})
+        row: dict[str, Any] = {"step": name, "wall_s": time.monotonic() - t0}
+        row["cpu_s"], row["service_cpu_s"] = _process_cpu(proc.pid)
+        row.update(_log_facts(Path(log.name).read_text(errors="replace")))
+        self.rows.append(row)
         return proc
 
 
-def _process_cpu(pid: int) -> float | None:
-    """CPU seconds of a process and of its children it waited for (``scripts/serve.sh`` execs the
-    service, so: setup, the service's start and the kernel helper), from ``/proc``."""
+def _process_cpu(pid: int) -> tuple[float | None, float | None]:
+    """CPU seconds of a process with the children it waited for (``scripts/serve.sh`` execs the
+    service, so: setup, the service's start and the kernel helper), and of the process alone (the
+    start), from ``/proc``."""
     try:
         fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
     except OSError:
-        return None
-    return sum(int(f) for f in fields[11:15]) / os.sysconf("SC_CLK_TCK")  # utime stime cutime cstime
+        return None, None
+    tick = os.sysconf("SC_CLK_TCK")
+    utime, stime, cutime, cstime = (int(f) / tick for f in fields[11:15])
+    return utime + stime + cutime + cstime, utime + stime
+
+
+def _log_facts(log: str) -> dict[str, Any]:
+    """What a service's log says of its start: setup's wall time (its ``== setup [ Ns]`` lines), the
+    warm-up's wall and CPU time, whether a kernel helper ran and how long."""
+    facts: dict[str, Any] = {}
+    if setup := re.findall(r"== setup \[\s*(\d+)s\]", log):
+        facts["setup_wall_s"] = max(int(x) for x in setup)
+    if warm := re.search(r"warm-up done in ([\d.]+) s \(([\d.]+) s CPU\)", log):
+        facts["warm_up_wall_s"], facts["warm_up_cpu_s"] = float(warm[1]), float(warm[2])
+    facts["kernel_helper"] = "compiling" in log and "in a helper process" in log
+    if helper := re.search(r"kernel warm-up helper done in ([\d.]+) s", log):
+        facts["kernel_helper_wall_s"] = float(helper[1])
+    return facts
 
 
 def _stop(proc: subprocess.Popen[bytes]) -> None:
@@ -210,13 +232,19 @@ def _report(steps: Steps, result: dict[str, Any], json_path: Path) -> None:
     walk = [r for r in steps.rows if not r["step"].startswith(setup)]
     result["walkthrough_wall_s"] = sum(r["wall_s"] for r in walk)
     result["load_average_end"] = os.getloadavg()
+
+    def num(r: dict[str, Any], key: str) -> str:
+        return "-" if r.get(key) is None else f"{r[key]:.1f}"
+
     rows = [
-        [r["step"], f"{r['wall_s']:.1f}", "-" if r["cpu_s"] is None else f"{r['cpu_s']:.1f}"]
+        [r["step"], num(r, "wall_s"), num(r, "cpu_s"), num(r, "setup_wall_s"), num(r, "warm_up_wall_s"),
+         num(r, "warm_up_cpu_s"), num(r, "service_cpu_s"), num(r, "kernel_helper_wall_s")]
         for r in steps.rows
-    ]
+    ]  # fmt: skip
     title = f"onboarding, timed (caches: {result['caches']})"
-    print_table(["step", "wall [s]", "CPU [s]"], rows, title=title)
-    keys = ("kernels_from", "rev", "venv_mb_serve", "venv_mb_build", "plan_success", "walkthrough_wall_s")
+    head = ["step", "wall [s]", "CPU [s]", "setup [s]", "warm-up [s]", "warm-up CPU [s]", "service CPU [s]"]
+    print_table([*head, "helper [s]"], rows, title=title)
+    keys: tuple[str, ...] = ("kernels_from", "rev", "venv_mb_serve", "venv_mb_build", "plan_success", "walkthrough_wall_s")
     keys += ("load_average_start",)
     for key in keys:
         if key in result:

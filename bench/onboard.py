@@ -244,8 +244,8 @@ def _report(steps: Steps, result: dict[str, Any], json_path: Path) -> None:
     title = f"onboarding, timed (caches: {result['caches']})"
     head = ["step", "wall [s]", "CPU [s]", "setup [s]", "warm-up [s]", "warm-up CPU [s]", "service CPU [s]"]
     print_table([*head, "helper [s]"], rows, title=title)
-    keys: tuple[str, ...] = ("kernels_from", "rev", "venv_mb_serve", "venv_mb_build", "plan_success", "walkthrough_wall_s")
-    keys += ("load_average_start",)
+    keys: tuple[str, ...] = ("kernels_from", "rev", "venv_mb_serve", "venv_mb_build", "plan_success")
+    keys += ("walkthrough_wall_s", "load_average_start")
     for key in keys:
         if key in result:
             print(f"{key}: {result[key]}")

@@ -178,3 +178,12 @@ def test_a_request_goal_a_little_outside_the_limits_is_moved_onto_them(panda: Ro
         traj = _trajectory(out)
         assert traj.positions[-1][i4] == pytest.approx(upper, abs=1e-12)  # on the limit, not past it
         assert np.all(panda.within_limits(traj.positions, tol=0.0))
+        # the independent check: it ends exactly at the goal moved onto the limit, within the tolerance
+        obstacles = read_planning_scene(SCENE)
+        can = next(ob for ob in obstacles if ob.name == "Can3")
+        scene = Scene(tuple(ob for ob in obstacles if ob.name != "Can3"))
+        start, goal = _mbm(panda)
+        goal[i4] = upper + over
+        assert validate_motion(panda, scene, start, traj, JointGoal(goal, 0.1), target=can).valid
+        strict = validate_motion(panda, scene, start, traj, JointGoal(goal, 0.0), target=can)
+        assert not strict.valid and "outside the joint limits" in strict.problems[0]

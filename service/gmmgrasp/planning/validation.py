@@ -281,8 +281,14 @@ def validate_motion(
         problems.append(f"collision on the interpolated motion (at {np.round(Qc[first], 4).tolist()})")
     q_end = trajectory.positions[-1]
     if isinstance(goal, JointGoal):
-        err = float(np.abs(q_end - np.asarray(goal.q, dtype=np.float64)).max())
-        if err > goal.tolerance + 1e-9:
+        # the goal itself, or where it lies outside the limits (by at most its tolerance) the nearest
+        # configuration on them: the path must end exactly there
+        q_goal = np.asarray(goal.q, dtype=np.float64)
+        expected = np.clip(q_goal, robot.lower, robot.upper)
+        err = float(np.abs(q_end - expected).max())
+        if float(np.abs(expected - q_goal).max()) > goal.tolerance + 1e-9:
+            problems.append("the joint goal lies outside the joint limits by more than its tolerance")
+        elif err > 1e-9:
             problems.append(f"the final configuration is {err:.3g} rad from the joint goal")
     else:
         T_base_tcp = tcp_pose_pinocchio(robot, q_end)

@@ -245,4 +245,5 @@ def test_joint_path_seam_reaches_any_goal_or_times_out(panda: Robot) -> None:
     assert any(np.array_equal(path.waypoints[-1], g) for g in goals)
     t = time.perf_counter()
     path, _ = _joint_path(checker, panda.lower, panda.upper, q0, q1[None], 1e-4, MotionOptions())
-    assert not path.success and path.status == "timeout" and time.perf_counter() - t < 0.05
+    # bounded, not timed: a search that ignored its limit would run for seconds (60 ms seen at load 9)
+    assert not path.success and path.status == "timeout" and time.perf_counter() - t < 0.5

@@ -1,10 +1,10 @@
 """Motion over HTTP in-process: goals of every type, reason codes as 200s, every bound a 413, malformed
-bodies 422 naming the field, 503 when the plan pool is full."""
+bodies 422 naming the field (503 when the plan pool is full: ``test_pools.py``, for every plan-pool
+operation)."""
 
 from __future__ import annotations
 
 import json
-import threading
 import time
 from collections.abc import Callable, Iterator
 from typing import Any
@@ -16,7 +16,7 @@ from fastapi.testclient import TestClient
 from gmmgrasp.planning import tcp_pose_pinocchio
 from gmmgrasp.registry import Registry
 from gmmgrasp.robots import load_robot
-from gmmgrasp.settings import Limits, Pools
+from gmmgrasp.settings import Limits
 
 URL = "/v1/robots/panda/motion"
 IDENTITY = {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}
@@ -223,24 +223,3 @@ def test_a_goal_flood_is_refused_fast(client: TestClient) -> None:
         )
         assert r.status_code == status and time.perf_counter() - t0 < 2.0, r.text[:300]
         assert len(r.content) < 4096
-
-
-def test_full_plan_pool_is_503(
-    registry_without_tables: Registry, client_factory: Callable[..., TestClient]
-) -> None:
-    pools = Pools(plan_workers=1, plan_queue=0, retry_after=2.0)
-    with client_factory(registry_without_tables, pools=pools) as client:
-        pool = client.app.state.service.pools.plan  # type: ignore[attr-defined]  # FastAPI app state
-        gate = threading.Event()
-        try:
-            pool.submit(gate.wait, 10.0)  # occupy the only slot: motions share the plan pool
-            r = client.post(URL, json={"goal": JOINTS})
-            assert r.status_code == 503 and r.headers["retry-after"] == "2", r.text
-            assert r.json()["type"] == "urn:gmmgrasp:problem:service-busy"
-        finally:
-            gate.set()
-        # the slot is released by the job's done callback, just after the job returns: wait for it
-        deadline = time.monotonic() + 10.0
-        while pool.in_flight and time.monotonic() < deadline:
-            time.sleep(0.01)
-        assert client.post(URL, json={"goal": JOINTS}).status_code == 200

@@ -1,19 +1,14 @@
-"""Plan over HTTP on a real table: trajectories re-checked independently, reason codes, 503 when full."""
+"""Plan over HTTP on a real table: trajectories re-checked independently, reason codes (503 when the
+plan pool is full: ``test_pools.py``)."""
 
 from __future__ import annotations
-
-import threading
-import time
-from collections.abc import Callable
 
 import numpy as np
 from fastapi.testclient import TestClient
 
 from gmmgrasp.grasps import PAPER_CAN, template_tsr_set
 from gmmgrasp.planning import tcp_pose_pinocchio
-from gmmgrasp.registry import Registry
 from gmmgrasp.robots import load_robot
-from gmmgrasp.settings import Pools
 
 IDENTITY = {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}
 CAN = {"type": "cylinder", "radius": 0.033, "height": 0.115}
@@ -119,26 +114,3 @@ def test_plan_bad_input_and_bounds(table_client: TestClient) -> None:
         r = table_client.post("/v1/robots/panda/plan", json=body)
         assert r.status_code == status, (body, r.text)
         assert r.json()["field"] == field, r.json()
-
-
-def test_full_plan_pool_is_503_with_retry_after(
-    registry_with_table: Registry, client_factory: Callable[..., TestClient]
-) -> None:
-    pools = Pools(plan_workers=1, plan_queue=0, retry_after=3.0)
-    with client_factory(registry_with_table, pools=pools) as client:
-        pool = client.app.state.service.pools.plan  # type: ignore[attr-defined]  # FastAPI app state
-        gate = threading.Event()
-        try:
-            pool.submit(gate.wait, 10.0)  # occupy the only slot
-            r = client.post("/v1/robots/panda/plan", json={"object_pose": OBJECT_POSE, "object": CAN})
-            assert r.status_code == 503, r.text
-            assert r.headers["retry-after"] == "3"
-            assert r.json()["type"] == "urn:gmmgrasp:problem:service-busy"
-        finally:
-            gate.set()
-        # the slot is released by the job's done callback, just after the job returns: wait for it
-        deadline = time.monotonic() + 10.0
-        while pool.in_flight and time.monotonic() < deadline:
-            time.sleep(0.01)
-        r = client.post("/v1/robots/panda/plan", json={"object_pose": OBJECT_POSE, "object": CAN})
-        assert r.status_code == 200

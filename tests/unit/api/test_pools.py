@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 import threading
+import time
 from collections.abc import Callable
 
 import pytest
 from fastapi.testclient import TestClient
 
+from gmmgrasp.api.examples import REQUESTS
+from gmmgrasp.boundary import catalog
+from gmmgrasp.boundary.catalog import Operation
 from gmmgrasp.errors import ServiceBusyError
 from gmmgrasp.pools import BoundedPool
 from gmmgrasp.registry import Registry
@@ -58,3 +62,30 @@ def test_a_503_is_counted_under_the_pool_that_refused(
             assert (_rejected(client, "compute"), _rejected(client, "plan")) == (before[0] + 1, before[1])
         finally:
             gate.set()
+
+
+@pytest.mark.parametrize("op", [op for op in catalog.OPERATIONS if op.pool == "plan"], ids=lambda op: op.name)
+def test_every_plan_pool_operation_is_503_when_full_and_answers_once_freed(
+    op: Operation, registry_with_table: Registry, client_factory: Callable[..., TestClient]
+) -> None:
+    """Plan, motion and base placement share the bounded plan pool (from the catalog: a new plan-pool
+    operation is tested here too): full, each is a 503 service-busy with Retry-After; freed, it runs."""
+    url = f"/v1/robots/panda/{op.name}"
+    body = next(iter(REQUESTS[op.operation_id].values()))[1]  # the documented example
+    pools = Pools(plan_workers=1, plan_queue=0, retry_after=3.0)
+    with client_factory(registry_with_table, pools=pools) as client:
+        pool = client.app.state.service.pools.plan  # type: ignore[attr-defined]  # FastAPI app state
+        gate = threading.Event()
+        try:
+            pool.submit(gate.wait, 10.0)  # occupy the only slot
+            r = client.post(url, json=body)
+            assert r.status_code == 503 and r.headers["retry-after"] == "3", r.text
+            assert r.json()["type"] == "urn:gmmgrasp:problem:service-busy"
+        finally:
+            gate.set()
+        # the slot is released by the job's done callback, just after the job returns: wait for it
+        deadline = time.monotonic() + 10.0
+        while pool.in_flight and time.monotonic() < deadline:
+            time.sleep(0.01)
+        r = client.post(url, json=body)
+        assert r.status_code == 200, r.text

@@ -19,7 +19,7 @@ The helper runs only where it can pay: kernels cached in the shared cache (``GMM
 not numba's in-tree cache of dev venvs), at least two usable cores, and the helper's part not marked as
 compiled: after a helper succeeded, a marker named by the digest of every kernel of its modules
 (``<dir>/numba/warm-<part>-<digest>``) tells the next start that they are in the cache, so a start with
-cached kernels spawns nothing.
+cached kernels spawns nothing. ``GMMGRASP_KERNEL_HELPER=off`` turns the helper off.
 """
 
 from __future__ import annotations
@@ -44,6 +44,8 @@ log = logging.getLogger("gmmgrasp.kernel_helper")
 
 #: The helper's part of the serving warm-ups: ``module:function(robot)``, called in this order.
 PLANNING = ("gmmgrasp.planning.fast_rrt:warm_up", "gmmgrasp.planning.smoothing:warm_up")
+#: ``GMMGRASP_KERNEL_HELPER=off`` (or ``0``): never start a helper (one process compiles everything).
+OFF_ENV = "GMMGRASP_KERNEL_HELPER"
 #: A helper still running after this long is stopped (the service then compiles what is missing).
 TIMEOUT_S = 900.0
 
@@ -125,7 +127,7 @@ def start_helper(spec_path: Path | None, calls: Sequence[str] = PLANNING) -> Hel
     from gmmgrasp.kernel_cache import ENV
 
     root = os.environ.get(ENV)
-    if spec_path is None or not root or usable_cores() < 2:
+    if spec_path is None or not root or usable_cores() < 2 or os.environ.get(OFF_ENV, "") in ("0", "off"):
         return None
     digest = part_digest(calls)
     if digest is None:

@@ -75,6 +75,14 @@ def test_no_helper_without_the_shared_cache_or_a_second_core(
     monkeypatch.setattr(kernel_helper, "usable_cores", lambda: 1)
     assert kernel_helper.start_helper(spec, CALLS) is None
     assert kernel_helper.start_helper(None, CALLS) is None
+    monkeypatch.setattr(kernel_helper, "usable_cores", lambda: 2)
+    monkeypatch.setattr(kernel_helper, "part_digest", lambda calls: "0123456789abcdef")  # as if shared
+    monkeypatch.setenv(kernel_helper.OFF_ENV, "off")
+    assert kernel_helper.start_helper(spec, CALLS) is None
+    monkeypatch.delenv(kernel_helper.OFF_ENV)
+    helper = kernel_helper.start_helper(tmp_path / "no-such-robot.toml", CALLS)  # would run, fails at once
+    assert helper is not None
+    assert helper.wait() is False
 
 
 def test_a_failing_helper_earns_no_marker(tmp_path: Path) -> None:

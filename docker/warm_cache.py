@@ -1,7 +1,9 @@
 """Image build step: compile the service's numba kernels into NUMBA_CACHE_DIR, so containers start fast.
 
-Loads every robot with a table the way ``gmmgrasp serve`` does (which warms the IK kernels), then
-answers one reachability and one grasps request per robot (the table-query and grasp kernels).
+Loads every robot with a table the way ``gmmgrasp serve`` does (which runs the warm-ups of
+``gmmgrasp.warmup``: IK, planning, placement kernels), then answers one reachability and one grasps
+request per robot (the table-query and grasp kernels), and compiles the body scan's kernel
+(``jsonscan``, which serve and the body-vetting processes call before any parse).
 A cache built on another CPU model is ignored by numba and rebuilt at start-up (slower, still correct).
 """
 
@@ -10,7 +12,7 @@ from __future__ import annotations
 import sys
 import time
 
-from gmmgrasp import operations
+from gmmgrasp import jsonscan, operations
 from gmmgrasp.schemas import GraspsRequest, ReachabilityRequest
 from gmmgrasp.serve import load_for_serving
 from gmmgrasp.settings import Settings
@@ -30,6 +32,7 @@ def main() -> int:
         operations.reachability(loaded, poses, settings.limits)
         request = GraspsRequest.model_validate({"object_pose": POSE, "object": CYLINDER, "n": 5, "seed": 0})
         operations.grasps(loaded, request, settings.limits)
+    jsonscan.warm_up()
     names = ", ".join(r.name for r in registry)
     print(f"numba kernels cached for {names} in {time.monotonic() - t0:.1f} s", flush=True)
     return 0

@@ -33,6 +33,7 @@ every container and volume it made, whatever happens.
 from __future__ import annotations
 
 import argparse
+import calendar
 import contextlib
 import json
 import os
@@ -368,21 +369,33 @@ def timed_plan(port: int, key: str) -> dict[str, Any]:
     return {"seconds": round(time.monotonic() - t0, 3), "status": status, "success": success}
 
 
-def wait_warm_up(container: str, t0: float, timeout: float = HEALTHY_TIMEOUT_S) -> dict[str, Any]:
-    """Seconds from ``t0`` (the ``docker run``) until the container logged the warm-up's end, with the
-    warm-up's own wall and CPU seconds and the container's CPU seconds then."""
+def _log_time(stamp: str) -> float:
+    """Seconds since the epoch of a ``docker logs -t`` / ``docker inspect`` time (RFC 3339, ns)."""
+    m = re.match(r"(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d)(?:\.(\d+))?Z", stamp)
+    if not m:
+        raise ContainerCheckError(f"not a docker time stamp: {stamp!r}")
+    whole = calendar.timegm(time.strptime(m.group(1), "%Y-%m-%dT%H:%M:%S"))
+    return whole + float(f"0.{m.group(2) or 0}")
+
+
+def wait_warm_up(container: str, timeout: float = HEALTHY_TIMEOUT_S) -> dict[str, Any]:
+    """When the container logged the warm-up's end, in seconds from its start (both times by
+    Docker's clock: ``State.StartedAt`` and the log line's stamp), with the warm-up's own wall and
+    CPU seconds; and the container's CPU seconds when this saw the line."""
     deadline = time.monotonic() + timeout
+    started = _log_time(docker("inspect", "-f", "{{.State.StartedAt}}", container).stdout.strip())
     while time.monotonic() < deadline:
-        logs = docker("logs", container, check=False)
-        m = _WARM_UP_DONE.search(logs.stdout + logs.stderr)
-        if m:
-            cpu = container_cpu_s(container)
-            return {
-                "start_to_warm_s": round(time.monotonic() - t0, 2),
-                "warm_up_s": float(m.group(1)),
-                "warm_up_cpu_s": float(m.group(2)),
-                "cpu_to_warm_s": None if cpu is None else round(cpu, 2),
-            }
+        logs = docker("logs", "-t", container, check=False)
+        for line in (logs.stdout + logs.stderr).splitlines():
+            m = _WARM_UP_DONE.search(line)
+            if m:
+                cpu = container_cpu_s(container)
+                return {
+                    "start_to_warm_s": round(_log_time(line.split()[0]) - started, 2),
+                    "warm_up_s": float(m.group(1)),
+                    "warm_up_cpu_s": float(m.group(2)),
+                    "cpu_at_warm_seen_s": None if cpu is None else round(cpu, 2),
+                }
         time.sleep(0.2)
     raise ContainerCheckError(f"{container} logged no 'warm-up done' within {timeout} s")
 
@@ -503,7 +516,7 @@ def bring_up(run: Run, key: str) -> None:
     assert started[0].host_port is not None
     first_plan = timed_plan(started[0].host_port, key)
     memory_at_ready = {c.name: round(memory_mib(c.name), 1) for c in started}
-    warm = [wait_warm_up(c.name, t_run[str(i)]) for i, c in enumerate(started, start=1)]
+    warm = [wait_warm_up(c.name) for c in started]
     healthy = [round(run.wait_healthy(c.name), 2) for c in started]
     run.results["replicas"] = [
         {
@@ -742,6 +755,7 @@ def main(argv: list[str]) -> int:
                 ("router", "zenoh-router"),
                 ("proxy", "proxy"),
             )
+            if not (name == "tests" and args.no_tests_image)  # maybe never built
         }
         log(f"images: {run.results['images_mb']}")
         bring_up(run, key)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The container images built and docker/compose.yaml's topology run for real, on this machine.
 #
-#   bash scripts/container_test.sh            # scripts/test.sh runs it after pytest (CI too)
+#   bash scripts/container_test.sh                      # everything (not run by scripts/test.sh nor CI)
+#   GMMGRASP_CONTAINER_TESTS_IMAGE=0 bash scripts/container_test.sh   # without the tests image
 #
 # 1. A Docker engine: used if one answers; else Debian's docker.io is installed if absent and dockerd
 #    started with no bridge network (--bridge=none --iptables=false: every container on the host's
@@ -19,7 +20,9 @@
 #    build, a SIGKILL and restart, the listener check; it removes every container it made.
 #
 # Variables: PYTHON_IMAGE (a base to use), GMMGRASP_CONTAINER_WORK (work folder, default
-# /var/tmp/gmmgrasp-container: the debootstrap cache, dockerd's log, the run's logs).
+# /var/tmp/gmmgrasp-container: the debootstrap cache, dockerd's log, the run's logs),
+# GMMGRASP_CONTAINER_TESTS_IMAGE=0 (neither build nor run the tests image: the topology, the worker
+# build, the SIGKILL and the listener check only; the suite itself runs in scripts/test.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 WORK=${GMMGRASP_CONTAINER_WORK:-/var/tmp/gmmgrasp-container}
@@ -117,7 +120,8 @@ build() {  # build TARGET TAG [DOCKERFILE]
 }
 build service "$(image_of gmmgrasp)"
 build worker "$(image_of worker)"
-build tests "$(image_of tests)"
+tests_image=(); if [[ ${GMMGRASP_CONTAINER_TESTS_IMAGE:-1} == 0 ]]; then tests_image=(--no-tests-image); else
+  build tests "$(image_of tests)"; fi
 standins=()
 for svc_target in zenoh-router:zenohd proxy:nginx; do
   svc=${svc_target%%:*}; target=${svc_target##*:}; image=$(image_of "$svc")
@@ -131,5 +135,5 @@ docker image prune -f >/dev/null  # the dangling layers of earlier builds, not t
 
 # ------------------------------------------------------------------------------ 5. the topology
 say "images ready after $(($(date +%s) - t_start)) s; running the topology"
-python scripts/container_test.py --work "$WORK" "${standins[@]}"
+python scripts/container_test.py --work "$WORK" "${standins[@]}" "${tests_image[@]}"
 say "container test done in $(($(date +%s) - t_start)) s"

@@ -86,25 +86,33 @@ def coords_one(R: FloatArray, code: int, q_ref: FloatArray, q_tmp: FloatArray, o
     ``q_ref`` (x, y, z, w) is the tangent representation's reference rotation (ignored otherwise);
     ``q_tmp`` is a (4,) scratch buffer.
     """
+    if code != EULER:
+        _matrix_to_quat(R, q_tmp)
+    coords_from_quat(R, code, q_ref, q_tmp, out)
+
+
+@nb.njit(cache=True, inline="always")
+def coords_from_quat(R: FloatArray, code: int, q_ref: FloatArray, q: FloatArray, out: FloatArray) -> None:
+    """``coords_one`` given ``q = _matrix_to_quat(R)`` (unused for euler): one rotation's quaternion serves
+    the tangent coordinates of several slots (an interpolated query's corners) bit for bit."""
     if code == EULER:
         # R = Rz(yaw) Ry(pitch) Rx(roll): coordinates (roll, pitch, yaw)
         out[0] = math.atan2(R[2, 1], R[2, 2])
         out[1] = math.asin(min(1.0, max(-1.0, -R[2, 0])))
         out[2] = math.atan2(R[1, 0], R[0, 0])
         return
-    _matrix_to_quat(R, q_tmp)
     if code == QUATERNION:
-        out[0] = q_tmp[0]
-        out[1] = q_tmp[1]
-        out[2] = q_tmp[2]
-        out[3] = q_tmp[3]
+        out[0] = q[0]
+        out[1] = q[1]
+        out[2] = q[2]
+        out[3] = q[3]
         return
     if code == ROTVEC:
-        _quat_to_rotvec(q_tmp[0], q_tmp[1], q_tmp[2], q_tmp[3], out)
+        _quat_to_rotvec(q[0], q[1], q[2], q[3], out)
         return
     # TANGENT: log(R_ref^T R), i.e. the quaternion conj(q_ref) * q
     ax, ay, az, aw = -q_ref[0], -q_ref[1], -q_ref[2], q_ref[3]
-    bx, by, bz, bw = q_tmp[0], q_tmp[1], q_tmp[2], q_tmp[3]
+    bx, by, bz, bw = q[0], q[1], q[2], q[3]
     rx = aw * bx + ax * bw + ay * bz - az * by
     ry = aw * by - ax * bz + ay * bw + az * bx
     rz = aw * bz + ax * by - ay * bx + az * bw
@@ -186,9 +194,10 @@ def mixture_logpdf_one(x: FloatArray, log_coef: FloatArray, means: FloatArray, p
                 at += 1
             maha += s * s
         v = c - 0.5 * maha
-        # streaming log-sum-exp: one pass, no temporaries
+        # streaming log-sum-exp: one pass, no temporaries (the first term's rescale, exp(-inf) times
+        # 0, is 0: skipped)
         if v > best:
-            acc = acc * math.exp(best - v) + 1.0
+            acc = 1.0 if best == -math.inf and acc == 0.0 else acc * math.exp(best - v) + 1.0
             best = v
         else:
             acc += math.exp(v - best)
@@ -302,6 +311,40 @@ def class_score(
     return 1, a - b
 
 
+#: ``query_kernel`` visits a batch of at least this many poses voxel by voxel (``voxel_order``) when it
+#: interpolates: each pose reads the models of 4 voxels, and a large batch scattered over the grid
+#: would fetch them from memory again and again (the order changes no answer, only which pose's is
+#: computed first).
+ORDER_MIN_BATCH = 4096
+
+
+@nb.njit(cache=True)
+def voxel_order(
+    T: FloatArray, origin: FloatArray, inv_res: float, nx: int, ny: int, nz: int
+) -> npt.NDArray[np.int64]:
+    """The poses ``T`` ``(N, 4, 4)`` by their voxel's index (a stable counting sort; off the grid first)."""
+    n = T.shape[0]
+    key = np.empty(n, dtype=np.int64)
+    count = np.zeros(nx * ny * nz + 2, dtype=np.int64)
+    for i in range(n):
+        fx = (T[i, 0, 3] - origin[0]) * inv_res
+        fy = (T[i, 1, 3] - origin[1]) * inv_res
+        fz = (T[i, 2, 3] - origin[2]) * inv_res
+        k = 0
+        if fx >= 0.0 and fy >= 0.0 and fz >= 0.0 and fx < nx and fy < ny and fz < nz:
+            k = (int(fx) * ny + int(fy)) * nz + int(fz) + 1
+        key[i] = k
+        count[k + 1] += 1
+    for k in range(1, count.shape[0]):
+        count[k] += count[k - 1]
+    order = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        k = key[i]
+        order[count[k]] = i
+        count[k] += 1
+    return order
+
+
 @nb.njit(cache=True)
 def query_kernel(
     T: FloatArray,
@@ -343,11 +386,15 @@ def query_kernel(
     """
     n = T.shape[0]
     x = np.empty(dim)
+    xc = np.empty(dim)
     q_tmp = np.empty(4)
     nx, ny, nz = shape[0], shape[1], shape[2]
     inv_res = 1.0 / resolution
     score_mode = calib_x.shape[0] > 0 and calib_x[0] < 0.0
-    for i in range(n):
+    ordered = interpolate and n >= ORDER_MIN_BATCH
+    order = voxel_order(T, origin, inv_res, nx, ny, nz) if ordered else np.empty(0, dtype=np.int64)
+    for at in range(n):
+        i = order[at] if ordered else at
         fx = (T[i, 0, 3] - origin[0]) * inv_res
         fy = (T[i, 1, 3] - origin[1]) * inv_res
         fz = (T[i, 2, 3] - origin[2]) * inv_res
@@ -361,28 +408,32 @@ def query_kernel(
         v = (ix * ny + iy) * nz + iz
         voxel[i] = v
         s = voxel_slot[v]
-        if s < 0:
-            if interpolate:  # next to a modelled voxel, an empty one's pose is not certainly unreachable
-                probability[i] = interpolated_probability(
-                    T[i, 0, 3], T[i, 1, 3], T[i, 2, 3], T[i, :3, :3], origin, resolution, shape,
-                    voxel_slot, code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef,
-                    c_means, c_prec, c_log_scale, r_v, calib_x, calib_y, x, q_tmp,
-                )  # fmt: skip
+        R = T[i, :3, :3]
+        if s < 0 and not interpolate:
+            continue
+        if code != EULER:  # one quaternion serves the own voxel and every interpolation corner
+            _matrix_to_quat(R, q_tmp)
+        if s < 0:  # next to a modelled voxel, an empty one's pose is not certainly unreachable
+            probability[i] = interpolated_probability_q(
+                T[i, 0, 3], T[i, 1, 3], T[i, 2, 3], R, q_tmp, -1, 0.0, x, origin, resolution, shape,
+                voxel_slot, code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef,
+                c_means, c_prec, c_log_scale, r_v, calib_x, calib_y, xc,
+            )  # fmt: skip
             continue
         in_workspace[i] = True
-        coords_one(T[i, :3, :3], code, q_ref[s], q_tmp, x)
-        lh = log_haar_one(x, code)
+        coords_from_quat(R, code, q_ref[s], q_tmp, x)
         if uniform[s]:
-            log_density[i] = lh
+            log_density[i] = log_haar_one(x, code)
         else:
             log_density[i] = mixture_logpdf_one(x, log_coef[s], means[s], prec[s])
         if interpolate:
-            probability[i] = interpolated_probability(
-                T[i, 0, 3], T[i, 1, 3], T[i, 2, 3], T[i, :3, :3], origin, resolution, shape, voxel_slot,
-                code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef, c_means, c_prec,
-                c_log_scale, r_v, calib_x, calib_y, x, q_tmp,
+            probability[i] = interpolated_probability_q(
+                T[i, 0, 3], T[i, 1, 3], T[i, 2, 3], R, q_tmp, s, log_density[i], x, origin, resolution,
+                shape, voxel_slot, code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode,
+                c_log_coef, c_means, c_prec, c_log_scale, r_v, calib_x, calib_y, xc,
             )  # fmt: skip
             continue
+        lh = log_haar_one(x, code)
         if lh == -math.inf:
             continue
         if score_mode:
@@ -434,16 +485,63 @@ def slot_probability(
 ) -> float:
     """Calibrated probability of orientation ``R`` (3, 3) in slot ``s >= 0`` (``query_kernel``'s, without
     the raw density); ``x`` ``(dim,)`` and ``q_tmp`` ``(4,)`` are scratch buffers."""
-    coords_one(R, code, q_ref[s], q_tmp, x)
-    lh = log_haar_one(x, code)
+    if code != EULER:
+        _matrix_to_quat(R, q_tmp)
+    coords_from_quat(R, code, q_ref[s], q_tmp, x)
+    return coords_probability(
+        x, s, code, False, 0.0, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef, c_means,
+        c_prec, c_log_scale, r_v, calib_x, calib_y,
+    )  # fmt: skip
+
+
+@nb.njit(cache=True, inline="always")
+def coords_probability(
+    x: FloatArray,
+    s: int,
+    code: int,
+    have_lp: bool,
+    lp_known: float,
+    log_coef: FloatArray,
+    means: FloatArray,
+    prec: FloatArray,
+    log_scale: FloatArray,
+    uniform: npt.NDArray[np.bool_],
+    c_mode: npt.NDArray[np.int64],
+    c_log_coef: FloatArray,
+    c_means: FloatArray,
+    c_prec: FloatArray,
+    c_log_scale: FloatArray,
+    r_v: FloatArray,
+    calib_x: FloatArray,
+    calib_y: FloatArray,
+) -> float:
+    """``slot_probability`` at slot ``s``'s chart point ``x``; ``have_lp``: ``lp_known`` is the reachable
+    mixture's log-density there already (a query's own voxel), not evaluated again.
+
+    Score mode skips what the answer does not depend on: the log-Haar density of a two-mixture slot
+    (its class-1 score ``log(r_v p / Z) - log((1 - r_v) p_u / Z_u)`` has none; only its chart-domain
+    test, ``log_haar_one``'s ``-inf``, is kept) and the mixtures of a point outside the chart."""
     if calib_x.shape[0] > 0 and calib_x[0] < 0.0:  # score mode (``SCORE_SPAN``)
-        if lh == -math.inf:
-            return 0.0
-        lp = lh if uniform[s] else mixture_logpdf_one(x, log_coef[s], means[s], prec[s])
+        if code in (ROTVEC, TANGENT):
+            t2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2]
+            if t2 > math.pi * math.pi * (1.0 + 1e-12):  # log_haar_one's -inf
+                return 0.0
+            lh = log_haar_one(x, code) if uniform[s] or c_mode[s] <= 0 else 0.0
+        else:
+            lh = log_haar_one(x, code)
+            if lh == -math.inf:
+                return 0.0
+        if uniform[s]:
+            lp = lh
+        elif have_lp:
+            lp = lp_known
+        else:
+            lp = mixture_logpdf_one(x, log_coef[s], means[s], prec[s])
         cls, sc = class_score(
             x, lh, lp, s, uniform, c_mode, c_log_coef, c_means, c_prec, log_scale, c_log_scale
         )
         return score_to_probability(cls, sc, calib_x, calib_y)
+    lh = log_haar_one(x, code)
     cm = c_mode[s]
     p = 0.0
     if lh == -math.inf:
@@ -454,7 +552,7 @@ def slot_probability(
         z = mixture_logpdf_one(x, c_log_coef[s], c_means[s], c_prec[s]) - lh + c_log_scale[s]
         p = 0.0 if z >= 0.0 else 1.0 - math.exp(z)
     else:
-        lp = mixture_logpdf_one(x, log_coef[s], means[s], prec[s])
+        lp = lp_known if have_lp else mixture_logpdf_one(x, log_coef[s], means[s], prec[s])
         if lp == -math.inf:
             p = 0.0
         else:
@@ -498,6 +596,50 @@ def interpolated_probability(
     (or outside the grid) answers 0. A table's probability thus varies continuously with the position
     instead of jumping at voxel faces. A post-interpolation map (``POST_OFFSET``) then recalibrates a
     non-zero result."""
+    if code != EULER:
+        _matrix_to_quat(R, q_tmp)
+    return interpolated_probability_q(
+        px, py, pz, R, q_tmp, -1, 0.0, x, origin, resolution, shape, voxel_slot, code, q_ref, log_coef,
+        means, prec, log_scale, uniform, c_mode, c_log_coef, c_means, c_prec, c_log_scale, r_v, calib_x,
+        calib_y, x,
+    )  # fmt: skip
+
+
+@nb.njit(cache=True, inline="always")
+def interpolated_probability_q(
+    px: float,
+    py: float,
+    pz: float,
+    R: FloatArray,
+    q: FloatArray,
+    own: int,
+    lp_own: float,
+    x_own: FloatArray,
+    origin: FloatArray,
+    resolution: float,
+    shape: npt.NDArray[np.int64],
+    voxel_slot: npt.NDArray[np.int32],
+    code: int,
+    q_ref: FloatArray,
+    log_coef: FloatArray,
+    means: FloatArray,
+    prec: FloatArray,
+    log_scale: FloatArray,
+    uniform: npt.NDArray[np.bool_],
+    c_mode: npt.NDArray[np.int64],
+    c_log_coef: FloatArray,
+    c_means: FloatArray,
+    c_prec: FloatArray,
+    c_log_scale: FloatArray,
+    r_v: FloatArray,
+    calib_x: FloatArray,
+    calib_y: FloatArray,
+    x: FloatArray,
+) -> float:
+    """``interpolated_probability`` given ``q = _matrix_to_quat(R)`` (one per pose for every corner; unused
+    for euler) and what the query knows of its own voxel, slot ``own`` (``-1``: none): the chart point
+    ``x_own`` and the reachable mixture's log-density ``lp_own`` there (the own voxel is one of the
+    simplex's corners: the axes whose fraction is >= 0.5 come first in the walk). ``x`` is scratch."""
     nx, ny, nz = shape[0], shape[1], shape[2]
     inv_res = 1.0 / resolution
     fx = (px - origin[0]) * inv_res - 0.5
@@ -542,10 +684,18 @@ def interpolated_probability(
         s = voxel_slot[(ix * ny + iy) * nz + iz]
         if s < 0:
             continue
-        total += wt * slot_probability(
-            R, s, code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef,
-            c_means, c_prec, c_log_scale, r_v, calib_x, calib_y, x, q_tmp,
-        )  # fmt: skip
+        if s == own:  # the query's own voxel: its coordinates and reachable density are known
+            p = coords_probability(
+                x_own, s, code, True, lp_own, log_coef, means, prec, log_scale, uniform, c_mode,
+                c_log_coef, c_means, c_prec, c_log_scale, r_v, calib_x, calib_y,
+            )  # fmt: skip
+        else:
+            coords_from_quat(R, code, q_ref[s], q, x)
+            p = coords_probability(
+                x, s, code, False, 0.0, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef,
+                c_means, c_prec, c_log_scale, r_v, calib_x, calib_y,
+            )  # fmt: skip
+        total += wt * p
     k = calib_x.shape[0]
     if total > 0.0 and k > 0 and calib_x[k - 1] >= POST_OFFSET - SCORE_SPAN:
         return interp_one(POST_OFFSET + approach_bin(R) * SCORE_BAND + total, calib_x, calib_y)

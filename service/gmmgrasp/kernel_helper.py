@@ -19,7 +19,10 @@ The helper runs only where it can pay: kernels cached in the shared cache (``GMM
 not numba's in-tree cache of dev venvs), at least two usable cores, and the helper's part not marked as
 compiled: after a helper succeeded, a marker named by the digest of every kernel of its modules
 (``<dir>/numba/warm-<part>-<digest>``) tells the next start that they are in the cache, so a start with
-cached kernels spawns nothing. ``GMMGRASP_KERNEL_HELPER=off`` turns the helper off.
+cached kernels spawns nothing. Nor does a start on a busy machine: with no idle core the helper only
+competes with the other jobs (measured here at load 6-8 on 2 cores: fresh clone to ready 202 s with it,
+188 s without), so by default (``GMMGRASP_KERNEL_HELPER=auto``) it runs only while the 1-minute load
+average leaves a core idle; ``on`` runs it whatever the load, ``off`` never.
 """
 
 from __future__ import annotations
@@ -44,8 +47,9 @@ log = logging.getLogger("gmmgrasp.kernel_helper")
 
 #: The helper's part of the serving warm-ups: ``module:function(robot)``, called in this order.
 PLANNING = ("gmmgrasp.planning.fast_rrt:warm_up", "gmmgrasp.planning.smoothing:warm_up")
-#: ``GMMGRASP_KERNEL_HELPER=off`` (or ``0``): never start a helper (one process compiles everything).
-OFF_ENV = "GMMGRASP_KERNEL_HELPER"
+#: ``GMMGRASP_KERNEL_HELPER``: ``auto`` (default: when a core is idle, the 1-minute load average at most
+#: the usable cores less one), ``on`` (whatever the load) or ``off`` (never: one process compiles all).
+MODE_ENV = "GMMGRASP_KERNEL_HELPER"
 #: A helper still running after this long is stopped (the service then compiles what is missing).
 TIMEOUT_S = 900.0
 
@@ -127,7 +131,10 @@ def start_helper(spec_path: Path | None, calls: Sequence[str] = PLANNING) -> Hel
     from gmmgrasp.kernel_cache import ENV
 
     root = os.environ.get(ENV)
-    if spec_path is None or not root or usable_cores() < 2 or os.environ.get(OFF_ENV, "") in ("0", "off"):
+    mode = os.environ.get(MODE_ENV, "auto").lower()
+    if spec_path is None or not root or usable_cores() < 2 or mode in ("0", "off"):
+        return None
+    if mode != "on" and os.getloadavg()[0] > usable_cores() - 1:  # no idle core: it would only compete
         return None
     digest = part_digest(calls)
     if digest is None:

@@ -39,9 +39,8 @@ def warm_up_robot(loaded: LoadedRobot) -> None:
 def warm_up(robots: Iterable[LoadedRobot]) -> tuple[float, float]:
     """``warm_up_robot`` for each robot, in this thread; then the ``gmmgrasp_warm_up_*`` gauges set and
     a log line. Returns its wall and CPU seconds. Where the planning kernels are not in the shared
-    kernel cache, ``kernel_helper`` compiles them in a second process while this one compiles the IK
-    and scoring kernels of the first robot (about 35 s instead of 65 s of a cold start's compiling,
-    on two idle cores)."""
+    kernel cache and a core is idle, ``kernel_helper`` compiles them in a second process while this one
+    compiles the IK and scoring kernels of the first robot."""
     from gmmgrasp.boundary import metrics
 
     todo = list(robots)

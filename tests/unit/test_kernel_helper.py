@@ -40,7 +40,7 @@ print(json.dumps({"helper": helper is not None, "done": done,
 
 
 def _start(cache: Path) -> dict[str, object]:
-    env = {**os.environ, ENV: str(cache), "NUMBA_CACHE_LOCATOR_CLASSES": SHARED}
+    env = {**os.environ, ENV: str(cache), "NUMBA_CACHE_LOCATOR_CLASSES": SHARED, kernel_helper.MODE_ENV: "on"}
     env.pop("NUMBA_CACHE_DIR", None)
     spec = str(available_robots()["panda"])
     proc = subprocess.run(
@@ -65,7 +65,7 @@ def test_the_helper_compiles_and_the_service_loads_then_a_cached_start_spawns_no
     assert second["hits"] == first["hits"]
 
 
-def test_no_helper_without_the_shared_cache_or_a_second_core(
+def test_no_helper_without_the_shared_cache_an_idle_second_core_or_when_off(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     spec = available_robots()["panda"]
@@ -77,10 +77,13 @@ def test_no_helper_without_the_shared_cache_or_a_second_core(
     assert kernel_helper.start_helper(None, CALLS) is None
     monkeypatch.setattr(kernel_helper, "usable_cores", lambda: 2)
     monkeypatch.setattr(kernel_helper, "part_digest", lambda calls: "0123456789abcdef")  # as if shared
-    monkeypatch.setenv(kernel_helper.OFF_ENV, "off")
+    monkeypatch.setenv(kernel_helper.MODE_ENV, "off")
     assert kernel_helper.start_helper(spec, CALLS) is None
-    monkeypatch.delenv(kernel_helper.OFF_ENV)
-    helper = kernel_helper.start_helper(tmp_path / "no-such-robot.toml", CALLS)  # would run, fails at once
+    monkeypatch.setenv(kernel_helper.MODE_ENV, "auto")
+    monkeypatch.setattr(os, "getloadavg", lambda: (1.5, 1.0, 1.0))  # no idle core of two
+    assert kernel_helper.start_helper(spec, CALLS) is None
+    monkeypatch.setattr(os, "getloadavg", lambda: (0.5, 1.0, 1.0))  # one idle: it runs (and fails at once)
+    helper = kernel_helper.start_helper(tmp_path / "no-such-robot.toml", CALLS)
     assert helper is not None
     assert helper.wait() is False
 

@@ -185,14 +185,23 @@ def mixture_logpdf_one(x: FloatArray, log_coef: FloatArray, means: FloatArray, p
         c = log_coef[k]
         if c == -math.inf:
             continue
-        maha = 0.0
-        at = 0
-        for i in range(d):
-            s = 0.0
-            for j in range(i + 1):
-                s += prec[k, at] * (x[j] - means[k, j])
-                at += 1
-            maha += s * s
+        if d == 3:  # the shipped charts': the loop below unrolled, the same operations in its order
+            e0 = x[0] - means[k, 0]
+            e1 = x[1] - means[k, 1]
+            e2 = x[2] - means[k, 2]
+            s0 = 0.0 + prec[k, 0] * e0
+            s1 = 0.0 + prec[k, 1] * e0 + prec[k, 2] * e1
+            s2 = 0.0 + prec[k, 3] * e0 + prec[k, 4] * e1 + prec[k, 5] * e2
+            maha = 0.0 + s0 * s0 + s1 * s1 + s2 * s2
+        else:
+            maha = 0.0
+            at = 0
+            for i in range(d):
+                s = 0.0
+                for j in range(i + 1):
+                    s += prec[k, at] * (x[j] - means[k, j])
+                    at += 1
+                maha += s * s
         v = c - 0.5 * maha
         # streaming log-sum-exp: one pass, no temporaries (the first term's rescale, exp(-inf) times
         # 0, is 0: skipped)
@@ -203,6 +212,8 @@ def mixture_logpdf_one(x: FloatArray, log_coef: FloatArray, means: FloatArray, p
             acc += math.exp(v - best)
     if best == -math.inf:
         return -math.inf
+    if acc == 1.0:  # one term (or the others underflowed): log(1) is 0
+        return best + 0.0
     return best + math.log(acc)
 
 

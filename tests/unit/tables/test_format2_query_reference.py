@@ -87,8 +87,8 @@ def test_query_kernel_answers_as_the_reference(table: ReachabilityTable, interpo
         new = _query(K, table, batch, interpolate)
         ref = _query(REF, table, batch, interpolate)
         assert (ref[0] > 0.0).mean() > 0.3  # not vacuous
-        np.testing.assert_array_equal(new[0], ref[0])  # probability, bit for bit
-        np.testing.assert_array_equal(new[1], ref[1])  # raw log-density
+        np.testing.assert_array_equal(new[0].view(np.uint64), ref[0].view(np.uint64))  # P, bit for bit
+        np.testing.assert_array_equal(new[1].view(np.uint64), ref[1].view(np.uint64))  # raw log-density
         np.testing.assert_array_equal(new[2], ref[2])
         np.testing.assert_array_equal(new[3], ref[3])
 
@@ -108,7 +108,7 @@ def test_frames_kernels_and_lookup_rows_answer_as_the_reference(table: Reachabil
             p = np.zeros((8, Tt.shape[0]))
             module.query_from_frames_kernel(Tb, Tt, *grid, t.rep.code, t.rep.dim, *_model(t), interpolate, p)
             answers.append(p)
-        np.testing.assert_array_equal(answers[0], answers[1])
+        np.testing.assert_array_equal(answers[0].view(np.uint64), answers[1].view(np.uint64))
     slots = np.arange(0, t._r_v.shape[0], max(1, t._r_v.shape[0] // 40), dtype=np.int64)
     node_R = haar_rotations(64, rng)
     rows = []
@@ -118,3 +118,20 @@ def test_frames_kernels_and_lookup_rows_answer_as_the_reference(table: Reachabil
         module.build_lookup_rows(slots, node_R, t.rep.code, t.rep.dim, *_model(t), values, built)
         rows.append(values)
     np.testing.assert_array_equal(rows[0], rows[1])
+
+
+@pytest.mark.parametrize("dim", [3, 4])
+def test_mixture_log_density_answers_as_the_reference(dim: int) -> None:
+    """The unrolled 3-D Mahalanobis term and the one-term log-sum-exp, on random mixtures with padding."""
+    rng = np.random.default_rng(13)
+    n, m, packed = 4000, 6, dim * (dim + 1) // 2
+    x = rng.normal(size=(n, dim))
+    slot = rng.integers(-1, 50, size=n)
+    log_coef = rng.normal(size=(50, m))
+    log_coef[rng.random((50, m)) < 0.4] = -np.inf  # padding components; some slots keep one term
+    means = rng.normal(size=(50, m, dim)).astype(np.float32)
+    prec = rng.normal(size=(50, m, packed)) * 3.0
+    modules: tuple[ModuleType, ModuleType] = (K, REF)
+    new, ref = (mod.mixture_logpdf_batch(x, slot, log_coef, means, prec) for mod in modules)
+    assert np.isfinite(ref).mean() > 0.5
+    np.testing.assert_array_equal(new.view(np.uint64), ref.view(np.uint64))

@@ -933,3 +933,8 @@ def warm_up(robot: Robot) -> None:
         SHORTCUT_ATTEMPTS,
         time.perf_counter() + 1.0,
     )
+    # the checker's own path: the pairs the spheres cannot clear (uncertain_pairs_kernel), which only
+    # states near an obstacle reach, so the empty scene above never calls it
+    spheres = checker.sphere_filter
+    if spheres is not None:
+        spheres.uncertain_pairs(q0, False)

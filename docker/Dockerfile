@@ -95,11 +95,13 @@ ENV PATH=/opt/venv/bin:$PATH \
     GMMGRASP_PORT=8000 \
     GMMGRASP_ZENOH_LISTEN=tcp/0.0.0.0:7447 \
     GMMGRASP_AUTH__REQUIRED=true \
-    GMMGRASP_WARM_UP=background \
+    GMMGRASP_WARM_UP=before-ready \
     RAY_USAGE_STATS_ENABLED=0
-# GMMGRASP_WARM_UP=background: /readyz answers once the tables are loaded and the bus is up; the
-# kernels (compiled into the image below) and collision models are loaded in a thread after that
-# (gmmgrasp.warmup; a request meanwhile gets the same answer, the first plans later).
+# GMMGRASP_WARM_UP=before-ready: /readyz answers once the kernels (compiled into the image below),
+# collision models and one small plan per robot are warm, so a replica a load balancer sends plans to
+# plans at once. `background` answers /readyz once the tables are loaded and the bus is up (about half
+# the CPU to ready), but a plan arriving during the warm-up waits for kernels within its time budget
+# and may fail (gmmgrasp.warmup).
 # HTTP needs API keys (GMMGRASP_AUTH__REQUIRED): give the key lines of `gmmgrasp keys create` in
 # GMMGRASP_AUTH__KEYS_FILE (compose mounts a secret) or GMMGRASP_AUTH__KEYS; without any the service
 # refuses to start. /livez and /readyz stay open for health checks.

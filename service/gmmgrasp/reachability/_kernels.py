@@ -91,7 +91,7 @@ def coords_one(R: FloatArray, code: int, q_ref: FloatArray, q_tmp: FloatArray, o
     coords_from_quat(R, code, q_ref, q_tmp, out)
 
 
-@nb.njit(cache=True, inline="always")
+@nb.njit(cache=True)
 def coords_from_quat(R: FloatArray, code: int, q_ref: FloatArray, q: FloatArray, out: FloatArray) -> None:
     """``coords_one`` given ``q = _matrix_to_quat(R)`` (unused for euler): one rotation's quaternion serves
     the tangent coordinates of several slots (an interpolated query's corners) bit for bit."""
@@ -424,21 +424,15 @@ def query_kernel(
             continue
         if code != EULER:  # one quaternion serves the own voxel and every interpolation corner
             _matrix_to_quat(R, q_tmp)
-        if s < 0:  # next to a modelled voxel, an empty one's pose is not certainly unreachable
-            probability[i] = interpolated_probability_q(
-                T[i, 0, 3], T[i, 1, 3], T[i, 2, 3], R, q_tmp, -1, 0.0, x, origin, resolution, shape,
-                voxel_slot, code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef,
-                c_means, c_prec, c_log_scale, r_v, calib_x, calib_y, xc,
-            )  # fmt: skip
-            continue
-        in_workspace[i] = True
-        coords_from_quat(R, code, q_ref[s], q_tmp, x)
-        if uniform[s]:
-            log_density[i] = log_haar_one(x, code)
-        else:
-            log_density[i] = mixture_logpdf_one(x, log_coef[s], means[s], prec[s])
-        if interpolate:
-            probability[i] = interpolated_probability_q(
+        if s >= 0:
+            in_workspace[i] = True
+            coords_from_quat(R, code, q_ref[s], q_tmp, x)
+            if uniform[s]:
+                log_density[i] = log_haar_one(x, code)
+            else:
+                log_density[i] = mixture_logpdf_one(x, log_coef[s], means[s], prec[s])
+        if interpolate:  # (next to a modelled voxel, an empty one's pose is not certainly unreachable)
+            probability[i] = interpolated_probability(
                 T[i, 0, 3], T[i, 1, 3], T[i, 2, 3], R, q_tmp, s, log_density[i], x, origin, resolution,
                 shape, voxel_slot, code, q_ref, log_coef, means, prec, log_scale, uniform, c_mode,
                 c_log_coef, c_means, c_prec, c_log_scale, r_v, calib_x, calib_y, xc,
@@ -578,50 +572,6 @@ def interpolated_probability(
     py: float,
     pz: float,
     R: FloatArray,
-    origin: FloatArray,
-    resolution: float,
-    shape: npt.NDArray[np.int64],
-    voxel_slot: npt.NDArray[np.int32],
-    code: int,
-    q_ref: FloatArray,
-    log_coef: FloatArray,
-    means: FloatArray,
-    prec: FloatArray,
-    log_scale: FloatArray,
-    uniform: npt.NDArray[np.bool_],
-    c_mode: npt.NDArray[np.int64],
-    c_log_coef: FloatArray,
-    c_means: FloatArray,
-    c_prec: FloatArray,
-    c_log_scale: FloatArray,
-    r_v: FloatArray,
-    calib_x: FloatArray,
-    calib_y: FloatArray,
-    x: FloatArray,
-    q_tmp: FloatArray,
-) -> float:
-    """P of orientation ``R`` at position ``(px, py, pz)`` (base frame, [m]) interpolated linearly
-    between 4 of the 8 voxel centres around it, the corners of the cell's Kuhn simplex holding the
-    position (piecewise linear and continuous, like trilinear interpolation, at half its cost): each
-    corner's voxel answers for the same orientation (``slot_probability``); a voxel without a model
-    (or outside the grid) answers 0. A table's probability thus varies continuously with the position
-    instead of jumping at voxel faces. A post-interpolation map (``POST_OFFSET``) then recalibrates a
-    non-zero result."""
-    if code != EULER:
-        _matrix_to_quat(R, q_tmp)
-    return interpolated_probability_q(
-        px, py, pz, R, q_tmp, -1, 0.0, x, origin, resolution, shape, voxel_slot, code, q_ref, log_coef,
-        means, prec, log_scale, uniform, c_mode, c_log_coef, c_means, c_prec, c_log_scale, r_v, calib_x,
-        calib_y, x,
-    )  # fmt: skip
-
-
-@nb.njit(cache=True, inline="always")
-def interpolated_probability_q(
-    px: float,
-    py: float,
-    pz: float,
-    R: FloatArray,
     q: FloatArray,
     own: int,
     lp_own: float,
@@ -647,8 +597,16 @@ def interpolated_probability_q(
     calib_y: FloatArray,
     x: FloatArray,
 ) -> float:
-    """``interpolated_probability`` given ``q = _matrix_to_quat(R)`` (one per pose for every corner; unused
-    for euler) and what the query knows of its own voxel, slot ``own`` (``-1``: none): the chart point
+    """P of orientation ``R`` at position ``(px, py, pz)`` (base frame, [m]) interpolated linearly
+    between 4 of the 8 voxel centres around it, the corners of the cell's Kuhn simplex holding the
+    position (piecewise linear and continuous, like trilinear interpolation, at half its cost): each
+    corner's voxel answers for the same orientation (``slot_probability``); a voxel without a model
+    (or outside the grid) answers 0. A table's probability thus varies continuously with the position
+    instead of jumping at voxel faces. A post-interpolation map (``POST_OFFSET``) then recalibrates a
+    non-zero result.
+
+    Given ``q = _matrix_to_quat(R)`` (one per pose for every corner; unused
+    for euler) and what the query knows of its own voxel, slot ``own`` (negative: none): the chart point
     ``x_own`` and the reachable mixture's log-density ``lp_own`` there (the own voxel is one of the
     simplex's corners: the axes whose fraction is >= 0.5 come first in the walk). ``x`` is scratch."""
     nx, ny, nz = shape[0], shape[1], shape[2]
@@ -695,18 +653,14 @@ def interpolated_probability_q(
         s = voxel_slot[(ix * ny + iy) * nz + iz]
         if s < 0:
             continue
-        if s == own:  # the query's own voxel: its coordinates and reachable density are known
-            p = coords_probability(
-                x_own, s, code, True, lp_own, log_coef, means, prec, log_scale, uniform, c_mode,
-                c_log_coef, c_means, c_prec, c_log_scale, r_v, calib_x, calib_y,
-            )  # fmt: skip
-        else:
+        xs = x_own  # the query's own voxel: its coordinates and reachable density are known
+        if s != own:
             coords_from_quat(R, code, q_ref[s], q, x)
-            p = coords_probability(
-                x, s, code, False, 0.0, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef,
-                c_means, c_prec, c_log_scale, r_v, calib_x, calib_y,
-            )  # fmt: skip
-        total += wt * p
+            xs = x
+        total += wt * coords_probability(
+            xs, s, code, s == own, lp_own, log_coef, means, prec, log_scale, uniform, c_mode, c_log_coef,
+            c_means, c_prec, c_log_scale, r_v, calib_x, calib_y,
+        )  # fmt: skip
     k = calib_x.shape[0]
     if total > 0.0 and k > 0 and calib_x[k - 1] >= POST_OFFSET - SCORE_SPAN:
         return interp_one(POST_OFFSET + approach_bin(R) * SCORE_BAND + total, calib_x, calib_y)
@@ -803,11 +757,13 @@ def query_from_frames_kernel(
                 continue
             base_tcp_rotation(Tb, Tt, R)
             if interpolate:
+                if code != EULER:
+                    _matrix_to_quat(R, q_tmp)
                 probability[n, j] = interpolated_probability(
                     fx * resolution + origin[0], fy * resolution + origin[1], fz * resolution + origin[2],
-                    R, origin, resolution, shape, voxel_slot, code, q_ref, log_coef, means, prec,
-                    log_scale, uniform, c_mode, c_log_coef, c_means, c_prec, c_log_scale, r_v, calib_x,
-                    calib_y, x, q_tmp,
+                    R, q_tmp, -1, 0.0, x, origin, resolution, shape, voxel_slot, code, q_ref, log_coef,
+                    means, prec, log_scale, uniform, c_mode, c_log_coef, c_means, c_prec, c_log_scale, r_v,
+                    calib_x, calib_y, x,
                 )  # fmt: skip
                 continue
             probability[n, j] = slot_probability(
@@ -1004,11 +960,13 @@ def lookup_from_frames_kernel(
                 continue
             exact += 1
             if interpolate:
+                if code != EULER:
+                    _matrix_to_quat(R, q_tmp)
                 probability[n, j] = interpolated_probability(
                     fx * resolution + origin[0], fy * resolution + origin[1], fz * resolution + origin[2],
-                    R, origin, resolution, shape, voxel_slot, code, q_ref, log_coef, means, prec,
-                    log_scale, uniform, c_mode, c_log_coef, c_means, c_prec, c_log_scale, r_v, calib_x,
-                    calib_y, x, q_tmp,
+                    R, q_tmp, -1, 0.0, x, origin, resolution, shape, voxel_slot, code, q_ref, log_coef,
+                    means, prec, log_scale, uniform, c_mode, c_log_coef, c_means, c_prec, c_log_scale, r_v,
+                    calib_x, calib_y, x,
                 )  # fmt: skip
                 continue
             probability[n, j] = slot_probability(

@@ -510,8 +510,11 @@ def _plan_options(
     return options.model_copy(update=tries)
 
 
-def _plan_tsr_set(loaded: LoadedRobot, request: PlanRequest, limits: Limits) -> grasp_domain.TSRSet:
-    """The plan's grasp regions, built and limited exactly as ``/grasps`` builds them."""
+def _plan_tsr_set(
+    loaded: LoadedRobot, request: PlanRequest | schemas.BasePlacementRequest, limits: Limits
+) -> grasp_domain.TSRSet:
+    """The grasp regions of a plan (or base placement), built and limited exactly as ``/grasps`` builds
+    them."""
     grasp_request = GraspsRequest(
         object_pose=request.object_pose,
         object=request.object,
@@ -845,14 +848,7 @@ def base_placement(
     check_interval(request.yaw, "/yaw")
     mobile = _mobile_base(robot.spec, request)
     T_map_object = pose_to_matrix(request.object_pose, "/object_pose")
-    grasp_request = GraspsRequest(
-        object_pose=request.object_pose,
-        object=request.object,
-        tsrs=request.tsrs,
-        gripper=request.gripper,
-        template_options=request.template_options,
-    )
-    tsr_set = grasp_tsr_set(loaded, grasp_request, limits)
+    tsr_set = _plan_tsr_set(loaded, request, limits)
     # map-frame obstacles are not validated as a scene here: a map may lie far from its origin; each
     # verification validates the obstacles within the arm's reach, in the arm's base frame
     floor = tuple(

@@ -714,6 +714,15 @@ def measure_accuracy(
     return report
 
 
+#: The accuracy figures a manifest repeats from the table's report.
+HEADLINE_KEYS = ("n_poses", "n_reachable", "precision_at_recall_90", "recall_at_recall_90", "brier", "auc")
+
+
+def accuracy_headline(accuracy: dict[str, Any]) -> dict[str, Any]:
+    """A manifest's ``accuracy_headline``: the ``HEADLINE_KEYS`` of an accuracy report (None if absent)."""
+    return {k: accuracy.get(k) for k in HEADLINE_KEYS}
+
+
 def _write_manifest(
     out: Path,
     summary: BuildSummary,
@@ -747,17 +756,7 @@ def _write_manifest(
         "representation": meta["representation"],
         "build": meta["build"],
         "stats": meta["stats"],
-        "accuracy_headline": {
-            k: acc.get(k)
-            for k in (
-                "n_poses",
-                "n_reachable",
-                "precision_at_recall_90",
-                "recall_at_recall_90",
-                "brier",
-                "auc",
-            )
-        },
+        "accuracy_headline": accuracy_headline(acc),
         "code_version": meta["code_version"],
         # relative to the manifest's folder; null when the build drew none (or it failed: see stderr)
         "report": summary.report.relative_to(out.parent).as_posix() if summary.report else None,

@@ -22,7 +22,13 @@ from typing import Any
 
 import numpy as np
 
-from gmmgrasp.jobs.build import _atomic_write_text, code_version, measure_accuracy, plan_build
+from gmmgrasp.jobs.build import (
+    _atomic_write_text,
+    accuracy_headline,
+    code_version,
+    measure_accuracy,
+    plan_build,
+)
 from gmmgrasp.jobs.options import BuildOptions
 from gmmgrasp.kinematics import IKOptions, kinematics_for
 from gmmgrasp.robots import load_robot
@@ -122,17 +128,7 @@ def _update_manifest(src: Path, out: Path, meta: dict[str, Any], command: str, s
             "file_bytes": out.stat().st_size,
             "arrays_sha256": meta["arrays_sha256"],
             "code_version": meta["code_version"],
-            "accuracy_headline": {
-                k: acc.get(k)
-                for k in (
-                    "n_poses",
-                    "n_reachable",
-                    "precision_at_recall_90",
-                    "recall_at_recall_90",
-                    "brier",
-                    "auc",
-                )
-            },
+            "accuracy_headline": accuracy_headline(acc),
             "recalibration": {
                 "command": command,
                 "method": meta["recalibration"]["method"],

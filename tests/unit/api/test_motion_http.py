@@ -217,9 +217,11 @@ def test_a_goal_flood_is_refused_fast(client: TestClient) -> None:
         ({"type": "joints", "positions": ["a"] * 200_000}, 422),
         ({"type": "tsrs", "tsrs": [1] * 100_000}, 413),
     ):
-        t0 = time.perf_counter()
+        # bounded by CPU, not wall time (a loaded CI machine stretches the wall clock): a validator
+        # that expanded the flood element by element spent 10-40 s of CPU on bodies like these
+        t0 = time.process_time()
         r = client.post(
             URL, content=json.dumps({"goal": goal}).encode(), headers={"content-type": "application/json"}
         )
-        assert r.status_code == status and time.perf_counter() - t0 < 2.0, r.text[:300]
+        assert r.status_code == status and time.process_time() - t0 < 3.0, r.text[:300]
         assert len(r.content) < 4096

@@ -31,12 +31,14 @@ import pinocchio as pin
 
 import gmmgrasp
 from gmmgrasp.errors import GmmGraspError, InvalidInputError
-from gmmgrasp.jobs.chunk import ACCURACY_STREAM, CALIBRATION_STREAM, PREPASS_STREAM, ChunkTask, run_chunk
+from gmmgrasp.jobs.chunk import ACCURACY_STREAM, PREPASS_STREAM, ChunkTask, run_chunk
 from gmmgrasp.jobs.options import BuildOptions, ReportOptions, RunOptions
 from gmmgrasp.kinematics import ArmKinematics, kinematics_for
 from gmmgrasp.reachability.sampling import random_poses_in_boxes
 from gmmgrasp.robots import Robot, load_robot
 from gmmgrasp.tables.accuracy import accuracy_report, group_report
+from gmmgrasp.tables.calibration import calibrate_table_arrays
+from gmmgrasp.tables.evaluate import REPORT_SEED_OFFSET, region_report
 from gmmgrasp.tables.format import FORMAT_VERSION, SLOT_EMPTY, SLOT_NOT_SAMPLED, write_table_file
 from gmmgrasp.tables.grid import VoxelGrid
 from gmmgrasp.tables.table import ReachabilityTable, load_table
@@ -356,13 +358,18 @@ def build_table(
     metadata = _table_metadata(robot.name, robot.model_hash, plan, options, content_hash, started_utc, stats)
     bayes = ReachabilityTable(arrays, metadata, None)
     table = bayes
-    if options.recalibration_poses > 0:
-        arrays["calib_x"], arrays["calib_y"], metadata["recalibration"] = recalibrate(
-            bayes, plan, kin, options
-        )
+    if options.recalibration_poses + options.recalibration_region_poses > 0:
+        cal = calibrate(robot, kin, arrays, metadata, options)
+        arrays["calib_x"], arrays["calib_y"], metadata["recalibration"] = cal
+        metadata["query"] = {"position": "simplex"}
         table = ReachabilityTable(arrays, metadata, None)
     if options.accuracy_poses > 0:
         metadata["accuracy"] = measure_accuracy(table, plan, kin, options, uncalibrated=bayes)
+        metadata["accuracy"]["regions"] = region_report(
+            robot, table, kin, options.oracle_ik, n_uniform=options.accuracy_poses,
+            n_region_per_kind=options.accuracy_poses // 2, n_fk_per_kind=options.accuracy_poses // 5,
+            seed=options.seed + REPORT_SEED_OFFSET,
+        )  # fmt: skip
     summary.wall_seconds = time.perf_counter() - started
     stats["wall_seconds"] = summary.wall_seconds
     store.record_run(started_utc, summary.wall_seconds, summary.chunks_computed, cmd)
@@ -622,36 +629,23 @@ def accuracy_poses(plan: BuildPlan, n: int, rng: np.random.Generator) -> FloatAr
     return random_poses_in_boxes(plan.grid.lower_corner(v), plan.grid.resolution, rng)
 
 
-def recalibrate(
-    table: ReachabilityTable, plan: BuildPlan, kin: ArmKinematics, options: BuildOptions
+def calibrate(
+    robot: Robot, kin: ArmKinematics, arrays: dict[str, Any], metadata: dict[str, Any], options: BuildOptions
 ) -> tuple[npt.NDArray[np.float32], npt.NDArray[np.float32], dict[str, Any]]:
-    """Isotonic map from the Bayes probability to the IK oracle's frequency, on fresh poses.
+    """The table's format-2 calibration (``tables.calibration.calibrate_table_arrays``: per-class score
+    maps, no floor, fitted on fresh oracle-labelled uniform and grasp-region poses, never a report's),
+    exactly as ``gmmgrasp recalibrate-table`` with the same pose counts fits it on the built table.
 
-    The Bayes estimate ranks poses well but is biased low in the middle range: the build's cheap IK
-    misses some reachable poses and the mixtures smooth sharp reachability edges. A monotone map
-    fitted on its own fresh, oracle-labelled poses (never the accuracy report's) fixes the scale
-    without changing the ranking. Only in-workspace poses are used; outside, P stays 0.
-    """
-    from sklearn.isotonic import IsotonicRegression
-
-    rng = np.random.default_rng(np.random.SeedSequence(options.seed, spawn_key=(CALIBRATION_STREAM,)))
-    T = accuracy_poses(plan, options.recalibration_poses, rng)
-    y = kin.ik_batch(T, options=options.oracle_ik, rng=int(rng.integers(0, 2**62))).success
-    q = table.query(T)
-    sel = q.in_workspace
-    info: dict[str, Any] = {"poses": int(T.shape[0]), "in_workspace": int(sel.sum()), "method": "isotonic"}
-    if int(sel.sum()) < 50 or y[sel].all() or not y[sel].any():
-        info["skipped"] = "too few in-workspace poses of both classes"
-        return np.zeros(0, np.float32), np.zeros(0, np.float32), info
-    iso = IsotonicRegression(y_min=0.0, y_max=1.0, increasing=True, out_of_bounds="clip")
-    iso.fit(q.probability[sel], y[sel].astype(np.float64))
-    xs, first = np.unique(np.asarray(iso.X_thresholds_, dtype=np.float64), return_index=True)
-    ys = np.clip(np.asarray(iso.y_thresholds_, dtype=np.float64)[first], 0.0, 1.0)
-    # a small slope makes the map strictly increasing: isotonic steps would create ties and move
-    # the precision-at-recall cut; with it, the ranking of poses is exactly the Bayes one
-    ys = (np.maximum.accumulate(ys) + 1e-3 * xs) / (1.0 + 1e-3)
-    info["knots"] = int(xs.size)
-    return xs.astype(np.float32), ys.astype(np.float32), info
+    The models' own probabilities rank poses well but are biased low in the middle range: the build's
+    cheap IK misses some reachable poses and the mixtures smooth sharp reachability edges. The monotone
+    maps fix the scale per voxel class without changing the ranking inside a class."""
+    cx, cy, info = calibrate_table_arrays(
+        robot, kin, options.oracle_ik, arrays, metadata, seed=options.seed,
+        uniform_poses=options.recalibration_poses, region_poses_per_kind=options.recalibration_region_poses,
+    )  # fmt: skip
+    info["code_version"] = code_version()
+    info["utc"] = dt.datetime.now(dt.UTC).isoformat(timespec="seconds")
+    return cx, cy, info
 
 
 def measure_accuracy(

@@ -30,6 +30,10 @@ def _oracle_ik() -> IKOptions:
     return IKOptions.planning()
 
 
+#: Options that shape no chunk (the calibration and the reports after assembly): not in the hash.
+_NOT_IN_CHUNKS = {"accuracy_poses", "oracle_ik", "recalibration_poses", "recalibration_region_poses"}
+
+
 class BuildOptions(BaseModel):
     """Everything the table's content depends on; its hash keys the checkpoints.
 
@@ -77,9 +81,13 @@ class BuildOptions(BaseModel):
     gmm: GMMOptions = Field(default_factory=GMMOptions)
     accuracy_poses: int = Field(5000, ge=0, description="fresh random poses of the accuracy report")
     recalibration_poses: int = Field(
-        5000,
+        10_000,
         ge=0,
-        description="fresh IK-labelled poses (not the accuracy ones) fitting the isotonic recalibration",
+        description="fresh uniform oracle-labelled poses (not a report's) fitting the format-2 calibration "
+        "(0: none)",
+    )
+    recalibration_region_poses: int = Field(
+        5000, ge=0, description="fresh grasp-region fit poses per grasp kind (top, side), next to the uniform"
     )
     oracle_ik: IKOptions = Field(default_factory=_oracle_ik, description="IK oracle of the accuracy report")
 
@@ -92,7 +100,7 @@ class BuildOptions(BaseModel):
 
     def content_hash(self, model_hash: str) -> str:
         """sha256 of the options that shape the chunks, plus the robot model hash."""
-        payload = self.model_dump(mode="json", exclude={"accuracy_poses", "oracle_ik", "recalibration_poses"})
+        payload = self.model_dump(mode="json", exclude=_NOT_IN_CHUNKS)
         text = json.dumps({"options": payload, "model_hash": model_hash, "chunk_format": 1}, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()
 

@@ -20,8 +20,6 @@ import time
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from gmmgrasp.jobs.build import (
     _atomic_write_text,
     accuracy_headline,
@@ -32,14 +30,12 @@ from gmmgrasp.jobs.build import (
 from gmmgrasp.jobs.options import BuildOptions
 from gmmgrasp.kinematics import IKOptions, kinematics_for
 from gmmgrasp.robots import load_robot
-from gmmgrasp.tables.calibration import fit_score_calibration, uncalibrated
-from gmmgrasp.tables.evaluate import labelled_sets, region_report
+from gmmgrasp.tables.calibration import FIT_STREAM, calibrate_table_arrays, uncalibrated
+from gmmgrasp.tables.evaluate import REPORT_SEED_OFFSET, region_report
 from gmmgrasp.tables.format import FORMAT_VERSION, read_table_file, write_table_file
 from gmmgrasp.tables.table import ReachabilityTable, load_table
 
-FIT_STREAM = 4  # next to gmmgrasp.jobs.chunk's streams 0-3
-#: Seed offset of the grasp-region report's poses (never the fit poses' seed).
-REPORT_SEED_OFFSET = 1_000_003
+__all__ = ["FIT_STREAM", "REPORT_SEED_OFFSET", "recalibrate_table"]
 
 
 def recalibrate_table(
@@ -72,12 +68,10 @@ def recalibrate_table(
     oracle = IKOptions(**options.oracle_ik.model_dump())
 
     bayes = uncalibrated(arrays, metadata)
-    rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(FIT_STREAM,)))
-    sets = labelled_sets(robot, bayes, kin, oracle, uniform_poses, region_poses_per_kind, rng)
-    T_fit = np.concatenate([T for T, _ in sets.values()])
-    y_fit = np.concatenate([y for _, y in sets.values()])
-    cx, cy, info = fit_score_calibration(arrays, metadata, T_fit, y_fit, interpolate, post_maps)
-
+    cx, cy, info = calibrate_table_arrays(
+        robot, kin, oracle, arrays, metadata, seed=seed, uniform_poses=uniform_poses,
+        region_poses_per_kind=region_poses_per_kind, interpolate=interpolate, post_maps=post_maps,
+    )  # fmt: skip
     new_arrays = dict(arrays)
     new_arrays["calib_x"], new_arrays["calib_y"] = cx, cy
     meta = dict(metadata)
@@ -85,10 +79,6 @@ def recalibrate_table(
     previous_accuracy = metadata.get("accuracy") or {}
     info.update(
         {
-            "fit_poses": {k: int(y.size) for k, (_, y) in sets.items()},
-            "fit_reachable": {k: int(y.sum()) for k, (_, y) in sets.items()},
-            "fit_seed": seed,
-            "fit_stream": FIT_STREAM,
             "previous": metadata.get("recalibration"),
             "code_version": code_version(),
             "utc": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),

@@ -27,6 +27,7 @@ def tiny_options(robot: str = "panda", **overrides: object) -> BuildOptions:
         "chunk_size": 4,
         "accuracy_poses": 400,
         "recalibration_poses": 300,
+        "recalibration_region_poses": 150,
         "fk_prepass_samples": 20_000,
         "complement_samples": 40,
         "complement_max_attempts": 600,
@@ -76,6 +77,8 @@ def build_small_table(
         region=region,
         gmm=GMMOptions(selection="bic", max_components=2, domain_mc_samples=500),
         accuracy_poses=100,
+        recalibration_poses=1500,
+        recalibration_region_poses=500,
         fk_prepass_samples=0,
         seed=3,
     )

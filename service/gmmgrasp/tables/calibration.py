@@ -20,7 +20,10 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from gmmgrasp.kinematics import ArmKinematics, IKOptions
 from gmmgrasp.reachability import _kernels as K  # noqa: N812  # K reads as the kernels' namespace
+from gmmgrasp.robots import Robot
+from gmmgrasp.tables.evaluate import labelled_sets
 from gmmgrasp.tables.table import ReachabilityTable
 
 FloatArray = npt.NDArray[np.float64]
@@ -34,6 +37,8 @@ MIN_CLASS_POSES = 50
 FALLBACK_KNOTS = 81
 #: A post-interpolation map keeps ``P >= min(P_interpolated, LOW_KEEP)``.
 LOW_KEEP = 0.05
+#: Seed stream of the fit poses (next to ``gmmgrasp.jobs.chunk``'s streams 0-3): never a report's poses.
+FIT_STREAM = 4
 
 
 def class_scores(table: ReachabilityTable, T: FloatArray) -> tuple[IntArray, FloatArray]:
@@ -162,4 +167,39 @@ def fit_score_calibration(
             cx = np.r_[cx, (xs + K.POST_OFFSET + k * K.SCORE_BAND).astype(np.float32)]
             cy = np.r_[cy, ys.astype(np.float32)]
     info["knots"] = int(cx.size)
+    return cx, cy, info
+
+
+def calibrate_table_arrays(
+    robot: Robot,
+    kin: ArmKinematics,
+    oracle: IKOptions,
+    arrays: Mapping[str, npt.NDArray[Any]],
+    metadata: dict[str, Any],
+    *,
+    seed: int,
+    uniform_poses: int,
+    region_poses_per_kind: int,
+    interpolate: bool = True,
+    post_maps: bool = False,
+) -> tuple[npt.NDArray[np.float32], npt.NDArray[np.float32], dict[str, Any]]:
+    """The format-2 calibration of a table's models, as ``build-table`` and ``recalibrate-table`` fit it:
+    fresh fit poses from ``SeedSequence(seed, (FIT_STREAM,))`` (``uniform_poses`` as the build's accuracy
+    set draws them, ``region_poses_per_kind`` grasp-region top and side grasps), labelled by ``oracle``,
+    then ``fit_score_calibration``. Returns ``calib_x``, ``calib_y`` and the fit's record (method, per
+    class poses and knots, fit pose counts)."""
+    bayes = uncalibrated(arrays, metadata)
+    rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(FIT_STREAM,)))
+    sets = labelled_sets(robot, bayes, kin, oracle, uniform_poses, region_poses_per_kind, rng)
+    T_fit = np.concatenate([T for T, _ in sets.values()])
+    y_fit = np.concatenate([y for _, y in sets.values()])
+    cx, cy, info = fit_score_calibration(arrays, metadata, T_fit, y_fit, interpolate, post_maps)
+    info.update(
+        {
+            "fit_poses": {k: int(y.size) for k, (_, y) in sets.items()},
+            "fit_reachable": {k: int(y.sum()) for k, (_, y) in sets.items()},
+            "fit_seed": seed,
+            "fit_stream": FIT_STREAM,
+        }
+    )
     return cx, cy, info

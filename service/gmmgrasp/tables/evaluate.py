@@ -30,6 +30,8 @@ HIGH_P = 0.9
 #: Reliability bins with at least this many poses must lie within ``BIN_TOLERANCE`` of the diagonal.
 MIN_BIN_POSES = 20
 BIN_TOLERANCE = 0.08
+#: Seed offset of a table's stored grasp-region report (``seed`` + this; never the fit poses' seed).
+REPORT_SEED_OFFSET = 1_000_003
 
 
 def set_report(p: FloatArray, y: BoolArray) -> dict[str, Any]:

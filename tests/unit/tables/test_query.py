@@ -10,15 +10,34 @@ import pytest
 
 from gmmgrasp.errors import InvalidInputError
 from gmmgrasp.kinematics import kinematics_for
+from gmmgrasp.reachability import _kernels as K  # noqa: N812  # K reads as the kernels' namespace
 from gmmgrasp.reachability import haar_rotations
 from gmmgrasp.robots import Robot
 from gmmgrasp.tables import ReachabilityTable, load_table
 from gmmgrasp.tables.accuracy import accuracy_report, group_report, threshold_for_recall
-from gmmgrasp.tables.format import read_table_file
+from gmmgrasp.tables.calibration import class_scores
+from gmmgrasp.tables.format import read_table_file, write_table_file
+
+#: A format-1 recalibration map (clipped Bayes probability -> P) for the format-1 query path.
+FORMAT1_X = np.array([0.0, 0.1, 0.5, 1.0], np.float32)
+FORMAT1_Y = np.array([0.02, 0.15, 0.8, 0.98], np.float32)
 
 
 @pytest.fixture(scope="module")
-def table(tiny_table_path: Path, panda: Robot) -> ReachabilityTable:
+def table(tiny_table_path: Path, panda: Robot, tmp_path_factory: pytest.TempPathFactory) -> ReachabilityTable:
+    """The tiny build's models as a format-1 table (an isotonic-style map of the clipped Bayes
+    probability, each pose answered from its own voxel): the path the numpy reference follows."""
+    arrays, meta = read_table_file(tiny_table_path)
+    arrays = {**arrays, "calib_x": FORMAT1_X, "calib_y": FORMAT1_Y}
+    meta = {**{k: v for k, v in meta.items() if k != "query"}, "format_version": 1}
+    path = tmp_path_factory.mktemp("format1") / "panda_tiny_v1.npz"
+    write_table_file(path, arrays, meta)
+    return load_table(path, panda)
+
+
+@pytest.fixture(scope="module")
+def built(tiny_table_path: Path, panda: Robot) -> ReachabilityTable:
+    """The tiny table as the build wrote it (format 2)."""
     return load_table(tiny_table_path, panda)
 
 
@@ -75,25 +94,37 @@ def test_query_matches_reference(table: ReachabilityTable) -> None:
     np.testing.assert_array_equal(q.voxel, table.voxel_index(T[:, :3, 3]))
 
 
-def test_reachable_poses_score_higher(table: ReachabilityTable, panda: Robot) -> None:
-    T = _poses(table, 3000, 1, margin=0.0)
+def test_reachable_poses_score_higher(built: ReachabilityTable, panda: Robot) -> None:
+    T = _poses(built, 3000, 1, margin=0.0)
     y = kinematics_for(panda).ik_batch(T, rng=0).success
-    q = table.query(T)
+    q = built.query(T)
     assert y.any() and (~y).any()
     assert q.probability[y].mean() > q.probability[~y].mean() + 0.2
     report = accuracy_report(q.probability, q.density, y)
     assert report["auc"] > 0.75
 
 
-def test_recalibration_is_monotone_and_keeps_the_ranking(table: ReachabilityTable) -> None:
-    assert table.calib_x.size > 1, table.metadata.get("recalibration")
-    assert np.all(np.diff(table.calib_x) > 0) and np.all(np.diff(table.calib_y) > 0)
-    acc = table.accuracy
-    assert acc is not None
-    before = acc["bayes_before_recalibration"]
-    # a strictly increasing map does not change which poses pass a threshold, only the numbers
-    assert acc["precision_at_recall_90"] == pytest.approx(before["precision_at_recall_90"])
-    assert acc["auc"] == pytest.approx(before["auc"])
+def test_build_calibration_is_monotone_per_class_and_keeps_its_ranking(built: ReachabilityTable) -> None:
+    """The build's format-2 maps increase inside each class band, so a voxel class's ranking
+    of poses by score is its ranking by P (without interpolation)."""
+    assert built.calib_x.size > 1, built.metadata.get("recalibration")
+    assert built.calib_x[0] < 0  # score mode
+    for c in range(K.SCORE_CLASSES):
+        band = np.abs(built.calib_x - c * K.SCORE_BAND) <= K.SCORE_SPAN
+        assert band.sum() >= 2
+        # strictly increasing where fitted; a class without fit poses keeps the saturating model map
+        assert np.all(np.diff(built.calib_x[band]) > 0) and np.all(np.diff(built.calib_y[band]) >= 0)
+    arrays, meta = read_table_file(built.path) if built.path else ({}, {})
+    point = ReachabilityTable(arrays, {k: v for k, v in meta.items() if k != "query"}, None)
+    T = _poses(point, 3000, 5, margin=0.0)
+    cls, score = class_scores(point, T)
+    p = point.query(T).probability
+    for c in range(K.SCORE_CLASSES):
+        sel = (cls == c) & np.isfinite(score)
+        if sel.sum() < 2:
+            continue
+        order = np.argsort(score[sel], kind="stable")
+        assert np.all(np.diff(p[sel][order]) >= -1e-6)
 
 
 def test_query_input_checks(table: ReachabilityTable) -> None:

@@ -79,7 +79,7 @@ def test_recalibrated_table_is_format_2_and_verifies(recalibrated: Path) -> None
     assert table.metadata["format_version"] == 2 and table.interpolate
     assert table.calib_x[0] < 0  # score mode
     rec = table.metadata["recalibration"]
-    assert rec["method"] == "class-score isotonic" and rec["previous"]["method"] == "isotonic"
+    assert rec["method"] == "class-score isotonic" and rec["previous"]["method"] == "class-score isotonic"
     acc = table.metadata["accuracy"]
     assert acc["n_poses"] == 400 and "before_recalibration" in acc
     reg = acc["regions"]
@@ -116,13 +116,47 @@ def test_query_from_frames_agrees_with_query(recalibrated: Path) -> None:
 
 
 def test_a_format_1_table_still_loads_and_answers_as_before(tiny_table_path: Path, tmp_path: Path) -> None:
+    """A format-1 table (an isotonic map of the clipped Bayes probability, no interpolation) answers
+    ``interp(P_bayes, calib_x, calib_y)`` from the pose's own voxel, as format-1 readers did."""
     arrays, meta = read_table_file(tiny_table_path)
+    a = dict(arrays)
+    a["calib_x"] = np.array([0.0, 0.2, 0.6, 1.0], np.float32)
+    a["calib_y"] = np.array([0.01, 0.1, 0.9, 0.99], np.float32)
     v1 = tmp_path / "v1.npz"
-    write_table_file(v1, arrays, {**meta, "format_version": 1})
-    old, new = load_table(v1), load_table(tiny_table_path)
+    write_table_file(v1, a, {**{k: v for k, v in meta.items() if k != "query"}, "format_version": 1})
+    old = load_table(v1)
     assert not old.interpolate and old.calib_x[0] >= 0
     T = _poses(old, 500, 2)
-    np.testing.assert_array_equal(old.query(T).probability, new.query(T).probability)
+    q = uncalibrated(arrays, meta).query(T)
+    want = np.where(q.in_workspace, np.interp(q.probability, a["calib_x"], a["calib_y"]), 0.0)
+    np.testing.assert_allclose(old.query(T).probability, want, atol=1e-6)
+    assert np.ptp(want[q.in_workspace]) > 0.5  # the map is really applied across its range
+
+
+def test_build_writes_format_2_as_recalibrate_table_fits_it(tiny_table_path: Path, tmp_path: Path) -> None:
+    """A build's table is format 2 already, and recalibrate-table with the build's fit pose counts
+    refits the very same maps (one calibration code path, one seed stream)."""
+    built = load_table(tiny_table_path)
+    assert built.metadata["format_version"] == 2 and built.interpolate and built.calib_x[0] < 0
+    rec = built.metadata["recalibration"]
+    assert rec["method"] == "class-score isotonic"
+    assert rec["fit_poses"] == {"uniform": 300, "region_top": 150, "region_side": 150}
+    regions_report = built.metadata["accuracy"]["regions"]
+    assert set(regions_report["grasp_region"]["by_kind"]) == {"top", "side"}
+    out = tmp_path / tiny_table_path.name
+    recalibrate_table(
+        tiny_table_path, out, uniform_poses=300, region_poses_per_kind=150, report_poses=100, command="t"
+    )
+    again = load_table(out)
+    np.testing.assert_array_equal(again.calib_x, built.calib_x)
+    np.testing.assert_array_equal(again.calib_y, built.calib_y)
+    # other fit poses give other maps: the comparison above can fail
+    recalibrate_table(
+        tiny_table_path, out, uniform_poses=300, region_poses_per_kind=150, seed=99, report_poses=100,
+        command="t",
+    )  # fmt: skip
+    other = load_table(out)
+    assert other.calib_x.shape != built.calib_x.shape or not np.array_equal(other.calib_y, built.calib_y)
 
 
 def test_score_mode_maps_need_format_2_and_their_bands(recalibrated: Path, tmp_path: Path) -> None:

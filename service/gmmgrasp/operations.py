@@ -774,6 +774,11 @@ def _placement_options(
         max_bases=limits.max_placement_bases,
     )
     overrides.setdefault("n_grasps", min(default_grasps, limits.max_placement_grasps))
+    # the verification's checker holds the arm's scene to the service's bounds, with room for the
+    # target (as a plan's); the floor and base body it adds are the placement's own (VERIFICATION_EXTRAS)
+    verify = placement_domain.PlacementOptions().plan
+    collision_options = verify.collision.model_copy(update={"limits": _scene_limits(limits, 1)})
+    overrides["plan"] = verify.model_copy(update={"collision": collision_options})
     return placement_domain.PlacementOptions(**overrides)
 
 

@@ -86,6 +86,8 @@ Combine = Literal["max", "any"]
 MIN_REGION_AREA = 1e-6
 #: Height of the robot's own mobile base body below the arm mount, as an obstacle for the arm, [m].
 BODY_GAP = 0.03
+#: Obstacles ``verification_scene`` adds to the caller's: the floor slab and the mobile base's body.
+VERIFICATION_EXTRAS = 2
 #: Bases scored per table query between clock checks (64 grasps: ~20-40 ms a block on this machine
 #: exact, ~4 ms with the lookup).
 SCORE_BLOCK = 1024
@@ -711,7 +713,12 @@ def _verify(
     grasps = placement.grasps[: opts.verify_grasps]
     T_base_tcp = T_base_map[None] @ problem.T_map_tcp[grasps]
     target_here = None if target is None else _moved(target, T_base_map)
-    plan_opts = opts.plan.model_copy(update={"seed": opts.seed})
+    # the scene's floor slab and base body are this function's, not the caller's: room for them in the
+    # bound the checker holds the scene to (the caller's obstacles alone are bounded by the caller)
+    limits = opts.plan.collision.limits
+    own = limits.model_copy(update={"max_obstacles": limits.max_obstacles + VERIFICATION_EXTRAS})
+    collision_opts = opts.plan.collision.model_copy(update={"limits": own})
+    plan_opts = opts.plan.model_copy(update={"seed": opts.seed, "collision": collision_opts})
     reached, pst = reach_grasp(
         problem.robot, scene, T_base_tcp, problem.robot.home, plan_opts, target=target_here, clock=clock
     )

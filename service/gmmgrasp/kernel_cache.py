@@ -28,6 +28,18 @@ Functions outside the package, or with the variable unset, fall through to the n
 list (numba's in-tree one). numba keys each entry further by its own version, the signature, the
 function's bytecode and the CPU.
 
+**Shipped kernels.** The repository carries the serving kernels compiled on the machine the tables are
+built on (``kernels/numba/``, the same layout, made by ``scripts/bake_kernels.sh``; ``kernels/MANIFEST.json``
+says for which numba, NumPy, Python and CPU). When the cache has no index for a kernel's digest and the
+shipped folder has one, the locator copies that kernel's files into the cache first (the data files,
+then the index; ``GMMGRASP_SHIPPED_KERNELS_DIR`` names another folder, empty: none). numba then checks
+them as its own: the index's stamp (the kernel digest, not the file's mtime, so a fresh clone's new
+mtimes change nothing), its numba version, and per entry the signature, the bytecode and the CPU (the
+target triple, CPU name and features): on another CPU, or with another numba, the entry does not
+match and the kernel compiles, as with no shipped files. A kernel edited since the bake has another
+digest, so its shipped files are never found (``tests/unit/test_shipped_kernels.py`` fails until it is
+baked again).
+
 ``cache_dir(py_file)`` is a folder for data that the code of one module computes and that is worth
 keeping between starts (``collision.spheres``' mesh covers), keyed by that file's content.
 """
@@ -39,7 +51,10 @@ import builtins
 import dis
 import enum
 import hashlib
+import importlib
+import inspect
 import os
+import shutil
 import sys
 import types
 from functools import cache, lru_cache
@@ -52,7 +67,10 @@ from numba.core.caching import _CacheLocator
 from numba.core.dispatcher import Dispatcher
 
 ENV = "GMMGRASP_KERNEL_CACHE_DIR"
+#: The shipped kernels' folder (set: that folder, empty: none; unset: ``kernels/`` of the checkout).
+SHIPPED_ENV = "GMMGRASP_SHIPPED_KERNELS_DIR"
 PACKAGE_DIR = Path(__file__).resolve().parent
+MANIFEST = "MANIFEST.json"
 PACKAGE = __name__.split(".")[0]
 _GLOBAL_OPS = frozenset({"LOAD_GLOBAL", "LOAD_NAME"})
 _ATTR_OPS = frozenset({"LOAD_ATTR", "LOAD_METHOD"})
@@ -299,7 +317,65 @@ class SharedSourceLocator(_CacheLocator):  # type: ignore[misc,unused-ignore]  #
             self.ensure_cache_path()
         except OSError:  # not writable: numba's next locator
             return None
+        shipped = shipped_root()
+        if shipped is not None:
+            install_shipped(
+                shipped / "numba" / rel, Path(self._cache_path), filename_base(py_func, py_file, self.digest)
+            )
         return self
+
+
+def shipped_root() -> Path | None:
+    """The shipped kernels' folder: ``GMMGRASP_SHIPPED_KERNELS_DIR`` (empty: none), else ``kernels/`` of
+    the checkout the package runs from, when it holds a manifest."""
+    value = os.environ.get(SHIPPED_ENV)
+    if value is not None:
+        return Path(value).expanduser() if value else None
+    folder = PACKAGE_DIR.parents[1] / "kernels"
+    return folder if (folder / MANIFEST).is_file() else None
+
+
+def filename_base(py_func: types.FunctionType, py_file: str, digest: str) -> str:
+    """The name numba gives a kernel's cache files (``numba.core.caching.CacheImpl``), before ``.nbi``
+    and ``.<n>.nbc``, with the kernel digest as its disambiguator."""
+    fullname = f"{Path(py_file).stem}.{py_func.__qualname__}".replace("<", "").replace(">", "")
+    return f"{fullname}-{digest}.py{sys.version_info[0]}{sys.version_info[1]}{getattr(sys, 'abiflags', '')}"
+
+
+def install_shipped(source: Path, dest: Path, base: str) -> bool:
+    """Copy the shipped cache files of one kernel (``<base>.nbi`` and its ``<base>.<n>.nbc``) from
+    ``source`` into ``dest`` when ``dest`` has no index for it; whether it copied. Each file is written
+    under a temporary name and renamed, the index last, so another process never reads an index whose
+    data files are not there yet."""
+    index = dest / f"{base}.nbi"
+    shipped_index = source / f"{base}.nbi"
+    if index.exists() or not shipped_index.is_file():
+        return False
+    try:
+        for data in sorted(source.glob(f"{base}.*.nbc")):
+            _copy(data, dest / data.name)
+        _copy(shipped_index, index)
+    except OSError:  # the kernel compiles, as without shipped files
+        return False
+    return True
+
+
+def _copy(src: Path, dst: Path) -> None:
+    tmp = dst.with_name(f"{dst.name}.tmp.{os.getpid()}")
+    try:
+        shutil.copyfile(src, tmp)
+        os.replace(tmp, dst)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def host_codegen_key() -> tuple[str, str, str]:
+    """What numba's cache index keys each entry by besides the signature and bytecode: the target
+    triple, CPU name and CPU features of this process's code generator."""
+    from numba.core.registry import cpu_target
+
+    triple, name, features = cpu_target.target_context.codegen().magic_tuple()
+    return str(triple), str(name), str(features)
 
 
 def cached_kernels() -> list[dict[str, Any]]:
@@ -317,3 +393,33 @@ def cached_kernels() -> list[dict[str, Any]]:
                      "digest": getattr(loc, "digest", None), "exact": getattr(loc, "exact", None)}
                 )  # fmt: skip
     return out
+
+
+def kernel_modules() -> list[str]:
+    """The modules of the package that define cached kernels (their source says ``cache=True``)."""
+    out = []
+    for path in sorted(PACKAGE_DIR.rglob("*.py")):
+        if path.name != "kernel_cache.py" and "cache=True" in path.read_text():
+            parts = path.relative_to(PACKAGE_DIR).with_suffix("").parts
+            out.append(".".join((PACKAGE, *(parts[:-1] if parts[-1] == "__init__" else parts))))
+    return out
+
+
+def package_kernels() -> list[dict[str, Any]]:
+    """Every cached kernel of ``kernel_modules()`` (imported here), with where the shared cache keeps
+    it: function, digest, exact, folder (under ``<dir>/numba``) and file name base. Meaningful with the
+    shared cache set up in this process before the kernels were decorated (the variables above)."""
+    for name in kernel_modules():
+        importlib.import_module(name)
+    out = []
+    for row in cached_kernels():
+        module, _, qualname = row["function"].rpartition(".")
+        disp = getattr(sys.modules[module], qualname)
+        py_file = inspect.getfile(disp.py_func)
+        folder = _package_folder(py_file)
+        if row["digest"] is None or folder is None:
+            continue  # not in the shared cache
+        row["folder"] = folder.as_posix()
+        row["base"] = filename_base(disp.py_func, py_file, row["digest"])
+        out.append(row)
+    return sorted(out, key=lambda r: str(r["function"]))

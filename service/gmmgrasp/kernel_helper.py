@@ -17,9 +17,11 @@ written), the service compiles them itself, as without a helper.
 
 The helper runs only where it can pay: kernels cached in the shared cache (``GMMGRASP_KERNEL_CACHE_DIR``;
 not numba's in-tree cache of dev venvs), at least two usable cores, and the helper's part not marked as
-compiled: after a helper succeeded, a marker named by the digest of every kernel of its modules
-(``<dir>/numba/warm-<part>-<digest>``) tells the next start that they are in the cache, so a start with
-cached kernels spawns nothing. Nor does a start on a busy machine: with no idle core the helper only
+compiled: after a helper succeeded, a marker named by the digest of every kernel of its modules and
+of this CPU's code-generation key (``<dir>/numba/warm-<part>-<digest>``) tells the next start that they
+are in the cache, so a start with cached kernels spawns nothing; a marker of that name among the
+shipped kernels (``kernel_cache.shipped_root``, made by ``scripts/bake_kernels.sh``) says the same of
+them. Nor does a start on a busy machine: with no idle core the helper only
 competes with the other jobs (measured here at load 6-8 on 2 cores: fresh clone to ready 202 s with it,
 188 s without), so by default (``GMMGRASP_KERNEL_HELPER=auto``) it runs only while the 1-minute load
 average leaves a core idle; ``on`` runs it whatever the load, ``off`` never.
@@ -70,13 +72,14 @@ def _functions(calls: Sequence[str]) -> list[object]:
 
 
 def part_digest(calls: Sequence[str]) -> str | None:
-    """sha256 over the kernel digests of every cached kernel of the calls' modules (hex, 16 chars), or
-    None when one of them is not in the shared kernel cache (the variable unset, a fallback locator)."""
+    """sha256 over this CPU's code-generation key and the kernel digests of every cached kernel of the
+    calls' modules (hex, 16 chars), or None when one of them is not in the shared kernel cache (the
+    variable unset, a fallback locator)."""
     from numba.core.dispatcher import Dispatcher
 
-    from gmmgrasp.kernel_cache import SharedSourceLocator
+    from gmmgrasp.kernel_cache import SharedSourceLocator, host_codegen_key
 
-    h = hashlib.sha256()
+    h = hashlib.sha256(repr(host_codegen_key()).encode())  # kernels compiled for this CPU
     n = 0
     for call in sorted(calls):
         module = importlib.import_module(call.partition(":")[0])
@@ -125,10 +128,23 @@ class Helper:
             self.proc.communicate()
 
 
+def marker_path(calls: Sequence[str] = PLANNING) -> Path | None:
+    """The marker a helper that compiled ``calls`` leaves in the shared kernel cache (named by
+    ``part_digest``), or None without the shared cache."""
+    from gmmgrasp.kernel_cache import ENV
+
+    root = os.environ.get(ENV)
+    digest = part_digest(calls) if root else None
+    if not root or digest is None:
+        return None
+    part = "-".join(c.partition(":")[0].rsplit(".", 1)[-1] for c in calls)
+    return Path(root).expanduser() / "numba" / f"warm-{part}-{digest}"
+
+
 def start_helper(spec_path: Path | None, calls: Sequence[str] = PLANNING) -> Helper | None:
     """Start compiling the kernels of ``calls`` in a helper process, or None when it would not pay
     (see the module's doc). ``spec_path``: a robot spec file the helper loads its robot from."""
-    from gmmgrasp.kernel_cache import ENV
+    from gmmgrasp.kernel_cache import ENV, shipped_root
 
     root = os.environ.get(ENV)
     mode = os.environ.get(MODE_ENV, "auto").lower()
@@ -136,13 +152,11 @@ def start_helper(spec_path: Path | None, calls: Sequence[str] = PLANNING) -> Hel
         return None
     if mode != "on" and os.getloadavg()[0] > usable_cores() - 1:  # no idle core: it would only compete
         return None
-    digest = part_digest(calls)
-    if digest is None:
+    marker = marker_path(calls)
+    if marker is None or marker.exists():
         return None
-    part = "-".join(c.partition(":")[0].rsplit(".", 1)[-1] for c in calls)
-    marker = Path(root).expanduser() / "numba" / f"warm-{part}-{digest}"
-    if marker.exists():
-        return None
+    if (shipped := shipped_root()) is not None and (shipped / "numba" / marker.name).exists():
+        return None  # shipped, compiled for this CPU: the service loads them from there
     cmd = [sys.executable, "-m", "gmmgrasp.kernel_helper", str(spec_path), *calls]
     proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     log.info("kernels not cached: compiling %s in a helper process (pid %d)", ", ".join(calls), proc.pid)

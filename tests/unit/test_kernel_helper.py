@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from gmmgrasp import kernel_helper
-from gmmgrasp.kernel_cache import ENV
+from gmmgrasp.kernel_cache import ENV, SHIPPED_ENV
 from gmmgrasp.robots import available_robots
 
 SHARED = "gmmgrasp.kernel_cache.SharedSourceLocator,InTreeCacheLocator"
@@ -41,6 +41,7 @@ print(json.dumps({"helper": helper is not None, "done": done,
 
 def _start(cache: Path) -> dict[str, object]:
     env = {**os.environ, ENV: str(cache), "NUMBA_CACHE_LOCATOR_CLASSES": SHARED, kernel_helper.MODE_ENV: "on"}
+    env[SHIPPED_ENV] = ""  # the kernels shipped in kernels/ would be loaded: nothing left to compile
     env.pop("NUMBA_CACHE_DIR", None)
     spec = str(available_robots()["panda"])
     proc = subprocess.run(
@@ -95,3 +96,24 @@ def test_a_failing_helper_earns_no_marker(tmp_path: Path) -> None:
     helper = kernel_helper.Helper(proc, tmp_path / "warm-x-0", started=time.monotonic())
     assert helper.wait() is False
     assert not (tmp_path / "warm-x-0").exists()
+
+
+def test_no_helper_where_the_shipped_kernels_have_its_marker(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    spec = available_robots()["panda"]
+    shipped = tmp_path / "shipped"
+    monkeypatch.setenv(ENV, str(tmp_path / "cache"))
+    monkeypatch.setattr(kernel_helper, "usable_cores", lambda: 2)
+    monkeypatch.setattr(kernel_helper, "part_digest", lambda calls: "0123456789abcdef")
+    monkeypatch.setenv(kernel_helper.MODE_ENV, "on")
+    monkeypatch.setenv(SHIPPED_ENV, str(shipped))
+    (shipped / "numba").mkdir(parents=True)
+    marker = kernel_helper.marker_path(CALLS)
+    assert marker is not None and marker.name == "warm-smoothing-0123456789abcdef"
+    (shipped / "numba" / marker.name).touch()  # baked on this CPU, for these kernels' digests
+    assert kernel_helper.start_helper(spec, CALLS) is None
+    (shipped / "numba" / marker.name).unlink()  # not baked (another CPU's key names another marker)
+    helper = kernel_helper.start_helper(tmp_path / "no-such-robot.toml", CALLS)
+    assert helper is not None
+    assert helper.wait() is False

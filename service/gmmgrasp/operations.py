@@ -30,6 +30,7 @@ from gmmgrasp.conversions import (
 )
 from gmmgrasp.errors import InvalidInputError, LimitExceededError, NoTableError
 from gmmgrasp.kinematics import IKOptions
+from gmmgrasp.mesh_wire import MeshFaces, MeshVertices
 from gmmgrasp.planning import motion as motion_planning
 from gmmgrasp.planning import pipeline as planning
 from gmmgrasp.planning.trajectory import JointTrajectory as DomainTrajectory
@@ -52,7 +53,6 @@ from gmmgrasp.schemas import (
     JointTrajectory,
     JointTrajectoryPoint,
     MeshObstacle,
-    MeshTriangle,
     MotionOptionsWire,
     MotionRequest,
     MotionResponse,
@@ -397,13 +397,15 @@ def grasps(loaded: LoadedRobot, request: GraspsRequest, limits: Limits) -> Grasp
 def _mesh_faces(ob: MeshObstacle, pointer: str) -> np.ndarray:
     """``(F, 3)`` int64 vertex indices; an index past the vertices (even past int64) names its triangle."""
     n = len(ob.vertices)
-    for j, t in enumerate(ob.triangles):
-        if any(i >= n for i in t.vertex_indices):
-            where = f"{pointer}/triangles/{j}/vertex_indices"
-            raise InvalidInputError(
-                f"{where}: vertex index {max(t.vertex_indices)} out of range for {n} vertices", field=where
-            )
-    return np.array([t.vertex_indices for t in ob.triangles], dtype=np.int64)
+    faces = ob.triangles.array
+    out = np.flatnonzero((faces >= n).any(axis=1))
+    if out.size:
+        j = int(out[0])
+        where = f"{pointer}/triangles/{j}/vertex_indices"
+        raise InvalidInputError(
+            f"{where}: vertex index {max(ob.triangles.indices(j))} out of range for {n} vertices", field=where
+        )
+    return faces
 
 
 def _obstacle_from_wire(ob: AnyObstacle, pointer: str, T: np.ndarray | None = None) -> collision.Obstacle:
@@ -418,7 +420,7 @@ def _obstacle_from_wire(ob: AnyObstacle, pointer: str, T: np.ndarray | None = No
             return collision.Sphere(ob.radius, T, name=ob.name)
         if isinstance(ob, CylinderObstacle):
             return collision.Cylinder(ob.radius, ob.length, T, name=ob.name)
-        vertices = np.array([(v["x"], v["y"], v["z"]) for v in ob.vertices], dtype=np.float64)
+        vertices = ob.vertices.array
         faces = _mesh_faces(ob, pointer)
         return collision.Mesh(vertices, faces, T, name=ob.name)
     except InvalidInputError as exc:
@@ -442,8 +444,8 @@ def obstacle_to_wire(ob: collision.Obstacle) -> AnyObstacle:
         type="mesh",
         name=ob.name,
         pose=pose,
-        vertices=[{"x": x, "y": y, "z": z} for x, y, z in ob.vertices.tolist()],
-        triangles=[MeshTriangle(vertex_indices=f) for f in ob.faces.tolist()],
+        vertices=MeshVertices(ob.vertices),
+        triangles=MeshFaces(ob.faces),
     )
 
 

@@ -18,6 +18,8 @@ from pydantic.json_schema import JsonSchemaValue
 from pydantic_core import PydanticCustomError, core_schema
 from typing_extensions import TypedDict
 
+from gmmgrasp.mesh_wire import MeshFaces, MeshVertices, faces_list, vertices_list
+
 #: Every wire model and TypedDict validates strictly: no coercion, so a controller's bug is a 422
 #: instead of a plan for the wrong pose. Booleans and strings are not numbers, strings are not
 #: booleans, a number with a fraction is not an integer (JSON integers are accepted for floats, and
@@ -518,15 +520,16 @@ class MeshTriangle(WireModel):
 class MeshObstacle(WireModel):
     """``shape_msgs/Mesh`` posed in the base frame: vertices in [m] in the obstacle frame."""
 
+    # The lists are held as arrays (``mesh_wire``: validated in vectorised passes, as the item models
+    # would; a 60,000-vertex mesh is two arrays, not 80,000 Python objects). The JSON form is the lists'.
+
     type: Literal["mesh"]
     name: Label = ""
     pose: Pose
-    vertices: list[Vector3] = Field(
-        min_length=3,
+    vertices: Annotated[MeshVertices, vertices_list(list[Vector3], min_length=3)] = Field(
         **limited("max_mesh_vertices", "vertices; the bound holds for all meshes of a request together"),
     )
-    triangles: list[MeshTriangle] = Field(
-        min_length=1,
+    triangles: Annotated[MeshFaces, faces_list(list[MeshTriangle], min_length=1)] = Field(
         **limited(
             "max_mesh_triangles",
             "triangles, each index below the number of vertices; the bound holds for all meshes together",

@@ -28,6 +28,7 @@ forkserver, which outlives the service for as long as a worker does.
 from __future__ import annotations
 
 import asyncio
+import gc
 import logging
 import multiprocessing
 import os
@@ -59,11 +60,18 @@ def _vet(model: type[BaseModel], raw: bytes, limits: Limits, dof: int | None) ->
 
     ``raw`` passed ``check_values`` in the service already. The error travels as its parts: the
     package's errors take keyword or differently named arguments, which ``pickle``'s default
-    ``cls(*args)`` cannot rebuild."""
+    ``cls(*args)`` cannot rebuild.
+
+    The garbage collector is off meanwhile: a decode makes up to ~10^5 containers at once (a 2.9 MB
+    mesh body: 80,000 dicts) and frees them all by reference count, and the collections their
+    allocation set off, which found no cycle, doubled the parse's CPU time (37 -> 80 ms)."""
+    gc.disable()
     try:
         return decode_request(model, raw, limits, dof=dof, checked=True)
     except GmmGraspError as exc:
         return type(exc), exc.args, dict(vars(exc))
+    finally:
+        gc.enable()
 
 
 def _rebuild(refusal: _Refusal) -> GmmGraspError:

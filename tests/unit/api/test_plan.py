@@ -3,6 +3,8 @@ plan pool is full: ``test_pools.py``)."""
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from fastapi.testclient import TestClient
 
@@ -114,3 +116,59 @@ def test_plan_bad_input_and_bounds(table_client: TestClient) -> None:
         r = table_client.post("/v1/robots/panda/plan", json=body)
         assert r.status_code == status, (body, r.text)
         assert r.json()["field"] == field, r.json()
+
+
+def _box_mesh(box: dict[str, Any], n_vertices: int, per_edge: int) -> dict[str, Any]:
+    """``box`` as a wire mesh: each face split into ``per_edge`` x ``per_edge`` squares of two triangles;
+    vertices past the faces' (``n_vertices`` in all) lie inside the box, used by no triangle."""
+    half = np.array([box["size"][k] for k in "xyz"]) / 2.0
+    vertices: list[list[float]] = []
+    triangles: list[list[int]] = []
+    grid = np.linspace(-1.0, 1.0, per_edge + 1)
+    for axis in range(3):
+        for sign in (-1.0, 1.0):
+            u, v = [a for a in range(3) if a != axis]
+            base = len(vertices)
+            for a in grid:
+                for b in grid:
+                    p = np.zeros(3)
+                    p[axis], p[u], p[v] = sign, a, b
+                    vertices.append((p * half).tolist())
+            row = per_edge + 1
+            for i in range(per_edge):
+                for j in range(per_edge):
+                    k = base + i * row + j
+                    triangles += [[k, k + 1, k + row], [k + 1, k + row + 1, k + row]]
+    rng = np.random.default_rng(0)
+    inside = rng.uniform(-0.9, 0.9, (n_vertices - len(vertices), 3)) * half
+    vertices += inside.tolist()
+    return {
+        "type": "mesh",
+        "name": box["name"],
+        "pose": box["pose"],
+        "vertices": [{"x": x, "y": y, "z": z} for x, y, z in vertices],
+        "triangles": [{"vertex_indices": t} for t in triangles],
+    }
+
+
+def test_the_largest_mesh_plans_as_its_box_does(table_client: TestClient) -> None:
+    """The table top sent as a mesh of 60,000 vertices and 19,200 triangles (within the default bounds;
+    decoded through ``mesh_wire``'s arrays) plans, and a plate through the arm at its start is refused as
+    the box is (a mesh is its surface: the plate's faces cut the arm's links)."""
+    mesh = _box_mesh(TABLE_TOP, 60_000, 40)
+    assert len(mesh["triangles"]) == 19_200
+    body = {"object_pose": OBJECT_POSE, "object": CAN, "seed": 0, "options": {"time_budget": 10.0}}
+    r = table_client.post("/v1/robots/panda/plan", json={**body, "obstacles": [mesh]})
+    assert r.status_code == 200, r.text[:500]
+    assert r.json()["success"] is True, r.json()["message"]
+    plate = {
+        "type": "box",
+        "name": "plate",
+        "pose": {"position": {"x": 0.0, "y": 0.0, "z": 0.5}, "orientation": IDENTITY},
+        "size": {"x": 1.0, "y": 1.0, "z": 0.02},
+    }
+    answers = [
+        table_client.post("/v1/robots/panda/plan", json={**body, "obstacles": [ob]}).json()
+        for ob in (plate, _box_mesh(plate, 10_000, 20))
+    ]
+    assert [a["reason"] for a in answers] == ["start_in_collision"] * 2, answers

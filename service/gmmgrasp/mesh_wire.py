@@ -1,0 +1,283 @@
+"""A wire mesh's vertices and triangles as arrays, validated from the parsed JSON in vectorised passes.
+
+A plan may carry 60,000 mesh vertices and 20,000 triangles (2.9 MB of JSON). Validated element by
+element, as a ``Vector3`` TypedDict and a ``MeshTriangle`` model each, they cost ~65 ms of
+pydantic-core and came back from the vetting process as 80,000 Python objects: pickled there (~70 ms),
+unpickled in the service (~80 ms) and turned into arrays once more (~37 ms). The largest mesh,
+refused at its last index, took 740 ms over HTTP at load 8 (issue 13).
+
+``MeshVertices`` and ``MeshFaces`` hold read-only ``(N, 3)`` float64 and ``(F, 3)`` int64 arrays.
+``MeshList`` (an ``Annotated`` marker) validates the parsed JSON list in blocks of ``BLOCK`` items:
+Python's C-level ``map``/``set`` and one ``np.fromiter`` per block prove a block valid (exact dicts,
+exact ``int``/``float`` values, finite and within the bounds). A block not proven valid is validated
+by pydantic's own schema of the list (the item models, unchanged), so what is valid, every issue, its
+location, message and count are pydantic's; only the blocks that need it pay its per-element cost.
+The JSON schema and the serialised form are the list's (``openapi.yaml`` is unchanged).
+"""
+
+from __future__ import annotations
+
+import operator
+from collections.abc import Callable, Iterable
+from itertools import chain
+from typing import Annotated, Any
+
+import numpy as np
+from pydantic import ConfigDict, Field, GetCoreSchemaHandler, TypeAdapter, ValidationError
+from pydantic_core import InitErrorDetails, PydanticCustomError, core_schema
+
+#: Items proven valid per vectorised pass; a block that is not goes to pydantic whole (~1 ms).
+BLOCK = 1024
+#: Issues of the refused blocks re-located one by one (``errors()``: ~5 us each) when there are at most
+#: this many; more (a flood of bad items), and pydantic validates the whole list (native locations).
+MAX_RELOCATED = 80
+#: A coordinate's bound, as ``schemas.Coordinate`` states it.
+COORDINATE_BOUND = 1e6
+_INT64_MAX = np.iinfo(np.int64).max
+_XYZ = operator.itemgetter("x", "y", "z")
+_COORDINATES = tuple(operator.itemgetter(k) for k in "xyz")
+_INDICES = operator.itemgetter("vertex_indices")
+_NUMBERS = frozenset({float, int})
+_INTS = frozenset({int})
+
+
+class _MeshArray:
+    """A read-only array of a wire mesh; equal to another of the same kind with the same values."""
+
+    __slots__ = ("array",)
+
+    def __init__(self, array: np.ndarray) -> None:
+        array.flags.writeable = False
+        self.array = array
+
+    def __len__(self) -> int:
+        return int(self.array.shape[0])
+
+    def __eq__(self, other: object) -> bool:
+        if type(other) is not type(self) or not isinstance(other, _MeshArray):
+            return NotImplemented
+        return bool(np.array_equal(self.array, other.array))
+
+    __hash__ = None  # type: ignore[assignment]  # mutable-equal semantics, like a list
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({len(self)} rows)"
+
+    def __getstate__(self) -> np.ndarray:
+        return self.array
+
+    def __setstate__(self, array: np.ndarray) -> None:
+        array.flags.writeable = False
+        self.array = array
+
+
+class MeshVertices(_MeshArray):
+    """A mesh's vertices: ``array`` ``(N, 3)`` float64 (x, y, z), in [m] in the obstacle frame."""
+
+    def __init__(self, array: np.ndarray) -> None:
+        super().__init__(np.ascontiguousarray(array, dtype=np.float64).reshape(-1, 3))
+
+    def to_wire(self) -> list[dict[str, float]]:
+        return [{"x": x, "y": y, "z": z} for x, y, z in self.array.tolist()]
+
+
+class MeshFaces(_MeshArray):
+    """A mesh's triangles: ``array`` ``(F, 3)`` int64 vertex indices.
+
+    An index the schema accepts but int64 cannot hold (>= 2^63; never below a vertex count) is held
+    as int64's largest value, and its triangle's exact indices in ``exact`` (triangle -> indices), so an
+    error can name it and the wire form keeps it."""
+
+    __slots__ = ("exact",)
+
+    def __init__(self, array: np.ndarray, exact: dict[int, list[int]] | None = None) -> None:
+        super().__init__(np.ascontiguousarray(array, dtype=np.int64).reshape(-1, 3))
+        self.exact = exact or {}
+
+    def indices(self, j: int) -> list[int]:
+        """Triangle ``j``'s vertex indices, exactly as sent."""
+        return self.exact.get(j) or [int(i) for i in self.array[j]]
+
+    def to_wire(self) -> list[dict[str, list[int]]]:
+        rows = self.array.tolist()
+        for j, exact in self.exact.items():
+            rows[j] = exact
+        return [{"vertex_indices": row} for row in rows]
+
+    def __getstate__(self) -> tuple[np.ndarray, dict[int, list[int]]]:  # type: ignore[override]  # and ``exact``
+        return self.array, self.exact
+
+    def __setstate__(self, state: tuple[np.ndarray, dict[int, list[int]]]) -> None:  # type: ignore[override]  # and ``exact``
+        super().__setstate__(state[0])
+        self.exact = state[1]
+
+
+def _vertices_block(items: list[Any]) -> np.ndarray | None:
+    """The ``(n, 3)`` array of ``items`` if every item is surely a valid ``Vector3``, else ``None``
+    (not proven: pydantic decides). NaN fails the bound's comparison, so it is refused too."""
+    if set(map(type, items)) != {dict} or set(map(len, items)) != {3}:
+        return None
+    array = np.empty((len(items), 3))
+    for k, get in enumerate(_COORDINATES):  # one column at a time: no tuple per vertex
+        try:
+            column = list(map(get, items))
+        except KeyError:  # three keys, not x, y and z
+            return None
+        if not set(map(type, column)) <= _NUMBERS:
+            return None
+        try:
+            array[:, k] = np.fromiter(column, np.float64, len(column))
+        except OverflowError:  # an int beyond float64
+            return None
+    if not (np.abs(array) <= COORDINATE_BOUND).all():
+        return None
+    return array
+
+
+def _faces_block(items: list[Any]) -> np.ndarray | None:
+    """The ``(n, 3)`` array of ``items`` if every item is surely a valid ``MeshTriangle`` of ``int``
+    indices (JSON integers), else ``None`` (floats without a fraction, huge ints: pydantic decides)."""
+    if set(map(type, items)) != {dict} or set(map(len, items)) != {1}:
+        return None
+    try:
+        rows = list(map(_INDICES, items))
+    except KeyError:
+        return None
+    if set(map(type, rows)) != {list} or set(map(len, rows)) != {3}:
+        return None
+    flat = list(chain.from_iterable(rows))
+    if not set(map(type, flat)) <= _INTS:
+        return None
+    try:
+        array = np.fromiter(flat, np.int64, len(flat))
+    except OverflowError:  # >= 2^63 or < -2^63
+        return None
+    if not (array >= 0).all():
+        return None
+    return array.reshape(-1, 3)
+
+
+def _vertices_of(valid: list[Any]) -> np.ndarray:
+    """The array of items pydantic validated (``Vector3`` dicts)."""
+    return np.array([_XYZ(v) for v in valid], dtype=np.float64).reshape(-1, 3)
+
+
+def _faces_of(valid: list[Any], offset: int, exact: dict[int, list[int]]) -> np.ndarray:
+    """The array of items pydantic validated (``MeshTriangle`` models); indices past int64 clipped to its
+    largest value, their triangles' indices kept in ``exact`` (by position ``offset + j``)."""
+    rows = []
+    for j, t in enumerate(valid):
+        indices = [int(i) for i in t.vertex_indices]
+        if max(indices) > _INT64_MAX:
+            exact[offset + j] = indices
+            indices = [min(i, _INT64_MAX) for i in indices]
+        rows.append(indices)
+    return np.array(rows, dtype=np.int64).reshape(-1, 3)
+
+
+def _relocated(errors: Iterable[tuple[int, ValidationError]]) -> ValidationError:
+    """One ``ValidationError`` of the blocks' issues, each located in the whole list (block start + its
+    own index). pydantic-core prepends the field's location when a validator raises it."""
+    details: list[InitErrorDetails] = []
+    for start, exc in errors:
+        for e in exc.errors(include_url=False, include_context=False):
+            index, *rest = e["loc"]
+            assert isinstance(index, int)
+            details.append(
+                InitErrorDetails(
+                    type=PydanticCustomError(e["type"], e["msg"].replace("{", "{{").replace("}", "}}")),
+                    loc=(start + index, *rest),
+                    input=e["input"],
+                )
+            )
+    return ValidationError.from_exception_data("mesh", details)
+
+
+class MeshList:
+    """``Annotated`` marker of a mesh list field: ``Annotated[MeshVertices, MeshList(list[Vector3], ...)]``.
+
+    ``item_list`` (at least ``min_length`` items) is the list type whose schema states the JSON form
+    (``openapi.yaml``) and validates what the vectorised pass cannot prove (``TypeAdapter``, strict);
+    ``block`` proves a block of items valid and returns its rows; ``make`` builds the array type."""
+
+    def __init__(
+        self,
+        item_list: Any,
+        min_length: int,
+        make: Callable[..., _MeshArray],
+        block: Callable[[list[Any]], np.ndarray | None],
+        kind: str,
+    ) -> None:
+        self.min_length = min_length
+        self.item_list: Any = Annotated[item_list, Field(min_length=min_length)]
+        self.make = make
+        self.block = block
+        self.kind = kind
+        self._adapter: TypeAdapter[list[Any]] | None = None
+
+    @property
+    def adapter(self) -> TypeAdapter[list[Any]]:
+        if self._adapter is None:
+            self._adapter = TypeAdapter(self.item_list, config=ConfigDict(strict=True))
+        return self._adapter
+
+    def __get_pydantic_core_schema__(
+        self, source: Any, handler: GetCoreSchemaHandler
+    ) -> core_schema.CoreSchema:
+        listed = handler.generate_schema(self.item_list)
+        return core_schema.no_info_plain_validator_function(
+            self.validate,
+            json_schema_input_schema=listed,
+            # no return_schema: a triangle serialises as the dict a MeshTriangle dumps to, not a model
+            serialization=core_schema.plain_serializer_function_ser_schema(operator.methodcaller("to_wire")),
+            metadata={"pydantic_js_functions": [lambda _schema, handler: handler(listed)]},
+        )
+
+    def validate(self, value: Any) -> _MeshArray:
+        """``value`` (parsed JSON, or a ``MeshVertices``/``MeshFaces`` already made) as the array type."""
+        if isinstance(value, _MeshArray):
+            if not isinstance(value, self.make):  # type: ignore[arg-type]  # make is the class
+                raise PydanticCustomError("mesh_type", f"Input should be {self.kind}")
+            return value
+        if type(value) is not list:
+            self.adapter.validate_python(value)  # raises pydantic's own issue (list_type)
+            raise AssertionError("unreachable: only a list is a valid list")
+        if len(value) < self.min_length:
+            self.adapter.validate_python(value)  # raises pydantic's own issue (too_short)
+        blocks: list[np.ndarray] = []
+        refused: list[tuple[int, ValidationError]] = []
+        exact: dict[int, list[int]] = {}
+        issues = 0
+        for start in range(0, len(value), BLOCK):
+            items = value[start : start + BLOCK]
+            rows = self.block(items)
+            if rows is not None:
+                blocks.append(rows)
+                continue
+            try:
+                valid = self.adapter.validate_python(items)
+            except ValidationError as exc:
+                refused.append((start, exc))
+                issues += exc.error_count()
+                if issues > MAX_RELOCATED:
+                    self.adapter.validate_python(value)  # raises every issue, natively located
+                continue
+            blocks.append(self._rows(valid, start, exact))
+        if refused:
+            raise _relocated(refused)
+        array = np.concatenate(blocks) if blocks else np.empty((0, 3))
+        return self.make(array, exact) if exact else self.make(array)
+
+    def _rows(self, valid: list[Any], start: int, exact: dict[int, list[int]]) -> np.ndarray:
+        if self.make is MeshFaces:
+            return _faces_of(valid, start, exact)
+        return _vertices_of(valid)
+
+
+#: The markers of ``schemas.MeshObstacle``'s fields (``schemas`` passes its item types).
+def vertices_list(item_list: Any, min_length: int) -> MeshList:
+    return MeshList(item_list, min_length, MeshVertices, _vertices_block, "mesh vertices")
+
+
+def faces_list(item_list: Any, min_length: int) -> MeshList:
+    return MeshList(item_list, min_length, MeshFaces, _faces_block, "mesh triangles")

@@ -1,0 +1,213 @@
+"""Mesh lists validated in vectorised blocks (``mesh_wire``) decide exactly as the item models did.
+
+The reference is ``MeshObstacle`` as it was: ``list[Vector3]`` and ``list[MeshTriangle]``, validated
+element by element by pydantic. Every body here gets the same verdict from both: valid or not, the
+same issues (location, message, type) in the same order, and the same count.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import pickle
+import random
+from typing import Any, Literal
+
+import numpy as np
+import pytest
+from pydantic import Field, ValidationError
+
+from gmmgrasp import mesh_wire, wire
+from gmmgrasp.errors import _RequestValidationFailedError
+from gmmgrasp.mesh_wire import MeshFaces, MeshVertices
+from gmmgrasp.schemas import Label, MeshObstacle, MeshTriangle, PlanRequest, Pose, Vector3, WireModel, limited
+from gmmgrasp.settings import Limits
+
+
+class ReferenceMesh(WireModel):
+    """``MeshObstacle`` before ``mesh_wire``: the lists validated item by item."""
+
+    type: Literal["mesh"]
+    name: Label = ""
+    pose: Pose
+    vertices: list[Vector3] = Field(
+        min_length=3,
+        **limited("max_mesh_vertices", "vertices; the bound holds for all meshes of a request together"),
+    )
+    triangles: list[MeshTriangle] = Field(
+        min_length=1,
+        **limited(
+            "max_mesh_triangles",
+            "triangles, each index below the number of vertices; the bound holds for all meshes together",
+        ),
+    )
+
+
+POSE = {"position": {"x": 0.4, "y": 0.0, "z": 0.3}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}
+N_VERTICES, N_TRIANGLES = 3000, 2100  # several blocks each, the last one short
+VERTICES = [{"x": i * 1e-3, "y": -0.5, "z": (i % 7) * 0.25} for i in range(N_VERTICES)]
+TRIANGLES = [{"vertex_indices": [i, i + 1, i + 2]} for i in range(N_TRIANGLES)]
+MESH: dict[str, Any] = {"type": "mesh", "pose": POSE, "vertices": VERTICES, "triangles": TRIANGLES}
+BIG = 10**400
+
+
+def _set(path: tuple[Any, ...], value: Any) -> dict[str, Any]:
+    """``MESH`` with the value at ``path`` replaced (``...``: deleted)."""
+    mesh = copy.deepcopy(MESH)
+    node: Any = mesh
+    for key in path[:-1]:
+        node = node[key]
+    if value is ...:
+        del node[path[-1]]
+    else:
+        node[path[-1]] = value
+    return mesh
+
+
+CASES: dict[str, dict[str, Any]] = {
+    "valid": MESH,
+    "a string coordinate, last vertex": _set(("vertices", N_VERTICES - 1, "x"), "0.1"),
+    "a boolean coordinate": _set(("vertices", 1500, "y"), True),
+    "a coordinate past 1e6": _set(("vertices", 5, "y"), 2e6),
+    "a coordinate at -1e6": _set(("vertices", 5, "y"), -1e6),
+    "NaN": _set(("vertices", 7, "z"), float("nan")),
+    "infinity": _set(("vertices", 7, "z"), float("inf")),
+    "an int past float64": _set(("vertices", 8, "z"), BIG),
+    "an int coordinate": _set(("vertices", 8, "z"), 3),
+    "an extra key": _set(("vertices", 5, "w"), 1.0),
+    "a missing key": _set(("vertices", 1023, "z"), ...),
+    "other keys": _set(("vertices", 1024), {"a": 1, "b": 2, "c": 3}),
+    "a list for a vertex": _set(("vertices", 0), [1.0, 2.0, 3.0]),
+    "null for a vertex": _set(("vertices", 2048), None),
+    "a negative index, last triangle": _set(("triangles", N_TRIANGLES - 1, "vertex_indices"), [0, 1, -1]),
+    "an index >= 2^63": _set(("triangles", 3, "vertex_indices"), [0, 1, 2**63]),
+    "an index past any int": _set(("triangles", 3, "vertex_indices"), [0, 1, BIG]),
+    "an index 1.0": _set(("triangles", 3, "vertex_indices"), [0, 1.0, 2]),
+    "an index 1.5": _set(("triangles", 3, "vertex_indices"), [0, 1.5, 2]),
+    "an index -1.0": _set(("triangles", 3, "vertex_indices"), [0, -1.0, 2]),
+    "an index True": _set(("triangles", 3, "vertex_indices"), [0, True, 2]),
+    "an index '2'": _set(("triangles", 3, "vertex_indices"), [0, 1, "2"]),
+    "two indices": _set(("triangles", 3, "vertex_indices"), [0, 1]),
+    "four indices": _set(("triangles", 3, "vertex_indices"), [0, 1, 2, 3]),
+    "an empty triangle": _set(("triangles", 3), {}),
+    "an extra triangle key": _set(("triangles", 3, "x"), 1),
+    "a tuple of indices": _set(("triangles", 3, "vertex_indices"), "012"),
+    "two vertices": {**MESH, "vertices": VERTICES[:2]},
+    "no triangles": {**MESH, "triangles": []},
+    "vertices not a list": {**MESH, "vertices": {"x": 0}},
+    "triangles not a list": {**MESH, "triangles": 5},
+    "every vertex empty (a flood)": {**MESH, "vertices": [{}] * N_VERTICES},
+    "every index a string (a flood)": {**MESH, "triangles": [{"vertex_indices": ["a", "b", "c"]}] * 500},
+    "bad items in many blocks, few issues": {
+        **MESH,
+        "vertices": [v if i % 1024 else {**v, "x": "a"} for i, v in enumerate(VERTICES)],
+    },
+    "just over the relocation cap": {
+        **MESH,
+        "vertices": [v if i % 37 else {**v, "x": "a"} for i, v in enumerate(VERTICES)],
+    },
+    "both lists bad": _set(("triangles", 0, "vertex_indices"), [-1, 0, 0]) | {"vertices": [{}] * 3},
+}
+
+
+def _verdict(model: type[WireModel], body: Any) -> tuple[int, list[tuple[Any, ...]]] | None:
+    try:
+        model.model_validate(body)
+    except ValidationError as exc:
+        issues = [(tuple(e["loc"]), e["msg"], e["type"]) for e in exc.errors(include_url=False)]
+        return exc.error_count(), issues
+    return None
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_the_verdict_is_the_item_models(case: str) -> None:
+    body = CASES[case]
+    assert _verdict(MeshObstacle, body) == _verdict(ReferenceMesh, body)
+
+
+def test_random_damage_gets_the_item_models_verdict() -> None:
+    rng = random.Random(13)
+    bad_values: list[Any] = ["1", True, None, 1e7, -2e6, float("nan"), [], {}, 2**64, 1.5, -1, 2.0]
+    for _ in range(60):
+        mesh = copy.deepcopy(MESH)
+        for _ in range(rng.randint(1, 4)):
+            if rng.random() < 0.5:
+                v = mesh["vertices"][rng.randrange(N_VERTICES)]
+                v[rng.choice("xyzw")] = rng.choice(bad_values)
+            else:
+                t = mesh["triangles"][rng.randrange(N_TRIANGLES)]
+                t["vertex_indices"][rng.randrange(3)] = rng.choice(bad_values)
+        assert _verdict(MeshObstacle, mesh) == _verdict(ReferenceMesh, mesh)
+
+
+def test_a_valid_mesh_is_held_as_arrays_and_dumps_as_sent() -> None:
+    mesh = MeshObstacle.model_validate(MESH)
+    assert isinstance(mesh.vertices, MeshVertices) and isinstance(mesh.triangles, MeshFaces)
+    assert mesh.vertices.array.shape == (N_VERTICES, 3) and mesh.vertices.array.dtype == np.float64
+    assert mesh.triangles.array.shape == (N_TRIANGLES, 3) and mesh.triangles.array.dtype == np.int64
+    assert not mesh.vertices.array.flags.writeable
+    reference = ReferenceMesh.model_validate(MESH)
+    assert mesh.model_dump(mode="json") == reference.model_dump(mode="json")
+    assert mesh.model_dump_json() == reference.model_dump_json()
+    assert mesh.model_json_schema() == ReferenceMesh.model_json_schema() | {
+        "description": mesh.model_json_schema()["description"],
+        "title": "MeshObstacle",
+    }
+    again = pickle.loads(pickle.dumps(mesh))
+    assert again == mesh and not again.vertices.array.flags.writeable
+    assert MeshObstacle.model_validate(mesh.model_dump()) == mesh
+    assert MeshObstacle(type="mesh", pose=mesh.pose, vertices=mesh.vertices, triangles=mesh.triangles) == mesh
+
+
+def test_an_index_past_int64_is_kept_exactly() -> None:
+    mesh = MeshObstacle.model_validate(_set(("triangles", 3, "vertex_indices"), [0, 1, 2**63 + 5]))
+    assert mesh.triangles.indices(3) == [0, 1, 2**63 + 5]
+    assert mesh.triangles.array[3, 2] == np.iinfo(np.int64).max  # out of range of any vertex count
+    assert mesh.model_dump()["triangles"][3] == {"vertex_indices": [0, 1, 2**63 + 5]}
+    assert pickle.loads(pickle.dumps(mesh)).triangles.indices(3) == [0, 1, 2**63 + 5]
+
+
+def test_issues_inside_a_plan_name_the_union_member() -> None:
+    """The pointer runs through the tagged union, as pydantic gives it for the item models."""
+    body = {
+        "object_pose": POSE,
+        "object": {"type": "cylinder", "radius": 0.03, "height": 0.1},
+        "obstacles": [_set(("vertices", 2500, "z"), "a")],
+    }
+    with pytest.raises(ValidationError) as info:
+        PlanRequest.model_validate(body)
+    assert [e["loc"] for e in info.value.errors()] == [("obstacles", 0, "mesh", "vertices", 2500, "z")]
+
+
+def test_the_largest_mesh_decodes_with_its_bad_last_index_named() -> None:
+    n, m = Limits().max_mesh_vertices, Limits().max_mesh_triangles
+    rng = random.Random(2)
+    vertices = [{"x": rng.random(), "y": rng.random(), "z": rng.random()} for _ in range(n)]
+    triangles = [{"vertex_indices": [i % n, (i + 1) % n, (i + 2) % n]} for i in range(m)]
+    body = {
+        "object_pose": POSE,
+        "object": {"type": "cylinder", "radius": 0.03, "height": 0.1},
+        "obstacles": [{"type": "mesh", "pose": POSE, "vertices": vertices, "triangles": triangles}],
+    }
+    raw = wire_bytes(body)
+    plan = wire.decode_request(PlanRequest, raw, Limits(), dof=7)
+    mesh = plan.obstacles[0]
+    assert isinstance(mesh, MeshObstacle)
+    assert np.array_equal(mesh.vertices.array, [[v["x"], v["y"], v["z"]] for v in vertices])
+    assert mesh.triangles.array.tolist() == [t["vertex_indices"] for t in triangles]
+    triangles[-1] = {"vertex_indices": [0, 1, -1]}
+    with pytest.raises(_RequestValidationFailedError) as info:
+        wire.decode_request(PlanRequest, wire_bytes(body), Limits(), dof=7)
+    assert info.value.total == 1
+    assert [i["loc"] for i in info.value.issues] == [
+        ("obstacles", 0, "mesh", "triangles", m - 1, "vertex_indices", 2)
+    ]
+
+
+def test_blocks_cover_every_item() -> None:
+    assert mesh_wire.BLOCK < N_VERTICES and N_VERTICES % mesh_wire.BLOCK != 0
+    assert mesh_wire.MAX_RELOCATED < N_VERTICES // 37  # "just over the relocation cap" is over it
+
+
+def wire_bytes(body: Any) -> bytes:
+    return json.dumps(body, separators=(",", ":")).encode()

@@ -24,6 +24,10 @@ when it served, into an empty kernel cache, before: a user pulling a new commit;
 changed since compile), ``cold-kernels`` (uv's caches warm, an empty kernel cache: every kernel
 compiles) or ``cold`` (no uv, no wheel cache, no kernels: everything downloaded and compiled). The
 JSON goes to ``bench/results/onboard.json``, or ``onboard_serve_<caches>.json`` with ``--serve-only``.
+
+The clone's own shipped kernels (``kernels/``, ``scripts/bake_kernels.sh``) are copied into an empty
+kernel cache as a start needs them; ``--no-shipped`` leaves them out (``GMMGRASP_SHIPPED_KERNELS_DIR=``):
+what a machine with another CPU than the bake's, or a commit whose kernels were not baked again, sees.
 """
 
 from __future__ import annotations
@@ -136,15 +140,18 @@ def main() -> None:
     ap.add_argument("--caches", choices=["warm", "previous-commit", "cold-kernels", "cold"], default="warm")
     ap.add_argument("--kernels-from", default="HEAD~1", help="previous-commit: the commit served first")
     ap.add_argument("--rev", default="HEAD", help="the commit to clone (several runs of one source)")
+    ap.add_argument("--no-shipped", action="store_true", help="without the clone's shipped kernels")
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args()
     if args.json is None:
-        args.json = default_json_path(f"onboard_serve_{args.caches}" if args.serve_only else "onboard")
+        name = f"onboard_serve_{args.caches}" if args.serve_only else "onboard"
+        args.json = default_json_path(name + ("_no-shipped" if args.no_shipped else ""))
     steps = Steps()
     result: dict[str, Any] = {
         "machine": machine_info(),
         "load_average_start": os.getloadavg(),
         "caches": args.caches,
+        "shipped_kernels": not args.no_shipped,
     }
     scratch = Path(tempfile.mkdtemp(prefix="gmmgrasp-onboard-"))
     try:
@@ -152,6 +159,9 @@ def main() -> None:
         env = {**os.environ, "GMMGRASP_PORT": str(port), "GMMGRASP_ZENOH_LISTEN": f"tcp/127.0.0.1:{zport}"}
         env.pop("GMMGRASP_ROBOT_SPECS_DIR", None)
         env.pop("VIRTUAL_ENV", None)
+        env.pop("GMMGRASP_SHIPPED_KERNELS_DIR", None)
+        if args.no_shipped:
+            env["GMMGRASP_SHIPPED_KERNELS_DIR"] = ""
         if args.caches != "warm":  # scripts/setup.sh's kernel cache: GMMGRASP_KERNEL_CACHE_DIR first
             env["GMMGRASP_KERNEL_CACHE_DIR"] = str(scratch / "kernels")
         if args.caches == "cold":  # no uv (setup.sh installs it there), no wheel cache
@@ -245,7 +255,7 @@ def _report(steps: Steps, result: dict[str, Any], json_path: Path) -> None:
     head = ["step", "wall [s]", "CPU [s]", "setup [s]", "warm-up [s]", "warm-up CPU [s]", "service CPU [s]"]
     print_table([*head, "helper [s]"], rows, title=title)
     keys: tuple[str, ...] = ("kernels_from", "rev", "venv_mb_serve", "venv_mb_build", "plan_success")
-    keys += ("walkthrough_wall_s", "load_average_start")
+    keys += ("shipped_kernels", "walkthrough_wall_s", "load_average_start")
     for key in keys:
         if key in result:
             print(f"{key}: {result[key]}")

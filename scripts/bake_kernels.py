@@ -13,7 +13,11 @@ A kernel whose files are already shipped for the same digest, CPU and signatures
 (no churn in git); kernels no longer compiled, or with another digest, are removed. Run it after
 editing a kernel (``tests/unit/test_shipped_kernels.py`` fails until then) and commit ``kernels/``:
 
-    bash scripts/bake_kernels.sh        # ~1-2 min on an idle core, ~4 min at load 6
+    bash scripts/bake_kernels.sh              # the work tree's service/: ~1.5 min on an idle core
+    bash scripts/bake_kernels.sh --rev HEAD   # a commit's service/ (others' uncommitted edits left out)
+
+Whatever the source, the kernels are compiled for this machine's CPU, numba, NumPy and Python: bake
+on the kind of machine that serves (and runs CI); elsewhere they compile at start as without them.
 """
 
 from __future__ import annotations
@@ -45,20 +49,31 @@ print(json.dumps({"kernels": kernel_cache.package_kernels(), "codegen": kernel_c
 """
 
 
-def cache_env(cache: Path) -> dict[str, str]:
-    """This process's environment with an empty shared kernel cache at ``cache`` and no shipped kernels."""
+def cache_env(cache: Path, src: Path) -> dict[str, str]:
+    """This process's environment with an empty shared kernel cache at ``cache``, no shipped kernels,
+    and the package of the checkout ``src`` first on the path."""
     env = {**os.environ, kc.ENV: str(cache), "NUMBA_CACHE_LOCATOR_CLASSES": LOCATORS, kc.SHIPPED_ENV: ""}
+    env["PYTHONPATH"] = os.pathsep.join([str(src / "service"), *filter(None, [env.get("PYTHONPATH")])])
     for name in ("NUMBA_CACHE_DIR", "NUMBA_CPU_NAME", "NUMBA_CPU_FEATURES", "GMMGRASP_ROBOT_SPECS_DIR"):
         env.pop(name, None)
     return env
 
 
-def compile_serving_kernels(cache: Path, log: Path) -> float:
+def export(rev: str, dest: Path) -> Path:
+    """``service/`` of commit ``rev`` in ``dest``, beside a link to this checkout's ``tables/``."""
+    dest.mkdir(parents=True)
+    archive = subprocess.run(["git", "archive", rev, "service"], cwd=ROOT, capture_output=True, check=True)
+    subprocess.run(["tar", "-x", "-C", str(dest)], input=archive.stdout, check=True)
+    (dest / "tables").symlink_to(ROOT / "tables")
+    return dest
+
+
+def compile_serving_kernels(cache: Path, src: Path, log: Path) -> float:
     """``gmmgrasp serve`` with the shipped tables until ``/readyz`` answers 200 (every before-ready
     warm-up done), then stopped; its wall seconds."""
     port, zport = free_port(), free_port()
     env = {
-        **cache_env(cache),
+        **cache_env(cache, src),
         "GMMGRASP_PORT": str(port),
         "GMMGRASP_ZENOH_LISTEN": f"tcp/127.0.0.1:{zport}",
         "GMMGRASP_WARM_UP": "before-ready",
@@ -68,7 +83,7 @@ def compile_serving_kernels(cache: Path, log: Path) -> float:
     cmd = [sys.executable, "-c", "import sys; from gmmgrasp.cli import main; sys.exit(main())", "serve"]
     with log.open("wb") as out:
         popen = subprocess.Popen(
-            cmd, cwd=ROOT, env=env, stdout=out, stderr=subprocess.STDOUT, start_new_session=True
+            cmd, cwd=src, env=env, stdout=out, stderr=subprocess.STDOUT, start_new_session=True
         )
     try:
         wait_ready(f"http://127.0.0.1:{port}", Proc("serve", popen, log), timeout=1800.0)
@@ -119,19 +134,25 @@ def sync(cache: Path, out: Path, kernels: list[dict[str, Any]]) -> dict[str, dic
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, default=ROOT / "kernels", help="the shipped kernels' folder")
+    ap.add_argument("--rev", default=None, help="bake the kernels of this commit (default: the work tree)")
     args = ap.parse_args()
     import numba
     import numpy as np
 
     with tempfile.TemporaryDirectory(prefix="gmmgrasp-bake-") as tmp:
         cache = Path(tmp) / "kernels"
+        src = export(args.rev, Path(tmp) / "src") if args.rev else ROOT
         print(
             f"== bake: compiling the serving kernels (gmmgrasp serve until ready, cache {cache})", flush=True
         )
-        seconds = compile_serving_kernels(cache, Path(tmp) / "serve.log")
+        seconds = compile_serving_kernels(cache, src, Path(tmp) / "serve.log")
         print(f"== bake: ready after {seconds:.1f} s", flush=True)
         listing = subprocess.run(
-            [sys.executable, "-c", LIST], env=cache_env(cache), capture_output=True, text=True, check=True
+            [sys.executable, "-c", LIST],
+            env=cache_env(cache, src),
+            capture_output=True,
+            text=True,
+            check=True,
         )
         facts = json.loads(listing.stdout.strip().splitlines()[-1])
         numba_out = args.out / "numba"

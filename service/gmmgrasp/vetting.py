@@ -32,6 +32,7 @@ import gc
 import logging
 import multiprocessing
 import os
+import queue
 import select
 import threading
 import time
@@ -65,13 +66,31 @@ def _vet(model: type[BaseModel], raw: bytes, limits: Limits, dof: int | None) ->
     The garbage collector is off meanwhile: a decode makes up to ~10^5 containers at once (a 2.9 MB
     mesh body: 80,000 dicts) and frees them all by reference count, and the collections their
     allocation set off, which found no cycle, doubled the parse's CPU time (37 -> 80 ms)."""
+    parsed: list[Any] = []
     gc.disable()
     try:
-        return decode_request(model, raw, limits, dof=dof, checked=True)
+        verdict: _Verdict = decode_request(model, raw, limits, dof=dof, checked=True, spare=parsed.append)
     except GmmGraspError as exc:
-        return type(exc), exc.args, dict(vars(exc))
+        verdict = type(exc), exc.args, dict(vars(exc))
     finally:
         gc.enable()
+    if _sweeper.is_alive():  # a worker process (elsewhere, no sweeper: freed here)
+        _litter.put(parsed)  # its only reference now (the decode's frame is gone, with any traceback)
+    return verdict
+
+
+#: A worker's parsed bodies, freed by its ``_sweep`` thread while the worker sends its answer and waits
+#: for the next body, not before the answer (the 80,000 dicts of the largest mesh: ~7 ms).
+_litter: queue.SimpleQueue[list[Any]] = queue.SimpleQueue()
+
+
+def _sweep() -> None:
+    while True:
+        _litter.get().clear()
+
+
+#: Started by a worker's initializer (``_exit_with_service``).
+_sweeper = threading.Thread(target=_sweep, name="gmmgrasp-vetting-sweep", daemon=True)
 
 
 def _rebuild(refusal: _Refusal) -> GmmGraspError:
@@ -91,10 +110,12 @@ _POLL_SERVICE = 0.5
 
 
 def _exit_with_service(service_pid: int) -> None:
-    """Worker initializer: a daemon thread that ends this worker when process ``service_pid`` ends."""
+    """Worker initializer: a daemon thread that ends this worker when process ``service_pid`` ends, and
+    one that frees parsed bodies (``_sweep``)."""
     threading.Thread(
         target=_watch_service, args=(service_pid,), name="gmmgrasp-vetting-watch", daemon=True
     ).start()
+    _sweeper.start()
 
 
 def _watch_service(service_pid: int) -> None:
@@ -241,14 +262,16 @@ class BodyVetter:
         decoded = self.outcome(model, self.submit(model, raw, limits, dof))
         return decoded if decoded is not None else decode_request(model, raw, limits, dof=dof, checked=True)
 
-    async def decode_async(self, model: type[M], raw: bytes, limits: Limits, *, dof: int | None = None) -> M:
+    async def decode_async(
+        self, model: type[M], raw: bytes, limits: Limits, *, dof: int | None = None, values: int | None = None
+    ) -> M:
         """``decode`` for the event loop: a small body checked and decoded in place (at most
         ``inline_bytes``, ``inline_values``: a few ms), a large one checked in a thread and decoded in a
-        worker (the loop is free meanwhile)."""
+        worker (the loop is free meanwhile). ``values``: the body's ``,`` and ``:`` bytes, if counted."""
         if self.workers == 0 or len(raw) <= self.inline_bytes:
-            values = check_values(model, raw, limits, dof=dof)
+            values = check_values(model, raw, limits, dof=dof, values=values)
         else:
-            values = await asyncio.to_thread(check_values, model, raw, limits, dof=dof)
+            values = await asyncio.to_thread(check_values, model, raw, limits, dof=dof, values=values)
         if self._inline(len(raw), values):
             return decode_request(model, raw, limits, dof=dof, checked=True)
         future = self.submit(model, raw, limits, dof)

@@ -23,6 +23,7 @@ elements would cost far more than its size. ``decode_request`` therefore
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any, TypeVar
 
 import pydantic_core
@@ -241,6 +242,9 @@ MAX_OBJECT_MEMBERS = 256
 _MAX_JOINTS = 64
 #: Fixed-length lists of the wire models (a triangle's 3 indices, a template's 6 box faces).
 _FIXED_LISTS = 6
+#: ``jsonscan.MAX_DEPTH``, the nesting ``check_shape`` refuses beyond (not imported: ``jsonscan`` loads
+#: numba, which the vetting processes never need; ``tests/unit/test_wire_shape.py`` checks they agree).
+SCAN_MAX_DEPTH = 128
 
 
 def array_bound(model: type[BaseModel], limits: Limits, dof: int | None = None) -> int:
@@ -306,6 +310,8 @@ SCAN_CHUNK = 1 << 20
 def count_values(raw: bytes) -> int:
     """The ``,`` and ``:`` bytes of ``raw`` (an upper bound of its JSON values but one), counted in
     ``SCAN_CHUNK`` pieces so that no ``bytes.count`` call holds the GIL for more than ~1 ms."""
+    if len(raw) <= SCAN_CHUNK:
+        return raw.count(b",") + raw.count(b":")
     values = 0
     for start in range(0, len(raw), SCAN_CHUNK):
         end = start + SCAN_CHUNK
@@ -313,28 +319,51 @@ def count_values(raw: bytes) -> int:
     return values
 
 
-def check_values(model: type[BaseModel], raw: bytes, limits: Limits, *, dof: int | None = None) -> int:
+def check_values(
+    model: type[BaseModel], raw: bytes, limits: Limits, *, dof: int | None = None, values: int | None = None
+) -> int:
     """Steps 1, 2 and 2b of ``decode_request`` alone (size, the value count, the shape): linear scans of
     ``raw`` that never hold the GIL for more than one ``SCAN_CHUNK``. Returns the value count (``,`` and
-    ``:`` bytes). Raises ``LimitExceededError`` (413) or, for the shape, a 422 (``check_shape``)."""
+    ``:`` bytes; ``values``: already counted, as the HTTP adapter counts them while the body arrives).
+    Raises ``LimitExceededError`` (413) or, for the shape, a 422 (``check_shape``)."""
     if len(raw) > limits.max_body_bytes:
         raise LimitExceededError("max_body_bytes", limits.max_body_bytes, len(raw))
-    values = count_values(raw)
+    if values is None:
+        values = count_values(raw)
     bound = value_bound(model, limits, dof)
     if bound < 0:
         return values
     if values > bound:
         raise LimitExceededError("max_json_values", bound, values)
-    check_shape(model, raw, limits, dof=dof)
+    if not _shape_within(raw, values):
+        check_shape(model, raw, limits, dof=dof)
     return values
 
 
+def _shape_within(raw: bytes, values: int) -> bool:
+    """Whether ``check_shape`` cannot refuse ``raw``, known from its bytes alone: no array longer than
+    its commas + 1, no object wider than its colons (``values`` counts both: at most ``ARRAY_FLOOR``
+    and ``MAX_OBJECT_MEMBERS``) and no nesting deeper than its ``[`` and ``{`` bytes. A small body
+    (up to about 25 poses) skips the compiled scan and its call (~5 us)."""
+    if values >= min(ARRAY_FLOOR, MAX_OBJECT_MEMBERS):
+        return False
+    return raw.count(b"[") + raw.count(b"{") <= SCAN_MAX_DEPTH
+
+
 def decode_request(
-    model: type[M], raw: bytes, limits: Limits, *, dof: int | None = None, checked: bool = False
+    model: type[M],
+    raw: bytes,
+    limits: Limits,
+    *,
+    dof: int | None = None,
+    checked: bool = False,
+    spare: Callable[[Any], object] | None = None,
 ) -> M:
     """``model`` from the JSON body ``raw``; see the module docstring for the order of the checks.
 
     ``checked``: steps 1-2b already passed (``check_values``, as ``vetting`` runs it before a worker).
+    ``spare``: given the parsed JSON, to free it later (a vetting worker frees it after its answer is
+    sent: the 80,000 dicts of the largest mesh take ~7 ms to free).
     Raises ``LimitExceededError`` (413), ``InvalidInputError`` or ``_RequestValidationFailedError``
     (422, the first ``MAX_ISSUES`` issues and their count).
     """
@@ -345,6 +374,8 @@ def decode_request(
     except ValueError as exc:
         issue = {"loc": (), "msg": f"Invalid JSON: {exc}", "type": "json_invalid"}
         raise _RequestValidationFailedError([issue], 1) from None
+    if spare is not None:
+        spare(data)
     budget = precheck(model, data, limits, dof)
     if budget >= 0:
         members = raw.count(b":")

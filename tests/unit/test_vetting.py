@@ -202,3 +202,18 @@ def test_the_value_scan_counts_across_its_chunks() -> None:
     assert getattr(error, "got", None) == raw.count(b",") + raw.count(b":")
     assert getattr(error, "bound", None) == "max_json_values"
     wire.check_values(ReachabilityRequest, _body({"poses": [POSE] * 100}), LIMITS)  # within: no error
+
+
+def test_a_worker_frees_its_parse_in_its_sweeper_and_elsewhere_at_once(vetter: BodyVetter) -> None:
+    """In a worker, the parsed JSON goes to the sweeper thread (freed after the answer); called in a
+    process without a sweeper (here), nothing is queued and nothing is kept."""
+    model, raw = PlanRequest, _body({**TEMPLATE, "obstacles": [{"type": "box"}] * 300})
+    assert not vetting._sweeper.is_alive()
+    assert isinstance(vetting._vet(model, raw, LIMITS, 7), tuple)  # a refusal (no box pose)
+    assert vetting._litter.empty()
+    future = vetter.submit(model, raw, LIMITS, 7)  # a worker, with its sweeper: the same refusal
+    assert future is not None and isinstance(future.result(timeout=60), tuple)
+    kept: list[Any] = []
+    with pytest.raises(GmmGraspError):
+        decode_request(model, raw, LIMITS, dof=7, spare=kept.append)
+    assert kept and kept[0]["obstacles"][0] == {"type": "box"}

@@ -55,17 +55,19 @@ async def read_body(request: Request, model: type[M], robot: LoadedRobot, limits
     content_type = request.headers.get("content-type")
     if not is_json(content_type):
         raise UnsupportedMediaTypeError(content_type.split(";", 1)[0].strip() if content_type else None)
-    raw = await _read_counted(request, value_bound(model, limits, robot.robot.dof))
-    return await get_state(request).pools.bodies.decode_async(model, raw, limits, dof=robot.robot.dof)
+    raw, values = await _read_counted(request, value_bound(model, limits, robot.robot.dof))
+    bodies = get_state(request).pools.bodies
+    return await bodies.decode_async(model, raw, limits, dof=robot.robot.dof, values=values)
 
 
-async def _read_counted(request: Request, bound: int) -> bytes:
+async def _read_counted(request: Request, bound: int) -> tuple[bytes, int]:
     """The body, its JSON values counted chunk by chunk as they arrive (``wire.count_values``).
 
     Over ``bound`` (``wire.value_bound``; ``-1``: none) it is refused at once, the rest unread: 413
     ``max_json_values``, whose ``got`` is the count so far (over the bound; ``wire.check_values``, as
     over Zenoh, counts the whole body). uvicorn reads and drops the rest after the answer, and the
-    connection stays usable. A 7.8 MB flood is thus never kept, joined nor scanned whole."""
+    connection stays usable. A 7.8 MB flood is thus never kept, joined nor scanned whole. Returns the
+    body and its count (not counted again)."""
     chunks: list[bytes] = []
     values = 0
     async for chunk in request.stream():
@@ -73,4 +75,4 @@ async def _read_counted(request: Request, bound: int) -> bytes:
         if 0 <= bound < values:
             raise LimitExceededError("max_json_values", bound, values)
         chunks.append(chunk)
-    return b"".join(chunks)
+    return b"".join(chunks), values

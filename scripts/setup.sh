@@ -14,7 +14,9 @@
 # example-robot-data robots no shipped spec uses, duplicate libraries: 1.3 GB -> about 0.65 GB), and
 # its compiled numba kernels are cached in ~/.cache/gmmgrasp/kernels, each under a digest of what it
 # compiles from, so clones and later commits that leave a kernel as it is share it
-# (service/gmmgrasp/kernel_cache.py; GMMGRASP_KERNEL_CACHE_DIR= turns it off). An extra asked
+# (service/gmmgrasp/kernel_cache.py; GMMGRASP_KERNEL_CACHE_DIR= turns it off); a kernel the cache lacks
+# is copied from the compiled kernels shipped in kernels/ (scripts/bake_kernels.sh) when they match this
+# CPU, numba and source, so a fresh clone compiles none. An extra asked
 # for later rebuilds such a venv whole, so build, ray and dev venvs are never slimmed ones.
 # Extras add up: a venv set up with `dev` stays a dev venv when serve.sh later runs this without one.
 # Idempotent: a second run with nothing new to install only compares the stamp files (well under 1 s).

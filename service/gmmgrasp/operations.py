@@ -23,9 +23,7 @@ from gmmgrasp.conversions import (
     joint_vector,
     matrices_to_wire_poses,
     matrix_to_wire_pose,
-    pose_rows,
     pose_to_matrix,
-    rows_to_matrices,
     wire_poses_to_matrices,
 )
 from gmmgrasp.errors import InvalidInputError, LimitExceededError, NoTableError
@@ -266,9 +264,9 @@ def reachability(loaded: LoadedRobot, request: ReachabilityRequest, limits: Limi
     query takes them as ``Poses`` without checking again."""
     table = require_table(loaded)
     check_limit("max_poses_per_request", limits.max_poses_per_request, len(request.poses))
-    T_base_tcp = rows_to_matrices(pose_rows(request.poses), "/poses")
+    T_base_tcp = wire_poses_to_matrices(request.poses, "/poses")
     result = table.query_poses(T_base_tcp)
-    metrics.POSES_QUERIED.labels(loaded.name).inc(len(request.poses))
+    metrics.labelled(metrics.POSES_QUERIED, loaded.name).inc(len(request.poses))
     # model_construct: the lists come straight from float64/bool arrays, nothing to validate.
     return ReachabilityResponse.model_construct(
         robot=loaded.name,

@@ -66,36 +66,43 @@ def normalize_quaternions_xyzw(quat_xyzw: object, name: str = "orientation") -> 
     return unit
 
 
-#: Rotation matrix entries (row-major) as linear maps of the 16 products ``q_i q_j`` of a quaternion
-#: ``(x, y, z, w)``: the homogeneous form (``R00 = xx - yy - zz + ww``, ``R01 = 2 (xy - zw)``, ...),
-#: exact for unit quaternions.
-_PRODUCTS_TO_ROTATION = np.zeros((16, 9))
-for _entry, _terms in enumerate(
-    (
-        ((0, 0, 1), (1, 1, -1), (2, 2, -1), (3, 3, 1)),
-        ((0, 1, 2), (2, 3, -2)),
-        ((0, 2, 2), (1, 3, 2)),
-        ((0, 1, 2), (2, 3, 2)),
-        ((0, 0, -1), (1, 1, 1), (2, 2, -1), (3, 3, 1)),
-        ((1, 2, 2), (0, 3, -2)),
-        ((0, 2, 2), (1, 3, -2)),
-        ((1, 2, 2), (0, 3, 2)),
-        ((0, 0, -1), (1, 1, -1), (2, 2, 1), (3, 3, 1)),
-    )
-):
-    for _i, _j, _c in _terms:
-        _PRODUCTS_TO_ROTATION[4 * _i + _j, _entry] = _c
+def unit_quaternion_to_matrix(x: float, y: float, z: float, w: float) -> tuple[float, ...]:
+    """The rotation matrix of the unit quaternion ``(x, y, z, w)``, row-major, in Python floats, unchecked.
+
+    The homogeneous form (``R00 = xx - yy - zz + ww``, ``R01 = 2 (xy - zw)``, ...), exact for unit
+    quaternions: for one or a few poses, where a numpy call (~1 us each) costs more than the arithmetic.
+    ``unit_quaternions_to_matrices`` does the same operations in the same order, so a pose gets the same
+    bits either way."""
+    xx, yy, zz, ww = x * x, y * y, z * z, w * w
+    xy, xz, xw, yz, yw, zw = x * y, x * z, x * w, y * z, y * w, z * w
+    return (
+        xx - yy - zz + ww, 2.0 * (xy - zw), 2.0 * (xz + yw),
+        2.0 * (xy + zw), -xx + yy - zz + ww, 2.0 * (yz - xw),
+        2.0 * (xz - yw), 2.0 * (yz + xw), -xx - yy + zz + ww,
+    )  # fmt: skip
 
 
 def unit_quaternions_to_matrices(q: FloatArray) -> FloatArray:
     """Rotation matrices ``(N, 3, 3)`` from unit quaternions ``(x, y, z, w)`` ``(N, 4)``, unchecked.
 
     For callers that hold unit quaternions already (wire poses the boundary checked and normalised):
-    two numpy operations whatever ``N``, where ``quaternions_xyzw_to_matrices`` (checks, then scipy)
-    cost ~60 us for one pose, most of a one-pose reachability request's own work.
+    ``unit_quaternion_to_matrix``'s arithmetic column by column (the same bits), where
+    ``quaternions_xyzw_to_matrices`` (checks, then scipy) cost ~60 us for one pose.
     """
-    products = (q[:, :, None] * q[:, None, :]).reshape(-1, 16)
-    return (products @ _PRODUCTS_TO_ROTATION).reshape(-1, 3, 3)
+    x, y, z, w = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
+    xx, yy, zz, ww = x * x, y * y, z * z, w * w
+    xy, xz, xw, yz, yw, zw = x * y, x * z, x * w, y * z, y * w, z * w
+    R = np.empty((q.shape[0], 3, 3))
+    R[:, 0, 0] = xx - yy - zz + ww
+    R[:, 0, 1] = 2.0 * (xy - zw)
+    R[:, 0, 2] = 2.0 * (xz + yw)
+    R[:, 1, 0] = 2.0 * (xy + zw)
+    R[:, 1, 1] = -xx + yy - zz + ww
+    R[:, 1, 2] = 2.0 * (yz - xw)
+    R[:, 2, 0] = 2.0 * (xz - yw)
+    R[:, 2, 1] = 2.0 * (yz + xw)
+    R[:, 2, 2] = -xx - yy + zz + ww
+    return R
 
 
 def quaternions_xyzw_to_matrices(quat_xyzw: object) -> FloatArray:

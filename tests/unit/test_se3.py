@@ -52,6 +52,9 @@ def test_unit_quaternions_closed_form_is_scipys() -> None:
     assert R.shape == (q.shape[0], 3, 3)
     assert np.abs(R - Rotation.from_quat(q).as_matrix()).max() < 2e-15
     assert np.abs(se3.unit_quaternions_to_matrices(q[:1]) - R[:1]).max() == 0.0  # one pose as in a batch
+    for qi, Ri in zip(q[::97], R[::97], strict=True):  # the Python-float form: the same bits
+        got = np.array(se3.unit_quaternion_to_matrix(*qi.tolist()))
+        assert (got.view(np.uint64) == Ri.ravel().view(np.uint64)).all()
 
 
 def test_quaternion_is_normalised() -> None:

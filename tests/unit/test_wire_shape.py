@@ -208,3 +208,30 @@ def test_other_floods_are_refused_before_any_parse(monkeypatch: pytest.MonkeyPat
     with pytest.raises(GmmGraspError) as deep_info:
         wire.decode_request(ReachabilityRequest, b'{"poses": ' + b"[" * 200 + b"]" * 200 + b"}", LIMITS)
     assert "nests deeper" in str(deep_info.value)
+
+
+def test_the_scan_is_skipped_only_for_bodies_it_cannot_refuse() -> None:
+    """``check_values`` skips the compiled scan of a body with fewer values than any shape bound and no
+    deeper nesting than the scan measures; one value or one ``[`` more and it scans (and refuses)."""
+    assert wire.SCAN_MAX_DEPTH == MAX_DEPTH
+    one_pose = _compact({"poses": [POSE]})
+    assert wire._shape_within(one_pose, wire.count_values(one_pose))  # the fast path is taken
+
+    def deep(levels: int) -> bytes:
+        return b'{"poses": ' + b"[" * (levels - 1) + b"]" * (levels - 1) + b"}"
+
+    assert wire._shape_within(deep(MAX_DEPTH), 1)
+    wire.check_shape(ReachabilityRequest, deep(MAX_DEPTH), LIMITS)  # what the skip assumed
+    assert not wire._shape_within(deep(MAX_DEPTH + 1), 1)
+    with pytest.raises(GmmGraspError, match="nests deeper"):
+        wire.check_values(ReachabilityRequest, deep(MAX_DEPTH + 1), LIMITS)
+    rng = random.Random(13)
+    skipped = 0
+    for _ in range(3000):  # random small bodies: wherever the scan is skipped, it would have passed
+        raw = _compact(_random_doc(rng))
+        if wire._shape_within(raw, wire.count_values(raw)):
+            skipped += 1
+            shape = scan(raw)
+            assert not shape.too_deep and shape.longest_array < wire.ARRAY_FLOOR
+            assert shape.widest_object < wire.MAX_OBJECT_MEMBERS
+    assert skipped > 1000

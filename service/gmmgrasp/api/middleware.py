@@ -9,7 +9,7 @@ import time
 from starlette.requests import ClientDisconnect
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from gmmgrasp.boundary.metrics import HTTP_LATENCY, HTTP_REQUESTS
+from gmmgrasp.boundary.metrics import HTTP_LATENCY, HTTP_REQUESTS, labelled
 from gmmgrasp.boundary.problems import PROBLEM_JSON, problem_from_error, problem_from_status
 from gmmgrasp.errors import LimitExceededError
 from gmmgrasp.schemas import Problem
@@ -133,8 +133,9 @@ class _LimitedBody:
             loop = asyncio.get_running_loop()
             if self._deadline is None:
                 self._deadline = loop.time() + self.timeout
-            try:
-                message = await asyncio.wait_for(self._receive(), max(0.0, self._deadline - loop.time()))
+            try:  # asyncio.timeout_at: a timer, where wait_for would wrap the receive in a new task
+                async with asyncio.timeout_at(self._deadline):
+                    message = await self._receive()
             except TimeoutError:
                 raise _BodyTimeoutError from None
         if message["type"] == "http.request":
@@ -180,5 +181,5 @@ class MetricsMiddleware:
             # The route's operationId (solve_ik), never the raw path: bounded label cardinality.
             name = getattr(route, "name", None) or "unmatched"
             method = scope.get("method", "")
-            HTTP_REQUESTS.labels(method, name, str(status)).inc()
-            HTTP_LATENCY.labels(method, name).observe(time.perf_counter() - t0)
+            labelled(HTTP_REQUESTS, method, name, str(status)).inc()
+            labelled(HTTP_LATENCY, method, name).observe(time.perf_counter() - t0)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram
 
 #: One registry for the process; ``/metrics`` renders it. Not the global default registry, so
@@ -108,3 +110,17 @@ CANCEL_LATENCY = Histogram(
     buckets=(0.001, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0),
     registry=REGISTRY,
 )
+
+
+_CHILDREN: dict[tuple[int, tuple[str, ...]], Any] = {}
+
+
+def labelled(metric: Counter | Histogram | Gauge, *values: str) -> Any:
+    """``metric.labels(*values)``, kept per label set: ``labels`` checks and joins the values and takes a
+    lock on every call (~2 us, three or four times in a request), for a child that never changes.
+    ``Any``: the child's class (``inc``, ``observe``, ``set``) is the metric's own."""
+    key = (id(metric), values)
+    child = _CHILDREN.get(key)
+    if child is None:
+        child = _CHILDREN[key] = metric.labels(*values)
+    return child

@@ -358,8 +358,8 @@ class ZenohBus:
         else:
             reply.ok(body)
         finally:
-            metrics.ZENOH_REQUESTS.labels(op=op, transport=transport, outcome=outcome).inc()
-            metrics.ZENOH_LATENCY.labels(op=op).observe(time.perf_counter() - t0)
+            metrics.labelled(metrics.ZENOH_REQUESTS, op, transport, outcome).inc()
+            metrics.labelled(metrics.ZENOH_LATENCY, op).observe(time.perf_counter() - t0)
 
 
 def _reraise(exc: Exception) -> BaseModel:

@@ -36,7 +36,7 @@ from load import bodies
 
 ROOT = Path(__file__).resolve().parents[1]
 #: Packages a serving process must not import (only the table build, reports or tests use them).
-NOT_FOR_SERVING = ("sklearn", "matplotlib", "ray", "tqdm", "toppra", "pandas")
+NOT_FOR_SERVING = ("sklearn", "matplotlib", "ray", "tqdm", "toppra", "pandas", "ompl", "fcl")
 #: The serving process stays under this, [MB] (issue 16).
 TARGET_MB = 400.0
 

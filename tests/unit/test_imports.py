@@ -130,3 +130,21 @@ def test_only_the_wiring_imports_the_http_adapter() -> None:
         if d == "gmmgrasp.api" or d.startswith("gmmgrasp.api.")
     )
     assert not offenders, offenders
+
+
+#: Packages a serving process does not load: the table build, reports and tests use them, and OMPL and
+#: python-fcl only the optional OMPL planner and the independent re-validation (``bench/memory.py``).
+NOT_FOR_SERVING = ("sklearn", "matplotlib", "ray", "tqdm", "toppra", "pandas", "ompl", "fcl")
+
+
+def test_serving_imports_none_of_the_packages_it_does_not_use() -> None:
+    """``import gmmgrasp.serve`` in a fresh interpreter (the imports are the module-level ones a serving
+    process runs before it loads anything; the warm-up's lazy imports are measured by bench/memory.py)."""
+    import subprocess
+    import sys
+
+    probe = "import sys, gmmgrasp.serve; print(' '.join(sorted({m.split('.')[0] for m in sys.modules})))"
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True).stdout
+    loaded = set(out.split())
+    assert "fastapi" in loaded and "numba" in loaded  # the probe saw the serving imports
+    assert not loaded & set(NOT_FOR_SERVING), sorted(loaded & set(NOT_FOR_SERVING))

@@ -6,11 +6,12 @@ OMPL facts this module relies on (checked against ompl 2.0.1):
   space (L2 distance). With ``fraction = resolution / max_extent`` consecutive checked states are at
   most ``resolution`` apart in L2, hence at most ``resolution`` [rad] apart in every joint.
 * **Seeding.** ``ou.RNG.setSeed`` works only before OMPL creates its first random generator; after
-  that it is ignored (with an error message). ``configure_ompl`` seeds once per process, at the first
-  import of this module, so a process that makes the same calls in the same order gets the same
-  paths. A single call is not reproducible in isolation (every planner draws its seed from the
-  process-wide sequence); time limits also cut the search at wall-clock points. This is as far as
-  OMPL allows.
+  that it is ignored (with an error message). ``configure_ompl`` seeds once per process, when the
+  first OMPL session is set up (OMPL itself is imported only then: a process that plans with the
+  compiled planner, as a serving one does by default, never loads it), so a process that makes the
+  same calls in the same order gets the same paths. A single call is not reproducible in isolation
+  (every planner draws its seed from the process-wide sequence); time limits also cut the search at
+  wall-clock points. This is as far as OMPL allows.
 * **Leak warnings.** nanobind reports OMPL objects still alive at interpreter exit ("nanobind: leaked
   N instances"). The bindings expose no ``set_leak_warnings``, so we do not leak instead: every OMPL
   object lives in an ``RRTConnectSession`` (allocated states are owned by their Python wrappers), which
@@ -25,17 +26,19 @@ import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Literal
+from types import ModuleType
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 import numpy.typing as npt
-from ompl import base as ob
-from ompl import geometric as og
-from ompl import util as ou
 from pydantic import BaseModel, ConfigDict, Field
 
 from gmmgrasp.collision.checker import bisection_order, interpolate
 from gmmgrasp.errors import InvalidInputError
+
+if TYPE_CHECKING:
+    from ompl import base as ob
+    from ompl import geometric as og
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -50,6 +53,8 @@ def configure_ompl(seed: int | None = None) -> None:
     global _configured
     if _configured:
         return
+    from ompl import util as ou
+
     ou.setLogLevel(ou.LogLevel.LOG_ERROR)
     if seed is None:
         seed = int(os.environ.get("GMMGRASP_OMPL_SEED", DEFAULT_OMPL_SEED))
@@ -57,7 +62,13 @@ def configure_ompl(seed: int | None = None) -> None:
     _configured = True
 
 
-configure_ompl()
+def _ompl() -> tuple[ModuleType, ModuleType]:
+    """OMPL's ``base`` and ``geometric`` modules, configured (``configure_ompl``) before first use."""
+    from ompl import base, geometric
+
+    configure_ompl()
+    return base, geometric
+
 
 PathStatus = Literal["direct", "exact", "timeout", "invalid_start", "invalid_goal", "verify_failed"]
 
@@ -244,14 +255,15 @@ class RRTConnectSession:
     def _setup(self) -> og.SimpleSetup:
         lo, hi, opts = self.lo, self.hi, self.opts
         dof = lo.shape[0]
-        space = ob.RealVectorStateSpace(dof)
-        bounds = ob.RealVectorBounds(dof)
+        base, geometric = _ompl()
+        space = base.RealVectorStateSpace(dof)
+        bounds = base.RealVectorBounds(dof)
         for i in range(dof):
             # OMPL rejects empty intervals; a locked joint (lo == hi) gets a hair of width
             bounds.setLow(i, float(lo[i]))
             bounds.setHigh(i, float(max(hi[i], lo[i] + 1e-9)))
         space.setBounds(bounds)
-        ss = og.SimpleSetup(space)
+        ss = geometric.SimpleSetup(space)
         errors = self._errors
 
         def valid(state: ob.State) -> bool:
@@ -265,7 +277,7 @@ class RRTConnectSession:
         ss.setStateValidityChecker(valid)
         si = ss.getSpaceInformation()
         si.setStateValidityCheckingResolution(opts.resolution / space.getMaximumExtent())
-        planner = og.RRTConnect(si)
+        planner = geometric.RRTConnect(si)
         if opts.range > 0.0:
             planner.setRange(opts.range)
         ss.setPlanner(planner)

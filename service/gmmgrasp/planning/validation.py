@@ -36,7 +36,6 @@ import numpy.typing as npt
 import pinocchio as pin
 
 from gmmgrasp.collision.checker import CollisionOptions
-from gmmgrasp.collision.fcl_checker import FclCollisionChecker
 from gmmgrasp.collision.scene import Obstacle, Scene
 from gmmgrasp.grasps import TSRSet
 from gmmgrasp.planning.motion import JointGoal, MotionGoal, PoseGoal
@@ -218,6 +217,8 @@ def validate_plan(
     t, Q = motion
     P = traj.positions
 
+    from gmmgrasp.collision.fcl_checker import FclCollisionChecker  # python-fcl: not for serving
+
     opts = (collision or CollisionOptions()).model_copy(update={"padding": 0.0, "self_padding": 0.0})
     transit = FclCollisionChecker(robot, scene, target=target, options=opts)
     approach = FclCollisionChecker(robot, scene, target=target, allow_hand_target_contact=True, options=opts)
@@ -272,6 +273,8 @@ def validate_motion(
     if motion is None:
         return PlanValidation(False, tuple(problems), 0)
     _, Q = motion
+    from gmmgrasp.collision.fcl_checker import FclCollisionChecker  # python-fcl: not for serving
+
     opts = (collision or CollisionOptions()).model_copy(update={"padding": 0.0, "self_padding": 0.0})
     checker = FclCollisionChecker(robot, scene, target=target, allow_hand_target_contact=True, options=opts)
     Qc = Q[_thin(Q, resolution)]

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -18,6 +19,7 @@ import numba
 import numpy as np
 import pytest
 
+import gmmgrasp
 import gmmgrasp.kernel_cache as kc
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -58,15 +60,9 @@ def _run(code: str, cache: Path, shipped: Path | None, **extra: str) -> dict[str
     return out
 
 
-def test_the_shipped_kernels_are_those_of_the_source(tmp_path: Path) -> None:
-    """Every shipped kernel has the digest it has now, its files are there, and no kernel is new."""
-    manifest = _manifest()
-    versions = (numba.__version__, np.__version__, f"{sys.version_info[0]}.{sys.version_info[1]}")
-    shipped_versions = (manifest["numba"], manifest["numpy"], manifest["python"])
-    assert versions == shipped_versions, (
-        f"kernels/ was baked for numba, numpy, python {shipped_versions}: {REBAKE}"
-    )
-    now = {k["function"]: k for k in _run(LIST, tmp_path / "cache", None)["kernels"]}
+def _problems(manifest: dict[str, Any], kernels: list[dict[str, Any]]) -> list[str]:
+    """What differs between the shipped kernels and ``kernels`` (``package_kernels()`` of a source)."""
+    now = {k["function"]: k for k in kernels}
     problems = []
     for function, shipped in sorted(manifest["kernels"].items()):
         if function not in now:
@@ -80,10 +76,40 @@ def test_the_shipped_kernels_are_those_of_the_source(tmp_path: Path) -> None:
         ]
     known = set(manifest["kernels"]) | set(manifest["not_shipped"])
     problems += [f"{function}: new kernel, not baked" for function in sorted(set(now) - known)]
+    return problems
+
+
+def test_the_shipped_kernels_are_those_of_the_source(tmp_path: Path) -> None:
+    """Every shipped kernel has the digest it has now, its files are there, and no kernel is new."""
+    manifest = _manifest()
+    versions = (numba.__version__, np.__version__, f"{sys.version_info[0]}.{sys.version_info[1]}")
+    shipped_versions = (manifest["numba"], manifest["numpy"], manifest["python"])
+    assert versions == shipped_versions, (
+        f"kernels/ was baked for numba, numpy, python {shipped_versions}: {REBAKE}"
+    )
+    problems = _problems(manifest, _run(LIST, tmp_path / "cache", None)["kernels"])
     assert not problems, (
         "the shipped kernels do not match the source:\n  " + "\n  ".join(problems) + f"\n{REBAKE}"
     )
     assert manifest["kernels"], "no kernel shipped"
+
+
+def test_an_edited_or_added_kernel_is_reported(tmp_path: Path) -> None:
+    """The check above on a copy of the package with one kernel's constant edited and a kernel added."""
+    checkout = tmp_path / "src"
+    skip = shutil.ignore_patterns("__pycache__", "static", "*.npz")
+    shutil.copytree(Path(gmmgrasp.__file__).resolve().parent, checkout / "gmmgrasp", ignore=skip)
+    path = checkout / "gmmgrasp" / "planning" / "trajectory.py"
+    text = path.read_text()
+    assert text.count("if dist > 1e-12:") == 1
+    added = "\n\n@_jit\ndef _added_kernel(x: float) -> float:\n    return 2.0 * x\n"
+    path.write_text(text.replace("if dist > 1e-12:", "if dist > 1e-11:") + added)
+    problems = _problems(
+        _manifest(), _run(LIST, tmp_path / "cache", None, PYTHONPATH=str(checkout))["kernels"]
+    )
+    assert any(p.startswith("gmmgrasp.planning.trajectory._profiles: changed") for p in problems), problems
+    assert "gmmgrasp.planning.trajectory._added_kernel: new kernel, not baked" in problems
+    assert len(problems) == 2, problems  # no other kernel reads _profiles
 
 
 def test_a_shipped_kernel_loads_on_the_cpu_it_was_baked_for_and_compiles_on_another(tmp_path: Path) -> None:

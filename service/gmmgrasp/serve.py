@@ -75,7 +75,9 @@ class Service:
         body-vetting processes and the body scan's kernel, which ``build_service`` starts otherwise)."""
         if self.settings.warm_up == "background" and self.warm_up is None:
             self.pools.bodies.warm()
-            self.warm_up = warmup.start_in_background(self.registry, first=[jsonscan.warm_up])
+            self.warm_up = warmup.start_in_background(
+                self.registry, first=[jsonscan.warm_up], then=[release_start_up_libraries]
+            )
 
     def close(self) -> None:
         if self.bus is not None:
@@ -99,6 +101,56 @@ def return_freed_arrays_to_the_os() -> bool:
     return bool(libc.mallopt(_M_MMAP_THRESHOLD, MMAP_THRESHOLD))
 
 
+#: Shared libraries a serving process runs only while it starts: LLVM (llvmlite: compiling and loading
+#: numba kernels, all loaded by the warm-up) and assimp (reading the robots' meshes).
+START_UP_LIBRARIES = ("libllvmlite.so", "libassimp.so")
+#: madvise's advice to drop pages from this process (Linux: re-read from the file at the next touch).
+_MADV_DONTNEED = 4
+
+
+def release_start_up_libraries(names: tuple[str, ...] = START_UP_LIBRARIES) -> float:
+    """Drop this process's resident pages of ``names``' unmodified read-only mappings; the MB dropped.
+
+    LLVM's static initialisers and the kernel loads touch about 70 MB of libllvmlite's code and
+    constants, which serving from loaded kernels never runs again (``bench/memory.py``). Only mappings
+    without write permission and without a private (copy-on-write) page are dropped: their pages are the
+    file's, so the next touch (a kernel compiled or loaded later) reads them back from it unchanged.
+    Linux only (``/proc/self/smaps``, glibc's ``madvise``); elsewhere nothing is dropped.
+    """
+    try:
+        libc = ctypes.CDLL("libc.so.6", use_errno=True)
+        text = Path("/proc/self/smaps").read_text()
+    except OSError:
+        return 0.0
+    madvise = libc.madvise
+    madvise.argtypes = [ctypes.c_void_p, ctypes.c_size_t, ctypes.c_int]
+    dropped_kb = 0
+    mapping: list[str] = []
+    private_kb = rss_kb = 0
+
+    def drop() -> None:
+        nonlocal dropped_kb
+        if len(mapping) < 6 or "w" in mapping[1] or private_kb or not rss_kb:
+            return
+        if Path(mapping[5]).name.split(".so")[0] + ".so" not in names:
+            return
+        lo, hi = (int(x, 16) for x in mapping[0].split("-"))
+        if madvise(lo, hi - lo, _MADV_DONTNEED) == 0:
+            dropped_kb += rss_kb
+
+    for line in text.splitlines():
+        key, _, value = line.partition(" ")
+        if "-" in key and not key.endswith(":"):  # a mapping's header: range perms offset dev inode path
+            drop()
+            mapping, private_kb, rss_kb = line.split(), 0, 0
+        elif key == "Rss:":
+            rss_kb = int(value.split()[0])
+        elif key in ("Private_Dirty:", "Anonymous:"):
+            private_kb += int(value.split()[0])
+    drop()
+    return dropped_kb / 1024.0
+
+
 def build_service(settings: Settings) -> Service:
     """Everything but the HTTP server loop: tables loaded, bus started (when enabled)."""
     return_freed_arrays_to_the_os()  # before the tables load (their temporaries are large)
@@ -107,6 +159,8 @@ def build_service(settings: Settings) -> Service:
     if settings.warm_up != "background":  # else Service.start_warm_up, after ready
         pools.bodies.warm()  # the body-vetting processes start while the rest starts up
         jsonscan.warm_up()  # the body shape scan's kernel, compiled or loaded now, not on the first request
+        if settings.warm_up == "before-ready":
+            log.info("start-up libraries released: %.0f MB", release_start_up_libraries())
     bus = None
     if settings.zenoh_enabled:
         try:

@@ -112,10 +112,12 @@ class BackgroundWarmUp:
 
 
 def start_in_background(
-    robots: Iterable[LoadedRobot], first: Sequence[Callable[[], object]] = ()
+    robots: Iterable[LoadedRobot],
+    first: Sequence[Callable[[], object]] = (),
+    then: Sequence[Callable[[], object]] = (),
 ) -> BackgroundWarmUp:
     """Start ``warm_up`` over ``robots`` in a daemon thread, after the calls ``first`` (other warm-ups
-    of the process); returns at once."""
+    of the process) and before the calls ``then``; returns at once."""
     todo = list(robots)
     state = BackgroundWarmUp()
 
@@ -124,6 +126,8 @@ def start_in_background(
             for call in first:
                 call()
             state.seconds, state.cpu_seconds = warm_up(todo)
+            for call in then:
+                call()
         except Exception as exc:  # never fatal: each kernel still loads at its first call
             state.error = exc
             log.exception("warm-up failed (kernels load at their first call instead)")

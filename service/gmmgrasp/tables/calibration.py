@@ -7,9 +7,12 @@ on which reachable poses sat. Format 2 scores each pose by an unclipped log-odds
 (``_kernels.class_score``: the reachable mixture's Bayes log-ratio in voxels with one model, the
 two-class log-odds of the reachable and the unreachable mixtures where both exist) and maps it to P
 by one monotone map per voxel class (``_kernels.SCORE_SPAN`` lays them out in ``calib_x`` /
-``calib_y``). The maps are isotonic fits on fresh oracle-labelled poses (uniform and grasp-region),
-never the poses a report is measured on; the GMMs are not refitted, so a shipped table is
-recalibrated in seconds (``gmmgrasp recalibrate-table``).
+``calib_y``). The maps are fitted on fresh oracle-labelled poses (uniform and grasp-region), never the
+poses a report is measured on: for an interpolating table through the interpolation, so that the P
+served (a weighted mean of up to 4 voxels' mapped scores) has the least squared error
+(``fit_interpolated_maps``); else isotonic on each pose's own voxel. The GMMs are not refitted, so a
+shipped table is recalibrated in seconds (``gmmgrasp recalibrate-table``; ``build-table`` fits the same
+maps the same way).
 """
 
 from __future__ import annotations
@@ -37,6 +40,8 @@ MIN_CLASS_POSES = 50
 FALLBACK_KNOTS = 81
 #: A post-interpolation map keeps ``P >= min(P_interpolated, LOW_KEEP)``.
 LOW_KEEP = 0.05
+#: Knots (score quantiles) of a map fitted through the interpolation (``fit_interpolated_maps``).
+INTERPOLATED_KNOTS = 32
 #: Seed stream of the fit poses (next to ``gmmgrasp.jobs.chunk``'s streams 0-3): never a report's poses.
 FIT_STREAM = 4
 
@@ -99,6 +104,117 @@ def _class_map(
     return xs, ys, {"poses": int(z.size), "reachable": int(y.sum()), "knots": int(xs.size)}
 
 
+def simplex_corners(table: ReachabilityTable, T: FloatArray) -> tuple[FloatArray, IntArray, FloatArray]:
+    """What an interpolating query (``_kernels.interpolated_probability``) reads for each pose ``(N, 4, 4)``:
+    the weights ``(N, 4)`` of the 4 voxel centres of the Kuhn simplex around its position, and each
+    corner's class (``-1``: no model there, P = 0) and clamped class score for the pose's orientation
+    (``class_scores`` of the pose moved to that centre), so that the served P is
+    ``sum_k w_k map_class_k(score_k)``."""
+    n = T.shape[0]
+    f = (T[:, :3, 3] - table.grid.origin) / table.resolution - 0.5
+    i0 = np.floor(f)
+    frac = f - i0
+    order = np.argsort(-frac, axis=1, kind="stable")  # the kernel's walk: decreasing fraction, ties by axis
+    fs = np.take_along_axis(frac, order, axis=1)
+    w = np.c_[1.0 - fs[:, 0], fs[:, 0] - fs[:, 1], fs[:, 1] - fs[:, 2], fs[:, 2]]
+    cls = np.full((n, 4), -1, dtype=np.int64)
+    z = np.full((n, 4), -K.SCORE_SPAN)
+    corner = i0.copy()
+    rows = np.arange(n)
+    for k in range(4):
+        if k > 0:
+            corner[rows, order[:, k - 1]] += 1
+        T2 = T.copy()
+        T2[:, :3, 3] = table.grid.origin + (corner + 0.5) * table.resolution
+        c, sc = class_scores(table, T2)
+        cls[:, k] = np.where(w[:, k] > 0.0, c, -1)
+        z[:, k] = np.clip(sc, -K.SCORE_SPAN, K.SCORE_SPAN)
+    return w, cls, z
+
+
+def _hat_columns(z: FloatArray, xs: FloatArray) -> tuple[IntArray, FloatArray]:
+    """Left knot index and the right knot's share of each value's piecewise-linear interpolation."""
+    j = np.clip(np.searchsorted(xs, z, side="right") - 1, 0, xs.size - 2)
+    t = np.clip((z - xs[j]) / (xs[j + 1] - xs[j]), 0.0, 1.0)
+    return j, t
+
+
+def fit_interpolated_maps(
+    w: FloatArray, cls: IntArray, z: FloatArray, y: BoolArray, knots: int = INTERPOLATED_KNOTS
+) -> tuple[list[tuple[FloatArray, FloatArray]], dict[str, Any]]:
+    """One monotone piecewise-linear map per class, fitted so that the *interpolated* P (the weighted sum
+    of the corners' mapped scores, ``simplex_corners``) has the least squared error to the labels ``y``
+    (the Brier score of what is served). The interpolation averages up to 4 voxels' answers, which pulls
+    sharp reachability edges towards the middle: maps fitted on each pose's own voxel (isotonic) are then
+    too high where P is low and too low where it is high. Knots at quantiles of the class's scores;
+    monotone by construction (non-negative increments, non-negative least squares); kept in
+    ``[edge, 1 - edge]`` (half a pose) and strictly increasing by a 1e-3 slope, as ``_class_map``."""
+    from scipy.optimize import nnls
+
+    n = y.size
+    lo, hi = -K.SCORE_SPAN, K.SCORE_SPAN
+    maps: list[tuple[FloatArray, FloatArray]] = []
+    blocks: list[FloatArray] = []
+    fixed = np.zeros(n)
+    info: dict[str, Any] = {}
+    fitted: list[int] = []
+    for c in range(K.SCORE_CLASSES):
+        sel = (cls == c) & (w > 0.0)
+        name = ("reachable model only", "with complement model")[c]
+        owner = sel.any(axis=1)
+        if owner.sum() < MIN_CLASS_POSES or y[owner].all() or not y[owner].any():
+            xs, ys = _fallback(c)
+            j, t = _hat_columns(z[sel], xs)
+            np.add.at(fixed, np.nonzero(sel)[0], w[sel] * ((1.0 - t) * ys[j] + t * ys[j + 1]))
+            maps.append((xs, ys))
+            info[name] = {"poses": int(owner.sum()), "fallback": "model probability"}
+            continue
+        inner = np.unique(np.quantile(z[sel], np.linspace(0.0, 1.0, knots)))
+        xs = np.unique(np.r_[lo, inner, hi])
+        A = np.zeros((n, xs.size))
+        j, t = _hat_columns(z[sel], xs)
+        r = np.nonzero(sel)[0]
+        np.add.at(A, (r, j), w[sel] * (1.0 - t))
+        np.add.at(A, (r, j + 1), w[sel] * t)
+        # y_c = cumsum(d), d >= 0: column m of the increments' design is the sum of A's columns >= m
+        blocks.append(np.cumsum(A[:, ::-1], axis=1)[:, ::-1])
+        maps.append((xs, np.zeros(xs.size)))
+        fitted.append(c)
+        info[name] = {"poses": int(owner.sum()), "reachable": int(y[owner].sum()), "knots": int(xs.size)}
+    if blocks:
+        d, _ = nnls(
+            np.hstack(blocks), y.astype(np.float64) - fixed, maxiter=50 * sum(b.shape[1] for b in blocks)
+        )
+        at = 0
+        edge = 0.5 / max(n, 1)
+        for c in fitted:
+            xs = maps[c][0]
+            ys = np.clip(np.cumsum(d[at : at + xs.size]), edge, 1.0 - edge)
+            at += xs.size
+            ys = (ys + 1e-3 * (xs - lo) / (hi - lo)) / (1.0 + 1e-3)
+            maps[c] = (xs, ys)
+    return maps, info
+
+
+def _smooth_map(
+    p: FloatArray, y: BoolArray, knots: int = 12
+) -> tuple[FloatArray, FloatArray, dict[str, Any]]:
+    """Monotone piecewise-linear least-squares map of ``p`` in [0, 1] to labels ``y`` (knots at quantiles
+    of ``p``): an isotonic fit's steps without its overfitting to the fit poses."""
+    from scipy.optimize import nnls
+
+    xs = np.unique(np.r_[0.0, np.quantile(p, np.linspace(0.0, 1.0, knots)), 1.0])
+    A = np.zeros((p.size, xs.size))
+    j, t = _hat_columns(p, xs)
+    r = np.arange(p.size)
+    np.add.at(A, (r, j), 1.0 - t)
+    np.add.at(A, (r, j + 1), t)
+    d, _ = nnls(np.cumsum(A[:, ::-1], axis=1)[:, ::-1], y.astype(np.float64))
+    ys = np.clip(np.cumsum(d), 0.0, 1.0)
+    ys = (ys + 1e-3 * xs) / (1.0 + 1e-3)
+    return xs, ys, {"poses": int(p.size), "reachable": int(y.sum()), "knots": int(xs.size)}
+
+
 def uncalibrated(arrays: Mapping[str, npt.NDArray[Any]], metadata: dict[str, Any]) -> ReachabilityTable:
     """The table of ``arrays`` without its recalibration and interpolation (the models' own answer)."""
     a = dict(arrays)
@@ -117,32 +233,42 @@ def fit_score_calibration(
     post_maps: bool = False,
 ) -> tuple[npt.NDArray[np.float32], npt.NDArray[np.float32], dict[str, Any]]:
     """The score-mode ``calib_x`` / ``calib_y`` for the table of ``arrays`` / ``metadata``, fitted on
-    poses ``T`` with oracle labels ``y``. ``post_maps`` (with ``interpolate``): plus one isotonic map per
-    approach direction after the interpolation (``_kernels.POST_OFFSET``), kept at or above
-    ``min(P, LOW_KEEP)`` (without that bound they pushed 0.5 % of panda's FK-generated reachable
-    grasp-region poses under 0.05). Measured (bench/table_accuracy.py): Brier a little lower, but more
-    unreachable poses at P >= 0.9 (panda uniform 7/1220 -> 18/1419) and no steadier reliability bins,
-    so they are off by default."""
-    cls, score = class_scores(uncalibrated(arrays, metadata), T)
-    z = np.clip(score, -K.SCORE_SPAN, K.SCORE_SPAN)
+    poses ``T`` with oracle labels ``y``: with ``interpolate``, one monotone map per class fitted through
+    the interpolation (``fit_interpolated_maps``: least squares of the served P); without, one isotonic
+    map per class on each pose's own voxel. ``post_maps`` (with ``interpolate``): plus one monotone
+    least-squares map per approach direction after the interpolation (``_kernels.POST_OFFSET``), kept at
+    or above ``min(P, LOW_KEEP)`` (without that bound they pushed 0.5 % of panda's FK-generated reachable
+    grasp-region poses under 0.05). Measured (bench/table_accuracy.py, README "Tables"): the post maps
+    lower the grasp-region Brier further but put more unreachable poses at P >= 0.9 (panda uniform
+    8/1294 -> 15/1396, baxter_left grasp region 3/1652 -> 12/1841), so they are off by default."""
+    bayes = uncalibrated(arrays, metadata)
     xs_all, ys_all = [], []
-    info: dict[str, Any] = {"method": "class-score isotonic", "classes": {}}
-    for c in range(K.SCORE_CLASSES):
-        sel = cls == c
-        name = ("reachable model only", "with complement model")[c]
-        if sel.sum() < MIN_CLASS_POSES or y[sel].all() or not y[sel].any():
-            xs, ys = _fallback(c)
-            info["classes"][name] = {"poses": int(sel.sum()), "fallback": "model probability"}
-        else:
-            xs, ys, info["classes"][name] = _class_map(z[sel], y[sel])
-        xs_all.append(xs + c * K.SCORE_BAND)
-        ys_all.append(ys)
+    info: dict[str, Any]
+    if interpolate:
+        maps, classes = fit_interpolated_maps(*simplex_corners(bayes, T), y)
+        info = {"method": "class-score least squares through the interpolation", "classes": classes}
+        for c, (xs, ys) in enumerate(maps):
+            xs_all.append(xs + c * K.SCORE_BAND)
+            ys_all.append(ys)
+    else:
+        cls, score = class_scores(bayes, T)
+        z = np.clip(score, -K.SCORE_SPAN, K.SCORE_SPAN)
+        info = {"method": "class-score isotonic", "classes": {}}
+        for c in range(K.SCORE_CLASSES):
+            sel = cls == c
+            name = ("reachable model only", "with complement model")[c]
+            if sel.sum() < MIN_CLASS_POSES or y[sel].all() or not y[sel].any():
+                xs, ys = _fallback(c)
+                info["classes"][name] = {"poses": int(sel.sum()), "fallback": "model probability"}
+            else:
+                xs, ys, info["classes"][name] = _class_map(z[sel], y[sel])
+            xs_all.append(xs + c * K.SCORE_BAND)
+            ys_all.append(ys)
     # float32 rounding keeps the knots ascending (the consistency check) and the first one negative
     cx = np.maximum.accumulate(np.concatenate(xs_all).astype(np.float32))
     cy = np.concatenate(ys_all).astype(np.float32)
     if interpolate and post_maps:
-        # the interpolated probability averages 8 voxels' answers, which flattens sharp reachability
-        # edges: one more isotonic map, fitted on the same poses, restores the scale
+        # one map per approach direction on the interpolated P, fitted on the same poses
         a = dict(arrays)
         a["calib_x"], a["calib_y"] = cx, cy
         meta = dict(metadata)
@@ -155,7 +281,7 @@ def fit_score_calibration(
         for k, name in enumerate(("approach down", "approach sideways", "approach up")):
             sel = (p > 0.0) & (b == k)
             if sel.sum() >= MIN_CLASS_POSES and y[sel].any() and not y[sel].all():
-                xs, ys, info["post_interpolation"][name] = _class_map(p[sel], y[sel], lo=0.0, hi=1.0)
+                xs, ys, info["post_interpolation"][name] = _smooth_map(p[sel], y[sel])
                 # never below LOW_KEEP where the interpolation is at or above it: a reachable pose the
                 # models rate >= LOW_KEEP is not made a near-zero (costs <= LOW_KEEP in the lowest bin)
                 grid = np.union1d(xs, np.linspace(0.0, 1.0, 201))

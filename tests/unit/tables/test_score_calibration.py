@@ -17,12 +17,19 @@ import pytest
 
 from gmmgrasp.errors import TableError
 from gmmgrasp.jobs.recalibrate import recalibrate_table
-from gmmgrasp.kinematics import kinematics_for
+from gmmgrasp.kinematics import IKOptions, kinematics_for
 from gmmgrasp.reachability import _kernels as K  # noqa: N812  # K reads as the kernels' namespace
 from gmmgrasp.reachability.sampling import haar_rotations
 from gmmgrasp.robots import load_robot
 from gmmgrasp.tables import load_table, read_table_file, regions, write_table_file
-from gmmgrasp.tables.calibration import class_scores, uncalibrated
+from gmmgrasp.tables.calibration import (
+    class_scores,
+    fit_interpolated_maps,
+    fit_score_calibration,
+    simplex_corners,
+    uncalibrated,
+)
+from gmmgrasp.tables.evaluate import labelled_sets
 from gmmgrasp.tables.table import ReachabilityTable
 
 
@@ -79,7 +86,7 @@ def test_recalibrated_table_is_format_2_and_verifies(recalibrated: Path) -> None
     assert table.metadata["format_version"] == 2 and table.interpolate
     assert table.calib_x[0] < 0  # score mode
     rec = table.metadata["recalibration"]
-    assert rec["method"] == "class-score isotonic" and rec["previous"]["method"] == "class-score isotonic"
+    assert rec["method"] == rec["previous"]["method"] == "class-score least squares through the interpolation"
     acc = table.metadata["accuracy"]
     assert acc["n_poses"] == 400 and "before_recalibration" in acc
     reg = acc["regions"]
@@ -139,7 +146,7 @@ def test_build_writes_format_2_as_recalibrate_table_fits_it(tiny_table_path: Pat
     built = load_table(tiny_table_path)
     assert built.metadata["format_version"] == 2 and built.interpolate and built.calib_x[0] < 0
     rec = built.metadata["recalibration"]
-    assert rec["method"] == "class-score isotonic"
+    assert rec["method"] == "class-score least squares through the interpolation"
     assert rec["fit_poses"] == {"uniform": 300, "region_top": 150, "region_side": 150}
     regions_report = built.metadata["accuracy"]["regions"]
     assert set(regions_report["grasp_region"]["by_kind"]) == {"top", "side"}
@@ -207,3 +214,41 @@ def test_fk_region_poses_are_reachable_grasps() -> None:
         assert T.shape == (50, 4, 4)
         assert np.all(regions.classify(region, T) == regions.KINDS[kind])
         assert kin.ik_batch(T, rng=0).success.mean() > 0.9  # FK poses: the planning IK finds them
+
+
+def test_simplex_corners_are_what_the_interpolating_query_reads(recalibrated: Path) -> None:
+    """The fit's view of a pose (corner weights, classes, scores) reproduces the kernel's answer."""
+    table = load_table(recalibrated)
+    T = _poses(table, 2000, 6)
+    w, cls, z = simplex_corners(uncalibrated(*read_table_file(recalibrated)), T)
+    np.testing.assert_allclose(w.sum(axis=1), 1.0, atol=1e-12)
+    mapped = np.interp(z + np.maximum(cls, 0) * K.SCORE_BAND, table.calib_x, table.calib_y)
+    want = np.sum(np.where(cls >= 0, w * mapped, 0.0), axis=1)
+    np.testing.assert_allclose(table.query(T).probability, want, atol=1e-9)
+    assert np.ptp(want) > 0.5  # the comparison spans low and high P
+
+
+def test_maps_fitted_through_the_interpolation_serve_a_lower_brier(tiny_table_path: Path) -> None:
+    """On its fit poses, the served (interpolated) P of the least-squares maps has a lower Brier score
+    than the per-voxel isotonic maps interpolated the same way; both maps are monotone in [0, 1]."""
+    arrays, meta = read_table_file(tiny_table_path)
+    robot = load_robot("panda")
+    sets = labelled_sets(
+        robot, uncalibrated(arrays, meta), kinematics_for(robot), IKOptions.planning(max_restarts=40), 1500,
+        600, np.random.default_rng(11),
+    )  # fmt: skip
+    T = np.concatenate([t for t, _ in sets.values()])
+    y = np.concatenate([v for _, v in sets.values()])
+    served = {}
+    for name, interpolate in (("least squares", True), ("isotonic", False)):
+        cx, cy, _ = fit_score_calibration(arrays, meta, T, y, interpolate=interpolate)
+        a = {**arrays, "calib_x": cx, "calib_y": cy}
+        m = {**meta, "format_version": 2, "query": {"position": "simplex"}}
+        served[name] = ReachabilityTable(a, m, None).query(T).probability
+    brier = {k: float(np.mean((p - y) ** 2)) for k, p in served.items()}
+    assert brier["least squares"] < brier["isotonic"], brier
+    w, cls, z = simplex_corners(uncalibrated(arrays, meta), T)
+    maps, _ = fit_interpolated_maps(w, cls, z, y)
+    for xs, ys in maps:
+        assert np.all(np.diff(xs) > 0) and np.all(np.diff(ys) >= 0)
+        assert ys.min() >= 0.0 and ys.max() <= 1.0

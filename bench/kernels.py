@@ -169,9 +169,11 @@ def _snapshot(dst: Path, rev: str) -> Path:
 
 
 def _run(cache: Path, source: Path, *flags: str) -> dict[str, Any]:
-    # GMMGRASP_KERNEL_HELPER=on: the helper run spawns its helper whatever the load
+    # GMMGRASP_KERNEL_HELPER=on: the helper run spawns its helper whatever the load; no shipped kernels
+    # (kernels/): every run starts from what it compiles itself
     env = {**os.environ, "GMMGRASP_KERNEL_CACHE_DIR": str(cache), "NUMBA_CACHE_LOCATOR_CLASSES": LOCATORS,
-           "PYTHONPATH": str(source), "GMMGRASP_KERNEL_HELPER": "on"}  # fmt: skip
+           "PYTHONPATH": str(source), "GMMGRASP_KERNEL_HELPER": "on",
+           "GMMGRASP_SHIPPED_KERNELS_DIR": ""}  # fmt: skip
     t0 = time.perf_counter()
     proc = subprocess.run(
         [sys.executable, __file__, "--child", *flags], env=env, capture_output=True, text=True, cwd=ROOT

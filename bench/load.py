@@ -19,6 +19,7 @@ import argparse
 import http.client
 import json
 import multiprocessing as mp
+import os
 import random
 import sys
 import tempfile
@@ -78,9 +79,12 @@ def _connect(url: str) -> http.client.HTTPConnection:
 
 
 def client(
-    index: int, url: str, mix: dict[str, float], start: float, stop: float, out: str, auth: str
+    index: int, url: str, mix: dict[str, float], start: float, stop: float, out: str, auth: str, nice: int = 0
 ) -> None:
-    """One client process: mixed requests from ``start`` to ``stop`` (``time.time()``), records to ``out``."""
+    """One client process: mixed requests from ``start`` to ``stop`` (``time.time()``), records to ``out``;
+    ``nice``: its niceness raised by that much (``--client-nice``)."""
+    if nice:
+        os.nice(nice)
     rng = random.Random(index)
     ops = bodies()
     names = list(mix)
@@ -188,6 +192,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--url", help="load this HTTP service instead of starting one (no RSS then)")
     ap.add_argument("--api-key", default="", help="bearer key for a --url service that requires one")
     ap.add_argument("--tables-dir", type=Path, default=None)
+    ap.add_argument(
+        "--client-nice",
+        type=int,
+        default=0,
+        help="raise the client processes' niceness by N (not the /livez prober's): how much of the "
+        "latency is the clients' own CPU on the shared cores (0: the must-show run)",
+    )
     ap.add_argument("--json", type=Path, default=default_json_path("load"))
     args = ap.parse_args(argv)
     mix = parse_mix(args.mix)
@@ -208,7 +219,8 @@ def main(argv: list[str] | None = None) -> int:
         stop = start + args.seconds
         procs = [
             ctx.Process(
-                target=client, args=(i, url, mix, start, stop, str(work / f"client{i}.json"), args.api_key)
+                target=client,
+                args=(i, url, mix, start, stop, str(work / f"c{i}.json"), args.api_key, args.client_nice),
             )
             for i in range(args.clients)
         ]
@@ -221,7 +233,7 @@ def main(argv: list[str] | None = None) -> int:
         rss_after = rss_mb(service.proc.pid) if service else {}
         records: list[tuple[str, int, float, float]] = []
         for i in range(args.clients):
-            path = work / f"client{i}.json"
+            path = work / f"c{i}.json"
             if not path.exists():
                 raise SystemExit(f"client {i} wrote nothing (exit code {procs[i].exitcode})")
             records += [(r[0], r[1], r[2], r[3]) for r in json.loads(path.read_text())]
@@ -240,6 +252,7 @@ def main(argv: list[str] | None = None) -> int:
         "seconds": args.seconds,
         "mix": mix,
         "url": args.url or "local",
+        "client_nice": args.client_nice,
         **summary,
         "livez": {
             "n": int(livez_ms.size),
@@ -252,6 +265,7 @@ def main(argv: list[str] | None = None) -> int:
         "rss_growth_mb": (rss_after["rss_mb"] - rss_before["rss_mb"]) if rss_before else None,
         "service_tracebacks": service_log.count("Traceback"),
         "machine": info,
+        "loadavg_end": [round(x, 2) for x in os.getloadavg()],
     }
     rows = [
         [op, s["requests"], s["requests_per_s"], s["ok_per_s"], s["p50_ms"], s["p99_ms"],
@@ -261,7 +275,8 @@ def main(argv: list[str] | None = None) -> int:
     every = " ".join(f"{k}:{v}" for k, v in summary["statuses"].items())
     nan = float("nan")
     rows.append(["all", summary["requests"], summary["requests_per_s"], summary["ok_per_s"], nan, nan, every])
-    title = f"{args.clients} client processes x {args.seconds:g} s, mix {args.mix} (p50/p99 of 200s)"
+    niced = f", clients at nice +{args.client_nice}" if args.client_nice else ""
+    title = f"{args.clients} client processes x {args.seconds:g} s, mix {args.mix}{niced} (p50/p99 of 200s)"
     print_table(["operation", "requests", "req/s", "ok/s", "p50 ms", "p99 ms", "statuses"], rows, title)
     lv = result["livez"]
     print(

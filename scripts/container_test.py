@@ -378,6 +378,24 @@ def _log_time(stamp: str) -> float:
     return whole + float(f"0.{m.group(2) or 0}")
 
 
+#: The line gmmgrasp.serve logs before it listens: seconds since the process started per start step.
+_START_PHASES = re.compile(r"start phases, s since the process started \(wall / CPU\): (.*)$")
+_PHASE = re.compile(r"([\w-]+) ([\d.]+) / ([\d.]+)")
+
+
+def start_phases(container: str) -> dict[str, dict[str, float]]:
+    """The replica's start steps from its log (``serve.StartPhases``): step -> wall and CPU seconds
+    since its process started; the CPU is the serving process's own (not its vetting processes')."""
+    logs = docker("logs", container, check=False)
+    for line in (logs.stdout + logs.stderr).splitlines():
+        if m := _START_PHASES.search(line):
+            return {
+                step: {"wall_s": float(wall), "cpu_s": float(cpu)}
+                for step, wall, cpu in _PHASE.findall(m.group(1))
+            }
+    return {}
+
+
 def wait_warm_up(container: str, timeout: float = HEALTHY_TIMEOUT_S) -> dict[str, Any]:
     """When the container logged the warm-up's end, in seconds from its start (both times by
     Docker's clock: ``State.StartedAt`` and the log line's stamp), with the warm-up's own wall and
@@ -526,6 +544,7 @@ def bring_up(run: Run, key: str) -> None:
             "cpu_to_ready_s": cpu,
             "start_to_healthy_s": h,
             **w,
+            "phases": start_phases(c.name),
         }
         for c, (r, cpu), h, w in zip(started, ready, healthy, warm, strict=True)
     ]
@@ -673,6 +692,9 @@ def print_table(results: dict[str, Any]) -> None:
                 f"{r['start_to_ready_s']} s / {r['start_to_healthy_s']} s ({r.get('cpu_to_ready_s')} s)",
             )
         )
+        if r.get("phases"):
+            steps = ", ".join(f"{k} {v['wall_s']}/{v['cpu_s']}" for k, v in r["phases"].items())
+            rows.append((f"{r['container']} start steps, s wall/CPU", steps))
         if "start_to_warm_s" in r:
             rows.append(
                 (

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import ctypes
 import logging
+import os
 import sys
-from dataclasses import dataclass
+import time
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import uvicorn
@@ -29,13 +31,44 @@ _M_MMAP_THRESHOLD = -3
 MMAP_THRESHOLD = 1 << 20
 
 
+def process_age_s() -> float:
+    """Wall seconds since this process started (Linux ``/proc``: to 10 ms; elsewhere since this module
+    was imported)."""
+    try:
+        start_ticks = int(Path("/proc/self/stat").read_text().rsplit(")", 1)[1].split()[19])
+        uptime = float(Path("/proc/uptime").read_text().split()[0])
+    except (OSError, ValueError, IndexError):
+        return time.monotonic() - _IMPORTED
+    return max(uptime - start_ticks / os.sysconf("SC_CLK_TCK"), 0.0)
+
+
+_IMPORTED = time.monotonic()
+
+
+@dataclass
+class StartPhases:
+    """Wall and CPU seconds since the process started at the end of each step of a start, for the log
+    line ``serve`` writes before it listens: where a slow start spends its time (CPU below the wall
+    time is waiting: for a core on a loaded machine, or for I/O)."""
+
+    marks: list[tuple[str, float, float]] = field(default_factory=list)
+
+    def mark(self, step: str) -> None:
+        self.marks.append((step, process_age_s(), time.process_time()))
+
+    def line(self) -> str:
+        steps = ", ".join(f"{step} {wall:.2f} / {cpu:.2f}" for step, wall, cpu in self.marks)
+        return f"start phases, s since the process started (wall / CPU): {steps}"
+
+
 class StartupError(Exception):
     """The service refused to start; the message names the file and the check that failed."""
 
 
-def load_for_serving(settings: Settings, *, warm: bool = True) -> Registry:
+def load_for_serving(settings: Settings, *, warm: bool = True, phases: StartPhases | None = None) -> Registry:
     """Load robots, kinematics and tables; with ``warm``, run the warm-ups (``gmmgrasp.warmup``) here,
-    so the first request is fast."""
+    so the first request is fast. ``phases`` is marked after the tables and after the warm-up."""
+    phases = phases or StartPhases()
     try:
         registry = load_registry(
             served_tables_dirs(settings),
@@ -45,8 +78,10 @@ def load_for_serving(settings: Settings, *, warm: bool = True) -> Registry:
         )
     except GmmGraspError as exc:
         raise StartupError(f"refusing to start: {exc}") from exc
+    phases.mark("tables")
     if warm:
         warmup.warm_up(registry)
+        phases.mark("warm-up")
     return registry
 
 
@@ -151,14 +186,17 @@ def release_start_up_libraries(names: tuple[str, ...] = START_UP_LIBRARIES) -> f
     return dropped_kb / 1024.0
 
 
-def build_service(settings: Settings) -> Service:
-    """Everything but the HTTP server loop: tables loaded, bus started (when enabled)."""
+def build_service(settings: Settings, phases: StartPhases | None = None) -> Service:
+    """Everything but the HTTP server loop: tables loaded, bus started (when enabled); ``phases``
+    marked after each step."""
+    phases = phases or StartPhases()
     return_freed_arrays_to_the_os()  # before the tables load (their temporaries are large)
-    registry = load_for_serving(settings, warm=settings.warm_up == "before-ready")
+    registry = load_for_serving(settings, warm=settings.warm_up == "before-ready", phases=phases)
     pools = WorkPools(settings.pools)
     if settings.warm_up != "background":  # else Service.start_warm_up, after ready
         pools.bodies.warm()  # the body-vetting processes start while the rest starts up
         jsonscan.warm_up()  # the body shape scan's kernel, compiled or loaded now, not on the first request
+        phases.mark("vetting")
         if settings.warm_up == "before-ready":
             log.info("start-up libraries released: %.0f MB", release_start_up_libraries())
     bus = None
@@ -168,6 +206,7 @@ def build_service(settings: Settings) -> Service:
         except Exception as exc:  # zenoh raises ZError (an Exception) for bad endpoints or ports in use
             pools.shutdown(wait=False)
             raise StartupError(f"refusing to start: zenoh session failed to open: {exc}") from exc
+        phases.mark("bus")
     return Service(settings=settings, registry=registry, pools=pools, bus=bus)
 
 
@@ -202,7 +241,9 @@ def serve(settings: Settings) -> None:
         log.warning(
             "HTTP on %s without API keys (GMMGRASP_AUTH__REQUIRED=false): anyone can call it", settings.host
         )
-    service = build_service(settings)
+    phases = StartPhases()
+    phases.mark("imports")
+    service = build_service(settings, phases)
     try:
         if not settings.http_enabled:
             service.start_warm_up()
@@ -220,6 +261,8 @@ def serve(settings: Settings) -> None:
             flush=True,
         )
         service.start_warm_up()  # ready as soon as uvicorn listens: the warm-up does not gate /readyz
+        phases.mark("app")
+        log.info("%s", phases.line())
         uvicorn.Server(config).run()
     finally:
         service.close()

@@ -115,6 +115,7 @@ def _log_facts(log: str) -> dict[str, Any]:
     facts: dict[str, Any] = {}
     if setup := re.findall(r"== setup \[\s*(\d+)s\]", log):
         facts["setup_wall_s"] = max(int(x) for x in setup)
+        facts["setup_steps"] = re.findall(r"== setup \[\s*\d+s\] .*", log)  # when each step began
     if warm := re.search(r"warm-up done in ([\d.]+) s \(([\d.]+) s CPU\)", log):
         facts["warm_up_wall_s"], facts["warm_up_cpu_s"] = float(warm[1]), float(warm[2])
     facts["kernel_helper"] = "compiling" in log and "in a helper process" in log

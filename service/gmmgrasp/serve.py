@@ -191,6 +191,9 @@ def build_service(settings: Settings, phases: StartPhases | None = None) -> Serv
     marked after each step."""
     phases = phases or StartPhases()
     return_freed_arrays_to_the_os()  # before the tables load (their temporaries are large)
+    # LLVM's pages the imports touched (its initialisers) go before the tables load, and again after
+    # the warm-up those it needed: the start's peak RSS stays lower (bench/memory.py: 413 -> 394 MB)
+    release_start_up_libraries()
     registry = load_for_serving(settings, warm=settings.warm_up == "before-ready", phases=phases)
     pools = WorkPools(settings.pools)
     if settings.warm_up != "background":  # else Service.start_warm_up, after ready

@@ -7,8 +7,9 @@ it) and the grasp-region set (top and side grasps at table height in front of th
 at 90 % recall, Brier, AUC, the worst reliability bin with >= 20 poses, near-certain misses (unreachable
 among P >= 0.9); the false-zero rate (P < 0.05) on FK-generated reachable grasp-region poses (half top,
 half side) and, for panda, on the MotionBenchMaker dev set's goal and start hand poses (FK of the
-in-limit goal / start joints; ``bench/mbm.py``'s reader). A second table set (``--compare DIR``) is
-measured on the very same poses, for before -> after.
+in-limit goal / start joints; ``bench/mbm.py``'s reader); side grasps by approach direction (azimuth
+from the radial direction, elevation: where the models are too smooth in orientation). A second table
+set (``--compare DIR``) is measured on the very same poses, for before -> after.
 
     python bench/table_accuracy.py [--robots panda baxter_left ur5] [--compare DIR] [--json PATH]
 """
@@ -119,6 +120,14 @@ def main(argv: list[str] | None = None) -> int:
     )  # fmt: skip
     print_table(["robot", "tables", "reachable set", "poses", "P<0.05", "rate", "P=0"], fz_rows,
                 title="False zeros on known-reachable poses")  # fmt: skip
+    side_rows = [
+        [name, Path(rep["table"]).parent.name, "{:.0f}-{:.0f}".format(*b["azimuth_deg"]),
+         "{:.0f}-{:.0f}".format(*b["elevation_deg"]), b["n_poses"], b["observed"], b["mean_predicted"]]
+        for name in args.robots for rep in results[name]
+        for b in rep["grasp_region"].get("side_by_approach", [])
+    ]  # fmt: skip
+    print_table(["robot", "tables", "|azimuth| deg", "elevation deg", "poses", "observed", "mean P"],
+                side_rows, title="Side grasps by approach (azimuth from radial, elevation)")  # fmt: skip
     write_json(args.json, results)
     print(f"\nwrote {args.json}")
     return 0

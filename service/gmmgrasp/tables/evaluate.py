@@ -10,6 +10,7 @@ Every set is fresh: drawn from its own seed stream, never the poses a calibratio
 
 from __future__ import annotations
 
+import itertools
 from typing import Any
 
 import numpy as np
@@ -118,6 +119,40 @@ def labelled_sets(
     return out
 
 
+#: ``side_by_approach`` bins: the approach's azimuth from the radial direction (from the first joint's
+#: axis through the grasp point), its absolute value in [deg], and the approach's elevation in [deg].
+SIDE_AZIMUTH_BINS = (0.0, 10.0, 20.0, 40.0, 60.0)
+SIDE_ELEVATION_BINS = (-15.0, -5.0, 5.0, 15.0)
+
+
+def side_by_approach(
+    region: regions.GraspRegion, T: FloatArray, p: FloatArray, y: BoolArray
+) -> list[dict[str, Any]]:
+    """Side grasps by approach direction: per (relative azimuth, elevation) bin the pose count, the
+    oracle's reachable fraction and the mean P. Where the table's voxel models are too smooth in
+    orientation the two part in some bins (panda: a hand pointing straight out from the base, level or
+    a little up, is unreachable about a quarter of the time, its neighbours nearly never)."""
+    d = T[:, :2, 3] - region.center[:2]
+    a = T[:, :3, 2]
+    rel = np.rad2deg(np.abs(regions.wrap_angle(np.arctan2(a[:, 1], a[:, 0]) - np.arctan2(d[:, 1], d[:, 0]))))
+    elev = np.rad2deg(np.arcsin(np.clip(a[:, 2], -1.0, 1.0)))
+    rows: list[dict[str, Any]] = []
+    for a0, a1 in itertools.pairwise(SIDE_AZIMUTH_BINS):
+        for e0, e1 in itertools.pairwise(SIDE_ELEVATION_BINS):
+            sel = (rel >= a0) & (rel < a1) & (elev >= e0) & (elev < e1)
+            n = int(sel.sum())
+            rows.append(
+                {
+                    "azimuth_deg": [a0, a1],
+                    "elevation_deg": [e0, e1],
+                    "n_poses": n,
+                    "observed": float(y[sel].mean()) if n else None,
+                    "mean_predicted": float(p[sel].mean()) if n else None,
+                }
+            )
+    return rows
+
+
 def region_report(
     robot: Robot,
     table: ReachabilityTable,
@@ -143,6 +178,9 @@ def region_report(
     report["grasp_region"]["by_kind"] = {
         kind: set_report(probs[f"region_{kind}"], sets[f"region_{kind}"][1]) for kind in regions.KINDS
     }
+    report["grasp_region"]["side_by_approach"] = side_by_approach(
+        regions.grasp_region(robot), sets["region_side"][0], probs["region_side"], sets["region_side"][1]
+    )
     fk = regions.fk_region_poses(robot, kin, regions.grasp_region(robot), n_fk_per_kind, rng)
     fz: dict[str, Any] = {k: false_zero_report(table.query(T).probability) for k, T in fk.items()}
     allp = np.concatenate([table.query(T).probability for T in fk.values()])

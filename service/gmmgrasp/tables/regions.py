@@ -85,7 +85,8 @@ def grasp_region(robot: Robot) -> GraspRegion:
     return GraspRegion(reach_center(robot), float(robot.reach_radius()), float(z_table))
 
 
-def _wrap(a: FloatArray) -> FloatArray:
+def wrap_angle(a: FloatArray) -> FloatArray:
+    """Angles ``a`` [rad] wrapped into ``[-pi, pi)``."""
     return np.asarray((a + np.pi) % (2.0 * np.pi) - np.pi, dtype=np.float64)
 
 
@@ -114,7 +115,7 @@ def classify(region: GraspRegion, T: FloatArray) -> IntArray:
     app_az = np.arctan2(a[:, 1], a[:, 0])
     side = (
         (np.abs(a[:, 2]) <= np.sin(SIDE_TILT))
-        & (np.abs(_wrap(app_az - obj_az)) <= SIDE_AZIMUTH)
+        & (np.abs(wrap_angle(app_az - obj_az)) <= SIDE_AZIMUTH)
         & (np.abs(c[:, 2]) <= np.sin(SIDE_ROLL))
     )
     out[inside & top] = TOP

@@ -29,7 +29,7 @@ from gmmgrasp.tables.calibration import (
     simplex_corners,
     uncalibrated,
 )
-from gmmgrasp.tables.evaluate import labelled_sets
+from gmmgrasp.tables.evaluate import labelled_sets, side_by_approach
 from gmmgrasp.tables.table import ReachabilityTable
 
 
@@ -252,3 +252,23 @@ def test_maps_fitted_through_the_interpolation_serve_a_lower_brier(tiny_table_pa
     for xs, ys in maps:
         assert np.all(np.diff(xs) > 0) and np.all(np.diff(ys) >= 0)
         assert ys.min() >= 0.0 and ys.max() <= 1.0
+
+
+def test_side_by_approach_bins_side_grasps_by_their_approach() -> None:
+    robot = load_robot("panda")
+    region = regions.grasp_region(robot)
+    T = regions.region_poses(region, 400, "side", np.random.default_rng(7))
+    p = np.linspace(0.0, 1.0, 400)
+    y = np.arange(400) % 3 == 0
+    rows = side_by_approach(region, T, p, y)
+    assert sum(r["n_poses"] for r in rows) == 400  # side grasps: within 60 deg of radial, 15 deg of level
+    # a hand pointing straight out from the first joint's axis, level: the first azimuth bin, mid elevation
+    radial = T[:1].copy()
+    d = radial[0, :2, 3] - region.center[:2]
+    a = np.r_[d / np.linalg.norm(d), 0.0]
+    c = np.r_[-a[1], a[0], 0.0]
+    radial[0, :3, :3] = np.column_stack([np.cross(c, a), c, a])
+    one = side_by_approach(region, radial, np.array([0.7]), np.array([True]))
+    hit = [r for r in one if r["n_poses"]]
+    assert len(hit) == 1 and hit[0]["azimuth_deg"] == [0.0, 10.0] and hit[0]["elevation_deg"] == [-5.0, 5.0]
+    assert hit[0]["observed"] == 1.0 and hit[0]["mean_predicted"] == pytest.approx(0.7)

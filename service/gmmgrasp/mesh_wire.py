@@ -210,16 +210,18 @@ class MeshList:
     ) -> None:
         self.min_length = min_length
         self.item_list: Any = Annotated[item_list, Field(min_length=min_length)]
+        self.block_list: Any = item_list  # a block may be shorter than min_length
         self.make = make
         self.block = block
         self.kind = kind
-        self._adapter: TypeAdapter[list[Any]] | None = None
+        self._adapters: dict[str, TypeAdapter[list[Any]]] = {}
 
-    @property
-    def adapter(self) -> TypeAdapter[list[Any]]:
-        if self._adapter is None:
-            self._adapter = TypeAdapter(self.item_list, config=ConfigDict(strict=True))
-        return self._adapter
+    def adapter(self, kind: str = "whole") -> TypeAdapter[list[Any]]:
+        """pydantic's validator of the whole list (``whole``, its length bound included) or of a block."""
+        if kind not in self._adapters:
+            listed = self.item_list if kind == "whole" else self.block_list
+            self._adapters[kind] = TypeAdapter(listed, config=ConfigDict(strict=True))
+        return self._adapters[kind]
 
     def __get_pydantic_core_schema__(
         self, source: Any, handler: GetCoreSchemaHandler
@@ -239,14 +241,13 @@ class MeshList:
             if not isinstance(value, self.make):  # type: ignore[arg-type]  # make is the class
                 raise PydanticCustomError("mesh_type", f"Input should be {self.kind}")
             return value
-        if type(value) is not list:
-            self.adapter.validate_python(value)  # raises pydantic's own issue (list_type)
-            raise AssertionError("unreachable: only a list is a valid list")
-        if len(value) < self.min_length:
-            self.adapter.validate_python(value)  # raises pydantic's own issue (too_short)
+        if type(value) is not list or len(value) < self.min_length:
+            valid = self.adapter().validate_python(value)  # pydantic's own issues (list_type, too_short)
+            exact: dict[int, list[int]] = {}
+            return self._made(self._rows(valid, 0, exact), exact)  # (a list subclass pydantic takes)
         blocks: list[np.ndarray] = []
         refused: list[tuple[int, ValidationError]] = []
-        exact: dict[int, list[int]] = {}
+        exact = {}
         issues = 0
         for start in range(0, len(value), BLOCK):
             items = value[start : start + BLOCK]
@@ -255,17 +256,19 @@ class MeshList:
                 blocks.append(rows)
                 continue
             try:
-                valid = self.adapter.validate_python(items)
+                valid = self.adapter("block").validate_python(items)
             except ValidationError as exc:
                 refused.append((start, exc))
                 issues += exc.error_count()
                 if issues > MAX_RELOCATED:
-                    self.adapter.validate_python(value)  # raises every issue, natively located
+                    self.adapter().validate_python(value)  # raises every issue, natively located
                 continue
             blocks.append(self._rows(valid, start, exact))
         if refused:
             raise _relocated(refused)
-        array = np.concatenate(blocks) if blocks else np.empty((0, 3))
+        return self._made(np.concatenate(blocks) if blocks else np.empty((0, 3)), exact)
+
+    def _made(self, array: np.ndarray, exact: dict[int, list[int]]) -> _MeshArray:
         return self.make(array, exact) if exact else self.make(array)
 
     def _rows(self, valid: list[Any], start: int, exact: dict[int, list[int]]) -> np.ndarray:

@@ -106,6 +106,15 @@ CASES: dict[str, dict[str, Any]] = {
         **MESH,
         "vertices": [v if i % 37 else {**v, "x": "a"} for i, v in enumerate(VERTICES)],
     },
+    "a bad vertex alone in the last block": {
+        **MESH,
+        "vertices": VERTICES[: mesh_wire.BLOCK] + [{"x": "a", "y": 0.0, "z": 0.0}],
+    },
+    "a bad triangle alone in the last block": {
+        **MESH,
+        "triangles": TRIANGLES[: mesh_wire.BLOCK] + [{"vertex_indices": [0, 1]}],
+    },
+    "two vertices, one bad": {**MESH, "vertices": [VERTICES[0], {"x": None}]},
     "both lists bad": _set(("triangles", 0, "vertex_indices"), [-1, 0, 0]) | {"vertices": [{}] * 3},
 }
 

@@ -58,10 +58,42 @@ def _size(path: Path) -> int:
 def _remove(path: Path) -> int:
     saved = _size(path)
     if path.is_dir() and not path.is_symlink():
-        shutil.rmtree(path)
+        _rmtree(path)
     elif path.exists() or path.is_symlink():
         path.unlink()
     return saved
+
+
+def _rmtree(path: Path) -> None:
+    """``shutil.rmtree(path)``, its directories removed by threads: on a file system mounted with
+    ``discard`` (the development machine's ext4) each rmdir waits about 3 ms for the device, so the
+    ~2,000 directories of a slimming took 6 s one after another (2,000 in 8 threads: 0.4 s)."""
+    folders = []
+    for folder, subdirs, files in os.walk(path):  # top-down, symlinks to folders not followed
+        for name in files:
+            os.unlink(os.path.join(folder, name))
+        for name in subdirs:
+            if os.path.islink(os.path.join(folder, name)):
+                os.unlink(os.path.join(folder, name))
+        folders.append(Path(folder))
+    _rmdir_deepest_first(folders, only_empty=False)
+
+
+def _rmdir_deepest_first(folders: list[Path], only_empty: bool) -> None:
+    """rmdir ``folders`` one depth at a time, deepest first (a folder's subfolders are gone before it
+    is removed), each depth's in parallel; with ``only_empty``, only those empty by then."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    def rmdir(folder: Path) -> None:
+        if not only_empty or not any(folder.iterdir()):
+            folder.rmdir()
+
+    by_depth: dict[int, list[Path]] = defaultdict(list)
+    for folder in folders:
+        by_depth[len(folder.parts)].append(folder)
+    with ThreadPoolExecutor(max_workers=8) as pool:
+        for depth in sorted(by_depth, reverse=True):
+            list(pool.map(rmdir, by_depth[depth]))
 
 
 def _is_elf(path: Path) -> bool:
@@ -101,9 +133,7 @@ def robot_data(site: Path, specs_dir: Path) -> int:
     if missing:
         raise SystemExit(f"robot files named by the specs are missing: {missing}")
     saved = sum(_remove(p) for p in robots.rglob("*") if p.is_file() and p not in keep)
-    for d in sorted((d for d in robots.rglob("*") if d.is_dir()), reverse=True):
-        if not any(d.iterdir()):
-            d.rmdir()
+    _rmdir_deepest_first([d for d in robots.rglob("*") if d.is_dir() and not d.is_symlink()], only_empty=True)
     return saved
 
 

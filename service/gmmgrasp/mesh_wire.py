@@ -17,12 +17,15 @@ The JSON schema and the serialised form are the list's (``openapi.yaml`` is unch
 
 from __future__ import annotations
 
+import contextlib
 import operator
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
+from contextvars import ContextVar
 from itertools import chain
 from typing import Annotated, Any
 
 import numpy as np
+import pydantic_core
 from pydantic import ConfigDict, Field, GetCoreSchemaHandler, TypeAdapter, ValidationError
 from pydantic_core import InitErrorDetails, PydanticCustomError, core_schema
 
@@ -34,6 +37,27 @@ MAX_RELOCATED = 80
 #: A coordinate's bound, as ``schemas.Coordinate`` states it.
 COORDINATE_BOUND = 1e6
 _INT64_MAX = np.iinfo(np.int64).max
+_MISSING = object()
+_EXACT_FLOAT = 2.0**53  # every integer below it is a float64
+#: Within ``counting_floods()``: the issues of mesh items counted but not listed (a flood's), else None.
+_UNLISTED: ContextVar[list[int] | None] = ContextVar("gmmgrasp_mesh_unlisted", default=None)
+
+
+@contextlib.contextmanager
+def counting_floods() -> Iterator[list[int]]:
+    """Within it, a mesh list with more than ``MAX_RELOCATED`` issues lists only its first ones: the
+    items after them are counted by ``count_vertex_issues`` / ``count_triangle_issues`` (as pydantic
+    counts) instead of validated, and the count lands in the yielded one-item list. ``wire.decode_request``
+    adds it to the issue total: pydantic spent ~1.6 us on each issue it made (60,000 empty vertices,
+    180,000 issues: 290 ms). Outside it, pydantic validates such a list whole, as the item models would."""
+    unlisted = [0]
+    token = _UNLISTED.set(unlisted)
+    try:
+        yield unlisted
+    finally:
+        _UNLISTED.reset(token)
+
+
 _XYZ = operator.itemgetter("x", "y", "z")
 _COORDINATES = tuple(operator.itemgetter(k) for k in "xyz")
 _INDICES = operator.itemgetter("vertex_indices")
@@ -135,8 +159,9 @@ def _vertices_block(items: list[Any]) -> np.ndarray | None:
 
 
 def _faces_block(items: list[Any]) -> np.ndarray | None:
-    """The ``(n, 3)`` array of ``items`` if every item is surely a valid ``MeshTriangle`` of ``int``
-    indices (JSON integers), else ``None`` (floats without a fraction, huge ints: pydantic decides)."""
+    """The ``(n, 3)`` array of ``items`` if every item is surely a valid ``MeshTriangle`` (indices JSON
+    integers, or numbers without a fraction below 2^53), else ``None`` (pydantic decides: indices past
+    int64, bad ones)."""
     if set(map(type, items)) != {dict} or set(map(len, items)) != {1}:
         return None
     try:
@@ -146,15 +171,70 @@ def _faces_block(items: list[Any]) -> np.ndarray | None:
     if set(map(type, rows)) != {list} or set(map(len, rows)) != {3}:
         return None
     flat = list(chain.from_iterable(rows))
-    if not set(map(type, flat)) <= _INTS:
-        return None
-    try:
-        array = np.fromiter(flat, np.int64, len(flat))
-    except OverflowError:  # >= 2^63 or < -2^63
+    types = set(map(type, flat))
+    if types <= _INTS:
+        try:
+            array = np.fromiter(flat, np.int64, len(flat))
+        except OverflowError:  # >= 2^63 or < -2^63
+            return None
+    elif types <= _NUMBERS:  # 3.0 is the integer 3 (schemas.INTEGRAL); exact below 2^53
+        try:
+            values = np.fromiter(flat, np.float64, len(flat))
+        except OverflowError:
+            return None
+        if not ((values < _EXACT_FLOAT) & (values == np.floor(values))).all():  # NaN, inf: False
+            return None
+        array = values.astype(np.int64)
+    else:
         return None
     if not (array >= 0).all():
         return None
     return array.reshape(-1, 3)
+
+
+def _bad_coordinates(column: list[Any]) -> int:
+    """Present values of ``column`` (``_MISSING`` aside) that are not a valid coordinate."""
+    numbers = [x for x in column if type(x) is float or type(x) is int]
+    present = len(column) - column.count(_MISSING)
+    in_bounds = sum(1 for x in numbers if -COORDINATE_BOUND <= x <= COORDINATE_BOUND)  # NaN: False
+    return present - in_bounds
+
+
+def count_vertex_issues(items: list[Any]) -> int:
+    """The issues pydantic gives ``items`` as ``Vector3`` values: one per item that is not a dict, per
+    missing, invalid or extra key; vectorised by column (60,000 items: ~20 ms)."""
+    dicts = [v for v in items if type(v) is dict]
+    issues = len(items) - len(dicts)
+    present = 0
+    for k in "xyz":
+        column = [v.get(k, _MISSING) for v in dicts]
+        missing = column.count(_MISSING)
+        issues += missing + _bad_coordinates(column)
+        present += len(column) - missing
+    return issues + sum(map(len, dicts)) - present  # extra keys
+
+
+def _valid_index(i: Any) -> bool:
+    t = type(i)
+    return (t is int and i >= 0) or (t is float and i.is_integer() and i >= 0)
+
+
+def count_triangle_issues(items: list[Any], adapter: TypeAdapter[list[Any]]) -> int:
+    """The issues pydantic gives ``items`` as ``MeshTriangle`` values: a dict of three indices by its
+    bad indices and extra keys; any other item by ``adapter`` (pydantic) alone."""
+    issues = 0
+    for t in items:
+        indices = t.get("vertex_indices", _MISSING) if type(t) is dict else None
+        if indices is _MISSING:
+            issues += len(t) + 1  # missing, and every key it has is extra
+        elif type(indices) is list and len(indices) == 3:
+            issues += len(t) - 1 + sum(1 for i in indices if not _valid_index(i))
+        else:
+            try:
+                adapter.validate_python([t])
+            except ValidationError as exc:
+                issues += exc.error_count()
+    return issues
 
 
 def _vertices_of(valid: list[Any]) -> np.ndarray:
@@ -175,22 +255,40 @@ def _faces_of(valid: list[Any], offset: int, exact: dict[int, list[int]]) -> np.
     return np.array(rows, dtype=np.int64).reshape(-1, 3)
 
 
-def _relocated(errors: Iterable[tuple[int, ValidationError]]) -> ValidationError:
-    """One ``ValidationError`` of the blocks' issues, each located in the whole list (block start + its
-    own index). pydantic-core prepends the field's location when a validator raises it."""
+def _first_errors(exc: ValidationError, limit: int) -> list[Any]:
+    """The first ``limit`` issues of ``exc`` (``loc``, ``msg``, ``type``, ``input``): ``errors()`` builds
+    a dict per issue (~5 us), so for many the Rust-side JSON is cut after the first ones instead."""
+    if exc.error_count() <= limit:
+        return exc.errors(include_url=False, include_context=False)
+    text = exc.json(include_url=False, include_context=False)
+    size = 16_384
+    while True:
+        items = pydantic_core.from_json(text[:size], allow_partial=True)
+        complete = items if size >= len(text) else items[:-1]  # the last one may be cut short
+        if len(complete) >= limit or size >= len(text):
+            return list(complete[:limit])
+        size *= 4
+
+
+def _relocated(errors: Iterable[tuple[int, ValidationError]], limit: int) -> tuple[ValidationError, int]:
+    """One ``ValidationError`` of the blocks' first ``limit`` issues, each located in the whole list
+    (block start + its own index; pydantic-core prepends the field's location when a validator raises
+    it), and how many issues it leaves out."""
     details: list[InitErrorDetails] = []
+    left_out = 0
     for start, exc in errors:
-        for e in exc.errors(include_url=False, include_context=False):
+        room = limit - len(details)
+        left_out += max(0, exc.error_count() - room)
+        for e in _first_errors(exc, room) if room > 0 else []:
             index, *rest = e["loc"]
-            assert isinstance(index, int)
             details.append(
                 InitErrorDetails(
-                    type=PydanticCustomError(e["type"], e["msg"].replace("{", "{{").replace("}", "}}")),
-                    loc=(start + index, *rest),
+                    type=PydanticCustomError(e["type"], e["msg"]),  # no context: the text as it is
+                    loc=(start + int(index), *rest),
                     input=e["input"],
                 )
             )
-    return ValidationError.from_exception_data("mesh", details)
+    return ValidationError.from_exception_data("mesh", details), left_out
 
 
 class MeshList:
@@ -261,12 +359,31 @@ class MeshList:
                 refused.append((start, exc))
                 issues += exc.error_count()
                 if issues > MAX_RELOCATED:
-                    self.adapter().validate_python(value)  # raises every issue, natively located
+                    self._flood(value, start + BLOCK)
+                    break
                 continue
             blocks.append(self._rows(valid, start, exact))
         if refused:
-            raise _relocated(refused)
+            error, left_out = _relocated(refused, MAX_RELOCATED)
+            unlisted = _UNLISTED.get()
+            if left_out and unlisted is not None:  # (outside counting_floods, pydantic raised above)
+                unlisted[0] += left_out
+            raise error
         return self._made(np.concatenate(blocks) if blocks else np.empty((0, 3)), exact)
+
+    def _flood(self, value: list[Any], rest: int) -> None:
+        """Over ``MAX_RELOCATED`` issues up to item ``rest``: within ``counting_floods`` the items from
+        ``rest`` on are counted, not validated (the caller raises the issues so far); else pydantic
+        raises every issue of the list."""
+        unlisted = _UNLISTED.get()
+        if unlisted is None:
+            self.adapter().validate_python(value)  # raises every issue, natively located
+            return
+        items = value[rest:]
+        if self.make is MeshFaces:
+            unlisted[0] += count_triangle_issues(items, self.adapter("block"))
+        else:
+            unlisted[0] += count_vertex_issues(items)
 
     def _made(self, array: np.ndarray, exact: dict[int, list[int]]) -> _MeshArray:
         return self.make(array, exact) if exact else self.make(array)

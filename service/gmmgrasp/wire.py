@@ -29,6 +29,7 @@ from typing import Any, TypeVar
 import pydantic_core
 from pydantic import BaseModel, ValidationError
 
+from gmmgrasp import mesh_wire
 from gmmgrasp.errors import InvalidInputError, LimitExceededError, _RequestValidationFailedError
 from gmmgrasp.schemas import (
     BasePlacementRequest,
@@ -385,7 +386,8 @@ def decode_request(
                 f"these list lengths has at most {budget}",
                 field="",  # the whole body (RFC 6901)
             )
-    try:
-        return model.model_validate(data)
-    except ValidationError as exc:
-        raise _RequestValidationFailedError(issues_of(exc), exc.error_count()) from None
+    with mesh_wire.counting_floods() as unlisted:  # a mesh flood's issues past the first: counted
+        try:
+            return model.model_validate(data)
+        except ValidationError as exc:
+            raise _RequestValidationFailedError(issues_of(exc), exc.error_count() + unlisted[0]) from None

@@ -108,11 +108,11 @@ CASES: dict[str, dict[str, Any]] = {
     },
     "a bad vertex alone in the last block": {
         **MESH,
-        "vertices": VERTICES[: mesh_wire.BLOCK] + [{"x": "a", "y": 0.0, "z": 0.0}],
+        "vertices": [*VERTICES[: mesh_wire.BLOCK], {"x": "a", "y": 0.0, "z": 0.0}],
     },
     "a bad triangle alone in the last block": {
         **MESH,
-        "triangles": TRIANGLES[: mesh_wire.BLOCK] + [{"vertex_indices": [0, 1]}],
+        "triangles": [*TRIANGLES[: mesh_wire.BLOCK], {"vertex_indices": [0, 1]}],
     },
     "two vertices, one bad": {**MESH, "vertices": [VERTICES[0], {"x": None}]},
     "both lists bad": _set(("triangles", 0, "vertex_indices"), [-1, 0, 0]) | {"vertices": [{}] * 3},
@@ -220,3 +220,88 @@ def test_blocks_cover_every_item() -> None:
 
 def wire_bytes(body: Any) -> bytes:
     return json.dumps(body, separators=(",", ":")).encode()
+
+
+def _counted_verdict(body: Any) -> tuple[int, list[tuple[Any, ...]]] | None:
+    """``MeshObstacle``'s verdict within ``counting_floods`` (as ``wire.decode_request`` validates): the
+    listed issues and the count, the unlisted ones included."""
+    with mesh_wire.counting_floods() as unlisted:
+        try:
+            MeshObstacle.model_validate(body)
+        except ValidationError as exc:
+            issues = [(tuple(e["loc"]), e["msg"], e["type"]) for e in exc.errors(include_url=False)]
+            return exc.error_count() + unlisted[0], issues
+    return None
+
+
+FLOODS: dict[str, dict[str, Any]] = {
+    **{case: CASES[case] for case in CASES if "flood" in case or "cap" in case or "many blocks" in case},
+    "every vertex three strings": {**MESH, "vertices": [{"x": "a", "y": "b", "z": "c"}] * N_VERTICES},
+    "every vertex a list": {**MESH, "vertices": [[0.0, 0.0, 0.0]] * N_VERTICES},
+    "every vertex past its bounds, and a key more": {
+        **MESH,
+        "vertices": [{"x": 2e6, "y": float("nan"), "z": -(10**400), "w": 0}] * N_VERTICES,
+    },
+    "every index negative": {**MESH, "triangles": [{"vertex_indices": [-1, 0, -2.0]}] * N_TRIANGLES},
+    "triangles of every wrong shape": {
+        **MESH,
+        "triangles": [
+            {"vertex_indices": [0, 1]},
+            {"vertex_indices": [0, 1, 2, 3]},
+            {"vertex_indices": "012"},
+            {},
+            {"vertex_indices": [0, 1, 2], "x": 1},
+            [0, 1, 2],
+            {"x": 1, "y": 2},
+            {"vertex_indices": [True, None, 1.5]},
+        ]
+        * 300,
+    },
+}
+
+
+@pytest.mark.parametrize("case", FLOODS)
+def test_a_flood_is_counted_as_pydantic_counts_it(case: str) -> None:
+    """Past ``MAX_RELOCATED`` issues the rest of a mesh list is counted, not validated: the total is
+    still pydantic's, and the issues listed are its first ones (the problem body lists 20)."""
+    reference = _verdict(ReferenceMesh, FLOODS[case])
+    counted = _counted_verdict(FLOODS[case])
+    assert reference is not None and counted is not None
+    assert counted[0] == reference[0]
+    assert counted[1][: wire.MAX_ISSUES] == reference[1][: wire.MAX_ISSUES]
+    assert len(counted[1]) <= mesh_wire.MAX_RELOCATED + mesh_wire.BLOCK * 4  # listed: a few blocks' worth
+
+
+def test_random_floods_are_counted_as_pydantic_counts_them() -> None:
+    rng = random.Random(7)
+    bad_values: list[Any] = ["1", True, None, 1e7, float("inf"), [], {}, 2**70, 1.5, -1, -3.0]
+    for _ in range(20):
+        mesh = copy.deepcopy(MESH)
+        for _ in range(rng.randint(100, 2000)):
+            if rng.random() < 0.6:
+                v = mesh["vertices"][rng.randrange(N_VERTICES)]
+                key = rng.choice(["x", "y", "z", "w"])
+                if rng.random() < 0.2:
+                    v.pop(key, None)
+                else:
+                    v[key] = rng.choice(bad_values)
+            else:
+                t = mesh["triangles"][rng.randrange(N_TRIANGLES)]
+                t["vertex_indices"][rng.randrange(3)] = rng.choice(bad_values)
+        reference = _verdict(ReferenceMesh, mesh)
+        counted = _counted_verdict(mesh)
+        assert reference is not None and counted is not None
+        assert counted[0] == reference[0]
+        assert counted[1][: wire.MAX_ISSUES] == reference[1][: wire.MAX_ISSUES]
+
+
+def test_decoding_a_mesh_flood_counts_every_issue() -> None:
+    body = {
+        "object_pose": POSE,
+        "object": {"type": "cylinder", "radius": 0.03, "height": 0.1},
+        "obstacles": [{**MESH, "vertices": [{}] * N_VERTICES}],
+    }
+    with pytest.raises(_RequestValidationFailedError) as info:
+        wire.decode_request(PlanRequest, wire_bytes(body), Limits(), dof=7)
+    assert info.value.total == 3 * N_VERTICES and len(info.value.issues) == wire.MAX_ISSUES
+    assert info.value.issues[0]["loc"] == ("obstacles", 0, "mesh", "vertices", 0, "x")

@@ -264,6 +264,12 @@ def _largest_mesh_plan() -> dict[str, Any]:
     return {**TEMPLATE, "obstacles": [mesh]}
 
 
+def _mesh_flood(vertices: list[Any]) -> dict[str, Any]:
+    """A plan whose one mesh has ``vertices`` (within ``max_mesh_vertices``) and one valid triangle."""
+    mesh = {"type": "mesh", "pose": POSE, "vertices": vertices, "triangles": [{"vertex_indices": [0, 1, 2]}]}
+    return {**TEMPLATE, "obstacles": [mesh]}
+
+
 def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]:
     """Each flood ``repeats`` times over HTTP (``/livez`` polled meanwhile), then over Zenoh (another
     agent's queries meanwhile)."""
@@ -277,6 +283,9 @@ def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]
         ("plan", "start ['a'] x 500k", {**TEMPLATE, "start": ["a"] * 500_000}),
         ("grasps", "tsrs [1] x 1M", {"object_pose": POSE, "tsrs": [1] * 1_000_000}),
         ("ik", "seed ['a'] x 500k", {"pose": POSE, "seed": ["a"] * 500_000}),
+        # mesh floods within every bound: each item an issue (or three)
+        ("plan", "mesh of 60k empty vertices (180k issues)", _mesh_flood([{}] * 60_000)),
+        ("plan", "mesh of 60k vertices of strings", _mesh_flood([{"x": "a", "y": "b", "z": "c"}] * 60_000)),
         # not a flood: the largest mesh the limits allow, refused by its last index only after a full
         # decode (in the vetting process); what a valid body of that size costs to decode
         ("plan", "largest mesh (60k vertices, 20k triangles), last index bad", _largest_mesh_plan()),

@@ -2,12 +2,12 @@
 
 A fresh clone's first start compiles every numba kernel (about 65-77 s of CPU here) unless they are
 cached. This compiles them as ``gmmgrasp serve`` does before ``/readyz`` answers (the shipped robots and
-tables, every warm-up), into an empty kernel cache of its own, and copies that cache's index and data
-files into ``kernels/numba/`` (the cache's layout: one ``.nbi`` index and ``.<n>.nbc`` data files per
-kernel, named by its kernel digest; see ``gmmgrasp.kernel_cache``). ``kernels/MANIFEST.json`` lists every
-cached kernel of the package with its digest and shipped files, the versions and the CPU they were
-compiled for, and the kernel helper's marker (``gmmgrasp.kernel_helper``: a start that finds it spawns
-no helper).
+tables, every warm-up; then ``FIRST_CALLS``, what a first request still compiles), into an empty
+kernel cache of its own, and copies that cache's index and data files into ``kernels/numba/`` (the
+cache's layout: one ``.nbi`` index and ``.<n>.nbc`` data files per kernel, named by its kernel digest;
+see ``gmmgrasp.kernel_cache``). ``kernels/MANIFEST.json`` lists every cached kernel of the package with
+its digest and shipped files, the versions and the CPU they were compiled for, and the kernel
+helper's marker (``gmmgrasp.kernel_helper``: a start that finds it spawns no helper).
 
 A kernel whose files are already shipped for the same digest, CPU and signatures keeps them as they are
 (no churn in git); kernels no longer compiled, or with another digest, are removed. Run it after
@@ -32,6 +32,8 @@ import subprocess
 import sys
 import tempfile
 import time
+import urllib.error
+import urllib.request
 from pathlib import Path
 from typing import Any
 
@@ -68,9 +70,39 @@ def export(rev: str, dest: Path) -> Path:
     return dest
 
 
+#: Requests sent once the service is ready, for the kernels that only their first call compiles
+#: (``grasps._kernels.compose_kernel``, by the first base placement: 0.1-0.3 s).
+FIRST_CALLS = (
+    (
+        "/v1/robots/panda/base-placement",
+        {
+            "object_pose": {
+                "position": {"x": 0.0, "y": 0.0, "z": 0.81},
+                "orientation": {"x": 0, "y": 0, "z": 0, "w": 1},
+            },
+            "object": {"type": "cylinder", "radius": 0.033, "height": 0.115},
+            "region": {"type": "box", "x": {"lower": -1.5, "upper": 1.5}, "y": {"lower": -1.5, "upper": 1.5}},
+            "n": 3,
+        },
+    ),
+)
+
+
+def first_calls(url: str) -> None:
+    for path, body in FIRST_CALLS:
+        request = urllib.request.Request(
+            url + path, json.dumps(body).encode(), {"content-type": "application/json"}
+        )
+        try:
+            with urllib.request.urlopen(request, timeout=600) as answer:
+                answer.read()
+        except urllib.error.HTTPError as exc:
+            raise SystemExit(f"bake: POST {path} answered {exc.code}: {exc.read()[:500]!r}") from None
+
+
 def compile_serving_kernels(cache: Path, src: Path, log: Path) -> float:
     """``gmmgrasp serve`` with the shipped tables until ``/readyz`` answers 200 (every before-ready
-    warm-up done), then stopped; its wall seconds."""
+    warm-up done), then ``FIRST_CALLS``, then stopped; its wall seconds until ready."""
     port, zport = free_port(), free_port()
     env = {
         **cache_env(cache, src),
@@ -87,7 +119,9 @@ def compile_serving_kernels(cache: Path, src: Path, log: Path) -> float:
         )
     try:
         wait_ready(f"http://127.0.0.1:{port}", Proc("serve", popen, log), timeout=1800.0)
-        return time.monotonic() - t0
+        ready = time.monotonic() - t0
+        first_calls(f"http://127.0.0.1:{port}")
+        return ready
     finally:
         os.killpg(popen.pid, signal.SIGTERM)
         popen.wait(timeout=120)

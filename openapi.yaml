@@ -5082,6 +5082,15 @@ components:
           - type: 'null'
           description: box faces to approach
           title: Box Faces
+        max_tilt:
+          anyOf:
+          - maximum: 1.5707963267948966
+            minimum: 0.0
+            type: number
+          - type: 'null'
+          description: 'box grasps: farthest the hand may turn about its closing axis from a face''s normal,
+            towards a neighbouring face in box_faces, [rad] (default pi/4; 0: face-normal grasps only)'
+          title: Max Tilt
       title: TemplateOptionsWire
       type: object
     ValidationIssue:

@@ -1933,6 +1933,11 @@ export interface components {
              * @description box faces to approach
              */
             box_faces?: ("+x" | "-x" | "+y" | "-y" | "+z" | "-z")[] | null;
+            /**
+             * Max Tilt
+             * @description box grasps: farthest the hand may turn about its closing axis from a face's normal, towards a neighbouring face in box_faces, [rad] (default pi/4; 0: face-normal grasps only)
+             */
+            max_tilt?: number | null;
         };
         /**
          * ValidationIssue

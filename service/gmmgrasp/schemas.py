@@ -422,6 +422,11 @@ class TemplateOptionsWire(WireModel):
     bottom: bool | None = Field(default=None, description="cylinder: bottom-cap grasps")
     include_flipped: bool | None = Field(default=None, description="also the gripper turned half a turn")
     box_faces: list[BoxFace] | None = Field(default=None, max_length=6, description="box faces to approach")
+    max_tilt: Annotated[float, Field(ge=0.0, le=math.pi / 2, allow_inf_nan=False)] | None = Field(
+        default=None,
+        description="box grasps: farthest the hand may turn about its closing axis from a face's normal, "
+        "towards a neighbouring face in box_faces, [rad] (default pi/4; 0: face-normal grasps only)",
+    )
 
 
 Sampler = Literal["gmm", "uniform", "paper"]

@@ -27,6 +27,8 @@ class TemplateOptionsWire:
         bottom (bool | None | Unset): cylinder: bottom-cap grasps
         include_flipped (bool | None | Unset): also the gripper turned half a turn
         box_faces (list[TemplateOptionsWireBoxFacesType0Item] | None | Unset): box faces to approach
+        max_tilt (float | None | Unset): box grasps: farthest the hand may turn about its closing axis from a face's
+            normal, towards a neighbouring face in box_faces, [rad] (default pi/4; 0: face-normal grasps only)
     """
 
     clearance: float | Unset | None = UNSET
@@ -39,6 +41,7 @@ class TemplateOptionsWire:
     bottom: bool | Unset | None = UNSET
     include_flipped: bool | Unset | None = UNSET
     box_faces: list[TemplateOptionsWireBoxFacesType0Item] | Unset | None = UNSET
+    max_tilt: float | Unset | None = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         clearance: float | Unset | None
@@ -107,6 +110,12 @@ class TemplateOptionsWire:
         else:
             box_faces = self.box_faces
 
+        max_tilt: float | Unset | None
+        if isinstance(self.max_tilt, Unset):
+            max_tilt = UNSET
+        else:
+            max_tilt = self.max_tilt
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update({})
@@ -130,6 +139,8 @@ class TemplateOptionsWire:
             field_dict["include_flipped"] = include_flipped
         if box_faces is not UNSET:
             field_dict["box_faces"] = box_faces
+        if max_tilt is not UNSET:
+            field_dict["max_tilt"] = max_tilt
 
         return field_dict
 
@@ -240,6 +251,15 @@ class TemplateOptionsWire:
 
         box_faces = _parse_box_faces(d.pop("box_faces", UNSET))
 
+        def _parse_max_tilt(data: object) -> float | Unset | None:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        max_tilt = _parse_max_tilt(d.pop("max_tilt", UNSET))
+
         template_options_wire = cls(
             clearance=clearance,
             jaw_clearance=jaw_clearance,
@@ -251,6 +271,7 @@ class TemplateOptionsWire:
             bottom=bottom,
             include_flipped=include_flipped,
             box_faces=box_faces,
+            max_tilt=max_tilt,
         )
 
         return template_options_wire

@@ -137,3 +137,39 @@ def test_grasps_bad_input(table_client: TestClient) -> None:
         assert r.status_code == status, (body, r.text)
         assert r.headers["content-type"] == PROBLEM
         assert r.json()["field"] == field, (body, r.json())
+
+
+def test_template_max_tilt_bounds_the_box_grasps_tilt(table_client: TestClient) -> None:
+    """``template_options.max_tilt`` reaches the box template: 0 leaves face-normal grasps only, a small
+    tilt bounds every grasp's angle to its face's normal; outside [0, pi/2] it is a 422."""
+    obj = {"position": {"x": 0.5, "y": 0.0, "z": 0.2}, "orientation": IDENTITY}
+    box = {"type": "box", "size_x": 0.05, "size_y": 0.05, "size_z": 0.1}
+    normals = {
+        f"{s}{a}": (1.0 if s == "+" else -1.0) * np.eye(3)["xyz".index(a)] for s in "+-" for a in "xyz"
+    }
+
+    def tilts(options: dict[str, float]) -> list[tuple[str, float]]:
+        """(TSR name, angle between the approach axis and the face's inward normal) of each grasp."""
+        body = {"object_pose": obj, "object": box, "n": 40, "sampler": "uniform", "seed": 4}
+        r = table_client.post("/v1/robots/panda/grasps", json={**body, "template_options": options})
+        assert r.status_code == 200, r.text
+        out = []
+        for g in r.json()["grasps"]:
+            q = g["pose"]["orientation"]
+            approach = Rotation.from_quat([q["x"], q["y"], q["z"], q["w"]]).as_matrix()[:, 2]
+            inward = -normals[g["tsr_name"].split("/")[0]]
+            out.append((g["tsr_name"], float(np.arccos(np.clip(approach @ inward, -1.0, 1.0)))))
+        return out
+
+    default = tilts({})
+    assert any("/tilt" in name for name, _ in default) and max(a for _, a in default) > 0.3
+    assert all("/tilt" not in name and a < 1e-6 for name, a in tilts({"max_tilt": 0.0}))
+    small = tilts({"max_tilt": 0.2})
+    assert any("/tilt" in name for name, _ in small) and max(a for _, a in small) <= 0.2 + 1e-9
+    for bad in (-0.1, 1.6):
+        r = table_client.post(
+            "/v1/robots/panda/grasps",
+            json={"object_pose": obj, "object": box, "n": 5, "template_options": {"max_tilt": bad}},
+        )
+        assert r.status_code == 422 and r.headers["content-type"] == PROBLEM, r.text
+        assert r.json()["field"] == "/template_options/max_tilt"

@@ -77,10 +77,16 @@ def class_scores(table: ReachabilityTable, T: FloatArray) -> tuple[IntArray, Flo
     return cls, score
 
 
+def _fallback_p(c: int, z: FloatArray) -> FloatArray:
+    """The models' own probability at class-``c`` scores ``z``: the two-class log-odds' sigmoid, or
+    ``min(e^z, 1)`` for the one-model class."""
+    with np.errstate(over="ignore"):
+        return 1.0 / (1.0 + np.exp(-z)) if c == 1 else np.minimum(np.exp(z), 1.0)
+
+
 def _fallback(c: int) -> tuple[FloatArray, FloatArray]:
     z = np.linspace(-K.SCORE_SPAN, K.SCORE_SPAN, FALLBACK_KNOTS)
-    p = 1.0 / (1.0 + np.exp(-z)) if c == 1 else np.minimum(np.exp(z), 1.0)
-    return z, p
+    return z, _fallback_p(c, z)
 
 
 def _class_map(
@@ -148,7 +154,8 @@ def fit_interpolated_maps(
     sharp reachability edges towards the middle: maps fitted on each pose's own voxel (isotonic) are then
     too high where P is low and too low where it is high. Knots at quantiles of the class's scores;
     monotone by construction (non-negative increments, non-negative least squares); kept in
-    ``[edge, 1 - edge]`` (half a pose) and strictly increasing by a 1e-3 slope, as ``_class_map``."""
+    ``[edge, 1 - edge]`` (half a pose), never below ``min(model probability, LOW_KEEP)``, and strictly
+    increasing by a 1e-3 slope, as ``_class_map``."""
     from scipy.optimize import nnls
 
     n = y.size
@@ -191,6 +198,12 @@ def fit_interpolated_maps(
             xs = maps[c][0]
             ys = np.clip(np.cumsum(d[at : at + xs.size]), edge, 1.0 - edge)
             at += xs.size
+            # never below min(the models' own probability, LOW_KEEP): least squares may push a whole
+            # low-score stretch to ~0 where most fit poses are unreachable, and the reachable poses
+            # there became near-zeros (panda, FK-generated grasp-region poses: 0/2000 -> 5/2000 < 0.05)
+            grid = np.union1d(xs, np.arange(lo, 0.0, 0.25))
+            floor = np.minimum(_fallback_p(c, grid), LOW_KEEP)
+            xs, ys = grid, np.maximum(np.interp(grid, xs, ys), floor)
             ys = (ys + 1e-3 * (xs - lo) / (hi - lo)) / (1.0 + 1e-3)
             maps[c] = (xs, ys)
     return maps, info

@@ -176,3 +176,24 @@ def test_a_trailing_slash_is_a_404_naming_the_path_never_a_redirect(client: Test
     assert "did you mean /v1/robots " in r.json()["detail"]
     r = client.post("/v1/robots/panda/ik/", json={"pose": POSE}, follow_redirects=False)
     assert r.status_code == 404 and "/v1/robots/panda/ik" in r.json()["detail"]
+
+
+def test_a_mesh_flood_lists_its_first_issues_and_counts_all(client: TestClient) -> None:
+    """60,000 empty mesh vertices (within max_mesh_vertices): 180,000 issues, counted by the vetting
+    process's mesh_wire without pydantic making each one; the problem lists the first 20."""
+    mesh = {
+        "type": "mesh",
+        "pose": POSE,
+        "vertices": [{}] * 60_000,
+        "triangles": [{"vertex_indices": [0, 1, 2]}],
+    }
+    _, r = _post(client, "plan", json.dumps({**TEMPLATE, "obstacles": [mesh]}).encode())
+    assert r.status_code == 422, r.text[:500]
+    problem = r.json()
+    assert problem["errors_total"] == 180_000 and len(problem["errors"]) == 20
+    assert [e["pointer"] for e in problem["errors"][:4]] == [
+        "/obstacles/0/mesh/vertices/0/x",
+        "/obstacles/0/mesh/vertices/0/y",
+        "/obstacles/0/mesh/vertices/0/z",
+        "/obstacles/0/mesh/vertices/1/x",
+    ]

@@ -117,3 +117,15 @@ def test_readyz_in_client_mode_follows_the_router(
         pools.shutdown()
         if not router.is_closed():
             router.close()  # type: ignore[no-untyped-call]  # zenoh's stub leaves Session.close untyped
+
+
+def test_a_mesh_flood_is_counted_over_zenoh_too(peer: zenoh.Session) -> None:
+    mesh = {
+        "type": "mesh",
+        "pose": POSE,
+        "vertices": [{"x": "a"}] * 60_000,
+        "triangles": [{"vertex_indices": [0, 1, 2]}],
+    }
+    _, problem = _problem(peer, "plan", json.dumps({**TEMPLATE, "obstacles": [mesh]}).encode())
+    assert problem["status"] == 422 and problem["errors_total"] == 180_000  # a bad x, a missing y and z
+    assert len(problem["errors"]) == 20  # type: ignore[arg-type]  # the problem body is untyped JSON

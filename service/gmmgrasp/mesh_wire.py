@@ -99,7 +99,8 @@ class MeshVertices(_MeshArray):
     """A mesh's vertices: ``array`` ``(N, 3)`` float64 (x, y, z), in [m] in the obstacle frame."""
 
     def __init__(self, array: np.ndarray) -> None:
-        super().__init__(np.ascontiguousarray(array, dtype=np.float64).reshape(-1, 3))
+        # a copy: the caller's array stays writable
+        super().__init__(np.array(array, dtype=np.float64).reshape(-1, 3))
 
     def to_wire(self) -> list[dict[str, float]]:
         return [{"x": x, "y": y, "z": z} for x, y, z in self.array.tolist()]
@@ -115,7 +116,7 @@ class MeshFaces(_MeshArray):
     __slots__ = ("exact",)
 
     def __init__(self, array: np.ndarray, exact: dict[int, list[int]] | None = None) -> None:
-        super().__init__(np.ascontiguousarray(array, dtype=np.int64).reshape(-1, 3))
+        super().__init__(np.array(array, dtype=np.int64).reshape(-1, 3))  # a copy, as above
         self.exact = exact or {}
 
     def indices(self, j: int) -> list[int]:

@@ -305,3 +305,13 @@ def test_decoding_a_mesh_flood_counts_every_issue() -> None:
         wire.decode_request(PlanRequest, wire_bytes(body), Limits(), dof=7)
     assert info.value.total == 3 * N_VERTICES and len(info.value.issues) == wire.MAX_ISSUES
     assert info.value.issues[0]["loc"] == ("obstacles", 0, "mesh", "vertices", 0, "x")
+
+
+def test_the_arrays_are_copies() -> None:
+    """A caller's array stays its own (writable); the held one is read-only."""
+    mine = np.zeros((3, 3))
+    held = MeshVertices(mine)
+    mine[0, 0] = 1.0
+    assert held.array[0, 0] == 0.0 and not held.array.flags.writeable
+    faces = np.array([[0, 1, 2]])
+    assert MeshFaces(faces) == MeshFaces(faces.copy()) and faces.flags.writeable

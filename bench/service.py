@@ -22,6 +22,7 @@ the load average at the start.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import http.client
 import json
 import os
@@ -100,7 +101,8 @@ HTTP_PATH = {op: f"/v1/robots/{ROBOT}/{key}" for op, key in ZENOH_KEY.items()}
 class LocalService:
     """``gmmgrasp serve`` in a subprocess: HTTP and peer-mode Zenoh on loopback; killed on close."""
 
-    def __init__(self, tables_dir: Path, log: Path) -> None:
+    def __init__(self, tables_dir: Path, log: Path, source: Path | None = None) -> None:
+        """``source``: serve the ``gmmgrasp`` under this folder (another checkout's ``service/``)."""
         self.http_port = free_port()
         self.zenoh_endpoint = f"tcp/127.0.0.1:{free_port()}"
         cmd = [
@@ -111,6 +113,8 @@ class LocalService:
         self.log = log
         with log.open("wb") as fh:
             env = {**os.environ, "GMMGRASP_LOG_LEVEL": "warning"}
+            if source is not None:
+                env["PYTHONPATH"] = os.pathsep.join(p for p in (str(source), env.get("PYTHONPATH")) if p)
             self.proc = subprocess.Popen(cmd, stdout=fh, stderr=subprocess.STDOUT, cwd=ROOT, env=env)
         self.url = f"http://127.0.0.1:{self.http_port}"
         try:
@@ -377,32 +381,44 @@ def in_process_layers(tables_dir: Path, body: bytes, n: int) -> dict[str, dict[s
 
 
 def floor_section(
-    url: str, endpoint: str | None, tables_dir: Path, body: bytes, n: int, log_dir: Path
+    url: str,
+    endpoint: str | None,
+    tables_dir: Path,
+    body: bytes,
+    n: int,
+    log_dir: Path,
+    baseline: LocalService | None = None,
 ) -> dict[str, Any]:
-    """The floor and one-pose reachability over both transports, and the in-process layers."""
+    """The floor and one-pose reachability over both transports, and the in-process layers; with a
+    ``baseline`` service (another checkout), its one-pose reachability too, in the same rounds."""
     floor = FloorService(log_dir)
+    key = f"gmmgrasp/v1/{ROBOT}/reachability"
+    path = HTTP_PATH["reachability_1"]
     try:
-        http = alternating(
-            {
-                "floor": lambda k: http_sequential(floor.url, "/floor", body, k),
-                "reachability_1": lambda k: http_sequential(url, HTTP_PATH["reachability_1"], body, k),
-            },
-            n,
-            rounds=5,
-        )
+        http_timers: dict[str, Callable[[int], dict[str, float]]] = {
+            "floor": lambda k: http_sequential(floor.url, "/floor", body, k),
+            "reachability_1": lambda k: http_sequential(url, path, body, k),
+        }
+        if baseline is not None:
+            http_timers["baseline_reachability_1"] = lambda k: http_sequential(baseline.url, path, body, k)
+        http = alternating(http_timers, n, rounds=5)
         zen: dict[str, Any] = {}
         if endpoint:
-            with _peer_session([endpoint, floor.zenoh_endpoint]) as session:
-                key = f"gmmgrasp/v1/{ROBOT}/reachability"
+            endpoints = [endpoint, floor.zenoh_endpoint]
+            with _peer_session(endpoints) as session:
                 _wait_for_queryables(session, [f"gmmgrasp/v1/{ROBOT}/info", "bench/floor"])
-                zen = alternating(
-                    {
-                        "floor": lambda k: zenoh_sequential(session, "bench/floor", body, k),
-                        "reachability_1": lambda k: zenoh_sequential(session, key, body, k),
-                    },
-                    n,
-                    rounds=5,
-                )
+                zenoh_timers: dict[str, Callable[[int], dict[str, float]]] = {
+                    "floor": lambda k: zenoh_sequential(session, "bench/floor", body, k),
+                    "reachability_1": lambda k: zenoh_sequential(session, key, body, k),
+                }
+                with contextlib.ExitStack() as stack:
+                    if baseline is not None:  # a session of its own: both services answer the same key
+                        other = stack.enter_context(_peer_session([baseline.zenoh_endpoint]))
+                        _wait_for_queryables(other, [f"gmmgrasp/v1/{ROBOT}/info"])
+                        zenoh_timers["baseline_reachability_1"] = lambda k: zenoh_sequential(
+                            other, key, body, k
+                        )
+                    zen = alternating(zenoh_timers, n, rounds=5)
     finally:
         floor.close()
     layers = in_process_layers(tables_dir, body, 5 * n)
@@ -413,6 +429,9 @@ def floor_section(
             res["over_floor_ms"] = over
             res["target_ms"] = FLOOR_TARGET_MS[transport]
             res["met"] = over <= FLOOR_TARGET_MS[transport]
+            if "baseline_reachability_1" in res:
+                before = res["baseline_reachability_1"]["p50_ms"]
+                res["baseline_over_floor_ms"] = before - res["floor"]["p50_ms"]
     return out
 
 
@@ -426,6 +445,16 @@ def print_floor(floor: dict[str, Any]) -> None:
         verdict = "met" if res["met"] else "not met"
         over = f"+{res['over_floor_ms']:.3f} (target {res['target_ms']}: {verdict})"
         rows.append([transport, "reachability, 1 pose", res["reachability_1"]["p50_ms"], over])
+        if "baseline_reachability_1" in res:
+            before = res["baseline_reachability_1"]["p50_ms"]
+            rows.append(
+                [
+                    transport,
+                    "reachability, 1 pose (--baseline)",
+                    before,
+                    f"+{res['baseline_over_floor_ms']:.3f}",
+                ]
+            )
     for name, t in floor["in_process"].items():
         rows.append(["in process", name, t["p50_ms"], ""])
     print_table(["where", "layer", "p50 ms", "over the floor ms"], rows, title="the layer-cost floor")
@@ -497,6 +526,9 @@ def floor_headline(floor: dict[str, Any]) -> dict[str, Any]:
                 "target_ms": res["target_ms"],
                 "met": res["met"],
             }
+            if "baseline_over_floor_ms" in res:
+                out[transport]["baseline_reachability_1_ms_p50"] = res["baseline_reachability_1"]["p50_ms"]
+                out[transport]["baseline_over_floor_ms"] = res["baseline_over_floor_ms"]
     out["in_process_ms_p50"] = {name: t["p50_ms"] for name, t in floor["in_process"].items()}
     return out
 
@@ -535,6 +567,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--zenoh-connect", help="Zenoh endpoint of that service (peer mode dials it)")
     parser.add_argument("--tables-dir", type=Path, default=None)
     parser.add_argument("--floor-only", action="store_true", help="only the layer-cost floor section")
+    parser.add_argument(
+        "--baseline",
+        type=Path,
+        default=None,
+        help="another checkout's service/ folder (`git archive REV service | tar -x -C DIR`): it serves "
+        "a second instance whose one-pose reachability the floor section times in the same rounds",
+    )
     args = parser.parse_args(argv)
 
     counts = (
@@ -550,7 +589,7 @@ def main(argv: list[str] | None = None) -> int:
     results: dict[str, Any] = {"machine": machine_info(), "quick": args.quick}
     rows: list[list[Any]] = []
     livez: dict[str, float] = {}
-    service = None
+    service = baseline = None
     scratch = tempfile.TemporaryDirectory(prefix="gmmgrasp-bench-")
     try:
         tables = ensure_tables(args.tables_dir, Path(scratch.name))
@@ -559,9 +598,12 @@ def main(argv: list[str] | None = None) -> int:
         else:
             service = LocalService(tables, Path(scratch.name) / "service.log")
             url, endpoint = service.url, service.zenoh_endpoint
+        if args.baseline is not None:
+            baseline = LocalService(tables, Path(scratch.name) / "baseline.log", source=args.baseline)
+            results["baseline_source"] = str(args.baseline)
         n_floor = 5 * counts["reachability_1"]
         results["floor"] = floor_section(
-            url, endpoint, tables, bodies["reachability_1"], n_floor, Path(scratch.name)
+            url, endpoint, tables, bodies["reachability_1"], n_floor, Path(scratch.name), baseline
         )
         if not args.floor_only:
             by_transport, rows = run_operations(url, endpoint, bodies, counts, concurrent_counts)
@@ -569,8 +611,9 @@ def main(argv: list[str] | None = None) -> int:
             livez = livez_under_plan_load(url, bodies["plan"], livez_seconds)
             results["livez_under_plan_load"] = livez
     finally:
-        if service is not None:
-            service.close()
+        for running in (service, baseline):
+            if running is not None:
+                running.close()
         scratch.cleanup()
 
     if args.floor_only:

@@ -89,6 +89,17 @@ def _check_meshes(obstacles: list[Any], limits: Limits) -> int:
     return 3 * vertices + triangles
 
 
+def _check_scene(data: Any, n_tsrs: int, limits: Limits) -> int:
+    """A plan's or a motion's goal TSRs, obstacles and meshes (the target's too) against the limits, in
+    that order; the member budget of a request that holds them."""
+    _check("max_tsrs", limits.max_tsrs, n_tsrs)
+    obstacles = _list(data, "obstacles") or []
+    _check("max_obstacles", limits.max_obstacles, len(obstacles))
+    target = data.get("target") if isinstance(data, dict) else None
+    mesh_members = _check_meshes([*obstacles, target], limits)
+    return _SLACK + _TSR * n_tsrs + _OBSTACLE * (len(obstacles) + 1) + mesh_members
+
+
 def precheck(model: type[BaseModel], data: Any, limits: Limits, dof: int | None = None) -> int:
     """Check the bounded lists of ``data`` (parsed JSON) for ``model``; return the member budget."""
     if model is ReachabilityRequest:
@@ -104,13 +115,7 @@ def precheck(model: type[BaseModel], data: Any, limits: Limits, dof: int | None 
         return _SLACK
     if model is PlanRequest:
         _check_joints(data, "start", dof)
-        n_tsrs = _count(data, "tsrs")
-        _check("max_tsrs", limits.max_tsrs, n_tsrs)
-        obstacles = _list(data, "obstacles") or []
-        _check("max_obstacles", limits.max_obstacles, len(obstacles))
-        target = data.get("target") if isinstance(data, dict) else None
-        mesh_members = _check_meshes([*obstacles, target], limits)
-        return _SLACK + _TSR * n_tsrs + _OBSTACLE * (len(obstacles) + 1) + mesh_members
+        return _check_scene(data, _count(data, "tsrs"), limits)
     if model is MotionRequest:
         _check_joints(data, "start", dof)
         goal = data.get("goal") if isinstance(data, dict) else None
@@ -119,13 +124,7 @@ def precheck(model: type[BaseModel], data: Any, limits: Limits, dof: int | None 
             raise InvalidInputError(
                 f"/goal/positions: expected {dof} joint values, got {n}", field="/goal/positions"
             )
-        n_tsrs = _count(goal, "tsrs")
-        _check("max_tsrs", limits.max_tsrs, n_tsrs)
-        obstacles = _list(data, "obstacles") or []
-        _check("max_obstacles", limits.max_obstacles, len(obstacles))
-        target = data.get("target") if isinstance(data, dict) else None
-        mesh_members = _check_meshes([*obstacles, target], limits)
-        return _SLACK + _TSR * n_tsrs + _OBSTACLE * (len(obstacles) + 1) + mesh_members
+        return _check_scene(data, _count(goal, "tsrs"), limits)
     if model is BasePlacementRequest:
         n_tsrs = _count(data, "tsrs")
         _check("max_tsrs", limits.max_tsrs, n_tsrs)

@@ -163,3 +163,24 @@ def test_the_shipped_folder_is_the_checkouts_unless_set(
         assert kc.shipped_root() is None
     monkeypatch.setenv(kc.SHIPPED_ENV, str(tmp_path))
     assert kc.shipped_root() == tmp_path
+
+
+MARKER = """
+import json
+from gmmgrasp import kernel_helper
+print(json.dumps({"marker": kernel_helper.marker_path().name}))
+"""
+
+
+def test_the_shipped_helper_marker_is_this_cpus_and_another_cpu_looks_for_another(tmp_path: Path) -> None:
+    manifest = _manifest()
+    here = _run(LIST, tmp_path / "probe", None)["codegen"]
+    baked = manifest["codegen"]
+    marker = _run(MARKER, tmp_path / "a", None)["marker"]
+    other = _run(MARKER, tmp_path / "b", None, NUMBA_CPU_NAME="x86-64", NUMBA_CPU_FEATURES="")["marker"]
+    assert other != marker  # a start on another CPU spawns the helper: the shipped kernels do not load
+    assert (SHIPPED / "numba" / manifest["helper_marker"]).is_file()
+    if here == [baked["triple"], baked["cpu_name"], baked["cpu_features"]]:
+        assert marker == manifest["helper_marker"]
+    else:
+        assert marker != manifest["helper_marker"]

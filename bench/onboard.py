@@ -118,6 +118,8 @@ def _log_facts(log: str) -> dict[str, Any]:
         facts["setup_steps"] = re.findall(r"== setup \[\s*\d+s\] .*", log)  # when each step began
     if warm := re.search(r"warm-up done in ([\d.]+) s \(([\d.]+) s CPU\)", log):
         facts["warm_up_wall_s"], facts["warm_up_cpu_s"] = float(warm[1]), float(warm[2])
+    if phases := re.search(r"start phases, [^\n]*", log):
+        facts["start_phases"] = phases[0]  # gmmgrasp serve's own account of its start
     facts["kernel_helper"] = "compiling" in log and "in a helper process" in log
     if helper := re.search(r"kernel warm-up helper done in ([\d.]+) s", log):
         facts["kernel_helper_wall_s"] = float(helper[1])

@@ -28,6 +28,8 @@ JSON goes to ``bench/results/onboard.json``, or ``onboard_serve_<caches>.json`` 
 The clone's own shipped kernels (``kernels/``, ``scripts/bake_kernels.sh``) are copied into an empty
 kernel cache as a start needs them; ``--no-shipped`` leaves them out (``GMMGRASP_SHIPPED_KERNELS_DIR=``):
 what a machine with another CPU than the bake's, or a commit whose kernels were not baked again, sees.
+``--edit FILE OLD NEW`` edits the clone before it serves (a kernel changed and not baked again: that
+kernel and its callers compile, the others load).
 """
 
 from __future__ import annotations
@@ -126,6 +128,13 @@ def _log_facts(log: str) -> dict[str, Any]:
     return facts
 
 
+def _edit(path: Path, old: str, new: str) -> None:
+    text = path.read_text()
+    if text.count(old) != 1:
+        raise SystemExit(f"--edit: {old!r} is not in {path} exactly once")
+    path.write_text(text.replace(old, new))
+
+
 def _stop(proc: subprocess.Popen[bytes]) -> None:
     os.killpg(proc.pid, 15)
     proc.wait(timeout=60)
@@ -144,6 +153,10 @@ def main() -> None:
     ap.add_argument("--kernels-from", default="HEAD~1", help="previous-commit: the commit served first")
     ap.add_argument("--rev", default="HEAD", help="the commit to clone (several runs of one source)")
     ap.add_argument("--no-shipped", action="store_true", help="without the clone's shipped kernels")
+    ap.add_argument(
+        "--edit", nargs=3, metavar=("FILE", "OLD", "NEW"), default=None,
+        help="replace OLD by NEW in FILE of the clone before it serves (a kernel edited, not baked again)",
+    )  # fmt: skip
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args()
     if args.json is None:
@@ -191,6 +204,9 @@ def main() -> None:
             repo = scratch / "gmmgrasp"
             steps.run("git clone", ["git", "clone", "-q", str(ROOT), str(repo)], scratch, env)
             subprocess.run(["git", "checkout", "-q", args.rev], cwd=repo, check=True)
+            if args.edit:
+                _edit(repo / args.edit[0], args.edit[1], args.edit[2])
+                result["edit"] = args.edit
             result["rev"] = subprocess.run(
                 ["git", "rev-parse", "--short", "HEAD"], cwd=repo, capture_output=True, text=True, check=True
             ).stdout.strip()
@@ -258,7 +274,7 @@ def _report(steps: Steps, result: dict[str, Any], json_path: Path) -> None:
     head = ["step", "wall [s]", "CPU [s]", "setup [s]", "warm-up [s]", "warm-up CPU [s]", "service CPU [s]"]
     print_table([*head, "helper [s]"], rows, title=title)
     keys: tuple[str, ...] = ("kernels_from", "rev", "venv_mb_serve", "venv_mb_build", "plan_success")
-    keys += ("shipped_kernels", "walkthrough_wall_s", "load_average_start")
+    keys += ("edit", "shipped_kernels", "walkthrough_wall_s", "load_average_start")
     for key in keys:
         if key in result:
             print(f"{key}: {result[key]}")

@@ -377,7 +377,79 @@ def in_process_layers(tables_dir: Path, body: bytes, n: int) -> dict[str, dict[s
 
         return time_sequential(once, n)
 
-    return {name: timed(step) for name, step in steps.items()}
+    out = {name: timed(step) for name, step in steps.items()}
+    out.update(whole_adapters_in_process(loaded, body, n))
+    return out
+
+
+def whole_adapters_in_process(loaded: Any, body: bytes, n: int) -> dict[str, dict[str, float]]:
+    """The whole request in this process, without sockets: the HTTP app and ``bench/floor.py``'s app
+    called as ASGI apps, and the Zenoh queryable's handler (``ZenohBus._dispatch``, its reply kept)."""
+    import asyncio
+
+    from floor import floor_app
+    from gmmgrasp.api.app import create_app
+    from gmmgrasp.bus.service import ZenohBus, _Reply
+    from gmmgrasp.registry import Registry
+    from gmmgrasp.settings import Settings
+
+    settings = Settings(host="127.0.0.1", zenoh_enabled=False, log_level="warning")
+    registry = Registry(robots={ROBOT: loaded})
+    app = create_app(settings, registry)
+    apps = {
+        "HTTP app, ASGI (no socket)": (app, HTTP_PATH["reachability_1"]),
+        "HTTP floor app, ASGI": (floor_app(), "/floor"),
+    }
+    out = {name: asyncio.run(_time_asgi(a, path, body, n)) for name, (a, path) in apps.items()}
+    answers: list[bytes] = []
+
+    class Kept(_Reply):
+        def ok(self, answer: bytes) -> None:
+            answers.append(answer)
+
+    bus = ZenohBus(settings, registry, app.state.service.pools)  # not started: no session
+    reply = Kept(bus, None, None, f"gmmgrasp/v1/{ROBOT}/reachability")
+
+    def dispatch() -> None:
+        bus._dispatch(loaded, "reachability", body, reply, "query")
+        answers.clear()
+
+    out["Zenoh handler (no session)"] = time_sequential(dispatch, n)
+    app.state.service.pools.shutdown(wait=False)
+    return out
+
+
+async def _time_asgi(app: Any, path: str, body: bytes, n: int) -> dict[str, float]:
+    """``app`` answering one POST of ``body`` to ``path`` ``n`` times (after 3 untimed calls)."""
+    headers = [(b"host", b"127.0.0.1"), (b"content-type", b"application/json"),
+               (b"content-length", str(len(body)).encode())]  # fmt: skip
+    scope = {"type": "http", "asgi": {"version": "3.0"}, "http_version": "1.1", "method": "POST",
+             "scheme": "http", "path": path, "raw_path": path.encode(), "root_path": "", "query_string": b"",
+             "headers": headers, "client": ("127.0.0.1", 1), "server": ("127.0.0.1", 2)}  # fmt: skip
+
+    async def once() -> None:
+        sent: list[dict[str, Any]] = []
+        message = {"type": "http.request", "body": body, "more_body": False}
+
+        async def receive() -> dict[str, Any]:
+            return message
+
+        async def send(m: dict[str, Any]) -> None:
+            sent.append(m)
+
+        await app({**scope, "state": {}}, receive, send)
+        if sent[0]["status"] != 200:
+            raise RuntimeError(f"POST {path} in process: {sent}")
+
+    for _ in range(3):
+        await once()
+    lat = []
+    t0 = time.perf_counter()
+    for _ in range(n):
+        t = time.perf_counter()
+        await once()
+        lat.append(time.perf_counter() - t)
+    return summarise(lat, time.perf_counter() - t0)
 
 
 def floor_section(

@@ -253,7 +253,7 @@ def fit_score_calibration(
     or above ``min(P, LOW_KEEP)`` (without that bound they pushed 0.5 % of panda's FK-generated reachable
     grasp-region poses under 0.05). Measured (bench/table_accuracy.py, README "Tables"): the post maps
     lower the grasp-region Brier further but put more unreachable poses at P >= 0.9 (panda uniform
-    8/1294 -> 15/1396, baxter_left grasp region 3/1652 -> 12/1841), so they are off by default."""
+    8/1294 -> 15/1395, baxter_left grasp region 3/1652 -> 12/1842), so they are off by default."""
     bayes = uncalibrated(arrays, metadata)
     xs_all, ys_all = [], []
     info: dict[str, Any]

@@ -7,6 +7,8 @@ plans cannot pile up minutes of work behind a client that has long given up.
 
 from __future__ import annotations
 
+import contextlib
+import os
 import threading
 from collections.abc import Callable
 from concurrent.futures import Future, ThreadPoolExecutor
@@ -23,12 +25,17 @@ R = TypeVar("R")
 class BoundedPool:
     """A thread pool with ``workers`` threads and at most ``queue`` jobs waiting."""
 
-    def __init__(self, name: str, workers: int, queue: int, retry_after: float) -> None:
+    def __init__(self, name: str, workers: int, queue: int, retry_after: float, nice: int = 0) -> None:
         self.name = name
         self.capacity = workers + queue
         self.retry_after = retry_after
         self._slots = threading.BoundedSemaphore(self.capacity)
-        self._executor = ThreadPoolExecutor(max_workers=workers, thread_name_prefix=f"gmmgrasp-{name}")
+        self._executor = ThreadPoolExecutor(
+            max_workers=workers,
+            thread_name_prefix=f"gmmgrasp-{name}",
+            initializer=_lower_thread_priority,
+            initargs=(nice,),
+        )
         self._in_flight = 0
         self._lock = threading.Lock()
 
@@ -63,16 +70,31 @@ class BoundedPool:
         self._executor.shutdown(wait=wait, cancel_futures=True)
 
 
+def _lower_thread_priority(nice: int) -> None:
+    """Make the calling thread ``nice`` steps nicer (Linux: the nice value is per thread, so
+    ``setpriority`` on the thread id leaves the event loop's thread as it is)."""
+    if nice > 0 and hasattr(os, "setpriority"):
+        tid = threading.get_native_id()
+        with contextlib.suppress(OSError):  # a sandbox may forbid it: the pool still works, un-niced
+            os.setpriority(os.PRIO_PROCESS, tid, os.getpriority(os.PRIO_PROCESS, tid) + nice)
+
+
 class WorkPools:
     """The service's pools: ``plan`` (bounded, 503 when full), ``compute`` (IK, grasps, ...) and
     ``bodies``, the processes that vet large request bodies (``vetting.py``)."""
 
     def __init__(self, options: Pools) -> None:
         self.options = options
-        self.plan = BoundedPool("plan", options.plan_workers, options.plan_queue, options.retry_after)
+        self.plan = BoundedPool(
+            "plan", options.plan_workers, options.plan_queue, options.retry_after, options.worker_nice
+        )
         # Compute jobs are short (milliseconds); a deep queue is fine, but still bounded.
         self.compute = BoundedPool(
-            "compute", options.compute_workers, 64 * options.compute_workers, options.retry_after
+            "compute",
+            options.compute_workers,
+            64 * options.compute_workers,
+            options.retry_after,
+            options.worker_nice,
         )
         self.bodies = BodyVetter(
             options.decode_workers,

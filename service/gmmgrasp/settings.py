@@ -46,6 +46,15 @@ class Pools(BaseModel):
     plan_queue: int = Field(default=4, ge=0, description="plans waiting for a worker before 503")
     compute_workers: int = Field(default=4, ge=1, description="threads for reachability, grasps, IK")
     retry_after: float = Field(default=1.0, gt=0.0, description="Retry-After sent with 503, in [s]")
+    # Linux keeps a nice value per thread: pool threads nicer than the event loop let it answer /livez
+    # and hand out results while plans and IK fill the cores. bench/load.py, 16 clients on the same 2
+    # cores, 30 s each: /livez p99 124 ms at 0, 112 at 5, 34 at 10; requests/s 221 / 221 / 278.
+    worker_nice: int = Field(
+        default=10,
+        ge=0,
+        le=19,
+        description="nice increment of the plan and compute threads over the event loop's (Linux; 0: none)",
+    )
     # Decoding holds the GIL (pydantic-core): a large body is checked in another process first, so a
     # flood of tiny invalid elements never stalls the event loop or Zenoh's threads (vetting.py).
     decode_workers: int = Field(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import threading
 import time
 from collections.abc import Callable
@@ -89,3 +90,24 @@ def test_every_plan_pool_operation_is_503_when_full_and_answers_once_freed(
             time.sleep(0.01)
         r = client.post(url, json=body)
         assert r.status_code == 200, r.text
+
+
+def test_pool_threads_run_nicer_than_the_thread_that_made_the_pool() -> None:
+    """``worker_nice``: Linux keeps a nice value per thread, so the pool's threads are lowered and the
+    caller's (the event loop's) is not."""
+
+    def nice_of_this_thread() -> int:
+        return os.getpriority(os.PRIO_PROCESS, threading.get_native_id())
+
+    mine = nice_of_this_thread()
+    pool = BoundedPool("t", workers=1, queue=0, retry_after=1.0, nice=3)
+    try:
+        assert pool.submit(nice_of_this_thread).result(timeout=10) == min(19, mine + 3)
+    finally:
+        pool.shutdown()
+    assert nice_of_this_thread() == mine
+    plain = BoundedPool("t", workers=1, queue=0, retry_after=1.0)
+    try:
+        assert plain.submit(nice_of_this_thread).result(timeout=10) == mine
+    finally:
+        plain.shutdown()

@@ -28,5 +28,8 @@ def test_table_info_counts_voxels_and_rounds_the_resolution() -> None:
     loaded = load_registry(DEFAULT_TABLES_DIR, ["ur5"]).get("ur5")
     info = table_info(loaded)
     assert info is not None and loaded.table is not None
-    assert info.resolution == 0.1  # the grid stores float32 0.1 = 0.10000000149...
-    assert info.voxels == 26**3 and info.nonempty_voxels == loaded.table.n_slots > 1000
+    grid = loaded.table.grid
+    assert grid.resolution != 0.05  # the grid stores float32 0.05 = 0.0500000007...
+    assert info.resolution == 0.05  # the wire says what the build was asked for
+    assert info.voxels == 50 * 50 * 51 == grid.size
+    assert info.nonempty_voxels == loaded.table.n_slots > 1000

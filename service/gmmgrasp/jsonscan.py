@@ -125,5 +125,9 @@ def scan(raw: bytes) -> Shape:
 
 
 def warm_up() -> None:
-    """Compile (or load from numba's cache) the kernel now, not on the first request."""
+    """Compile (or load from numba's cache) the kernel now, not on the first request; and those that read
+    a large mesh body's lists (``mesh_json``), which run after this scan."""
     scan(b'{"a": [1, {"b": "c"}]}')
+    from gmmgrasp import mesh_json
+
+    mesh_json.warm_up()

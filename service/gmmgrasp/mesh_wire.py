@@ -292,6 +292,44 @@ def _relocated(errors: Iterable[tuple[int, ValidationError]], limit: int) -> tup
     return ValidationError.from_exception_data("mesh", details), left_out
 
 
+class MeshDraft:
+    """A mesh list read from a body's bytes (``mesh_json``), standing in for the parsed JSON list:
+    ``rows`` ``(n, 3)`` holds the blocks proven valid there; ``unproven`` the parsed items of the others,
+    by block number, which ``MeshList`` validates as it would the list's (same issues, same places).
+    ``kind``: ``MeshVertices`` or ``MeshFaces``, the lists it may stand for."""
+
+    __slots__ = ("kind", "rows", "unproven")
+
+    def __init__(self, kind: type[_MeshArray], rows: np.ndarray, unproven: dict[int, list[Any]]) -> None:
+        self.kind = kind
+        self.rows = rows
+        self.unproven = unproven
+
+    def __len__(self) -> int:
+        return int(self.rows.shape[0])
+
+    def parts(self) -> Iterator[tuple[int, np.ndarray | None, list[Any]]]:
+        """(start, rows or ``None``, items) per block: a proven block's rows, an unproven one's items."""
+        for start in range(0, len(self), BLOCK):
+            items = self.unproven.get(start // BLOCK)
+            if items is None:
+                yield start, self.rows[start : start + BLOCK], []
+            else:
+                yield start, None, items
+
+    def items(self) -> list[Any]:
+        """The list it stands for, as parsed JSON (the proven rows as the items they were: valid)."""
+        out: list[Any] = []
+        for _start, proven, items in self.parts():
+            if proven is None:
+                out += items
+            elif self.kind is MeshFaces:
+                out += [{"vertex_indices": row} for row in proven.tolist()]
+            else:
+                out += [{"x": x, "y": y, "z": z} for x, y, z in proven.tolist()]
+        return out
+
+
 class MeshList:
     """``Annotated`` marker of a mesh list field: ``Annotated[MeshVertices, MeshList(list[Vector3], ...)]``.
 
@@ -340,17 +378,28 @@ class MeshList:
             if not isinstance(value, self.make):  # type: ignore[arg-type]  # make is the class
                 raise PydanticCustomError("mesh_type", f"Input should be {self.kind}")
             return value
+        if type(value) is MeshDraft:
+            if value.kind != self.make:
+                raise PydanticCustomError("mesh_type", f"Input should be {self.kind}")
+            return self._validated(value.parts(), value)
         if type(value) is not list or len(value) < self.min_length:
             valid = self.adapter().validate_python(value)  # pydantic's own issues (list_type, too_short)
             exact: dict[int, list[int]] = {}
             return self._made(self._rows(valid, 0, exact), exact)  # (a list subclass pydantic takes)
+        parts = ((start, None, value[start : start + BLOCK]) for start in range(0, len(value), BLOCK))
+        return self._validated(parts, value)
+
+    def _validated(
+        self, parts: Iterable[tuple[int, np.ndarray | None, list[Any]]], value: list[Any] | MeshDraft
+    ) -> _MeshArray:
+        """The array of ``value``'s blocks (start, rows already proven or ``None``, items), or raise its
+        issues: a block not proven is proven here, else validated by pydantic."""
         blocks: list[np.ndarray] = []
         refused: list[tuple[int, ValidationError]] = []
-        exact = {}
+        exact: dict[int, list[int]] = {}
         issues = 0
-        for start in range(0, len(value), BLOCK):
-            items = value[start : start + BLOCK]
-            rows = self.block(items)
+        for start, proven, items in parts:
+            rows = proven if proven is not None else self.block(items)
             if rows is not None:
                 blocks.append(rows)
                 continue
@@ -372,19 +421,24 @@ class MeshList:
             raise error
         return self._made(np.concatenate(blocks) if blocks else np.empty((0, 3)), exact)
 
-    def _flood(self, value: list[Any], rest: int) -> None:
+    def _flood(self, value: list[Any] | MeshDraft, rest: int) -> None:
         """Over ``MAX_RELOCATED`` issues up to item ``rest``: within ``counting_floods`` the items from
-        ``rest`` on are counted, not validated (the caller raises the issues so far); else pydantic
-        raises every issue of the list."""
+        ``rest`` on are counted, not validated (the caller raises the issues so far; a draft's proven
+        blocks have none); else pydantic raises every issue of the list."""
         unlisted = _UNLISTED.get()
         if unlisted is None:
-            self.adapter().validate_python(value)  # raises every issue, natively located
+            whole = value.items() if type(value) is MeshDraft else value
+            self.adapter().validate_python(whole)  # raises every issue, natively located
             return
-        items = value[rest:]
-        if self.make is MeshFaces:
-            unlisted[0] += count_triangle_issues(items, self.adapter("block"))
+        if isinstance(value, MeshDraft):
+            rests = [items for start, proven, items in value.parts() if start >= rest and proven is None]
         else:
-            unlisted[0] += count_vertex_issues(items)
+            rests = [value[rest:]]
+        for items in rests:
+            if self.make is MeshFaces:
+                unlisted[0] += count_triangle_issues(items, self.adapter("block"))
+            else:
+                unlisted[0] += count_vertex_issues(items)
 
     def _made(self, array: np.ndarray, exact: dict[int, list[int]]) -> _MeshArray:
         return self.make(array, exact) if exact else self.make(array)

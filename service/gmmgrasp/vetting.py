@@ -44,11 +44,15 @@ from pydantic import BaseModel
 
 from gmmgrasp.errors import GmmGraspError, ServiceBusyError
 from gmmgrasp.settings import Limits
-from gmmgrasp.wire import check_values, count_values, decode_request
+from gmmgrasp.wire import MESH_MODELS, check_values, count_values, decode_request, decode_split
 
 M = TypeVar("M", bound=BaseModel)
 
 log = logging.getLogger("gmmgrasp.vetting")
+
+#: Mesh items validated one by one (blocks of ``mesh_wire.BLOCK`` the compiled pass could not prove) in
+#: the service process when a large mesh body is decoded there (``decode_meshes``): ~1 ms of GIL each.
+FAST_UNPROVEN = 2
 
 #: What a worker sends back for a refused body: the error's class, message args and attributes.
 _Refusal = tuple[type[GmmGraspError], tuple[Any, ...], dict[str, Any]]
@@ -259,6 +263,9 @@ class BodyVetter:
         values = check_values(model, raw, limits, dof=dof)
         if self._inline(len(raw), values):
             return decode_request(model, raw, limits, dof=dof, checked=True)
+        fast = self.decode_meshes(model, raw, limits, dof)
+        if fast is not None:
+            return fast
         decoded = self.outcome(model, self.submit(model, raw, limits, dof))
         return decoded if decoded is not None else decode_request(model, raw, limits, dof=dof, checked=True)
 
@@ -271,7 +278,10 @@ class BodyVetter:
         if self.workers == 0 or len(raw) <= self.inline_bytes:
             values = check_values(model, raw, limits, dof=dof, values=values)
         else:
-            values = await asyncio.to_thread(check_values, model, raw, limits, dof=dof, values=values)
+            counted, fast = await asyncio.to_thread(self._checked_meshes, model, raw, limits, dof, values)
+            if fast is not None:
+                return fast
+            values = counted
         if self._inline(len(raw), values):
             return decode_request(model, raw, limits, dof=dof, checked=True)
         future = self.submit(model, raw, limits, dof)
@@ -281,6 +291,30 @@ class BodyVetter:
         if decoded is not None:
             return decoded
         return await asyncio.to_thread(decode_request, model, raw, limits, dof=dof, checked=True)
+
+    def decode_meshes(self, model: type[M], raw: bytes, limits: Limits, dof: int | None) -> M | None:
+        """``raw`` (passing ``check_values``, too large to decode here) decoded here when its large mesh
+        lists can be read from its bytes (``mesh_json.split``, compiled, the GIL released) and what is
+        left is small (at most ``inline_bytes`` and ``inline_values``, and ``FAST_UNPROVEN`` blocks
+        of mesh items to validate one by one); ``None``: decode it as usual. The verdict, issues and
+        count are ``decode_request``'s (``wire.decode_split``)."""
+        if model not in MESH_MODELS:
+            return None
+        from gmmgrasp import mesh_json  # numba: not imported by the vetting processes
+
+        parts = mesh_json.split(raw, limits.max_mesh_vertices, limits.max_mesh_triangles, FAST_UNPROVEN)
+        if parts is None or len(parts.skeleton) > self.inline_bytes:
+            return None
+        if count_values(parts.skeleton) > self.inline_values:
+            return None
+        return decode_split(model, raw, parts, limits, dof=dof)
+
+    def _checked_meshes(
+        self, model: type[M], raw: bytes, limits: Limits, dof: int | None, values: int | None
+    ) -> tuple[int, M | None]:
+        """``check_values`` and then ``decode_meshes`` (in one thread of the event loop's)."""
+        counted = check_values(model, raw, limits, dof=dof, values=values)
+        return counted, self.decode_meshes(model, raw, limits, dof)
 
     def shutdown(self, wait: bool = True) -> None:
         with self._lock:

@@ -62,8 +62,8 @@ def _list(obj: Any, key: str) -> list[Any] | None:
 
 
 def _count(obj: Any, key: str) -> int:
-    value = _list(obj, key)
-    return len(value) if value is not None else 0
+    value = obj.get(key) if isinstance(obj, dict) else None
+    return len(value) if isinstance(value, list | mesh_wire.MeshDraft) else 0
 
 
 def _check(bound: str, limit: int, got: int) -> None:
@@ -376,6 +376,11 @@ def decode_request(
         raise _RequestValidationFailedError([issue], 1) from None
     if spare is not None:
         spare(data)
+    return _validated(model, data, raw, limits, dof)
+
+
+def _validated(model: type[M], data: Any, raw: bytes, limits: Limits, dof: int | None) -> M:
+    """Steps 4-6 of ``decode_request`` on the parsed body ``data`` (of the bytes ``raw``)."""
     budget = precheck(model, data, limits, dof)
     if budget >= 0:
         members = raw.count(b":")
@@ -390,3 +395,58 @@ def decode_request(
             return model.model_validate(data)
         except ValidationError as exc:
             raise _RequestValidationFailedError(issues_of(exc), exc.error_count() + unlisted[0]) from None
+
+
+#: The request models that carry meshes (``obstacles`` and ``target``), read by ``decode_split``.
+MESH_MODELS: tuple[type[BaseModel], ...] = (PlanRequest, MotionRequest, BasePlacementRequest)
+_MESH_KINDS = {"vertices": mesh_wire.MeshVertices, "triangles": mesh_wire.MeshFaces}
+
+
+def decode_split(
+    model: type[M], raw: bytes, parts: Any, limits: Limits, *, dof: int | None = None
+) -> M | None:
+    """``decode_request(model, raw, ..., checked=True)`` from ``parts`` (``mesh_json.split(raw)``: the
+    skeleton of ``raw`` and its large mesh lists read into arrays), with the same verdict, issues and
+    count; ``None`` when the split cannot account for the body (decode ``raw`` as usual then): the
+    skeleton or an unproven block does not parse, or a list's placeholder is not where a mesh's
+    ``vertices`` / ``triangles`` are (under ``obstacles`` or ``target``, an object of type mesh)."""
+    try:
+        data = pydantic_core.from_json(parts.skeleton)
+    except ValueError:
+        return None
+    drafts = []
+    for draft in parts.drafts:
+        unproven = {}
+        for block, start, end in draft.unproven:
+            try:
+                items = pydantic_core.from_json(b"[" + raw[start:end] + b"]")
+            except ValueError:
+                return None
+            if len(items) != min(mesh_wire.BLOCK, len(draft.rows) - block * mesh_wire.BLOCK):
+                return None  # not the elements the fast pass counted
+            unproven[block] = items
+        drafts.append(mesh_wire.MeshDraft(_MESH_KINDS[draft.kind], draft.rows, unproven))
+    if _place(data, parts.marker, drafts) != len(drafts):
+        return None
+    return _validated(model, data, raw, limits, dof)
+
+
+def _place(data: Any, marker: str, drafts: list[mesh_wire.MeshDraft]) -> int:
+    """Put each draft where its placeholder (``marker + k``) is, under a mesh of ``obstacles`` or the
+    ``target``; how many were placed."""
+    if not isinstance(data, dict):
+        return 0
+    holders = [*(_list(data, "obstacles") or []), data.get("target")]
+    placed = 0
+    for holder in holders:
+        if not isinstance(holder, dict) or holder.get("type") != "mesh":
+            continue
+        for key, kind in _MESH_KINDS.items():
+            value = holder.get(key)
+            if type(value) is str and value.startswith(marker):
+                k = int(value[len(marker) :])
+                if drafts[k].kind is not kind:
+                    return 0
+                holder[key] = drafts[k]
+                placed += 1
+    return placed

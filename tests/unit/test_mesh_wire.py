@@ -8,13 +8,13 @@ same issues (location, message, type) in the same order, and the same count.
 from __future__ import annotations
 
 import copy
-import json
 import pickle
 import random
 from typing import Any, Literal
 
 import numpy as np
 import pytest
+from mesh_cases import CASES, FLOODS, MESH, N_TRIANGLES, N_VERTICES, POSE, damaged, wire_bytes
 from pydantic import Field, ValidationError
 
 from gmmgrasp import mesh_wire, wire
@@ -41,82 +41,6 @@ class ReferenceMesh(WireModel):
             "triangles, each index below the number of vertices; the bound holds for all meshes together",
         ),
     )
-
-
-POSE = {"position": {"x": 0.4, "y": 0.0, "z": 0.3}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}
-N_VERTICES, N_TRIANGLES = 3000, 2100  # several blocks each, the last one short
-VERTICES = [{"x": i * 1e-3, "y": -0.5, "z": (i % 7) * 0.25} for i in range(N_VERTICES)]
-TRIANGLES = [{"vertex_indices": [i, i + 1, i + 2]} for i in range(N_TRIANGLES)]
-MESH: dict[str, Any] = {"type": "mesh", "pose": POSE, "vertices": VERTICES, "triangles": TRIANGLES}
-BIG = 10**400
-
-
-def _set(path: tuple[Any, ...], value: Any) -> dict[str, Any]:
-    """``MESH`` with the value at ``path`` replaced (``...``: deleted)."""
-    mesh = copy.deepcopy(MESH)
-    node: Any = mesh
-    for key in path[:-1]:
-        node = node[key]
-    if value is ...:
-        del node[path[-1]]
-    else:
-        node[path[-1]] = value
-    return mesh
-
-
-CASES: dict[str, dict[str, Any]] = {
-    "valid": MESH,
-    "a string coordinate, last vertex": _set(("vertices", N_VERTICES - 1, "x"), "0.1"),
-    "a boolean coordinate": _set(("vertices", 1500, "y"), True),
-    "a coordinate past 1e6": _set(("vertices", 5, "y"), 2e6),
-    "a coordinate at -1e6": _set(("vertices", 5, "y"), -1e6),
-    "NaN": _set(("vertices", 7, "z"), float("nan")),
-    "infinity": _set(("vertices", 7, "z"), float("inf")),
-    "an int past float64": _set(("vertices", 8, "z"), BIG),
-    "an int coordinate": _set(("vertices", 8, "z"), 3),
-    "an extra key": _set(("vertices", 5, "w"), 1.0),
-    "a missing key": _set(("vertices", 1023, "z"), ...),
-    "other keys": _set(("vertices", 1024), {"a": 1, "b": 2, "c": 3}),
-    "a list for a vertex": _set(("vertices", 0), [1.0, 2.0, 3.0]),
-    "null for a vertex": _set(("vertices", 2048), None),
-    "a negative index, last triangle": _set(("triangles", N_TRIANGLES - 1, "vertex_indices"), [0, 1, -1]),
-    "an index >= 2^63": _set(("triangles", 3, "vertex_indices"), [0, 1, 2**63]),
-    "an index past any int": _set(("triangles", 3, "vertex_indices"), [0, 1, BIG]),
-    "an index 1.0": _set(("triangles", 3, "vertex_indices"), [0, 1.0, 2]),
-    "an index 1.5": _set(("triangles", 3, "vertex_indices"), [0, 1.5, 2]),
-    "an index -1.0": _set(("triangles", 3, "vertex_indices"), [0, -1.0, 2]),
-    "an index True": _set(("triangles", 3, "vertex_indices"), [0, True, 2]),
-    "an index '2'": _set(("triangles", 3, "vertex_indices"), [0, 1, "2"]),
-    "two indices": _set(("triangles", 3, "vertex_indices"), [0, 1]),
-    "four indices": _set(("triangles", 3, "vertex_indices"), [0, 1, 2, 3]),
-    "an empty triangle": _set(("triangles", 3), {}),
-    "an extra triangle key": _set(("triangles", 3, "x"), 1),
-    "a tuple of indices": _set(("triangles", 3, "vertex_indices"), "012"),
-    "two vertices": {**MESH, "vertices": VERTICES[:2]},
-    "no triangles": {**MESH, "triangles": []},
-    "vertices not a list": {**MESH, "vertices": {"x": 0}},
-    "triangles not a list": {**MESH, "triangles": 5},
-    "every vertex empty (a flood)": {**MESH, "vertices": [{}] * N_VERTICES},
-    "every index a string (a flood)": {**MESH, "triangles": [{"vertex_indices": ["a", "b", "c"]}] * 500},
-    "bad items in many blocks, few issues": {
-        **MESH,
-        "vertices": [v if i % 1024 else {**v, "x": "a"} for i, v in enumerate(VERTICES)],
-    },
-    "just over the relocation cap": {
-        **MESH,
-        "vertices": [v if i % 37 else {**v, "x": "a"} for i, v in enumerate(VERTICES)],
-    },
-    "a bad vertex alone in the last block": {
-        **MESH,
-        "vertices": [*VERTICES[: mesh_wire.BLOCK], {"x": "a", "y": 0.0, "z": 0.0}],
-    },
-    "a bad triangle alone in the last block": {
-        **MESH,
-        "triangles": [*TRIANGLES[: mesh_wire.BLOCK], {"vertex_indices": [0, 1]}],
-    },
-    "two vertices, one bad": {**MESH, "vertices": [VERTICES[0], {"x": None}]},
-    "both lists bad": _set(("triangles", 0, "vertex_indices"), [-1, 0, 0]) | {"vertices": [{}] * 3},
-}
 
 
 def _verdict(model: type[WireModel], body: Any) -> tuple[int, list[tuple[Any, ...]]] | None:
@@ -169,7 +93,7 @@ def test_a_valid_mesh_is_held_as_arrays_and_dumps_as_sent() -> None:
 
 
 def test_an_index_past_int64_is_kept_exactly() -> None:
-    mesh = MeshObstacle.model_validate(_set(("triangles", 3, "vertex_indices"), [0, 1, 2**63 + 5]))
+    mesh = MeshObstacle.model_validate(damaged(("triangles", 3, "vertex_indices"), [0, 1, 2**63 + 5]))
     assert mesh.triangles.indices(3) == [0, 1, 2**63 + 5]
     assert mesh.triangles.array[3, 2] == np.iinfo(np.int64).max  # out of range of any vertex count
     assert mesh.model_dump()["triangles"][3] == {"vertex_indices": [0, 1, 2**63 + 5]}
@@ -181,7 +105,7 @@ def test_issues_inside_a_plan_name_the_union_member() -> None:
     body = {
         "object_pose": POSE,
         "object": {"type": "cylinder", "radius": 0.03, "height": 0.1},
-        "obstacles": [_set(("vertices", 2500, "z"), "a")],
+        "obstacles": [damaged(("vertices", 2500, "z"), "a")],
     }
     with pytest.raises(ValidationError) as info:
         PlanRequest.model_validate(body)
@@ -218,10 +142,6 @@ def test_blocks_cover_every_item() -> None:
     assert mesh_wire.MAX_RELOCATED < N_VERTICES // 37  # "just over the relocation cap" is over it
 
 
-def wire_bytes(body: Any) -> bytes:
-    return json.dumps(body, separators=(",", ":")).encode()
-
-
 def _counted_verdict(body: Any) -> tuple[int, list[tuple[Any, ...]]] | None:
     """``MeshObstacle``'s verdict within ``counting_floods`` (as ``wire.decode_request`` validates): the
     listed issues and the count, the unlisted ones included."""
@@ -232,32 +152,6 @@ def _counted_verdict(body: Any) -> tuple[int, list[tuple[Any, ...]]] | None:
             issues = [(tuple(e["loc"]), e["msg"], e["type"]) for e in exc.errors(include_url=False)]
             return exc.error_count() + unlisted[0], issues
     return None
-
-
-FLOODS: dict[str, dict[str, Any]] = {
-    **{case: CASES[case] for case in CASES if "flood" in case or "cap" in case or "many blocks" in case},
-    "every vertex three strings": {**MESH, "vertices": [{"x": "a", "y": "b", "z": "c"}] * N_VERTICES},
-    "every vertex a list": {**MESH, "vertices": [[0.0, 0.0, 0.0]] * N_VERTICES},
-    "every vertex past its bounds, and a key more": {
-        **MESH,
-        "vertices": [{"x": 2e6, "y": float("nan"), "z": -(10**400), "w": 0}] * N_VERTICES,
-    },
-    "every index negative": {**MESH, "triangles": [{"vertex_indices": [-1, 0, -2.0]}] * N_TRIANGLES},
-    "triangles of every wrong shape": {
-        **MESH,
-        "triangles": [
-            {"vertex_indices": [0, 1]},
-            {"vertex_indices": [0, 1, 2, 3]},
-            {"vertex_indices": "012"},
-            {},
-            {"vertex_indices": [0, 1, 2], "x": 1},
-            [0, 1, 2],
-            {"x": 1, "y": 2},
-            {"vertex_indices": [True, None, 1.5]},
-        ]
-        * 300,
-    },
-}
 
 
 @pytest.mark.parametrize("case", FLOODS)

@@ -40,8 +40,8 @@ _jit = njit(cache=True, nogil=True, error_model="numpy")
 
 #: Arrays of fewer elements are left to the exact path (a small list costs little there).
 MIN_ELEMENTS = BLOCK
-#: Candidate keys looked at per body; past that the body takes the exact path (a valid request has one
-#: per mesh, and a handful of meshes is what the fast pass is for).
+#: Candidate keys looked at per body (outside the arrays read); past that the body takes the exact path
+#: (a valid request has two per mesh, and a handful of meshes is what the fast pass is for).
 MAX_CANDIDATES = 64
 
 # kernel statuses
@@ -435,26 +435,26 @@ _KEYS = ((b'"vertices"', "vertices"), (b'"triangles"', "triangles"))
 _WS = b" \t\r\n"
 
 
-def _candidates(raw: bytes) -> list[tuple[int, str]] | None:
-    """Where a ``"vertices"`` or ``"triangles"`` key is followed by ``:`` and ``[`` (the ``[``'s
-    index), in order; ``None``: more than ``MAX_CANDIDATES``."""
-    found = []
-    for needle, kind in _KEYS:
-        at = raw.find(needle)
-        while at >= 0:
-            i = at + len(needle)
-            while i < len(raw) and raw[i] in _WS:
-                i += 1
-            if i < len(raw) and raw[i] == 58:  # :
-                i += 1
-                while i < len(raw) and raw[i] in _WS:
-                    i += 1
-                if i < len(raw) and raw[i] == 91:  # [
-                    found.append((i, kind))
-                    if len(found) > MAX_CANDIDATES:
-                        return None
-            at = raw.find(needle, at + len(needle))
-    return sorted(found)
+def _next_list(raw: bytes, pos: int) -> tuple[int, int, str]:
+    """The next ``"vertices"`` or ``"triangles"`` key from ``pos`` on: (its index, or -1: none; the
+    index of the ``[`` after its ``:``, or -1: not an array; which key)."""
+    best, kind, needle = -1, "", b""
+    for key, name in _KEYS:
+        at = raw.find(key, pos)
+        if at >= 0 and (best < 0 or at < best):
+            best, kind, needle = at, name, key
+    if best < 0:
+        return -1, -1, ""
+    i = best + len(needle)
+    n = len(raw)
+    while i < n and raw[i] in _WS:
+        i += 1
+    if i >= n or raw[i] != 58:  # :
+        return best, -1, kind
+    i += 1
+    while i < n and raw[i] in _WS:
+        i += 1
+    return best, (i if i < n and raw[i] == 91 else -1), kind  # [
 
 
 def split(raw: bytes, max_vertices: int, max_triangles: int, max_unproven: int) -> Split | None:
@@ -462,18 +462,20 @@ def split(raw: bytes, max_vertices: int, max_triangles: int, max_unproven: int) 
     list was worth it, or the fast pass cannot account for the body. At most ``max_unproven`` unproven
     blocks in all; a list longer than its bound (``max_vertices``, ``max_triangles``) is left to the
     exact path (its 413). The GIL is released while an array is parsed."""
-    candidates = _candidates(raw)
-    if not candidates:
-        return None
     buf = np.frombuffer(raw, dtype=np.uint8)
     marker = "gmmgrasp-mesh-" + os.urandom(12).hex() + "-"
     pieces: list[bytes] = []
     drafts: list[Draft] = []
     done = 0  # bytes of raw up to here are in pieces
     bad_left = max_unproven
-    for at, kind in candidates:
-        if at < done:
-            continue  # inside an array already read
+    pos = 0
+    for _ in range(MAX_CANDIDATES):
+        key, at, kind = _next_list(raw, pos)
+        if key < 0:
+            break
+        pos = key + 1
+        if at < 0:
+            continue  # the key of something else than an array
         faces = kind == "triangles"
         cap = max_triangles if faces else max_vertices
         out = np.empty((cap, 3), dtype=np.int64 if faces else np.float64)
@@ -493,7 +495,10 @@ def split(raw: bytes, max_vertices: int, max_triangles: int, max_unproven: int) 
         bad_left -= len(unproven)
         pieces += [raw[done:at], f'"{marker}{len(drafts)}"'.encode()]
         drafts.append(Draft(kind, out[:count], unproven))
-        done = end
+        done = pos = end
+    else:
+        if _next_list(raw, pos)[0] >= 0:
+            return None  # more than MAX_CANDIDATES keys: the exact path
     if not drafts:
         return None
     pieces.append(raw[done:])

@@ -1,5 +1,5 @@
 """Command line: ``gmmgrasp robots | new-robot | check | build-table | verify-table | recalibrate-table
-| serve | plan | motion | report | keys``.
+| topup-table | serve | plan | motion | report | keys``.
 
 Each subcommand lives next to the code it drives and is registered here, so this file stays a list.
 """
@@ -135,6 +135,9 @@ def build_table_command(
     accuracy_poses: Annotated[int, typer.Option(help="fresh poses of the accuracy report")] = 5000,
     ik_restarts: Annotated[int, typer.Option(help="random restarts of the build's IK")] = 4,
     ik_iterations: Annotated[int, typer.Option(help="iteration budget per attempt of the build's IK")] = 250,
+    wrist_rejection: Annotated[
+        bool, typer.Option("--wrist-rejection", help="no IK for poses whose wrist point is beyond reach")
+    ] = False,
     checkpoint_dir: Annotated[Path | None, typer.Option(help="default: <out>.chunks/")] = None,
     fresh: Annotated[bool, typer.Option("--fresh", help="discard checkpoints instead of resuming")] = False,
     progress: Annotated[bool, typer.Option("--progress/--no-progress", help="progress bar")] = True,
@@ -154,7 +157,7 @@ def build_table_command(
         chunk_size=chunk_size, selection=selection, max_components=max_components,
         accuracy_poses=accuracy_poses, checkpoint_dir=checkpoint_dir, fresh=fresh, progress=progress,
         ik_restarts=ik_restarts, ik_iterations=ik_iterations, report=report, report_poses=report_poses,
-        report_grasps=report_grasps,
+        report_grasps=report_grasps, wrist_rejection=wrist_rejection,
     )  # fmt: skip
     raise typer.Exit(code=code)
 
@@ -199,6 +202,54 @@ def recalibrate_table_command(
             interpolate=interpolate, post_maps=post_maps,
         )  # fmt: skip
         table, checks = verify_table(out or path)
+    except GmmGraspError as exc:
+        typer.echo(f"FAILED {exc}", err=True)
+        raise typer.Exit(code=1) from None
+    typer.echo(render_report(table, checks))
+
+
+@app.command("topup-table")
+def topup_table_command(
+    path: Annotated[Path, typer.Argument(help="built table (.npz) to top up; left unchanged")],
+    out: Annotated[Path, typer.Option("--out", help="write the topped-up table here")],
+    complement_samples: Annotated[
+        int | None, typer.Option(help="unreachable orientations per mostly reachable voxel")
+    ] = None,
+    complement_max_attempts: Annotated[
+        int | None, typer.Option(help="attempt cap while collecting them")
+    ] = None,
+    samples: Annotated[int | None, typer.Option(help="reachable orientations per voxel")] = None,
+    max_attempts: Annotated[int | None, typer.Option(help="IK attempts cap per voxel")] = None,
+    dilation: Annotated[int, typer.Option(help="grow the grasp-region voxels by this many voxels")] = 1,
+    workers: Annotated[int, typer.Option(help="local worker processes")] = 2,
+    checkpoint_dir: Annotated[
+        Path | None, typer.Option(help="chunk checkpoints (default <out>.topup/)")
+    ] = None,
+    progress: Annotated[bool, typer.Option("--progress/--no-progress")] = True,
+) -> None:
+    """Re-sample a table's grasp-region voxels with more samples (the options given), splice them in,
+    refit the calibration and re-measure the reports (as recalibrate-table), write it and its manifest."""
+    from gmmgrasp.errors import GmmGraspError
+    from gmmgrasp.jobs.options import RunOptions
+    from gmmgrasp.jobs.topup import topup_table
+    from gmmgrasp.tables.verify import render_report, verify_table
+
+    given = {
+        "complement_samples": complement_samples,
+        "complement_max_attempts": complement_max_attempts,
+        "samples": samples,
+        "max_attempts": max_attempts,
+    }
+    overrides = {k: v for k, v in given.items() if v is not None}
+    if not overrides:
+        typer.echo("FAILED topup-table: give at least one option to change", err=True)
+        raise typer.Exit(code=2)
+    try:
+        topup_table(
+            path, out, overrides, dilation=dilation, checkpoint_dir=checkpoint_dir,
+            run=RunOptions(workers=workers, progress=progress),
+        )  # fmt: skip
+        table, checks = verify_table(out)
     except GmmGraspError as exc:
         typer.echo(f"FAILED {exc}", err=True)
         raise typer.Exit(code=1) from None

@@ -20,6 +20,7 @@ import numpy.typing as npt
 from gmmgrasp.jobs.options import BuildOptions
 from gmmgrasp.kinematics import ArmKinematics, IKOptions, kinematics_for
 from gmmgrasp.reachability.gmm import FitResult, fit_voxel
+from gmmgrasp.reachability.prefilter import wrist_reach
 from gmmgrasp.reachability.representations import Representation, get_representation, mean_rotation_quat
 from gmmgrasp.reachability.sampling import random_poses_in_boxes
 from gmmgrasp.robots import Robot, load_robot
@@ -75,7 +76,9 @@ def collect_voxel(
     sized from the success rate so far, so most voxels finish in two or three IK calls. A voxel
     that is mostly reachable (r_v > ``complement_threshold``) keeps sampling until it also has
     ``complement_samples`` unreachable orientations (or ``complement_max_attempts``): its calibrated
-    probability is modelled on the minority class (see ``tables.table``).
+    probability is modelled on the minority class (see ``tables.table``). With
+    ``options.wrist_rejection`` poses whose wrist point is beyond reach (``reachability.prefilter``)
+    count as unreachable attempts without an IK call.
     """
     target, cap = options.samples, options.max_attempts
     c_target, c_cap = options.complement_samples, min(options.complement_max_attempts, cap)
@@ -84,13 +87,20 @@ def collect_voxel(
     kept_u: list[FloatArray] = []
     batch = min(options.probe_attempts, cap)
     ik_seconds = 0.0
+    wrist = wrist_reach(kin) if options.wrist_rejection else None
     while batch > 0:
         T = random_poses_in_boxes(np.broadcast_to(lower, (batch, 3)), resolution, rng)
         t0 = time.perf_counter()
-        res = kin.ik_batch(T, options=ik, rng=rng)
+        if wrist is None:
+            ok = kin.ik_batch(T, options=ik, rng=rng).success
+        else:
+            # poses IK cannot solve (their wrist point is beyond reach) are labelled without it
+            ok = np.zeros(batch, dtype=bool)
+            tryable = ~wrist.beyond(T, ik)
+            if tryable.any():
+                ok[tryable] = kin.ik_batch(T[tryable], options=ik, rng=rng).success
         ik_seconds += time.perf_counter() - t0
         attempts += batch
-        ok = res.success
         n_ok = int(np.count_nonzero(ok))
         if n_ok and reachable < target:
             kept.append(T[ok, :3, :3][: target - reachable])

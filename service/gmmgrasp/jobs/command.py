@@ -48,6 +48,7 @@ def build_command(
     progress: bool,
     ik_restarts: int = 4,
     ik_iterations: int = 250,
+    wrist_rejection: bool = False,
     report: bool = True,
     report_poses: int = 3000,
     report_grasps: int = 200,
@@ -71,6 +72,7 @@ def build_command(
                 max_total_iterations=ik_iterations,
                 max_iterations=min(50, ik_iterations),
             ),
+            wrist_rejection=wrist_rejection,
         )
         run = RunOptions(workers=workers, ray_address=ray_address, progress=progress, fresh=fresh)
         wanted = ReportOptions(poses=report_poses, grasps_per_position=report_grasps, seed=seed)

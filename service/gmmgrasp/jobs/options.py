@@ -78,6 +78,12 @@ class BuildOptions(BaseModel):
         1, ge=0, description="candidate voxels grow by this many voxels around every FK hit"
     )
     ik: IKOptions = Field(default_factory=_build_ik, description="IK used to label the build's samples")
+    wrist_rejection: bool = Field(
+        False,
+        description="label poses whose wrist point lies beyond the arm's reach unreachable without IK "
+        "(a sound test, reachability.prefilter: no label changes, but the IK streams of the other poses "
+        "do, so it is a different table)",
+    )
     gmm: GMMOptions = Field(default_factory=GMMOptions)
     accuracy_poses: int = Field(5000, ge=0, description="fresh random poses of the accuracy report")
     recalibration_poses: int = Field(
@@ -101,6 +107,8 @@ class BuildOptions(BaseModel):
     def content_hash(self, model_hash: str) -> str:
         """sha256 of the options that shape the chunks, plus the robot model hash."""
         payload = self.model_dump(mode="json", exclude=_NOT_IN_CHUNKS)
+        if not payload["wrist_rejection"]:
+            del payload["wrist_rejection"]  # builds without it keep the hashes they had before it existed
         text = json.dumps({"options": payload, "model_hash": model_hash, "chunk_format": 1}, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()
 

@@ -28,6 +28,7 @@ from gmmgrasp.boundary.catalog import Operation, PoolName
 from gmmgrasp.boundary.problems import problem_from_error, problem_from_validation, problem_internal
 from gmmgrasp.bus import keys
 from gmmgrasp.bus.config import config_from_settings
+from gmmgrasp.bus.fastpath import small_reachability_request
 from gmmgrasp.errors import GmmGraspError, InvalidInputError, LimitExceededError
 from gmmgrasp.pools import BoundedPool, WorkPools
 from gmmgrasp.registry import LoadedRobot, Registry
@@ -47,13 +48,20 @@ class BusOperation:
     run: Callable[..., BaseModel]  # (loaded, request, limits, **timing); plans also take received_at
     pool: PoolName
     pool_for: Callable[[BaseModel], PoolName] | None = None  # the catalog's offload policy
+    #: An inline operation's fast decoding of a small plain payload: the request the general decoding
+    #: gives, or None (decode it the general way). See ``bus.fastpath``.
+    fast: Callable[[bytes, Limits], BaseModel | None] | None = None
 
     @classmethod
     def of(cls, op: Operation) -> BusOperation:
-        return cls(op.request, op.run, op.pool, op.pool_for)
+        return cls(op.request, op.run, op.pool, op.pool_for, _FAST.get(op.name))
 
     def pool_of(self, request: BaseModel | None) -> PoolName:
         return self.pool_for(request) if self.pool_for is not None and request is not None else self.pool
+
+
+#: The operations with a fast decoding of small payloads (``BusOperation.fast``).
+_FAST: dict[str, Callable[[bytes, Limits], BaseModel | None]] = {"reachability": small_reachability_request}
 
 
 def _info(loaded: LoadedRobot, _request: Any, _limits: Limits) -> BaseModel:
@@ -297,6 +305,11 @@ class ZenohBus:
     def _dispatch(self, loaded: LoadedRobot, op: str, payload: bytes, reply: _Reply, transport: str) -> None:
         spec = self.ops[op]
         limits = self.settings.limits
+        if spec.fast is not None:  # a small plain request: decoded here, answered inline
+            fast = spec.fast(payload, limits)
+            if fast is not None and spec.pool_of(fast) == "inline":
+                self._serve(reply, op, transport, partial(spec.run, loaded, fast, limits))
+                return
         # a plan's time budget counts from here, so time queued for a plan worker is part of it
         timing: dict[str, float] = {"received_at": time.perf_counter()} if spec.pool == "plan" else {}
 

@@ -1,0 +1,241 @@
+"""The Zenoh queryable's fast decoding of small reachability requests (``bus.fastpath``) against the
+general decoding: the same request where it takes a body, ``None`` where the general way must answer,
+and through the bus (no session) the same reply bytes, problem bodies and metric counts either way."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from gmmgrasp.boundary import metrics
+from gmmgrasp.bus.fastpath import MAX_BYTES, MAX_POSES, small_reachability_request
+from gmmgrasp.bus.service import BusOperation, ZenohBus, _Reply, default_operations
+from gmmgrasp.errors import GmmGraspError
+from gmmgrasp.pools import WorkPools
+from gmmgrasp.registry import LoadedRobot, Registry, load_registry
+from gmmgrasp.schemas import Problem, ReachabilityRequest
+from gmmgrasp.settings import Limits, Settings
+from gmmgrasp.wire import decode_request
+
+SHIPPED = Path(__file__).resolve().parents[3] / "tables"
+LIMITS = Limits()
+KEY = "gmmgrasp/v1/panda/reachability"
+
+
+def _general(raw: bytes, limits: Limits = LIMITS) -> ReachabilityRequest | Exception:
+    try:
+        return decode_request(ReachabilityRequest, raw, limits, dof=7)
+    except Exception as exc:  # the general way's refusal, to compare with the fast way's None
+        return exc
+
+
+def _pose(rng: np.random.Generator) -> dict[str, Any]:
+    """A random pose whose numbers are of every kind the wire takes: floats of any magnitude within
+    the bounds, the bounds themselves, integers, signed zeros, subnormals."""
+
+    def number() -> float | int:
+        kind = rng.integers(8)
+        if kind == 0:
+            return int(rng.integers(-1000, 1000))
+        if kind == 1:
+            return float(rng.choice([0.0, -0.0, 1e6, -1e6, 5e-324, -5e-324, 1e-300]))
+        if kind == 2:
+            return int(rng.choice([0, 1, -1, 1_000_000, -1_000_000]))
+        return float(rng.uniform(-1.0, 1.0) * 10.0 ** rng.integers(-8, 7))  # within +-1e6
+
+    return {
+        "position": {k: number() for k in "xyz"},
+        "orientation": {k: number() for k in "xyzw"},
+    }
+
+
+def _bodies(seed: int, count: int) -> list[bytes]:
+    rng = np.random.default_rng(seed)
+    out = []
+    for _ in range(count):
+        n = int(rng.integers(1, MAX_POSES + 1))
+        out.append(json.dumps({"poses": [_pose(rng) for _ in range(n)]}).encode())
+    return out
+
+
+def _same_request(fast: ReachabilityRequest, general: ReachabilityRequest) -> None:
+    assert fast.model_dump() == general.model_dump()
+    for a, b in zip(fast.poses, general.poses, strict=True):
+        for part in ("position", "orientation"):
+            assert list(a[part]) == list(b[part])  # same keys, same order
+            for k, v in a[part].items():  # same type and bits (-0.0 is not 0.0 here)
+                w = b[part][k]  # type: ignore[literal-required]  # k is a key of this part
+                assert type(v) is type(w) is float and math.copysign(1.0, v) == math.copysign(1.0, w)
+                assert v == w
+
+
+def test_random_bodies_decode_as_the_general_way() -> None:
+    for raw in _bodies(16, 400):
+        fast = small_reachability_request(raw, LIMITS)
+        general = _general(raw)
+        assert fast is not None, raw
+        assert isinstance(general, ReachabilityRequest), (raw, general)
+        _same_request(fast, general)
+
+
+VALID = {"position": {"x": 0.4, "y": 0.0, "z": 0.3}, "orientation": {"x": 1.0, "y": 0.0, "z": 0.0, "w": 0.0}}
+GO_GENERAL: dict[str, bytes] = {
+    "invalid JSON": b'{"poses": [',
+    "not an object": b"[]",
+    "another key": json.dumps({"poses": [VALID], "extra": 1}).encode(),
+    "no poses": b"{}",
+    "empty poses": b'{"poses": []}',
+    "poses not a list": b'{"poses": {}}',
+    "a pose not an object": b'{"poses": [1]}',
+    "a pose with a third key": json.dumps({"poses": [{**VALID, "frame": "base"}]}).encode(),
+    "a missing coordinate": json.dumps({"poses": [{**VALID, "position": {"x": 0.4, "y": 0.0}}]}).encode(),
+    "an extra coordinate": json.dumps(
+        {"poses": [{**VALID, "orientation": {"x": 1.0, "y": 0.0, "z": 0.0, "w": 0.0, "v": 0.0}}]}
+    ).encode(),
+    "a string": json.dumps({"poses": [{**VALID, "position": {"x": "0.4", "y": 0.0, "z": 0.3}}]}).encode(),
+    "a boolean": json.dumps({"poses": [{**VALID, "position": {"x": True, "y": 0.0, "z": 0.3}}]}).encode(),
+    "a null": json.dumps({"poses": [{**VALID, "position": {"x": None, "y": 0.0, "z": 0.3}}]}).encode(),
+    "NaN": b'{"poses": [{"position": {"x": NaN, "y": 0.0, "z": 0.3}, '
+    b'"orientation": {"x": 1.0, "y": 0.0, "z": 0.0, "w": 0.0}}]}',
+    "Infinity": b'{"poses": [{"position": {"x": Infinity, "y": 0.0, "z": 0.3}, '
+    b'"orientation": {"x": 1.0, "y": 0.0, "z": 0.0, "w": 0.0}}]}',
+    "over the bound": json.dumps({"poses": [{**VALID, "position": {"x": 1e6 + 1, "y": 0, "z": 0}}]}).encode(),
+    "a large integer": json.dumps(
+        {"poses": [{**VALID, "position": {"x": 10**400, "y": 0, "z": 0}}]}
+    ).encode(),
+    "more poses than the fast way takes": json.dumps({"poses": [VALID] * (MAX_POSES + 1)}).encode(),
+    "a long body": json.dumps({"poses": [VALID]}).encode() + b" " * MAX_BYTES,
+}
+
+
+@pytest.mark.parametrize("case", list(GO_GENERAL))
+def test_anything_else_goes_the_general_way(case: str) -> None:
+    raw = GO_GENERAL[case]
+    assert small_reachability_request(raw, LIMITS) is None
+
+
+def test_limits_below_the_fast_ways_own_bounds_go_the_general_way() -> None:
+    raw = json.dumps({"poses": [VALID] * 3}).encode()
+    assert small_reachability_request(raw, LIMITS) is not None
+    few = Limits(max_poses_per_request=2)
+    assert small_reachability_request(raw, few) is None
+    assert isinstance(_general(raw, few), GmmGraspError)  # the 413 comes from the general way
+    padded = raw + b" " * (1024 - len(raw) + 1)  # the smallest body bound is 1024 bytes
+    small = Limits(max_body_bytes=1024)
+    assert small_reachability_request(padded, LIMITS) is not None
+    assert small_reachability_request(padded, small) is None
+    assert isinstance(_general(padded, small), GmmGraspError)
+
+
+def test_mutated_bodies_never_take_what_the_general_way_refuses() -> None:
+    """Random byte edits of valid bodies: where the fast way takes one, the general way decodes it
+    to the same request."""
+    rng = np.random.default_rng(1616)
+    alphabet = b'{}[]:,"-.0123456789eE xyzw'
+    taken = 0
+    for raw in _bodies(17, 300):
+        for _ in range(6):
+            edit = bytearray(raw)
+            for _ in range(int(rng.integers(1, 4))):
+                edit[int(rng.integers(len(edit)))] = alphabet[int(rng.integers(len(alphabet)))]
+            fast = small_reachability_request(bytes(edit), LIMITS)
+            if fast is not None:
+                taken += 1
+                general = _general(bytes(edit))
+                assert isinstance(general, ReachabilityRequest), (bytes(edit), general)
+                _same_request(fast, general)
+    assert taken > 100  # some edits keep a valid body (a digit for a digit)
+
+
+# ----------------------------------------------------------------------------------- through the bus
+
+
+@pytest.fixture(scope="module")
+def panda() -> LoadedRobot:
+    return load_registry(SHIPPED, ["panda"]).get("panda")
+
+
+class _Kept(_Reply):
+    """The answer or problem a query would get, kept instead of sent."""
+
+    def __init__(self, bus: ZenohBus) -> None:
+        super().__init__(bus, None, None, KEY)
+        self.answers: list[tuple[str, bytes]] = []
+
+    def ok(self, body: bytes) -> None:
+        self.answers.append(("ok", body))
+
+    def err(self, problem: Problem) -> None:
+        self.answers.append(("err", problem.model_dump_json(exclude_none=True).encode()))
+
+
+def _counts() -> dict[tuple[str, ...], float]:
+    out: dict[tuple[str, ...], float] = {}
+    for family in (metrics.ZENOH_REQUESTS, metrics.POSES_QUERIED, metrics.ZENOH_LATENCY):
+        for metric in family.collect():
+            for s in metric.samples:
+                if s.name.endswith(("_total", "_count")):
+                    out[(s.name, *sorted(s.labels.values()))] = s.value
+    return out
+
+
+def _served(bus: ZenohBus, loaded: LoadedRobot, bodies: list[bytes]) -> tuple[list[Any], dict[Any, float]]:
+    """Each body through ``bus``'s query dispatch: the answers, and the metric counts it added."""
+    before = _counts()
+    reply = _Kept(bus)
+    for raw in bodies:
+        bus._dispatch(loaded, "reachability", raw, reply, "query")
+    after = _counts()
+    return reply.answers, {k: v - before.get(k, 0.0) for k, v in after.items() if v != before.get(k, 0.0)}
+
+
+def test_the_bus_answers_the_same_bytes_either_way(panda: LoadedRobot) -> None:
+    settings = Settings(robots=["panda"], zenoh_enabled=False)
+    pools = WorkPools(settings.pools)
+    registry = Registry({"panda": panda})
+    ops = default_operations()
+    assert ops["reachability"].fast is small_reachability_request
+    general_ops: dict[str, BusOperation] = {k: dataclasses.replace(v, fast=None) for k, v in ops.items()}
+    zero = {**VALID, "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 0}}
+    rng = np.random.default_rng(7)
+    reachable = [
+        json.dumps(
+            {
+                "poses": [
+                    {
+                        "position": dict(
+                            zip("xyz", rng.uniform([0.2, -0.4, 0.0], [0.7, 0.4, 0.8]).tolist(), strict=True)
+                        ),
+                        "orientation": dict(zip("xyzw", rng.normal(size=4).tolist(), strict=True)),
+                    }
+                    for _ in range(int(rng.integers(1, MAX_POSES + 1)))
+                ]
+            }
+        ).encode()
+        for _ in range(60)
+    ]
+    bodies = [
+        *reachable,
+        *_bodies(18, 40),  # far out of the grid as well
+        json.dumps({"poses": [VALID, zero]}).encode(),  # taken by the fast way, refused by the operation
+        *GO_GENERAL.values(),
+    ]
+    try:
+        fast_bus, general_bus = (
+            ZenohBus(settings, registry, pools),
+            ZenohBus(settings, registry, pools, general_ops),
+        )
+        fast_answers, fast_counts = _served(fast_bus, panda, bodies)
+        general_answers, general_counts = _served(general_bus, panda, bodies)
+    finally:
+        pools.shutdown()
+    assert fast_answers == general_answers
+    assert fast_counts == general_counts
+    assert sum(kind == "ok" for kind, _ in fast_answers) >= 100
+    assert b"zero quaternion" in fast_answers[100][1]

@@ -86,10 +86,17 @@ RUN mkdir -p /opt/gmmgrasp/tables /opt/gmmgrasp/numba-cache /opt/gmmgrasp/cache 
  && chown gmmgrasp:gmmgrasp /opt/gmmgrasp/tables /opt/gmmgrasp/numba-cache /opt/gmmgrasp/cache /data/tables
 COPY --from=service-venv /opt/venv /opt/venv
 COPY --chown=gmmgrasp:gmmgrasp tables /opt/gmmgrasp/tables
+# The repository's compiled kernels (kernels/, scripts/bake_kernels.sh): the build below copies those
+# made for this CPU, numba version and kernel source into the kernel cache instead of compiling them.
+COPY kernels /opt/gmmgrasp/kernels
 COPY docker/service_health.py docker/worker_health.py docker/warm_cache.py /opt/gmmgrasp/docker/
+# NUMBA_CACHE_LOCATOR_CLASSES: the package's kernels in the shared kernel cache, keyed by kernel digest
+# (gmmgrasp.kernel_cache, as scripts/setup.sh sets up for a checkout), anything else in NUMBA_CACHE_DIR.
 ENV PATH=/opt/venv/bin:$PATH \
     NUMBA_CACHE_DIR=/opt/gmmgrasp/numba-cache \
+    NUMBA_CACHE_LOCATOR_CLASSES=gmmgrasp.kernel_cache.SharedSourceLocator,UserProvidedCacheLocator \
     GMMGRASP_KERNEL_CACHE_DIR=/opt/gmmgrasp/cache \
+    GMMGRASP_SHIPPED_KERNELS_DIR=/opt/gmmgrasp/kernels \
     GMMGRASP_TABLES_DIR=/opt/gmmgrasp/tables \
     GMMGRASP_HOST=0.0.0.0 \
     GMMGRASP_PORT=8000 \
@@ -97,7 +104,7 @@ ENV PATH=/opt/venv/bin:$PATH \
     GMMGRASP_AUTH__REQUIRED=true \
     GMMGRASP_WARM_UP=before-ready \
     RAY_USAGE_STATS_ENABLED=0
-# GMMGRASP_WARM_UP=before-ready: /readyz answers once the kernels (compiled into the image below),
+# GMMGRASP_WARM_UP=before-ready: /readyz answers once the kernels (cached in the image below),
 # collision models and one small plan per robot are warm, so a replica a load balancer sends plans to
 # plans at once. `background` answers /readyz once the tables are loaded and the bus is up (about half
 # the CPU to ready), but a plan arriving during the warm-up waits for kernels within its time budget
@@ -107,8 +114,9 @@ ENV PATH=/opt/venv/bin:$PATH \
 # refuses to start. /livez and /readyz stay open for health checks.
 USER 10001:10001
 WORKDIR /home/gmmgrasp
-# Compile the kernels now (as the runtime user, into NUMBA_CACHE_DIR) and fit the robots' sphere covers
-# (into GMMGRASP_KERNEL_CACHE_DIR, spheres.fit_mesh_spheres): a start takes seconds, not a minute.
+# Cache the kernels now (as the runtime user): the shipped ones copied, any other compiled (all of them
+# on a CPU or numba other than the bake's); and fit the robots' sphere covers (into
+# GMMGRASP_KERNEL_CACHE_DIR, spheres.fit_mesh_spheres): a start takes seconds, not a minute.
 RUN python /opt/gmmgrasp/docker/warm_cache.py
 EXPOSE 8000 7447
 # /readyz is 200 only when the tables are loaded and the bus is up (GMMGRASP_PORT honoured).
@@ -159,8 +167,12 @@ COPY pyproject.toml README.md ./
 COPY tables ./tables
 COPY service ./service
 RUN pip install --no-deps -e . && python -c "import gmmgrasp.serve"
-# The kernels the suite's own processes compile (serve's, and build-table's: test_build_table gives a
-# tiny build 240 s), compiled now into the tree's __pycache__ rather than in every run of the image.
+# The kernels the suite's own processes need (serve's, and build-table's: test_build_table gives a
+# tiny build 240 s), cached now rather than in every run of the image: in the shared kernel cache, as
+# the service image has them (the shipped kernels/ copied, build-table's compiled).
+COPY kernels ./kernels
+ENV NUMBA_CACHE_LOCATOR_CLASSES=gmmgrasp.kernel_cache.SharedSourceLocator,InTreeCacheLocator \
+    GMMGRASP_KERNEL_CACHE_DIR=/opt/gmmgrasp/cache
 COPY docker/warm_cache.py ./docker/
 RUN python docker/warm_cache.py \
  && gmmgrasp build-table --robot panda --resolution 0.25 --samples 150 --region 0.25,0.75,-0.25,0.25,0.0,0.75 \

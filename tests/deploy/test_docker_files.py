@@ -86,6 +86,7 @@ def _broken_copy(
     for name in (
         "service",
         "tables",
+        "kernels",
         "tests",
         "client",
         "pyproject.toml",

@@ -12,6 +12,11 @@ origins along the chain, tighter than the TCP's reach ball by the tool length an
   ``q_k``'s limits (the limits only shrink the set, so a wider interval stays sound);
 * the bound is the least sum over chains of such spans from ``c`` to ``w`` (dynamic programming).
 
+The same holds one joint up: the origin of the TCP joint's parent joint lies, in the TCP frame, on a
+circle about the TCP joint's axis (a point when it lies on the axis, as baxter's ``w1``), so a pose
+whose whole circle lies beyond that origin's own bound is unreachable too (panda: 50 -> 53 % of a
+build's poses rejected, baxter_left 33 -> 50 %).
+
 A pose that IK could solve within its tolerances has a wrist point within
 ``position_tolerance + orientation_tolerance * |w_tcp|`` of one a configuration reaches, so a pose with
 ``|w - c| > radius + position_tolerance + orientation_tolerance * |w_tcp|`` is unreachable for IK:
@@ -37,14 +42,29 @@ BoolArray = npt.NDArray[np.bool_]
 
 
 @dataclass(frozen=True)
+class ElbowCircle:
+    """Where the origin of the TCP joint's parent joint can be, in the TCP frame: on the circle of
+    radius ``rho`` about the axis ``a_tcp`` (unit) through ``o_tcp`` (the TCP joint's axis; ``rho`` 0
+    when that origin lies on the axis, as baxter's ``w1``), [m]; ``radius`` bounds its distance from the
+    reach centre."""
+
+    o_tcp: FloatArray
+    a_tcp: FloatArray
+    rho: float
+    radius: float
+
+
+@dataclass(frozen=True)
 class WristReach:
     """The wrist point in the TCP frame ``w_tcp`` [m], the reach centre ``center`` (base frame) and the
-    bound ``radius`` on ``|w - center|`` [m]; ``tcp_radius`` is the IK kernel's TCP ball, for reference."""
+    bound ``radius`` on ``|w - center|`` [m]; ``elbow``: the same test one joint up (None when the TCP
+    joint or a joint on the chain is prismatic); ``tcp_radius`` is the IK kernel's TCP ball."""
 
     w_tcp: FloatArray
     center: FloatArray
     radius: float
     tcp_radius: float
+    elbow: ElbowCircle | None = None
 
     def margin(self, ik: IKOptions) -> float:
         """How far past ``radius`` a pose that IK accepts can put its wrist point, [m]."""
@@ -55,9 +75,29 @@ class WristReach:
         w = T[:, :3, 3] + T[:, :3, :3] @ self.w_tcp
         return np.asarray(np.linalg.norm(w - self.center, axis=1), dtype=np.float64)
 
+    def elbow_distance(self, T: FloatArray) -> FloatArray:
+        """The least distance of the elbow circle of poses ``T`` from the reach centre, [m]."""
+        e = self.elbow
+        if e is None:
+            return np.zeros(T.shape[0])
+        centre = T[:, :3, 3] + T[:, :3, :3] @ e.o_tcp
+        A = T[:, :3, :3] @ e.a_tcp
+        d = self.center - centre
+        along = np.einsum("ni,ni->n", d, A)
+        across = np.linalg.norm(d - along[:, None] * A, axis=1)
+        return np.asarray(np.hypot(along, across - e.rho), dtype=np.float64)
+
     def beyond(self, T: FloatArray, ik: IKOptions) -> BoolArray:
-        """Poses ``T`` ``(N, 4, 4)`` that ``ik`` cannot solve: the wrist point beyond reach."""
-        return np.asarray(self.distance(T) > self.radius + self.margin(ik), dtype=np.bool_)
+        """Poses ``T`` ``(N, 4, 4)`` that ``ik`` cannot solve: the wrist point, or every point of the
+        elbow circle, beyond its reach."""
+        out = self.distance(T) > self.radius + self.margin(ik)
+        e = self.elbow
+        if e is not None:
+            # every point of the circle is fixed in the TCP frame, at most |o_tcp| + rho from its origin
+            reach = float(np.linalg.norm(e.o_tcp)) + e.rho
+            margin = ik.position_tolerance + ik.orientation_tolerance * reach + 1e-9
+            out |= self.elbow_distance(T) > e.radius + margin
+        return np.asarray(out, dtype=np.bool_)
 
 
 def _span2_max(b: FloatArray, u: FloatArray, axis: FloatArray, lo: float, hi: float) -> float:
@@ -102,7 +142,17 @@ def wrist_reach_of(chain: Chain) -> WristReach:
             u = M[l_, :3, 3]
             span = _span2_max(b, u, chain.axis[mid], float(chain.lower[mid]), float(chain.upper[mid]))
             best[i] = min(best[i], best[i - 2] + span)
-    return WristReach(w_tcp, chain.reach_center.copy(), float(best[-1]), chain.reach_radius)
+    elbow = None
+    if n >= 2:
+        # the parent joint's origin in the TCP joint's frame: Rot(axis, -q) v, a circle about the axis
+        ee = path[-1]
+        axis = chain.axis[ee]
+        v = -(M[ee, :3, :3].T @ M[ee, :3, 3])
+        along = float(axis @ v)
+        a_tcp = R_et.T @ axis
+        rho = float(np.linalg.norm(v - along * axis))
+        elbow = ElbowCircle(w_tcp + along * a_tcp, a_tcp, rho, float(best[-2]))
+    return WristReach(w_tcp, chain.reach_center.copy(), float(best[-1]), chain.reach_radius, elbow)
 
 
 @functools.lru_cache(maxsize=16)

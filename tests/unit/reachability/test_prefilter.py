@@ -16,7 +16,7 @@ from gmmgrasp.jobs.tiny import tiny_options
 from gmmgrasp.kinematics import IKOptions, kinematics_for
 from gmmgrasp.reachability.prefilter import _span2_max, wrist_reach
 from gmmgrasp.reachability.sampling import haar_rotations, random_poses_in_boxes
-from gmmgrasp.robots import Robot
+from gmmgrasp.robots import Robot, load_robot
 
 ROOT = Path(__file__).resolve().parents[3]
 
@@ -49,6 +49,11 @@ def test_no_configuration_is_rejected(any_robot: Robot) -> None:
     assert wr.radius - d.max() < 0.01
     assert not wr.beyond(T, IKOptions.table_build()).any()
     assert wr.radius < wr.tcp_radius - float(np.linalg.norm(wr.w_tcp)) + 1e-9
+    assert wr.elbow is not None
+    assert wr.elbow_distance(T).max() <= wr.elbow.radius
+    # the circle's nearest point is no farther than the joint origin that moves on it
+    e = wr.elbow
+    assert e.radius < wr.radius and abs(float(np.linalg.norm(e.a_tcp)) - 1.0) < 1e-12
 
 
 def test_a_solution_within_tolerance_is_never_rejected(panda: Robot) -> None:
@@ -72,20 +77,21 @@ def test_a_solution_within_tolerance_is_never_rejected(panda: Robot) -> None:
     assert not wr.beyond(T, ik).any()
 
 
-def test_rejected_build_poses_are_unreachable_for_the_oracle(panda: Robot) -> None:
+@pytest.mark.parametrize("name", ["panda", "baxter_left"])
+def test_rejected_build_poses_are_unreachable_for_the_oracle(name: str) -> None:
     """Poses drawn as the build draws them: a large share is rejected, and the thorough IK (40
     restarts) solves none of the rejected ones."""
-    kin = kinematics_for(panda)
+    robot = load_robot(name)
+    kin = kinematics_for(robot)
     wr = wrist_reach(kin)
-    plan = plan_build(
-        panda, kin, BuildOptions(robot="panda", resolution=0.1, seed=1, fk_prepass_samples=50_000)
-    )
+    plan = plan_build(robot, kin, BuildOptions(robot=name, resolution=0.1, seed=1, fk_prepass_samples=50_000))
     rng = np.random.default_rng(2)
     v = rng.choice(np.flatnonzero(plan.candidate), size=4000)
     T = random_poses_in_boxes(plan.grid.lower_corner(v), plan.grid.resolution, rng)
     build_ik = IKOptions.table_build(max_restarts=4, max_total_iterations=250, max_iterations=50)
     rejected = wr.beyond(T, build_ik)
     assert rejected.mean() > 0.2
+    assert rejected.mean() > (wr.distance(T) > wr.radius + wr.margin(build_ik)).mean()  # the elbow adds
     oracle = kin.ik_batch(T[rejected][:400], options=IKOptions.planning(), rng=3)
     assert not oracle.success.any()
 

@@ -349,6 +349,7 @@ def alternating(timers: dict[str, Callable[[int], dict[str, float]]], n: int, ro
 def in_process_layers(tables_dir: Path, body: bytes, n: int) -> dict[str, dict[str, float]]:
     """One-pose reachability's layers timed alone in this process, each p50 over ``n`` calls [ms]."""
     from gmmgrasp import operations
+    from gmmgrasp.bus.fastpath import small_reachability_request
     from gmmgrasp.registry import load_registry
     from gmmgrasp.schemas import ReachabilityRequest
     from gmmgrasp.se3 import poses_to_matrices
@@ -367,6 +368,7 @@ def in_process_layers(tables_dir: Path, body: bytes, n: int) -> dict[str, dict[s
     steps: dict[str, Callable[[], object]] = {
         "domain: ReachabilityTable.query": lambda: table.query(T),
         "decode + validate the body": lambda: decode_request(ReachabilityRequest, body, limits, dof=dof),
+        "the same, Zenoh's fast decoding": lambda: small_reachability_request(body, limits),
         "operations.reachability": lambda: operations.reachability(loaded, request, limits),
         "answer to JSON": answer.model_dump_json,
     }
@@ -499,12 +501,23 @@ def floor_section(
         if res:
             over = res["reachability_1"]["p50_ms"] - res["floor"]["p50_ms"]
             res["over_floor_ms"] = over
+            res["over_floor_rounds_ms"] = _round_differences(res, "reachability_1")
             res["target_ms"] = FLOOR_TARGET_MS[transport]
             res["met"] = over <= FLOOR_TARGET_MS[transport]
             if "baseline_reachability_1" in res:
                 before = res["baseline_reachability_1"]["p50_ms"]
                 res["baseline_over_floor_ms"] = before - res["floor"]["p50_ms"]
+                res["baseline_over_floor_rounds_ms"] = _round_differences(res, "baseline_reachability_1")
     return out
+
+
+def _round_differences(res: dict[str, Any], name: str) -> list[float]:
+    """``name``'s p50 over the floor's in each round (the rounds alternate: the same load for both)."""
+    return [a - f for a, f in zip(res[name]["round_p50s_ms"], res["floor"]["round_p50s_ms"], strict=True)]
+
+
+def _spread(rounds: list[float]) -> str:
+    return f"rounds {min(rounds):+.3f}..{max(rounds):+.3f}"
 
 
 def print_floor(floor: dict[str, Any]) -> None:
@@ -515,7 +528,8 @@ def print_floor(floor: dict[str, Any]) -> None:
             continue
         rows.append([transport, "floor (minimal route / bare queryable)", res["floor"]["p50_ms"], ""])
         verdict = "met" if res["met"] else "not met"
-        over = f"+{res['over_floor_ms']:.3f} (target {res['target_ms']}: {verdict})"
+        over = f"+{res['over_floor_ms']:.3f} (target {res['target_ms']}: {verdict}; "
+        over += f"{_spread(res['over_floor_rounds_ms'])})"
         rows.append([transport, "reachability, 1 pose", res["reachability_1"]["p50_ms"], over])
         if "baseline_reachability_1" in res:
             before = res["baseline_reachability_1"]["p50_ms"]
@@ -524,7 +538,7 @@ def print_floor(floor: dict[str, Any]) -> None:
                     transport,
                     "reachability, 1 pose (--baseline)",
                     before,
-                    f"+{res['baseline_over_floor_ms']:.3f}",
+                    f"+{res['baseline_over_floor_ms']:.3f} ({_spread(res['baseline_over_floor_rounds_ms'])})",
                 ]
             )
     for name, t in floor["in_process"].items():
@@ -595,12 +609,14 @@ def floor_headline(floor: dict[str, Any]) -> dict[str, Any]:
                 "floor_ms_p50": res["floor"]["p50_ms"],
                 "reachability_1_ms_p50": res["reachability_1"]["p50_ms"],
                 "over_floor_ms": res["over_floor_ms"],
+                "over_floor_rounds_ms": res["over_floor_rounds_ms"],
                 "target_ms": res["target_ms"],
                 "met": res["met"],
             }
             if "baseline_over_floor_ms" in res:
                 out[transport]["baseline_reachability_1_ms_p50"] = res["baseline_reachability_1"]["p50_ms"]
                 out[transport]["baseline_over_floor_ms"] = res["baseline_over_floor_ms"]
+                out[transport]["baseline_over_floor_rounds_ms"] = res["baseline_over_floor_rounds_ms"]
     out["in_process_ms_p50"] = {name: t["p50_ms"] for name, t in floor["in_process"].items()}
     return out
 
@@ -677,6 +693,7 @@ def main(argv: list[str] | None = None) -> int:
         results["floor"] = floor_section(
             url, endpoint, tables, bodies["reachability_1"], n_floor, Path(scratch.name), baseline
         )
+        results["loadavg_after_floor"] = [round(x, 2) for x in os.getloadavg()]
         if not args.floor_only:
             by_transport, rows = run_operations(url, endpoint, bodies, counts, concurrent_counts)
             results.update(by_transport)

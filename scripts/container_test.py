@@ -54,6 +54,7 @@ from typing import Any
 import yaml
 import zenoh
 
+from gmmgrasp.settings import Pools
 from gmmgrasp.testing import free_port
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -507,6 +508,18 @@ def memory_mib(container: str) -> float:
     return float(m.group(1)) * scale[m.group(2)]
 
 
+def thread_nices(container: str) -> dict[str, Any]:
+    """The nice value of the container's main process (a replica's event loop) and of all its threads,
+    read on the host from ``/proc`` (field 19 of each thread's ``stat``)."""
+    pid = int(docker("inspect", "-f", "{{.State.Pid}}", container).stdout.strip())
+    values = []
+    for task in Path(f"/proc/{pid}/task").iterdir():
+        with contextlib.suppress(OSError, IndexError, ValueError):  # a thread that just ended
+            values.append(int(task.joinpath("stat").read_text().rsplit(")", 1)[1].split()[16]))
+    main_stat = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return {"main": int(main_stat[16]), "threads": sorted(set(values))}
+
+
 def image_mb(image: str) -> float:
     return int(docker("image", "inspect", "-f", "{{.Size}}", image).stdout.strip()) / 1e6
 
@@ -549,6 +562,10 @@ def bring_up(run: Run, key: str) -> None:
         for c, (r, cpu), h, w in zip(started, ready, healthy, warm, strict=True)
     ]
     run.results["first_plan_at_ready"] = {"container": started[0].name, **first_plan}
+    # pools.worker_nice makes the plan and compute threads that much nicer than the event loop; Linux
+    # caps nice at 19, so an event loop already at 19 - worker_nice + 1 or more loses its priority.
+    run.results["thread_nice"] = {c.name: thread_nices(c.name) for c in started}
+    run.results["worker_nice"] = Pools().worker_nice
     run.results["memory_mib_at_ready"] = memory_at_ready
     proxy = run.start("proxy", volume_overrides={"./nginx.conf": topo.nginx_conf()})
     proxy.host_port = topo.ports[("proxy", 80)]
@@ -725,6 +742,8 @@ def print_table(results: dict[str, Any]) -> None:
         rows.append(
             ("requests through the proxy meanwhile", f"{k['proxy_requests']}, {k['proxy_non_200']} not 200")
         )
+    for name, n in results.get("thread_nice", {}).items():
+        rows.append((f"{name} nice: event loop / threads", f"{n['main']} / {n['threads']}"))
     ls = results["listeners"]
     rows.append(
         (
@@ -813,6 +832,13 @@ def main(argv: list[str]) -> int:
             )
         if watch.exposed:
             problems.append(f"listening on non-loopback addresses: {sorted(watch.exposed)}")
+        worker_nice = Pools().worker_nice
+        capped = {c: n["main"] for c, n in run.results["thread_nice"].items() if n["main"] + worker_nice > 19}
+        if capped:
+            problems.append(
+                f"replica event loops at nice {capped}: pools.worker_nice ({worker_nice}) cannot "
+                "make their plan threads nicer (Linux caps nice at 19); start the engine's containerd lower"
+            )
         if len(watch.seen) < 2 + replicas:
             problems.append(
                 f"the listener check saw only {sorted(watch.seen)}: "

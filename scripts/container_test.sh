@@ -64,7 +64,7 @@ PY
   if ((rc != 0)); then echo "[container-test] FAILED in phase: ${failed:-?} (exit $rc; logs in $WORK)" >&2; fi
 }
 
-[[ -x .venv/bin/python ]] || bash scripts/setup.sh
+if [[ ! -x .venv/bin/python ]]; then phase "venv (scripts/setup.sh)"; bash scripts/setup.sh; fi
 . .venv/bin/activate
 
 # ------------------------------------------------------------------------------ 1. the engine

@@ -305,8 +305,8 @@ class ZenohBus:
     def _dispatch(self, loaded: LoadedRobot, op: str, payload: bytes, reply: _Reply, transport: str) -> None:
         spec = self.ops[op]
         limits = self.settings.limits
-        if spec.fast is not None:  # a small plain request: decoded here, answered inline
-            fast = spec.fast(payload, limits)
+        if spec.fast is not None and not self.pools.bodies.needs_worker(payload):
+            fast = spec.fast(payload, limits)  # a small plain request: decoded here, answered inline
             if fast is not None and spec.pool_of(fast) == "inline":
                 self._serve(reply, op, transport, partial(spec.run, loaded, fast, limits))
                 return

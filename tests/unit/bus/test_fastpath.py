@@ -7,6 +7,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import time
 from pathlib import Path
 from typing import Any
 
@@ -191,6 +192,9 @@ def _served(bus: ZenohBus, loaded: LoadedRobot, bodies: list[bytes]) -> tuple[li
     reply = _Kept(bus)
     for raw in bodies:
         bus._dispatch(loaded, "reachability", raw, reply, "query")
+    deadline = time.monotonic() + 60.0  # a body sent to a worker is answered from the compute pool
+    while len(reply.answers) < len(bodies) and time.monotonic() < deadline:
+        time.sleep(0.01)
     after = _counts()
     return reply.answers, {k: v - before.get(k, 0.0) for k, v in after.items() if v != before.get(k, 0.0)}
 
@@ -239,3 +243,29 @@ def test_the_bus_answers_the_same_bytes_either_way(panda: LoadedRobot) -> None:
     assert fast_counts == general_counts
     assert sum(kind == "ok" for kind, _ in fast_answers) >= 100
     assert b"zero quaternion" in fast_answers[100][1]
+
+
+def test_a_body_the_settings_send_to_a_vetting_process_is_not_decoded_fast(panda: LoadedRobot) -> None:
+    """``pools.decode_inline_bytes`` 0: every body goes to a vetting process, small ones too."""
+    settings = Settings(robots=["panda"], zenoh_enabled=False, pools={"decode_inline_bytes": 0})
+    pools = WorkPools(settings.pools)
+    calls: list[bytes] = []
+
+    def counted(raw: bytes, limits: Limits) -> ReachabilityRequest | None:
+        calls.append(raw)
+        return small_reachability_request(raw, limits)
+
+    ops = {k: dataclasses.replace(v, fast=counted) for k, v in default_operations().items()}
+    raw = json.dumps({"poses": [VALID]}).encode()
+    try:
+        answers, _ = _served(ZenohBus(settings, Registry({"panda": panda}), pools, ops), panda, [raw])
+        assert calls == [] and answers[0][0] == "ok"
+        inline = Settings(robots=["panda"], zenoh_enabled=False)
+        inline_pools = WorkPools(inline.pools)
+        try:
+            again, _ = _served(ZenohBus(inline, Registry({"panda": panda}), inline_pools, ops), panda, [raw])
+        finally:
+            inline_pools.shutdown()
+        assert calls == [raw] and again == answers
+    finally:
+        pools.shutdown()

@@ -12,7 +12,7 @@ import os
 import threading
 from collections.abc import Callable
 from concurrent.futures import Future, ThreadPoolExecutor
-from typing import ParamSpec, TypeVar
+from typing import Literal, ParamSpec, TypeVar
 
 from gmmgrasp.errors import ServiceBusyError
 from gmmgrasp.settings import Pools
@@ -80,8 +80,8 @@ def _lower_thread_priority(nice: int) -> None:
 
 
 class WorkPools:
-    """The service's pools: ``plan`` (bounded, 503 when full), ``compute`` (IK, grasps, ...) and
-    ``bodies``, the processes that vet large request bodies (``vetting.py``)."""
+    """The service's pools: ``plan`` (bounded, 503 when full), ``compute`` (grasps, large batches),
+    ``quick`` (IK) and ``bodies``, the processes that vet large request bodies (``vetting.py``)."""
 
     def __init__(self, options: Pools) -> None:
         self.options = options
@@ -96,6 +96,13 @@ class WorkPools:
             options.retry_after,
             options.worker_nice,
         )
+        self.quick = BoundedPool(
+            "quick",
+            options.quick_workers,
+            64 * options.quick_workers,
+            options.retry_after,
+            options.worker_nice,
+        )
         self.bodies = BodyVetter(
             options.decode_workers,
             options.decode_queue,
@@ -104,7 +111,12 @@ class WorkPools:
             inline_values=options.decode_inline_values,
         )
 
+    def named(self, name: Literal["quick", "compute", "plan"]) -> BoundedPool:
+        """The thread pool a catalog ``PoolName`` other than ``inline`` names."""
+        return {"quick": self.quick, "compute": self.compute, "plan": self.plan}[name]
+
     def shutdown(self, wait: bool = True) -> None:
         self.plan.shutdown(wait)
         self.compute.shutdown(wait)
+        self.quick.shutdown(wait)
         self.bodies.shutdown(wait)

@@ -44,7 +44,16 @@ class Pools(BaseModel):
         description="plans running at once (default: the CPU count, at most 4)",
     )
     plan_queue: int = Field(default=4, ge=0, description="plans waiting for a worker before 503")
-    compute_workers: int = Field(default=4, ge=1, description="threads for reachability, grasps, IK")
+    # Every pool thread takes the GIL for its Python steps, and the event loop queues for it behind
+    # them: bench/load.py (16 clients, 30 s, same 2 cores), compute_workers 4 / 2 / 1 gave /livez p99
+    # 55-49 / 44 / 25-29 ms at the same requests/s. IK gets a lane of its own so that it never waits
+    # behind grasps on a one-thread compute pool.
+    compute_workers: int = Field(
+        default=1, ge=1, description="threads for grasps and large reachability batches"
+    )
+    quick_workers: int = Field(
+        default=1, ge=1, description="threads for IK, short jobs kept apart from grasps so they do not queue"
+    )
     retry_after: float = Field(default=1.0, gt=0.0, description="Retry-After sent with 503, in [s]")
     # Linux keeps a nice value per thread: pool threads nicer than the event loop let it answer /livez
     # and hand out results while plans and IK fill the cores. bench/load.py, 16 clients on the same 2

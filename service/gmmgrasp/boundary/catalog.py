@@ -35,10 +35,11 @@ from gmmgrasp.schemas import (
 )
 
 #: Where an operation runs. ``inline``: on the adapter's own thread (the event loop, Zenoh's
-#: callback thread), for calls of microseconds; ``compute``: the compute pool (IK, grasps, large
-#: batches); ``plan``: the bounded plan pool (503 when full), whose jobs also get ``received_at`` (their
-#: time budget counts from the request's arrival) and ``cancel`` (set when the client goes away).
-PoolName = Literal["inline", "compute", "plan"]
+#: callback thread), for calls of microseconds; ``quick``: the quick pool (IK: a millisecond or less,
+#: never queued behind grasps); ``compute``: the compute pool (grasps, large batches); ``plan``: the
+#: bounded plan pool (503 when full), whose jobs also get ``received_at`` (their time budget counts
+#: from the request's arrival) and ``cancel`` (set when the client goes away).
+PoolName = Literal["inline", "quick", "compute", "plan"]
 
 #: A reachability batch up to this size is answered inline: a query costs microseconds per pose,
 #: less than the hop to a worker thread. Larger batches go to the compute pool.
@@ -111,7 +112,7 @@ OPERATIONS: tuple[Operation, ...] = (
         request=IKRequest,
         response=IKResponse,
         run=operations.ik,
-        pool="compute",
+        pool="quick",
         tag="kinematics",
         summary="IK for one TCP pose in the base frame",
         description="An unreachable pose is a 200 with `success: false` and the best residual found.",

@@ -2,11 +2,10 @@
 
 One ``ZenohBus`` owns the session and everything declared on it; ``close()`` undeclares it all.
 Handlers call the same ``operations`` as HTTP. Cheap operations (robots, info, reachability) run
-inside Zenoh's callback thread (lowest latency); IK and grasps go to the compute pool, plans,
-motions and base placements to the bounded plan pool, which
-replies ``service-busy`` (the 503 problem) when full. Every
-failure goes back as ``reply_err`` (queries) or a result with encoding ``application/problem+json``
-(pub/sub) carrying the same RFC 9457 problem JSON as HTTP.
+inside Zenoh's callback thread (lowest latency); IK goes to the quick pool, grasps to the compute
+pool, plans, motions and base placements to the bounded plan pool, which replies ``service-busy``
+(the 503 problem) when full. Every failure goes back as ``reply_err`` (queries) or a result with
+encoding ``application/problem+json`` (pub/sub) carrying the same RFC 9457 problem JSON as HTTP.
 """
 
 from __future__ import annotations
@@ -28,7 +27,7 @@ from gmmgrasp.boundary.catalog import Operation, PoolName
 from gmmgrasp.boundary.problems import problem_from_error, problem_from_validation, problem_internal
 from gmmgrasp.bus import keys
 from gmmgrasp.bus.config import config_from_settings
-from gmmgrasp.bus.fastpath import small_reachability_request
+from gmmgrasp.bus.fastpath import small_reachability_rows
 from gmmgrasp.errors import GmmGraspError, InvalidInputError, LimitExceededError
 from gmmgrasp.pools import BoundedPool, WorkPools
 from gmmgrasp.registry import LoadedRobot, Registry
@@ -41,6 +40,17 @@ _PROBLEM_ENCODING = zenoh.Encoding(keys.PROBLEM_ENCODING)
 
 
 @dataclass(frozen=True)
+class FastWay:
+    """An inline operation's fast way through a small plain payload (``bus.fastpath``): ``decode``
+    reads it (``None``: not one, decode it the general way), ``run`` answers what it read exactly as
+    the operation answers the request the general decoding gives. Always inline: it takes fewer
+    poses than the catalog's offload bound."""
+
+    decode: Callable[[bytes, Limits], Any]
+    run: Callable[[LoadedRobot, Any, Limits], BaseModel]
+
+
+@dataclass(frozen=True)
 class BusOperation:
     """How the bus serves one per-robot operation: a catalog entry, or the bus's own ``info``."""
 
@@ -48,9 +58,7 @@ class BusOperation:
     run: Callable[..., BaseModel]  # (loaded, request, limits, **timing); plans also take received_at
     pool: PoolName
     pool_for: Callable[[BaseModel], PoolName] | None = None  # the catalog's offload policy
-    #: An inline operation's fast decoding of a small plain payload: the request the general decoding
-    #: gives, or None (decode it the general way). See ``bus.fastpath``.
-    fast: Callable[[bytes, Limits], BaseModel | None] | None = None
+    fast: FastWay | None = None  # an inline operation's fast way through small plain payloads
 
     @classmethod
     def of(cls, op: Operation) -> BusOperation:
@@ -60,8 +68,8 @@ class BusOperation:
         return self.pool_for(request) if self.pool_for is not None and request is not None else self.pool
 
 
-#: The operations with a fast decoding of small payloads (``BusOperation.fast``).
-_FAST: dict[str, Callable[[bytes, Limits], BaseModel | None]] = {"reachability": small_reachability_request}
+#: The operations with a fast way through small payloads (``BusOperation.fast``).
+_FAST = {"reachability": FastWay(small_reachability_rows, operations.reachability_of_rows)}
 
 
 def _info(loaded: LoadedRobot, _request: Any, _limits: Limits) -> BaseModel:
@@ -306,9 +314,9 @@ class ZenohBus:
         spec = self.ops[op]
         limits = self.settings.limits
         if spec.fast is not None and not self.pools.bodies.needs_worker(payload):
-            fast = spec.fast(payload, limits)  # a small plain request: decoded here, answered inline
-            if fast is not None and spec.pool_of(fast) == "inline":
-                self._serve(reply, op, transport, partial(spec.run, loaded, fast, limits))
+            read = spec.fast.decode(payload, limits)
+            if read is not None:  # a small plain request: answered inline
+                self._serve(reply, op, transport, partial(spec.fast.run, loaded, read, limits))
                 return
         # a plan's time budget counts from here, so time queued for a plan worker is part of it
         timing: dict[str, float] = {"received_at": time.perf_counter()} if spec.pool == "plan" else {}
@@ -341,7 +349,7 @@ class ZenohBus:
         if where == "inline":
             self._serve(reply, op, transport, work)
             return
-        pool: BoundedPool = self.pools.plan if where == "plan" else self.pools.compute
+        pool: BoundedPool = self.pools.named(where)
         try:
             pool.submit(self._serve, reply, op, transport, work)
         except GmmGraspError as exc:  # the pool is full: service-busy

@@ -49,18 +49,36 @@ def _rejected(client: TestClient, pool: str) -> float:
 def test_a_503_is_counted_under_the_pool_that_refused(
     registry_without_tables: Registry, client_factory: Callable[..., TestClient]
 ) -> None:
-    """IK runs on the compute pool: its refusal counts as ``compute``, not ``plan``."""
-    with client_factory(registry_without_tables, pools=Pools(compute_workers=1)) as client:
-        pool = client.app.state.service.pools.compute  # type: ignore[attr-defined]  # FastAPI app state
+    """IK runs on the quick pool: its refusal counts as ``quick``, not ``compute`` nor ``plan``."""
+    with client_factory(registry_without_tables, pools=Pools(quick_workers=1)) as client:
+        pool = client.app.state.service.pools.quick  # type: ignore[attr-defined]  # FastAPI app state
         gate = threading.Event()
         try:
             for _ in range(pool.capacity):  # occupy every slot
                 pool.submit(gate.wait, 10.0)
-            before = _rejected(client, "compute"), _rejected(client, "plan")
+            before = [_rejected(client, name) for name in ("quick", "compute", "plan")]
             r = client.post("/v1/robots/panda/ik", json={"pose": POSE})
             assert r.status_code == 503, r.text
             assert r.json()["type"] == "urn:gmmgrasp:problem:service-busy"
-            assert (_rejected(client, "compute"), _rejected(client, "plan")) == (before[0] + 1, before[1])
+            after = [_rejected(client, name) for name in ("quick", "compute", "plan")]
+            assert after == [before[0] + 1, before[1], before[2]]
+        finally:
+            gate.set()
+
+
+def test_ik_does_not_queue_behind_a_busy_compute_pool(
+    registry_without_tables: Registry, client_factory: Callable[..., TestClient]
+) -> None:
+    """The quick lane: with every compute slot taken (grasps, large batches), IK still answers."""
+    with client_factory(registry_without_tables, pools=Pools(compute_workers=1)) as client:
+        pool = client.app.state.service.pools.compute  # type: ignore[attr-defined]  # FastAPI app state
+        gate = threading.Event()
+        try:
+            for _ in range(pool.capacity):
+                pool.submit(gate.wait, 120.0)  # held until the finally (a first IK call may compile kernels)
+            r = client.post("/v1/robots/panda/ik", json={"pose": POSE})
+            assert r.status_code == 200, r.text
+            assert pool.in_flight == pool.capacity  # nothing of the compute pool was freed for it
         finally:
             gate.set()
 

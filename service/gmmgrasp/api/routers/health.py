@@ -49,4 +49,5 @@ async def readyz(state: StateDep) -> Response:
 async def prometheus_metrics(state: StateDep) -> Response:
     metrics.POOL_IN_FLIGHT.labels("plan").set(state.pools.plan.in_flight)
     metrics.POOL_IN_FLIGHT.labels("compute").set(state.pools.compute.in_flight)
+    metrics.POOL_IN_FLIGHT.labels("quick").set(state.pools.quick.in_flight)
     return Response(generate_latest(metrics.REGISTRY), media_type=CONTENT_TYPE_LATEST)

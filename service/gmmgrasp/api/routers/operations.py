@@ -53,8 +53,8 @@ def endpoint(op: Operation) -> Endpoint:
         pool = op.pool_for(body)
         if pool == "inline":
             return op.run(loaded, body, limits)
-        if pool == "compute":
-            return await run_on(pools.compute, op.run, loaded, body, limits)
+        if pool != "plan":
+            return await run_on(pools.named(pool), op.run, loaded, body, limits)
         return await run_cancellable(
             request,
             pools.plan,

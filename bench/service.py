@@ -349,7 +349,7 @@ def alternating(timers: dict[str, Callable[[int], dict[str, float]]], n: int, ro
 def in_process_layers(tables_dir: Path, body: bytes, n: int) -> dict[str, dict[str, float]]:
     """One-pose reachability's layers timed alone in this process, each p50 over ``n`` calls [ms]."""
     from gmmgrasp import operations
-    from gmmgrasp.bus.fastpath import small_reachability_request
+    from gmmgrasp.bus.fastpath import small_reachability_rows
     from gmmgrasp.registry import load_registry
     from gmmgrasp.schemas import ReachabilityRequest
     from gmmgrasp.se3 import poses_to_matrices
@@ -368,7 +368,7 @@ def in_process_layers(tables_dir: Path, body: bytes, n: int) -> dict[str, dict[s
     steps: dict[str, Callable[[], object]] = {
         "domain: ReachabilityTable.query": lambda: table.query(T),
         "decode + validate the body": lambda: decode_request(ReachabilityRequest, body, limits, dof=dof),
-        "the same, Zenoh's fast decoding": lambda: small_reachability_request(body, limits),
+        "the same, Zenoh's fast decoding": lambda: small_reachability_rows(body, limits),
         "operations.reachability": lambda: operations.reachability(loaded, request, limits),
         "answer to JSON": answer.model_dump_json,
     }

@@ -49,7 +49,7 @@ def rows_to_matrices(rows: FloatArray, pointer: str) -> Poses:
     """``(N, 4, 4)`` from ``(N, 7)`` pose rows; a non-finite number or a zero quaternion raises naming
     its index. The one check of wire poses: the result is ``Poses`` (see ``gmmgrasp.se3``)."""
     if rows.shape[0] <= SCALAR_POSES:
-        return _few_rows_to_matrices(rows.tolist(), pointer)
+        return few_rows_to_matrices(rows.tolist(), pointer)
     finite = np.isfinite(rows)
     if not finite.all():
         _non_finite(int(np.flatnonzero(~finite.all(axis=1))[0]), pointer)
@@ -65,8 +65,9 @@ def rows_to_matrices(rows: FloatArray, pointer: str) -> Poses:
     return Poses(make_transforms(R, rows[:, :3]))  # finite, unit quaternions: proper rotations
 
 
-def _few_rows_to_matrices(rows: list[list[float]], pointer: str) -> Poses:
-    """``rows_to_matrices`` of a few rows, pose by pose (the same checks in the same order, the same bits)."""
+def few_rows_to_matrices(rows: list[list[float]], pointer: str) -> Poses:
+    """``rows_to_matrices`` of a few rows (up to ``SCALAR_POSES``) as lists of Python floats, pose by pose
+    (the same checks in the same order, the same bits)."""
     for i, row in enumerate(rows):
         if not all(map(math.isfinite, row)):
             _non_finite(i, pointer)
@@ -100,7 +101,7 @@ def wire_poses_to_matrices(poses: Sequence[Pose], pointer: str = "/poses") -> Po
             [pos["x"], pos["y"], pos["z"], ori["x"], ori["y"], ori["z"], ori["w"]]
             for pos, ori in ((p["position"], p["orientation"]) for p in poses)
         ]
-        return _few_rows_to_matrices(rows, pointer)
+        return few_rows_to_matrices(rows, pointer)
     return rows_to_matrices(pose_rows(poses), pointer)
 
 

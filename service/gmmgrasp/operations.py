@@ -20,6 +20,7 @@ from gmmgrasp import placement as placement_domain
 from gmmgrasp.boundary import metrics
 from gmmgrasp.conversions import (
     check_interval,
+    few_rows_to_matrices,
     joint_vector,
     matrices_to_wire_poses,
     matrix_to_wire_pose,
@@ -71,6 +72,7 @@ from gmmgrasp.schemas import (
     TSRGoal,
     VoxelTable,
 )
+from gmmgrasp.se3 import Poses
 from gmmgrasp.settings import Limits
 from gmmgrasp.tables import ReachabilityTable
 
@@ -264,9 +266,25 @@ def reachability(loaded: LoadedRobot, request: ReachabilityRequest, limits: Limi
     query takes them as ``Poses`` without checking again."""
     table = require_table(loaded)
     check_limit("max_poses_per_request", limits.max_poses_per_request, len(request.poses))
-    T_base_tcp = wire_poses_to_matrices(request.poses, "/poses")
+    return _reachability_answer(loaded, table, wire_poses_to_matrices(request.poses, "/poses"))
+
+
+def reachability_of_rows(
+    loaded: LoadedRobot, rows: list[list[float]], limits: Limits
+) -> ReachabilityResponse:
+    """``reachability`` of up to ``SCALAR_POSES`` poses given as rows ``x, y, z, qx, qy, qz, qw`` of
+    Python floats (a request's poses as the Zenoh adapter's fast decoding reads them,
+    ``bus.fastpath``): the same checks in the same order, the same answer and counts."""
+    table = require_table(loaded)
+    check_limit("max_poses_per_request", limits.max_poses_per_request, len(rows))
+    return _reachability_answer(loaded, table, few_rows_to_matrices(rows, "/poses"))
+
+
+def _reachability_answer(
+    loaded: LoadedRobot, table: ReachabilityTable, T_base_tcp: Poses
+) -> ReachabilityResponse:
     result = table.query_poses(T_base_tcp)
-    metrics.labelled(metrics.POSES_QUERIED, loaded.name).inc(len(request.poses))
+    metrics.labelled(metrics.POSES_QUERIED, loaded.name).inc(T_base_tcp.shape[0])
     # model_construct: the lists come straight from float64/bool arrays, nothing to validate.
     return ReachabilityResponse.model_construct(
         robot=loaded.name,

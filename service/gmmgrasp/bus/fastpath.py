@@ -1,28 +1,29 @@
-"""The Zenoh queryable's fast decoding of a small, plain reachability request.
+"""The Zenoh queryable's fast way through a small, plain reachability request.
 
 A one-pose reachability query is answered in tens of microseconds, so the general decoding
 (``wire.decode_request`` through ``vetting``: size, value-count and shape scans, the parse, the list
-bounds, the member bound, pydantic's validation) is a large part of it. ``small_reachability_request``
-takes the parsed body and accepts only what that decoding is known to accept and to give as it is:
-an object with ``poses`` alone, 1 to ``MAX_POSES`` poses (and at most ``max_poses_per_request``),
-each exactly ``position`` {x, y, z} and ``orientation`` {x, y, z, w} of numbers within the wire's
-``Coordinate`` bounds (finite, within +-1e6; an integer becomes the float pydantic's strict float
-makes of it). It returns the request that decoding would, or ``None`` for anything else (a body
-over ``MAX_BYTES``, invalid JSON, another key, a string, a boolean, a number out of bounds, more
-poses): that goes the general way, so every refusal keeps its status, body and metrics. The zero
-quaternion passes here as it passes pydantic (``operations.reachability`` refuses it, either way).
+bounds, the member bound, pydantic's validation, the request model) and reading the poses back out
+of that model are a large part of it. ``small_reachability_rows`` takes the parsed body and accepts
+only what that decoding is known to accept and to give as it is: an object with ``poses`` alone, 1
+to ``MAX_POSES`` poses (and at most ``max_poses_per_request``), each exactly ``position`` {x, y, z}
+and ``orientation`` {x, y, z, w} of numbers within the wire's ``Coordinate`` bounds (finite, within
++-1e6; an integer becomes the float pydantic's strict float makes of it). It returns the poses as
+the rows ``x, y, z, qx, qy, qz, qw`` that ``conversions.wire_poses_to_matrices`` reads from the
+decoded request, for ``operations.reachability_of_rows``; ``None`` for anything else (a body over
+``MAX_BYTES``, invalid JSON, another key, a string, a boolean, a number out of bounds, more poses):
+that goes the general way, so every refusal keeps its status, body and metrics. The zero quaternion
+passes here as it passes pydantic (the conversion refuses it, either way).
 
-``tests/unit/bus/test_fastpath.py`` checks both ways give the same request and the same answer
-bytes on random and edge-case bodies.
+``tests/unit/bus/test_fastpath.py`` checks both ways read the same numbers and give the same answer
+bytes, problem bodies and counts, on random, edge-case and mutated bodies.
 """
 
 from __future__ import annotations
 
-from typing import Any, cast
+from typing import Any
 
 import pydantic_core
 
-from gmmgrasp.schemas import Pose, ReachabilityRequest
 from gmmgrasp.settings import Limits
 
 #: Bodies up to this size are tried (16 poses of full-precision floats, with spaces: ~4 kB).
@@ -31,13 +32,11 @@ MAX_BYTES = 8192
 MAX_POSES = 16
 #: ``schemas.Coordinate``'s bounds.
 _BOUND = 1e6
-_POSITION = ("x", "y", "z")
-_ORIENTATION = ("x", "y", "z", "w")
 
 
-def small_reachability_request(raw: bytes, limits: Limits) -> ReachabilityRequest | None:
-    """The request ``wire.decode_request(ReachabilityRequest, raw, limits)`` gives, for a small plain
-    body; ``None`` (decode it the general way) for anything else."""
+def small_reachability_rows(raw: bytes, limits: Limits) -> list[list[float]] | None:
+    """The poses ``wire.decode_request(ReachabilityRequest, raw, limits)`` gives, as pose rows, for a
+    small plain body; ``None`` (decode it the general way) for anything else."""
     if len(raw) > MAX_BYTES or len(raw) > limits.max_body_bytes:
         return None
     try:
@@ -49,29 +48,26 @@ def small_reachability_request(raw: bytes, limits: Limits) -> ReachabilityReques
     poses = data.get("poses")
     if type(poses) is not list or not 0 < len(poses) <= min(MAX_POSES, limits.max_poses_per_request):
         return None
-    out: list[Pose] = []
+    rows = []
     for pose in poses:
         if type(pose) is not dict or len(pose) != 2:
             return None
-        position = _numbers(pose.get("position"), _POSITION)
-        orientation = _numbers(pose.get("orientation"), _ORIENTATION)
-        if position is None or orientation is None:
+        p, q = pose.get("position"), pose.get("orientation")
+        if type(p) is not dict or len(p) != 3 or type(q) is not dict or len(q) != 4:
             return None
-        out.append(cast(Pose, {"position": position, "orientation": orientation}))
-    return ReachabilityRequest.model_construct(poses=out)
+        row = _numbers((p.get("x"), p.get("y"), p.get("z"), q.get("x"), q.get("y"), q.get("z"), q.get("w")))
+        if row is None:
+            return None
+        rows.append(row)
+    return rows
 
 
-def _numbers(obj: Any, names: tuple[str, ...]) -> dict[str, float] | None:
-    """``obj`` as ``{name: float}`` when it is exactly ``names`` of in-bounds numbers, else ``None``."""
-    if type(obj) is not dict or len(obj) != len(names):
-        return None
-    out: dict[str, float] = {}
-    for name in names:
-        value: Any = obj.get(name)
+def _numbers(values: tuple[Any, ...]) -> list[float] | None:
+    """``values`` as floats when each is an in-bounds number, else ``None`` (a missing key is None)."""
+    for value in values:
         kind = type(value)
         if kind is not float and kind is not int:  # type(True) is bool, not int: refused
             return None
         if not -_BOUND <= value <= _BOUND:  # also NaN and the infinities (from_json reads them)
             return None
-        out[name] = float(value)  # an int within the bounds converts exactly, as pydantic's does
-    return out
+    return [float(v) for v in values]  # an int within the bounds converts exactly, as pydantic's does

@@ -1,5 +1,5 @@
-"""The Zenoh queryable's fast decoding of small reachability requests (``bus.fastpath``) against the
-general decoding: the same request where it takes a body, ``None`` where the general way must answer,
+"""The Zenoh queryable's fast way through small reachability requests (``bus.fastpath``) against the
+general decoding: the same numbers where it takes a body, ``None`` where the general way must answer,
 and through the bus (no session) the same reply bytes, problem bodies and metric counts either way."""
 
 from __future__ import annotations
@@ -15,8 +15,10 @@ import numpy as np
 import pytest
 
 from gmmgrasp.boundary import metrics
-from gmmgrasp.bus.fastpath import MAX_BYTES, MAX_POSES, small_reachability_request
-from gmmgrasp.bus.service import BusOperation, ZenohBus, _Reply, default_operations
+from gmmgrasp.boundary.catalog import INLINE_POSES
+from gmmgrasp.bus.fastpath import MAX_BYTES, MAX_POSES, small_reachability_rows
+from gmmgrasp.bus.service import BusOperation, FastWay, ZenohBus, _Reply, default_operations
+from gmmgrasp.conversions import SCALAR_POSES
 from gmmgrasp.errors import GmmGraspError
 from gmmgrasp.pools import WorkPools
 from gmmgrasp.registry import LoadedRobot, Registry, load_registry
@@ -65,20 +67,26 @@ def _bodies(seed: int, count: int) -> list[bytes]:
     return out
 
 
-def _same_request(fast: ReachabilityRequest, general: ReachabilityRequest) -> None:
-    assert fast.model_dump() == general.model_dump()
-    for a, b in zip(fast.poses, general.poses, strict=True):
-        for part in ("position", "orientation"):
-            assert list(a[part]) == list(b[part])  # same keys, same order
-            for k, v in a[part].items():  # same type and bits (-0.0 is not 0.0 here)
-                w = b[part][k]  # type: ignore[literal-required]  # k is a key of this part
-                assert type(v) is type(w) is float and math.copysign(1.0, v) == math.copysign(1.0, w)
-                assert v == w
+def _same_request(fast: list[list[float]], general: ReachabilityRequest) -> None:
+    """The fast way's rows are the numbers ``wire_poses_to_matrices`` reads from the general request."""
+    rows = [
+        [*(p["position"][k] for k in "xyz"), *(p["orientation"][k] for k in "xyzw")]  # type: ignore[literal-required]  # k is one of the TypedDict's keys
+        for p in general.poses
+    ]
+    assert len(fast) == len(rows)
+    for a, b in zip(fast, rows, strict=True):
+        for v, w in zip(a, b, strict=True):  # same type and bits (-0.0 is not 0.0 here)
+            assert type(v) is type(w) is float and math.copysign(1.0, v) == math.copysign(1.0, w)
+            assert v == w
+
+
+def test_the_fast_way_stays_under_the_inline_and_scalar_bounds() -> None:
+    assert MAX_POSES <= INLINE_POSES and MAX_POSES <= SCALAR_POSES
 
 
 def test_random_bodies_decode_as_the_general_way() -> None:
     for raw in _bodies(16, 400):
-        fast = small_reachability_request(raw, LIMITS)
+        fast = small_reachability_rows(raw, LIMITS)
         general = _general(raw)
         assert fast is not None, raw
         assert isinstance(general, ReachabilityRequest), (raw, general)
@@ -118,19 +126,19 @@ GO_GENERAL: dict[str, bytes] = {
 @pytest.mark.parametrize("case", list(GO_GENERAL))
 def test_anything_else_goes_the_general_way(case: str) -> None:
     raw = GO_GENERAL[case]
-    assert small_reachability_request(raw, LIMITS) is None
+    assert small_reachability_rows(raw, LIMITS) is None
 
 
 def test_limits_below_the_fast_ways_own_bounds_go_the_general_way() -> None:
     raw = json.dumps({"poses": [VALID] * 3}).encode()
-    assert small_reachability_request(raw, LIMITS) is not None
+    assert small_reachability_rows(raw, LIMITS) is not None
     few = Limits(max_poses_per_request=2)
-    assert small_reachability_request(raw, few) is None
+    assert small_reachability_rows(raw, few) is None
     assert isinstance(_general(raw, few), GmmGraspError)  # the 413 comes from the general way
     padded = raw + b" " * (1024 - len(raw) + 1)  # the smallest body bound is 1024 bytes
     small = Limits(max_body_bytes=1024)
-    assert small_reachability_request(padded, LIMITS) is not None
-    assert small_reachability_request(padded, small) is None
+    assert small_reachability_rows(padded, LIMITS) is not None
+    assert small_reachability_rows(padded, small) is None
     assert isinstance(_general(padded, small), GmmGraspError)
 
 
@@ -145,7 +153,7 @@ def test_mutated_bodies_never_take_what_the_general_way_refuses() -> None:
             edit = bytearray(raw)
             for _ in range(int(rng.integers(1, 4))):
                 edit[int(rng.integers(len(edit)))] = alphabet[int(rng.integers(len(alphabet)))]
-            fast = small_reachability_request(bytes(edit), LIMITS)
+            fast = small_reachability_rows(bytes(edit), LIMITS)
             if fast is not None:
                 taken += 1
                 general = _general(bytes(edit))
@@ -204,7 +212,8 @@ def test_the_bus_answers_the_same_bytes_either_way(panda: LoadedRobot) -> None:
     pools = WorkPools(settings.pools)
     registry = Registry({"panda": panda})
     ops = default_operations()
-    assert ops["reachability"].fast is small_reachability_request
+    fast_way = ops["reachability"].fast
+    assert fast_way is not None and fast_way.decode is small_reachability_rows
     general_ops: dict[str, BusOperation] = {k: dataclasses.replace(v, fast=None) for k, v in ops.items()}
     zero = {**VALID, "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 0}}
     rng = np.random.default_rng(7)
@@ -251,11 +260,14 @@ def test_a_body_the_settings_send_to_a_vetting_process_is_not_decoded_fast(panda
     pools = WorkPools(settings.pools)
     calls: list[bytes] = []
 
-    def counted(raw: bytes, limits: Limits) -> ReachabilityRequest | None:
+    def counted(raw: bytes, limits: Limits) -> list[list[float]] | None:
         calls.append(raw)
-        return small_reachability_request(raw, limits)
+        return small_reachability_rows(raw, limits)
 
-    ops = {k: dataclasses.replace(v, fast=counted) for k, v in default_operations().items()}
+    ops = default_operations()
+    fast_way = ops["reachability"].fast
+    assert fast_way is not None
+    ops["reachability"] = dataclasses.replace(ops["reachability"], fast=FastWay(counted, fast_way.run))
     raw = json.dumps({"poses": [VALID]}).encode()
     try:
         answers, _ = _served(ZenohBus(settings, Registry({"panda": panda}), pools, ops), panda, [raw])

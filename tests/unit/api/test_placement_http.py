@@ -149,13 +149,14 @@ def test_the_obstacle_bound_counts_the_callers_obstacles_only(
     the verification's own floor slab, base body and target are not the caller's (a fuzzed 1 + 255
     was a 413 with got 258), and a bound served above the collision layer's default of 256 holds in
     the verification too. One more is the 413 naming the caller's count."""
-    limits = LIMITS.model_copy(update={"max_obstacles": max_obstacles})
+    # a long budget: on a loaded machine the verification of 256 obstacles took over 5 s to get there
+    limits = LIMITS.model_copy(update={"max_obstacles": max_obstacles, "max_plan_time": 60.0})
     # tiny spheres inside the object: within the arm's reach at every verified base, touched by nothing
     inside = {"type": "sphere", "radius": 0.001, "pose": REQUEST["object_pose"]}
     n = max_obstacles - len(REQUEST["floor_obstacles"])
     with client_factory(shipped_registry, limits=limits) as client:
         # the whole budget: the refusal came from the verification's checker, so it must get that far
-        r = client.post(URL, json=_with(obstacles=[inside] * n, n=1, options={"time_budget": 5.0}))
+        r = client.post(URL, json=_with(obstacles=[inside] * n, n=1, options={"time_budget": 60.0}))
         assert r.status_code == 200, r.text
         assert r.json()["statistics"]["verified_bases"] >= 1, r.text[-600:]
         r = client.post(URL, json=_with(obstacles=[inside] * (n + 1), n=1))

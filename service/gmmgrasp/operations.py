@@ -13,6 +13,7 @@ import threading
 from typing import Any, TypeVar
 
 import numpy as np
+import pydantic_core
 
 from gmmgrasp import collision, schemas
 from gmmgrasp import grasps as grasp_domain
@@ -74,7 +75,7 @@ from gmmgrasp.schemas import (
 )
 from gmmgrasp.se3 import Poses
 from gmmgrasp.settings import Limits
-from gmmgrasp.tables import ReachabilityTable
+from gmmgrasp.tables import ReachabilityQuery, ReachabilityTable
 
 AnyObstacle = BoxObstacle | SphereObstacle | CylinderObstacle | MeshObstacle
 WireOptions = TypeVar("WireOptions", PlanOptionsWire, MotionOptionsWire, schemas.BasePlacementOptionsWire)
@@ -269,22 +270,41 @@ def reachability(loaded: LoadedRobot, request: ReachabilityRequest, limits: Limi
     return _reachability_answer(loaded, table, wire_poses_to_matrices(request.poses, "/poses"))
 
 
-def reachability_of_rows(
-    loaded: LoadedRobot, rows: list[list[float]], limits: Limits
-) -> ReachabilityResponse:
-    """``reachability`` of up to ``SCALAR_POSES`` poses given as rows ``x, y, z, qx, qy, qz, qw`` of
-    Python floats (a request's poses as the Zenoh adapter's fast decoding reads them,
-    ``bus.fastpath``): the same checks in the same order, the same answer and counts."""
+def reachability_json_of_rows(loaded: LoadedRobot, rows: list[list[float]], limits: Limits) -> bytes:
+    """The JSON of ``reachability``'s answer for up to ``SCALAR_POSES`` poses given as rows ``x, y, z,
+    qx, qy, qz, qw`` of Python floats (a request's poses as the Zenoh adapter's fast way reads them,
+    ``bus.fastpath``): the same checks in the same order, the same counts, and the bytes
+    ``model_dump_json`` gives of the answer model, without building it (``model_construct`` alone takes
+    longer than the table's query of one pose). The same bytes: tested."""
     table = require_table(loaded)
     check_limit("max_poses_per_request", limits.max_poses_per_request, len(rows))
-    return _reachability_answer(loaded, table, few_rows_to_matrices(rows, "/poses"))
+    return reachability_json(loaded.name, _query(loaded, table, few_rows_to_matrices(rows, "/poses")))
+
+
+def reachability_json(robot: str, result: ReachabilityQuery) -> bytes:
+    """``ReachabilityResponse(robot, result...).model_dump_json()``'s bytes: pydantic-core's serializer of
+    the same values, field by field in the model's order."""
+    return pydantic_core.to_json(
+        {
+            "robot": robot,
+            "probability": result.probability.tolist(),
+            "density": result.density.tolist(),
+            "in_workspace": result.in_workspace.tolist(),
+            "voxel": result.voxel.tolist(),
+        }
+    )
+
+
+def _query(loaded: LoadedRobot, table: ReachabilityTable, T_base_tcp: Poses) -> ReachabilityQuery:
+    result = table.query_poses(T_base_tcp)
+    metrics.labelled(metrics.POSES_QUERIED, loaded.name).inc(T_base_tcp.shape[0])
+    return result
 
 
 def _reachability_answer(
     loaded: LoadedRobot, table: ReachabilityTable, T_base_tcp: Poses
 ) -> ReachabilityResponse:
-    result = table.query_poses(T_base_tcp)
-    metrics.labelled(metrics.POSES_QUERIED, loaded.name).inc(T_base_tcp.shape[0])
+    result = _query(loaded, table, T_base_tcp)
     # model_construct: the lists come straight from float64/bool arrays, nothing to validate.
     return ReachabilityResponse.model_construct(
         robot=loaded.name,

@@ -47,7 +47,7 @@ class FastWay:
     poses than the catalog's offload bound."""
 
     decode: Callable[[bytes, Limits], Any]
-    run: Callable[[LoadedRobot, Any, Limits], BaseModel]
+    run: Callable[[LoadedRobot, Any, Limits], bytes]  # the answer's JSON, as ``model_dump_json`` gives it
 
 
 @dataclass(frozen=True)
@@ -69,7 +69,7 @@ class BusOperation:
 
 
 #: The operations with a fast way through small payloads (``BusOperation.fast``).
-_FAST = {"reachability": FastWay(small_reachability_rows, operations.reachability_of_rows)}
+_FAST = {"reachability": FastWay(small_reachability_rows, operations.reachability_json_of_rows)}
 
 
 def _info(loaded: LoadedRobot, _request: Any, _limits: Limits) -> BaseModel:
@@ -357,11 +357,12 @@ class ZenohBus:
             metrics.ZENOH_REQUESTS.labels(op=op, transport=transport, outcome="error").inc()
             reply.err(problem_from_error(exc, instance=reply.reply_key))
 
-    def _serve(self, reply: _Reply, op: str, transport: str, work: Callable[[], BaseModel]) -> None:
+    def _serve(self, reply: _Reply, op: str, transport: str, work: Callable[[], BaseModel | bytes]) -> None:
         t0 = time.perf_counter()
         outcome = "ok"
         try:
-            body = work().model_dump_json().encode()
+            answer = work()  # a model, or a fast way's JSON
+            body = answer if isinstance(answer, bytes) else answer.model_dump_json().encode()
         except ValidationError as exc:
             outcome = "error"
             reply.err(

@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 import pytest
 
+from gmmgrasp import operations
 from gmmgrasp.boundary import metrics
 from gmmgrasp.boundary.catalog import INLINE_POSES
 from gmmgrasp.bus.fastpath import MAX_BYTES, MAX_POSES, small_reachability_rows
@@ -22,8 +23,9 @@ from gmmgrasp.conversions import SCALAR_POSES
 from gmmgrasp.errors import GmmGraspError
 from gmmgrasp.pools import WorkPools
 from gmmgrasp.registry import LoadedRobot, Registry, load_registry
-from gmmgrasp.schemas import Problem, ReachabilityRequest
+from gmmgrasp.schemas import Problem, ReachabilityRequest, ReachabilityResponse
 from gmmgrasp.settings import Limits, Settings
+from gmmgrasp.tables import ReachabilityQuery
 from gmmgrasp.wire import decode_request
 
 SHIPPED = Path(__file__).resolve().parents[3] / "tables"
@@ -281,3 +283,38 @@ def test_a_body_the_settings_send_to_a_vetting_process_is_not_decoded_fast(panda
         assert calls == [raw] and again == answers
     finally:
         pools.shutdown()
+
+
+def test_the_answers_json_is_the_models() -> None:
+    """``operations.reachability_json`` against ``model_dump_json`` of the answer model, on numbers
+    of every size a float takes (the serializer's formatting of each), in batches of 1 to 16."""
+    # a field added to the answer model must be added to reachability_json too
+    assert list(ReachabilityResponse.model_fields) == [
+        "robot",
+        "probability",
+        "density",
+        "in_workspace",
+        "voxel",
+    ]
+    rng = np.random.default_rng(2026)
+    values = np.concatenate(
+        [
+            rng.uniform(0.0, 1.0, 2000),
+            10.0 ** rng.uniform(-320.0, 308.0, 2000),
+            [0.0, -0.0, 1.0, 5e-324, 1e-7, 1e-5, 0.1, 1e15, 1e16, 1.7976931348623157e308],
+        ]
+    )
+    start = 0
+    while start < values.size:
+        n = int(rng.integers(1, MAX_POSES + 1))
+        p, d = values[start : start + n], rng.permutation(values)[:n]
+        result = ReachabilityQuery(p, d, rng.random(p.size) < 0.5, rng.integers(-1, 10**6, p.size))
+        model = ReachabilityResponse.model_construct(
+            robot="panda",
+            probability=result.probability.tolist(),
+            density=result.density.tolist(),
+            in_workspace=result.in_workspace.tolist(),
+            voxel=result.voxel.tolist(),
+        )
+        assert operations.reachability_json("panda", result) == model.model_dump_json().encode()
+        start += n

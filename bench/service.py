@@ -462,6 +462,7 @@ def floor_section(
     n: int,
     log_dir: Path,
     baseline: LocalService | None = None,
+    rounds: int = 5,
 ) -> dict[str, Any]:
     """The floor and one-pose reachability over both transports, and the in-process layers; with a
     ``baseline`` service (another checkout), its one-pose reachability too, in the same rounds."""
@@ -475,7 +476,7 @@ def floor_section(
         }
         if baseline is not None:
             http_timers["baseline_reachability_1"] = lambda k: http_sequential(baseline.url, path, body, k)
-        http = alternating(http_timers, n, rounds=5)
+        http = alternating(http_timers, n, rounds=rounds)
         zen: dict[str, Any] = {}
         if endpoint:
             endpoints = [endpoint, floor.zenoh_endpoint]
@@ -492,7 +493,7 @@ def floor_section(
                         zenoh_timers["baseline_reachability_1"] = lambda k: zenoh_sequential(
                             other, key, body, k
                         )
-                    zen = alternating(zenoh_timers, n, rounds=5)
+                    zen = alternating(zenoh_timers, n, rounds=rounds)
     finally:
         floor.close()
     layers = in_process_layers(tables_dir, body, 5 * n)
@@ -656,6 +657,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--tables-dir", type=Path, default=None)
     parser.add_argument("--floor-only", action="store_true", help="only the layer-cost floor section")
     parser.add_argument(
+        "--rounds",
+        type=int,
+        default=5,
+        help="alternating rounds of the floor section (more: a drifting load evens out better)",
+    )
+    parser.add_argument(
         "--baseline",
         type=Path,
         default=None,
@@ -691,8 +698,16 @@ def main(argv: list[str] | None = None) -> int:
             results["baseline_source"] = str(args.baseline)
         n_floor = 5 * counts["reachability_1"]
         results["floor"] = floor_section(
-            url, endpoint, tables, bodies["reachability_1"], n_floor, Path(scratch.name), baseline
+            url,
+            endpoint,
+            tables,
+            bodies["reachability_1"],
+            n_floor,
+            Path(scratch.name),
+            baseline,
+            args.rounds,
         )
+        results["floor_rounds"] = args.rounds
         results["loadavg_after_floor"] = [round(x, 2) for x in os.getloadavg()]
         if not args.floor_only:
             by_transport, rows = run_operations(url, endpoint, bodies, counts, concurrent_counts)

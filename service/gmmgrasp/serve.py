@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ctypes
+import gc
 import logging
 import os
 import sys
@@ -17,6 +18,7 @@ from gmmgrasp import jsonscan, warmup
 from gmmgrasp.api.app import create_app
 from gmmgrasp.api.auth import KeyConfigError, is_loopback, key_ring
 from gmmgrasp.api.protocol import protocol_class
+from gmmgrasp.boundary import metrics
 from gmmgrasp.bus.service import ZenohBus
 from gmmgrasp.errors import GmmGraspError
 from gmmgrasp.pools import WorkPools
@@ -250,6 +252,7 @@ def serve(settings: Settings) -> None:
     try:
         if not settings.http_enabled:
             service.start_warm_up()
+            freeze_start_up_objects(settings.gc_freeze)
             _wait_forever()
             return
         app = create_app(settings, service.registry, pools=service.pools, bus=service.bus)
@@ -266,9 +269,26 @@ def serve(settings: Settings) -> None:
         service.start_warm_up()  # ready as soon as uvicorn listens: the warm-up does not gate /readyz
         phases.mark("app")
         log.info("%s", phases.line())
+        freeze_start_up_objects(settings.gc_freeze)
         uvicorn.Server(config).run()
     finally:
         service.close()
+
+
+def freeze_start_up_objects(freeze: bool = True) -> int:
+    """With ``freeze``, collect once and move every object alive into the GC's permanent generation
+    (``gc.freeze``): robots, tables, models and modules are read-only from here on, and a full
+    collection no longer walks them (125,000 objects took 185-460 ms of GIL a collection on this
+    2-core machine). Either way the GC's pauses are timed into ``gmmgrasp_gc_pause_seconds``.
+    Returns the number of objects frozen."""
+    metrics.observe_gc_pauses()
+    if not freeze:
+        return 0
+    gc.collect()
+    gc.freeze()
+    frozen = gc.get_freeze_count()
+    log.info("%d start-up objects frozen out of the cyclic GC", frozen)
+    return frozen
 
 
 def _wait_forever() -> None:

@@ -197,6 +197,12 @@ class Settings(BaseSettings):
         description="sys.setswitchinterval, in [s]: short, so the event loop gets the GIL back quickly "
         "from plan threads (/livez and reachability stay responsive under plan load)",
     )
+    gc_freeze: bool = Field(
+        default=True,
+        description="move every object alive when serving starts out of the cyclic GC's reach "
+        "(gc.freeze): a full collection then walks what requests made, not the start-up's 125,000 "
+        "objects, which held the GIL for 185-460 ms each",
+    )
     limits: Limits = Limits()
     pools: Pools = Pools()
     auth: Auth = Auth()

@@ -2,13 +2,17 @@
 
 from __future__ import annotations
 
+import gc
+import time
 from typing import Any
 
 from prometheus_client import CollectorRegistry, Counter, Gauge, Histogram
+from prometheus_client.gc_collector import GCCollector
 
 #: One registry for the process; ``/metrics`` renders it. Not the global default registry, so
 #: importing this module twice (tests) or a library's own metrics cannot clash with ours.
 REGISTRY = CollectorRegistry(auto_describe=True)
+GCCollector(registry=REGISTRY)  # python_gc_{objects_collected,objects_uncollectable,collections}_total
 
 _LATENCY_BUCKETS = (0.0005, 0.001, 0.002, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0)
 
@@ -124,3 +128,31 @@ def labelled(metric: Counter | Histogram | Gauge, *values: str) -> Any:
     if child is None:
         child = _CHILDREN[key] = metric.labels(*values)
     return child
+
+
+GC_PAUSE = Histogram(
+    "gmmgrasp_gc_pause_seconds",
+    "Cyclic garbage collections by generation: the time each held the GIL (every thread waits), in [s]",
+    ["generation"],
+    buckets=_LATENCY_BUCKETS,
+    registry=REGISTRY,
+)
+
+_GC_PAUSE_BY_GENERATION = {generation: GC_PAUSE.labels(str(generation)) for generation in range(3)}
+_gc_started = [0.0]  # the running collection's start (collections never overlap: they hold the GIL)
+
+
+def _time_collection(phase: str, info: dict[str, int]) -> None:
+    if phase == "start":
+        _gc_started[0] = time.perf_counter()
+    else:
+        _GC_PAUSE_BY_GENERATION[info["generation"]].observe(time.perf_counter() - _gc_started[0])
+
+
+def observe_gc_pauses() -> None:
+    """Time every collection of the cyclic GC into ``GC_PAUSE`` (``gc.callbacks``; once per process).
+
+    prometheus-client's ``GCCollector`` counts collections but not how long they take, which is what
+    stalls a server: a collection holds the GIL throughout."""
+    if _time_collection not in gc.callbacks:
+        gc.callbacks.append(_time_collection)

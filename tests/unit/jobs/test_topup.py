@@ -93,3 +93,30 @@ def test_region_voxels_cover_the_region(panda: Robot) -> None:
     assert np.isin(v, sel0).mean() > 0.99
     assert np.isin(v, sel1).all()
     assert set(sel0) < set(sel1)
+
+
+def test_cli_needs_an_option_to_change(tiny: Path) -> None:
+    from typer.testing import CliRunner
+
+    from gmmgrasp.cli import app
+
+    result = CliRunner().invoke(app, ["topup-table", str(tiny), "--out", str(tiny.with_name("cli.npz"))])
+    assert result.exit_code == 2
+    assert "give at least one option" in result.output
+    assert not tiny.with_name("cli.npz").exists()
+
+
+def test_a_tiny_build_with_the_rejection(tmp_path: Path, panda: Robot) -> None:
+    """build-table's --wrist-rejection: the table builds and verifies, its options record it, and its
+    voxels' reachable fractions agree with the build without it."""
+    on = build_tiny_table(tmp_path, "panda", wrist_rejection=True)
+    _, meta = read_table_file(on)
+    assert meta["build"]["wrist_rejection"] is True
+    verify_table(on)
+    off = build_tiny_table(tmp_path / "off", "panda")
+    a, _ = read_table_file(off)
+    b, _ = read_table_file(on)
+    np.testing.assert_array_equal(a["voxel_slot"] >= 0, b["voxel_slot"] >= 0)
+    r_a = a["voxel_reachable"].sum() / a["voxel_attempts"].sum()
+    r_b = b["voxel_reachable"].sum() / b["voxel_attempts"].sum()
+    assert abs(r_a - r_b) < 0.03

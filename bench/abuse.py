@@ -251,17 +251,28 @@ def tree_cpu_s(root: int) -> float:
 # ------------------------------------------------------------------------------------------ rows
 
 
-def _largest_mesh_plan() -> dict[str, Any]:
+def _largest_mesh_plan(valid: bool = False) -> dict[str, Any]:
     """A plan whose one obstacle is a mesh at ``max_mesh_vertices`` and ``max_mesh_triangles`` (the
-    defaults), every value valid but the last triangle's last index (-1: a 422 of the schema)."""
+    defaults), every value valid but the last triangle's last index (-1: a 422 of the schema); ``valid``:
+    that index valid too, and the mesh (a 0.1 m block of points) behind the robot, clear of its reach
+    to the object, so the plan is planned."""
     n, m = 60_000, 20_000
     vertices = [
         {"x": (i % 100) * 1e-3, "y": (i // 100 % 100) * 1e-3, "z": (i // 10_000) * 1e-3} for i in range(n)
     ]
-    triangles = [{"vertex_indices": [i % n, (i + 1) % n, (i + 2) % n]} for i in range(m - 1)]
-    triangles.append({"vertex_indices": [0, 1, -1]})
-    mesh = {"type": "mesh", "pose": POSE, "vertices": vertices, "triangles": triangles}
+    if valid:  # (i, i + 1, i + 100): never collinear on the grid (a degenerate triangle is a 422)
+        triangles = [{"vertex_indices": [i, i + 1, i + 100]} for i in range(m)]
+    else:
+        triangles = [{"vertex_indices": [i % n, (i + 1) % n, (i + 2) % n]} for i in range(m - 1)]
+        triangles.append({"vertex_indices": [0, 1, -1]})
+    behind = {"position": {"x": -0.6, "y": 0.0, "z": 0.05}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}
+    mesh = {"type": "mesh", "pose": behind if valid else POSE, "vertices": vertices, "triangles": triangles}
     return {**TEMPLATE, "obstacles": [mesh]}
+
+
+#: Row 1's case that is not a refusal: the largest valid mesh, decoded and planned (reported, not held to
+#: the 100 ms of a refusal: its answer includes the plan).
+VALID_MESH = "largest mesh, valid (decoded and planned)"
 
 
 def _mesh_flood(vertices: list[Any]) -> dict[str, Any]:
@@ -289,6 +300,7 @@ def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]
         # not a flood: the largest mesh the limits allow, refused by its last index only after a full
         # decode (in the vetting process); what a valid body of that size costs to decode
         ("plan", "largest mesh (60k vertices, 20k triangles), last index bad", _largest_mesh_plan()),
+        ("plan", VALID_MESH, _largest_mesh_plan(valid=True)),
     ]
     keys = ",".join(f'"k{i}":1' for i in range(200_000))
     bodies = [
@@ -345,11 +357,14 @@ def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]
                         "service_cpu_ms": (tree_cpu_s(pid) - cpu0) / repeats * 1e3,
                     }
                 )
-    floods = [r for r in http_rows + zenoh_rows if not r["flood"].startswith("largest mesh")]
-    mesh = [r["max_ms"] for r in http_rows + zenoh_rows if r["flood"].startswith("largest mesh")]
-    worst = max(r["max_ms"] for r in http_rows + zenoh_rows)
+    refusals = [r for r in http_rows + zenoh_rows if r["flood"] != VALID_MESH]
+    valid = [r for r in http_rows + zenoh_rows if r["flood"] == VALID_MESH]
+    floods = [r for r in refusals if not r["flood"].startswith("largest mesh")]
+    mesh = [r["max_ms"] for r in refusals if r["flood"].startswith("largest mesh")]
+    worst = max(r["max_ms"] for r in refusals)
     worst_flood = max(r["max_ms"] for r in floods)
-    worst_cpu = max(r["service_cpu_ms"] for r in http_rows + zenoh_rows)
+    worst_cpu = max(r["service_cpu_ms"] for r in refusals)
+    valid_text = " / ".join(f"{r['p50_ms']:.0f} ({','.join(map(str, r['statuses']))})" for r in valid)
     print_table(
         ["adapter", "op", "flood", "status", "p50 ms", "max ms", "service CPU ms"],
         [
@@ -378,7 +393,8 @@ def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]
         "now": f"slowest flood answer {worst_flood:.0f} ms (HTTP "
         f"{max(r['max_ms'] for r in floods if r in http_rows):.0f}, Zenoh "
         f"{max(r['max_ms'] for r in floods if r in zenoh_rows):.0f}); the largest mesh refused at its last "
-        f"index: {' / '.join(f'{x:.0f}' for x in mesh)} ms (HTTP / Zenoh); service CPU per answer <= "
+        f"index: {' / '.join(f'{x:.0f}' for x in mesh)} ms (HTTP / Zenoh); valid and planned: "
+        f"{valid_text} ms p50 (HTTP / Zenoh); service CPU per refusal <= "
         f"{worst_cpu:.0f} ms; error body <= "
         f"{max(r['answer_bytes'] for r in http_rows)} B; /livez p99 {lv['p99_ms']:.0f} ms (max "
         f"{lv['max_ms']:.0f}); other Zenoh queries max {ot['max_ms']:.0f} ms; RSS {rss_before:.0f} -> "

@@ -70,6 +70,7 @@ def _powers_of_ten() -> np.ndarray:
 _Q_MIN, _Q_MAX = -348, 347
 POWERS = _powers_of_ten()
 _EXACT_POWERS = np.array([10.0**k for k in range(23)])  # exact in float64 up to 10^22
+_POWERS_OF_FIVE = np.array([5**k for k in range(28)], dtype=np.uint64)  # 5^27 < 2^64
 
 _U32 = np.uint64(0xFFFFFFFF)
 _S32 = np.uint64(32)
@@ -112,12 +113,18 @@ def _decimal_to_float(w: np.uint64, q: int, powers: np.ndarray) -> tuple[bool, f
     """(ok, w * 10^q correctly rounded) for w > 0; not ok when it cannot be decided here (the
     Eisel-Lemire algorithm's rare undecided cases, subnormals, overflow): the caller does not prove it.
 
-    Clinger's exact case first (w and 10^|q| exact in float64: one rounding), then Eisel-Lemire, as
-    Nigel Tao describes it (nigeltao.github.io/blog/2020/eisel-lemire.html) with a 128-bit table."""
+    Clinger's exact case first (w and 10^|q| exact in float64: one rounding), then a binary fraction
+    written in decimal (w * 10^q = (w / 5^-q) * 2^q when 5^-q divides w: Eisel-Lemire cannot tell such
+    exact values from half-way ones), then Eisel-Lemire, as Nigel Tao describes it
+    (nigeltao.github.io/blog/2020/eisel-lemire.html) with a 128-bit table."""
     if w <= _TWO53 and -22 <= q <= 22:
         if q >= 0:
             return True, float(w) * _EXACT_POWERS[q]
         return True, float(w) / _EXACT_POWERS[-q]
+    if -27 <= q < 0:  # exactly a binary fraction when 5^-q divides w (float32 values widened, 0.125, ...)
+        five = _POWERS_OF_FIVE[-q]
+        if w % five == _ZERO:
+            return True, math.ldexp(float(w // five), q)  # one rounding at most (the float of w // five)
     if q < _Q_MIN or q > _Q_MAX:
         return False, 0.0
     clz = _leading_zeros(w)
@@ -459,9 +466,10 @@ def _next_list(raw: bytes, pos: int) -> tuple[int, int, str]:
 
 def split(raw: bytes, max_vertices: int, max_triangles: int, max_unproven: int) -> Split | None:
     """The skeleton of ``raw`` and its large mesh lists read (see the module docstring); ``None``: no
-    list was worth it, or the fast pass cannot account for the body. At most ``max_unproven`` unproven
-    blocks in all; a list longer than its bound (``max_vertices``, ``max_triangles``) is left to the
-    exact path (its 413). The GIL is released while an array is parsed."""
+    list was worth it, or the fast pass cannot account for the body: more than ``max_unproven``
+    unproven blocks in all (a flood: the pass stops there), a list longer than its bound
+    (``max_vertices``, ``max_triangles``: the exact path gives the 413), one it cannot follow to its
+    ``]``. The GIL is released while an array is parsed."""
     buf = np.frombuffer(raw, dtype=np.uint8)
     marker = "gmmgrasp-mesh-" + os.urandom(12).hex() + "-"
     pieces: list[bytes] = []
@@ -488,7 +496,9 @@ def split(raw: bytes, max_vertices: int, max_triangles: int, max_unproven: int) 
             buf, at, faces, dummy_f if faces else out, out if faces else dummy_i,
             block_ok, block_span, bad_left, POWERS,
         )  # fmt: skip
-        if status != _OK or count < MIN_ELEMENTS:
+        if status != _OK:
+            return None  # a flood, an over-long list or broken JSON: the exact path, at once
+        if count < MIN_ELEMENTS:
             continue  # left in the skeleton: parsed as usual
         used = -(-count // BLOCK)
         unproven = [(b, int(block_span[b, 0]), int(block_span[b, 1])) for b in range(used) if not block_ok[b]]

@@ -50,9 +50,10 @@ M = TypeVar("M", bound=BaseModel)
 
 log = logging.getLogger("gmmgrasp.vetting")
 
-#: Mesh items validated one by one (blocks of ``mesh_wire.BLOCK`` the compiled pass could not prove) in
-#: the service process when a large mesh body is decoded there (``decode_meshes``): ~1 ms of GIL each.
-FAST_UNPROVEN = 2
+#: Blocks of ``mesh_wire.BLOCK`` mesh items the compiled pass could not prove that the service process
+#: validates one by one when it decodes a large mesh body itself (``decode_meshes``): one block is 1-5 ms
+#: of GIL (1024 items of three issues each: 3072 issues); a body with more goes to a vetting process.
+FAST_UNPROVEN = 1
 
 #: What a worker sends back for a refused body: the error's class, message args and attributes.
 _Refusal = tuple[type[GmmGraspError], tuple[Any, ...], dict[str, Any]]

@@ -82,6 +82,7 @@ HARD = [
     "0.000001", "1e-7", "5e-324", "7.2057594037927933e16", "1E2", "1e+2", "1E-2", "-1.5e-5",
     "999999.9999999999", "1000000", "1000000.0000000001", "1e6", "-1e6", "0.5e1",
     "2.0000000000000004", "4.35679273982407e-5",
+    "0.32871246337890625", "0.125", "0.0000152587890625", "1.00000011920928955078125", "-0.7071067690849304",
 ]  # fmt: skip
 NOT_NUMBERS = ["01", "-", "1.", ".5", "1e", "1e+", "+1", "0x1", "--1", "1.e5", "-01.0", "NaN", "Infinity"]
 
@@ -130,12 +131,13 @@ def test_random_numbers_are_parsed_bit_for_bit() -> None:
 
 
 def test_client_floats_are_proven() -> None:
-    """What clients send (``repr`` of float64, float32 widened, short decimals) is nearly all proven."""
+    """What clients send (``repr`` of float64, float32 widened, short decimals) is proven, all of it."""
     rng = random.Random(5)
     texts = [repr(rng.uniform(-2, 2)) for _ in range(20_000)]
     texts += [repr(float(np.float32(rng.uniform(-2, 2)))) for _ in range(20_000)]
     texts += [f"{rng.uniform(-2, 2):.4f}" for _ in range(20_000)]
-    assert sum(_parse(t) is not None for t in texts) >= 0.999 * len(texts)
+    texts += [repr(rng.uniform(-1, 1) * 10.0 ** -rng.randint(0, 12)) for _ in range(20_000)]
+    assert [t for t in texts if _parse(t) is None] == []
 
 
 # ------------------------------------------------------------------------------------------- bodies

@@ -151,6 +151,8 @@ def topup_table(
     if bad:
         raise InvalidInputError(f"a top-up cannot change {', '.join(sorted(bad))}; it may change "
                                 f"{', '.join(sorted(TOPUP_FIELDS))}")  # fmt: skip
+    if Path(out).resolve() == Path(src).resolve():
+        raise InvalidInputError(f"{out}: a top-up writes a new table; give another --out than its source")
     run = run or RunOptions()
     started = time.perf_counter()
     cmd = command or shlex.join(sys.argv)

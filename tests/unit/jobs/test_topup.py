@@ -72,6 +72,8 @@ def test_refuses_options_that_are_not_sample_counts(tiny: Path) -> None:
         with pytest.raises(InvalidInputError, match="cannot change"):
             topup_table(tiny, tiny.with_name("bad.npz"), bad, run=RUN)
     assert not tiny.with_name("bad.npz").exists()
+    with pytest.raises(InvalidInputError, match="another --out"):
+        topup_table(tiny, tiny, {"complement_samples": 50}, run=RUN)
 
 
 def test_region_voxels_cover_the_region(panda: Robot) -> None:

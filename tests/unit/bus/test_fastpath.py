@@ -256,10 +256,17 @@ def test_the_bus_answers_the_same_bytes_either_way(panda: LoadedRobot) -> None:
     assert b"zero quaternion" in fast_answers[100][1]
 
 
-def test_a_body_the_settings_send_to_a_vetting_process_is_not_decoded_fast(panda: LoadedRobot) -> None:
-    """``pools.decode_inline_bytes`` 0: every body goes to a vetting process, small ones too."""
-    settings = Settings(robots=["panda"], zenoh_enabled=False, pools={"decode_inline_bytes": 0})
-    pools = WorkPools(settings.pools)
+@pytest.mark.parametrize(
+    "pools",
+    [{"decode_inline_bytes": 0}, {"decode_inline_values": 15}],  # one pose: 16 "," and ":" bytes
+    ids=["bytes", "values"],
+)
+def test_a_body_the_settings_send_to_a_vetting_process_is_not_decoded_fast(
+    panda: LoadedRobot, pools: dict[str, int]
+) -> None:
+    """A body the settings send to a vetting process goes there, small ones too."""
+    settings = Settings(robots=["panda"], zenoh_enabled=False, pools=pools)
+    work_pools = WorkPools(settings.pools)
     calls: list[bytes] = []
 
     def counted(raw: bytes, limits: Limits) -> list[list[float]] | None:
@@ -272,7 +279,7 @@ def test_a_body_the_settings_send_to_a_vetting_process_is_not_decoded_fast(panda
     ops["reachability"] = dataclasses.replace(ops["reachability"], fast=FastWay(counted, fast_way.run))
     raw = json.dumps({"poses": [VALID]}).encode()
     try:
-        answers, _ = _served(ZenohBus(settings, Registry({"panda": panda}), pools, ops), panda, [raw])
+        answers, _ = _served(ZenohBus(settings, Registry({"panda": panda}), work_pools, ops), panda, [raw])
         assert calls == [] and answers[0][0] == "ok"
         inline = Settings(robots=["panda"], zenoh_enabled=False)
         inline_pools = WorkPools(inline.pools)
@@ -282,7 +289,7 @@ def test_a_body_the_settings_send_to_a_vetting_process_is_not_decoded_fast(panda
             inline_pools.shutdown()
         assert calls == [raw] and again == answers
     finally:
-        pools.shutdown()
+        work_pools.shutdown()
 
 
 def test_the_answers_json_is_the_models() -> None:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import asyncio
+import contextlib
 from collections.abc import AsyncIterator, Iterator
 from contextlib import asynccontextmanager
 from typing import Any
@@ -232,6 +234,17 @@ def _declare_security(schema: dict[str, Any]) -> None:
             op["responses"].update({str(k): v for k, v in refused.items()})
 
 
+async def watch_event_loop_lag(period: float = 0.05) -> None:
+    """Sleep ``period`` again and again, observing how late each wake-up is into
+    ``gmmgrasp_event_loop_lag_seconds``: the event loop's own responsiveness, which ``/livez`` latency
+    adds the network and the client to."""
+    loop = asyncio.get_running_loop()
+    while True:
+        start = loop.time()
+        await asyncio.sleep(period)
+        metrics.EVENT_LOOP_LAG.observe(max(0.0, loop.time() - start - period))
+
+
 def create_app(
     settings: Settings,
     registry: Registry,
@@ -252,9 +265,13 @@ def create_app(
 
     @asynccontextmanager
     async def lifespan(_app: FastAPI) -> AsyncIterator[None]:
+        watch = asyncio.create_task(watch_event_loop_lag())
         try:
             yield
         finally:
+            watch.cancel()
+            with contextlib.suppress(asyncio.CancelledError):
+                await watch
             if state.owns_pools:
                 state.pools.shutdown(wait=False)
 

@@ -29,6 +29,13 @@ HTTP_LATENCY = Histogram(
     buckets=_LATENCY_BUCKETS,
     registry=REGISTRY,
 )
+EVENT_LOOP_LAG = Histogram(
+    "gmmgrasp_event_loop_lag_seconds",
+    "How late the HTTP event loop woke from a 50 ms sleep: what every request waits while the loop is "
+    "busy or waits for the GIL, in [s]",
+    buckets=(0.0005, 0.001, 0.002, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0),
+    registry=REGISTRY,
+)
 ZENOH_REQUESTS = Counter(
     "gmmgrasp_zenoh_requests",
     "Zenoh queries and pub/sub requests by operation and outcome",

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import time
 
 import numpy as np
 import pinocchio as pin
@@ -10,6 +11,7 @@ from fastapi.testclient import TestClient
 from scipy.spatial.transform import Rotation
 
 from gmmgrasp.robots import load_robot
+from gmmgrasp.testing import metric_samples
 
 PROBLEM = "application/problem+json"
 IDENTITY = {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}
@@ -151,3 +153,17 @@ def test_health_and_metrics(client: TestClient) -> None:
     assert 'gmmgrasp_ik_calls_total{outcome="success",robot="panda"}' in text
     assert 'gmmgrasp_tables_loaded{robot="panda"} 0.0' in text
     assert "gmmgrasp_http_request_duration_seconds_bucket" in text
+
+
+def test_the_event_loop_lag_is_observed_while_the_app_runs(client: TestClient) -> None:
+    """The lifespan's watcher times a 50 ms sleep again and again (``gmmgrasp_event_loop_lag_seconds``)."""
+
+    def observed() -> float:
+        samples = metric_samples(client.get("/metrics").text, "gmmgrasp_event_loop_lag_seconds_count")
+        return sum(v for _labels, v in samples)
+
+    first = observed()
+    deadline = time.monotonic() + 10.0
+    while observed() < first + 2 and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert observed() >= first + 2

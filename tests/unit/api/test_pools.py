@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 
 import pytest
 from fastapi.testclient import TestClient
@@ -46,24 +47,32 @@ def _rejected(client: TestClient, pool: str) -> float:
     return sum(v for labels, v in samples if labels["pool"] == pool)
 
 
+@contextlib.contextmanager
+def _filled(pool: BoundedPool) -> Iterator[None]:
+    """Every slot of ``pool`` taken by a job that waits until the block ends (at most 120 s: a first
+    IK call may compile kernels meanwhile)."""
+    gate = threading.Event()
+    try:
+        for _ in range(pool.capacity):
+            pool.submit(gate.wait, 120.0)
+        yield
+    finally:
+        gate.set()
+
+
 def test_a_503_is_counted_under_the_pool_that_refused(
     registry_without_tables: Registry, client_factory: Callable[..., TestClient]
 ) -> None:
     """IK runs on the quick pool: its refusal counts as ``quick``, not ``compute`` nor ``plan``."""
     with client_factory(registry_without_tables, pools=Pools(quick_workers=1)) as client:
-        pool = client.app.state.service.pools.quick  # type: ignore[attr-defined]  # FastAPI app state
-        gate = threading.Event()
-        try:
-            for _ in range(pool.capacity):  # occupy every slot
-                pool.submit(gate.wait, 10.0)
+        pools = client.app.state.service.pools  # type: ignore[attr-defined]  # FastAPI app state
+        with _filled(pools.quick):
             before = [_rejected(client, name) for name in ("quick", "compute", "plan")]
             r = client.post("/v1/robots/panda/ik", json={"pose": POSE})
             assert r.status_code == 503, r.text
             assert r.json()["type"] == "urn:gmmgrasp:problem:service-busy"
             after = [_rejected(client, name) for name in ("quick", "compute", "plan")]
             assert after == [before[0] + 1, before[1], before[2]]
-        finally:
-            gate.set()
 
 
 def test_ik_does_not_queue_behind_a_busy_compute_pool(
@@ -72,15 +81,10 @@ def test_ik_does_not_queue_behind_a_busy_compute_pool(
     """The quick lane: with every compute slot taken (grasps, large batches), IK still answers."""
     with client_factory(registry_without_tables, pools=Pools(compute_workers=1)) as client:
         pool = client.app.state.service.pools.compute  # type: ignore[attr-defined]  # FastAPI app state
-        gate = threading.Event()
-        try:
-            for _ in range(pool.capacity):
-                pool.submit(gate.wait, 120.0)  # held until the finally (a first IK call may compile kernels)
+        with _filled(pool):
             r = client.post("/v1/robots/panda/ik", json={"pose": POSE})
             assert r.status_code == 200, r.text
             assert pool.in_flight == pool.capacity  # nothing of the compute pool was freed for it
-        finally:
-            gate.set()
 
 
 @pytest.mark.parametrize("op", [op for op in catalog.OPERATIONS if op.pool == "plan"], ids=lambda op: op.name)

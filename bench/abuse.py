@@ -281,6 +281,45 @@ def _mesh_flood(vertices: list[Any]) -> dict[str, Any]:
     return {**TEMPLATE, "obstacles": [mesh]}
 
 
+def _http_row(t: Target, op: str, name: str, body: bytes, repeats: int, pid: int) -> dict[str, Any]:
+    times, statuses, sizes = [], set(), 0
+    cpu0 = tree_cpu_s(pid)
+    for _ in range(repeats):
+        dt, r = post(t.url, op, body)
+        times.append(dt)
+        statuses.add(r.status_code)
+        sizes = max(sizes, len(r.content))
+    return {
+        "op": op,
+        "flood": name,
+        "bytes": len(body),
+        "statuses": sorted(statuses),
+        "max_ms": max(times) * 1e3,
+        **percentiles_ms(times, (50,)),
+        "service_cpu_ms": (tree_cpu_s(pid) - cpu0) / repeats * 1e3,
+        "answer_bytes": sizes,
+    }
+
+
+def _zenoh_row(
+    agent: zenoh.Session, op: str, name: str, body: bytes, repeats: int, pid: int
+) -> dict[str, Any]:
+    times, statuses = [], set()
+    cpu0 = tree_cpu_s(pid)
+    for _ in range(repeats):
+        dt, status, _ = zenoh_get(agent, f"gmmgrasp/v1/panda/{op}", body)
+        times.append(dt)
+        statuses.add(status)
+    return {
+        "op": op,
+        "flood": name,
+        "statuses": sorted(statuses),
+        "max_ms": max(times) * 1e3,
+        **percentiles_ms(times, (50,)),
+        "service_cpu_ms": (tree_cpu_s(pid) - cpu0) / repeats * 1e3,
+    }
+
+
 def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]:
     """Each flood ``repeats`` times over HTTP (``/livez`` polled meanwhile), then over Zenoh (another
     agent's queries meanwhile)."""
@@ -309,61 +348,31 @@ def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]
     ]
     rss_before = t.rss_mb()
     pid = t.service.proc.popen.pid
-    http_rows = []
+    floods = [b for b in bodies if b[1] != VALID_MESH]
+    valid_bodies = [b for b in bodies if b[1] == VALID_MESH]  # a plan: after the probes, not a flood
     with livez_poller(t.url) as livez:
-        for op, name, body in bodies:
-            times, statuses, sizes = [], set(), 0
-            cpu0 = tree_cpu_s(pid)
-            for _ in range(repeats):
-                dt, r = post(t.url, op, body)
-                times.append(dt)
-                statuses.add(r.status_code)
-                sizes = max(sizes, len(r.content))
-            http_rows.append(
-                {
-                    "op": op,
-                    "flood": name,
-                    "bytes": len(body),
-                    "statuses": sorted(statuses),
-                    "max_ms": max(times) * 1e3,
-                    **percentiles_ms(times, (50,)),
-                    "service_cpu_ms": (tree_cpu_s(pid) - cpu0) / repeats * 1e3,
-                    "answer_bytes": sizes,
-                }
-            )
+        http_rows = [_http_row(t, op, name, body, repeats, pid) for op, name, body in floods]
     rss_after = t.rss_mb()
+    http_rows += [_http_row(t, op, name, body, repeats, pid) for op, name, body in valid_bodies]
     with zenoh_session("client", [t.endpoint]) as other:
         wait_for_queryable(other, "gmmgrasp/v1/panda/info")
 
         def other_query() -> bool:
             return any(r.ok is not None for r in other.get("gmmgrasp/v1/panda/info", timeout=30.0))
 
-        zenoh_rows = []
         with Poller(other_query) as others:
-            for op, name, body in bodies:
-                times, statuses = [], set()
-                cpu0 = tree_cpu_s(pid)
-                for _ in range(repeats):
-                    dt, status, _ = zenoh_get(agent, f"gmmgrasp/v1/panda/{op}", body)
-                    times.append(dt)
-                    statuses.add(status)
-                zenoh_rows.append(
-                    {
-                        "op": op,
-                        "flood": name,
-                        "statuses": sorted(statuses),
-                        "max_ms": max(times) * 1e3,
-                        **percentiles_ms(times, (50,)),
-                        "service_cpu_ms": (tree_cpu_s(pid) - cpu0) / repeats * 1e3,
-                    }
-                )
+            zenoh_rows = [_zenoh_row(agent, op, name, body, repeats, pid) for op, name, body in floods]
+    zenoh_rows += [_zenoh_row(agent, op, name, body, repeats, pid) for op, name, body in valid_bodies]
     refusals = [r for r in http_rows + zenoh_rows if r["flood"] != VALID_MESH]
     valid = [r for r in http_rows + zenoh_rows if r["flood"] == VALID_MESH]
-    floods = [r for r in refusals if not r["flood"].startswith("largest mesh")]
+    flood_rows = [r for r in refusals if not r["flood"].startswith("largest mesh")]
     mesh = [r["max_ms"] for r in refusals if r["flood"].startswith("largest mesh")]
     worst = max(r["max_ms"] for r in refusals)
-    worst_flood = max(r["max_ms"] for r in floods)
+    worst_flood = max(r["max_ms"] for r in flood_rows)
     worst_cpu = max(r["service_cpu_ms"] for r in refusals)
+    worst_http = max(r["max_ms"] for r in flood_rows if r in http_rows)
+    worst_zenoh = max(r["max_ms"] for r in flood_rows if r in zenoh_rows)
+    error_bytes = max(r["answer_bytes"] for r in http_rows if r in refusals)
     valid_text = " / ".join(f"{r['p50_ms']:.0f} ({','.join(map(str, r['statuses']))})" for r in valid)
     print_table(
         ["adapter", "op", "flood", "status", "p50 ms", "max ms", "service CPU ms"],
@@ -381,7 +390,7 @@ def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]
             for r in rows
         ],
         f"row 1: floods, {repeats} answers each (service CPU: the service and its vetting processes, "
-        "per answer; over HTTP with the /livez probes)",
+        "per answer; over HTTP with the /livez probes; the valid mesh's plan after the probes)",
     )
     lv, ot = livez.summary(), others.summary()
     return {
@@ -391,12 +400,11 @@ def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]
         "other_zenoh_queries_during_floods": ot,
         "rss_mb_before_after": [rss_before, rss_after],
         "now": f"slowest flood answer {worst_flood:.0f} ms (HTTP "
-        f"{max(r['max_ms'] for r in floods if r in http_rows):.0f}, Zenoh "
-        f"{max(r['max_ms'] for r in floods if r in zenoh_rows):.0f}); the largest mesh refused at its last "
+        f"{worst_http:.0f}, Zenoh {worst_zenoh:.0f}); the largest mesh refused at its last "
         f"index: {' / '.join(f'{x:.0f}' for x in mesh)} ms (HTTP / Zenoh); valid and planned: "
         f"{valid_text} ms p50 (HTTP / Zenoh); service CPU per refusal <= "
         f"{worst_cpu:.0f} ms; error body <= "
-        f"{max(r['answer_bytes'] for r in http_rows)} B; /livez p99 {lv['p99_ms']:.0f} ms (max "
+        f"{error_bytes} B; /livez p99 {lv['p99_ms']:.0f} ms (max "
         f"{lv['max_ms']:.0f}); other Zenoh queries max {ot['max_ms']:.0f} ms; RSS {rss_before:.0f} -> "
         f"{rss_after:.0f} MB",
         "met": worst <= 100.0 and lv["p99_ms"] <= 50.0,

@@ -447,8 +447,8 @@ def _next_list(raw: bytes, pos: int) -> tuple[int, int, str]:
     index of the ``[`` after its ``:``, or -1: not an array; which key)."""
     best, kind, needle = -1, "", b""
     for key, name in _KEYS:
-        at = raw.find(key, pos)
-        if at >= 0 and (best < 0 or at < best):
+        at = raw.find(key, pos) if best < 0 else raw.find(key, pos, best)  # only before the first found
+        if at >= 0:
             best, kind, needle = at, name, key
     if best < 0:
         return -1, -1, ""

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The container images built and docker/compose.yaml's topology run for real, on this machine.
 #
-#   bash scripts/container_test.sh                      # everything (not run by scripts/test.sh nor CI)
+#   bash scripts/container_test.sh                      # everything (CI runs it after scripts/test.sh: .ci/run)
 #   GMMGRASP_CONTAINER_TESTS_IMAGE=0 bash scripts/container_test.sh   # without the tests image
 #
 # 1. A Docker engine: used if one answers; else Debian's docker.io is installed if absent and dockerd

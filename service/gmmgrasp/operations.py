@@ -267,7 +267,9 @@ def reachability(loaded: LoadedRobot, request: ReachabilityRequest, limits: Limi
     query takes them as ``Poses`` without checking again."""
     table = require_table(loaded)
     check_limit("max_poses_per_request", limits.max_poses_per_request, len(request.poses))
-    return _reachability_answer(loaded, table, wire_poses_to_matrices(request.poses, "/poses"))
+    result = _query(loaded, table, wire_poses_to_matrices(request.poses, "/poses"))
+    # model_construct: the lists come straight from float64/bool arrays, nothing to validate.
+    return ReachabilityResponse.model_construct(**_answer_fields(loaded.name, result))
 
 
 def reachability_json_of_rows(loaded: LoadedRobot, rows: list[list[float]], limits: Limits) -> bytes:
@@ -284,35 +286,24 @@ def reachability_json_of_rows(loaded: LoadedRobot, rows: list[list[float]], limi
 def reachability_json(robot: str, result: ReachabilityQuery) -> bytes:
     """``ReachabilityResponse(robot, result...).model_dump_json()``'s bytes: pydantic-core's serializer of
     the same values, field by field in the model's order."""
-    return pydantic_core.to_json(
-        {
-            "robot": robot,
-            "probability": result.probability.tolist(),
-            "density": result.density.tolist(),
-            "in_workspace": result.in_workspace.tolist(),
-            "voxel": result.voxel.tolist(),
-        }
-    )
+    return pydantic_core.to_json(_answer_fields(robot, result))
+
+
+def _answer_fields(robot: str, result: ReachabilityQuery) -> dict[str, Any]:
+    """``ReachabilityResponse``'s fields of ``result``, in the model's order (its JSON is in this order)."""
+    return {
+        "robot": robot,
+        "probability": result.probability.tolist(),
+        "density": result.density.tolist(),
+        "in_workspace": result.in_workspace.tolist(),
+        "voxel": result.voxel.tolist(),
+    }
 
 
 def _query(loaded: LoadedRobot, table: ReachabilityTable, T_base_tcp: Poses) -> ReachabilityQuery:
     result = table.query_poses(T_base_tcp)
     metrics.labelled(metrics.POSES_QUERIED, loaded.name).inc(T_base_tcp.shape[0])
     return result
-
-
-def _reachability_answer(
-    loaded: LoadedRobot, table: ReachabilityTable, T_base_tcp: Poses
-) -> ReachabilityResponse:
-    result = _query(loaded, table, T_base_tcp)
-    # model_construct: the lists come straight from float64/bool arrays, nothing to validate.
-    return ReachabilityResponse.model_construct(
-        robot=loaded.name,
-        probability=result.probability.tolist(),
-        density=result.density.tolist(),
-        in_workspace=result.in_workspace.tolist(),
-        voxel=result.voxel.tolist(),
-    )
 
 
 # ----------------------------------------------------------------------------------- grasps

@@ -205,10 +205,11 @@ class BodyVetter:
 
     def needs_worker(self, raw: bytes) -> bool:
         """Whether ``decode`` would send ``raw`` (passing ``check_values``) to a worker: O(1) for a body
-        over ``inline_bytes``, else its values counted (a smaller body: at most ~0.1 ms)."""
+        over ``inline_bytes`` or no longer than ``inline_values`` (a body holds fewer ``,`` and ``:``
+        bytes than bytes: a one-pose query's, by default), else its values counted (at most ~0.1 ms)."""
         if self.workers == 0 or len(raw) > self.inline_bytes:
             return self.workers > 0
-        return count_values(raw) > self.inline_values
+        return len(raw) > self.inline_values and count_values(raw) > self.inline_values
 
     def _inline(self, size: int, values: int) -> bool:
         return self.workers == 0 or (size <= self.inline_bytes and values <= self.inline_values)

@@ -33,7 +33,6 @@ from gmmgrasp.pools import BoundedPool, WorkPools
 from gmmgrasp.registry import LoadedRobot, Registry
 from gmmgrasp.schemas import Problem, TableStatus
 from gmmgrasp.settings import Limits, Settings
-from gmmgrasp.vetting import BodyVetter
 
 log = logging.getLogger("gmmgrasp.bus")
 
@@ -314,7 +313,7 @@ class ZenohBus:
     def _dispatch(self, loaded: LoadedRobot, op: str, payload: bytes, reply: _Reply, transport: str) -> None:
         spec = self.ops[op]
         limits = self.settings.limits
-        if spec.fast is not None and _decoded_here(self.pools.bodies, payload):
+        if spec.fast is not None and not self.pools.bodies.needs_worker(payload):
             read = spec.fast.decode(payload, limits)
             if read is not None:  # a small plain request: answered inline
                 self._serve(reply, op, transport, partial(spec.fast.run, loaded, read, limits))
@@ -383,14 +382,6 @@ class ZenohBus:
         finally:
             metrics.labelled(metrics.ZENOH_REQUESTS, op, transport, outcome).inc()
             metrics.labelled(metrics.ZENOH_LATENCY, op).observe(time.perf_counter() - t0)
-
-
-def _decoded_here(bodies: BodyVetter, raw: bytes) -> bool:
-    """``not bodies.needs_worker(raw)``, without counting the values of a body no longer than the value
-    bound (a body holds fewer ``,`` and ``:`` bytes than bytes): a one-pose query's, by default."""
-    if bodies.workers > 0 and len(raw) <= bodies.inline_bytes and len(raw) <= bodies.inline_values:
-        return True
-    return not bodies.needs_worker(raw)
 
 
 def _reraise(exc: Exception) -> BaseModel:

@@ -17,6 +17,14 @@ int64 rows, in ``mesh_wire.BLOCK`` blocks:
   validated later as the exact path would (``mesh_wire.MeshDraft``), so what is valid, every issue,
   its location, message and count stay pydantic's.
 
+A flood of invalid items (every vertex ``{}``, or three strings: 180,000 issues) is counted here too,
+not parsed: ``_count_vertex`` / ``_count_triangle`` give an item's issues as pydantic counts them
+(``mesh_wire.count_vertex_issues``, ``count_triangle_issues``) for the forms they know (objects of plain
+keys and scalar values, scalars), from its bytes, and a block whose items all are counted is left
+unparsed once the array's earlier blocks hold more than the ``mesh_wire.MAX_RELOCATED`` issues that
+``MeshList`` lists: its issues only add to the count. The largest such flood was 77 ms p50, 105 ms at
+worst to refuse over HTTP, in a vetting process; counted, ~15 ms in the service process (issue 13).
+
 The body with each such array replaced by a unique placeholder (the *skeleton*, a few hundred bytes) is
 then parsed as usual, and the placeholders are swapped for the arrays where they land (``wire``). A
 replaced span is a valid JSON value whenever its blocks parse, so the skeleton is valid JSON exactly
@@ -34,7 +42,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from gmmgrasp.mesh_wire import BLOCK, COORDINATE_BOUND
+from gmmgrasp.mesh_wire import BLOCK, COORDINATE_BOUND, MAX_RELOCATED
 
 _jit = njit(cache=True, nogil=True, error_model="numpy")
 
@@ -365,6 +373,372 @@ def _triangle(buf: np.ndarray, i: int, out: np.ndarray, k: int) -> int:  # noqa:
     return i + 1
 
 
+# ---------------------------------------------------------------- counting a flood's issues
+
+#: Distinct keys other than the model's that an item may have and still be counted (pairwise compared).
+_MAX_EXTRA_KEYS = 8
+# what ``_scalar`` found
+_NOT_PLAIN = -1  # not a scalar in the plain form counted here (the caller does not count the item)
+_A_NUMBER = 0
+_OTHER = 1  # a string (printable ASCII, no escape), a literal, a nested value: never a valid number
+_EXACT_INDEX = 2.0**53  # whole floats below it are exact (``mesh_wire._EXACT_FLOAT``)
+
+
+@_jit
+def _plain_string(buf: np.ndarray, i: int) -> int:
+    """The index after a string of printable ASCII without escapes at ``i``, else -1."""
+    n = buf.shape[0]
+    if i >= n or buf[i] != 34:
+        return -1
+    i += 1
+    while i < n:
+        b = buf[i]
+        if b == 34:
+            return i + 1
+        if b < 32 or b > 126 or b == 92:
+            return -1
+        i += 1
+    return -1
+
+
+#: The literals a scalar may be: JSON's, and the non-finite numbers the parser takes (never valid here).
+_LITERALS = tuple(
+    np.frombuffer(w, dtype=np.uint8).copy() for w in (b"true", b"false", b"null", b"NaN", b"Infinity")
+)
+
+
+@_jit
+def _literal(buf: np.ndarray, i: int, word: np.ndarray) -> int:
+    if i + word.shape[0] > buf.shape[0]:
+        return -1
+    for j in range(word.shape[0]):
+        if buf[i + j] != word[j]:
+            return -1
+    return i + int(word.shape[0])
+
+
+@_jit
+def _leaf(buf: np.ndarray, i: int, powers: np.ndarray) -> tuple[int, int, float, bool]:
+    """A scalar at ``i`` in a form ``_number`` proves, a plain string or a literal: (the index after it,
+    what it is, a number's float64, whether an integer literal); (-1, ``_NOT_PLAIN``, ...) for anything
+    else (an escape, more than 19 digits, ...)."""
+    b = buf[i]
+    if b == 34:
+        end = _plain_string(buf, i)
+        return end, (_OTHER if end >= 0 else _NOT_PLAIN), 0.0, False
+    if b == 116 or b == 102 or b == 110 or b == 78 or b == 73:  # t f n N I
+        end = _literal(buf, i, _LITERALS[(116, 102, 110, 78, 73).index(b)])
+        return end, (_OTHER if end >= 0 else _NOT_PLAIN), 0.0, False
+    if b == 45 and i + 1 < buf.shape[0] and buf[i + 1] == 73:  # -Infinity
+        end = _literal(buf, i + 1, _LITERALS[4])
+        return end, (_OTHER if end >= 0 else _NOT_PLAIN), 0.0, False
+    end, value, integer = _number(buf, i, powers)
+    return end, (_A_NUMBER if end >= 0 else _NOT_PLAIN), value, integer
+
+
+#: Containers open at once that ``_nested`` follows (one bit each of its stack).
+_MAX_NESTING = 62
+
+
+@_jit
+def _member(buf: np.ndarray, i: int) -> int:
+    """A plain key at ``i`` and its ``:``: the index of the member's value, or -1."""
+    end = _plain_string(buf, i)
+    if end < 0:
+        return -1
+    end = _ws(buf, end)
+    if end >= buf.shape[0] or buf[end] != 58:
+        return -1
+    return _ws(buf, end + 1)
+
+
+@_jit
+def _nested(buf: np.ndarray, i: int, powers: np.ndarray) -> int:  # noqa: C901  # JSON's containers, one loop
+    """The index after the array or object at ``i``, or -1: not one of plain keys and ``_leaf`` scalars
+    nested at most ``_MAX_NESTING`` deep (validated as the parser would, not read: a value that is
+    never valid where it stands, whatever it holds)."""
+    n = buf.shape[0]
+    stack = 0  # a bit per open container: 1 an object, 0 an array
+    depth = 0
+    at_value = True
+    while True:
+        if at_value:
+            if i >= n:
+                return -1
+            b = buf[i]
+            if b == 91 or b == 123:
+                if depth == _MAX_NESTING:
+                    return -1
+                obj = b == 123
+                stack = (stack << 1) | (1 if obj else 0)
+                depth += 1
+                i = _ws(buf, i + 1)
+                if i < n and buf[i] == (125 if obj else 93):
+                    at_value = False  # empty: at its end
+                elif obj:
+                    i = _member(buf, i)
+                    if i < 0:
+                        return -1
+                continue
+            end, kind, _, _ = _leaf(buf, i, powers)
+            if kind == _NOT_PLAIN:
+                return -1
+            if depth == 0:
+                return end
+            i = _ws(buf, end)
+            at_value = False
+            continue
+        if i >= n:
+            return -1
+        obj = (stack & 1) == 1
+        if buf[i] == (125 if obj else 93):
+            depth -= 1
+            stack >>= 1
+            if depth == 0:
+                return i + 1
+            i = _ws(buf, i + 1)
+        elif buf[i] == 44:
+            i = _ws(buf, i + 1)
+            if obj:
+                i = _member(buf, i)
+                if i < 0:
+                    return -1
+            at_value = True
+        else:
+            return -1
+
+
+@_jit
+def _scalar(buf: np.ndarray, i: int, powers: np.ndarray) -> tuple[int, int, float, bool]:
+    """``_leaf``'s answer, or for an array or object (``_nested``) ``_OTHER``: never a valid number."""
+    if buf[i] == 91 or buf[i] == 123:
+        end = _nested(buf, i, powers)
+        return end, (_OTHER if end >= 0 else _NOT_PLAIN), 0.0, False
+    return _leaf(buf, i, powers)
+
+
+@_jit
+def _after_value(buf: np.ndarray, i: int) -> int:
+    """After an object member's value: the index of the next key (after ``,``), -2 after the closing
+    ``}``-1 for anything else."""
+    i = _ws(buf, i)
+    if i >= buf.shape[0]:
+        return -1
+    if buf[i] == 125:
+        return -2
+    if buf[i] != 44:
+        return -1
+    return _ws(buf, i + 1)
+
+
+@_jit
+def _new_extra(buf: np.ndarray, start: int, end: int, extras: np.ndarray, count: int) -> bool:
+    """Whether key ``buf[start:end]`` differs from the ``count`` extra keys in ``extras`` (spans)."""
+    for e in range(count):
+        if extras[e, 1] - extras[e, 0] == end - start:
+            same = True
+            for j in range(end - start):
+                if buf[extras[e, 0] + j] != buf[start + j]:
+                    same = False
+                    break
+            if same:
+                return False
+    return True
+
+
+_EXTRA = 3  # ``_key``'s slot for a key the model does not have
+
+
+@_jit
+def _key(buf: np.ndarray, i: int, faces: bool, extras: np.ndarray, n_extra: int) -> tuple[int, int, int]:
+    """An object key at ``i`` and its ``:``: (the index of its value, or -1: not counted; the key's
+    slot; extra keys now). The slot: 0-2 for a vertex's ``x`` / ``y`` / ``z``, 0 for a triangle's
+    ``vertex_indices``, ``_EXTRA`` for another key, recorded in ``extras``; a repeated extra key (the
+    parser keeps one) or more than ``_MAX_EXTRA_KEYS`` of them: not counted."""
+    end = _plain_string(buf, i)
+    if end < 0:
+        return -1, -1, n_extra
+    slot = _EXTRA
+    if faces:
+        if end - i == _VERTEX_INDICES.shape[0]:
+            slot = 0
+            for j in range(end - i):
+                if buf[i + j] != _VERTEX_INDICES[j]:
+                    slot = _EXTRA
+                    break
+    elif end - i == 3 and 120 <= buf[i + 1] <= 122:
+        slot = int(buf[i + 1]) - 120
+    if slot == _EXTRA:
+        if n_extra == _MAX_EXTRA_KEYS or not _new_extra(buf, i, end, extras, n_extra):
+            return -1, -1, n_extra
+        extras[n_extra, 0] = i
+        extras[n_extra, 1] = end
+        n_extra += 1
+    j = _ws(buf, end)
+    if j >= buf.shape[0] or buf[j] != 58:
+        return -1, -1, n_extra
+    return _ws(buf, j + 1), slot, n_extra
+
+
+@_jit
+def _count_vertex(buf: np.ndarray, i: int, powers: np.ndarray, extras: np.ndarray) -> tuple[int, int]:
+    """The issues pydantic gives the item at ``i`` as a ``Vector3`` (``mesh_wire.count_vertex_issues``,
+    from the bytes): (the index after it, or -1: not counted here; issues). One for an item that is not
+    an object; per missing key, per value not a number within the bound, per extra key."""
+    n = buf.shape[0]
+    if buf[i] != 123:
+        end, kind, _, _ = _scalar(buf, i, powers)
+        return (end, 1) if kind != _NOT_PLAIN else (-1, 0)
+    i = _ws(buf, i + 1)
+    if i < n and buf[i] == 125:
+        return i + 1, 3
+    seen = 0
+    issues = 0
+    n_extra = 0
+    while 0 <= i < n:
+        i, slot, n_extra = _key(buf, i, False, extras, n_extra)
+        if i < 0 or i >= n or (slot != _EXTRA and seen & (1 << slot)):
+            return -1, 0  # (a repeated key: the parser keeps the last one; not counted here)
+        end, kind, value, _ = _scalar(buf, i, powers)
+        if kind == _NOT_PLAIN:
+            return -1, 0
+        if slot == _EXTRA:
+            issues += 1  # extra_forbidden, whatever the value
+        else:
+            seen |= 1 << slot
+            if kind != _A_NUMBER or not (-COORDINATE_BOUND <= value <= COORDINATE_BOUND):
+                issues += 1
+        i = _after_value(buf, end)
+        if i == -2:
+            missing = 3 - ((seen & 1) + ((seen >> 1) & 1) + ((seen >> 2) & 1))
+            return _ws(buf, end) + 1, issues + missing
+    return -1, 0
+
+
+@_jit
+def _valid_index(kind: int, value: float, integer: bool) -> bool:
+    """A triangle's index as ``mesh_wire._valid_index`` decides it (integer literals: ``_number`` gives
+    their float, exact in sign; a number with a fraction or an exponent is valid when whole)."""
+    if kind != _A_NUMBER or value < 0.0:
+        return False
+    return integer or value == math.floor(value)
+
+
+@_jit
+def _count_indices(buf: np.ndarray, i: int, powers: np.ndarray) -> tuple[int, int]:
+    """The ``vertex_indices`` value at ``i``: (the index after it, or -1: not counted here; its issues
+    as pydantic gives them: three items, one per bad index; fewer, one per bad index or one
+    ``too_short``; more, one ``too_long``; not an array, one ``list_type``)."""
+    n = buf.shape[0]
+    if buf[i] != 91:
+        end, kind, _, _ = _scalar(buf, i, powers)
+        return (end, 1) if kind != _NOT_PLAIN else (-1, 0)
+    i = _ws(buf, i + 1)
+    if i < n and buf[i] == 93:
+        return i + 1, 1  # too_short
+    items = 0
+    bad = 0
+    while i < n:
+        end, kind, value, integer = _scalar(buf, i, powers)
+        if kind == _NOT_PLAIN or (kind == _A_NUMBER and not integer and value >= _EXACT_INDEX):
+            return -1, 0  # (a whole float past 2^53: left to pydantic)
+        items += 1
+        if not _valid_index(kind, value, integer):
+            bad += 1
+        i = _ws(buf, end)
+        if i >= n:
+            return -1, 0
+        if buf[i] == 93:
+            if items > 3:
+                return i + 1, 1
+            return i + 1, (bad if bad > 0 or items == 3 else 1)
+        if buf[i] != 44:
+            return -1, 0
+        i = _ws(buf, i + 1)
+    return -1, 0
+
+
+@_jit
+def _count_triangle(buf: np.ndarray, i: int, powers: np.ndarray, extras: np.ndarray) -> tuple[int, int]:
+    """The issues pydantic gives the item at ``i`` as a ``MeshTriangle`` (``count_triangle_issues``, from
+    the bytes): (the index after it, or -1: not counted here; issues). One for an item that is not an
+    object; for an object, per extra key, and one for a missing ``vertex_indices`` or its value's
+    (``_count_indices``)."""
+    n = buf.shape[0]
+    if buf[i] != 123:
+        end, kind, _, _ = _scalar(buf, i, powers)
+        return (end, 1) if kind != _NOT_PLAIN else (-1, 0)  # model_type
+    i = _ws(buf, i + 1)
+    if i < n and buf[i] == 125:
+        return i + 1, 1
+    has_indices = False
+    issues = 0
+    n_extra = 0
+    while 0 <= i < n:
+        i, slot, n_extra = _key(buf, i, True, extras, n_extra)
+        if i < 0 or i >= n or (slot == 0 and has_indices):
+            return -1, 0
+        if slot == 0:
+            has_indices = True
+            end, bad = _count_indices(buf, i, powers)
+            issues += bad
+        else:
+            end, kind, _, _ = _scalar(buf, i, powers)
+            if kind == _NOT_PLAIN:
+                return -1, 0
+            issues += 1
+        if end < 0:
+            return -1, 0
+        i = _after_value(buf, end)
+        if i == -2:
+            return _ws(buf, end) + 1, issues + (0 if has_indices else 1)
+    return -1, 0
+
+
+@_jit
+def _not_proven(
+    buf: np.ndarray,
+    i: int,
+    faces: bool,
+    powers: np.ndarray,
+    extras: np.ndarray,
+    block_issues: np.ndarray,
+    b: int,
+) -> int:
+    """An element at ``i`` not proven: its issues added to its block's (``block_issues[b]`` -1 once one
+    is not counted); the index after it, or -1 (the bytes end first)."""
+    j, c = _count_triangle(buf, i, powers, extras) if faces else _count_vertex(buf, i, powers, extras)
+    if j < 0:
+        block_issues[b] = -1
+        return _skip_value(buf, i)
+    if block_issues[b] >= 0:
+        block_issues[b] += c
+    return j
+
+
+# block states in ``_parse_array``'s ``block_ok``
+_UNPROVEN = 0  # its bytes are parsed and validated later (the exact path)
+_PROVEN = 1  # every element plain and valid: its rows are read
+_COUNTED = 2  # not valid, and its issues counted here (``block_issues``): never parsed, only counted
+
+
+@_jit
+def _close_block(
+    block_ok: np.ndarray, block_issues: np.ndarray, b: int, before: int, listed: int
+) -> tuple[int, bool]:
+    """Block ``b`` done: a block whose items all were counted is left ``_COUNTED`` once the array's
+    earlier blocks hold more than ``listed`` issues (so none of its issues is listed: ``mesh_wire``
+    lists the first ones and counts the rest); (the issues now, whether it is left to be parsed)."""
+    if block_ok[b] == _PROVEN:
+        return before, False
+    counted = block_issues[b] >= 0
+    if counted and before > listed:
+        block_ok[b] = _COUNTED
+        return before + block_issues[b], False
+    block_ok[b] = _UNPROVEN
+    return before + max(block_issues[b], 0), True
+
+
 @_jit
 def _parse_array(
     buf: np.ndarray,
@@ -374,21 +748,27 @@ def _parse_array(
     out_i: np.ndarray,
     block_ok: np.ndarray,
     block_span: np.ndarray,
+    block_issues: np.ndarray,
     max_bad: int,
+    listed: int,
     powers: np.ndarray,
 ) -> tuple[int, int, int]:
     """The array whose ``[`` is at ``start``: (status, elements, the index after its ``]``).
 
     Vertices go to ``out_f`` (``faces`` False), triangles to ``out_i``; per block of ``BLOCK``
-    elements, ``block_ok`` (1: every element proven) and ``block_span`` (its first element's start,
-    its last element's end)."""
+    elements, ``block_ok`` (``_PROVEN``, ``_UNPROVEN`` or ``_COUNTED``: see ``_close_block``),
+    ``block_issues`` (the issues of its elements not proven, -1 when one is not counted here) and
+    ``block_span`` (its first element's start, its last element's end). More than ``max_bad`` blocks
+    left unproven: ``_TOO_MANY_BAD``."""
     n = buf.shape[0]
     cap = out_i.shape[0] if faces else out_f.shape[0]
+    extras = np.empty((_MAX_EXTRA_KEYS, 2), dtype=np.int64)
     i = _ws(buf, start + 1)
     if i < n and buf[i] == 93:
         return _OK, 0, i + 1
     k = 0
     bad = 0
+    issues = 0
     while True:
         if i >= n:
             return _MALFORMED, k, i
@@ -396,16 +776,13 @@ def _parse_array(
             return _TOO_LONG, k, i
         b = k // BLOCK
         if k % BLOCK == 0:
-            block_ok[b] = 1
+            block_ok[b] = _PROVEN
+            block_issues[b] = 0
             block_span[b, 0] = i
         j = _triangle(buf, i, out_i, k) if faces else _vertex(buf, i, out_f, k, powers)
         if j < 0:
-            if block_ok[b] == 1:
-                block_ok[b] = 0
-                bad += 1
-                if bad > max_bad:
-                    return _TOO_MANY_BAD, k, i
-            j = _skip_value(buf, i)
+            block_ok[b] = _UNPROVEN
+            j = _not_proven(buf, i, faces, powers, extras, block_issues, b)
             if j < 0:
                 return _MALFORMED, k, i
         block_span[b, 1] = j
@@ -413,7 +790,14 @@ def _parse_array(
         i = _ws(buf, j)
         if i >= n:
             return _MALFORMED, k, i
-        if buf[i] == 93:
+        last = buf[i] == 93
+        if last or k % BLOCK == 0:
+            issues, parse = _close_block(block_ok, block_issues, b, issues, listed)
+            if parse:
+                bad += 1
+                if bad > max_bad:
+                    return _TOO_MANY_BAD, k, i
+        if last:
             return _OK, k, i + 1
         if buf[i] != 44:
             return _MALFORMED, k, i
@@ -422,12 +806,14 @@ def _parse_array(
 
 class Draft(NamedTuple):
     """One mesh list read by ``split``: ``kind`` "vertices" or "triangles", ``rows`` its ``(n, 3)``
-    array (unproven blocks' rows are garbage), ``unproven`` the ``(block, start byte, end byte)`` of the
-    blocks left to the exact path."""
+    array (the rows of blocks not proven are garbage), ``unproven`` the ``(block, start byte, end byte)``
+    of the blocks left to the exact path, ``counted`` the issues of blocks only counted (block ->
+    issues: a flood's, past the ones ``mesh_wire`` lists)."""
 
     kind: str
     rows: np.ndarray
     unproven: list[tuple[int, int, int]]
+    counted: dict[int, int]
 
 
 class Split(NamedTuple):
@@ -467,7 +853,7 @@ def _next_list(raw: bytes, pos: int) -> tuple[int, int, str]:
 def split(raw: bytes, max_vertices: int, max_triangles: int, max_unproven: int) -> Split | None:
     """The skeleton of ``raw`` and its large mesh lists read (see the module docstring); ``None``: no
     list was worth it, or the fast pass cannot account for the body: more than ``max_unproven``
-    unproven blocks in all (a flood: the pass stops there), a list longer than its bound
+    blocks in all left to parse (unproven, not counted: the pass stops there), a list longer than its bound
     (``max_vertices``, ``max_triangles``: the exact path gives the 413), one it cannot follow to its
     ``]``. The GIL is released while an array is parsed."""
     buf = np.frombuffer(raw, dtype=np.uint8)
@@ -490,21 +876,25 @@ def split(raw: bytes, max_vertices: int, max_triangles: int, max_unproven: int) 
         blocks = -(-cap // BLOCK)
         block_ok = np.zeros(blocks, dtype=np.uint8)
         block_span = np.zeros((blocks, 2), dtype=np.int64)
+        block_issues = np.zeros(blocks, dtype=np.int64)
         dummy_f = np.empty((0, 3), dtype=np.float64)
         dummy_i = np.empty((0, 3), dtype=np.int64)
         status, count, end = _parse_array(
             buf, at, faces, dummy_f if faces else out, out if faces else dummy_i,
-            block_ok, block_span, bad_left, POWERS,
+            block_ok, block_span, block_issues, bad_left, MAX_RELOCATED, POWERS,
         )  # fmt: skip
         if status != _OK:
             return None  # a flood, an over-long list or broken JSON: the exact path, at once
         if count < MIN_ELEMENTS:
             continue  # left in the skeleton: parsed as usual
         used = -(-count // BLOCK)
-        unproven = [(b, int(block_span[b, 0]), int(block_span[b, 1])) for b in range(used) if not block_ok[b]]
+        states = block_ok[:used].tolist()
+        spans = block_span.tolist()
+        unproven = [(b, spans[b][0], spans[b][1]) for b in range(used) if states[b] == _UNPROVEN]
+        counted = {b: int(block_issues[b]) for b in range(used) if states[b] == _COUNTED}
         bad_left -= len(unproven)
         pieces += [raw[done:at], f'"{marker}{len(drafts)}"'.encode()]
-        drafts.append(Draft(kind, out[:count], unproven))
+        drafts.append(Draft(kind, out[:count], unproven, counted))
         done = pos = end
     else:
         if _next_list(raw, pos)[0] >= 0:

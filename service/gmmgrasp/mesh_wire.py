@@ -18,6 +18,7 @@ The JSON schema and the serialised form are the list's (``openapi.yaml`` is unch
 from __future__ import annotations
 
 import contextlib
+import functools
 import operator
 from collections.abc import Callable, Iterable, Iterator
 from contextvars import ContextVar
@@ -39,23 +40,40 @@ COORDINATE_BOUND = 1e6
 _INT64_MAX = np.iinfo(np.int64).max
 _MISSING = object()
 _EXACT_FLOAT = 2.0**53  # every integer below it is a float64
-#: Within ``counting_floods()``: the issues of mesh items counted but not listed (a flood's), else None.
-_UNLISTED: ContextVar[list[int] | None] = ContextVar("gmmgrasp_mesh_unlisted", default=None)
+
+
+class FloodCount:
+    """What ``counting_floods`` counts: ``unlisted``, the issues of mesh items counted but not listed;
+    ``listed``, the issues the mesh lists validated so far raised (listed)."""
+
+    __slots__ = ("listed", "unlisted")
+
+    def __init__(self) -> None:
+        self.unlisted = 0
+        self.listed = 0
+
+
+#: Within ``counting_floods()``: its ``FloodCount``, else None.
+_FLOOD: ContextVar[FloodCount | None] = ContextVar("gmmgrasp_mesh_flood", default=None)
 
 
 @contextlib.contextmanager
-def counting_floods() -> Iterator[list[int]]:
+def counting_floods() -> Iterator[FloodCount]:
     """Within it, a mesh list with more than ``MAX_RELOCATED`` issues lists only its first ones: the
     items after them are counted by ``count_vertex_issues`` / ``count_triangle_issues`` (as pydantic
-    counts) instead of validated, and the count lands in the yielded one-item list. ``wire.decode_request``
-    adds it to the issue total: pydantic spent ~1.6 us on each issue it made (60,000 empty vertices,
-    180,000 issues: 290 ms). Outside it, pydantic validates such a list whole, as the item models would."""
-    unlisted = [0]
-    token = _UNLISTED.set(unlisted)
+    counts) instead of validated, and the count lands in the yielded ``FloodCount.unlisted``;
+    ``wire.decode_request`` adds it to the issue total: pydantic spent ~1.6 us on each issue it made
+    (60,000 empty vertices, 180,000 issues: 290 ms). Once the mesh lists validated so far have raised
+    ``MAX_RELOCATED`` issues, a later list (validated later, so its issues come after those) is counted
+    whole and raises one ``mesh_flood`` issue standing for all of them (256 meshes of 200 empty
+    vertices: 250 ms validated, ~20 ms counted). Outside it, pydantic validates such a list whole, as
+    the item models would."""
+    flood = FloodCount()
+    token = _FLOOD.set(flood)
     try:
-        yield unlisted
+        yield flood
     finally:
-        _UNLISTED.reset(token)
+        _FLOOD.reset(token)
 
 
 _XYZ = operator.itemgetter("x", "y", "z")
@@ -222,8 +240,10 @@ def _valid_index(i: Any) -> bool:
 
 def count_triangle_issues(items: list[Any], adapter: TypeAdapter[list[Any]]) -> int:
     """The issues pydantic gives ``items`` as ``MeshTriangle`` values: a dict of three indices by its
-    bad indices and extra keys; any other item by ``adapter`` (pydantic) alone."""
+    bad indices and extra keys; the other items by ``adapter`` (pydantic), in one call (a list's issues
+    are its items' issues; one call per item cost ~5 us each: 20,000 triangles of two indices, 100 ms)."""
     issues = 0
+    others = []
     for t in items:
         indices = t.get("vertex_indices", _MISSING) if type(t) is dict else None
         if indices is _MISSING:
@@ -231,10 +251,12 @@ def count_triangle_issues(items: list[Any], adapter: TypeAdapter[list[Any]]) -> 
         elif type(indices) is list and len(indices) == 3:
             issues += len(t) - 1 + sum(1 for i in indices if not _valid_index(i))
         else:
-            try:
-                adapter.validate_python([t])
-            except ValidationError as exc:
-                issues += exc.error_count()
+            others.append(t)
+    if others:
+        try:
+            adapter.validate_python(others)
+        except ValidationError as exc:
+            issues += exc.error_count()
     return issues
 
 
@@ -292,30 +314,61 @@ def _relocated(errors: Iterable[tuple[int, ValidationError]], limit: int) -> tup
     return ValidationError.from_exception_data("mesh", details), left_out
 
 
+class NotParsed(Exception):  # noqa: N818  # not an error of the request: a draft that cannot stand in
+    """A ``MeshDraft``'s counted block was needed as items (its issues listed, or the whole list
+    validated): ``wire.decode_split`` declines the draft and the body is decoded as usual. Not a
+    ``ValueError``: pydantic lets it through instead of making it an issue."""
+
+
 class MeshDraft:
     """A mesh list read from a body's bytes (``mesh_json``), standing in for the parsed JSON list:
     ``rows`` ``(n, 3)`` holds the blocks proven valid there; ``unproven`` the parsed items of the others,
-    by block number, which ``MeshList`` validates as it would the list's (same issues, same places).
-    ``kind``: ``MeshVertices`` or ``MeshFaces``, the lists it may stand for."""
+    by block number, which ``MeshList`` validates as it would the list's (same issues, same places);
+    ``counted`` the issues of blocks never parsed (a flood's, counted from the bytes), by block number,
+    past the issues ``MeshList`` lists. ``kind``: ``MeshVertices`` or ``MeshFaces``, the lists it may
+    stand for."""
 
-    __slots__ = ("kind", "rows", "unproven")
+    __slots__ = ("counted", "kind", "rows", "unproven")
 
-    def __init__(self, kind: type[_MeshArray], rows: np.ndarray, unproven: dict[int, list[Any]]) -> None:
+    def __init__(
+        self,
+        kind: type[_MeshArray],
+        rows: np.ndarray,
+        unproven: dict[int, list[Any]],
+        counted: dict[int, int] | None = None,
+    ) -> None:
         self.kind = kind
         self.rows = rows
         self.unproven = unproven
+        self.counted = counted or {}
 
     def __len__(self) -> int:
         return int(self.rows.shape[0])
 
     def parts(self) -> Iterator[tuple[int, np.ndarray | None, list[Any]]]:
-        """(start, rows or ``None``, items) per block: a proven block's rows, an unproven one's items."""
+        """(start, rows or ``None``, items) per block: a proven block's rows, an unproven one's items;
+        raises ``NotParsed`` at a counted block (``rest_issues`` counts those)."""
         for start in range(0, len(self), BLOCK):
-            items = self.unproven.get(start // BLOCK)
+            block = start // BLOCK
+            if block in self.counted:
+                raise NotParsed(f"block {block} was counted, not parsed")
+            items = self.unproven.get(block)
             if items is None:
                 yield start, self.rows[start : start + BLOCK], []
             else:
                 yield start, None, items
+
+    def rest_issues(self, rest: int, count: Callable[[list[Any]], int]) -> int:
+        """The issues of the blocks from item ``rest`` on: the counted ones' and ``count`` of each
+        unproven one's items (proven blocks have none)."""
+        issues = 0
+        for start in range(rest - rest % BLOCK, len(self), BLOCK):
+            block = start // BLOCK
+            if block in self.counted:
+                issues += self.counted[block]
+            elif block in self.unproven:
+                issues += count(self.unproven[block][max(0, rest - start) :])
+        return issues
 
     def items(self) -> list[Any]:
         """The list it stands for, as parsed JSON (the proven rows as the items they were: valid)."""
@@ -381,7 +434,10 @@ class MeshList:
         if type(value) is MeshDraft:
             if value.kind != self.make:
                 raise PydanticCustomError("mesh_type", f"Input should be {self.kind}")
+            self._count_past_listed(value)
             return self._validated(value.parts(), value)
+        if type(value) is list and len(value) >= self.min_length:
+            self._count_past_listed(value)
         if type(value) is not list or len(value) < self.min_length:
             valid = self.adapter().validate_python(value)  # pydantic's own issues (list_type, too_short)
             exact: dict[int, list[int]] = {}
@@ -415,30 +471,48 @@ class MeshList:
             blocks.append(self._rows(valid, start, exact))
         if refused:
             error, left_out = _relocated(refused, MAX_RELOCATED)
-            unlisted = _UNLISTED.get()
-            if left_out and unlisted is not None:  # (outside counting_floods, pydantic raised above)
-                unlisted[0] += left_out
+            flood = _FLOOD.get()
+            if flood is not None:  # (outside counting_floods, pydantic raised above if any were left out)
+                flood.unlisted += left_out
+                flood.listed += error.error_count()
             raise error
         return self._made(np.concatenate(blocks) if blocks else np.empty((0, 3)), exact)
+
+    def _counter(self) -> Callable[[list[Any]], int]:
+        """Items' issues as pydantic counts them (``count_vertex_issues`` / ``count_triangle_issues``)."""
+        if self.make is MeshFaces:
+            return functools.partial(count_triangle_issues, adapter=self.adapter("block"))
+        return count_vertex_issues
 
     def _flood(self, value: list[Any] | MeshDraft, rest: int) -> None:
         """Over ``MAX_RELOCATED`` issues up to item ``rest``: within ``counting_floods`` the items from
         ``rest`` on are counted, not validated (the caller raises the issues so far; a draft's proven
         blocks have none); else pydantic raises every issue of the list."""
-        unlisted = _UNLISTED.get()
-        if unlisted is None:
+        flood = _FLOOD.get()
+        if flood is None:
             whole = value.items() if type(value) is MeshDraft else value
             self.adapter().validate_python(whole)  # raises every issue, natively located
             return
-        if isinstance(value, MeshDraft):
-            rests = [items for start, proven, items in value.parts() if start >= rest and proven is None]
-        else:
-            rests = [value[rest:]]
-        for items in rests:
-            if self.make is MeshFaces:
-                unlisted[0] += count_triangle_issues(items, self.adapter("block"))
-            else:
-                unlisted[0] += count_vertex_issues(items)
+        count = self._counter()
+        rests = value.rest_issues(rest, count) if isinstance(value, MeshDraft) else count(value[rest:])
+        flood.unlisted += rests
+
+    def _count_past_listed(self, value: list[Any] | MeshDraft) -> None:
+        """Within ``counting_floods``, once ``MAX_RELOCATED`` issues are listed: ``value``'s issues counted
+        (none: it is validated as usual), and raised as one ``mesh_flood`` issue, the others added to
+        ``unlisted`` (none of them is among the first ``MAX_RELOCATED`` of the request: they come after)."""
+        flood = _FLOOD.get()
+        if flood is None or flood.listed < MAX_RELOCATED:
+            return
+        count = self._counter()
+        issues = value.rest_issues(0, count) if isinstance(value, MeshDraft) else count(value)
+        if issues:
+            flood.unlisted += issues - 1
+            raise PydanticCustomError(
+                "mesh_flood",
+                "{issues} issues in these {kind}, past the ones listed before them",
+                {"issues": issues, "kind": self.kind},
+            )
 
     def _made(self, array: np.ndarray, exact: dict[int, list[int]]) -> _MeshArray:
         return self.make(array, exact) if exact else self.make(array)

@@ -53,6 +53,7 @@ log = logging.getLogger("gmmgrasp.vetting")
 #: Blocks of ``mesh_wire.BLOCK`` mesh items the compiled pass could not prove that the service process
 #: validates one by one when it decodes a large mesh body itself (``decode_meshes``): one block is 1-5 ms
 #: of GIL (1024 items of three issues each: 3072 issues); a body with more goes to a vetting process.
+#: A flood's blocks past its listed issues are counted in the pass, not validated (``mesh_json``).
 FAST_UNPROVEN = 1
 
 #: What a worker sends back for a refused body: the error's class, message args and attributes.

@@ -390,11 +390,11 @@ def _validated(model: type[M], data: Any, raw: bytes, limits: Limits, dof: int |
                 f"these list lengths has at most {budget}",
                 field="",  # the whole body (RFC 6901)
             )
-    with mesh_wire.counting_floods() as unlisted:  # a mesh flood's issues past the first: counted
+    with mesh_wire.counting_floods() as flood:  # a mesh flood's issues past the first: counted
         try:
             return model.model_validate(data)
         except ValidationError as exc:
-            raise _RequestValidationFailedError(issues_of(exc), exc.error_count() + unlisted[0]) from None
+            raise _RequestValidationFailedError(issues_of(exc), exc.error_count() + flood.unlisted) from None
 
 
 #: The request models that carry meshes (``obstacles`` and ``target``), read by ``decode_split``.
@@ -425,10 +425,13 @@ def decode_split(
             if len(items) != min(mesh_wire.BLOCK, len(draft.rows) - block * mesh_wire.BLOCK):
                 return None  # not the elements the fast pass counted
             unproven[block] = items
-        drafts.append(mesh_wire.MeshDraft(_MESH_KINDS[draft.kind], draft.rows, unproven))
+        drafts.append(mesh_wire.MeshDraft(_MESH_KINDS[draft.kind], draft.rows, unproven, draft.counted))
     if _place(data, parts.marker, drafts) != len(drafts):
         return None
-    return _validated(model, data, raw, limits, dof)
+    try:
+        return _validated(model, data, raw, limits, dof)
+    except mesh_wire.NotParsed:  # a counted block's items were needed after all: decode as usual
+        return None
 
 
 def _place(data: Any, marker: str, drafts: list[mesh_wire.MeshDraft]) -> int:

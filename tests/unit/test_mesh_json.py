@@ -18,6 +18,7 @@ from typing import Any
 
 import mesh_cases as tmw
 import numpy as np
+import pydantic_core
 import pytest
 
 from gmmgrasp import mesh_json, mesh_wire, wire
@@ -277,10 +278,155 @@ def test_the_vetter_decodes_a_large_mesh_without_a_worker() -> None:
         decoded = vetter.decode(PlanRequest, raw, LIMITS, dof=7)
         assert decoded == wire.decode_request(PlanRequest, raw, LIMITS, dof=7)
         assert vetter._executor is None  # no vetting process was needed
-        flood = tmw.wire_bytes(plan({**tmw.MESH, "vertices": [{}] * n}))
+        flood = tmw.wire_bytes(plan({**tmw.MESH, "vertices": [{"x": "a", "y": "b", "z": "c"}] * n}))
         with pytest.raises(GmmGraspError) as info:
             vetter.decode(PlanRequest, flood, LIMITS, dof=7)
         assert getattr(info.value, "total", None) == 3 * n
-        assert vetter._executor is not None  # the flood went to a worker
+        assert vetter._executor is None  # its issues were counted from the bytes: still no process
+        nested = tmw.wire_bytes(plan({**tmw.MESH, "vertices": [{"x": "\\"}] * n}))  # not counted there
+        with pytest.raises(GmmGraspError) as info:
+            vetter.decode(PlanRequest, nested, LIMITS, dof=7)
+        assert getattr(info.value, "total", None) == 3 * n
+        assert vetter._executor is not None  # that flood went to a worker
     finally:
         vetter.shutdown()
+
+
+# ------------------------------------------------------------------------------------- counted floods
+
+
+def _counted(parts: mesh_json.Split | None) -> int:
+    return 0 if parts is None else sum(len(d.counted) for d in parts.drafts)
+
+
+@pytest.mark.parametrize(
+    ("vertices", "counted"),
+    [
+        ([{"x": "a", "y": "b", "z": "c"}], True),
+        ([{}], True),
+        ([1, "a", True, None], True),
+        ([{"x": 1, "w": 4, "v": None}], True),  # (as many members as a vertex: the budget holds)
+        ([{"x": 2e6, "y": -1e6, "q": "a b"}], True),
+        ([{"x": 2e6, "y": -1e6, "q": "\\"}], False),  # an escape: not counted
+        ([{"x": [0.0, {"a": None}]}, [1, []]], True),  # nested values: one issue each
+        ([{"x": [10**30]}], False),  # a number past 19 digits in it: not counted
+    ],
+    ids=["three strings", "empty", "scalars", "two extra keys", "bounds", "an escape", "nested", "long"],
+)
+def test_a_flood_counted_from_the_bytes_is_decided_in_the_pass(vertices: list[Any], counted: bool) -> None:
+    """A flood in the forms the pass counts (``_count_vertex``) leaves one block to pydantic (its first
+    issues are listed) and counts the rest: the exact verdict, one block parsed. Other floods are left
+    to the exact path whole."""
+    flood = (vertices * (LIMITS.max_mesh_vertices // len(vertices) + 1))[: LIMITS.max_mesh_vertices]
+    raw = tmw.wire_bytes(plan({**tmw.MESH, "vertices": flood}))
+    assert check(raw, max_unproven=1) == ("fast" if counted else "not split")
+    parts = mesh_json.split(raw, LIMITS.max_mesh_vertices, LIMITS.max_mesh_triangles, 1)
+    assert _counted(parts) == (len(flood) // mesh_wire.BLOCK if counted else 0)
+
+
+@pytest.mark.parametrize(
+    ("triangles", "counted"),
+    [
+        ([{}], True),
+        ([{"vertex_indices": ["a", -1, 2.5], "x": 0}], True),
+        ([{"x": 1}], True),
+        ([{"vertex_indices": [0, 1]}, {"vertex_indices": ["a"]}, {"vertex_indices": []}], True),
+        ([{"vertex_indices": [0, 1, 2, 3]}, {"vertex_indices": "012"}, {"vertex_indices": None}], True),
+        ([[0, 1, 2], "a", None, 1], True),
+        ([{"vertex_indices": [0, 1, 2.0**60]}], False),  # a whole float past 2^53: pydantic's
+    ],
+    ids=["empty", "bad indices and a key", "another key", "fewer", "more, not a list", "not objects", "big"],
+)
+def test_a_triangle_flood_counted_from_the_bytes_is_decided_in_the_pass(
+    triangles: list[Any], counted: bool
+) -> None:
+    flood = (triangles * LIMITS.max_mesh_triangles)[: LIMITS.max_mesh_triangles]
+    raw = tmw.wire_bytes(plan({**tmw.MESH, "triangles": flood}))
+    assert check(raw, max_unproven=1) == ("fast" if counted else "not split")
+    parts = mesh_json.split(raw, LIMITS.max_mesh_vertices, LIMITS.max_mesh_triangles, 1)
+    assert _counted(parts) == (len(flood) // mesh_wire.BLOCK if counted else 0)
+
+
+#: Values and keys of the forms ``_count_vertex`` / ``_count_triangle`` count, then others
+_NON_FINITE = [float("nan"), float("inf"), -float("inf")]
+_NESTED: list[Any] = [[], {}, [1.0], {"a": [None, "b", {}]}]
+_VERTEX_VALUES: list[Any] = [0.5, -3, 2e6, -1e6, 1e6, 1e300, "0.1", True, False, None, *_NON_FINITE, *_NESTED]
+_VERTEX_VALUES_NOT_COUNTED: list[Any] = [10**30, "\\", [10**30], {"\\": 1}]
+_VERTEX_KEYS = ["x", "y", "z", "x", "y", "z", "w", "xx", "", "vertex_indices"]
+_INDEX_VALUES: list[Any] = [0, 7, -1, 1.0, 1.5, -0.0, -3.0, 1e3, "2", True, None, 2**63]
+_INDEX_VALUES += [*_NON_FINITE, *_NESTED]
+_INDEX_VALUES_NOT_COUNTED: list[Any] = [2.0**60, 10**30, 1e400, ["\\"]]
+
+
+def _random_item(rng: random.Random, faces: bool, plain: bool) -> Any:
+    """An item from a grammar of the forms the pass counts (``plain``) or of those and the ones it does
+    not (nested values, escaped keys, NaN, indices of other shapes), mostly objects."""
+    roll = rng.random()
+    if roll < 0.1:
+        return rng.choice([1, "a", None, True, [0, 1, 2]] if plain else [[10**30], 1e400])
+    if faces:
+        values = _INDEX_VALUES if plain else _INDEX_VALUES + _INDEX_VALUES_NOT_COUNTED
+        item: dict[str, Any] = {}
+        if roll < 0.85:
+            length = rng.choice([3, 3, 3, 0, 1, 2, 4, 7])
+            item["vertex_indices"] = [rng.choice(values) for _ in range(length)]
+            if rng.random() < 0.05:
+                item["vertex_indices"] = rng.choice(values)
+        for _ in range(rng.choice([0, 0, 1, 2])):
+            item[rng.choice(["x", "w", "vertex_index"] if plain else ["x", "\\u0076"])] = rng.choice(values)
+        return item
+    values = _VERTEX_VALUES if plain else _VERTEX_VALUES + _VERTEX_VALUES_NOT_COUNTED
+    return {rng.choice(_VERTEX_KEYS): rng.choice(values) for _ in range(rng.randint(0, 5))}
+
+
+def _with_repeats(raw: bytes, rng: random.Random) -> bytes:
+    """``raw`` with a few members written twice (the parser keeps the last): a form never counted."""
+    for _ in range(rng.randint(0, 2)):
+        raw = raw.replace(b'{"x":0.5', b'{"x":"a","x":0.5', 1)
+    return raw
+
+
+def test_random_floods_get_the_exact_verdict_counted_or_not() -> None:
+    """Floods of random items, mixed with valid ones in random proportions and places, over both lists:
+    the same verdict, issues and count as the exact path, whether the pass counted them or not."""
+    rng = random.Random(20261218)
+    outcomes = set()
+    counted = 0
+    for trial in range(60):
+        faces = trial % 2 == 1
+        n = tmw.N_TRIANGLES if faces else tmw.N_VERTICES
+        valid = tmw.TRIANGLES if faces else tmw.VERTICES
+        bad_share = rng.choice([0.002, 0.05, 0.5, 1.0])
+        plain = rng.random() < 0.6
+        items = [_random_item(rng, faces, plain) if rng.random() < bad_share else valid[i] for i in range(n)]
+        mesh = {**tmw.MESH, ("triangles" if faces else "vertices"): items}
+        raw = _with_repeats(tmw.wire_bytes(plan(mesh)), rng)
+        max_unproven = rng.choice([1, 2, 8])
+        outcomes.add(check(raw, max_unproven=max_unproven))
+        parts = mesh_json.split(raw, LIMITS.max_mesh_vertices, LIMITS.max_mesh_triangles, max_unproven)
+        counted += _counted(parts)
+    assert "fast" in outcomes and counted > 0
+
+
+_TOKENS = [b"[", b"]", b"{", b"}", b",", b":", b'"a"', b'"x"', b'"\\n"', b"1", b"-0.5e3", b"01", b"1.", b"-"]
+_TOKENS += [b"true", b"nul", b"NaN", b"-Infinity", b"Inf", b" ", b"\n", b'"', b"\xff", b"00", b"1e"]
+
+
+def test_what_the_pass_counts_is_valid_json_where_it_says() -> None:
+    """Counted blocks are never parsed, so ``_scalar`` (a value never valid where it stands, nested or
+    not) must accept only JSON the parser takes, ending where it ends: random token strings, kept
+    where it accepts them, are JSON up to the end it gives (the caller checks what follows)."""
+    rng = random.Random(7)
+    accepted = 0
+    for _ in range(20_000):
+        text = b"".join(rng.choice(_TOKENS) for _ in range(rng.randint(1, 12)))
+        text = rng.choice([b"[", b"{", b""]) + text
+        buf = np.frombuffer(text + b",", dtype=np.uint8).copy()
+        end, kind, _, _ = mesh_json._scalar(buf, 0, mesh_json.POWERS)
+        if kind == mesh_json._NOT_PLAIN:
+            assert end < 0
+            continue
+        accepted += 1
+        # raises if it is not JSON; a value that opens a container and is valid JSON ends where it closes
+        pydantic_core.from_json(text[:end])
+    assert accepted > 1000

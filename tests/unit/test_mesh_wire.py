@@ -142,16 +142,61 @@ def test_blocks_cover_every_item() -> None:
     assert mesh_wire.MAX_RELOCATED < N_VERTICES // 37  # "just over the relocation cap" is over it
 
 
-def _counted_verdict(body: Any) -> tuple[int, list[tuple[Any, ...]]] | None:
-    """``MeshObstacle``'s verdict within ``counting_floods`` (as ``wire.decode_request`` validates): the
-    listed issues and the count, the unlisted ones included."""
-    with mesh_wire.counting_floods() as unlisted:
+def _counted_verdict(
+    body: Any, model: type[WireModel] = MeshObstacle
+) -> tuple[int, list[tuple[Any, ...]]] | None:
+    """``model``'s verdict within ``counting_floods`` (as ``wire.decode_request`` validates): the listed
+    issues and the count, the unlisted ones included."""
+    with mesh_wire.counting_floods() as flood:
         try:
-            MeshObstacle.model_validate(body)
+            model.model_validate(body)
         except ValidationError as exc:
             issues = [(tuple(e["loc"]), e["msg"], e["type"]) for e in exc.errors(include_url=False)]
-            return exc.error_count() + unlisted[0], issues
+            return exc.error_count() + flood.unlisted, issues
     return None
+
+
+class Scene(WireModel):
+    obstacles: list[MeshObstacle]
+    target: MeshObstacle | None = None
+
+
+class ReferenceScene(WireModel):
+    obstacles: list[ReferenceMesh]
+    target: ReferenceMesh | None = None
+
+
+def _small(vertices: list[Any], triangles: list[Any] | None = None) -> dict[str, Any]:
+    triangles = triangles or MESH["triangles"][:5]
+    return {"type": "mesh", "pose": POSE, "vertices": vertices, "triangles": triangles}
+
+
+def test_many_small_floods_are_counted_past_the_listed_issues() -> None:
+    """Once the mesh lists validated so far listed ``MAX_RELOCATED`` issues, a later list is counted
+    whole (one ``mesh_flood`` issue stands for its issues): the count and the first issues are still
+    the item models', over many meshes and both lists, valid ones between."""
+    rng = random.Random(5)
+    bad: list[Any] = [{}, {"x": "a"}, 1, None, {"x": 0, "y": 0, "z": 0, "w": 1}]
+    for trial in range(30):
+        obstacles = []
+        for _ in range(rng.randint(2, 60)):
+            if rng.random() < 0.3:
+                obstacles.append(_small(MESH["vertices"][:200]))  # valid
+            else:
+                share = rng.choice([0.005, 0.02, 0.7])  # a few issues, or a flood
+                vertices = [rng.choice(bad) if rng.random() < share else v for v in MESH["vertices"][:200]]
+                forms = [{}, {"vertex_indices": [0, -1, 2]}]
+                triangles = [rng.choice(forms) if rng.random() < share else t for t in MESH["triangles"][:50]]
+                obstacles.append(_small(vertices, triangles if trial % 2 else None))
+        body = {"obstacles": obstacles, "target": obstacles[0] if trial % 3 == 0 else None}
+        reference = _verdict(ReferenceScene, body)
+        counted = _counted_verdict(body, Scene)
+        assert reference is not None and counted is not None
+        assert counted[0] == reference[0]
+        assert counted[1][: wire.MAX_ISSUES] == reference[1][: wire.MAX_ISSUES]
+        assert wire.MAX_ISSUES <= mesh_wire.MAX_RELOCATED  # (what makes the first issues the same)
+    valid = {"obstacles": [_small(MESH["vertices"][:200])] * 3}
+    assert _counted_verdict(valid, Scene) is None
 
 
 @pytest.mark.parametrize("case", FLOODS)

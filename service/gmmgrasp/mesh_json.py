@@ -37,20 +37,20 @@ from __future__ import annotations
 
 import math
 import os
-from typing import NamedTuple
 
 import numpy as np
 from numba import njit
 
-from gmmgrasp.mesh_wire import BLOCK, COORDINATE_BOUND, MAX_RELOCATED
+from gmmgrasp.mesh_wire import BLOCK, COORDINATE_BOUND, MAX_RELOCATED, Draft, Split
 
 _jit = njit(cache=True, nogil=True, error_model="numpy")
 
-#: Arrays of fewer elements are left to the exact path (a small list costs little there).
-MIN_ELEMENTS = BLOCK
-#: Candidate keys looked at per body (outside the arrays read); past that the body takes the exact path
-#: (a valid request has two per mesh, and a handful of meshes is what the fast pass is for).
-MAX_CANDIDATES = 64
+#: Arrays of fewer elements are left in the skeleton (parsed as usual: a short list costs little there).
+MIN_ELEMENTS = 16
+#: Candidate keys looked at per body (outside the arrays read); past that the body takes the exact path.
+#: A valid request has two per mesh: 256 obstacles and a target (256 meshes of 234 vertices, 4.9 MB,
+#: were 108 ms to refuse at their last index by the exact path; read here, ~20 ms).
+MAX_CANDIDATES = 2 * 257 + 64
 
 # kernel statuses
 _OK = 0  # parsed to its closing "]" (some blocks may be unproven)
@@ -804,26 +804,6 @@ def _parse_array(
         i = _ws(buf, i + 1)
 
 
-class Draft(NamedTuple):
-    """One mesh list read by ``split``: ``kind`` "vertices" or "triangles", ``rows`` its ``(n, 3)``
-    array (the rows of blocks not proven are garbage), ``unproven`` the ``(block, start byte, end byte)``
-    of the blocks left to the exact path, ``counted`` the issues of blocks only counted (block ->
-    issues: a flood's, past the ones ``mesh_wire`` lists)."""
-
-    kind: str
-    rows: np.ndarray
-    unproven: list[tuple[int, int, int]]
-    counted: dict[int, int]
-
-
-class Split(NamedTuple):
-    """``skeleton``: the body with each draft's array replaced by the JSON string ``marker + str(k)``."""
-
-    skeleton: bytes
-    marker: str
-    drafts: list[Draft]
-
-
 _KEYS = ((b'"vertices"', "vertices"), (b'"triangles"', "triangles"))
 _WS = b" \t\r\n"
 
@@ -853,9 +833,9 @@ def _next_list(raw: bytes, pos: int) -> tuple[int, int, str]:
 def split(raw: bytes, max_vertices: int, max_triangles: int, max_unproven: int) -> Split | None:
     """The skeleton of ``raw`` and its large mesh lists read (see the module docstring); ``None``: no
     list was worth it, or the fast pass cannot account for the body: more than ``max_unproven``
-    blocks in all left to parse (unproven, not counted: the pass stops there), a list longer than its bound
-    (``max_vertices``, ``max_triangles``: the exact path gives the 413), one it cannot follow to its
-    ``]``. The GIL is released while an array is parsed."""
+    blocks in all left to parse (unproven, not counted: the pass stops there), more items than the
+    bound of all meshes together (``max_vertices``, ``max_triangles``: the exact path gives the 413),
+    a list it cannot follow to its ``]``. The GIL is released while an array is parsed."""
     buf = np.frombuffer(raw, dtype=np.uint8)
     marker = "gmmgrasp-mesh-" + os.urandom(12).hex() + "-"
     pieces: list[bytes] = []
@@ -863,6 +843,13 @@ def split(raw: bytes, max_vertices: int, max_triangles: int, max_unproven: int) 
     done = 0  # bytes of raw up to here are in pieces
     bad_left = max_unproven
     pos = 0
+    # one array per kind, the bound of all meshes together; each list read after the ones before it
+    rows = {False: np.empty((max_vertices, 3)), True: np.empty((max_triangles, 3), dtype=np.int64)}
+    used = {False: 0, True: 0}
+    blocks = -(-max(max_vertices, max_triangles) // BLOCK)
+    block_ok = np.zeros(blocks, dtype=np.uint8)
+    block_span = np.zeros((blocks, 2), dtype=np.int64)
+    block_issues = np.zeros(blocks, dtype=np.int64)
     for _ in range(MAX_CANDIDATES):
         key, at, kind = _next_list(raw, pos)
         if key < 0:
@@ -871,30 +858,24 @@ def split(raw: bytes, max_vertices: int, max_triangles: int, max_unproven: int) 
         if at < 0:
             continue  # the key of something else than an array
         faces = kind == "triangles"
-        cap = max_triangles if faces else max_vertices
-        out = np.empty((cap, 3), dtype=np.int64 if faces else np.float64)
-        blocks = -(-cap // BLOCK)
-        block_ok = np.zeros(blocks, dtype=np.uint8)
-        block_span = np.zeros((blocks, 2), dtype=np.int64)
-        block_issues = np.zeros(blocks, dtype=np.int64)
-        dummy_f = np.empty((0, 3), dtype=np.float64)
-        dummy_i = np.empty((0, 3), dtype=np.int64)
+        out = rows[faces][used[faces] :]
         status, count, end = _parse_array(
-            buf, at, faces, dummy_f if faces else out, out if faces else dummy_i,
+            buf, at, faces, rows[False][:0] if faces else out, out if faces else rows[True][:0],
             block_ok, block_span, block_issues, bad_left, MAX_RELOCATED, POWERS,
         )  # fmt: skip
         if status != _OK:
             return None  # a flood, an over-long list or broken JSON: the exact path, at once
         if count < MIN_ELEMENTS:
             continue  # left in the skeleton: parsed as usual
-        used = -(-count // BLOCK)
-        states = block_ok[:used].tolist()
-        spans = block_span.tolist()
-        unproven = [(b, spans[b][0], spans[b][1]) for b in range(used) if states[b] == _UNPROVEN]
-        counted = {b: int(block_issues[b]) for b in range(used) if states[b] == _COUNTED}
+        n_blocks = -(-count // BLOCK)
+        states = block_ok[:n_blocks].tolist()
+        spans = block_span[:n_blocks].tolist()
+        unproven = [(b, spans[b][0], spans[b][1]) for b in range(n_blocks) if states[b] == _UNPROVEN]
+        counted = {b: int(block_issues[b]) for b in range(n_blocks) if states[b] == _COUNTED}
         bad_left -= len(unproven)
         pieces += [raw[done:at], f'"{marker}{len(drafts)}"'.encode()]
         drafts.append(Draft(kind, out[:count], unproven, counted))
+        used[faces] += count
         done = pos = end
     else:
         if _next_list(raw, pos)[0] >= 0:

@@ -23,7 +23,7 @@ import operator
 from collections.abc import Callable, Iterable, Iterator
 from contextvars import ContextVar
 from itertools import chain
-from typing import Annotated, Any
+from typing import Annotated, Any, NamedTuple
 
 import numpy as np
 import pydantic_core
@@ -312,6 +312,27 @@ def _relocated(errors: Iterable[tuple[int, ValidationError]], limit: int) -> tup
                 )
             )
     return ValidationError.from_exception_data("mesh", details), left_out
+
+
+class Draft(NamedTuple):
+    """One mesh list read by ``mesh_json.split`` (defined here: a vetting process, which never loads
+    numba, unpickles it): ``kind`` "vertices" or "triangles", ``rows`` its ``(n, 3)``
+    array (the rows of blocks not proven are garbage), ``unproven`` the ``(block, start byte, end byte)``
+    of the blocks left to the exact path, ``counted`` the issues of blocks only counted (block ->
+    issues: a flood's, past the ones ``mesh_wire`` lists)."""
+
+    kind: str
+    rows: np.ndarray
+    unproven: list[tuple[int, int, int]]
+    counted: dict[int, int]
+
+
+class Split(NamedTuple):
+    """``skeleton``: the body with each draft's array replaced by the JSON string ``marker + str(k)``."""
+
+    skeleton: bytes
+    marker: str
+    drafts: list[Draft]
 
 
 class NotParsed(Exception):  # noqa: N818  # not an error of the request: a draft that cannot stand in

@@ -43,6 +43,7 @@ from typing import Any, TypeVar
 from pydantic import BaseModel
 
 from gmmgrasp.errors import GmmGraspError, ServiceBusyError
+from gmmgrasp.mesh_wire import Split
 from gmmgrasp.settings import Limits
 from gmmgrasp.wire import MESH_MODELS, check_values, count_values, decode_request, decode_split
 
@@ -55,6 +56,9 @@ log = logging.getLogger("gmmgrasp.vetting")
 #: of GIL (1024 items of three issues each: 3072 issues); a body with more goes to a vetting process.
 #: A flood's blocks past its listed issues are counted in the pass, not validated (``mesh_json``).
 FAST_UNPROVEN = 1
+#: Blocks left unproven that a vetting process still decodes from the split (``decode_meshes``); more,
+#: and it decodes the body as usual.
+WORKER_UNPROVEN = 16
 
 #: What a worker sends back for a refused body: the error's class, message args and attributes.
 _Refusal = tuple[type[GmmGraspError], tuple[Any, ...], dict[str, Any]]
@@ -62,8 +66,11 @@ _Refusal = tuple[type[GmmGraspError], tuple[Any, ...], dict[str, Any]]
 _Verdict = BaseModel | _Refusal
 
 
-def _vet(model: type[BaseModel], raw: bytes, limits: Limits, dof: int | None) -> _Verdict:
-    """In a worker process: the ``model`` that ``raw`` decodes to, else the error it raised.
+def _vet(
+    model: type[BaseModel], raw: bytes, limits: Limits, dof: int | None, parts: Split | None = None
+) -> _Verdict:
+    """In a worker process: the ``model`` that ``raw`` decodes to, else the error it raised; from
+    ``parts`` (``mesh_json.split(raw)``, made in the service) when given and they account for it.
 
     ``raw`` passed ``check_values`` in the service already. The error travels as its parts: the
     package's errors take keyword or differently named arguments, which ``pickle``'s default
@@ -75,7 +82,12 @@ def _vet(model: type[BaseModel], raw: bytes, limits: Limits, dof: int | None) ->
     parsed: list[Any] = []
     gc.disable()
     try:
-        verdict: _Verdict = decode_request(model, raw, limits, dof=dof, checked=True, spare=parsed.append)
+        split = decode_split(model, raw, parts, limits, dof=dof) if parts is not None else None
+        verdict: _Verdict = (
+            split
+            if split is not None
+            else decode_request(model, raw, limits, dof=dof, checked=True, spare=parsed.append)
+        )
     except GmmGraspError as exc:
         verdict = type(exc), exc.args, dict(vars(exc))
     finally:
@@ -216,9 +228,10 @@ class BodyVetter:
         return self.workers == 0 or (size <= self.inline_bytes and values <= self.inline_values)
 
     def submit(
-        self, model: type[BaseModel], raw: bytes, limits: Limits, dof: int | None
+        self, model: type[BaseModel], raw: bytes, limits: Limits, dof: int | None, parts: Split | None = None
     ) -> Future[_Verdict] | None:
-        """Start vetting ``raw`` in a worker; ``None`` when no worker can (it died: decode here).
+        """Start vetting ``raw`` (with its ``parts``, if split) in a worker; ``None`` when no worker can
+        (it died: decode here).
 
         Raises ``ServiceBusyError`` when ``workers + queue`` bodies are already being vetted."""
         if not self._slots.acquire(blocking=False):
@@ -229,7 +242,7 @@ class BodyVetter:
             )
         pool = self._pool()
         try:
-            future = pool.submit(_vet, model, raw, limits, dof)
+            future = pool.submit(_vet, model, raw, limits, dof, parts)
         except BrokenProcessPool:
             self._slots.release()
             self._reset(pool)
@@ -266,10 +279,10 @@ class BodyVetter:
         values = check_values(model, raw, limits, dof=dof)
         if self._inline(len(raw), values):
             return decode_request(model, raw, limits, dof=dof, checked=True)
-        fast = self.decode_meshes(model, raw, limits, dof)
+        fast, parts = self.decode_meshes(model, raw, limits, dof)
         if fast is not None:
             return fast
-        decoded = self.outcome(model, self.submit(model, raw, limits, dof))
+        decoded = self.outcome(model, self.submit(model, raw, limits, dof, parts))
         return decoded if decoded is not None else decode_request(model, raw, limits, dof=dof, checked=True)
 
     async def decode_async(
@@ -278,16 +291,19 @@ class BodyVetter:
         """``decode`` for the event loop: a small body checked and decoded in place (at most
         ``inline_bytes``, ``inline_values``: a few ms), a large one checked in a thread and decoded in a
         worker (the loop is free meanwhile). ``values``: the body's ``,`` and ``:`` bytes, if counted."""
+        parts: Split | None = None
         if self.workers == 0 or len(raw) <= self.inline_bytes:
             values = check_values(model, raw, limits, dof=dof, values=values)
         else:
-            counted, fast = await asyncio.to_thread(self._checked_meshes, model, raw, limits, dof, values)
+            counted, (fast, parts) = await asyncio.to_thread(
+                self._checked_meshes, model, raw, limits, dof, values
+            )
             if fast is not None:
                 return fast
             values = counted
         if self._inline(len(raw), values):
             return decode_request(model, raw, limits, dof=dof, checked=True)
-        future = self.submit(model, raw, limits, dof)
+        future = self.submit(model, raw, limits, dof, parts)
         if future is not None:
             await asyncio.wait((asyncio.wrap_future(future),))
         decoded = self.outcome(model, future)
@@ -295,26 +311,33 @@ class BodyVetter:
             return decoded
         return await asyncio.to_thread(decode_request, model, raw, limits, dof=dof, checked=True)
 
-    def decode_meshes(self, model: type[M], raw: bytes, limits: Limits, dof: int | None) -> M | None:
-        """``raw`` (passing ``check_values``, too large to decode here) decoded here when its large mesh
-        lists can be read from its bytes (``mesh_json.split``, compiled, the GIL released) and what is
-        left is small (at most ``inline_bytes`` and ``inline_values``, and ``FAST_UNPROVEN`` blocks
-        of mesh items to validate one by one); ``None``: decode it as usual. The verdict, issues and
-        count are ``decode_request``'s (``wire.decode_split``)."""
+    def decode_meshes(
+        self, model: type[M], raw: bytes, limits: Limits, dof: int | None
+    ) -> tuple[M | None, Split | None]:
+        """``raw`` (passing ``check_values``, too large to decode here) decoded here when its mesh lists
+        can be read from its bytes (``mesh_json.split``, compiled, the GIL released) and what is left is
+        small (at most ``inline_bytes`` and ``inline_values``, and ``FAST_UNPROVEN`` blocks of mesh
+        items to validate one by one): (the model, ``None``). Else (``None``, the split for a vetting
+        process to decode from, or ``None``: decode the body as usual). The verdict, issues and count
+        are ``decode_request``'s (``wire.decode_split``)."""
         if model not in MESH_MODELS:
-            return None
+            return None, None
         from gmmgrasp import mesh_json  # numba: not imported by the vetting processes
 
-        parts = mesh_json.split(raw, limits.max_mesh_vertices, limits.max_mesh_triangles, FAST_UNPROVEN)
-        if parts is None or len(parts.skeleton) > self.inline_bytes:
-            return None
-        if count_values(parts.skeleton) > self.inline_values:
-            return None
-        return decode_split(model, raw, parts, limits, dof=dof)
+        parts = mesh_json.split(raw, limits.max_mesh_vertices, limits.max_mesh_triangles, WORKER_UNPROVEN)
+        if parts is None:
+            return None, None
+        if (
+            sum(len(draft.unproven) for draft in parts.drafts) > FAST_UNPROVEN
+            or len(parts.skeleton) > self.inline_bytes
+            or count_values(parts.skeleton) > self.inline_values
+        ):
+            return None, parts
+        return decode_split(model, raw, parts, limits, dof=dof), None
 
     def _checked_meshes(
         self, model: type[M], raw: bytes, limits: Limits, dof: int | None, values: int | None
-    ) -> tuple[int, M | None]:
+    ) -> tuple[int, tuple[M | None, Split | None]]:
         """``check_values`` and then ``decode_meshes`` (in one thread of the event loop's)."""
         counted = check_values(model, raw, limits, dof=dof, values=values)
         return counted, self.decode_meshes(model, raw, limits, dof)

@@ -21,7 +21,7 @@ import numpy as np
 import pydantic_core
 import pytest
 
-from gmmgrasp import mesh_json, mesh_wire, wire
+from gmmgrasp import mesh_json, mesh_wire, vetting, wire
 from gmmgrasp.errors import GmmGraspError
 from gmmgrasp.schemas import BasePlacementRequest, MotionRequest, PlanRequest
 from gmmgrasp.settings import Limits
@@ -295,7 +295,7 @@ def test_the_vetter_decodes_a_large_mesh_without_a_worker() -> None:
 # ------------------------------------------------------------------------------------- counted floods
 
 
-def _counted(parts: mesh_json.Split | None) -> int:
+def _counted(parts: mesh_wire.Split | None) -> int:
     return 0 if parts is None else sum(len(d.counted) for d in parts.drafts)
 
 
@@ -430,3 +430,49 @@ def test_what_the_pass_counts_is_valid_json_where_it_says() -> None:
         # raises if it is not JSON; a value that opens a container and is valid JSON ends where it closes
         pydantic_core.from_json(text[:end])
     assert accepted > 1000
+
+
+def _many_small_meshes(last_bad: bool) -> bytes:
+    """256 meshes of 234 vertices and 78 triangles: the bounds of all meshes together, in short lists."""
+    rng = random.Random(4)
+    vertices = [{"x": rng.random(), "y": rng.random(), "z": rng.random()} for _ in range(234)]
+    triangles = [{"vertex_indices": [i, i + 1, i + 2]} for i in range(78)]
+    mesh = {"type": "mesh", "pose": POSE, "vertices": vertices, "triangles": triangles}
+    meshes = [mesh] * 256
+    if last_bad:
+        meshes[-1] = {**meshes[-1], "triangles": [*triangles[:-1], {"vertex_indices": [0, 1, -1]}]}
+    return tmw.wire_bytes(plan(*meshes))
+
+
+@pytest.mark.parametrize("last_bad", [False, True], ids=["valid", "last index bad"])
+def test_many_short_mesh_lists_are_read_in_the_pass(last_bad: bool) -> None:
+    raw = _many_small_meshes(last_bad)
+    assert check(raw, max_unproven=1) == "fast"
+    parts = mesh_json.split(raw, LIMITS.max_mesh_vertices, LIMITS.max_mesh_triangles, 1)
+    assert parts is not None and len(parts.drafts) == 512 and len(parts.skeleton) < 100_000
+    extra = LIMITS.max_mesh_vertices - 256 * 234 + 1  # one vertex past the bound of all meshes
+    over = raw.replace(b'"vertices":[', b'"vertices":[' + b'{"x":0,"y":0,"z":0},' * extra, 1)
+    assert check(over, max_unproven=1) == "not split"  # the exact path gives the 413
+
+
+def test_a_vetting_process_decodes_from_the_split() -> None:
+    """A body whose skeleton is too large to decode in the service (256 meshes: ~5,000 values) goes to
+    a vetting process with its split, which decodes it as the exact path does."""
+    vetter = BodyVetter(workers=1, queue=1, inline_bytes=262_144, retry_after=1.0)
+    try:
+        for last_bad in (False, True):
+            raw = _many_small_meshes(last_bad)
+            fast, parts = vetter.decode_meshes(PlanRequest, raw, LIMITS, dof=7)
+            assert fast is None and parts is not None  # for a process
+            reference = _outcome(lambda raw=raw: wire.decode_request(PlanRequest, raw, LIMITS, dof=7))
+            assert _outcome(lambda raw=raw: vetter.decode(PlanRequest, raw, LIMITS, dof=7)) == reference
+            verdict = vetting._vet(PlanRequest, raw, LIMITS, 7, parts)  # what the process runs
+            if not isinstance(verdict, PlanRequest):
+                verdict = _outcome(lambda v=verdict: _raise(v))
+            assert verdict == reference
+    finally:
+        vetter.shutdown()
+
+
+def _raise(refusal: Any) -> Any:
+    raise vetting._rebuild(refusal)

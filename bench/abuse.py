@@ -281,6 +281,29 @@ def _mesh_flood(vertices: list[Any]) -> dict[str, Any]:
     return {**TEMPLATE, "obstacles": [mesh]}
 
 
+def _triangle_flood(triangles: list[Any]) -> dict[str, Any]:
+    """A plan whose one mesh has three valid vertices and ``triangles`` (within ``max_mesh_triangles``)."""
+    vertices = [{"x": 0.0, "y": 0.0, "z": 0.0}, {"x": 0.1, "y": 0.0, "z": 0.0}, {"x": 0.0, "y": 0.1, "z": 0}]
+    mesh = {"type": "mesh", "pose": POSE, "vertices": vertices, "triangles": triangles}
+    return {**TEMPLATE, "obstacles": [mesh]}
+
+
+def _many_meshes(vertices: list[Any], triangles: list[Any], last_index_bad: bool = False) -> dict[str, Any]:
+    """A plan of 256 mesh obstacles (``max_obstacles``), each with these lists; ``last_index_bad``: the
+    last mesh's last index -1."""
+    mesh: dict[str, Any] = {"type": "mesh", "pose": POSE, "vertices": vertices, "triangles": triangles}
+    meshes = [mesh] * 256
+    if last_index_bad:
+        meshes[-1] = {**mesh, "triangles": [*triangles[:-1], {"vertex_indices": [0, 1, -1]}]}
+    return {**TEMPLATE, "obstacles": meshes}
+
+
+def _small_mesh() -> tuple[list[Any], list[Any]]:
+    """234 vertices and 78 triangles: 256 such meshes are the vertex bound of all meshes together."""
+    vertices = [{"x": (i % 10) * 0.01, "y": (i // 10) * 0.01, "z": i * 1e-4} for i in range(234)]
+    return vertices, [{"vertex_indices": [i, i + 1, i + 2]} for i in range(78)]
+
+
 def _http_row(t: Target, op: str, name: str, body: bytes, repeats: int, pid: int) -> dict[str, Any]:
     times, statuses, sizes = [], set(), 0
     cpu0 = tree_cpu_s(pid)
@@ -323,6 +346,7 @@ def _zenoh_row(
 def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]:
     """Each flood ``repeats`` times over HTTP (``/livez`` polled meanwhile), then over Zenoh (another
     agent's queries meanwhile)."""
+    n, m, one_triangle = 60_000, 20_000, {"vertex_indices": [0, 1, 2]}  # the mesh bounds
     cases = [
         ("reachability", "poses [1] x 3.9M (7.8 MB, near max_body_bytes)", {"poses": [1] * 3_900_000}),
         ("reachability", "poses [1] x 1M (2 MB)", {"poses": [1] * 1_000_000}),
@@ -336,6 +360,11 @@ def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]
         # mesh floods within every bound: each item an issue (or three)
         ("plan", "mesh of 60k empty vertices (180k issues)", _mesh_flood([{}] * 60_000)),
         ("plan", "mesh of 60k vertices of strings", _mesh_flood([{"x": "a", "y": "b", "z": "c"}] * 60_000)),
+        ("plan", "mesh of 60k vertices of nested values", _mesh_flood([{"x": [0], "y": {}, "z": None}] * n)),
+        ("plan", "mesh of 60k vertices with escaped keys", _mesh_flood([{"\\u0078": 1, "y": 1, "z": 1}] * n)),
+        ("plan", "mesh of 20k triangles of two indices", _triangle_flood([{"vertex_indices": [0, 1]}] * m)),
+        ("plan", "256 meshes of 200 empty vertices", _many_meshes([{}] * 200, [one_triangle])),
+        ("plan", "256 meshes of 234 vertices, last index bad", _many_meshes(*_small_mesh(), True)),
         # not a flood: the largest mesh the limits allow, refused by its last index only after a full
         # decode (in the vetting process); what a valid body of that size costs to decode
         ("plan", "largest mesh (60k vertices, 20k triangles), last index bad", _largest_mesh_plan()),

@@ -19,8 +19,9 @@ int64 rows, in ``mesh_wire.BLOCK`` blocks:
 
 A flood of invalid items (every vertex ``{}``, or three strings: 180,000 issues) is counted here too,
 not parsed: ``_count_vertex`` / ``_count_triangle`` give an item's issues as pydantic counts them
-(``mesh_wire.count_vertex_issues``, ``count_triangle_issues``) for the forms they know (objects of plain
-keys and scalar values, scalars), from its bytes, and a block whose items all are counted is left
+(``mesh_wire.count_vertex_issues``, ``count_triangle_issues``) for the forms they know (objects whose
+keys and values are scalars or nested values of ASCII text, escapes decoded as the parser decodes them;
+scalars), from its bytes, and a block whose items all are counted is left
 unparsed once the array's earlier blocks hold more than the ``mesh_wire.MAX_RELOCATED`` issues that
 ``MeshList`` lists: its issues only add to the count. The largest such flood was 77 ms p50, 105 ms at
 worst to refuse over HTTP, in a vetting process; counted, ~15 ms in the service process (issue 13).
@@ -380,24 +381,76 @@ _MAX_EXTRA_KEYS = 8
 # what ``_scalar`` found
 _NOT_PLAIN = -1  # not a scalar in the plain form counted here (the caller does not count the item)
 _A_NUMBER = 0
-_OTHER = 1  # a string (printable ASCII, no escape), a literal, a nested value: never a valid number
+_OTHER = 1  # a string (ASCII characters), a literal, a nested value: never a valid number
+#: The longest key (decoded) that ``_key`` records and compares.
+_KEY_BYTES = 64
 _EXACT_INDEX = 2.0**53  # whole floats below it are exact (``mesh_wire._EXACT_FLOAT``)
 
 
+#: A JSON escape's character after the backslash -> the byte it stands for (``u``: four hex digits).
+_ESCAPES = np.full(128, -1, dtype=np.int64)
+for _c, _b in zip(b'"\\/bfnrt', b'"\\/\b\f\n\r\t', strict=True):
+    _ESCAPES[_c] = _b
+
+
 @_jit
-def _plain_string(buf: np.ndarray, i: int) -> int:
-    """The index after a string of printable ASCII without escapes at ``i``, else -1."""
+def _hex4(buf: np.ndarray, i: int) -> int:
+    """The value of four hex digits at ``i``, or -1."""
+    if i + 4 > buf.shape[0]:
+        return -1
+    v = 0
+    for j in range(4):
+        b = int(buf[i + j])
+        if 48 <= b <= 57:
+            d = b - 48
+        elif 97 <= b <= 102:
+            d = b - 87
+        elif 65 <= b <= 70:
+            d = b - 55
+        else:
+            return -1
+        v = v * 16 + d
+    return v
+
+
+@_jit
+def _string(buf: np.ndarray, i: int, out: np.ndarray, row: int, decode: bool) -> int:
+    """The index after a JSON string at ``i`` of ASCII characters (escapes of ASCII ones included: a
+    string the parser takes), else -1 (non-ASCII bytes or escapes, a control character: not counted).
+    ``decode``: its characters into ``out[row, 1:]`` and their count into ``out[row, 0]`` (-1 past
+    ``_KEY_BYTES``)."""
     n = buf.shape[0]
     if i >= n or buf[i] != 34:
         return -1
     i += 1
+    k = 0
     while i < n:
-        b = buf[i]
+        b = int(buf[i])
         if b == 34:
+            if decode:
+                out[row, 0] = k if k <= _KEY_BYTES else -1
             return i + 1
-        if b < 32 or b > 126 or b == 92:
+        if b < 32 or b > 126:
             return -1
-        i += 1
+        if b == 92:
+            if i + 1 >= n or buf[i + 1] > 127:
+                return -1
+            c = int(_ESCAPES[buf[i + 1]])
+            if buf[i + 1] == 117:  # u
+                c = _hex4(buf, i + 2)
+                if c < 0 or c > 127:
+                    return -1
+                i += 6
+            elif c < 0:
+                return -1
+            else:
+                i += 2
+            b = c
+        else:
+            i += 1
+        if decode and k < _KEY_BYTES:
+            out[row, 1 + k] = b
+        k += 1
     return -1
 
 
@@ -418,13 +471,13 @@ def _literal(buf: np.ndarray, i: int, word: np.ndarray) -> int:
 
 
 @_jit
-def _leaf(buf: np.ndarray, i: int, powers: np.ndarray) -> tuple[int, int, float, bool]:
-    """A scalar at ``i`` in a form ``_number`` proves, a plain string or a literal: (the index after it,
-    what it is, a number's float64, whether an integer literal); (-1, ``_NOT_PLAIN``, ...) for anything
-    else (an escape, more than 19 digits, ...)."""
+def _leaf(buf: np.ndarray, i: int, powers: np.ndarray, keys: np.ndarray) -> tuple[int, int, float, bool]:
+    """A scalar at ``i`` in a form ``_number`` proves, a string ``_string`` takes or a literal: (the
+    index after it, what it is, a number's float64, whether an integer literal); (-1, ``_NOT_PLAIN``,
+    ...) for anything else (non-ASCII text, more than 19 digits, ...). ``keys``: ``_key``'s scratch."""
     b = buf[i]
     if b == 34:
-        end = _plain_string(buf, i)
+        end = _string(buf, i, keys, 0, False)
         return end, (_OTHER if end >= 0 else _NOT_PLAIN), 0.0, False
     if b == 116 or b == 102 or b == 110 or b == 78 or b == 73:  # t f n N I
         end = _literal(buf, i, _LITERALS[(116, 102, 110, 78, 73).index(b)])
@@ -441,9 +494,9 @@ _MAX_NESTING = 62
 
 
 @_jit
-def _member(buf: np.ndarray, i: int) -> int:
-    """A plain key at ``i`` and its ``:``: the index of the member's value, or -1."""
-    end = _plain_string(buf, i)
+def _member(buf: np.ndarray, i: int, keys: np.ndarray) -> int:
+    """A key ``_string`` takes at ``i`` and its ``:``: the index of the member's value, or -1."""
+    end = _string(buf, i, keys, 0, False)
     if end < 0:
         return -1
     end = _ws(buf, end)
@@ -453,8 +506,8 @@ def _member(buf: np.ndarray, i: int) -> int:
 
 
 @_jit
-def _nested(buf: np.ndarray, i: int, powers: np.ndarray) -> int:  # noqa: C901  # JSON's containers, one loop
-    """The index after the array or object at ``i``, or -1: not one of plain keys and ``_leaf`` scalars
+def _nested(buf: np.ndarray, i: int, powers: np.ndarray, keys: np.ndarray) -> int:  # noqa: C901  # JSON's containers, one loop
+    """The index after the array or object at ``i``, or -1: not one of ``_string`` keys and ``_leaf`` scalars
     nested at most ``_MAX_NESTING`` deep (validated as the parser would, not read: a value that is
     never valid where it stands, whatever it holds)."""
     n = buf.shape[0]
@@ -476,11 +529,11 @@ def _nested(buf: np.ndarray, i: int, powers: np.ndarray) -> int:  # noqa: C901  
                 if i < n and buf[i] == (125 if obj else 93):
                     at_value = False  # empty: at its end
                 elif obj:
-                    i = _member(buf, i)
+                    i = _member(buf, i, keys)
                     if i < 0:
                         return -1
                 continue
-            end, kind, _, _ = _leaf(buf, i, powers)
+            end, kind, _, _ = _leaf(buf, i, powers, keys)
             if kind == _NOT_PLAIN:
                 return -1
             if depth == 0:
@@ -500,7 +553,7 @@ def _nested(buf: np.ndarray, i: int, powers: np.ndarray) -> int:  # noqa: C901  
         elif buf[i] == 44:
             i = _ws(buf, i + 1)
             if obj:
-                i = _member(buf, i)
+                i = _member(buf, i, keys)
                 if i < 0:
                     return -1
             at_value = True
@@ -509,12 +562,12 @@ def _nested(buf: np.ndarray, i: int, powers: np.ndarray) -> int:  # noqa: C901  
 
 
 @_jit
-def _scalar(buf: np.ndarray, i: int, powers: np.ndarray) -> tuple[int, int, float, bool]:
+def _scalar(buf: np.ndarray, i: int, powers: np.ndarray, keys: np.ndarray) -> tuple[int, int, float, bool]:
     """``_leaf``'s answer, or for an array or object (``_nested``) ``_OTHER``: never a valid number."""
     if buf[i] == 91 or buf[i] == 123:
-        end = _nested(buf, i, powers)
+        end = _nested(buf, i, powers, keys)
         return end, (_OTHER if end >= 0 else _NOT_PLAIN), 0.0, False
-    return _leaf(buf, i, powers)
+    return _leaf(buf, i, powers, keys)
 
 
 @_jit
@@ -532,13 +585,15 @@ def _after_value(buf: np.ndarray, i: int) -> int:
 
 
 @_jit
-def _new_extra(buf: np.ndarray, start: int, end: int, extras: np.ndarray, count: int) -> bool:
-    """Whether key ``buf[start:end]`` differs from the ``count`` extra keys in ``extras`` (spans)."""
+def _new_extra(keys: np.ndarray, count: int) -> bool:
+    """Whether the key in ``keys``' last row differs from its first ``count`` rows (``_string``'s)."""
+    last = keys.shape[0] - 1
+    n = keys[last, 0]
     for e in range(count):
-        if extras[e, 1] - extras[e, 0] == end - start:
+        if keys[e, 0] == n:
             same = True
-            for j in range(end - start):
-                if buf[extras[e, 0] + j] != buf[start + j]:
+            for j in range(1, n + 1):
+                if keys[e, j] != keys[last, j]:
                     same = False
                     break
             if same:
@@ -547,32 +602,36 @@ def _new_extra(buf: np.ndarray, start: int, end: int, extras: np.ndarray, count:
 
 
 _EXTRA = 3  # ``_key``'s slot for a key the model does not have
+_INDICES_KEY = _VERTEX_INDICES[1:-1].copy()  # vertex_indices, without its quotes
 
 
 @_jit
-def _key(buf: np.ndarray, i: int, faces: bool, extras: np.ndarray, n_extra: int) -> tuple[int, int, int]:
+def _key(buf: np.ndarray, i: int, faces: bool, keys: np.ndarray, n_extra: int) -> tuple[int, int, int]:
     """An object key at ``i`` and its ``:``: (the index of its value, or -1: not counted; the key's
     slot; extra keys now). The slot: 0-2 for a vertex's ``x`` / ``y`` / ``z``, 0 for a triangle's
-    ``vertex_indices``, ``_EXTRA`` for another key, recorded in ``extras``; a repeated extra key (the
-    parser keeps one) or more than ``_MAX_EXTRA_KEYS`` of them: not counted."""
-    end = _plain_string(buf, i)
-    if end < 0:
+    ``vertex_indices``, ``_EXTRA`` for another key, recorded in ``keys`` (``_MAX_EXTRA_KEYS`` rows
+    of decoded keys, then one for the key read); a repeated extra key (the parser keeps one), more
+    than ``_MAX_EXTRA_KEYS`` of them or one longer than ``_KEY_BYTES``: not counted. Keys compare as
+    the parser decodes them (``"\u0078"`` is ``x``)."""
+    last = keys.shape[0] - 1
+    end = _string(buf, i, keys, last, True)
+    length = keys[last, 0]
+    if end < 0 or length < 0:
         return -1, -1, n_extra
     slot = _EXTRA
     if faces:
-        if end - i == _VERTEX_INDICES.shape[0]:
+        if length == _INDICES_KEY.shape[0]:
             slot = 0
-            for j in range(end - i):
-                if buf[i + j] != _VERTEX_INDICES[j]:
+            for j in range(length):
+                if keys[last, 1 + j] != _INDICES_KEY[j]:
                     slot = _EXTRA
                     break
-    elif end - i == 3 and 120 <= buf[i + 1] <= 122:
-        slot = int(buf[i + 1]) - 120
+    elif length == 1 and 120 <= keys[last, 1] <= 122:
+        slot = int(keys[last, 1]) - 120
     if slot == _EXTRA:
-        if n_extra == _MAX_EXTRA_KEYS or not _new_extra(buf, i, end, extras, n_extra):
+        if n_extra == _MAX_EXTRA_KEYS or not _new_extra(keys, n_extra):
             return -1, -1, n_extra
-        extras[n_extra, 0] = i
-        extras[n_extra, 1] = end
+        keys[n_extra, :] = keys[last, :]
         n_extra += 1
     j = _ws(buf, end)
     if j >= buf.shape[0] or buf[j] != 58:
@@ -587,7 +646,7 @@ def _count_vertex(buf: np.ndarray, i: int, powers: np.ndarray, extras: np.ndarra
     an object; per missing key, per value not a number within the bound, per extra key."""
     n = buf.shape[0]
     if buf[i] != 123:
-        end, kind, _, _ = _scalar(buf, i, powers)
+        end, kind, _, _ = _scalar(buf, i, powers, extras)
         return (end, 1) if kind != _NOT_PLAIN else (-1, 0)
     i = _ws(buf, i + 1)
     if i < n and buf[i] == 125:
@@ -599,7 +658,7 @@ def _count_vertex(buf: np.ndarray, i: int, powers: np.ndarray, extras: np.ndarra
         i, slot, n_extra = _key(buf, i, False, extras, n_extra)
         if i < 0 or i >= n or (slot != _EXTRA and seen & (1 << slot)):
             return -1, 0  # (a repeated key: the parser keeps the last one; not counted here)
-        end, kind, value, _ = _scalar(buf, i, powers)
+        end, kind, value, _ = _scalar(buf, i, powers, extras)
         if kind == _NOT_PLAIN:
             return -1, 0
         if slot == _EXTRA:
@@ -625,13 +684,13 @@ def _valid_index(kind: int, value: float, integer: bool) -> bool:
 
 
 @_jit
-def _count_indices(buf: np.ndarray, i: int, powers: np.ndarray) -> tuple[int, int]:
+def _count_indices(buf: np.ndarray, i: int, powers: np.ndarray, extras: np.ndarray) -> tuple[int, int]:
     """The ``vertex_indices`` value at ``i``: (the index after it, or -1: not counted here; its issues
     as pydantic gives them: three items, one per bad index; fewer, one per bad index or one
     ``too_short``; more, one ``too_long``; not an array, one ``list_type``)."""
     n = buf.shape[0]
     if buf[i] != 91:
-        end, kind, _, _ = _scalar(buf, i, powers)
+        end, kind, _, _ = _scalar(buf, i, powers, extras)
         return (end, 1) if kind != _NOT_PLAIN else (-1, 0)
     i = _ws(buf, i + 1)
     if i < n and buf[i] == 93:
@@ -639,7 +698,7 @@ def _count_indices(buf: np.ndarray, i: int, powers: np.ndarray) -> tuple[int, in
     items = 0
     bad = 0
     while i < n:
-        end, kind, value, integer = _scalar(buf, i, powers)
+        end, kind, value, integer = _scalar(buf, i, powers, extras)
         if kind == _NOT_PLAIN or (kind == _A_NUMBER and not integer and value >= _EXACT_INDEX):
             return -1, 0  # (a whole float past 2^53: left to pydantic)
         items += 1
@@ -666,7 +725,7 @@ def _count_triangle(buf: np.ndarray, i: int, powers: np.ndarray, extras: np.ndar
     (``_count_indices``)."""
     n = buf.shape[0]
     if buf[i] != 123:
-        end, kind, _, _ = _scalar(buf, i, powers)
+        end, kind, _, _ = _scalar(buf, i, powers, extras)
         return (end, 1) if kind != _NOT_PLAIN else (-1, 0)  # model_type
     i = _ws(buf, i + 1)
     if i < n and buf[i] == 125:
@@ -680,10 +739,10 @@ def _count_triangle(buf: np.ndarray, i: int, powers: np.ndarray, extras: np.ndar
             return -1, 0
         if slot == 0:
             has_indices = True
-            end, bad = _count_indices(buf, i, powers)
+            end, bad = _count_indices(buf, i, powers, extras)
             issues += bad
         else:
-            end, kind, _, _ = _scalar(buf, i, powers)
+            end, kind, _, _ = _scalar(buf, i, powers, extras)
             if kind == _NOT_PLAIN:
                 return -1, 0
             issues += 1
@@ -762,7 +821,7 @@ def _parse_array(
     left unproven: ``_TOO_MANY_BAD``."""
     n = buf.shape[0]
     cap = out_i.shape[0] if faces else out_f.shape[0]
-    extras = np.empty((_MAX_EXTRA_KEYS, 2), dtype=np.int64)
+    extras = np.zeros((_MAX_EXTRA_KEYS + 1, _KEY_BYTES + 1), dtype=np.int64)  # ``_key``'s
     i = _ws(buf, start + 1)
     if i < n and buf[i] == 93:
         return _OK, 0, i + 1

@@ -294,6 +294,10 @@ class BodyVetter:
         parts: Split | None = None
         if self.workers == 0 or len(raw) <= self.inline_bytes:
             values = check_values(model, raw, limits, dof=dof, values=values)
+            if not self._inline(len(raw), values):  # (a small body of many values: a mesh's, maybe)
+                fast, parts = await asyncio.to_thread(self.decode_meshes, model, raw, limits, dof)
+                if fast is not None:
+                    return fast
         else:
             counted, (fast, parts) = await asyncio.to_thread(
                 self._checked_meshes, model, raw, limits, dof, values

@@ -10,6 +10,7 @@ parser is) bit for bit.
 
 from __future__ import annotations
 
+import asyncio
 import copy
 import json
 import random
@@ -283,7 +284,7 @@ def test_the_vetter_decodes_a_large_mesh_without_a_worker() -> None:
             vetter.decode(PlanRequest, flood, LIMITS, dof=7)
         assert getattr(info.value, "total", None) == 3 * n
         assert vetter._executor is None  # its issues were counted from the bytes: still no process
-        nested = tmw.wire_bytes(plan({**tmw.MESH, "vertices": [{"x": "\\"}] * n}))  # not counted there
+        nested = tmw.wire_bytes(plan({**tmw.MESH, "vertices": [{"x": "\u00e9"}] * n}))  # not counted there
         with pytest.raises(GmmGraspError) as info:
             vetter.decode(PlanRequest, nested, LIMITS, dof=7)
         assert getattr(info.value, "total", None) == 3 * n
@@ -307,11 +308,12 @@ def _counted(parts: mesh_wire.Split | None) -> int:
         ([1, "a", True, None], True),
         ([{"x": 1, "w": 4, "v": None}], True),  # (as many members as a vertex: the budget holds)
         ([{"x": 2e6, "y": -1e6, "q": "a b"}], True),
-        ([{"x": 2e6, "y": -1e6, "q": "\\"}], False),  # an escape: not counted
+        ([{"x": 2e6, "y": -1e6, "q": "\\"}], True),  # an escape
+        ([{"x": 2e6, "y": -1e6, "q": "\u00e9"}], False),  # not ASCII: not counted
         ([{"x": [0.0, {"a": None}]}, [1, []]], True),  # nested values: one issue each
         ([{"x": [10**30]}], False),  # a number past 19 digits in it: not counted
     ],
-    ids=["three strings", "empty", "scalars", "two extra keys", "bounds", "an escape", "nested", "long"],
+    ids=["strings", "empty", "scalars", "two extra keys", "bounds", "escape", "not ASCII", "nested", "long"],
 )
 def test_a_flood_counted_from_the_bytes_is_decided_in_the_pass(vertices: list[Any], counted: bool) -> None:
     """A flood in the forms the pass counts (``_count_vertex``) leaves one block to pydantic (its first
@@ -380,9 +382,21 @@ def _random_item(rng: random.Random, faces: bool, plain: bool) -> Any:
 
 
 def _with_repeats(raw: bytes, rng: random.Random) -> bytes:
-    """``raw`` with a few members written twice (the parser keeps the last): a form never counted."""
+    r"""``raw`` with a few members written twice (the parser keeps the last: a form never counted) and
+    some keys and strings written with escapes (``\u0078`` is ``x``; ``\u00e9`` is not ASCII: not
+    counted)."""
     for _ in range(rng.randint(0, 2)):
         raw = raw.replace(b'{"x":0.5', b'{"x":"a","x":0.5', 1)
+    for old, new in [
+        (b'"x":', b'"\\u0078":'),
+        (b'"y":', b'"\\u0079":'),
+        (b'"w":', b'"\\u0077":'),
+        (b'"vertex_indices":', b'"vertex_\\u0069ndices":'),
+        (b'"0.1"', b'"0\\"1"'),
+        (b'"xx":', b'"\\u00e9":'),
+    ]:
+        if rng.random() < 0.3:
+            raw = raw.replace(old, new, rng.choice([1, 50, -1]))
     return raw
 
 
@@ -410,6 +424,7 @@ def test_random_floods_get_the_exact_verdict_counted_or_not() -> None:
 
 _TOKENS = [b"[", b"]", b"{", b"}", b",", b":", b'"a"', b'"x"', b'"\\n"', b"1", b"-0.5e3", b"01", b"1.", b"-"]
 _TOKENS += [b"true", b"nul", b"NaN", b"-Infinity", b"Inf", b" ", b"\n", b'"', b"\xff", b"00", b"1e"]
+_TOKENS += [b'"\\u0078"', b'"\\u00e9"', b'"\\ud800"', b'"\\u12"', b'"a\\"b"', b'"\\q"', b'"\x01"']
 
 
 def test_what_the_pass_counts_is_valid_json_where_it_says() -> None:
@@ -418,11 +433,12 @@ def test_what_the_pass_counts_is_valid_json_where_it_says() -> None:
     where it accepts them, are JSON up to the end it gives (the caller checks what follows)."""
     rng = random.Random(7)
     accepted = 0
+    keys = np.zeros((mesh_json._MAX_EXTRA_KEYS + 1, mesh_json._KEY_BYTES + 1), dtype=np.int64)
     for _ in range(20_000):
         text = b"".join(rng.choice(_TOKENS) for _ in range(rng.randint(1, 12)))
         text = rng.choice([b"[", b"{", b""]) + text
         buf = np.frombuffer(text + b",", dtype=np.uint8).copy()
-        end, kind, _, _ = mesh_json._scalar(buf, 0, mesh_json.POWERS)
+        end, kind, _, _ = mesh_json._scalar(buf, 0, mesh_json.POWERS, keys)
         if kind == mesh_json._NOT_PLAIN:
             assert end < 0
             continue
@@ -476,3 +492,18 @@ def test_a_vetting_process_decodes_from_the_split() -> None:
 
 def _raise(refusal: Any) -> Any:
     raise vetting._rebuild(refusal)
+
+
+def test_the_event_loop_way_reads_a_small_body_of_many_mesh_values_in_the_pass() -> None:
+    """``decode_async`` of a body within ``inline_bytes`` but of many values (60,000 empty vertices:
+    252 kB, 180,000 issues) reads its mesh lists in the pass too, as ``decode`` does: no worker."""
+    raw = tmw.wire_bytes(plan({**tmw.MESH, "vertices": [{}] * LIMITS.max_mesh_vertices}))
+    assert len(raw) <= 262_144
+    vetter = BodyVetter(workers=1, queue=1, inline_bytes=262_144, retry_after=1.0)
+    try:
+        with pytest.raises(GmmGraspError) as info:
+            asyncio.run(vetter.decode_async(PlanRequest, raw, LIMITS, dof=7))
+        assert getattr(info.value, "total", None) == 3 * LIMITS.max_mesh_vertices
+        assert vetter._executor is None
+    finally:
+        vetter.shutdown()

@@ -328,11 +328,29 @@ class Draft(NamedTuple):
 
 
 class Split(NamedTuple):
-    """``skeleton``: the body with each draft's array replaced by the JSON string ``marker + str(k)``."""
+    """``skeleton``: the body with each draft's array replaced by the JSON string ``marker + str(k)``;
+    ``members``: the body's ``:`` bytes when the split travels without the body (``lean``), else -1."""
 
     skeleton: bytes
     marker: str
     drafts: list[Draft]
+    members: int = -1
+
+    def lean(self, raw: bytes) -> tuple[bytes, Split]:
+        """What ``wire.decode_split`` needs of ``raw`` (its unproven blocks' bytes, one after the other,
+        and its ``:`` count), and the split with its blocks' spans in those bytes: a vetting process
+        gets these instead of the whole body (256 meshes of 234 vertices: 4.9 MB -> a few kB)."""
+        pieces: list[bytes] = []
+        at = 0
+        drafts = []
+        for draft in self.drafts:
+            spans = []
+            for block, start, end in draft.unproven:
+                pieces.append(raw[start:end])
+                spans.append((block, at, at + end - start))
+                at += end - start
+            drafts.append(draft._replace(unproven=spans))
+        return b"".join(pieces), self._replace(drafts=drafts, members=raw.count(b":"))
 
 
 class NotParsed(Exception):  # noqa: N818  # not an error of the request: a draft that cannot stand in

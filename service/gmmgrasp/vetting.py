@@ -68,9 +68,11 @@ _Verdict = BaseModel | _Refusal
 
 def _vet(
     model: type[BaseModel], raw: bytes, limits: Limits, dof: int | None, parts: Split | None = None
-) -> _Verdict:
-    """In a worker process: the ``model`` that ``raw`` decodes to, else the error it raised; from
-    ``parts`` (``mesh_json.split(raw)``, made in the service) when given and they account for it.
+) -> _Verdict | None:
+    """In a worker process: the ``model`` that ``raw`` decodes to, else the error it raised; with
+    ``parts`` (``mesh_json.split`` of the body, made lean in the service: ``raw`` is then
+    ``Split.lean``'s bytes), the model or error ``wire.decode_split`` gives, or ``None`` where it
+    declines (the service sends the whole body then).
 
     ``raw`` passed ``check_values`` in the service already. The error travels as its parts: the
     package's errors take keyword or differently named arguments, which ``pickle``'s default
@@ -82,10 +84,9 @@ def _vet(
     parsed: list[Any] = []
     gc.disable()
     try:
-        split = decode_split(model, raw, parts, limits, dof=dof) if parts is not None else None
-        verdict: _Verdict = (
-            split
-            if split is not None
+        verdict: _Verdict | None = (
+            decode_split(model, raw, parts, limits, dof=dof)
+            if parts is not None
             else decode_request(model, raw, limits, dof=dof, checked=True, spare=parsed.append)
         )
     except GmmGraspError as exc:
@@ -229,11 +230,12 @@ class BodyVetter:
 
     def submit(
         self, model: type[BaseModel], raw: bytes, limits: Limits, dof: int | None, parts: Split | None = None
-    ) -> Future[_Verdict] | None:
-        """Start vetting ``raw`` (with its ``parts``, if split) in a worker; ``None`` when no worker can
-        (it died: decode here).
+    ) -> Future[_Verdict | None] | None:
+        """Start vetting ``raw`` in a worker (from ``parts`` and its lean bytes when split: ``raw`` is
+        not sent); ``None`` when no worker can (it died: decode here).
 
         Raises ``ServiceBusyError`` when ``workers + queue`` bodies are already being vetted."""
+
         if not self._slots.acquire(blocking=False):
             raise ServiceBusyError(
                 f"the body vetter is full ({self.capacity} large bodies in flight); retry later",
@@ -242,7 +244,11 @@ class BodyVetter:
             )
         pool = self._pool()
         try:
-            future = pool.submit(_vet, model, raw, limits, dof, parts)
+            if parts is None:
+                future = pool.submit(_vet, model, raw, limits, dof)
+            else:
+                lean_raw, lean = parts.lean(raw)
+                future = pool.submit(_vet, model, lean_raw, limits, dof, lean)
         except BrokenProcessPool:
             self._slots.release()
             self._reset(pool)
@@ -253,13 +259,15 @@ class BodyVetter:
         future.add_done_callback(lambda _f: self._slots.release())
         return future
 
-    def outcome(self, model: type[M], future: Future[_Verdict] | None) -> M | None:
+    def outcome(self, model: type[M], future: Future[_Verdict | None] | None) -> M | None:
         """The decoded model of an accepted body (``future`` done), or raise the error of a refused one;
-        ``None``: no worker vetted it (it died), decode it here."""
+        ``None``: no worker vetted it (it died, or declined a split: send the body)."""
         if future is None:
             return None
         try:
             verdict = future.result()
+            if verdict is None:
+                return None
         except BrokenProcessPool:  # the worker died (killed, out of memory): decode here instead
             log.warning("a body vetting worker died; decoding that body in the service process")
             if self._executor is not None:
@@ -283,6 +291,8 @@ class BodyVetter:
         if fast is not None:
             return fast
         decoded = self.outcome(model, self.submit(model, raw, limits, dof, parts))
+        if decoded is None and parts is not None:  # the split declined: the whole body
+            decoded = self.outcome(model, self.submit(model, raw, limits, dof))
         return decoded if decoded is not None else decode_request(model, raw, limits, dof=dof, checked=True)
 
     async def decode_async(
@@ -307,12 +317,13 @@ class BodyVetter:
             values = counted
         if self._inline(len(raw), values):
             return decode_request(model, raw, limits, dof=dof, checked=True)
-        future = self.submit(model, raw, limits, dof, parts)
-        if future is not None:
-            await asyncio.wait((asyncio.wrap_future(future),))
-        decoded = self.outcome(model, future)
-        if decoded is not None:
-            return decoded
+        for split in (parts, None) if parts is not None else (None,):  # a declined split: the body
+            future = self.submit(model, raw, limits, dof, split)
+            if future is not None:
+                await asyncio.wait((asyncio.wrap_future(future),))
+            decoded = self.outcome(model, future)
+            if decoded is not None:
+                return decoded
         return await asyncio.to_thread(decode_request, model, raw, limits, dof=dof, checked=True)
 
     def decode_meshes(

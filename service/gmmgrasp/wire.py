@@ -379,11 +379,14 @@ def decode_request(
     return _validated(model, data, raw, limits, dof)
 
 
-def _validated(model: type[M], data: Any, raw: bytes, limits: Limits, dof: int | None) -> M:
-    """Steps 4-6 of ``decode_request`` on the parsed body ``data`` (of the bytes ``raw``)."""
+def _validated(
+    model: type[M], data: Any, raw: bytes, limits: Limits, dof: int | None, members: int = -1
+) -> M:
+    """Steps 4-6 of ``decode_request`` on the parsed body ``data`` (of the bytes ``raw``, whose ``:``
+    bytes are ``members`` when that is not -1)."""
     budget = precheck(model, data, limits, dof)
     if budget >= 0:
-        members = raw.count(b":")
+        members = raw.count(b":") if members < 0 else members
         if members > budget:
             raise InvalidInputError(
                 f"the body has {members} object members (or colons in strings); a valid request with "
@@ -407,7 +410,8 @@ def decode_split(
 ) -> M | None:
     """``decode_request(model, raw, ..., checked=True)`` from ``parts`` (``mesh_json.split(raw)``: the
     skeleton of ``raw`` and its large mesh lists read into arrays), with the same verdict, issues and
-    count; ``None`` when the split cannot account for the body (decode ``raw`` as usual then): the
+    count; ``raw`` may be ``parts``' lean bytes (``Split.lean``). ``None`` when the split cannot account
+    for the body (decode the body as usual then): the
     skeleton or an unproven block does not parse, or a list's placeholder is not where a mesh's
     ``vertices`` / ``triangles`` are (under ``obstacles`` or ``target``, an object of type mesh)."""
     try:
@@ -429,7 +433,7 @@ def decode_split(
     if _place(data, parts.marker, drafts) != len(drafts):
         return None
     try:
-        return _validated(model, data, raw, limits, dof)
+        return _validated(model, data, raw, limits, dof, parts.members)
     except mesh_wire.NotParsed:  # a counted block's items were needed after all: decode as usual
         return None
 

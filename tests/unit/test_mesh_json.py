@@ -23,7 +23,7 @@ import pydantic_core
 import pytest
 
 from gmmgrasp import mesh_json, mesh_wire, vetting, wire
-from gmmgrasp.errors import GmmGraspError
+from gmmgrasp.errors import GmmGraspError, _RequestValidationFailedError
 from gmmgrasp.schemas import BasePlacementRequest, MotionRequest, PlanRequest
 from gmmgrasp.settings import Limits
 from gmmgrasp.vetting import BodyVetter
@@ -482,10 +482,24 @@ def test_a_vetting_process_decodes_from_the_split() -> None:
             assert fast is None and parts is not None  # for a process
             reference = _outcome(lambda raw=raw: wire.decode_request(PlanRequest, raw, LIMITS, dof=7))
             assert _outcome(lambda raw=raw: vetter.decode(PlanRequest, raw, LIMITS, dof=7)) == reference
-            verdict = vetting._vet(PlanRequest, raw, LIMITS, 7, parts)  # what the process runs
+            lean_raw, lean = parts.lean(raw)  # what the process gets
+            assert len(lean_raw) < 10_000 and lean.members == raw.count(b":")  # (4.9 MB sent before)
+            verdict = vetting._vet(PlanRequest, lean_raw, LIMITS, 7, lean)  # what the process runs
+            assert verdict is not None
             if not isinstance(verdict, PlanRequest):
                 verdict = _outcome(lambda v=verdict: _raise(v))
             assert verdict == reference
+        # a split the process declines (a list not under a mesh): the service sends the whole body
+        raw = _many_small_meshes(False)[:-1] + b',"vertices":' + json.dumps(tmw.VERTICES[:20]).encode() + b"}"
+        fast, parts = vetter.decode_meshes(PlanRequest, raw, LIMITS, dof=7)
+        assert fast is None and parts is not None
+        lean_raw, lean = parts.lean(raw)
+        assert vetting._vet(PlanRequest, lean_raw, LIMITS, 7, lean) is None  # declined
+        reference = _outcome(lambda: wire.decode_request(PlanRequest, raw, LIMITS, dof=7))
+        assert reference[0] is _RequestValidationFailedError  # (the unknown key)
+        assert _outcome(lambda: vetter.decode(PlanRequest, raw, LIMITS, dof=7)) == reference
+        in_loop = _outcome(lambda: asyncio.run(vetter.decode_async(PlanRequest, raw, LIMITS, dof=7)))
+        assert in_loop == reference
     finally:
         vetter.shutdown()
 

@@ -640,14 +640,21 @@ def _key(buf: np.ndarray, i: int, faces: bool, keys: np.ndarray, n_extra: int) -
 
 
 @_jit
+def _one_issue(buf: np.ndarray, i: int, powers: np.ndarray, keys: np.ndarray) -> tuple[int, int]:
+    """A value at ``i`` that is one issue wherever it stands (not the object or list expected there,
+    ``_scalar``'s forms): (the index after it, 1), or (-1, 0): not counted here."""
+    end, kind, _, _ = _scalar(buf, i, powers, keys)
+    return (end, 1) if kind != _NOT_PLAIN else (-1, 0)
+
+
+@_jit
 def _count_vertex(buf: np.ndarray, i: int, powers: np.ndarray, extras: np.ndarray) -> tuple[int, int]:
     """The issues pydantic gives the item at ``i`` as a ``Vector3`` (``mesh_wire.count_vertex_issues``,
     from the bytes): (the index after it, or -1: not counted here; issues). One for an item that is not
     an object; per missing key, per value not a number within the bound, per extra key."""
     n = buf.shape[0]
     if buf[i] != 123:
-        end, kind, _, _ = _scalar(buf, i, powers, extras)
-        return (end, 1) if kind != _NOT_PLAIN else (-1, 0)
+        return _one_issue(buf, i, powers, extras)
     i = _ws(buf, i + 1)
     if i < n and buf[i] == 125:
         return i + 1, 3
@@ -690,8 +697,7 @@ def _count_indices(buf: np.ndarray, i: int, powers: np.ndarray, extras: np.ndarr
     ``too_short``; more, one ``too_long``; not an array, one ``list_type``)."""
     n = buf.shape[0]
     if buf[i] != 91:
-        end, kind, _, _ = _scalar(buf, i, powers, extras)
-        return (end, 1) if kind != _NOT_PLAIN else (-1, 0)
+        return _one_issue(buf, i, powers, extras)
     i = _ws(buf, i + 1)
     if i < n and buf[i] == 93:
         return i + 1, 1  # too_short
@@ -725,8 +731,7 @@ def _count_triangle(buf: np.ndarray, i: int, powers: np.ndarray, extras: np.ndar
     (``_count_indices``)."""
     n = buf.shape[0]
     if buf[i] != 123:
-        end, kind, _, _ = _scalar(buf, i, powers, extras)
-        return (end, 1) if kind != _NOT_PLAIN else (-1, 0)  # model_type
+        return _one_issue(buf, i, powers, extras)  # model_type
     i = _ws(buf, i + 1)
     if i < n and buf[i] == 125:
         return i + 1, 1

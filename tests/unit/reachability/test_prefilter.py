@@ -118,7 +118,7 @@ def test_voxel_counts_with_rejection_match_without(panda: Robot) -> None:
 @pytest.mark.parametrize("robot", ["panda", "baxter_left", "ur5"])
 def test_off_keeps_the_shipped_tables_hashes(robot: str) -> None:
     """The option defaults off and is left out of the hash when off: every table built before it keeps
-    its content hash (its checkpoints resume); on, the hash differs."""
+    its content hash (its checkpoints resume); flipped, the hash differs (baxter_left is built with it)."""
     manifest = json.loads((ROOT / "tables" / f"{robot}.manifest.json").read_text())
     build = dict(manifest["build"])
     stored = build.pop("content_hash")
@@ -126,4 +126,6 @@ def test_off_keeps_the_shipped_tables_hashes(robot: str) -> None:
     # the hash a build keyed its checkpoints with (a later model-hash restamp left the arrays alone)
     model_hash = manifest.get("model_hash_restamped", {}).get("from", manifest["model_hash"])
     assert options.content_hash(model_hash) == stored
-    assert options.model_copy(update={"wrist_rejection": True}).content_hash(model_hash) != stored
+    assert ("wrist_rejection" in build) == options.wrist_rejection  # off: not in the stored options
+    flipped = options.model_copy(update={"wrist_rejection": not options.wrist_rejection})
+    assert flipped.content_hash(model_hash) != stored

@@ -235,7 +235,6 @@ class BodyVetter:
         not sent); ``None`` when no worker can (it died: decode here).
 
         Raises ``ServiceBusyError`` when ``workers + queue`` bodies are already being vetted."""
-
         if not self._slots.acquire(blocking=False):
             raise ServiceBusyError(
                 f"the body vetter is full ({self.capacity} large bodies in flight); retry later",

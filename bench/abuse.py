@@ -298,6 +298,24 @@ def _many_meshes(vertices: list[Any], triangles: list[Any], last_index_bad: bool
     return {**TEMPLATE, "obstacles": meshes}
 
 
+def _long_numbers(count: int, digits: int) -> bytes:
+    """A plan whose mesh has ``count`` vertices each with an x of ``digits`` decimals (valid numbers,
+    past the 19 significant digits that float64 needs), as JSON bytes."""
+    body = compact(_mesh_flood([{"x": 0.125, "y": 0.5, "z": 0.25}] * count))
+    return body.replace(b'"x":0.125', b'"x":0.' + b"1" * digits)
+
+
+def _named_boxes(count: int, length: int) -> dict[str, Any]:
+    box = {"type": "box", "name": "a" * length, "pose": POSE, "size": {"x": 0.1, "y": 0.1, "z": 0.1}}
+    return {**TEMPLATE, "obstacles": [box] * count}
+
+
+def _digit_poses(count: int, digits: int) -> bytes:
+    """``count`` poses whose x is an integer of ``digits`` digits (under the parser's 4,300), as bytes."""
+    pose = {"position": {"x": 1, "y": 0.0, "z": 0.3}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}
+    return compact({"poses": [pose] * count}).replace(b'"x":1,', b'"x":' + b"1" * digits + b",")
+
+
 def _small_mesh() -> tuple[list[Any], list[Any]]:
     """234 vertices and 78 triangles: 256 such meshes are the vertex bound of all meshes together."""
     vertices = [{"x": (i % 10) * 0.01, "y": (i // 10) * 0.01, "z": i * 1e-4} for i in range(234)]
@@ -365,15 +383,20 @@ def row1_floods(t: Target, agent: zenoh.Session, repeats: int) -> dict[str, Any]
         ("plan", "mesh of 20k triangles of two indices", _triangle_flood([{"vertex_indices": [0, 1]}] * m)),
         ("plan", "256 meshes of 200 empty vertices", _many_meshes([{}] * 200, [one_triangle])),
         ("plan", "256 meshes of 234 vertices, last index bad", _many_meshes(*_small_mesh(), True)),
+        ("plan", "mesh of 60k vertices, non-ASCII keys", _mesh_flood([{"\u00e9": 1, "y": 1, "z": 1}] * n)),
+        ("plan", "mesh of 30k vertices of 200-digit numbers", _long_numbers(30_000, 200)),
+        # long scalars: refused by the shape check before any parse
+        ("plan", "256 obstacles with 30,000-character names", _named_boxes(256, 30_000)),
+        ("reachability", "1,000 poses of 4,000-digit numbers", _digit_poses(1_000, 4_000)),
         # not a flood: the largest mesh the limits allow, refused by its last index only after a full
         # decode (in the vetting process); what a valid body of that size costs to decode
         ("plan", "largest mesh (60k vertices, 20k triangles), last index bad", _largest_mesh_plan()),
         ("plan", VALID_MESH, _largest_mesh_plan(valid=True)),
     ]
     keys = ",".join(f'"k{i}":1' for i in range(200_000))
+    wide = ("{" + '"poses":[{' + keys + "}]}").encode()
     bodies = [
-        (op, name, ("{" + '"poses":[{' + keys + "}]}").encode() if b is None else compact(b))
-        for op, name, b in cases
+        (op, name, wide if b is None else b if isinstance(b, bytes) else compact(b)) for op, name, b in cases
     ]
     rss_before = t.rss_mb()
     pid = t.service.proc.popen.pid

@@ -1,4 +1,5 @@
-"""The shape of a JSON body without parsing it: its longest array, widest object and nesting depth.
+"""The shape of a JSON body without parsing it: its longest array, widest object, nesting depth, longest
+string and longest number (or other scalar).
 
 ``wire.check_values`` bounds a body's JSON values by twice the largest valid request, but a plan may
 carry 60,000 mesh vertices, so a body of a million one-byte obstacles passed that count and was
@@ -33,15 +34,19 @@ class Shape(NamedTuple):
     key: str | None
     widest_object: int
     too_deep: bool
+    #: the longest string's bytes between its quotes (escapes as written), and the longest run of other
+    #: bytes outside strings, whitespace and ``[]{},:`` (a number, a literal, or what is not JSON)
+    longest_string: int = 0
+    longest_scalar: int = 0
 
 
 _jit = njit(cache=True, nogil=True, error_model="numpy")
 
 
 @_jit
-def _scan(buf: np.ndarray) -> tuple[int, int, int, int, int, int]:  # noqa: C901, PLR0915  # one compiled pass over the bytes: a state machine, kept in one loop
+def _scan(buf: np.ndarray) -> tuple[int, int, int, int, int, int, int, int]:  # noqa: C901, PLR0915  # one compiled pass over the bytes: a state machine, kept in one loop
     """(too deep 0/1, longest array, its depth, its key's start and end offsets (-1: none), widest
-    object) of the JSON text ``buf`` (uint8)."""
+    object, longest string, longest scalar: ``Shape``'s) of the JSON text ``buf`` (uint8)."""
     kind = np.zeros(MAX_DEPTH + 1, np.uint8)  # 1: array, 2: object
     count = np.zeros(MAX_DEPTH + 1, np.int64)  # commas of an array, colons of an object
     has = np.zeros(MAX_DEPTH + 1, np.uint8)  # an array holds at least one element
@@ -56,6 +61,8 @@ def _scan(buf: np.ndarray) -> tuple[int, int, int, int, int, int]:  # noqa: C901
     longest_start = longest_end = -1
     widest = 0
     too_deep = 0
+    longest_string = longest_scalar = 0
+    scalar_start = -1  # where the run of scalar bytes being read began
     n = buf.shape[0]
     i = 0
     while i < n:
@@ -69,8 +76,16 @@ def _scan(buf: np.ndarray) -> tuple[int, int, int, int, int, int]:  # noqa: C901
             elif b == 34:  # closing quote
                 in_string = False
                 last_start, last_end = string_start, i - 1
+                longest_string = max(longest_string, last_end - last_start)
             continue
-        if b == 32 or b == 10 or b == 13 or b == 9:  # whitespace
+        space = b == 32 or b == 10 or b == 13 or b == 9
+        if space or b == 34 or b == 91 or b == 93 or b == 123 or b == 125 or b == 44 or b == 58:
+            if scalar_start >= 0:  # whitespace, a quote, a bracket, , or : ends a scalar
+                longest_scalar = max(longest_scalar, i - 1 - scalar_start)
+                scalar_start = -1
+        elif scalar_start < 0:
+            scalar_start = i - 1
+        if space:
             continue
         if depth > 0 and kind[depth] == 1 and b != 93:
             has[depth] = 1  # anything but "]" at an array's own level starts an element
@@ -105,6 +120,10 @@ def _scan(buf: np.ndarray) -> tuple[int, int, int, int, int, int]:  # noqa: C901
         elif b == 58 and depth > 0 and kind[depth] == 2:  # : of an object member
             count[depth] += 1
             member_start, member_end = last_start, last_end
+    if in_string:  # an unclosed string or scalar: measured as far as it went
+        longest_string = max(longest_string, n - string_start)
+    if scalar_start >= 0:
+        longest_scalar = max(longest_scalar, n - scalar_start)
     while depth > 0:  # unclosed containers (a truncated body): measured as far as they went
         if kind[depth] == 1:
             elements = count[depth] + has[depth]
@@ -114,14 +133,15 @@ def _scan(buf: np.ndarray) -> tuple[int, int, int, int, int, int]:  # noqa: C901
         elif count[depth] > widest:
             widest = count[depth]
         depth -= 1
-    return too_deep, longest, longest_depth, longest_start, longest_end, widest
+    strings = longest_string, longest_scalar
+    return too_deep, longest, longest_depth, longest_start, longest_end, widest, *strings
 
 
 def scan(raw: bytes) -> Shape:
     """The shape of the JSON text ``raw`` (see the module docstring); linear in its bytes, GIL released."""
-    too_deep, longest, depth, start, end, widest = _scan(np.frombuffer(raw, dtype=np.uint8))
+    too_deep, longest, depth, start, end, widest, string, scalar = _scan(np.frombuffer(raw, dtype=np.uint8))
     key = raw[start:end].decode("utf-8", errors="replace") if start >= 0 else None
-    return Shape(int(longest), int(depth), key, int(widest), bool(too_deep))
+    return Shape(int(longest), int(depth), key, int(widest), bool(too_deep), int(string), int(scalar))
 
 
 def warm_up() -> None:

@@ -20,7 +20,7 @@ int64 rows, in ``mesh_wire.BLOCK`` blocks:
 A flood of invalid items (every vertex ``{}``, or three strings: 180,000 issues) is counted here too,
 not parsed: ``_count_vertex`` / ``_count_triangle`` give an item's issues as pydantic counts them
 (``mesh_wire.count_vertex_issues``, ``count_triangle_issues``) for the forms they know (objects whose
-keys and values are scalars or nested values of ASCII text, escapes decoded as the parser decodes them;
+keys and values are scalars or nested values, their text decoded as the parser decodes it (UTF-8, escapes);
 scalars), from its bytes, and a block whose items all are counted is left
 unparsed once the array's earlier blocks hold more than the ``mesh_wire.MAX_RELOCATED`` issues that
 ``MeshList`` lists: its issues only add to the count. The largest such flood was 77 ms p50, 105 ms at
@@ -177,7 +177,9 @@ def _ws(buf: np.ndarray, i: int) -> int:
 @_jit
 def _number(buf: np.ndarray, i: int, powers: np.ndarray) -> tuple[int, float, bool]:  # noqa: C901, PLR0915  # JSON's number grammar, in one compiled pass
     """A JSON number at ``i``: (the index after it, or -1: not one this pass proves; its float64;
-    whether it is an integer literal). At most 19 significant digits."""
+    whether it is an integer literal). Past 19 significant digits the rest are dropped, and the number
+    is proven only when the 19 digits and the 19 digits plus one unit in the last round to the same
+    float64 (fast_float's test: the true value lies between them)."""
     n = buf.shape[0]
     neg = False
     if i < n and buf[i] == 45:  # -
@@ -188,6 +190,7 @@ def _number(buf: np.ndarray, i: int, powers: np.ndarray) -> tuple[int, float, bo
     w = _ZERO
     digits = 0
     q = 0
+    truncated = False  # significant digits past the 19th were dropped
     if buf[i] == 48:  # 0: no digit may follow
         i += 1
         if i < n and 48 <= buf[i] <= 57:
@@ -195,9 +198,11 @@ def _number(buf: np.ndarray, i: int, powers: np.ndarray) -> tuple[int, float, bo
     elif 49 <= buf[i] <= 57:
         while i < n and 48 <= buf[i] <= 57:
             if digits == 19:
-                return -1, 0.0, False
-            w = w * np.uint64(10) + np.uint64(buf[i] - 48)
-            digits += 1
+                truncated = True
+                q += 1  # a dropped digit before the point: one power of ten
+            else:
+                w = w * np.uint64(10) + np.uint64(buf[i] - 48)
+                digits += 1
             i += 1
     else:
         return -1, 0.0, False
@@ -209,9 +214,9 @@ def _number(buf: np.ndarray, i: int, powers: np.ndarray) -> tuple[int, float, bo
         while i < n and 48 <= buf[i] <= 57:
             if w == _ZERO and buf[i] == 48:
                 q -= 1  # a leading zero of the fraction: no significant digit yet
+            elif digits == 19:
+                truncated = True  # a dropped digit after the point
             else:
-                if digits == 19:
-                    return -1, 0.0, False
                 w = w * np.uint64(10) + np.uint64(buf[i] - 48)
                 digits += 1
                 q -= 1
@@ -234,15 +239,18 @@ def _number(buf: np.ndarray, i: int, powers: np.ndarray) -> tuple[int, float, bo
         if i == start:
             return -1, 0.0, False
         q += sign * e
-    if integer:  # an int, as float64 takes it (rounded to nearest); "-0" is the int 0: +0.0
+    if integer and not truncated:  # an int, as float64 takes it (rounded to nearest); "-0" is +0.0
         value = float(w)
         return i, -value if neg and w != _ZERO else value, True
     if w == _ZERO:
         return i, -0.0 if neg else 0.0, False
     ok, value = _decimal_to_float(w, q, powers)
+    if ok and truncated:
+        ok, upper = _decimal_to_float(w + _ONE, q, powers)
+        ok = ok and upper == value
     if not ok:
         return -1, 0.0, False
-    return i, -value if neg else value, False
+    return i, -value if neg else value, integer
 
 
 @_jit
@@ -381,7 +389,7 @@ _MAX_EXTRA_KEYS = 8
 # what ``_scalar`` found
 _NOT_PLAIN = -1  # not a scalar in the plain form counted here (the caller does not count the item)
 _A_NUMBER = 0
-_OTHER = 1  # a string (ASCII characters), a literal, a nested value: never a valid number
+_OTHER = 1  # a string, a literal, a nested value: never a valid number
 #: The longest key (decoded) that ``_key`` records and compares.
 _KEY_BYTES = 64
 _EXACT_INDEX = 2.0**53  # whole floats below it are exact (``mesh_wire._EXACT_FLOAT``)
@@ -414,11 +422,56 @@ def _hex4(buf: np.ndarray, i: int) -> int:
 
 
 @_jit
-def _string(buf: np.ndarray, i: int, out: np.ndarray, row: int, decode: bool) -> int:
-    """The index after a JSON string at ``i`` of ASCII characters (escapes of ASCII ones included: a
-    string the parser takes), else -1 (non-ASCII bytes or escapes, a control character: not counted).
-    ``decode``: its characters into ``out[row, 1:]`` and their count into ``out[row, 0]`` (-1 past
-    ``_KEY_BYTES``)."""
+def _utf8_length(buf: np.ndarray, i: int) -> int:
+    """The bytes of the well-formed UTF-8 sequence of a non-ASCII character at ``i``, or -1 (the
+    Unicode table: no overlong form, no surrogate, nothing past U+10FFFF)."""
+    n = buf.shape[0]
+    b = int(buf[i])
+    if 0xC2 <= b <= 0xDF:
+        size, lo, hi = 2, 0x80, 0xBF
+    elif 0xE0 <= b <= 0xEF:
+        size = 3
+        lo = 0xA0 if b == 0xE0 else 0x80
+        hi = 0x9F if b == 0xED else 0xBF
+    elif 0xF0 <= b <= 0xF4:
+        size = 4
+        lo = 0x90 if b == 0xF0 else 0x80
+        hi = 0x8F if b == 0xF4 else 0xBF
+    else:
+        return -1
+    if i + size > n or not (lo <= buf[i + 1] <= hi):
+        return -1
+    for j in range(2, size):
+        if not (0x80 <= buf[i + j] <= 0xBF):
+            return -1
+    return size
+
+
+@_jit
+def _put_utf8(out: np.ndarray, row: int, k: int, cp: int) -> int:
+    """Code point ``cp`` as UTF-8 into ``out[row, 1 + k:]`` (what fits in ``_KEY_BYTES``); the bytes now."""
+    if cp < 0x80:
+        units = (cp, -1, -1, -1)
+    elif cp < 0x800:
+        units = (0xC0 | (cp >> 6), 0x80 | (cp & 0x3F), -1, -1)
+    elif cp < 0x10000:
+        units = (0xE0 | (cp >> 12), 0x80 | ((cp >> 6) & 0x3F), 0x80 | (cp & 0x3F), -1)
+    else:
+        units = (0xF0 | (cp >> 18), 0x80 | ((cp >> 12) & 0x3F), 0x80 | ((cp >> 6) & 0x3F), 0x80 | (cp & 0x3F))
+    for u in units:
+        if u >= 0:
+            if k < _KEY_BYTES:
+                out[row, 1 + k] = u
+            k += 1
+    return k
+
+
+@_jit
+def _string(buf: np.ndarray, i: int, out: np.ndarray, row: int, decode: bool) -> int:  # noqa: C901  # JSON's string grammar, in one loop
+    """The index after a JSON string at ``i`` that the parser takes (escapes, well-formed UTF-8, a
+    surrogate pair written as two escapes), else -1 (a control character, a lone surrogate, a bad
+    escape or byte: not counted). ``decode``: its text as UTF-8 into ``out[row, 1:]`` and its bytes'
+    count into ``out[row, 0]`` (-1 past ``_KEY_BYTES``)."""
     n = buf.shape[0]
     if i >= n or buf[i] != 34:
         return -1
@@ -430,27 +483,45 @@ def _string(buf: np.ndarray, i: int, out: np.ndarray, row: int, decode: bool) ->
             if decode:
                 out[row, 0] = k if k <= _KEY_BYTES else -1
             return i + 1
-        if b < 32 or b > 126:
+        if b < 32:
             return -1
+        if b >= 128:
+            size = _utf8_length(buf, i)
+            if size < 0:
+                return -1
+            if decode:
+                for j in range(size):
+                    if k < _KEY_BYTES:
+                        out[row, 1 + k] = buf[i + j]
+                    k += 1
+            i += size
+            continue
+        cp = b
         if b == 92:
             if i + 1 >= n or buf[i + 1] > 127:
                 return -1
-            c = int(_ESCAPES[buf[i + 1]])
+            cp = int(_ESCAPES[buf[i + 1]])
             if buf[i + 1] == 117:  # u
-                c = _hex4(buf, i + 2)
-                if c < 0 or c > 127:
-                    return -1
+                cp = _hex4(buf, i + 2)
                 i += 6
-            elif c < 0:
-                return -1
+                if 0xD800 <= cp <= 0xDBFF:  # a high surrogate: its low one must follow
+                    low = _hex4(buf, i + 2) if i + 1 < n and buf[i] == 92 and buf[i + 1] == 117 else -1
+                    if not (0xDC00 <= low <= 0xDFFF):
+                        return -1
+                    cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00)
+                    i += 6
+                elif 0xDC00 <= cp <= 0xDFFF:
+                    return -1
             else:
                 i += 2
-            b = c
+            if cp < 0:
+                return -1
         else:
             i += 1
-        if decode and k < _KEY_BYTES:
-            out[row, 1 + k] = b
-        k += 1
+        if decode:
+            k = _put_utf8(out, row, k, cp)
+        else:
+            k += 1
     return -1
 
 
@@ -474,7 +545,7 @@ def _literal(buf: np.ndarray, i: int, word: np.ndarray) -> int:
 def _leaf(buf: np.ndarray, i: int, powers: np.ndarray, keys: np.ndarray) -> tuple[int, int, float, bool]:
     """A scalar at ``i`` in a form ``_number`` proves, a string ``_string`` takes or a literal: (the
     index after it, what it is, a number's float64, whether an integer literal); (-1, ``_NOT_PLAIN``,
-    ...) for anything else (non-ASCII text, more than 19 digits, ...). ``keys``: ``_key``'s scratch."""
+    ...) for anything else (a lone surrogate, a number not proven, ...). ``keys``: ``_key``'s scratch."""
     b = buf[i]
     if b == 34:
         end = _string(buf, i, keys, 0, False)

@@ -240,6 +240,14 @@ ARRAY_FLOOR = 1024
 MAX_OBJECT_MEMBERS = 256
 #: The longest JSON joint vector a request may carry when the robot is not known (``schemas``' bound).
 _MAX_JOINTS = 64
+#: No string of a valid request is longer, in bytes between its quotes: every string field is a
+#: ``Label`` (128 characters, at most 12 bytes each when written as escaped surrogate pairs) or a
+#: literal (``tests/unit/test_wire_shape.py`` checks the request models have no other).
+MAX_STRING_BYTES = 4096
+#: No number of a valid request is written longer (a float64 needs at most 24 characters; a fixed-point
+#: print of a coordinate within its 1e6 bound with 50 decimals, 60). 1,000 poses of 4,000-digit numbers
+#: (4 MB) took 83-92 ms to refuse after a parse; refused here, after the scan.
+MAX_SCALAR_BYTES = 512
 #: Fixed-length lists of the wire models (a triangle's 3 indices, a template's 6 box faces).
 _FIXED_LISTS = 6
 #: ``jsonscan.MAX_DEPTH``, the nesting ``check_shape`` refuses beyond (not imported: ``jsonscan`` loads
@@ -269,10 +277,11 @@ def array_bound(model: type[BaseModel], limits: Limits, dof: int | None = None) 
 
 
 def check_shape(model: type[BaseModel], raw: bytes, limits: Limits, *, dof: int | None = None) -> None:
-    """Step 2b of ``decode_request``: ``raw``'s longest array and widest object against what a valid
-    ``model`` request may hold (``jsonscan.scan``, compiled, the GIL released). Raises
-    ``LimitExceededError`` (413), ``InvalidInputError`` (422: a joint vector, an object too wide) or
-    ``_RequestValidationFailedError`` (422: nested deeper than ``jsonscan.MAX_DEPTH``)."""
+    """Step 2b of ``decode_request``: ``raw``'s longest string and number, longest array and widest
+    object against what a valid ``model`` request may hold (``jsonscan.scan``, compiled, the GIL
+    released). Raises ``LimitExceededError`` (413), ``InvalidInputError`` (422: a string or number too
+    long, a joint vector, an object too wide) or ``_RequestValidationFailedError`` (422: nested deeper
+    than ``jsonscan.MAX_DEPTH``)."""
     bound = array_bound(model, limits, dof)
     if bound < 0:
         return
@@ -286,6 +295,18 @@ def check_shape(model: type[BaseModel], raw: bytes, limits: Limits, *, dof: int 
             "type": "json_invalid",
         }
         raise _RequestValidationFailedError([issue], 1)
+    if shape.longest_string > MAX_STRING_BYTES:
+        raise InvalidInputError(
+            f"a string of the body is {shape.longest_string} bytes long; no string of a valid request is "
+            f"longer than {MAX_STRING_BYTES}",
+            field="",  # the whole body (RFC 6901)
+        )
+    if shape.longest_scalar > MAX_SCALAR_BYTES:
+        raise InvalidInputError(
+            f"a number of the body is written in {shape.longest_scalar} bytes; no number of a valid request "
+            f"takes more than {MAX_SCALAR_BYTES}",
+            field="",
+        )
     if shape.longest_array > bound:
         n = shape.longest_array
         named, pointer = _NAMED_LISTS.get(model, {}).get((shape.depth, shape.key or ""), ("", ""))
@@ -343,9 +364,10 @@ def check_values(
 def _shape_within(raw: bytes, values: int) -> bool:
     """Whether ``check_shape`` cannot refuse ``raw``, known from its bytes alone: no array longer than
     its commas + 1, no object wider than its colons (``values`` counts both: at most ``ARRAY_FLOOR``
-    and ``MAX_OBJECT_MEMBERS``) and no nesting deeper than its ``[`` and ``{`` bytes. A small body
-    (up to about 25 poses) skips the compiled scan and its call (~5 us)."""
-    if values >= min(ARRAY_FLOOR, MAX_OBJECT_MEMBERS):
+    and ``MAX_OBJECT_MEMBERS``), no nesting deeper than its ``[`` and ``{`` bytes, and no string or
+    number longer than the body (at most ``MAX_SCALAR_BYTES``). A small body (a pose or two) skips
+    the compiled scan and its call (~5 us)."""
+    if values >= min(ARRAY_FLOOR, MAX_OBJECT_MEMBERS) or len(raw) > MAX_SCALAR_BYTES:
         return False
     return raw.count(b"[") + raw.count(b"{") <= SCAN_MAX_DEPTH
 

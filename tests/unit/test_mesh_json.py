@@ -132,6 +132,35 @@ def test_random_numbers_are_parsed_bit_for_bit() -> None:
     assert proven > 0.6 * total
 
 
+def test_long_numbers_are_the_correctly_rounded_float_or_not_proven() -> None:
+    """Past 19 significant digits (``%.40f``, decimal expansions of binary floats, halfway cases): the
+    float64 Python gives, bit for bit, or not proven; most are proven."""
+    rng = random.Random(29)
+    texts = ["0." + "1" * 200, "1" * 25, "-" + "9" * 30 + ".5", "9007199254740993" + "0" * 10]
+    texts += ["0.1000000000000000055511151231257827021181583404541015625", "1" * 19 + "5" + "0" * 40]
+    texts += ["9007199254740992.5000000000000000001"]
+    for _ in range(20_000):
+        x = rng.uniform(-1e6, 1e6) * 10.0 ** -rng.randint(0, 8)
+        k = rng.random()
+        if k < 0.4:
+            text = f"{x:.{rng.randint(20, 60)}f}"
+        elif k < 0.7:
+            text = f"{x:.{rng.randint(20, 40)}e}"
+        else:  # a halfway value between two float64s, written out in full, and a digit past it
+            a = np.float64(x)
+            mid = (float(a) + float(np.nextafter(a, np.inf))) / 2 if rng.random() < 0.5 else float(a)
+            text = f"{mid:.{rng.randint(17, 30)}e}" + rng.choice(["", "1", "0" * 10 + "1"])
+            text = text if "e" not in text[:-1] else f"{mid:.{rng.randint(20, 30)}f}"
+        texts.append(text)
+    proven = 0
+    for text in texts:
+        got = _parse(text)
+        if got is not None:
+            proven += 1
+            assert _same_float(got, float(text)), text
+    assert proven > 0.9 * len(texts)
+
+
 def test_client_floats_are_proven() -> None:
     """What clients send (``repr`` of float64, float32 widened, short decimals) is proven, all of it."""
     rng = random.Random(5)
@@ -284,10 +313,10 @@ def test_the_vetter_decodes_a_large_mesh_without_a_worker() -> None:
             vetter.decode(PlanRequest, flood, LIMITS, dof=7)
         assert getattr(info.value, "total", None) == 3 * n
         assert vetter._executor is None  # its issues were counted from the bytes: still no process
-        nested = tmw.wire_bytes(plan({**tmw.MESH, "vertices": [{"x": "\u00e9"}] * n}))  # not counted there
+        long_key = tmw.wire_bytes(plan({**tmw.MESH, "vertices": [{"k" * 70: 1}] * n}))  # not counted there
         with pytest.raises(GmmGraspError) as info:
-            vetter.decode(PlanRequest, nested, LIMITS, dof=7)
-        assert getattr(info.value, "total", None) == 3 * n
+            vetter.decode(PlanRequest, long_key, LIMITS, dof=7)
+        assert getattr(info.value, "total", None) == 4 * n
         assert vetter._executor is not None  # that flood went to a worker
     finally:
         vetter.shutdown()
@@ -309,11 +338,12 @@ def _counted(parts: mesh_wire.Split | None) -> int:
         ([{"x": 1, "w": 4, "v": None}], True),  # (as many members as a vertex: the budget holds)
         ([{"x": 2e6, "y": -1e6, "q": "a b"}], True),
         ([{"x": 2e6, "y": -1e6, "q": "\\"}], True),  # an escape
-        ([{"x": 2e6, "y": -1e6, "q": "\u00e9"}], False),  # not ASCII: not counted
+        ([{"x": 2e6, "y": -1e6, "q": "\u00e9", "\u00e9": 1}], True),  # not ASCII
+        ([{"x": 2e6, "y": -1e6, "q": "\ud800"}], False),  # a lone surrogate: not counted
         ([{"x": [0.0, {"a": None}]}, [1, []]], True),  # nested values: one issue each
-        ([{"x": [10**30]}], False),  # a number past 19 digits in it: not counted
+        ([{"x": [0.5], "k" * 70: 1}], False),  # a key past 64 bytes: not counted
     ],
-    ids=["strings", "empty", "scalars", "two extra keys", "bounds", "escape", "not ASCII", "nested", "long"],
+    ids=["strings", "empty", "scalars", "extras", "bounds", "escape", "UTF-8", "surrogate", "nested", "long"],
 )
 def test_a_flood_counted_from_the_bytes_is_decided_in_the_pass(vertices: list[Any], counted: bool) -> None:
     """A flood in the forms the pass counts (``_count_vertex``) leaves one block to pydantic (its first
@@ -353,11 +383,12 @@ def test_a_triangle_flood_counted_from_the_bytes_is_decided_in_the_pass(
 _NON_FINITE = [float("nan"), float("inf"), -float("inf")]
 _NESTED: list[Any] = [[], {}, [1.0], {"a": [None, "b", {}]}]
 _VERTEX_VALUES: list[Any] = [0.5, -3, 2e6, -1e6, 1e6, 1e300, "0.1", True, False, None, *_NON_FINITE, *_NESTED]
-_VERTEX_VALUES_NOT_COUNTED: list[Any] = [10**30, "\\", [10**30], {"\\": 1}]
-_VERTEX_KEYS = ["x", "y", "z", "x", "y", "z", "w", "xx", "", "vertex_indices"]
+_VERTEX_VALUES += [10**30, "\\", "\u00e9t\u00e9", "\U0001f600"]
+_VERTEX_VALUES_NOT_COUNTED: list[Any] = ["\ud800", ["\udc00"], {"k" * 70: 1}]
+_VERTEX_KEYS = ["x", "y", "z", "x", "y", "z", "w", "xx", "", "vertex_indices", "\u00e9", "\U0001f600"]
 _INDEX_VALUES: list[Any] = [0, 7, -1, 1.0, 1.5, -0.0, -3.0, 1e3, "2", True, None, 2**63]
-_INDEX_VALUES += [*_NON_FINITE, *_NESTED]
-_INDEX_VALUES_NOT_COUNTED: list[Any] = [2.0**60, 10**30, 1e400, ["\\"]]
+_INDEX_VALUES += [*_NON_FINITE, *_NESTED, 10**30, ["\\"]]
+_INDEX_VALUES_NOT_COUNTED: list[Any] = [2.0**60, ["\ud800"]]
 
 
 def _random_item(rng: random.Random, faces: bool, plain: bool) -> Any:
@@ -425,6 +456,8 @@ def test_random_floods_get_the_exact_verdict_counted_or_not() -> None:
 _TOKENS = [b"[", b"]", b"{", b"}", b",", b":", b'"a"', b'"x"', b'"\\n"', b"1", b"-0.5e3", b"01", b"1.", b"-"]
 _TOKENS += [b"true", b"nul", b"NaN", b"-Infinity", b"Inf", b" ", b"\n", b'"', b"\xff", b"00", b"1e"]
 _TOKENS += [b'"\\u0078"', b'"\\u00e9"', b'"\\ud800"', b'"\\u12"', b'"a\\"b"', b'"\\q"', b'"\x01"']
+_TOKENS += [b'"\xc3\xa9"', b'"\xc3"', b'"\xed\xa0\x80"', b'"\xf0\x9f\x98\x80"', b'"\\ud83d\\ude00"']
+_TOKENS += [b'"\\ude00"', b'"\xe0\x80\x80"']
 
 
 def test_what_the_pass_counts_is_valid_json_where_it_says() -> None:

@@ -234,4 +234,66 @@ def test_the_scan_is_skipped_only_for_bodies_it_cannot_refuse() -> None:
             shape = scan(raw)
             assert not shape.too_deep and shape.longest_array < wire.ARRAY_FLOOR
             assert shape.widest_object < wire.MAX_OBJECT_MEMBERS
+            assert shape.longest_string <= wire.MAX_STRING_BYTES
+            assert shape.longest_scalar <= wire.MAX_SCALAR_BYTES
     assert skipped > 1000
+
+
+def _strings_and_scalars(doc: Any) -> tuple[int, int]:
+    """(longest string, longest number or literal) of a parsed document, as written by ``json.dumps``."""
+    strings = scalars = 0
+    todo = [doc]
+    while todo:
+        node = todo.pop()
+        if isinstance(node, list):
+            todo.extend(node)
+        elif isinstance(node, dict):
+            strings = max([strings, *(len(json.dumps(k)) - 2 for k in node)])
+            todo.extend(node.values())
+        elif isinstance(node, str):
+            strings = max(strings, len(json.dumps(node)) - 2)
+        else:
+            scalars = max(scalars, len(json.dumps(node)))
+    return strings, scalars
+
+
+def test_the_scan_measures_strings_and_numbers_as_written() -> None:
+    rng = random.Random(17)
+    for _ in range(400):
+        doc = _random_doc(rng)
+        for text in (json.dumps(doc), json.dumps(doc, indent=2), json.dumps(doc, separators=(",", ":"))):
+            shape = scan(text.encode())
+            assert (shape.longest_string, shape.longest_scalar) == _strings_and_scalars(doc), text
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_no_string_field_of_a_request_is_unbounded(model: type[BaseModel]) -> None:
+    """What ``MAX_STRING_BYTES`` rests on: every string of a request model is bounded (a ``Label``, 128
+    characters) or a literal."""
+    schema = model.model_json_schema()
+    todo: list[Any] = [schema]
+    lengths = []
+    while todo:
+        node = todo.pop()
+        if isinstance(node, dict):
+            if node.get("type") == "string" and "enum" not in node and "const" not in node:
+                assert "maxLength" in node, node
+                lengths.append(node["maxLength"])
+            todo.extend(node.values())
+        elif isinstance(node, list):
+            todo.extend(node)
+    assert all(12 * n <= wire.MAX_STRING_BYTES for n in lengths)  # escaped surrogate pairs: 12 bytes
+
+
+def test_a_long_string_or_number_is_refused_before_any_parse(monkeypatch: pytest.MonkeyPatch) -> None:
+    def no_parse(*_args: Any, **_kwargs: Any) -> Any:
+        raise AssertionError("parsed")
+
+    monkeypatch.setattr(pydantic_core, "from_json", no_parse)
+    box = {"type": "box", "pose": POSE, "size": {"x": 0.1, "y": 0.1, "z": 0.1}}
+    named = _compact({**TEMPLATE, "obstacles": [{**box, "name": "a" * 30_000}] * 8})
+    with pytest.raises(InvalidInputError, match="a string of the body is 30000 bytes"):
+        wire.decode_request(PlanRequest, named, LIMITS, dof=7)
+    long_number = _compact({"poses": [POSE] * 30}).replace(b'"x":0.4', b'"x":0.' + b"4" * 600, 1)
+    with pytest.raises(InvalidInputError, match="a number of the body is written in 602 bytes"):
+        wire.decode_request(ReachabilityRequest, long_number, LIMITS)

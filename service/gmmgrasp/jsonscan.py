@@ -54,7 +54,6 @@ def _scan(buf: np.ndarray) -> tuple[int, int, int, int, int, int, int, int]:  # 
     key_end = np.full(MAX_DEPTH + 1, -1, np.int64)
     depth = 0
     in_string = False
-    escaped = False
     string_start = last_start = last_end = -1
     member_start = member_end = -1
     longest = longest_depth = 0
@@ -62,31 +61,32 @@ def _scan(buf: np.ndarray) -> tuple[int, int, int, int, int, int, int, int]:  # 
     widest = 0
     too_deep = 0
     longest_string = longest_scalar = 0
-    scalar_start = -1  # where the run of scalar bytes being read began
     n = buf.shape[0]
     i = 0
     while i < n:
         b = buf[i]
         i += 1
-        if in_string:
-            if escaped:
-                escaped = False
-            elif b == 92:  # backslash
-                escaped = True
-            elif b == 34:  # closing quote
-                in_string = False
-                last_start, last_end = string_start, i - 1
-                longest_string = max(longest_string, last_end - last_start)
+        if in_string:  # to the closing quote in a tight loop (escapes skip a byte)
+            i -= 1
+            while i < n and buf[i] != 34:
+                i += 2 if buf[i] == 92 else 1
+            if i >= n:
+                break
+            i += 1
+            in_string = False
+            last_start, last_end = string_start, i - 1
+            longest_string = max(longest_string, last_end - last_start)
             continue
-        space = b == 32 or b == 10 or b == 13 or b == 9
-        if space or b == 34 or b == 91 or b == 93 or b == 123 or b == 125 or b == 44 or b == 58:
-            if scalar_start >= 0:  # whitespace, a quote, a bracket, , or : ends a scalar
-                longest_scalar = max(longest_scalar, i - 1 - scalar_start)
-                scalar_start = -1
-        elif scalar_start < 0:
-            scalar_start = i - 1
-        if space:
+        if b == 32 or b == 10 or b == 13 or b == 9:  # whitespace
             continue
+        if not (b == 34 or b == 91 or b == 93 or b == 123 or b == 125 or b == 44 or b == 58):
+            scalar_start = i - 1  # a scalar (a number, a literal): to its end in a tight loop
+            while i < n and not (
+                buf[i] == 44 or buf[i] == 93 or buf[i] == 125 or buf[i] == 58 or buf[i] == 32 or buf[i] == 10
+                or buf[i] == 13 or buf[i] == 9 or buf[i] == 34 or buf[i] == 91 or buf[i] == 123
+            ):
+                i += 1
+            longest_scalar = max(longest_scalar, i - scalar_start)
         if depth > 0 and kind[depth] == 1 and b != 93:
             has[depth] = 1  # anything but "]" at an array's own level starts an element
         if b == 34:
@@ -120,10 +120,8 @@ def _scan(buf: np.ndarray) -> tuple[int, int, int, int, int, int, int, int]:  # 
         elif b == 58 and depth > 0 and kind[depth] == 2:  # : of an object member
             count[depth] += 1
             member_start, member_end = last_start, last_end
-    if in_string:  # an unclosed string or scalar: measured as far as it went
+    if in_string:  # an unclosed string: measured as far as it went
         longest_string = max(longest_string, n - string_start)
-    if scalar_start >= 0:
-        longest_scalar = max(longest_scalar, n - scalar_start)
     while depth > 0:  # unclosed containers (a truncated body): measured as far as they went
         if kind[depth] == 1:
             elements = count[depth] + has[depth]

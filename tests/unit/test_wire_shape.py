@@ -42,9 +42,10 @@ def _compact(obj: Any) -> bytes:
     return json.dumps(obj, separators=(",", ":")).encode()
 
 
-def _reference(doc: Any) -> tuple[int, int]:
-    """(longest array, widest object) of a parsed document."""
-    longest = widest = 0
+def _reference(doc: Any) -> tuple[int, int, int, int]:
+    """(longest array, widest object, longest string, longest number or literal) of a parsed document,
+    strings and scalars as ``json.dumps`` writes them."""
+    longest = widest = strings = scalars = 0
     todo = [doc]
     while todo:
         node = todo.pop()
@@ -53,8 +54,13 @@ def _reference(doc: Any) -> tuple[int, int]:
             todo.extend(node)
         elif isinstance(node, dict):
             widest = max(widest, len(node))
+            strings = max([strings, *(len(json.dumps(k)) - 2 for k in node)])
             todo.extend(node.values())
-    return longest, widest
+        elif isinstance(node, str):
+            strings = max(strings, len(json.dumps(node)) - 2)
+        else:
+            scalars = max(scalars, len(json.dumps(node)))
+    return longest, widest, strings, scalars
 
 
 def _random_doc(rng: random.Random, depth: int = 0) -> Any:
@@ -76,7 +82,8 @@ def test_the_scan_measures_what_a_parse_finds() -> None:
         doc = _random_doc(rng)
         for text in (json.dumps(doc), json.dumps(doc, indent=2), json.dumps(doc, separators=(",", ":"))):
             shape = scan(text.encode())
-            assert (shape.longest_array, shape.widest_object) == _reference(doc), text
+            measured = (shape.longest_array, shape.widest_object, shape.longest_string, shape.longest_scalar)
+            assert measured == _reference(doc), text
             assert not shape.too_deep
 
 
@@ -237,33 +244,6 @@ def test_the_scan_is_skipped_only_for_bodies_it_cannot_refuse() -> None:
             assert shape.longest_string <= wire.MAX_STRING_BYTES
             assert shape.longest_scalar <= wire.MAX_SCALAR_BYTES
     assert skipped > 1000
-
-
-def _strings_and_scalars(doc: Any) -> tuple[int, int]:
-    """(longest string, longest number or literal) of a parsed document, as written by ``json.dumps``."""
-    strings = scalars = 0
-    todo = [doc]
-    while todo:
-        node = todo.pop()
-        if isinstance(node, list):
-            todo.extend(node)
-        elif isinstance(node, dict):
-            strings = max([strings, *(len(json.dumps(k)) - 2 for k in node)])
-            todo.extend(node.values())
-        elif isinstance(node, str):
-            strings = max(strings, len(json.dumps(node)) - 2)
-        else:
-            scalars = max(scalars, len(json.dumps(node)))
-    return strings, scalars
-
-
-def test_the_scan_measures_strings_and_numbers_as_written() -> None:
-    rng = random.Random(17)
-    for _ in range(400):
-        doc = _random_doc(rng)
-        for text in (json.dumps(doc), json.dumps(doc, indent=2), json.dumps(doc, separators=(",", ":"))):
-            shape = scan(text.encode())
-            assert (shape.longest_string, shape.longest_scalar) == _strings_and_scalars(doc), text
 
 
 @pytest.mark.parametrize("model", MODELS)

@@ -259,6 +259,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--robots", nargs="+", default=None, help="robots to run (default: those with a table)")
     ap.add_argument("--placements", type=int, default=None, help="feasible placements per scene (default 50)")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--tables-dir", type=Path, default=TABLES_DIR, help="folder of <robot>.npz (tables/)")
     args = ap.parse_args(argv)
     cpu = pin_to_one_core()
     n_place = args.placements or (6 if args.quick else 50)
@@ -270,6 +271,7 @@ def main(argv: list[str] | None = None) -> int:
         "settings": {
             "placements_per_scene": n_place,
             "seed": args.seed,
+            "tables_dir": str(args.tables_dir),
             "plan_options": PlanOptions().model_dump(mode="json"),
             "feasibility": "thorough uniform run: 200 grasps, IK 20 restarts, 2 s per RRT goal, 20 s",
             "revalidation": "python-fcl, 0.005 rad (4x finer), no padding; TSR tolerance 2 mm / 0.02 rad",
@@ -280,7 +282,7 @@ def main(argv: list[str] | None = None) -> int:
     }
     rows = []
     for name in names:
-        path = TABLES_DIR / f"{name}.npz"
+        path = args.tables_dir / f"{name}.npz"
         if name not in SETUPS or not path.is_file():
             result["skipped"][name] = "no bench setup" if name not in SETUPS else f"no table at {path}"
             continue

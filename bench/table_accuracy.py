@@ -8,8 +8,9 @@ at 90 % recall, Brier, AUC, the worst reliability bin with >= 20 poses, near-cer
 among P >= 0.9); the false-zero rate (P < 0.05) on FK-generated reachable grasp-region poses (half top,
 half side) and, for panda, on the MotionBenchMaker dev set's goal and start hand poses (FK of the
 in-limit goal / start joints; ``bench/mbm.py``'s reader); side grasps by approach direction (azimuth
-from the radial direction, elevation: where the models are too smooth in orientation). A second table
-set (``--compare DIR``) is measured on the very same poses, for before -> after.
+from the radial direction, elevation: where the models are too smooth in orientation); the query cost
+(poses per CPU-second on one mixed batch). A second table set (``--compare DIR``) is measured on the
+very same poses, for before -> after. "z" is the worst bin's gap in binomial standard errors.
 
     python bench/table_accuracy.py [--robots panda baxter_left ur5] [--compare DIR] [--json PATH]
 """
@@ -27,8 +28,8 @@ import numpy as np
 from common import default_json_path, machine_info, print_table, write_json
 from gmmgrasp.kinematics import IKOptions, kinematics_for
 from gmmgrasp.robots import load_robot
-from gmmgrasp.tables import load_table
-from gmmgrasp.tables.evaluate import region_report
+from gmmgrasp.tables import load_table, regions
+from gmmgrasp.tables.evaluate import region_report, uniform_poses
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -69,10 +70,29 @@ def measure(robot_name: str, tables: list[Path], args: argparse.Namespace) -> li
             n_fk_per_kind=args.fk, seed=args.seed, extra_reachable=extra,
         )  # fmt: skip
         rep["seconds"] = time.perf_counter() - t0
+        rep["query"] = query_cost(robot, table)
         rep["table"] = str(tdir / f"{robot_name}.npz")
         rep["calibration_method"] = (table.metadata.get("recalibration") or {}).get("method")
         out.append(rep)
     return out
+
+
+def query_cost(robot: Any, table: Any, n: int = 60_000, repeats: int = 3) -> dict[str, Any]:
+    """Poses per CPU-second of ``table.query`` on one batch: a third each uniform (the build's accuracy
+    sampling, the same poses for tables of one build), grasp-region top and side grasps; best of
+    ``repeats`` after a warm-up call, CPU time of this process (not wall: a shared machine)."""
+    rng = np.random.default_rng(7)
+    region = regions.grasp_region(robot)
+    T = np.concatenate([uniform_poses(table, n // 3, rng), regions.region_poses(region, n // 3, "top", rng),
+                        regions.region_poses(region, n // 3, "side", rng)])  # fmt: skip
+    table.query(T[:16])
+    best = np.inf
+    for _ in range(repeats):
+        t0 = time.process_time()
+        table.query(T)
+        best = min(best, time.process_time() - t0)
+    return {"poses": int(T.shape[0]), "cpu_seconds": best, "poses_per_cpu_second": T.shape[0] / best,
+            "post_model": table.post_model is not None}  # fmt: skip
 
 
 def rows_of(robot: str, rep: dict[str, Any]) -> list[list[Any]]:
@@ -85,7 +105,7 @@ def rows_of(robot: str, rep: dict[str, Any]) -> list[list[Any]]:
             [
                 robot, Path(rep["table"]).parent.name, name, s["n_poses"], s["base_rate"],
                 s["precision_at_recall_90"], s["brier"], s["brier_base_rate"], s["auc"], s["worst_bin_gap"],
-                f"{nc['unreachable']}/{nc['count']}",
+                s.get("worst_bin_gap_z"), f"{nc['unreachable']}/{nc['count']}",
             ]
         )  # fmt: skip
     return rows
@@ -115,7 +135,7 @@ def main(argv: list[str] | None = None) -> int:
                                 f["rate"], f["p_zero"]])  # fmt: skip
     print_table(
         ["robot", "tables", "set", "poses", "base", "prec@R90", "Brier", "Brier base", "AUC", "worst bin",
-         "P>=0.9 miss"],
+         "z", "P>=0.9 miss"],
         rows, title="Labelled sets (IK oracle, fresh poses)",
     )  # fmt: skip
     print_table(["robot", "tables", "reachable set", "poses", "P<0.05", "rate", "P=0"], fz_rows,
@@ -128,6 +148,13 @@ def main(argv: list[str] | None = None) -> int:
     ]  # fmt: skip
     print_table(["robot", "tables", "|azimuth| deg", "elevation deg", "poses", "observed", "mean P"],
                 side_rows, title="Side grasps by approach (azimuth from radial, elevation)")  # fmt: skip
+    q_rows = [
+        [name, Path(rep["table"]).parent.name, rep["query"]["post_model"], rep["query"]["poses"],
+         rep["query"]["poses_per_cpu_second"] / 1e6]
+        for name in args.robots for rep in results[name]
+    ]  # fmt: skip
+    print_table(["robot", "tables", "post-model", "poses", "M poses / CPU-s"], q_rows,
+                title="Query cost (one batch: uniform, top and side grasps)")  # fmt: skip
     write_json(args.json, results)
     print(f"\nwrote {args.json}")
     return 0

@@ -138,6 +138,14 @@ def build_table_command(
     wrist_rejection: Annotated[
         bool, typer.Option("--wrist-rejection", help="no IK for poses whose wrist point is beyond reach")
     ] = False,
+    post_model_poses: Annotated[
+        int | None,
+        typer.Option(
+            min=0,
+            help="uniform fit poses of the post-model (plus half as many top and side grasps each; default: "
+            "8 per voxel with a model, at most 200,000, none below 500; 0: none)",
+        ),
+    ] = None,
     checkpoint_dir: Annotated[Path | None, typer.Option(help="default: <out>.chunks/")] = None,
     fresh: Annotated[bool, typer.Option("--fresh", help="discard checkpoints instead of resuming")] = False,
     progress: Annotated[bool, typer.Option("--progress/--no-progress", help="progress bar")] = True,
@@ -157,7 +165,7 @@ def build_table_command(
         chunk_size=chunk_size, selection=selection, max_components=max_components,
         accuracy_poses=accuracy_poses, checkpoint_dir=checkpoint_dir, fresh=fresh, progress=progress,
         ik_restarts=ik_restarts, ik_iterations=ik_iterations, report=report, report_poses=report_poses,
-        report_grasps=report_grasps, wrist_rejection=wrist_rejection,
+        report_grasps=report_grasps, wrist_rejection=wrist_rejection, post_model_poses=post_model_poses,
     )  # fmt: skip
     raise typer.Exit(code=code)
 
@@ -189,9 +197,18 @@ def recalibrate_table_command(
     post_maps: Annotated[
         bool, typer.Option("--post-maps", help="per-approach maps after the interpolation (see docs)")
     ] = False,
+    post_model_poses: Annotated[
+        int | None,
+        typer.Option(
+            min=0,
+            help="uniform fit poses of the post-model (plus half as many top and side grasps each; default: "
+            "8 per voxel with a model, at most 200,000, none below 500; 0: none, format 2)",
+        ),
+    ] = None,
 ) -> None:
-    """Refit a table's calibration (format 2: per-class score maps, no floor), re-measure its accuracy
-    report and grasp-region report on fresh poses, rewrite it and its manifest; the GMMs stay."""
+    """Refit a table's calibration (per-class score maps, no floor, then the post-model: format 3),
+    re-measure its accuracy report and grasp-region report on fresh poses, rewrite it and its manifest;
+    the GMMs stay."""
     from gmmgrasp.errors import GmmGraspError
     from gmmgrasp.jobs.recalibrate import recalibrate_table
     from gmmgrasp.tables.verify import render_report, verify_table
@@ -199,7 +216,7 @@ def recalibrate_table_command(
     try:
         recalibrate_table(
             path, out, uniform_poses=uniform_poses, region_poses_per_kind=region_poses, seed=seed,
-            interpolate=interpolate, post_maps=post_maps,
+            interpolate=interpolate, post_maps=post_maps, post_model_poses=post_model_poses,
         )  # fmt: skip
         table, checks = verify_table(out or path)
     except GmmGraspError as exc:

@@ -37,9 +37,9 @@ from gmmgrasp.kinematics import ArmKinematics, kinematics_for
 from gmmgrasp.reachability.sampling import random_poses_in_boxes
 from gmmgrasp.robots import Robot, load_robot
 from gmmgrasp.tables.accuracy import accuracy_report, group_report
-from gmmgrasp.tables.calibration import calibrate_table_arrays
+from gmmgrasp.tables.calibration import calibrate_table_arrays, fit_table_post_model
 from gmmgrasp.tables.evaluate import REPORT_SEED_OFFSET, region_report
-from gmmgrasp.tables.format import FORMAT_VERSION, SLOT_EMPTY, SLOT_NOT_SAMPLED, write_table_file
+from gmmgrasp.tables.format import POST_MODEL_FORMAT, SLOT_EMPTY, SLOT_NOT_SAMPLED, write_table_file
 from gmmgrasp.tables.grid import VoxelGrid
 from gmmgrasp.tables.table import ReachabilityTable, load_table
 
@@ -359,10 +359,7 @@ def build_table(
     bayes = ReachabilityTable(arrays, metadata, None)
     table = bayes
     if options.recalibration_poses + options.recalibration_region_poses > 0:
-        cal = calibrate(robot, kin, arrays, metadata, options)
-        arrays["calib_x"], arrays["calib_y"], metadata["recalibration"] = cal
-        metadata["query"] = {"position": "simplex"}
-        table = ReachabilityTable(arrays, metadata, None)
+        table = _calibrated(robot, kin, arrays, metadata, options)
     if options.accuracy_poses > 0:
         metadata["accuracy"] = measure_accuracy(table, plan, kin, options, uncalibrated=bayes)
         metadata["accuracy"]["regions"] = region_report(
@@ -444,7 +441,7 @@ def _table_metadata(
 ) -> dict[str, Any]:
     """The table file's metadata (accuracy and recalibration are added once measured)."""
     return {
-        "format_version": FORMAT_VERSION,
+        "format_version": 2,  # 3 once a post-model is fitted (build_table)
         "robot_name": robot_name,
         "model_hash": model_hash,
         "representation": options.representation,
@@ -646,6 +643,28 @@ def calibrate(
     info["code_version"] = code_version()
     info["utc"] = dt.datetime.now(dt.UTC).isoformat(timespec="seconds")
     return cx, cy, info
+
+
+def _calibrated(
+    robot: Robot, kin: ArmKinematics, arrays: dict[str, Any], metadata: dict[str, Any], options: BuildOptions
+) -> ReachabilityTable:
+    """Fit the maps (``calibrate``), then the post-model (``tables.postmodel``, format 3) unless
+    ``options.post_model_poses`` is 0 (None: ``calibration.auto_post_model_poses``), into ``arrays`` /
+    ``metadata``; the calibrated table."""
+    cal = calibrate(robot, kin, arrays, metadata, options)
+    arrays["calib_x"], arrays["calib_y"], metadata["recalibration"] = cal
+    metadata["query"] = {"position": "simplex"}
+    post = None
+    if options.post_model_poses != 0:
+        post = fit_table_post_model(
+            robot, kin, options.oracle_ik, arrays, metadata, seed=options.seed,
+            uniform_poses=options.post_model_poses,
+        )  # fmt: skip
+    if post is not None:
+        arrays.update(post[0])
+        metadata["post_model"] = post[1]
+        metadata["format_version"] = POST_MODEL_FORMAT
+    return ReachabilityTable(arrays, metadata, None)
 
 
 def measure_accuracy(

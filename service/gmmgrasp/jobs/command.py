@@ -49,6 +49,7 @@ def build_command(
     ik_restarts: int = 4,
     ik_iterations: int = 250,
     wrist_rejection: bool = False,
+    post_model_poses: int | None = None,
     report: bool = True,
     report_poses: int = 3000,
     report_grasps: int = 200,
@@ -73,6 +74,7 @@ def build_command(
                 max_iterations=min(50, ik_iterations),
             ),
             wrist_rejection=wrist_rejection,
+            post_model_poses=post_model_poses,
         )
         run = RunOptions(workers=workers, ray_address=ray_address, progress=progress, fresh=fresh)
         wanted = ReportOptions(poses=report_poses, grasps_per_position=report_grasps, seed=seed)

@@ -31,7 +31,13 @@ def _oracle_ik() -> IKOptions:
 
 
 #: Options that shape no chunk (the calibration and the reports after assembly): not in the hash.
-_NOT_IN_CHUNKS = {"accuracy_poses", "oracle_ik", "recalibration_poses", "recalibration_region_poses"}
+_NOT_IN_CHUNKS = {
+    "accuracy_poses",
+    "oracle_ik",
+    "recalibration_poses",
+    "recalibration_region_poses",
+    "post_model_poses",
+}
 
 
 class BuildOptions(BaseModel):
@@ -94,6 +100,13 @@ class BuildOptions(BaseModel):
     )
     recalibration_region_poses: int = Field(
         5000, ge=0, description="fresh grasp-region fit poses per grasp kind (top, side), next to the uniform"
+    )
+    post_model_poses: int | None = Field(
+        None,
+        ge=0,
+        description="fresh uniform oracle-labelled poses (plus half as many top and side grasps each) "
+        "fitting the post-model after the maps (tables.postmodel; None: 8 per voxel with a model, at most "
+        "200,000, none below 500; 0: none, a format-2 table)",
     )
     oracle_ik: IKOptions = Field(default_factory=_oracle_ik, description="IK oracle of the accuracy report")
 

@@ -1,9 +1,11 @@
-"""``gmmgrasp recalibrate-table``: refit a table's calibration (format 2), re-measure, rewrite, re-manifest.
+"""``gmmgrasp recalibrate-table``: refit a table's maps and post-model, re-measure, rewrite, re-manifest.
 
-The GMMs, r_v and every other array stay as built; only ``calib_x`` / ``calib_y`` change (score-mode
-maps, ``gmmgrasp.tables.calibration``). Steps: load and verify the table -> draw fresh fit poses
+The GMMs, r_v and every other array stay as built; only ``calib_x`` / ``calib_y`` (score-mode maps,
+``gmmgrasp.tables.calibration``) and the post-model (``post_nodes``, ``post_roots``, ``post_map``:
+``gmmgrasp.tables.postmodel``) change. Steps: load and verify the table -> draw fresh fit poses
 (uniform as the build's report, plus grasp-region top and side grasps; seed stream
-``FIT_STREAM``) labelled by the table's IK oracle -> fit -> the build's accuracy report again, on the
+``FIT_STREAM``) labelled by the table's IK oracle -> fit the maps -> fit the post-model on poses of its
+own stream (``POST_FIT_STREAM``; format 3) -> the build's accuracy report again, on the
 very poses the build measured it on (same seed stream, so before -> after is like for like) -> the
 grasp-region report on poses of another seed (``accuracy.regions``) -> atomic write -> reload with every
 check -> the manifest next to the table gets the new hashes, size and headline (the build's command
@@ -30,9 +32,15 @@ from gmmgrasp.jobs.build import (
 from gmmgrasp.jobs.options import BuildOptions
 from gmmgrasp.kinematics import IKOptions, kinematics_for
 from gmmgrasp.robots import load_robot
-from gmmgrasp.tables.calibration import FIT_STREAM, calibrate_table_arrays, uncalibrated
+from gmmgrasp.tables.calibration import (
+    FIT_STREAM,
+    calibrate_table_arrays,
+    fit_table_post_model,
+    uncalibrated,
+    without_post_model,
+)
 from gmmgrasp.tables.evaluate import REPORT_SEED_OFFSET, region_report
-from gmmgrasp.tables.format import FORMAT_VERSION, read_table_file, write_table_file
+from gmmgrasp.tables.format import POST_MODEL_FORMAT, read_table_file, write_table_file
 from gmmgrasp.tables.table import ReachabilityTable, load_table
 
 __all__ = ["FIT_STREAM", "REPORT_SEED_OFFSET", "recalibrate_table"]
@@ -47,14 +55,17 @@ def recalibrate_table(
     seed: int | None = None,
     interpolate: bool = True,
     post_maps: bool = False,
+    post_model_poses: int | None = None,
     report_poses: int = 5000,
     command: str | None = None,
 ) -> dict[str, Any]:
     """Refit ``path``'s calibration and write the table to ``out`` (default: in place); returns the
     new metadata. ``interpolate``: the table answers by linear interpolation between voxel centres
     (``metadata["query"]["position"] = "simplex"``); ``post_maps``: see ``fit_score_calibration``;
-    ``report_poses`` sizes the grasp-region report (uniform; half per grasp kind; a fifth per kind of
-    FK-generated reachable poses)."""
+    ``post_model_poses``: uniform fit poses of the post-model (plus half as many top and half as many side
+    grasps; None: ``calibration.auto_post_model_poses``; 0 or without ``interpolate``: no post-model,
+    format 2); ``report_poses`` sizes the grasp-region report (uniform; half per grasp kind; a fifth per
+    kind of FK-generated reachable poses)."""
     started = time.perf_counter()
     out = out or path
     arrays, metadata = read_table_file(path)
@@ -72,10 +83,9 @@ def recalibrate_table(
         robot, kin, oracle, arrays, metadata, seed=seed, uniform_poses=uniform_poses,
         region_poses_per_kind=region_poses_per_kind, interpolate=interpolate, post_maps=post_maps,
     )  # fmt: skip
-    new_arrays = dict(arrays)
+    new_arrays, meta = without_post_model(arrays, metadata)
     new_arrays["calib_x"], new_arrays["calib_y"] = cx, cy
-    meta = dict(metadata)
-    meta["format_version"] = max(FORMAT_VERSION, 2)
+    meta["format_version"] = 2
     previous_accuracy = metadata.get("accuracy") or {}
     info.update(
         {
@@ -89,6 +99,15 @@ def recalibrate_table(
         meta["query"] = {"position": "simplex"}
     else:
         meta.pop("query", None)
+    post = None
+    if interpolate and post_model_poses != 0:
+        post = fit_table_post_model(
+            robot, kin, oracle, new_arrays, meta, seed=seed, uniform_poses=post_model_poses
+        )
+    if post is not None:
+        new_arrays.update(post[0])
+        meta["post_model"] = post[1]
+        meta["format_version"] = POST_MODEL_FORMAT
     table = ReachabilityTable(new_arrays, meta, None)
     plan = plan_build(robot, kin, options)
     accuracy = measure_accuracy(table, plan, kin, options, uncalibrated=bayes)

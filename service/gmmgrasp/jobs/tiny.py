@@ -28,6 +28,7 @@ def tiny_options(robot: str = "panda", **overrides: object) -> BuildOptions:
         "accuracy_poses": 400,
         "recalibration_poses": 300,
         "recalibration_region_poses": 150,
+        "post_model_poses": 2000,
         "fk_prepass_samples": 20_000,
         "complement_samples": 40,
         "complement_max_attempts": 600,
@@ -79,6 +80,7 @@ def build_small_table(
         accuracy_poses=100,
         recalibration_poses=1500,
         recalibration_region_poses=500,
+        post_model_poses=2000,
         fk_prepass_samples=0,
         seed=3,
     )

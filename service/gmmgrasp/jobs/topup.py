@@ -43,6 +43,7 @@ from gmmgrasp.jobs.options import BuildOptions, RunOptions
 from gmmgrasp.kinematics import kinematics_for
 from gmmgrasp.robots import Robot, load_robot
 from gmmgrasp.tables.format import read_table_file, write_table_file
+from gmmgrasp.tables.postmodel import POST_ARRAYS
 from gmmgrasp.tables.regions import GraspRegion, grasp_region, in_region
 from gmmgrasp.tables.table import load_table
 
@@ -143,6 +144,7 @@ def topup_table(
     recalibrate: bool = True,
     uniform_poses: int = 10_000,
     region_poses_per_kind: int = 5000,
+    post_model_poses: int | None = None,
 ) -> dict[str, Any]:
     """Re-sample ``src``'s grasp-region voxels with ``overrides``, write the table to ``out`` (refit and
     re-measured unless ``recalibrate`` is False, with ``recalibrate-table``'s pose counts, as the shipped
@@ -183,7 +185,8 @@ def topup_table(
     new = [results[i] for i in range(len(chunks))]
     cat = splice(table_as_chunk(arrays, plan, base), new)
     new_arrays, _ = _assemble(plan, [], base, cat)
-    new_arrays["calib_x"], new_arrays["calib_y"] = arrays["calib_x"], arrays["calib_y"]
+    kept = ("calib_x", "calib_y", *POST_ARRAYS)  # the source's maps and post-model, until refitted
+    new_arrays.update({k: v for k, v in arrays.items() if k in kept})
     record = {
         "selection": f"candidate voxels meeting the grasp region, dilated by {dilation}",
         "voxels": int(voxels.size),
@@ -205,9 +208,8 @@ def topup_table(
     if recalibrate:
         from gmmgrasp.jobs.recalibrate import recalibrate_table
 
-        recalibrate_table(
-            out, uniform_poses=uniform_poses, region_poses_per_kind=region_poses_per_kind, command=cmd
-        )
+        recalibrate_table(out, uniform_poses=uniform_poses, region_poses_per_kind=region_poses_per_kind,
+                          post_model_poses=post_model_poses, command=cmd)  # fmt: skip
     record["total_seconds"] = time.perf_counter() - started
     return record
 

@@ -26,7 +26,9 @@ import numpy.typing as npt
 from gmmgrasp.kinematics import ArmKinematics, IKOptions
 from gmmgrasp.reachability import _kernels as K  # noqa: N812  # K reads as the kernels' namespace
 from gmmgrasp.robots import Robot
+from gmmgrasp.tables import regions
 from gmmgrasp.tables.evaluate import labelled_sets
+from gmmgrasp.tables.postmodel import POST_ARRAYS, SKIP_BELOW, fit_post_model
 from gmmgrasp.tables.table import ReachabilityTable
 
 FloatArray = npt.NDArray[np.float64]
@@ -36,6 +38,15 @@ IntArray = npt.NDArray[np.int64]
 #: Fewer fit poses of a class than this (or only one label among them): its map is the model's own
 #: probability (``sigmoid`` of the two-class log-odds; ``min(e^score, 1)`` for the one-model class).
 MIN_CLASS_POSES = 50
+#: Fewer post-model fit poses than this (with P >= ``postmodel.SKIP_BELOW``): no post-model.
+MIN_POST_POSES = 200
+#: ``auto_post_model_poses``: uniform fit poses per voxel with a model, at most ``MAX_AUTO_POST_POSES``.
+AUTO_POST_POSES_PER_VOXEL = 8
+MAX_AUTO_POST_POSES = 200_000
+MIN_AUTO_POST_POSES = 500
+#: The share of the post-model's fit poses kept out of the trees to fit the map after them, and its knots.
+MAP_HOLDOUT = 0.2
+MAP_KNOTS = 24
 #: Knots of a fallback map.
 FALLBACK_KNOTS = 81
 #: A post-interpolation map keeps ``P >= min(P_interpolated, LOW_KEEP)``.
@@ -44,6 +55,8 @@ LOW_KEEP = 0.05
 INTERPOLATED_KNOTS = 32
 #: Seed stream of the fit poses (next to ``gmmgrasp.jobs.chunk``'s streams 0-3): never a report's poses.
 FIT_STREAM = 4
+#: Seed stream of the post-model's fit poses (``fit_table_post_model``): neither the maps' nor a report's.
+POST_FIT_STREAM = 5
 
 
 def class_scores(table: ReachabilityTable, T: FloatArray) -> tuple[IntArray, FloatArray]:
@@ -229,12 +242,24 @@ def _smooth_map(
 
 
 def uncalibrated(arrays: Mapping[str, npt.NDArray[Any]], metadata: dict[str, Any]) -> ReachabilityTable:
-    """The table of ``arrays`` without its recalibration and interpolation (the models' own answer)."""
-    a = dict(arrays)
+    """The table of ``arrays`` without its recalibration, interpolation and post-model (the models' own
+    answer)."""
+    a, meta = without_post_model(arrays, metadata)
     a["calib_x"] = np.zeros(0, np.float32)
     a["calib_y"] = np.zeros(0, np.float32)
-    meta = {k: v for k, v in metadata.items() if k != "query"}
+    meta.pop("query", None)
     return ReachabilityTable(a, meta, None)
+
+
+def without_post_model(
+    arrays: Mapping[str, npt.NDArray[Any]], metadata: dict[str, Any]
+) -> tuple[dict[str, npt.NDArray[Any]], dict[str, Any]]:
+    """Copies of a table's arrays and metadata without its post-model (format 2 at most)."""
+    a = {k: v for k, v in arrays.items() if k not in POST_ARRAYS}
+    meta = {k: v for k, v in metadata.items() if k != "post_model"}
+    if "post_model" in metadata:
+        meta["format_version"] = 2
+    return a, meta
 
 
 def fit_score_calibration(
@@ -282,9 +307,8 @@ def fit_score_calibration(
     cy = np.concatenate(ys_all).astype(np.float32)
     if interpolate and post_maps:
         # one map per approach direction on the interpolated P, fitted on the same poses
-        a = dict(arrays)
+        a, meta = without_post_model(arrays, metadata)
         a["calib_x"], a["calib_y"] = cx, cy
-        meta = dict(metadata)
         meta["format_version"] = max(int(meta.get("format_version", 1)), 2)
         meta["query"] = {"position": "simplex"}
         p = ReachabilityTable(a, meta, None).query(T).probability
@@ -342,3 +366,66 @@ def calibrate_table_arrays(
         }
     )
     return cx, cy, info
+
+
+def auto_post_model_poses(n_slots: int) -> int:
+    """The default post-model fit size of a table with ``n_slots`` modelled voxels: 8 uniform poses per
+    voxel, at most 200,000 (every shipped table), 0 below 500 (a table of a few dozen voxels, like
+    the README's new-robot one, has too little to fit trees on, and labelling would cost it minutes)."""
+    n = min(AUTO_POST_POSES_PER_VOXEL * n_slots, MAX_AUTO_POST_POSES)
+    return n if n >= MIN_AUTO_POST_POSES else 0
+
+
+def fit_table_post_model(
+    robot: Robot,
+    kin: ArmKinematics,
+    oracle: IKOptions,
+    arrays: Mapping[str, npt.NDArray[Any]],
+    metadata: dict[str, Any],
+    *,
+    seed: int,
+    uniform_poses: int | None = None,
+) -> tuple[dict[str, npt.NDArray[Any]], dict[str, Any]] | None:
+    """The post-model (``gmmgrasp.tables.postmodel``) of an interpolating format-2 table (``arrays``
+    with its score maps, ``metadata``; any post-model of it is ignored). Fresh fit poses from
+    ``SeedSequence(seed, (POST_FIT_STREAM,))``: ``uniform_poses`` as the build's accuracy set draws them
+    (None: ``auto_post_model_poses``) and half as many grasp-region top and side grasps each, labelled
+    by ``oracle``, with the table's served P. The trees are fitted on ``1 - MAP_HOLDOUT`` of them, the
+    monotone map after the trees on the rest. Returns the arrays (``postmodel.POST_ARRAYS``) and
+    ``metadata["post_model"]``; None when the count is 0, or either part has fewer than
+    ``MIN_POST_POSES`` poses with P >= ``postmodel.SKIP_BELOW`` or only one label among them (a tiny
+    table: nothing to learn)."""
+    a, meta = without_post_model(arrays, metadata)
+    meta["format_version"] = max(int(meta.get("format_version", 1)), 2)
+    meta["query"] = {"position": "simplex"}
+    table = ReachabilityTable(a, meta, None)
+    if uniform_poses is None:
+        uniform_poses = auto_post_model_poses(table.n_slots)
+    if uniform_poses == 0:
+        return None
+    rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(POST_FIT_STREAM,)))
+    sets = labelled_sets(robot, table, kin, oracle, uniform_poses, uniform_poses // 2, rng)
+    T = np.concatenate([T for T, _ in sets.values()])
+    y = np.concatenate([y for _, y in sets.values()])
+    p = table.query(T).probability
+    # the trees on most poses, their map on the rest: boosting fits its own poses closer than fresh ones
+    # (baxter_left, fresh uniform poses: P >= 0.9 served 0.989 on average, 0.972-0.981 reachable)
+    hold = rng.uniform(size=y.size) < MAP_HOLDOUT
+    fit = p >= SKIP_BELOW
+    for part in (fit & ~hold, fit & hold):
+        if part.sum() < MIN_POST_POSES or y[part].all() or not y[part].any():
+            return None
+    center = regions.grasp_region(robot).center
+    model, _, info = fit_post_model(T[~hold], p[~hold], y[~hold], center, seed=seed)
+    sel = hold & fit
+    xs, ys, info["map"] = _smooth_map(model.tree_probability(T[sel], p[sel]), y[sel], knots=MAP_KNOTS)
+    model = model.with_map(xs, ys)
+    info.update(
+        {
+            "fit_sets": {k: int(y.size) for k, (_, y) in sets.items()},
+            "map_holdout": MAP_HOLDOUT,
+            "fit_seed": seed,
+            "fit_stream": POST_FIT_STREAM,
+        }
+    )
+    return model.arrays(), {**model.describe(), "fit": info}

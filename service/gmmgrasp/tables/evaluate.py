@@ -43,10 +43,12 @@ def set_report(p: FloatArray, y: BoolArray) -> dict[str, Any]:
     t90 = threshold_for_recall(p, y, 0.9)
     prec90, rec90 = _pr_at(p, y, t90)
     bins = calibration_table(p, y)
-    worst = max(
-        (abs(b["mean_predicted"] - b["observed"]) for b in bins if b["count"] >= MIN_BIN_POSES),
-        default=float("nan"),
-    )
+    counted = [b for b in bins if b["count"] >= MIN_BIN_POSES]
+    worst_bin = max(counted, key=lambda b: abs(b["mean_predicted"] - b["observed"]), default=None)
+    worst = abs(worst_bin["mean_predicted"] - worst_bin["observed"]) if worst_bin else float("nan")
+    # that gap in binomial standard errors: a bin of 20-40 poses is off by 0.08-0.11 at one error (P
+    # near 0.5) from sampling alone, so a gap is a bias only where it is large in errors too
+    worst_z = _bin_z(worst_bin) if worst_bin else float("nan")
     high, low = p >= HIGH_P, p < LOW_P
     out: dict[str, Any] = _json_clean(
         {
@@ -61,12 +63,21 @@ def set_report(p: FloatArray, y: BoolArray) -> dict[str, Any]:
             "auc": roc_auc(p, y),
             "calibration": bins,
             "worst_bin_gap": worst,
+            "worst_bin_gap_z": worst_z,
             "near_certain": {"count": int(high.sum()), "unreachable": int((high & ~y).sum())},
             "near_certain_miss_rate": float((high & ~y).sum() / high.sum()) if high.any() else None,
             "low_p": {"count": int(low.sum()), "reachable": int((low & y).sum())},
         }
     )
     return out
+
+
+def _bin_z(b: dict[str, Any]) -> float:
+    """A reliability bin's gap in standard errors of its observed rate were P right (``mean_predicted``
+    kept off 0 and 1 by half a pose, so an exact bin at 0 or 1 is not an infinite z)."""
+    n = b["count"]
+    p = min(max(b["mean_predicted"], 0.5 / n), 1.0 - 0.5 / n)
+    return float(abs(b["observed"] - b["mean_predicted"]) / np.sqrt(p * (1.0 - p) / n))
 
 
 def false_zero_report(p: FloatArray) -> dict[str, Any]:

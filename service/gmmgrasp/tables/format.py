@@ -32,10 +32,16 @@ calib_x, calib_y    float32 (K,)   recalibration knots, K = 0: none; format 1: a
                                    P_bayes -> P; format 2 may instead hold score-mode maps (first
                                    knot < 0): one monotone map per voxel class from an unclipped
                                    log-odds score to P (``gmmgrasp.tables.calibration``)
+post_nodes          float64 (M,5)  format 3, optional: the post-model's tree nodes, each tree's root
+post_roots          int32 (T,)     and the monotone map after the trees (``gmmgrasp.tables.postmodel``;
+post_map            float64 (K,2)  ``metadata["post_model"]``)
 ==================  =============  ================================================================
 
 Format 2 changed no array: a format-1 file loads as before (its arrays and hashes unchanged), and a
 format-1 reader refuses a format-2 file at the ``format-version`` check rather than misread its maps.
+Format 3 adds the optional post-model arrays: a table has all three or none, a table without them keeps
+the hash it had, and a table with them is written as format 3, so that a format-2 reader refuses it
+rather than serve P without the correction.
 
 The reachable-class mixture (``weights``, ...) is what samplers draw from and what the raw density
 reports; mostly reachable voxels (r_v > 0.5 at build time) serve their calibrated probability from
@@ -67,7 +73,9 @@ import numpy.typing as npt
 
 from gmmgrasp.errors import TableError
 
-FORMAT_VERSION = 2
+FORMAT_VERSION = 3
+#: The format a table with a post-model needs (``post_nodes``, ``post_roots``, ``post_map``).
+POST_MODEL_FORMAT = 3
 
 #: name -> (dtype, ndim) of every array besides the two metadata strings.
 ARRAY_SPEC: dict[str, tuple[str, int]] = {
@@ -93,6 +101,12 @@ ARRAY_SPEC: dict[str, tuple[str, int]] = {
     "calib_x": ("float32", 1),
     "calib_y": ("float32", 1),
 }
+#: name -> (dtype, ndim) of the optional arrays: checked and hashed when present.
+OPTIONAL_SPEC: dict[str, tuple[str, int]] = {
+    "post_nodes": ("float64", 2),
+    "post_roots": ("int32", 1),
+    "post_map": ("float64", 2),
+}
 
 _DIGEST_LEN = 64  # hex sha256
 _EOCD = b"PK\x05\x06"
@@ -103,9 +117,10 @@ SLOT_NOT_SAMPLED = -2
 
 
 def arrays_sha256(arrays: Mapping[str, npt.NDArray[Any]]) -> str:
-    """sha256 over the numeric arrays: name, dtype, shape and C-order bytes, in sorted name order."""
+    """sha256 over the numeric arrays: name, dtype, shape and C-order bytes, in sorted name order (the
+    optional ones where present)."""
     h = hashlib.sha256()
-    for name in sorted(ARRAY_SPEC):
+    for name in sorted([*ARRAY_SPEC, *(k for k in OPTIONAL_SPEC if k in arrays)]):
         a = np.asarray(arrays[name], order="C")
         h.update(name.encode())
         h.update(a.dtype.str.encode())
@@ -130,10 +145,11 @@ def write_table_file(
     """Write a table atomically (temp file in the same folder, fsync, rename); returns the sha256.
 
     ``metadata`` gets ``format_version`` (if absent) and ``arrays_sha256``; arrays are cast to the
-    dtypes of ``ARRAY_SPEC``.
+    dtypes of ``ARRAY_SPEC`` (and ``OPTIONAL_SPEC``, those present).
     """
     path = Path(path)
-    cast = {name: np.asarray(arrays[name], dtype=dt, order="C") for name, (dt, _) in ARRAY_SPEC.items()}
+    spec = {**ARRAY_SPEC, **{k: v for k, v in OPTIONAL_SPEC.items() if k in arrays}}
+    cast = {name: np.asarray(arrays[name], dtype=dt, order="C") for name, (dt, _) in spec.items()}
     meta = dict(metadata)
     meta.setdefault("format_version", FORMAT_VERSION)
     meta["arrays_sha256"] = arrays_sha256(cast)
@@ -245,8 +261,10 @@ def _check_format_version(path: Path, metadata: dict[str, Any]) -> None:
 
 def _check_arrays(path: Path, arrays: dict[str, npt.NDArray[Any]], metadata: dict[str, Any]) -> None:
     """Every array of ``ARRAY_SPEC`` with its dtype and rank, the string fields, the arrays' sha256."""
-    for name, (dtype, ndim) in ARRAY_SPEC.items():
+    for name, (dtype, ndim) in (*ARRAY_SPEC.items(), *OPTIONAL_SPEC.items()):
         if name not in arrays:
+            if name in OPTIONAL_SPEC:
+                continue
             raise TableError(path, "arrays", f"array {name!r} is missing")
         a = arrays[name]
         if a.dtype != np.dtype(dtype) or a.ndim != ndim:

@@ -15,7 +15,10 @@ error per pair is 0.012 / 0.014 on average (panda / baxter_left), 0.07 / 0.09 at
 0.19 at the 99th percentile (sharp orientation boundaries fall between nodes), and 0.002 / 0.009 on a
 base's score (the max over its grasps); uniformly random orientations in random voxels do worse (mean
 0.04, p95 0.16). It is for choosing coarse candidates only: ``placement.place_base`` re-scores the best
-of them with the exact query and refines, ranks and verifies on exact probabilities.
+of them with the exact query and refines, ranks and verifies on exact probabilities. A format-3 table's
+lookup holds the P before its post-model (``ReachabilityTable.query_from_frames(..., corrected=False)``):
+the trees depend on the exact position and orientation, and a walk per pair (~1.2 us) would cost the
+lookup its point; the exact re-scoring is corrected.
 
 Building evaluates every node of every voxel exactly (~30 s of one core per shipped table on the
 2-core machine): ``start_build`` runs it in a background thread (the kernel releases the GIL) and a
@@ -123,8 +126,9 @@ class OrientationLookup:
         )
 
     def query_from_frames(self, T_frame_base: FloatArray, T_frame_tcp: FloatArray) -> tuple[FloatArray, int]:
-        """``ReachabilityTable.query_from_frames`` with interpolated orientations (see the module
-        docstring): probabilities ``(N, K)`` and how many pairs were evaluated exactly (rows not built)."""
+        """``ReachabilityTable.query_from_frames(..., corrected=False)`` with interpolated orientations (see
+        the module docstring): probabilities ``(N, K)`` and how many pairs were evaluated exactly (rows not
+        built)."""
         Tb = np.ascontiguousarray(np.asarray(T_frame_base, dtype=np.float64))
         Tt = np.ascontiguousarray(np.asarray(T_frame_tcp, dtype=np.float64))
         self.table.check_frames(Tb, Tt)

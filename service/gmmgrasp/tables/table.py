@@ -26,9 +26,10 @@ from gmmgrasp.reachability.representations import Representation, get_representa
 from gmmgrasp.reachability.sampling import quaternions_to_matrices
 from gmmgrasp.robots.model import Robot
 from gmmgrasp.se3 import Poses
-from gmmgrasp.tables.format import read_table_file
+from gmmgrasp.tables.format import POST_MODEL_FORMAT, read_table_file
 from gmmgrasp.tables.grid import VoxelGrid
 from gmmgrasp.tables.lookup import OrientationLookup
+from gmmgrasp.tables.postmodel import PostModel, load_post_model
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
@@ -41,7 +42,9 @@ class ReachabilityQuery:
 
     * ``probability``: calibrated P(reachable | pose): the Bayes estimate clip(r_v p(x) / (Z_v h(x)),
       0, 1) (or its complement form in mostly reachable voxels), passed through the table's
-      isotonic recalibration when it has one (``calib_x`` / ``calib_y``); 0 outside the workspace;
+      isotonic recalibration when it has one (``calib_x`` / ``calib_y``), in format 2 the score maps
+      through the interpolation, in format 3 corrected by the post-model too
+      (``gmmgrasp.tables.postmodel``); 0 outside the workspace;
     * ``density``: the raw mixture density p(x) in the table's representation coordinates (the
       paper's threshold classifier); 0 outside the workspace;
     * ``in_workspace``: the pose's voxel has a model (non-empty voxel);
@@ -198,6 +201,8 @@ class ReachabilityTable:
         query_meta = metadata.get("query")
         self.interpolate = isinstance(query_meta, dict) and query_meta.get("position") == "simplex"
         self._shape = np.asarray(self.grid.shape, dtype=np.int64)
+        #: The post-model correcting P (format 3, ``gmmgrasp.tables.postmodel``), or None.
+        self.post_model: PostModel | None = _post_model(arrays, metadata, where, self.interpolate)
         self._lookup: OrientationLookup | None = None
         self._lookup_lock = threading.Lock()
 
@@ -218,6 +223,8 @@ class ReachabilityTable:
         _check_mixture(a, "c_", where)
         version = self.metadata.get("format_version", 1)
         _check_calibration(a, where, version if isinstance(version, int) else 1)
+        if "post_nodes" in a and (not isinstance(version, int) or version < POST_MODEL_FORMAT):
+            _fail(where, f"a post-model needs format version {POST_MODEL_FORMAT}")
 
     def query(self, T_base_tcp: FloatArray) -> ReachabilityQuery:
         """Reachability of a batch of poses ``T_base_tcp`` ``(N, 4, 4)`` (a single ``(4, 4)`` is lifted).
@@ -272,14 +279,20 @@ class ReachabilityTable:
             voxel,
             in_ws,
         )
+        if self.post_model is not None:
+            self.post_model.apply(T, probability)
         return ReachabilityQuery(probability, np.exp(log_density), in_ws, voxel)
 
-    def query_from_frames(self, T_frame_base: FloatArray, T_frame_tcp: FloatArray) -> FloatArray:
+    def query_from_frames(
+        self, T_frame_base: FloatArray, T_frame_tcp: FloatArray, corrected: bool = True
+    ) -> FloatArray:
         """Calibrated probability ``(N, K)`` of each TCP pose ``T_frame_tcp`` ``(K, 4, 4)`` seen from each
         base pose ``T_frame_base`` ``(N, 4, 4)``, both in one frame (a map), [m].
 
         The same answer as ``query`` on ``T_frame_base[n]^-1 @ T_frame_tcp[k]`` for every pair, in one
         compiled pass without the ``(N, K, 4, 4)`` temporary (base placement scores thousands of bases).
+        ``corrected=False``: without the post-model (format 3), the P that the orientation lookup
+        (``tables.lookup``) approximates.
         """
         Tb = np.ascontiguousarray(np.asarray(T_frame_base, dtype=np.float64))
         Tt = np.ascontiguousarray(np.asarray(T_frame_tcp, dtype=np.float64))
@@ -293,6 +306,8 @@ class ReachabilityTable:
             self._uniform, self.slot_c_n_components, self._c_log_coef, self._c_kmeans, self._c_prec,
             self._c_log_scale, self._r_v, self.calib_x, self.calib_y, self.interpolate, probability,
         )  # fmt: skip
+        if corrected and self.post_model is not None:
+            self.post_model.apply_frames(Tb, Tt, probability)
         return probability
 
     @staticmethod
@@ -355,6 +370,17 @@ class ReachabilityTable:
             complement=complement,
             complement_log_z=float(self.slot_c_log_z[s]),
         )
+
+
+def _post_model(
+    arrays: dict[str, npt.NDArray[Any]], metadata: dict[str, Any], where: Path | str, interpolate: bool
+) -> PostModel | None:
+    post = load_post_model(arrays, metadata)
+    if isinstance(post, str):
+        _fail(where, post)
+    if post is not None and not interpolate:
+        _fail(where, "a post-model corrects an interpolating table only")
+    return post
 
 
 def _fail(where: Path | str, msg: str) -> NoReturn:

@@ -29,6 +29,7 @@ def can_table_path(tmp_path_factory: pytest.TempPathFactory, panda: Robot) -> Pa
         gmm=GMMOptions(selection="bic", max_components=3, domain_mc_samples=1000),
         accuracy_poses=100,
         fk_prepass_samples=0,
+        post_model_poses=2000,
         seed=7,
     )
     build_table(options, out, RunOptions(workers=1, progress=False))

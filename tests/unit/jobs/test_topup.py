@@ -45,8 +45,9 @@ def test_no_change_reproduces_the_arrays(tiny: Path) -> None:
 def test_more_complement_samples(tiny: Path) -> None:
     out = tiny.with_name("more.npz")
     record = topup_table(
-        tiny, out, {"complement_samples": 120}, run=RUN, uniform_poses=300, region_poses_per_kind=150
-    )
+        tiny, out, {"complement_samples": 120}, run=RUN, uniform_poses=300, region_poses_per_kind=150,
+        post_model_poses=2000,
+    )  # fmt: skip
     a, meta_a = read_table_file(tiny)
     b, meta = read_table_file(out)
     for k in MIXTURE:  # the reachable class is sampled and fitted as before

@@ -64,7 +64,7 @@ def test_fast_score_agrees_with_the_exact_query(panda: Robot, panda_table: Reach
     lookup = panda_table.orientation_lookup()
     for upright in (True, False):
         T_map_base, T_map_tcp = _problem(panda, rng, 300, upright)
-        exact = panda_table.query_from_frames(T_map_base, T_map_tcp)
+        exact = panda_table.query_from_frames(T_map_base, T_map_tcp, corrected=False)
         _build_rows_hit(panda_table, T_map_base, T_map_tcp)
         fast, n_exact = lookup.query_from_frames(T_map_base, T_map_tcp)
         # every row built: all pairs from the lookup, but those in voxels without a row (no model),
@@ -86,7 +86,7 @@ def test_rows_not_built_are_exact(panda: Robot, panda_table: ReachabilityTable) 
     T_map_base, T_map_tcp = _problem(panda, np.random.default_rng(4), 50, True)
     empty = OrientationLookup(panda_table)  # a fresh lookup: nothing built
     fast, n_exact = empty.query_from_frames(T_map_base, T_map_tcp)
-    exact = panda_table.query_from_frames(T_map_base, T_map_tcp)
+    exact = panda_table.query_from_frames(T_map_base, T_map_tcp, corrected=False)  # what the lookup holds
     assert n_exact >= int((exact > 0).sum())  # every pair in a modelled voxel
     np.testing.assert_allclose(fast, exact, rtol=0, atol=1e-12)
     assert empty.nbytes == panda_table.n_slots * (empty.nodes + 1)

@@ -29,6 +29,7 @@ def plan_table(tmp_path_factory: pytest.TempPathFactory, panda: Robot) -> Reacha
         gmm=GMMOptions(selection="bic", max_components=2, domain_mc_samples=300),
         accuracy_poses=0,
         fk_prepass_samples=0,
+        post_model_poses=0,  # the pipeline tests pin the grasp this table's format-2 P picks
         seed=3,
     )
     build_table(options, out, RunOptions(workers=1, progress=False))

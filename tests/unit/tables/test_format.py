@@ -42,7 +42,7 @@ def test_round_trip(tiny_table_path: Path, panda: Robot, tmp_path: Path) -> None
             np.testing.assert_array_equal(a1[name], a2[name])
     # npz readable without pickle, metadata is a JSON string
     with np.load(copy, allow_pickle=False) as npz:
-        assert json.loads(str(npz["metadata"]))["format_version"] == FORMAT_VERSION
+        assert json.loads(str(npz["metadata"]))["format_version"] == 2  # format 3 only with a post-model
     assert again.n_slots == table.n_slots
     assert not list(tmp_path.glob(".*.tmp")), "atomic write left a temp file"
 

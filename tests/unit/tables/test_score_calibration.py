@@ -39,7 +39,8 @@ def recalibrated(tiny_table_path: Path, tmp_path_factory: pytest.TempPathFactory
     shutil.copy(tiny_table_path, out)
     manifest = tiny_table_path.with_name(tiny_table_path.stem + ".manifest.json")
     shutil.copy(manifest, out.with_name(manifest.name))
-    recalibrate_table(out, uniform_poses=1500, region_poses_per_kind=600, report_poses=600, command="test")
+    recalibrate_table(out, uniform_poses=1500, region_poses_per_kind=600, report_poses=600,
+                      post_model_poses=0, command="test")  # fmt: skip
     return out
 
 

@@ -76,3 +76,16 @@ def test_shipped_tables_serve_the_format_2_calibration(name: str) -> None:
     fz = reg["false_zeros_fk_region"]["all"]
     assert fz["n_poses"] >= 2000 and fz["rate"] <= 0.001
     assert reg["uniform"]["n_poses"] >= 5000 and reg["grasp_region"]["n_poses"] >= 5000
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_shipped_tables_carry_a_post_model(name: str) -> None:
+    """Issue 15: format 3, the trees fitted on poses of their own stream, and the stored grasp-region
+    report (fresh poses of another seed) ranks top and side grasps alike."""
+    table, _ = verify_table(TABLES / f"{name}.npz", load_robot(name))
+    meta = table.metadata
+    assert meta["format_version"] == 3 and table.post_model is not None
+    fit = meta["post_model"]["fit"]
+    assert fit["fit_stream"] != meta["recalibration"]["fit_stream"] and fit["fit_poses"] >= 100_000
+    by_kind = meta["accuracy"]["regions"]["grasp_region"]["by_kind"]
+    assert by_kind["top"]["auc"] >= 0.95 and by_kind["side"]["auc"] >= 0.95

@@ -1,0 +1,456 @@
+"""A table's post-model (format 3): boosted trees that correct the interpolated P by where the pose is.
+
+The per-voxel mixtures cannot resolve every orientation boundary, and one monotone map per voxel class
+cannot fix what they miss: panda's side grasps have a thin unreachable slab in orientation (a hand
+pointing straight out from the first joint, level or a little up) that every voxel there smooths over
+(side-grasp AUC 0.89, 2 % of P >= 0.9 unreachable), and the maps leave reliability bins 0.12-0.39 off
+the diagonal because the right map differs by region and approach. The information is in the pose:
+where it is relative to the arm's first joint and how the hand points there. A post-model is a
+gradient-boosted classifier (scikit-learn's ``HistGradientBoostingClassifier``) over
+
+* ``logit(P)``, the calibrated, interpolated P of format 2 (clipped to ``[LOGIT_CLIP, 1 - LOGIT_CLIP]``),
+  with a monotone increasing constraint: a higher table P never lowers the answer;
+* the position in cylinder coordinates about the first joint's origin ``center``: horizontal distance,
+  height over it, azimuth;
+* the TCP frame's three axes in the local (radial, tangential, up) frame at that azimuth,
+
+fitted with log-loss on fresh oracle-labelled poses (uniform and grasp region, their own seed stream:
+never the maps' fit poses nor a report's), then a monotone map of its probability fitted on a fifth of
+those poses held out of the trees (``tables.calibration.fit_table_post_model``: boosting is more
+confident on its own poses than on fresh ones). ``map(sigmoid(raw))`` is served, except that P below
+``SKIP_BELOW`` (0 where no corner has a model) stays as it is and a corrected P is never below
+``min(P, LOW_KEEP)``: where the table already rates a pose at least ``LOW_KEEP``, the trees do not make
+it a near-zero (the false-zero guard the maps have too). Base placement's coarse orientation lookup
+(``tables.lookup``) stores the format-2 P; its exact re-scoring (``query_from_frames``) is corrected.
+
+The model is stored as three arrays, evaluated by the compiled kernels below (the same answers as
+scikit-learn's ``predict_proba`` to rounding: ``tests/unit/tables/test_postmodel.py``):
+
+* ``post_nodes`` float64 ``(M, 5)``: per node ``feature`` (-1 for a leaf), ``threshold`` (go left when
+  ``x[feature] <= threshold``), ``left``, ``right`` (node indices into the whole array) and the leaf's
+  ``value``;
+* ``post_roots`` int32 ``(n_trees,)``: each tree's root node; a tree's nodes run from its root to the
+  next root, children after their parent (checked at load, so that a walk always ends);
+* ``post_map`` float64 ``(K, 2)``: the map's knots, ascending from 0 to 1, and its non-decreasing values.
+
+``metadata["post_model"]`` holds ``center``, ``baseline`` (the raw score before any tree) and the fit's
+record.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numba as nb
+import numpy as np
+import numpy.typing as npt
+
+from gmmgrasp.reachability._kernels import interp_one
+
+FloatArray = npt.NDArray[np.float64]
+BoolArray = npt.NDArray[np.bool_]
+IntArray = npt.NDArray[np.int32]
+
+FEATURES = (
+    "logit_p",
+    "radius",
+    "height",
+    "azimuth",
+    *(f"{axis}_{part}" for axis in "xyz" for part in ("radial", "tangential", "up")),
+)
+N_FEATURES = len(FEATURES)
+LOGIT_CLIP = 1e-6
+#: A corrected P is never below ``min(P, LOW_KEEP)`` (``tables.calibration.LOW_KEEP``'s value).
+LOW_KEEP = 0.05
+#: P below this is served as it is, and such poses are not fitted: nearly every pose outside the reach
+#: (two thirds of a uniform set) costs no tree walk. Monotone across it: a corrected P is at least
+#: ``min(P, LOW_KEEP)``, never below ``SKIP_BELOW`` when P is not.
+SKIP_BELOW = 1e-3
+NODE_FIELDS = 5  # feature, threshold, left, right, value
+POST_ARRAYS = ("post_nodes", "post_roots", "post_map")
+
+#: The fit (``fit_post_model``): log-loss boosting, at most ``MAX_TREES`` trees of ``MAX_LEAVES`` leaves,
+#: early stopping on a tenth of the fit poses held out. Few deep trees: a query walks every tree, and
+#: 60 x 63 leaves (~480 node visits a pose) scored as 400 x 31 (~2,700) on fresh panda and baxter_left
+#: poses (precision at 90 % recall, Brier and AUC within 0.003 of each other).
+MAX_TREES = 60
+MAX_LEAVES = 63
+MAX_DEPTH = 8
+LEARNING_RATE = 0.3
+MIN_LEAF_POSES = 40
+L2 = 1.0
+
+
+@nb.njit(cache=True, inline="always")
+def _features(T: FloatArray, p: float, center: FloatArray, f: FloatArray) -> None:
+    """The ``FEATURES`` of pose ``T`` ``(4, 4)`` with table probability ``p`` into ``f``."""
+    dx = T[0, 3] - center[0]
+    dy = T[1, 3] - center[1]
+    phi = math.atan2(dy, dx)
+    c, s = math.cos(phi), math.sin(phi)
+    pc = min(max(p, LOGIT_CLIP), 1.0 - LOGIT_CLIP)
+    f[0] = math.log(pc) - math.log1p(-pc)
+    f[1] = math.sqrt(dx * dx + dy * dy)
+    f[2] = T[2, 3] - center[2]
+    f[3] = phi
+    for k in range(3):
+        vx, vy = T[0, k], T[1, k]
+        f[4 + 3 * k] = c * vx + s * vy
+        f[5 + 3 * k] = c * vy - s * vx
+        f[6 + 3 * k] = T[2, k]
+
+
+@nb.njit(cache=True, inline="always")
+def _walk_block(
+    F: FloatArray, n: int, feature: IntArray, threshold: FloatArray, child: IntArray, value: FloatArray,
+    roots: IntArray, depth: IntArray, baseline: float, map_x: FloatArray, map_y: FloatArray,
+    idx: IntArray, out: FloatArray,
+) -> None:  # fmt: skip
+    """``out[b] = map(sigmoid(raw score))`` of feature rows ``F[:n]``: every tree walked for the ``n`` rows
+    together, a fixed ``depth[t]`` steps each (a leaf is its own child: feature 0, threshold +inf), the
+    child picked by index rather than by branch. A walk one pose at a time stalls on a mispredicted
+    branch at most steps (~10 ns a node visit here); ``BLOCK`` independent walks keep the core busy."""
+    for r in range(n):
+        out[r] = baseline
+    for t in range(roots.shape[0]):
+        for r in range(n):
+            idx[r] = roots[t]
+        for _ in range(depth[t]):
+            for r in range(n):
+                i = idx[r]
+                idx[r] = child[2 * i + (F[r, feature[i]] > threshold[i])]
+        for r in range(n):
+            out[r] += value[idx[r]]
+    for r in range(n):
+        out[r] = interp_one(1.0 / (1.0 + math.exp(-out[r])), map_x, map_y)
+
+
+#: Poses walked together (``_walk_block``).
+BLOCK = 16
+
+
+@nb.njit(cache=True, inline="always")
+def _flush(
+    F: FloatArray, n: int, at: npt.NDArray[np.int64], flat: FloatArray, feature: IntArray,
+    threshold: FloatArray, child: IntArray, value: FloatArray, roots: IntArray, depth: IntArray,
+    baseline: float, map_x: FloatArray, map_y: FloatArray, idx: IntArray, q: FloatArray,
+) -> None:  # fmt: skip
+    """Walk the block's ``n`` rows and write each corrected P to ``flat[at[r]]``, never below
+    ``min(P, LOW_KEEP)``."""
+    _walk_block(F, n, feature, threshold, child, value, roots, depth, baseline, map_x, map_y, idx, q)
+    for r in range(n):
+        p = flat[at[r]]
+        flat[at[r]] = max(q[r], min(p, LOW_KEEP))
+
+
+@nb.njit(cache=True)
+def features_kernel(T: FloatArray, p: FloatArray, center: FloatArray) -> FloatArray:
+    """``FEATURES`` ``(N, N_FEATURES)`` of poses ``T`` ``(N, 4, 4)`` with table probabilities ``p``."""
+    out = np.empty((T.shape[0], N_FEATURES))
+    for i in range(T.shape[0]):
+        _features(T[i], p[i], center, out[i])
+    return out
+
+
+@nb.njit(cache=True, nogil=True)
+def correct_kernel(
+    T: FloatArray, probability: FloatArray, center: FloatArray, feature: IntArray, threshold: FloatArray,
+    child: IntArray, value: FloatArray, roots: IntArray, depth: IntArray, baseline: float,
+    map_x: FloatArray, map_y: FloatArray,
+) -> None:  # fmt: skip
+    """``probability[i]`` of pose ``T[i]`` corrected in place (module docstring)."""
+    F = np.empty((BLOCK, N_FEATURES))
+    at = np.empty(BLOCK, dtype=np.int64)
+    idx = np.empty(BLOCK, dtype=np.int32)
+    q = np.empty(BLOCK)
+    n = 0
+    N = T.shape[0]
+    for i in range(N + 1):
+        if i < N and probability[i] >= SKIP_BELOW:
+            _features(T[i], probability[i], center, F[n])
+            at[n] = i
+            n += 1
+        if n == BLOCK or (i == N and n > 0):
+            _flush(F, n, at, probability, feature, threshold, child, value, roots, depth, baseline, map_x,
+                   map_y, idx, q)  # fmt: skip
+            n = 0
+
+
+@nb.njit(cache=True)
+def raw_kernel(
+    T: FloatArray, probability: FloatArray, center: FloatArray, feature: IntArray, threshold: FloatArray,
+    child: IntArray, value: FloatArray, roots: IntArray, depth: IntArray, baseline: float,
+    map_x: FloatArray, map_y: FloatArray,
+) -> None:  # fmt: skip
+    """``probability[i]``: the mapped trees' output for pose ``T[i]`` at that table P (no skip, no floor;
+    for fitting the map)."""
+    F = np.empty((1, N_FEATURES))
+    idx = np.empty(1, dtype=np.int32)
+    q = np.empty(1)
+    for i in range(T.shape[0]):
+        _features(T[i], probability[i], center, F[0])
+        _walk_block(F, 1, feature, threshold, child, value, roots, depth, baseline, map_x, map_y, idx, q)
+        probability[i] = q[0]
+
+
+@nb.njit(cache=True, nogil=True)
+def correct_frames_kernel(
+    Tb: FloatArray, Tt: FloatArray, probability: FloatArray, center: FloatArray, feature: IntArray,
+    threshold: FloatArray, child: IntArray, value: FloatArray, roots: IntArray, depth: IntArray,
+    baseline: float, map_x: FloatArray, map_y: FloatArray,
+) -> None:  # fmt: skip
+    """``probability[n, k]`` of ``T_base_tcp = Tb[n]^-1 @ Tt[k]`` (both rigid, one frame) corrected in
+    place, without the ``(N, K, 4, 4)`` temporary."""
+    F = np.empty((BLOCK, N_FEATURES))
+    at = np.empty(BLOCK, dtype=np.int64)
+    idx = np.empty(BLOCK, dtype=np.int32)
+    q = np.empty(BLOCK)
+    T = np.zeros((4, 4))
+    T[3, 3] = 1.0
+    flat = probability.reshape(-1)
+    K = Tt.shape[0]
+    N = flat.shape[0]
+    m = 0
+    for e in range(N + 1):
+        if e < N and flat[e] >= SKIP_BELOW:
+            nb_, k = e // K, e % K
+            for r in range(3):
+                T[r, 3] = 0.0
+                for c in range(3):
+                    T[r, 3] += Tb[nb_, c, r] * (Tt[k, c, 3] - Tb[nb_, c, 3])
+                    acc = 0.0
+                    for j in range(3):
+                        acc += Tb[nb_, j, r] * Tt[k, j, c]
+                    T[r, c] = acc
+            _features(T, flat[e], center, F[m])
+            at[m] = e
+            m += 1
+        if m == BLOCK or (e == N and m > 0):
+            _flush(F, m, at, flat, feature, threshold, child, value, roots, depth, baseline, map_x, map_y,
+                   idx, q)  # fmt: skip
+            m = 0
+
+
+@dataclass(frozen=True)
+class PostModel:
+    """A loaded post-model: the arrays and metadata of the module docstring, checked. The kernels read
+    the nodes as separate arrays (int32 features and children): half the bytes a visit loads."""
+
+    center: FloatArray
+    nodes: FloatArray
+    roots: IntArray
+    baseline: float
+    #: ``post_map`` ``(K, 2)``: the monotone map of the trees' probability to the served one (identity
+    #: until ``with_map``).
+    map: FloatArray = field(default_factory=lambda: np.array([[0.0, 0.0], [1.0, 1.0]]))
+
+    def __post_init__(self) -> None:
+        leaf = self.nodes[:, 0] < 0
+        own = np.arange(self.nodes.shape[0], dtype=np.int32)
+        child = np.where(leaf[:, None], own[:, None], self.nodes[:, 2:4]).astype(np.int32)
+        d = self.__dict__  # a frozen dataclass's derived arrays, set once here
+        d["_feature"] = np.where(leaf, 0, self.nodes[:, 0]).astype(np.int32)
+        d["_threshold"] = np.ascontiguousarray(np.where(leaf, np.inf, self.nodes[:, 1]))
+        d["_child"] = np.ascontiguousarray(child.reshape(-1))
+        d["_value"] = np.ascontiguousarray(self.nodes[:, 4])
+        d["_depth"] = tree_depths(self.nodes, self.roots)
+        d["_map_x"] = np.ascontiguousarray(self.map[:, 0])
+        d["_map_y"] = np.ascontiguousarray(self.map[:, 1])
+
+    def with_map(self, xs: FloatArray, ys: FloatArray) -> PostModel:
+        """This model with the map ``xs -> ys`` after the trees (ascending ``xs`` over [0, 1])."""
+        return PostModel(self.center, self.nodes, self.roots, self.baseline, np.c_[xs, ys].astype(np.float64))
+
+    def tree_probability(self, T: FloatArray, p: FloatArray) -> FloatArray:
+        """The trees' own probability (before the map, skip and floor) of poses ``T`` at table P ``p``."""
+        q = np.asarray(p, dtype=np.float64).copy()
+        PostModel(self.center, self.nodes, self.roots, self.baseline).apply_raw(T, q)
+        return q
+
+    def apply_raw(self, T: FloatArray, probability: FloatArray) -> None:
+        """``apply`` without the skip and the floor: every entry becomes the (mapped) trees' output."""
+        raw_kernel(T, probability, self.center, *self._trees())
+
+    def _trees(
+        self,
+    ) -> tuple[IntArray, FloatArray, IntArray, FloatArray, IntArray, IntArray, float, FloatArray, FloatArray]:
+        d = self.__dict__
+        return (
+            d["_feature"], d["_threshold"], d["_child"], d["_value"], self.roots, d["_depth"], self.baseline,
+            d["_map_x"], d["_map_y"],
+        )  # fmt: skip
+
+    def apply(self, T: FloatArray, probability: FloatArray) -> None:
+        """Correct ``probability`` ``(N,)`` of poses ``T`` ``(N, 4, 4)`` in place."""
+        correct_kernel(T, probability, self.center, *self._trees())
+
+    def apply_frames(self, Tb: FloatArray, Tt: FloatArray, probability: FloatArray) -> None:
+        """Correct ``probability`` ``(N, K)`` of ``Tb[n]^-1 @ Tt[k]`` in place."""
+        correct_frames_kernel(Tb, Tt, probability, self.center, *self._trees())
+
+    def arrays(self) -> dict[str, npt.NDArray[Any]]:
+        return {"post_nodes": self.nodes, "post_roots": self.roots, "post_map": self.map}
+
+    def describe(self) -> dict[str, Any]:
+        """The metadata half (``metadata["post_model"]`` without the fit record)."""
+        return {
+            "center": [float(c) for c in self.center],
+            "baseline": self.baseline,
+            "features": list(FEATURES),
+            "low_keep": LOW_KEEP,
+            "trees": int(self.roots.size),
+            "nodes": int(self.nodes.shape[0]),
+            "map_knots": int(self.map.shape[0]),
+        }
+
+
+def tree_depths(nodes: FloatArray, roots: IntArray) -> IntArray:
+    """Each tree's depth (edges from its root to its deepest leaf); children come after their parent."""
+    m = nodes.shape[0]
+    depth = np.zeros(m, dtype=np.int32)
+    for i in range(m):  # parents before children: one pass carries every node's depth down
+        if nodes[i, 0] >= 0:
+            depth[int(nodes[i, 2])] = depth[int(nodes[i, 3])] = depth[i] + 1
+    ends = np.r_[roots[1:], m]
+    return np.array([depth[a:b].max() for a, b in zip(roots, ends, strict=True)], dtype=np.int32)
+
+
+def check_post_arrays(nodes: npt.NDArray[Any], roots: npt.NDArray[Any]) -> str | None:
+    """What is wrong with a post-model's arrays (None: nothing): shapes, finite values, feature indices,
+    and children inside their tree and after their parent, so that every walk ends at a leaf."""
+    if nodes.ndim != 2 or nodes.shape[1] != NODE_FIELDS or roots.ndim != 1:
+        return f"post_nodes must be (M, {NODE_FIELDS}) and post_roots (n_trees,)"
+    m = nodes.shape[0]
+    if roots.size == 0 or m == 0 or roots[0] != 0 or np.any(np.diff(roots) <= 0) or roots[-1] >= m:
+        return "post_roots must start at 0 and rise strictly inside post_nodes"
+    if not np.isfinite(nodes).all():
+        return "post_nodes must be finite"
+    feature = nodes[:, 0]
+    inner = feature >= 0
+    if np.any(feature != np.round(feature)) or np.any(feature < -1) or np.any(feature >= N_FEATURES):
+        return f"post_nodes features must be -1 (leaf) or 0..{N_FEATURES - 1}"
+    end = np.r_[roots[1:], m][np.searchsorted(roots, np.arange(m), side="right") - 1]
+    idx = np.arange(m)
+    for col in (2, 3):
+        child = nodes[:, col]
+        bad = inner & ((child != np.round(child)) | (child <= idx) | (child >= end))
+        if bad.any():
+            return "post_nodes children must lie after their parent inside its tree"
+    return None
+
+
+def load_post_model(arrays: dict[str, npt.NDArray[Any]], metadata: dict[str, Any]) -> PostModel | str | None:
+    """The table's post-model, None without one, or what is wrong with it (a message)."""
+    meta = metadata.get("post_model")
+    have = [name in arrays for name in POST_ARRAYS]
+    if meta is None and not any(have):
+        return None
+    if not isinstance(meta, dict) or not all(have):
+        return "a post-model needs post_nodes, post_roots, post_map and metadata post_model"
+    nodes, roots, pmap = arrays["post_nodes"], arrays["post_roots"], arrays["post_map"]
+    if nodes.dtype != np.float64 or roots.dtype != np.int32 or pmap.dtype != np.float64:
+        return "post_nodes and post_map must be float64 and post_roots int32"
+    problem = check_post_arrays(nodes, roots) or check_post_map(pmap)
+    if problem:
+        return problem
+    center, baseline = meta.get("center"), meta.get("baseline")
+    if (
+        not isinstance(center, list)
+        or len(center) != 3
+        or not all(isinstance(c, int | float) and math.isfinite(c) for c in center)
+        or not isinstance(baseline, int | float)
+        or not math.isfinite(baseline)
+    ):
+        return "metadata post_model needs a finite center [x, y, z] and baseline"
+    return PostModel(
+        np.asarray(center, dtype=np.float64),
+        np.ascontiguousarray(nodes),
+        np.ascontiguousarray(roots),
+        float(baseline),
+        np.ascontiguousarray(pmap),
+    )
+
+
+def check_post_map(pmap: npt.NDArray[Any]) -> str | None:
+    """What is wrong with a post-model's map (None: nothing): ``(K >= 2, 2)``, finite, knots ascending
+    from 0 to 1, values non-decreasing in [0, 1]."""
+    if pmap.ndim != 2 or pmap.shape[1] != 2 or pmap.shape[0] < 2 or not np.isfinite(pmap).all():
+        return "post_map must be (K >= 2, 2) finite knots"
+    x, y = pmap[:, 0], pmap[:, 1]
+    if x[0] != 0.0 or x[-1] != 1.0 or np.any(np.diff(x) <= 0):
+        return "post_map knots must rise strictly from 0 to 1"
+    if np.any(np.diff(y) < 0) or y.min() < 0.0 or y.max() > 1.0:
+        return "post_map values must be non-decreasing in [0, 1]"
+    return None
+
+
+def fit_post_model(
+    T: FloatArray, p: FloatArray, y: BoolArray, center: FloatArray, *, seed: int
+) -> tuple[PostModel, Any, dict[str, Any]]:
+    """Fit a post-model on poses ``T`` ``(N, 4, 4)`` with served probabilities ``p`` and oracle labels
+    ``y``; poses with P below ``SKIP_BELOW`` are left out (they are served as they are). Returns the
+    model, the fitted scikit-learn estimator (the reference the tests hold the kernels to) and the fit's
+    record."""
+    from sklearn.ensemble import HistGradientBoostingClassifier
+
+    center = np.asarray(center, dtype=np.float64)
+    keep = p >= SKIP_BELOW
+    X = features_kernel(np.ascontiguousarray(T), np.ascontiguousarray(p, dtype=np.float64), center)[keep]
+    est = HistGradientBoostingClassifier(
+        loss="log_loss",
+        learning_rate=LEARNING_RATE,
+        max_iter=MAX_TREES,
+        max_leaf_nodes=MAX_LEAVES,
+        max_depth=MAX_DEPTH,
+        min_samples_leaf=MIN_LEAF_POSES,
+        l2_regularization=L2,
+        monotonic_cst=[1] + [0] * (N_FEATURES - 1),
+        early_stopping=True,
+        validation_fraction=0.1,
+        n_iter_no_change=20,
+        random_state=seed % 2**32,
+    )
+    est.fit(X, y[keep])
+    model = export(est, center)
+    info = {
+        "estimator": "sklearn HistGradientBoostingClassifier, log loss",
+        "fit_poses": int(keep.sum()),
+        "fit_reachable": int(y[keep].sum()),
+        "left_out_below_skip": int((~keep).sum()),
+        "trees": int(model.roots.size),
+        "max_leaves": MAX_LEAVES,
+        "max_depth": MAX_DEPTH,
+        "learning_rate": LEARNING_RATE,
+        "validation_log_loss": float(-est.validation_score_[-1]) if est.validation_score_.size else None,
+    }
+    return model, est, info
+
+
+def export(est: Any, center: FloatArray) -> PostModel:
+    """A fitted binary ``HistGradientBoostingClassifier`` as a ``PostModel``. Reads the estimator's
+    ``_predictors`` and ``_baseline_prediction`` (scikit-learn has no public export of its trees; the
+    version is pinned in constraints.txt, and the kernels are tested against ``predict_proba``)."""
+    blocks, roots, at = [], [], 0
+    for (tree,) in est._predictors:  # private: see the docstring
+        n = tree.nodes
+        if np.any(n["is_categorical"][~n["is_leaf"].astype(bool)]):
+            raise ValueError("categorical splits are not supported")
+        leaf = n["is_leaf"].astype(bool)
+        b = np.empty((n.size, NODE_FIELDS))
+        b[:, 0] = np.where(leaf, -1.0, n["feature_idx"])
+        b[:, 1] = np.where(leaf, 0.0, n["num_threshold"])
+        b[:, 2] = np.where(leaf, 0.0, n["left"].astype(np.float64) + at)
+        b[:, 3] = np.where(leaf, 0.0, n["right"].astype(np.float64) + at)
+        b[:, 4] = np.where(leaf, n["value"], 0.0)
+        blocks.append(b)
+        roots.append(at)
+        at += n.size
+    baseline = float(np.asarray(est._baseline_prediction).ravel()[0])  # private, as above
+    return PostModel(
+        np.asarray(center, dtype=np.float64),
+        np.ascontiguousarray(np.concatenate(blocks)),
+        np.asarray(roots, dtype=np.int32),
+        baseline,
+    )

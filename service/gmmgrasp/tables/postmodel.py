@@ -52,6 +52,7 @@ from gmmgrasp.reachability._kernels import interp_one
 FloatArray = npt.NDArray[np.float64]
 BoolArray = npt.NDArray[np.bool_]
 IntArray = npt.NDArray[np.int32]
+Int64Array = npt.NDArray[np.int64]
 
 FEATURES = (
     "logit_p",
@@ -78,6 +79,8 @@ POST_ARRAYS = ("post_nodes", "post_roots", "post_map")
 MAX_TREES = 60
 MAX_LEAVES = 63
 MAX_DEPTH = 8
+#: A loaded table's trees may be at most this deep: ``complete_trees`` gives each ``2^(depth + 1)`` slots.
+MAX_SERVED_DEPTH = 12
 LEARNING_RATE = 0.3
 MIN_LEAF_POSES = 40
 L2 = 1.0
@@ -104,25 +107,31 @@ def _features(T: FloatArray, p: float, center: FloatArray, f: FloatArray) -> Non
 
 @nb.njit(cache=True, inline="always")
 def _walk_block(
-    F: FloatArray, n: int, feature: IntArray, threshold: FloatArray, child: IntArray, value: FloatArray,
-    roots: IntArray, depth: IntArray, baseline: float, map_x: FloatArray, map_y: FloatArray,
-    idx: IntArray, out: FloatArray,
+    F: FloatArray, n: int, feature: IntArray, threshold: FloatArray, leaf: FloatArray, baseline: float,
+    map_x: FloatArray, map_y: FloatArray, idx: Int64Array, out: FloatArray,
 ) -> None:  # fmt: skip
-    """``out[b] = map(sigmoid(raw score))`` of feature rows ``F[:n]``: every tree walked for the ``n`` rows
-    together, a fixed ``depth[t]`` steps each (a leaf is its own child: feature 0, threshold +inf), the
-    child picked by index rather than by branch. A walk one pose at a time stalls on a mispredicted
-    branch at most steps (~10 ns a node visit here); ``BLOCK`` independent walks keep the core busy."""
+    """``out[r] = map(sigmoid(raw score))`` of feature rows ``F[:n]``. Each tree is a complete binary tree
+    of the same depth ``D`` (``complete_trees``: node ``i``'s children at ``2 i + 1`` and ``2 i + 2``,
+    a leaf above depth ``D`` carried down its left side by nodes that always go left), walked ``D``
+    steps for the ``n`` rows together, the child picked by arithmetic rather than by a branch or a
+    load. A walk one pose at a time stalls on a mispredicted branch at most steps (~10 ns a node visit
+    here); ``BLOCK`` independent walks keep the core busy."""
+    first_leaf = leaf.shape[1] - 1
+    depth, w = 0, leaf.shape[1]
+    while w > 1:  # leaf.shape[1] = 2^D
+        w >>= 1
+        depth += 1
     for r in range(n):
         out[r] = baseline
-    for t in range(roots.shape[0]):
+    for t in range(feature.shape[0]):
         for r in range(n):
-            idx[r] = roots[t]
-        for _ in range(depth[t]):
+            idx[r] = 0
+        for _ in range(depth):
             for r in range(n):
                 i = idx[r]
-                idx[r] = child[2 * i + (F[r, feature[i]] > threshold[i])]
+                idx[r] = 2 * i + 1 + (F[r, feature[t, i]] > threshold[t, i])
         for r in range(n):
-            out[r] += value[idx[r]]
+            out[r] += leaf[t, idx[r] - first_leaf]
     for r in range(n):
         out[r] = interp_one(1.0 / (1.0 + math.exp(-out[r])), map_x, map_y)
 
@@ -134,12 +143,12 @@ BLOCK = 16
 @nb.njit(cache=True, inline="always")
 def _flush(
     F: FloatArray, n: int, at: npt.NDArray[np.int64], flat: FloatArray, feature: IntArray,
-    threshold: FloatArray, child: IntArray, value: FloatArray, roots: IntArray, depth: IntArray,
-    baseline: float, map_x: FloatArray, map_y: FloatArray, idx: IntArray, q: FloatArray,
+    threshold: FloatArray, leaf: FloatArray, baseline: float, map_x: FloatArray, map_y: FloatArray,
+    idx: Int64Array, q: FloatArray,
 ) -> None:  # fmt: skip
     """Walk the block's ``n`` rows and write each corrected P to ``flat[at[r]]``, never below
     ``min(P, LOW_KEEP)``."""
-    _walk_block(F, n, feature, threshold, child, value, roots, depth, baseline, map_x, map_y, idx, q)
+    _walk_block(F, n, feature, threshold, leaf, baseline, map_x, map_y, idx, q)
     for r in range(n):
         p = flat[at[r]]
         flat[at[r]] = max(q[r], min(p, LOW_KEEP))
@@ -157,13 +166,12 @@ def features_kernel(T: FloatArray, p: FloatArray, center: FloatArray) -> FloatAr
 @nb.njit(cache=True, nogil=True)
 def correct_kernel(
     T: FloatArray, probability: FloatArray, center: FloatArray, feature: IntArray, threshold: FloatArray,
-    child: IntArray, value: FloatArray, roots: IntArray, depth: IntArray, baseline: float,
-    map_x: FloatArray, map_y: FloatArray,
+    leaf: FloatArray, baseline: float, map_x: FloatArray, map_y: FloatArray,
 ) -> None:  # fmt: skip
     """``probability[i]`` of pose ``T[i]`` corrected in place (module docstring)."""
     F = np.empty((BLOCK, N_FEATURES))
     at = np.empty(BLOCK, dtype=np.int64)
-    idx = np.empty(BLOCK, dtype=np.int32)
+    idx = np.empty(BLOCK, dtype=np.int64)
     q = np.empty(BLOCK)
     n = 0
     N = T.shape[0]
@@ -173,39 +181,36 @@ def correct_kernel(
             at[n] = i
             n += 1
         if n == BLOCK or (i == N and n > 0):
-            _flush(F, n, at, probability, feature, threshold, child, value, roots, depth, baseline, map_x,
-                   map_y, idx, q)  # fmt: skip
+            _flush(F, n, at, probability, feature, threshold, leaf, baseline, map_x, map_y, idx, q)
             n = 0
 
 
 @nb.njit(cache=True)
 def raw_kernel(
     T: FloatArray, probability: FloatArray, center: FloatArray, feature: IntArray, threshold: FloatArray,
-    child: IntArray, value: FloatArray, roots: IntArray, depth: IntArray, baseline: float,
-    map_x: FloatArray, map_y: FloatArray,
+    leaf: FloatArray, baseline: float, map_x: FloatArray, map_y: FloatArray,
 ) -> None:  # fmt: skip
     """``probability[i]``: the mapped trees' output for pose ``T[i]`` at that table P (no skip, no floor;
     for fitting the map)."""
     F = np.empty((1, N_FEATURES))
-    idx = np.empty(1, dtype=np.int32)
+    idx = np.empty(1, dtype=np.int64)
     q = np.empty(1)
     for i in range(T.shape[0]):
         _features(T[i], probability[i], center, F[0])
-        _walk_block(F, 1, feature, threshold, child, value, roots, depth, baseline, map_x, map_y, idx, q)
+        _walk_block(F, 1, feature, threshold, leaf, baseline, map_x, map_y, idx, q)
         probability[i] = q[0]
 
 
 @nb.njit(cache=True, nogil=True)
 def correct_frames_kernel(
     Tb: FloatArray, Tt: FloatArray, probability: FloatArray, center: FloatArray, feature: IntArray,
-    threshold: FloatArray, child: IntArray, value: FloatArray, roots: IntArray, depth: IntArray,
-    baseline: float, map_x: FloatArray, map_y: FloatArray,
+    threshold: FloatArray, leaf: FloatArray, baseline: float, map_x: FloatArray, map_y: FloatArray,
 ) -> None:  # fmt: skip
     """``probability[n, k]`` of ``T_base_tcp = Tb[n]^-1 @ Tt[k]`` (both rigid, one frame) corrected in
     place, without the ``(N, K, 4, 4)`` temporary."""
     F = np.empty((BLOCK, N_FEATURES))
     at = np.empty(BLOCK, dtype=np.int64)
-    idx = np.empty(BLOCK, dtype=np.int32)
+    idx = np.empty(BLOCK, dtype=np.int64)
     q = np.empty(BLOCK)
     T = np.zeros((4, 4))
     T[3, 3] = 1.0
@@ -228,15 +233,14 @@ def correct_frames_kernel(
             at[m] = e
             m += 1
         if m == BLOCK or (e == N and m > 0):
-            _flush(F, m, at, flat, feature, threshold, child, value, roots, depth, baseline, map_x, map_y,
-                   idx, q)  # fmt: skip
+            _flush(F, m, at, flat, feature, threshold, leaf, baseline, map_x, map_y, idx, q)
             m = 0
 
 
 @dataclass(frozen=True)
 class PostModel:
     """A loaded post-model: the arrays and metadata of the module docstring, checked. The kernels read
-    the nodes as separate arrays (int32 features and children): half the bytes a visit loads."""
+    the trees laid out complete (``complete_trees``)."""
 
     center: FloatArray
     nodes: FloatArray
@@ -247,15 +251,8 @@ class PostModel:
     map: FloatArray = field(default_factory=lambda: np.array([[0.0, 0.0], [1.0, 1.0]]))
 
     def __post_init__(self) -> None:
-        leaf = self.nodes[:, 0] < 0
-        own = np.arange(self.nodes.shape[0], dtype=np.int32)
-        child = np.where(leaf[:, None], own[:, None], self.nodes[:, 2:4]).astype(np.int32)
         d = self.__dict__  # a frozen dataclass's derived arrays, set once here
-        d["_feature"] = np.where(leaf, 0, self.nodes[:, 0]).astype(np.int32)
-        d["_threshold"] = np.ascontiguousarray(np.where(leaf, np.inf, self.nodes[:, 1]))
-        d["_child"] = np.ascontiguousarray(child.reshape(-1))
-        d["_value"] = np.ascontiguousarray(self.nodes[:, 4])
-        d["_depth"] = tree_depths(self.nodes, self.roots)
+        d["_feature"], d["_threshold"], d["_leaf"] = complete_trees(self.nodes, self.roots)
         d["_map_x"] = np.ascontiguousarray(self.map[:, 0])
         d["_map_y"] = np.ascontiguousarray(self.map[:, 1])
 
@@ -273,14 +270,9 @@ class PostModel:
         """``apply`` without the skip and the floor: every entry becomes the (mapped) trees' output."""
         raw_kernel(T, probability, self.center, *self._trees())
 
-    def _trees(
-        self,
-    ) -> tuple[IntArray, FloatArray, IntArray, FloatArray, IntArray, IntArray, float, FloatArray, FloatArray]:
+    def _trees(self) -> tuple[IntArray, FloatArray, FloatArray, float, FloatArray, FloatArray]:
         d = self.__dict__
-        return (
-            d["_feature"], d["_threshold"], d["_child"], d["_value"], self.roots, d["_depth"], self.baseline,
-            d["_map_x"], d["_map_y"],
-        )  # fmt: skip
+        return d["_feature"], d["_threshold"], d["_leaf"], self.baseline, d["_map_x"], d["_map_y"]
 
     def apply(self, T: FloatArray, probability: FloatArray) -> None:
         """Correct ``probability`` ``(N,)`` of poses ``T`` ``(N, 4, 4)`` in place."""
@@ -304,6 +296,32 @@ class PostModel:
             "nodes": int(self.nodes.shape[0]),
             "map_knots": int(self.map.shape[0]),
         }
+
+
+def complete_trees(nodes: FloatArray, roots: IntArray) -> tuple[IntArray, FloatArray, FloatArray]:
+    """The trees as complete binary trees of their largest depth ``D``, for ``_walk_block``: per tree
+    ``feature`` and ``threshold`` of its ``2^D - 1`` inner positions (node ``i``'s children at
+    ``2 i + 1``, ``2 i + 2``) and the ``2^D`` leaf values. A leaf at depth ``d < D`` fills its position
+    with a node that always goes left (feature 0, threshold +inf; features are finite) down to depth
+    ``D``, where its value is; the positions beside that path are never reached."""
+    depth = int(tree_depths(nodes, roots).max())
+    n_inner = (1 << depth) - 1
+    feature = np.zeros((roots.size, n_inner), dtype=np.int32)
+    threshold = np.full((roots.size, n_inner), np.inf)
+    leaf = np.zeros((roots.size, n_inner + 1))
+    for t, root in enumerate(roots):
+        stack = [(int(root), 0, 0)]  # (node, position, level)
+        while stack:
+            i, pos, level = stack.pop()
+            if level == depth:
+                leaf[t, pos - n_inner] = nodes[i, 4]
+            elif nodes[i, 0] < 0:
+                stack.append((i, 2 * pos + 1, level + 1))  # a leaf above depth D: carried down the left
+            else:
+                feature[t, pos], threshold[t, pos] = int(nodes[i, 0]), nodes[i, 1]
+                stack.append((int(nodes[i, 2]), 2 * pos + 1, level + 1))
+                stack.append((int(nodes[i, 3]), 2 * pos + 2, level + 1))
+    return feature, threshold, leaf
 
 
 def tree_depths(nodes: FloatArray, roots: IntArray) -> IntArray:
@@ -338,6 +356,8 @@ def check_post_arrays(nodes: npt.NDArray[Any], roots: npt.NDArray[Any]) -> str |
         bad = inner & ((child != np.round(child)) | (child <= idx) | (child >= end))
         if bad.any():
             return "post_nodes children must lie after their parent inside its tree"
+    if tree_depths(nodes, roots).max() > MAX_SERVED_DEPTH:
+        return f"post_nodes trees must be at most {MAX_SERVED_DEPTH} deep (complete_trees lays them out)"
     return None
 
 

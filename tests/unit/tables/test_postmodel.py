@@ -19,6 +19,7 @@ from gmmgrasp.tables import load_table, read_table_file, write_table_file
 from gmmgrasp.tables.calibration import auto_post_model_poses
 from gmmgrasp.tables.postmodel import (
     LOW_KEEP,
+    MAX_SERVED_DEPTH,
     POST_ARRAYS,
     SKIP_BELOW,
     PostModel,
@@ -138,6 +139,12 @@ def test_bad_trees_are_named(fitted: tuple[PostModel, Any, Any, Any]) -> None:
     nan = nodes.copy()
     nan[inner, 1] = np.nan
     assert "finite" in str(check_post_arrays(nan, roots))
+    deep = np.zeros((2 * MAX_SERVED_DEPTH + 3, 5))  # a caterpillar: inner node 2 j, its leaf 2 j + 1
+    deep[:, 0] = -1.0
+    for j in range(MAX_SERVED_DEPTH + 1):
+        deep[2 * j] = [0.0, 0.5, 2 * j + 1, 2 * j + 2, 0.0]
+    assert "at most" in str(check_post_arrays(deep, np.array([0], dtype=np.int32)))
+    assert check_post_arrays(deep[2:], np.array([0], dtype=np.int32)) is not None  # children off the array
     assert "post_roots" in str(check_post_arrays(nodes, roots[::-1].copy()))
     assert "post_roots" in str(check_post_arrays(nodes, roots[:0]))
     good = np.c_[MAP_X, MAP_Y]

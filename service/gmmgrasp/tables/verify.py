@@ -81,6 +81,14 @@ def render_report(table: ReachabilityTable, checks: list[str]) -> str:
         f"{table.n_slots} non-empty voxels",
         f"model       representation {table.representation}",
     ]
+    post = m.get("post_model")
+    if table.post_model is not None and isinstance(post, dict):
+        fit = post.get("fit") or {}
+        lines.append(
+            f"post-model  {post.get('trees')} trees ({post.get('nodes')} nodes), fitted on "
+            f"{fit.get('fit_poses')} poses (seed stream {fit.get('fit_stream')}), map of "
+            f"{post.get('map_knots')} knots on the held-out ones"
+        )
     build = m.get("build", {})
     if build:
         lines.append(

@@ -28,6 +28,7 @@ from gmmgrasp.tables.postmodel import (
     features_kernel,
     fit_post_model,
 )
+from gmmgrasp.tables.verify import render_report
 
 CENTER = np.array([0.0, 0.0, 0.333])
 
@@ -164,6 +165,7 @@ def test_a_tiny_table_carries_and_serves_its_post_model(tiny_post_table_path: Pa
     meta = table.metadata
     assert meta["format_version"] == 3 and table.post_model is not None
     assert meta["post_model"]["fit"]["fit_stream"] != meta["recalibration"]["fit_stream"]
+    assert f"post-model  {table.post_model.roots.size} trees" in render_report(table, ["all"])
     arrays, metadata = read_table_file(tiny_post_table_path)
     plain = {k: v for k, v in arrays.items() if k not in POST_ARRAYS}
     meta2 = {k: v for k, v in metadata.items() if k != "post_model"}

@@ -219,7 +219,7 @@ def scoring_kernel(table: ReachabilityTable, robot: Robot, repeats: int = 5) -> 
 
 def run_robot(name: str, args: argparse.Namespace) -> dict[str, Any]:
     robot = load_robot(name)
-    table = load_table(DEFAULT_TABLES_DIR / f"{name}.npz", robot)
+    table = load_table(args.tables_dir / f"{name}.npz", robot)
     warm(robot, table)
     rng = np.random.default_rng(args.seed)
     records = []
@@ -288,6 +288,7 @@ def main() -> None:
     ap.add_argument("--yaws", type=int, default=8, help="brute force yaws over a turn")
     ap.add_argument("--brute-grasps", type=int, default=16, help="grasps brute force tries per base")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--tables-dir", type=Path, default=DEFAULT_TABLES_DIR, help="folder of <robot>.npz")
     ap.add_argument("--quick", action="store_true", help="3 problems, panda only, coarser brute force")
     ap.add_argument("--verbose", action="store_true")
     ap.add_argument("--json", type=str, default=None)

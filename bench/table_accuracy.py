@@ -105,10 +105,16 @@ def rows_of(robot: str, rep: dict[str, Any]) -> list[list[Any]]:
             [
                 robot, Path(rep["table"]).parent.name, name, s["n_poses"], s["base_rate"],
                 s["precision_at_recall_90"], s["brier"], s["brier_base_rate"], s["auc"], s["worst_bin_gap"],
-                s.get("worst_bin_gap_z"), f"{nc['unreachable']}/{nc['count']}",
+                s.get("worst_bin_gap_z"), _hl_p(s), f"{nc['unreachable']}/{nc['count']}",
             ]
         )  # fmt: skip
     return rows
+
+
+def _hl_p(s: dict[str, Any]) -> str:
+    """The set's calibration test as ``chi2/dof p``: a small p says the bins are off by more than noise."""
+    t = s.get("calibration_test") or {}
+    return f"{t['chi2']:.1f}/{t['dof']} p={t['p_value']:.2g}" if t.get("dof") else "-"
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -135,7 +141,7 @@ def main(argv: list[str] | None = None) -> int:
                                 f["rate"], f["p_zero"]])  # fmt: skip
     print_table(
         ["robot", "tables", "set", "poses", "base", "prec@R90", "Brier", "Brier base", "AUC", "worst bin",
-         "z", "P>=0.9 miss"],
+         "z", "HL chi2/dof", "P>=0.9 miss"],
         rows, title="Labelled sets (IK oracle, fresh poses)",
     )  # fmt: skip
     print_table(["robot", "tables", "reachable set", "poses", "P<0.05", "rate", "P=0"], fz_rows,

@@ -49,6 +49,7 @@ def set_report(p: FloatArray, y: BoolArray) -> dict[str, Any]:
     # that gap in binomial standard errors: a bin of 20-40 poses is off by 0.08-0.11 at one error (P
     # near 0.5) from sampling alone, so a gap is a bias only where it is large in errors too
     worst_z = _bin_z(worst_bin) if worst_bin else float("nan")
+    test = calibration_test(p, y)
     high, low = p >= HIGH_P, p < LOW_P
     out: dict[str, Any] = _json_clean(
         {
@@ -64,12 +65,48 @@ def set_report(p: FloatArray, y: BoolArray) -> dict[str, Any]:
             "calibration": bins,
             "worst_bin_gap": worst,
             "worst_bin_gap_z": worst_z,
+            "calibration_test": test,
             "near_certain": {"count": int(high.sum()), "unreachable": int((high & ~y).sum())},
             "near_certain_miss_rate": float((high & ~y).sum() / high.sum()) if high.any() else None,
             "low_p": {"count": int(low.sum()), "reachable": int((low & y).sum())},
         }
     )
     return out
+
+
+def calibration_test(p: FloatArray, y: BoolArray, bins: int = 10) -> dict[str, Any]:
+    """Are the reliability bins (``calibration_table``'s) off the diagonal by more than sampling explains?
+
+    A Hosmer-Lemeshow test on fresh poses: in each bin of at least ``MIN_BIN_POSES`` poses the reachable
+    count against its expectation were every P right, ``z = (sum y - sum P) / sqrt(sum P (1 - P))``;
+    ``chi2 = sum z^2`` over those bins with as many degrees of freedom (nothing was fitted on these
+    poses), and its upper-tail ``p_value``. ``se`` is each bin's standard error of the observed rate
+    (``sqrt(sum P (1 - P)) / n``): at 20-40 poses and P near 0.5 it is 0.08-0.11, so a calibrated table
+    misses ``BIN_TOLERANCE`` in such a bin about every other time, and the test, not one gap, tells a
+    bias from noise. ``bins`` lists ``bin_lo``, ``count``, ``z`` and ``se`` of the counted bins."""
+    from scipy.stats import chi2
+
+    p = np.asarray(p, dtype=np.float64)
+    yf = np.asarray(y, dtype=np.float64)
+    idx = np.minimum((p * bins).astype(np.int64), bins - 1)
+    rows, stat = [], 0.0
+    for b in range(bins):
+        sel = idx == b
+        n = int(np.count_nonzero(sel))
+        if n < MIN_BIN_POSES:
+            continue
+        # half a pose of variance at least: a bin whose every P is 0 or 1 gives a finite z
+        var = max(float(np.sum(p[sel] * (1.0 - p[sel]))), 0.25)
+        z = float((yf[sel].sum() - p[sel].sum()) / np.sqrt(var))
+        stat += z * z
+        rows.append({"bin_lo": b / bins, "count": n, "z": z, "se": float(np.sqrt(var) / n)})
+    dof = len(rows)
+    return {
+        "chi2": stat,
+        "dof": dof,
+        "p_value": float(chi2.sf(stat, dof)) if dof else None,
+        "bins": rows,
+    }
 
 
 def _bin_z(b: dict[str, Any]) -> float:

@@ -154,12 +154,20 @@ def _z(z: Any) -> str:
     return f" ({z:.1f} SE)" if isinstance(z, int | float) else ""
 
 
+def _hl(test: Any) -> str:
+    """``chi2/dof (p), `` of a set's calibration test (``evaluate.calibration_test``); empty before it."""
+    if not isinstance(test, dict) or not test.get("dof"):
+        return ""
+    return f"{test['chi2']:.1f}/{test['dof']} (p {test['p_value']:.2g}), "
+
+
 def _regions_lines(reg: Any) -> list[str]:
     """The grasp-region report (``gmmgrasp.tables.evaluate.region_report``), when the table has one."""
     if not isinstance(reg, dict):
         return []
     lines = [f"  fresh sets (seed {reg.get('seed')}): precision@R90, Brier (base rate), AUC, worst bin >= 20 "
-             "poses (its gap in standard errors), unreachable among P >= 0.9"]  # fmt: skip
+             "poses (its gap in standard errors), calibration test chi2/dof (p), unreachable among "
+             "P >= 0.9"]  # fmt: skip
     sets = [("uniform", reg["uniform"]), ("grasp region", reg["grasp_region"])]
     sets += [(f"  {k} grasps", v) for k, v in reg["grasp_region"].get("by_kind", {}).items()]
     for name, g in sets:
@@ -167,7 +175,8 @@ def _regions_lines(reg: Any) -> list[str]:
         lines.append(
             f"    {name:<16} {g['n_poses']:>5} poses: {_fmt(g['precision_at_recall_90'])}, "
             f"{_fmt(g['brier'])} ({_fmt(g['brier_base_rate'])}), {_fmt(g['auc'])}, "
-            f"{_fmt(g['worst_bin_gap'])}{_z(g.get('worst_bin_gap_z'))}, {nc['unreachable']}/{nc['count']}"
+            f"{_fmt(g['worst_bin_gap'])}{_z(g.get('worst_bin_gap_z'))}, {_hl(g.get('calibration_test'))}"
+            f"{nc['unreachable']}/{nc['count']}"
         )
     for name, f in reg.get("false_zeros_fk_region", {}).items():
         lines.append(

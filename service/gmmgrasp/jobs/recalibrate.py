@@ -41,7 +41,7 @@ from gmmgrasp.tables.calibration import (
 )
 from gmmgrasp.tables.evaluate import REPORT_SEED_OFFSET, region_report
 from gmmgrasp.tables.format import POST_MODEL_FORMAT, read_table_file, write_table_file
-from gmmgrasp.tables.table import ReachabilityTable, load_table
+from gmmgrasp.tables.table import ReachabilityTable, check_robot, load_table
 
 __all__ = ["FIT_STREAM", "REPORT_SEED_OFFSET", "recalibrate_table"]
 
@@ -70,7 +70,10 @@ def recalibrate_table(
     out = out or path
     arrays, metadata = read_table_file(path)
     robot = load_robot(metadata["robot_name"])
-    load_table(path, robot)  # every check before anything is computed from it
+    # every check before anything is computed from it, but the post-model's: it is refitted, and one
+    # a newer reader refuses (other features) must not stop the refit that replaces it
+    check_robot(path, metadata, robot)
+    ReachabilityTable(*without_post_model(arrays, metadata), path)
     kin = kinematics_for(robot)
     build = dict(metadata["build"])
     build.pop("content_hash", None)

@@ -25,10 +25,11 @@ import numpy.typing as npt
 
 from gmmgrasp.kinematics import ArmKinematics, IKOptions
 from gmmgrasp.reachability import _kernels as K  # noqa: N812  # K reads as the kernels' namespace
+from gmmgrasp.reachability.prefilter import wrist_reach
 from gmmgrasp.robots import Robot
 from gmmgrasp.tables import regions
 from gmmgrasp.tables.evaluate import labelled_sets
-from gmmgrasp.tables.postmodel import POST_ARRAYS, SKIP_BELOW, fit_post_model
+from gmmgrasp.tables.postmodel import POST_ARRAYS, SKIP_BELOW, fit_post_model, wrist_vector
 from gmmgrasp.tables.table import ReachabilityTable
 
 FloatArray = npt.NDArray[np.float64]
@@ -416,7 +417,8 @@ def fit_table_post_model(
         if part.sum() < MIN_POST_POSES or y[part].all() or not y[part].any():
             return None
     center = regions.grasp_region(robot).center
-    model, _, info = fit_post_model(T[~hold], p[~hold], y[~hold], center, seed=seed)
+    wrist = wrist_vector(wrist_reach(kin))
+    model, _, info = fit_post_model(T[~hold], p[~hold], y[~hold], center, wrist, seed=seed)
     sel = hold & fit
     xs, ys, info["map"] = _smooth_map(model.tree_probability(T[sel], p[sel]), y[sel], knots=MAP_KNOTS)
     model = model.with_map(xs, ys)

@@ -12,7 +12,13 @@ gradient-boosted classifier (scikit-learn's ``HistGradientBoostingClassifier``) 
   with a monotone increasing constraint: a higher table P never lowers the answer;
 * the position in cylinder coordinates about the first joint's origin ``center``: horizontal distance,
   height over it, azimuth;
-* the TCP frame's three axes in the local (radial, tangential, up) frame at that azimuth,
+* the TCP frame's three axes in the local (radial, tangential, up) frame at that azimuth;
+* the wrist point's (``reachability.prefilter``: the TCP joint's origin, rigid in the TCP frame) margin
+  to its reach bound, the cosines of the TCP axes with the direction from the reach centre to it, that
+  direction's elevation, and the elbow circle's margin to its own bound. Trees split on one feature at
+  a time, and these are products of position and orientation that they could only approximate in many
+  splits; the reach of the arm as folded or stretched is in them (baxter_left, one trial, the same
+  120,000 fit poses: uniform Brier 0.0131 -> 0.0096, P >= 0.9 unreachable 7/513 -> 5/550),
 
 fitted with log-loss on fresh oracle-labelled poses (uniform and grasp region, their own seed stream:
 never the maps' fit poses nor a report's), then a monotone map of its probability fitted on a fifth of
@@ -33,21 +39,25 @@ scikit-learn's ``predict_proba`` to rounding: ``tests/unit/tables/test_postmodel
   next root, children after their parent (checked at load, so that a walk always ends);
 * ``post_map`` float64 ``(K, 2)``: the map's knots, ascending from 0 to 1, and its non-decreasing values.
 
-``metadata["post_model"]`` holds ``center``, ``baseline`` (the raw score before any tree) and the fit's
-record.
+``metadata["post_model"]`` holds ``center``, ``wrist`` (the geometry of the wrist features, from the
+robot's chain when fitted: ``wrist_metadata``), ``features`` (a reader serves only its own list),
+``baseline`` (the raw score before any tree) and the fit's record.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numba as nb
 import numpy as np
 import numpy.typing as npt
 
 from gmmgrasp.reachability._kernels import interp_one
+
+if TYPE_CHECKING:
+    from gmmgrasp.reachability.prefilter import WristReach
 
 FloatArray = npt.NDArray[np.float64]
 BoolArray = npt.NDArray[np.bool_]
@@ -60,6 +70,10 @@ FEATURES = (
     "height",
     "azimuth",
     *(f"{axis}_{part}" for axis in "xyz" for part in ("radial", "tangential", "up")),
+    "wrist_margin",
+    *(f"{axis}_along_wrist" for axis in "zxy"),
+    "wrist_elevation",
+    "elbow_margin",
 )
 N_FEATURES = len(FEATURES)
 LOGIT_CLIP = 1e-6
@@ -71,6 +85,10 @@ LOW_KEEP = 0.05
 SKIP_BELOW = 1e-3
 NODE_FIELDS = 5  # feature, threshold, left, right, value
 POST_ARRAYS = ("post_nodes", "post_roots", "post_map")
+#: The wrist geometry as the kernels read it (``wrist_vector``): the wrist point in the TCP frame (3), the
+#: reach centre (3), the wrist bound, 1.0 when there is an elbow circle else 0.0, its centre in the TCP
+#: frame (3), its unit axis in the TCP frame (3), its radius and its bound, [m].
+WRIST_FIELDS = 16
 
 #: The fit (``fit_post_model``): log-loss boosting, at most ``MAX_TREES`` trees of ``MAX_LEAVES`` leaves,
 #: early stopping on a tenth of the fit poses held out. Few deep trees: a query walks every tree, and
@@ -87,8 +105,11 @@ L2 = 1.0
 
 
 @nb.njit(cache=True, inline="always")
-def _features(T: FloatArray, p: float, center: FloatArray, f: FloatArray) -> None:
-    """The ``FEATURES`` of pose ``T`` ``(4, 4)`` with table probability ``p`` into ``f``."""
+def _features(T: FloatArray, p: float, center: FloatArray, wrist: FloatArray, f: FloatArray) -> None:
+    """The ``FEATURES`` of pose ``T`` ``(4, 4)`` with table probability ``p`` into ``f``; ``wrist``: the
+    ``WRIST_FIELDS`` vector. The wrist point and the elbow circle's distance are
+    ``WristReach.distance`` and ``WristReach.elbow_distance`` one pose at a time (the tests hold them to
+    those)."""
     dx = T[0, 3] - center[0]
     dy = T[1, 3] - center[1]
     phi = math.atan2(dy, dx)
@@ -103,6 +124,29 @@ def _features(T: FloatArray, p: float, center: FloatArray, f: FloatArray) -> Non
         f[4 + 3 * k] = c * vx + s * vy
         f[5 + 3 * k] = c * vy - s * vx
         f[6 + 3 * k] = T[2, k]
+    # the wrist point w = p + R w_tcp, its offset d from the reach centre
+    d0 = T[0, 3] + T[0, 0] * wrist[0] + T[0, 1] * wrist[1] + T[0, 2] * wrist[2] - wrist[3]
+    d1 = T[1, 3] + T[1, 0] * wrist[0] + T[1, 1] * wrist[1] + T[1, 2] * wrist[2] - wrist[4]
+    d2 = T[2, 3] + T[2, 0] * wrist[0] + T[2, 1] * wrist[1] + T[2, 2] * wrist[2] - wrist[5]
+    dn = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+    inv = 1.0 / max(dn, 1e-9)
+    f[13] = dn - wrist[6]
+    for j, k in enumerate((2, 0, 1)):
+        f[14 + j] = (T[0, k] * d0 + T[1, k] * d1 + T[2, k] * d2) * inv
+    f[17] = d2 * inv
+    f[18] = 0.0
+    if wrist[7] > 0.0:
+        # the elbow circle's centre o = p + R o_tcp and axis a = R a_tcp; e = reach centre - o
+        e0 = wrist[3] - (T[0, 3] + T[0, 0] * wrist[8] + T[0, 1] * wrist[9] + T[0, 2] * wrist[10])
+        e1 = wrist[4] - (T[1, 3] + T[1, 0] * wrist[8] + T[1, 1] * wrist[9] + T[1, 2] * wrist[10])
+        e2 = wrist[5] - (T[2, 3] + T[2, 0] * wrist[8] + T[2, 1] * wrist[9] + T[2, 2] * wrist[10])
+        a0 = T[0, 0] * wrist[11] + T[0, 1] * wrist[12] + T[0, 2] * wrist[13]
+        a1 = T[1, 0] * wrist[11] + T[1, 1] * wrist[12] + T[1, 2] * wrist[13]
+        a2 = T[2, 0] * wrist[11] + T[2, 1] * wrist[12] + T[2, 2] * wrist[13]
+        along = e0 * a0 + e1 * a1 + e2 * a2
+        q0, q1, q2 = e0 - along * a0, e1 - along * a1, e2 - along * a2
+        across = math.sqrt(q0 * q0 + q1 * q1 + q2 * q2)
+        f[18] = math.hypot(along, across - wrist[14]) - wrist[15]
 
 
 @nb.njit(cache=True, inline="always")
@@ -155,18 +199,18 @@ def _flush(
 
 
 @nb.njit(cache=True)
-def features_kernel(T: FloatArray, p: FloatArray, center: FloatArray) -> FloatArray:
+def features_kernel(T: FloatArray, p: FloatArray, center: FloatArray, wrist: FloatArray) -> FloatArray:
     """``FEATURES`` ``(N, N_FEATURES)`` of poses ``T`` ``(N, 4, 4)`` with table probabilities ``p``."""
     out = np.empty((T.shape[0], N_FEATURES))
     for i in range(T.shape[0]):
-        _features(T[i], p[i], center, out[i])
+        _features(T[i], p[i], center, wrist, out[i])
     return out
 
 
 @nb.njit(cache=True, nogil=True)
 def correct_kernel(
-    T: FloatArray, probability: FloatArray, center: FloatArray, feature: IntArray, threshold: FloatArray,
-    leaf: FloatArray, baseline: float, map_x: FloatArray, map_y: FloatArray,
+    T: FloatArray, probability: FloatArray, center: FloatArray, wrist: FloatArray, feature: IntArray,
+    threshold: FloatArray, leaf: FloatArray, baseline: float, map_x: FloatArray, map_y: FloatArray,
 ) -> None:  # fmt: skip
     """``probability[i]`` of pose ``T[i]`` corrected in place (module docstring)."""
     F = np.empty((BLOCK, N_FEATURES))
@@ -177,7 +221,7 @@ def correct_kernel(
     N = T.shape[0]
     for i in range(N + 1):
         if i < N and probability[i] >= SKIP_BELOW:
-            _features(T[i], probability[i], center, F[n])
+            _features(T[i], probability[i], center, wrist, F[n])
             at[n] = i
             n += 1
         if n == BLOCK or (i == N and n > 0):
@@ -187,8 +231,8 @@ def correct_kernel(
 
 @nb.njit(cache=True)
 def raw_kernel(
-    T: FloatArray, probability: FloatArray, center: FloatArray, feature: IntArray, threshold: FloatArray,
-    leaf: FloatArray, baseline: float, map_x: FloatArray, map_y: FloatArray,
+    T: FloatArray, probability: FloatArray, center: FloatArray, wrist: FloatArray, feature: IntArray,
+    threshold: FloatArray, leaf: FloatArray, baseline: float, map_x: FloatArray, map_y: FloatArray,
 ) -> None:  # fmt: skip
     """``probability[i]``: the mapped trees' output for pose ``T[i]`` at that table P (no skip, no floor;
     for fitting the map)."""
@@ -196,15 +240,16 @@ def raw_kernel(
     idx = np.empty(1, dtype=np.int64)
     q = np.empty(1)
     for i in range(T.shape[0]):
-        _features(T[i], probability[i], center, F[0])
+        _features(T[i], probability[i], center, wrist, F[0])
         _walk_block(F, 1, feature, threshold, leaf, baseline, map_x, map_y, idx, q)
         probability[i] = q[0]
 
 
 @nb.njit(cache=True, nogil=True)
 def correct_frames_kernel(
-    Tb: FloatArray, Tt: FloatArray, probability: FloatArray, center: FloatArray, feature: IntArray,
-    threshold: FloatArray, leaf: FloatArray, baseline: float, map_x: FloatArray, map_y: FloatArray,
+    Tb: FloatArray, Tt: FloatArray, probability: FloatArray, center: FloatArray, wrist: FloatArray,
+    feature: IntArray, threshold: FloatArray, leaf: FloatArray, baseline: float, map_x: FloatArray,
+    map_y: FloatArray,
 ) -> None:  # fmt: skip
     """``probability[n, k]`` of ``T_base_tcp = Tb[n]^-1 @ Tt[k]`` (both rigid, one frame) corrected in
     place, without the ``(N, K, 4, 4)`` temporary."""
@@ -229,7 +274,7 @@ def correct_frames_kernel(
                     for j in range(3):
                         acc += Tb[nb_, j, r] * Tt[k, j, c]
                     T[r, c] = acc
-            _features(T, flat[e], center, F[m])
+            _features(T, flat[e], center, wrist, F[m])
             at[m] = e
             m += 1
         if m == BLOCK or (e == N and m > 0):
@@ -243,6 +288,8 @@ class PostModel:
     the trees laid out complete (``complete_trees``)."""
 
     center: FloatArray
+    #: ``WRIST_FIELDS`` (``wrist_vector``)
+    wrist: FloatArray
     nodes: FloatArray
     roots: IntArray
     baseline: float
@@ -258,17 +305,18 @@ class PostModel:
 
     def with_map(self, xs: FloatArray, ys: FloatArray) -> PostModel:
         """This model with the map ``xs -> ys`` after the trees (ascending ``xs`` over [0, 1])."""
-        return PostModel(self.center, self.nodes, self.roots, self.baseline, np.c_[xs, ys].astype(np.float64))
+        pmap = np.c_[xs, ys].astype(np.float64)
+        return PostModel(self.center, self.wrist, self.nodes, self.roots, self.baseline, pmap)
 
     def tree_probability(self, T: FloatArray, p: FloatArray) -> FloatArray:
         """The trees' own probability (before the map, skip and floor) of poses ``T`` at table P ``p``."""
         q = np.asarray(p, dtype=np.float64).copy()
-        PostModel(self.center, self.nodes, self.roots, self.baseline).apply_raw(T, q)
+        PostModel(self.center, self.wrist, self.nodes, self.roots, self.baseline).apply_raw(T, q)
         return q
 
     def apply_raw(self, T: FloatArray, probability: FloatArray) -> None:
         """``apply`` without the skip and the floor: every entry becomes the (mapped) trees' output."""
-        raw_kernel(T, probability, self.center, *self._trees())
+        raw_kernel(T, probability, self.center, self.wrist, *self._trees())
 
     def _trees(self) -> tuple[IntArray, FloatArray, FloatArray, float, FloatArray, FloatArray]:
         d = self.__dict__
@@ -276,11 +324,11 @@ class PostModel:
 
     def apply(self, T: FloatArray, probability: FloatArray) -> None:
         """Correct ``probability`` ``(N,)`` of poses ``T`` ``(N, 4, 4)`` in place."""
-        correct_kernel(T, probability, self.center, *self._trees())
+        correct_kernel(T, probability, self.center, self.wrist, *self._trees())
 
     def apply_frames(self, Tb: FloatArray, Tt: FloatArray, probability: FloatArray) -> None:
         """Correct ``probability`` ``(N, K)`` of ``Tb[n]^-1 @ Tt[k]`` in place."""
-        correct_frames_kernel(Tb, Tt, probability, self.center, *self._trees())
+        correct_frames_kernel(Tb, Tt, probability, self.center, self.wrist, *self._trees())
 
     def arrays(self) -> dict[str, npt.NDArray[Any]]:
         return {"post_nodes": self.nodes, "post_roots": self.roots, "post_map": self.map}
@@ -289,6 +337,7 @@ class PostModel:
         """The metadata half (``metadata["post_model"]`` without the fit record)."""
         return {
             "center": [float(c) for c in self.center],
+            "wrist": wrist_metadata(self.wrist),
             "baseline": self.baseline,
             "features": list(FEATURES),
             "low_keep": LOW_KEEP,
@@ -296,6 +345,60 @@ class PostModel:
             "nodes": int(self.nodes.shape[0]),
             "map_knots": int(self.map.shape[0]),
         }
+
+
+def wrist_vector(reach: WristReach) -> FloatArray:
+    """The ``WRIST_FIELDS`` vector of a chain's ``WristReach`` (no elbow: its fields 0)."""
+    v = np.zeros(WRIST_FIELDS)
+    v[0:3], v[3:6], v[6] = reach.w_tcp, reach.center, reach.radius
+    e = reach.elbow
+    if e is not None:
+        v[7], v[8:11], v[11:14], v[14], v[15] = 1.0, e.o_tcp, e.a_tcp, e.rho, e.radius
+    return v
+
+
+def wrist_metadata(v: FloatArray) -> dict[str, Any]:
+    """``metadata["post_model"]["wrist"]`` of a ``WRIST_FIELDS`` vector (``wrist_from_metadata`` reads it)."""
+    out: dict[str, Any] = {"w_tcp": [float(x) for x in v[0:3]], "center": [float(x) for x in v[3:6]],
+                           "radius": float(v[6]), "elbow": None}  # fmt: skip
+    if v[7] > 0.0:
+        out["elbow"] = {"o_tcp": [float(x) for x in v[8:11]], "a_tcp": [float(x) for x in v[11:14]],
+                        "rho": float(v[14]), "radius": float(v[15])}  # fmt: skip
+    return out
+
+
+def _vec3(x: Any) -> bool:
+    return isinstance(x, list) and len(x) == 3 and all(_finite(c) for c in x)
+
+
+def _finite(x: Any) -> bool:
+    return isinstance(x, int | float) and math.isfinite(x)
+
+
+def _length(x: Any) -> bool:
+    return _finite(x) and 0.0 <= x < 1e3
+
+
+def wrist_from_metadata(meta: Any) -> FloatArray | str:
+    """The ``WRIST_FIELDS`` vector of ``metadata["post_model"]["wrist"]``, or what is wrong with it."""
+    bad = "metadata post_model wrist needs finite w_tcp and center [x, y, z], a radius and an elbow or null"
+    if not isinstance(meta, dict) or not _vec3(meta.get("w_tcp")) or not _vec3(meta.get("center")):
+        return bad
+    if not _length(meta.get("radius")):
+        return bad
+    v = np.zeros(WRIST_FIELDS)
+    v[0:3], v[3:6], v[6] = meta["w_tcp"], meta["center"], meta["radius"]
+    e = meta.get("elbow")
+    if e is not None:
+        if not isinstance(e, dict) or not _vec3(e.get("o_tcp")) or not _vec3(e.get("a_tcp")):
+            return bad
+        if not _length(e.get("rho")) or not _length(e.get("radius")):
+            return bad
+        a = np.asarray(e["a_tcp"], dtype=np.float64)
+        if abs(float(np.linalg.norm(a)) - 1.0) > 1e-6:
+            return "metadata post_model wrist elbow a_tcp must be a unit vector"
+        v[7], v[8:11], v[11:14], v[14], v[15] = 1.0, e["o_tcp"], a, e["rho"], e["radius"]
+    return v
 
 
 def complete_trees(nodes: FloatArray, roots: IntArray) -> tuple[IntArray, FloatArray, FloatArray]:
@@ -384,8 +487,17 @@ def load_post_model(arrays: dict[str, npt.NDArray[Any]], metadata: dict[str, Any
         or not math.isfinite(baseline)
     ):
         return "metadata post_model needs a finite center [x, y, z] and baseline"
+    if meta.get("features") != list(FEATURES):
+        return (
+            f"metadata post_model features {meta.get('features')} are not this reader's {list(FEATURES)}: "
+            "refit the post-model (gmmgrasp recalibrate-table)"
+        )
+    wrist = wrist_from_metadata(meta.get("wrist"))
+    if isinstance(wrist, str):
+        return wrist
     return PostModel(
         np.asarray(center, dtype=np.float64),
+        wrist,
         np.ascontiguousarray(nodes),
         np.ascontiguousarray(roots),
         float(baseline),
@@ -407,17 +519,19 @@ def check_post_map(pmap: npt.NDArray[Any]) -> str | None:
 
 
 def fit_post_model(
-    T: FloatArray, p: FloatArray, y: BoolArray, center: FloatArray, *, seed: int
+    T: FloatArray, p: FloatArray, y: BoolArray, center: FloatArray, wrist: FloatArray, *, seed: int
 ) -> tuple[PostModel, Any, dict[str, Any]]:
     """Fit a post-model on poses ``T`` ``(N, 4, 4)`` with served probabilities ``p`` and oracle labels
-    ``y``; poses with P below ``SKIP_BELOW`` are left out (they are served as they are). Returns the
-    model, the fitted scikit-learn estimator (the reference the tests hold the kernels to) and the fit's
-    record."""
+    ``y`` (``wrist``: ``wrist_vector`` of the robot's chain); poses with P below ``SKIP_BELOW`` are left
+    out (they are served as they are). Returns the model, the fitted scikit-learn estimator (the
+    reference the tests hold the kernels to) and the fit's record."""
     from sklearn.ensemble import HistGradientBoostingClassifier
 
     center = np.asarray(center, dtype=np.float64)
     keep = p >= SKIP_BELOW
-    X = features_kernel(np.ascontiguousarray(T), np.ascontiguousarray(p, dtype=np.float64), center)[keep]
+    wrist = np.asarray(wrist, dtype=np.float64)
+    X = features_kernel(np.ascontiguousarray(T), np.ascontiguousarray(p, dtype=np.float64), center, wrist)
+    X = X[keep]
     est = HistGradientBoostingClassifier(
         loss="log_loss",
         learning_rate=LEARNING_RATE,
@@ -433,7 +547,7 @@ def fit_post_model(
         random_state=seed % 2**32,
     )
     est.fit(X, y[keep])
-    model = export(est, center)
+    model = export(est, center, wrist)
     info = {
         "estimator": "sklearn HistGradientBoostingClassifier, log loss",
         "fit_poses": int(keep.sum()),
@@ -448,7 +562,7 @@ def fit_post_model(
     return model, est, info
 
 
-def export(est: Any, center: FloatArray) -> PostModel:
+def export(est: Any, center: FloatArray, wrist: FloatArray) -> PostModel:
     """A fitted binary ``HistGradientBoostingClassifier`` as a ``PostModel``. Reads the estimator's
     ``_predictors`` and ``_baseline_prediction`` (scikit-learn has no public export of its trees; the
     version is pinned in constraints.txt, and the kernels are tested against ``predict_proba``)."""
@@ -470,6 +584,7 @@ def export(est: Any, center: FloatArray) -> PostModel:
     baseline = float(np.asarray(est._baseline_prediction).ravel()[0])  # private, as above
     return PostModel(
         np.asarray(center, dtype=np.float64),
+        np.asarray(wrist, dtype=np.float64),
         np.ascontiguousarray(np.concatenate(blocks)),
         np.asarray(roots, dtype=np.int32),
         baseline,

@@ -497,15 +497,19 @@ def load_table(path: Path | str, robot: Robot | None = None) -> ReachabilityTabl
     path = Path(path)
     arrays, metadata = read_table_file(path)
     if robot is not None:
-        if metadata["robot_name"] != robot.name:
-            raise TableError(
-                path, "model-hash", f"table is for robot {metadata['robot_name']!r}, not {robot.name!r}"
-            )
-        if metadata["model_hash"] != robot.model_hash:
-            raise TableError(
-                path,
-                "model-hash",
-                f"table was built for model {metadata['model_hash'][:12]}, robot {robot.name!r} is "
-                f"{robot.model_hash[:12]} (URDF, spec or limits changed: rebuild the table)",
-            )
+        check_robot(path, metadata, robot)
     return ReachabilityTable(arrays, metadata, path)
+
+
+def check_robot(path: Path | str, metadata: dict[str, Any], robot: Robot) -> None:
+    """``TableError`` (check ``model-hash``) unless the table's metadata names ``robot`` and its model."""
+    if metadata["robot_name"] != robot.name:
+        msg = f"table is for robot {metadata['robot_name']!r}, not {robot.name!r}"
+        raise TableError(path, "model-hash", msg)
+    if metadata["model_hash"] != robot.model_hash:
+        raise TableError(
+            path,
+            "model-hash",
+            f"table was built for model {metadata['model_hash'][:12]}, robot {robot.name!r} is "
+            f"{robot.model_hash[:12]} (URDF, spec or limits changed: rebuild the table)",
+        )

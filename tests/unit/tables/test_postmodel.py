@@ -4,6 +4,7 @@ a real tiny table fitted and served through ``load_table``."""
 
 from __future__ import annotations
 
+import functools
 import shutil
 from pathlib import Path
 from typing import Any
@@ -14,10 +15,13 @@ from scipy.spatial.transform import Rotation
 
 from gmmgrasp.errors import TableError
 from gmmgrasp.jobs.recalibrate import recalibrate_table
+from gmmgrasp.kinematics import kinematics_for
+from gmmgrasp.reachability.prefilter import WristReach, wrist_reach
 from gmmgrasp.robots import load_robot
 from gmmgrasp.tables import load_table, read_table_file, write_table_file
 from gmmgrasp.tables.calibration import auto_post_model_poses
 from gmmgrasp.tables.postmodel import (
+    FEATURES,
     LOW_KEEP,
     MAX_SERVED_DEPTH,
     POST_ARRAYS,
@@ -27,10 +31,22 @@ from gmmgrasp.tables.postmodel import (
     check_post_map,
     features_kernel,
     fit_post_model,
+    wrist_from_metadata,
+    wrist_metadata,
+    wrist_vector,
 )
 from gmmgrasp.tables.verify import render_report
 
 CENTER = np.array([0.0, 0.0, 0.333])
+
+
+@functools.cache
+def _panda_reach() -> WristReach:
+    return wrist_reach(kinematics_for(load_robot("panda")))
+
+
+def _wrist() -> np.ndarray:
+    return wrist_vector(_panda_reach())
 
 
 def _poses(n: int, rng: np.random.Generator) -> np.ndarray:
@@ -49,7 +65,7 @@ def fitted() -> tuple[PostModel, Any, np.ndarray, np.ndarray]:
     p = rng.uniform(0.0, 1.0, size=(T.shape[0],))
     radial = np.einsum("ni,ni->n", T[:, :2, 2], T[:, :2, 3]) / np.linalg.norm(T[:, :2, 3], axis=1)
     y = (rng.uniform(size=p.size) < p) & (radial < 0.5)
-    model, est, _ = fit_post_model(T, p, y, CENTER, seed=1)
+    model, est, _ = fit_post_model(T, p, y, CENTER, _wrist(), seed=1)
     return model, est, T, p
 
 
@@ -59,7 +75,7 @@ MAP_Y = np.array([0.0, 0.1, 0.45, 0.8, 0.999])
 
 
 def _reference(est: Any, T: np.ndarray, p: np.ndarray, mapped: bool = False) -> np.ndarray:
-    q = est.predict_proba(features_kernel(T, p, CENTER))[:, 1]
+    q = est.predict_proba(features_kernel(T, p, CENTER, _wrist()))[:, 1]
     if mapped:
         q = np.interp(q, MAP_X, MAP_Y)
     return np.where(p < SKIP_BELOW, p, np.maximum(q, np.minimum(p, LOW_KEEP)))
@@ -78,8 +94,40 @@ def test_the_kernel_walks_the_trees_as_scikit_learn_does(fitted: tuple[PostModel
     got = p.copy()
     mapped.apply(T, got)
     np.testing.assert_allclose(got, _reference(est, T, p, mapped=True), rtol=0, atol=1e-12)
-    trees = est.predict_proba(features_kernel(T, p, CENTER))[:, 1]
+    trees = est.predict_proba(features_kernel(T, p, CENTER, _wrist()))[:, 1]
     np.testing.assert_allclose(mapped.tree_probability(T, p), trees, rtol=0, atol=1e-12)
+
+
+def test_wrist_features_are_the_prefilter_distances() -> None:
+    """The kernel's wrist point and elbow circle against ``WristReach`` (numpy, the sound rejection test):
+    the margins are its distances less its bounds; the cosines are of unit vectors."""
+    reach = _panda_reach()
+    assert reach.elbow is not None
+    T = _poses(2000, np.random.default_rng(21))
+    F = features_kernel(T, np.full(T.shape[0], 0.5), CENTER, _wrist())
+    at = {name: i for i, name in enumerate(FEATURES)}
+    np.testing.assert_allclose(F[:, at["wrist_margin"]], reach.distance(T) - reach.radius, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(
+        F[:, at["elbow_margin"]], reach.elbow_distance(T) - reach.elbow.radius, rtol=0, atol=1e-12
+    )
+    w = T[:, :3, 3] + T[:, :3, :3] @ reach.w_tcp - reach.center
+    u = w / np.linalg.norm(w, axis=1)[:, None]
+    for k, axis in enumerate("xyz"):
+        along = np.einsum("ni,ni->n", T[:, :3, k], u)
+        np.testing.assert_allclose(F[:, at[f"{axis}_along_wrist"]], along, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(F[:, at["wrist_elevation"]], u[:, 2], atol=1e-12)
+    # metadata round trip, and a chain without an elbow circle has a constant elbow feature
+    v = _wrist()
+    np.testing.assert_array_equal(wrist_from_metadata(wrist_metadata(v)), v)
+    flat = v.copy()
+    flat[7:] = 0.0
+    assert wrist_metadata(flat)["elbow"] is None
+    assert np.all(features_kernel(T, np.full(T.shape[0], 0.5), CENTER, flat)[:, at["elbow_margin"]] == 0.0)
+    bent = wrist_metadata(v)
+    bent["elbow"]["a_tcp"] = [1.0, 1.0, 0.0]
+    assert "unit" in str(wrist_from_metadata(bent))
+    assert "wrist needs" in str(wrist_from_metadata({"w_tcp": [0.0, 0.0], "center": [0, 0, 0], "radius": 1}))
+    assert "wrist needs" in str(wrist_from_metadata(None))
 
 
 def test_it_learns_what_the_table_p_misses(fitted: tuple[PostModel, Any, Any, Any]) -> None:
@@ -199,6 +247,15 @@ def test_a_tiny_table_carries_and_serves_its_post_model(tiny_post_table_path: Pa
     write_table_file(tmp_path / "half.npz", half, metadata)
     with pytest.raises(TableError, match="needs post_nodes, post_roots, post_map"):
         load_table(tmp_path / "half.npz", robot)
+    # a post-model over other features (an earlier format-3 reader's) is refused, not misread
+    other = {**metadata, "post_model": {**metadata["post_model"], "features": list(FEATURES[:13])}}
+    write_table_file(tmp_path / "features.npz", arrays, other)
+    with pytest.raises(TableError, match="refit the post-model"):
+        load_table(tmp_path / "features.npz", robot)
+    nowrist = {**metadata, "post_model": {**metadata["post_model"], "wrist": {"radius": 1.0}}}
+    write_table_file(tmp_path / "wrist.npz", arrays, nowrist)
+    with pytest.raises(TableError, match="wrist needs"):
+        load_table(tmp_path / "wrist.npz", robot)
 
 
 def test_recalibrate_table_fits_and_drops_the_post_model(tiny_table_path: Path, tmp_path: Path) -> None:
@@ -208,6 +265,12 @@ def test_recalibrate_table_fits_and_drops_the_post_model(tiny_table_path: Path, 
                              post_model_poses=2000, command="t")  # fmt: skip
     assert meta["format_version"] == 3 and meta["post_model"]["fit"]["fit_poses"] >= 200
     assert load_table(out).post_model is not None
+    # a post-model this reader refuses (an earlier reader's features) does not stop the refit replacing it
+    arrays, metadata = read_table_file(out)
+    metadata["post_model"]["features"] = list(FEATURES[:13])
+    write_table_file(out, arrays, metadata)
+    with pytest.raises(TableError, match="refit the post-model"):
+        load_table(out)
     meta = recalibrate_table(
         out, uniform_poses=600, region_poses_per_kind=300, report_poses=400, post_model_poses=0, command="t"
     )

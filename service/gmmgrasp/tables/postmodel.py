@@ -48,7 +48,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, TypeGuard
 
 import numba as nb
 import numpy as np
@@ -371,7 +371,7 @@ def _vec3(x: Any) -> bool:
     return isinstance(x, list) and len(x) == 3 and all(_finite(c) for c in x)
 
 
-def _finite(x: Any) -> bool:
+def _finite(x: Any) -> TypeGuard[int | float]:
     return isinstance(x, int | float) and math.isfinite(x)
 
 
@@ -479,13 +479,7 @@ def load_post_model(arrays: dict[str, npt.NDArray[Any]], metadata: dict[str, Any
     if problem:
         return problem
     center, baseline = meta.get("center"), meta.get("baseline")
-    if (
-        not isinstance(center, list)
-        or len(center) != 3
-        or not all(isinstance(c, int | float) and math.isfinite(c) for c in center)
-        or not isinstance(baseline, int | float)
-        or not math.isfinite(baseline)
-    ):
+    if not _vec3(center) or not _finite(baseline):
         return "metadata post_model needs a finite center [x, y, z] and baseline"
     if meta.get("features") != list(FEATURES):
         return (

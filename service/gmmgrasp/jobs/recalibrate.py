@@ -2,7 +2,8 @@
 
 The GMMs, r_v and every other array stay as built; only ``calib_x`` / ``calib_y`` (score-mode maps,
 ``gmmgrasp.tables.calibration``) and the post-model (``post_nodes``, ``post_roots``, ``post_map``:
-``gmmgrasp.tables.postmodel``) change. Steps: load and verify the table -> draw fresh fit poses
+``gmmgrasp.tables.postmodel``) change. Steps: load and verify the table (all but its post-model, which
+is replaced: one over inputs this reader does not compute must not stop the refit) -> draw fresh fit poses
 (uniform as the build's report, plus grasp-region top and side grasps; seed stream
 ``FIT_STREAM``) labelled by the table's IK oracle -> fit the maps -> fit the post-model on poses of its
 own stream (``POST_FIT_STREAM``; format 3) -> the build's accuracy report again, on the
@@ -70,9 +71,7 @@ def recalibrate_table(
     out = out or path
     arrays, metadata = read_table_file(path)
     robot = load_robot(metadata["robot_name"])
-    # every check before anything is computed from it, but the post-model's: it is refitted, and one
-    # a newer reader refuses (other features) must not stop the refit that replaces it
-    check_robot(path, metadata, robot)
+    check_robot(path, metadata, robot)  # every check but the post-model's, which is refitted
     ReachabilityTable(*without_post_model(arrays, metadata), path)
     kin = kinematics_for(robot)
     build = dict(metadata["build"])

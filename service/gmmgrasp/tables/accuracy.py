@@ -102,9 +102,14 @@ def roc_auc(score: FloatArray, label: BoolArray) -> float:
     return float((ranks[label].sum() - pos * (pos + 1) / 2.0) / (pos * neg))
 
 
+def bin_index(probability: FloatArray, bins: int = 10) -> npt.NDArray[np.int64]:
+    """Each probability's reliability bin, ``[i/bins, (i+1)/bins)`` (the last bin closed)."""
+    return np.minimum((probability * bins).astype(np.int64), bins - 1)
+
+
 def calibration_table(probability: FloatArray, label: BoolArray, bins: int = 10) -> list[dict[str, float]]:
     """Predicted vs observed per probability bin ``[i/bins, (i+1)/bins)`` (last bin closed)."""
-    idx = np.minimum((probability * bins).astype(np.int64), bins - 1)
+    idx = bin_index(probability, bins)
     rows = []
     for b in range(bins):
         sel = idx == b

@@ -334,6 +334,17 @@ def fit_score_calibration(
     return cx, cy, info
 
 
+def _fit_poses(
+    robot: Robot, table: ReachabilityTable, kin: ArmKinematics, oracle: IKOptions, n_uniform: int,
+    n_region_per_kind: int, rng: np.random.Generator,
+) -> tuple[dict[str, tuple[FloatArray, BoolArray]], FloatArray, BoolArray]:  # fmt: skip
+    """``evaluate.labelled_sets`` and all their poses and labels, concatenated (a fit's poses)."""
+    sets = labelled_sets(robot, table, kin, oracle, n_uniform, n_region_per_kind, rng)
+    T = np.concatenate([T for T, _ in sets.values()])
+    y = np.concatenate([y for _, y in sets.values()])
+    return sets, T, y
+
+
 def calibrate_table_arrays(
     robot: Robot,
     kin: ArmKinematics,
@@ -354,9 +365,7 @@ def calibrate_table_arrays(
     class poses and knots, fit pose counts)."""
     bayes = uncalibrated(arrays, metadata)
     rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(FIT_STREAM,)))
-    sets = labelled_sets(robot, bayes, kin, oracle, uniform_poses, region_poses_per_kind, rng)
-    T_fit = np.concatenate([T for T, _ in sets.values()])
-    y_fit = np.concatenate([y for _, y in sets.values()])
+    sets, T_fit, y_fit = _fit_poses(robot, bayes, kin, oracle, uniform_poses, region_poses_per_kind, rng)
     cx, cy, info = fit_score_calibration(arrays, metadata, T_fit, y_fit, interpolate, post_maps)
     info.update(
         {
@@ -405,9 +414,7 @@ def fit_table_post_model(
     if uniform_poses == 0:
         return None
     rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(POST_FIT_STREAM,)))
-    sets = labelled_sets(robot, table, kin, oracle, uniform_poses, uniform_poses // 2, rng)
-    T = np.concatenate([T for T, _ in sets.values()])
-    y = np.concatenate([y for _, y in sets.values()])
+    sets, T, y = _fit_poses(robot, table, kin, oracle, uniform_poses, uniform_poses // 2, rng)
     p = table.query(T).probability
     # the trees on most poses, their map on the rest: boosting fits its own poses closer than fresh ones
     # (baxter_left, fresh uniform poses: P >= 0.9 served 0.989 on average, 0.972-0.981 reachable)

@@ -20,7 +20,14 @@ from gmmgrasp.kinematics import ArmKinematics, IKOptions
 from gmmgrasp.reachability.sampling import random_poses_in_boxes
 from gmmgrasp.robots import Robot
 from gmmgrasp.tables import regions
-from gmmgrasp.tables.accuracy import _json_clean, _pr_at, calibration_table, roc_auc, threshold_for_recall
+from gmmgrasp.tables.accuracy import (
+    _json_clean,
+    _pr_at,
+    bin_index,
+    calibration_table,
+    roc_auc,
+    threshold_for_recall,
+)
 from gmmgrasp.tables.table import ReachabilityTable
 
 FloatArray = npt.NDArray[np.float64]
@@ -88,7 +95,7 @@ def calibration_test(p: FloatArray, y: BoolArray, bins: int = 10) -> dict[str, A
 
     p = np.asarray(p, dtype=np.float64)
     yf = np.asarray(y, dtype=np.float64)
-    idx = np.minimum((p * bins).astype(np.int64), bins - 1)
+    idx = bin_index(p, bins)
     rows, stat = [], 0.0
     for b in range(bins):
         sel = idx == b

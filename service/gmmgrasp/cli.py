@@ -143,7 +143,7 @@ def build_table_command(
         typer.Option(
             min=0,
             help="uniform fit poses of the post-model (plus half as many top and side grasps each; default: "
-            "8 per voxel with a model, at most 200,000, none below 500; 0: none)",
+            "16 per voxel with a model, at most 400,000, none below 1000; 0: none)",
         ),
     ] = None,
     checkpoint_dir: Annotated[Path | None, typer.Option(help="default: <out>.chunks/")] = None,
@@ -202,9 +202,12 @@ def recalibrate_table_command(
         typer.Option(
             min=0,
             help="uniform fit poses of the post-model (plus half as many top and side grasps each; default: "
-            "8 per voxel with a model, at most 200,000, none below 500; 0: none, format 2)",
+            "16 per voxel with a model, at most 400,000, none below 1000; 0: none, format 2)",
         ),
     ] = None,
+    report_poses: Annotated[
+        int, typer.Option(min=100, help="grasp-region report: uniform poses (half as many per grasp kind)")
+    ] = 20_000,
 ) -> None:
     """Refit a table's calibration (per-class score maps, no floor, then the post-model: format 3),
     re-measure its accuracy report and grasp-region report on fresh poses, rewrite it and its manifest;
@@ -217,6 +220,7 @@ def recalibrate_table_command(
         recalibrate_table(
             path, out, uniform_poses=uniform_poses, region_poses_per_kind=region_poses, seed=seed,
             interpolate=interpolate, post_maps=post_maps, post_model_poses=post_model_poses,
+            report_poses=report_poses,
         )  # fmt: skip
         table, checks = verify_table(out or path)
     except GmmGraspError as exc:

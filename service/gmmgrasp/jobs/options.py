@@ -105,8 +105,8 @@ class BuildOptions(BaseModel):
         None,
         ge=0,
         description="fresh uniform oracle-labelled poses (plus half as many top and side grasps each) "
-        "fitting the post-model after the maps (tables.postmodel; None: 8 per voxel with a model, at most "
-        "200,000, none below 500; 0: none, a format-2 table)",
+        "fitting the post-model after the maps (tables.postmodel; None: 16 per voxel with a model, at most "
+        "400,000, none below 1000; 0: none, a format-2 table)",
     )
     oracle_ik: IKOptions = Field(default_factory=_oracle_ik, description="IK oracle of the accuracy report")
 

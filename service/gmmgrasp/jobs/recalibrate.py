@@ -57,7 +57,7 @@ def recalibrate_table(
     interpolate: bool = True,
     post_maps: bool = False,
     post_model_poses: int | None = None,
-    report_poses: int = 5000,
+    report_poses: int = 20_000,
     command: str | None = None,
 ) -> dict[str, Any]:
     """Refit ``path``'s calibration and write the table to ``out`` (default: in place); returns the
@@ -66,7 +66,9 @@ def recalibrate_table(
     ``post_model_poses``: uniform fit poses of the post-model (plus half as many top and half as many side
     grasps; None: ``calibration.auto_post_model_poses``; 0 or without ``interpolate``: no post-model,
     format 2); ``report_poses`` sizes the grasp-region report (uniform; half per grasp kind; a fifth per
-    kind of FK-generated reachable poses)."""
+    kind of FK-generated reachable poses). 20,000 by default: at 5,000 a robot's P >= 0.9 held about 500
+    uniform poses, too few for a 1 % miss rate (baxter_left's stored 10/503 against 0.86 % on 160,000
+    fresh poses)."""
     started = time.perf_counter()
     out = out or path
     arrays, metadata = read_table_file(path)

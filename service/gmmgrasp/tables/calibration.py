@@ -41,10 +41,14 @@ IntArray = npt.NDArray[np.int64]
 MIN_CLASS_POSES = 50
 #: Fewer post-model fit poses than this (with P >= ``postmodel.SKIP_BELOW``): no post-model.
 MIN_POST_POSES = 200
-#: ``auto_post_model_poses``: uniform fit poses per voxel with a model, at most ``MAX_AUTO_POST_POSES``.
-AUTO_POST_POSES_PER_VOXEL = 8
-MAX_AUTO_POST_POSES = 200_000
-MIN_AUTO_POST_POSES = 500
+#: ``auto_post_model_poses``: uniform fit poses per voxel with a model, at most ``MAX_AUTO_POST_POSES``
+#: (none below ``MIN_AUTO_POST_POSES``: under 63 voxels). baxter_left, 160,000 fresh uniform poses, the
+#: same trees: 200,000 -> 400,000 uniform fit poses took the uniform Brier 0.0086 -> 0.0077 (panda and
+#: ur5 0.0029 -> 0.0023, 0.0033 -> 0.0030 on 20,000); the unreachable share of P >= 0.9 stayed near 1 %.
+#: Labelling them costs a few more minutes per table.
+AUTO_POST_POSES_PER_VOXEL = 16
+MAX_AUTO_POST_POSES = 400_000
+MIN_AUTO_POST_POSES = 1000
 #: The share of the post-model's fit poses kept out of the trees to fit the map after them, and its knots.
 MAP_HOLDOUT = 0.2
 MAP_KNOTS = 24
@@ -379,8 +383,8 @@ def calibrate_table_arrays(
 
 
 def auto_post_model_poses(n_slots: int) -> int:
-    """The default post-model fit size of a table with ``n_slots`` modelled voxels: 8 uniform poses per
-    voxel, at most 200,000 (every shipped table), 0 below 500 (a table of a few dozen voxels, like
+    """The default post-model fit size of a table with ``n_slots`` modelled voxels: 16 uniform poses per
+    voxel, at most 400,000 (every shipped table), 0 below 1000 (a table of a few dozen voxels, like
     the README's new-robot one, has too little to fit trees on, and labelling would cost it minutes)."""
     n = min(AUTO_POST_POSES_PER_VOXEL * n_slots, MAX_AUTO_POST_POSES)
     return n if n >= MIN_AUTO_POST_POSES else 0

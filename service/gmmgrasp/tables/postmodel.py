@@ -25,8 +25,8 @@ never the maps' fit poses nor a report's), then a monotone map of its probabilit
 those poses held out of the trees (``tables.calibration.fit_table_post_model``: boosting is more
 confident on its own poses than on fresh ones). ``map(sigmoid(raw))`` is served, except that P below
 ``SKIP_BELOW`` (0 where no corner has a model) stays as it is and a corrected P is never below
-``min(P, LOW_KEEP)``: where the table already rates a pose at least ``LOW_KEEP``, the trees do not make
-it a near-zero (the false-zero guard the maps have too). Base placement's coarse orientation lookup
+``min(P, LOW_KEEP)``, that is never below ``SKIP_BELOW`` when P is not (so that the answer stays
+monotone in P across the skip). Base placement's coarse orientation lookup
 (``tables.lookup``) stores the format-2 P; its exact re-scoring (``query_from_frames``) is corrected.
 
 The model is stored as three arrays, evaluated by the compiled kernels below (the same answers as
@@ -77,12 +77,20 @@ FEATURES = (
 )
 N_FEATURES = len(FEATURES)
 LOGIT_CLIP = 1e-6
-#: A corrected P is never below ``min(P, LOW_KEEP)`` (``tables.calibration.LOW_KEEP``'s value).
-LOW_KEEP = 0.05
 #: P below this is served as it is, and such poses are not fitted: nearly every pose outside the reach
 #: (two thirds of a uniform set) costs no tree walk. Monotone across it: a corrected P is at least
 #: ``min(P, LOW_KEEP)``, never below ``SKIP_BELOW`` when P is not.
 SKIP_BELOW = 1e-3
+#: A corrected P is never below ``min(P, LOW_KEEP)``. It was 0.05, the maps' false-zero guard
+#: (``tables.calibration.LOW_KEEP``), and that floor was the one miscalibrated bin left: poses the
+#: maps rate 0.01-0.05 that the trees know to be out of reach were served up to 0.05, so the lowest
+#: reliability bin predicted 0.006-0.031 where 0.0000-0.0010 were reachable (calibration test chi2
+#: 89-194 on 4-10 bins; the three shipped tables, 20,000 fresh uniform and 20,000 grasp-region poses
+#: each). At the skip the bin predicts 0.0005-0.0014, chi2 5-29, and FK-generated reachable
+#: grasp-region poses under P 0.05 went 0 -> 0 (panda, ur5) and 6 -> 9 of 20,000 (baxter_left,
+#: 0.045 %; the target is 0.1 %); no MotionBenchMaker goal or start hand pose is under 0.05 with
+#: either (``bench/post_floor.py``).
+LOW_KEEP = SKIP_BELOW
 NODE_FIELDS = 5  # feature, threshold, left, right, value
 POST_ARRAYS = ("post_nodes", "post_roots", "post_map")
 #: The wrist geometry as the kernels read it (``wrist_vector``): the wrist point in the TCP frame (3), the

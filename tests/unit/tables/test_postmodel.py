@@ -155,6 +155,10 @@ def test_skip_floor_and_monotone_in_p(fitted: tuple[PostModel, Any, Any, Any]) -
     below = grid < SKIP_BELOW
     np.testing.assert_array_equal(P[:, below], np.broadcast_to(grid[below], P[:, below].shape))
     assert np.all(P[:, ~below] >= np.minimum(grid[~below], LOW_KEEP))
+    # the floor is the skip's, not the maps' false-zero guard (0.05): poses the trees know to be out of
+    # reach go under 0.01 from a table P of 0.01-0.05
+    plausible = (grid > 0.01) & (grid < 0.05)
+    assert LOW_KEEP == SKIP_BELOW and np.any(P[:, plausible] < 0.01)
 
 
 def test_frames_kernel_matches_the_pose_kernel(fitted: tuple[PostModel, Any, Any, Any]) -> None:
@@ -280,8 +284,8 @@ def test_recalibrate_table_fits_and_drops_the_post_model(tiny_table_path: Path, 
 
 
 def test_the_default_fit_size_follows_the_table() -> None:
-    """8 uniform poses per modelled voxel, at most 200,000 (every shipped table), none for a table of a
+    """16 uniform poses per modelled voxel, at most 400,000 (every shipped table), none for a table of a
     few dozen voxels (the README's new-robot table: 27)."""
-    assert auto_post_model_poses(27) == 0 and auto_post_model_poses(12) == 0
-    assert auto_post_model_poses(100) == 800
-    assert auto_post_model_poses(28_526) == auto_post_model_poses(49_556) == 200_000
+    assert auto_post_model_poses(27) == auto_post_model_poses(12) == auto_post_model_poses(62) == 0
+    assert auto_post_model_poses(100) == 1600
+    assert auto_post_model_poses(28_526) == auto_post_model_poses(49_556) == 400_000

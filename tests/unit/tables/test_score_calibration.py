@@ -273,3 +273,24 @@ def test_side_by_approach_bins_side_grasps_by_their_approach() -> None:
     hit = [r for r in one if r["n_poses"]]
     assert len(hit) == 1 and hit[0]["azimuth_deg"] == [0.0, 10.0] and hit[0]["elevation_deg"] == [-5.0, 5.0]
     assert hit[0]["observed"] == 1.0 and hit[0]["mean_predicted"] == pytest.approx(0.7)
+
+
+def test_the_recalibrate_command_sizes_its_report(tiny_table_path: Path, tmp_path: Path) -> None:
+    """``recalibrate-table --report-poses N``: N uniform poses, N / 2 per grasp kind and N / 5 per kind
+    of FK-generated reachable ones in the stored grasp-region report (the default is 20,000)."""
+    from typer.testing import CliRunner
+
+    from gmmgrasp.cli import app
+
+    out = tmp_path / tiny_table_path.name
+    args = ["recalibrate-table", str(tiny_table_path), "--out", str(out), "--uniform-poses", "300",
+            "--region-poses", "150", "--post-model-poses", "0", "--report-poses", "120"]  # fmt: skip
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 0, result.output
+    report = load_table(out).metadata["accuracy"]["regions"]
+    assert report["uniform"]["n_poses"] == 120 and report["grasp_region"]["n_poses"] == 120
+    assert {k: v["n_poses"] for k, v in report["false_zeros_fk_region"].items()} == {
+        "top": 24, "side": 24, "all": 48
+    }  # fmt: skip
+    bad = CliRunner().invoke(app, [*args[:-1], "10"])
+    assert bad.exit_code != 0 and "report-poses" in bad.output

@@ -207,7 +207,7 @@ def recalibrate_table_command(
     ] = None,
     report_poses: Annotated[
         int, typer.Option(min=100, help="grasp-region report: uniform poses (half as many per grasp kind)")
-    ] = 20_000,
+    ] = 20_000,  # jobs.recalibrate.REPORT_POSES (imported there lazily: the CLI starts without numba)
 ) -> None:
     """Refit a table's calibration (per-class score maps, no floor, then the post-model: format 3),
     re-measure its accuracy report and grasp-region report on fresh poses, rewrite it and its manifest;

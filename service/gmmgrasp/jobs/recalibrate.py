@@ -44,7 +44,12 @@ from gmmgrasp.tables.evaluate import REPORT_SEED_OFFSET, region_report
 from gmmgrasp.tables.format import POST_MODEL_FORMAT, read_table_file, write_table_file
 from gmmgrasp.tables.table import ReachabilityTable, check_robot, load_table
 
-__all__ = ["FIT_STREAM", "REPORT_SEED_OFFSET", "recalibrate_table"]
+__all__ = ["FIT_STREAM", "REPORT_POSES", "REPORT_SEED_OFFSET", "recalibrate_table"]
+
+#: The grasp-region report's uniform poses (half as many per grasp kind, a fifth per kind FK-generated).
+#: At 5,000 a robot's P >= 0.9 held about 500 uniform poses, too few to tell a 1 % miss rate from 2 %
+#: (baxter_left's stored 10/503 against 0.86 % on 160,000 fresh poses).
+REPORT_POSES = 20_000
 
 
 def recalibrate_table(
@@ -57,7 +62,7 @@ def recalibrate_table(
     interpolate: bool = True,
     post_maps: bool = False,
     post_model_poses: int | None = None,
-    report_poses: int = 20_000,
+    report_poses: int = REPORT_POSES,
     command: str | None = None,
 ) -> dict[str, Any]:
     """Refit ``path``'s calibration and write the table to ``out`` (default: in place); returns the
@@ -66,9 +71,7 @@ def recalibrate_table(
     ``post_model_poses``: uniform fit poses of the post-model (plus half as many top and half as many side
     grasps; None: ``calibration.auto_post_model_poses``; 0 or without ``interpolate``: no post-model,
     format 2); ``report_poses`` sizes the grasp-region report (uniform; half per grasp kind; a fifth per
-    kind of FK-generated reachable poses). 20,000 by default: at 5,000 a robot's P >= 0.9 held about 500
-    uniform poses, too few for a 1 % miss rate (baxter_left's stored 10/503 against 0.86 % on 160,000
-    fresh poses)."""
+    kind of FK-generated reachable poses; ``REPORT_POSES`` by default)."""
     started = time.perf_counter()
     out = out or path
     arrays, metadata = read_table_file(path)

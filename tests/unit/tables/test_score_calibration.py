@@ -277,10 +277,15 @@ def test_side_by_approach_bins_side_grasps_by_their_approach() -> None:
 
 def test_the_recalibrate_command_sizes_its_report(tiny_table_path: Path, tmp_path: Path) -> None:
     """``recalibrate-table --report-poses N``: N uniform poses, N / 2 per grasp kind and N / 5 per kind
-    of FK-generated reachable ones in the stored grasp-region report (the default is 20,000)."""
+    of FK-generated reachable ones in the stored grasp-region report; the command's default is the job's."""
+    import inspect
+
     from typer.testing import CliRunner
 
-    from gmmgrasp.cli import app
+    from gmmgrasp.cli import app, recalibrate_table_command
+    from gmmgrasp.jobs.recalibrate import REPORT_POSES
+
+    assert inspect.signature(recalibrate_table_command).parameters["report_poses"].default == REPORT_POSES
 
     out = tmp_path / tiny_table_path.name
     args = ["recalibrate-table", str(tiny_table_path), "--out", str(out), "--uniform-poses", "300",

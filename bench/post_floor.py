@@ -32,14 +32,17 @@ ROOT = Path(__file__).resolve().parent.parent
 FALSE_ZERO_P = 0.05
 
 
-def served_with_floor(
-    table: ReachabilityTable, format2: ReachabilityTable, T: np.ndarray, k: float
-) -> np.ndarray:
-    """``table``'s answer for poses ``T`` with the post-model's floor at ``k`` instead of ``LOW_KEEP``."""
+def unfloored(table: ReachabilityTable, format2: ReachabilityTable, T: np.ndarray) -> tuple[np.ndarray, ...]:
+    """The format-2 P of poses ``T`` and ``table``'s post-model output for them before its floor."""
     p = format2.query(T).probability
     raw = p.copy()
     assert table.post_model is not None
     table.post_model.apply_raw(T, raw)
+    return p, raw
+
+
+def with_floor(p: np.ndarray, raw: np.ndarray, k: float) -> np.ndarray:
+    """The served answer with the post-model's floor at ``k`` instead of ``LOW_KEEP``."""
     return np.where(p >= SKIP_BELOW, np.maximum(raw, np.minimum(p, k)), p)
 
 
@@ -58,21 +61,21 @@ def measure(robot_name: str, args: argparse.Namespace) -> list[dict[str, Any]]:
     }
     known = {**regions.fk_region_poses(robot, kin, regions.grasp_region(robot), args.fk, rng),
              **mbm_hand_poses(robot_name)}  # fmt: skip
-    T0 = labelled["uniform"][0][:2000]
-    np.testing.assert_allclose(served_with_floor(table, format2, T0, LOW_KEEP), table.query(T0).probability)
+    # the floor-free part once per set: every floor is then a cheap np.where on it
+    scored = {name: unfloored(table, format2, T) for name, (T, _) in labelled.items()}
+    scored_known = {name: unfloored(table, format2, T) for name, T in known.items()}
+    T0 = labelled["uniform"][0]
+    np.testing.assert_allclose(with_floor(*scored["uniform"], LOW_KEEP), table.query(T0).probability)
     out = []
     for k in args.floors:
         row: dict[str, Any] = {"robot": robot_name, "floor": k}
-        for name, (T, y) in labelled.items():
-            rep = set_report(served_with_floor(table, format2, T, k), y)
+        for name, (_, y) in labelled.items():
+            rep = set_report(with_floor(*scored[name], k), y)
             row[name] = {key: rep[key] for key in ("n_poses", "brier", "near_certain", "calibration_test")}
             row[name]["lowest_bin"] = rep["calibration"][0]
         row["false_zeros"] = {
-            name: {
-                "n_poses": int(T.shape[0]),
-                "below": int((served_with_floor(table, format2, T, k) < FALSE_ZERO_P).sum()),
-            }
-            for name, T in known.items()
+            name: {"n_poses": int(p.size), "below": int((with_floor(p, raw, k) < FALSE_ZERO_P).sum())}
+            for name, (p, raw) in scored_known.items()
         }
         out.append(row)
     return out

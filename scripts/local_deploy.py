@@ -202,7 +202,8 @@ def start_deployment(
     log_dir: Path | None = None,
     ready_timeout: float = START_TIMEOUT,
 ) -> LocalDeployment:
-    """Router, then ``replicas`` services started together, then wait (bounded) for every ``/readyz``."""
+    """Router, then ``replicas`` services started together, then wait for every ``/readyz`` (at most
+    ``ready_timeout`` per replica in all)."""
     if replicas < 1:
         raise DeployError(f"replicas must be >= 1, got {replicas}")
     log_dir = log_dir or Path(tempfile.mkdtemp(prefix="gmmgrasp-local-deploy-"))
@@ -216,8 +217,10 @@ def start_deployment(
             cmd = [sys.executable, "-m", "gmmgrasp.cli", "serve"]  # the image's ENTRYPOINT + CMD
             proc = spawn(name, cmd, log_dir, replica_env(port, router_endpoint, tables_dir))
             deployment.replicas.append(Replica(name, f"http://127.0.0.1:{port}", proc))
-        # they start in parallel (numba warm-up dominates); one deadline covers all of them
-        deadline = time.monotonic() + ready_timeout
+        # They start in parallel and share the cores: on kernels not yet cached each compiles its own
+        # (about 100 s of CPU in a fresh checkout here), so one deadline of ready_timeout per replica
+        # covers all of them.
+        deadline = time.monotonic() + ready_timeout * replicas
         for replica in deployment.replicas:
             try:
                 wait_ready(replica.url, replica.proc, timeout=max(1.0, deadline - time.monotonic()))
@@ -313,7 +316,7 @@ app = typer.Typer(add_completion=False, no_args_is_help=True, help=__doc__)
 ReplicasOpt = Annotated[int, typer.Option("--replicas", min=1, help="service replicas")]
 TablesOpt = Annotated[Path, typer.Option("--tables-dir", help="folder with <robot>.npz")]
 LogsOpt = Annotated[Path | None, typer.Option("--log-dir", help="process logs (default: a temp dir)")]
-ReadyOpt = Annotated[float, typer.Option("--ready-timeout", help="bound on start-up, in [s]")]
+ReadyOpt = Annotated[float, typer.Option("--ready-timeout", help="bound on start-up per replica, in [s]")]
 
 
 class _TerminatedError(Exception):

@@ -20,6 +20,13 @@ spec file path (my_arm.toml). New arm: `gmmgrasp new-robot URDF --out my_arm.tom
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, help=_HELP, rich_markup_mode=None)
 _ROBOT_HELP = "robot: spec name or spec file (.toml)"
+#: --post-model-poses of build-table and recalibrate-table; the defaults are tables.calibration's
+#: AUTO_POST_POSES_PER_VOXEL, MAX_AUTO_POST_POSES and MIN_AUTO_POST_POSES, written out (the CLI starts
+#: without numpy; tests/unit/tables/test_postmodel.py holds them equal).
+_POST_POSES_HELP = (
+    "uniform fit poses of the post-model (plus half as many top and side grasps each; default: "
+    "16 per voxel with a model, at most 400,000, none below 1000; 0: none"
+)
 
 
 def _version(value: bool) -> None:
@@ -142,8 +149,7 @@ def build_table_command(
         int | None,
         typer.Option(
             min=0,
-            help="uniform fit poses of the post-model (plus half as many top and side grasps each; default: "
-            "16 per voxel with a model, at most 400,000, none below 1000; 0: none)",
+            help=f"{_POST_POSES_HELP})",
         ),
     ] = None,
     checkpoint_dir: Annotated[Path | None, typer.Option(help="default: <out>.chunks/")] = None,
@@ -201,8 +207,7 @@ def recalibrate_table_command(
         int | None,
         typer.Option(
             min=0,
-            help="uniform fit poses of the post-model (plus half as many top and side grasps each; default: "
-            "16 per voxel with a model, at most 400,000, none below 1000; 0: none, format 2)",
+            help=f"{_POST_POSES_HELP}, format 2)",
         ),
     ] = None,
     report_poses: Annotated[

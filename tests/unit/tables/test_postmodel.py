@@ -19,7 +19,12 @@ from gmmgrasp.kinematics import kinematics_for
 from gmmgrasp.reachability.prefilter import WristReach, wrist_reach
 from gmmgrasp.robots import load_robot
 from gmmgrasp.tables import load_table, read_table_file, write_table_file
-from gmmgrasp.tables.calibration import auto_post_model_poses
+from gmmgrasp.tables.calibration import (
+    AUTO_POST_POSES_PER_VOXEL,
+    MAX_AUTO_POST_POSES,
+    MIN_AUTO_POST_POSES,
+    auto_post_model_poses,
+)
 from gmmgrasp.tables.postmodel import (
     FEATURES,
     LOW_KEEP,
@@ -289,3 +294,14 @@ def test_the_default_fit_size_follows_the_table() -> None:
     assert auto_post_model_poses(27) == auto_post_model_poses(12) == auto_post_model_poses(62) == 0
     assert auto_post_model_poses(100) == 1600
     assert auto_post_model_poses(28_526) == auto_post_model_poses(49_556) == 400_000
+
+
+def test_the_commands_state_the_default_fit_size() -> None:
+    """build-table's and recalibrate-table's --post-model-poses help says the defaults the fit uses."""
+    from gmmgrasp.cli import _POST_POSES_HELP
+
+    stated = (
+        f"{AUTO_POST_POSES_PER_VOXEL} per voxel with a model, at most {MAX_AUTO_POST_POSES:,}, "
+        f"none below {MIN_AUTO_POST_POSES}"
+    )
+    assert stated in _POST_POSES_HELP
